@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+# C as well as CXX: Debian's VTK config needs MPI::MPI_C at generate time (../shared/notes/vtk-qt6.md).
+project(SymSkel VERSION 0.1.0 DESCRIPTION "Skeleton-based intrinsic symmetry detection on point clouds"
+        LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SYMSKEL_BUILD_TESTS "Build the test suite" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Spectra REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMesh REQUIRED)
+
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SYMSKEL_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SYMSKEL_GIT_REVISION)
+  set(SYMSKEL_GIT_REVISION "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(io)
+add_subdirectory(cli)
+
+if(SYMSKEL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

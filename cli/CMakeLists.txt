@@ -1,0 +1,5 @@
+add_executable(symskel main.cpp)
+target_link_libraries(symskel PRIVATE symskel::io symskel::core)
+target_compile_definitions(symskel PRIVATE SYMSKEL_VERSION="${PROJECT_VERSION}" SYMSKEL_GIT_REVISION="${SYMSKEL_GIT_REVISION}")
+target_compile_options(symskel PRIVATE -Wall -Wextra -Wpedantic)
+install(TARGETS symskel RUNTIME DESTINATION bin)

@@ -1,0 +1,24 @@
+# symskel::core — the algorithm of Jiang et al. 2013. Its only dependencies are Eigen, Spectra, nanoflann and
+# OpenMP: no Qt and no VTK include directory is ever on its include path, so it cannot include them
+# (tests/core/isolation_test checks the sources as well).
+add_library(symskel_core
+  src/error.cpp
+  src/geometry.cpp
+  src/skeleton_refine.cpp
+  src/skeleton_graph.cpp
+  src/sampling.cpp
+  src/surface_map.cpp
+  src/node_features.cpp
+  src/electors.cpp
+  src/voting.cpp
+  src/scm.cpp
+  src/point_map.cpp
+  src/spectral.cpp
+  src/regions.cpp
+  src/params.cpp
+  src/pipeline.cpp
+)
+add_library(symskel::core ALIAS symskel_core)
+target_include_directories(symskel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(symskel_core PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra nanoflann::nanoflann OpenMP::OpenMP_CXX)
+target_compile_options(symskel_core PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,0 +1,66 @@
+// §3.5 the symmetry correspondence matrix (SCM): node-pair dissimilarities transferred to the samples
+// through the neighbourhoods η_p and Eq. 3, then a Gaussian kernel. Stored sparse: a point pair with no
+// relevant node pair has infinite dissimilarity, i.e. C_ij = 0, a structural zero.
+#pragma once
+
+#include "symskel/core/electors.h"
+#include "symskel/core/progress.h"
+#include "symskel/core/types.h"
+#include "symskel/core/voting.h"
+
+#include <Eigen/Sparse>
+
+#include <vector>
+
+namespace symskel::core {
+
+/// How the neighbourhood η_p of a skeleton node is formed (§3.5: "k sample points using kNN search").
+enum class Neighbourhood {
+  Mapped,  ///< samples whose associated node is p or a skeleton neighbour of p (default: covers every
+           ///< sample; measured pr 0.60 vs 0.35 for kNN, paper-calibration.md)
+  Knn,     ///< the k samples nearest to node p (the paper's literal reading)
+};
+
+/// Which node pairs Γ_ij is drawn from.
+enum class ScmPairSource {
+  Symmetric,  ///< the voted symmetric node pairs P_node (Algorithm 1: BuildSymCorrMat(P_node)); default
+  Electors,   ///< all elector node pairs Π_e (the definition of Γ_ij in §3.5)
+};
+
+/// How Eq. 3 blends the dissimilarities of the relevant node pairs.
+enum class Blending {
+  NormalisedMean,  ///< Σ w·D / Σ w, w = (1 − d̃ / (2·d̃max))² (default; see scm.cpp)
+  Paper,           ///< Σ w·D with w = (1 − d̃/d̃max)² as printed (the farthest pair gets weight 0)
+};
+
+struct ScmOptions {
+  Neighbourhood neighbourhood = Neighbourhood::Mapped;
+  int k = 10;                   ///< k of the kNN neighbourhood (paper: silent; 10 measured best of 5–40)
+  ScmPairSource pairSource = ScmPairSource::Symmetric;
+  Blending blending = Blending::NormalisedMean;
+  /// Gaussian kernel width as a fraction of D_max (paper: σ = 0.01). With the normalised blending 0.01 zeroes
+  /// every entry; 0.3 measured to work (paper-calibration.md).
+  double sigma = 0.3;
+  /// Beyond the paper: add {n, n} for the axis nodes found by voting, so self-symmetric regions can form.
+  bool axisPairs = true;
+  friend bool operator==(const ScmOptions&, const ScmOptions&) = default;
+};
+
+struct ScmResult {
+  Eigen::SparseMatrix<double> matrix;  ///< #M by #M symmetric, C_ij in (0, 1]; diagonal stored as 1
+  /// Node-pair dissimilarity D_{n_p,n_q} = min over electors containing the pair of D_E, for every node pair
+  /// used (axis pairs: the median over the symmetric pairs).
+  std::vector<std::pair<NodePair, double>> nodePairDissimilarity;
+  double maxDissimilarity = 0;         ///< D_max over the point pairs
+  std::size_t nonZeros = 0;            ///< off-diagonal stored entries
+  int coveredSamples = 0;              ///< samples with at least one off-diagonal entry
+  Status status = Status::Ok;
+};
+
+/// `samples`: #M sample positions; `sampleNode`: #M each sample's associated node; `skeleton`: the refined
+/// skeleton the node indices refer to.
+[[nodiscard]] ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sampleNode,
+                                 const Skeleton& skeleton, const ElectorResult& electors, const VoteResult& votes,
+                                 const ScmOptions& options, ProgressSink* sink = nullptr);
+
+}  // namespace symskel::core

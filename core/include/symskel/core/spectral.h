@@ -1,0 +1,62 @@
+// §3.6 symmetry extraction through spectral analysis: the symmetry factored embedding (SFE) of the SCM
+// (Lipman et al. 2010), the number of clusters by self-tuning spectral clustering (Zelnik-Manor & Perona
+// 2004), and k-means in SFE space.
+#pragma once
+
+#include "symskel/core/progress.h"
+
+#include <Eigen/Core>
+#include <Eigen/Sparse>
+
+#include <cstdint>
+#include <vector>
+
+namespace symskel::core {
+
+enum class ClusterCount {
+  SelfTuning,  ///< Zelnik-Manor & Perona: the count whose eigenvector rotation aligns best (paper §3.6)
+  Eigengap,    ///< the largest gap among the leading eigenvalues of the affinity matrix
+  Manual,      ///< SpectralOptions::clusterCount
+};
+
+struct SpectralOptions {
+  double diffusionTime = 20;  ///< t of SFE^t (paper §3.6: 20)
+  int eigenpairs = 20;        ///< n, the leading eigenpairs of the SCM kept in the SFE (paper: silent)
+  /// Embed D^-1/2 C D^-1/2 instead of the raw SCM C (beyond the paper: with the raw SCM the eigengap always
+  /// gave K = 2 with 62–85% of the samples in one cluster; normalised K = 4–10, paper-calibration.md).
+  bool normalise = true;
+  ClusterCount countMethod = ClusterCount::SelfTuning;
+  int clusterCount = 0;       ///< used when countMethod == Manual (≥ 1)
+  int maxClusters = 12;       ///< largest count the automatic methods consider
+  int localScaleNeighbour = 7;  ///< Zelnik-Manor & Perona's local scale σ_i: distance to the 7th neighbour
+  int affinityNeighbours = 20;  ///< the self-tuning affinity is kept for this many SFE neighbours per sample
+  int kmeansRestarts = 10;      ///< k-means++ restarts; the lowest inertia wins
+  std::uint64_t seed = 1;
+  friend bool operator==(const SpectralOptions&, const SpectralOptions&) = default;
+};
+
+struct SpectralResult {
+  std::vector<double> eigenvalues;     ///< the n leading eigenvalues of the (normalised) SCM, descending
+  Eigen::MatrixXd embedding;           ///< #M by n: SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i))
+  /// The leading eigenvalues of the self-tuning affinity matrix built on the SFE (for the eigengap plot).
+  std::vector<double> affinityEigenvalues;
+  /// Per candidate count c = 1 … maxClusters: the criterion of the automatic method (self-tuning: alignment
+  /// quality, higher is better; eigengap: λ_c − λ_{c+1}); empty for Manual.
+  std::vector<double> countScores;
+  int clusterCount = 0;
+  std::vector<int> labels;             ///< #M cluster of each sample in 0 … clusterCount−1, -1 for samples
+                                       ///< with no off-diagonal SCM entry (no symmetry found there)
+  Status status = Status::Ok;
+};
+
+[[nodiscard]] SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions& options,
+                                              ProgressSink* sink = nullptr);
+
+/// Seeded k-means++ with restarts on the rows of `data`; returns a label per row. Exposed for tests.
+[[nodiscard]] std::vector<int> kMeans(const Eigen::MatrixXd& data, int clusters, int restarts, std::uint64_t seed);
+
+/// Zelnik-Manor & Perona's eigenvector alignment: the quality in [0, 1] (1 = every row of the rotated
+/// eigenvectors has a single non-zero) of the best rotation of the columns of `vectors`. Exposed for tests.
+[[nodiscard]] double rotationAlignmentQuality(const Eigen::MatrixXd& vectors);
+
+}  // namespace symskel::core

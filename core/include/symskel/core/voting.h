@@ -1,0 +1,47 @@
+// §3.4 electors voting for symmetric node pairs, and detection of the nodes on the symmetry axis.
+#pragma once
+
+#include "symskel/core/electors.h"
+#include "symskel/core/types.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace symskel::core {
+
+struct VoteOptions {
+  /// A node pair is symmetric if its votes exceed threshold · max votes. Paper §3.4: 0.1. Default 0.5:
+  /// measured to give near one-to-one node pairs (np 0.95 → 0.97, paper-calibration.md); at 0.1 each limb
+  /// node gets ~5 partners.
+  double threshold = 0.5;
+  /// Beyond the paper: mark axis nodes (equidistant from both nodes of the symmetric pairs) so that
+  /// self-symmetric regions can arise (the Branch filter removes every {n, n} pair). Paper: off.
+  bool detectAxis = true;
+  /// A node is on the axis if |d_S(n,p) − d_S(n,q)| ≤ axisTolerance · h for at least axisShare of the
+  /// symmetric node pairs {p, q}.
+  double axisTolerance = 2.0;
+  double axisShare = 0.9;
+  friend bool operator==(const VoteOptions&, const VoteOptions&) = default;
+};
+
+struct VotedPair {
+  NodePair pair;
+  double votes = 0;
+};
+
+struct VoteResult {
+  Eigen::MatrixXd votes;                 ///< #N by #N symmetric vote matrix (§3.4, Fig. 4)
+  double maxVotes = 0;
+  std::vector<VotedPair> symmetricPairs; ///< P_node, sorted by descending votes
+  std::vector<int> axisNodes;            ///< nodes on the symmetry axis, ascending (empty unless detectAxis)
+};
+
+/// Every elector casts one vote for each node pair it contains.
+[[nodiscard]] VoteResult voteNodePairs(const ElectorResult& electors, const Eigen::MatrixXd& geodesics,
+                                       double spacing, const VoteOptions& options);
+
+/// For each node, its partners among the symmetric pairs (axis nodes: themselves), strongest first.
+[[nodiscard]] std::vector<std::vector<int>> nodePartners(const VoteResult& votes, int nodeCount);
+
+}  // namespace symskel::core

@@ -1,0 +1,30 @@
+// Reading point clouds and meshes (sampled to points or used by their vertices).
+#pragma once
+
+#include "symskel/core/types.h"
+
+#include <cstdint>
+#include <filesystem>
+
+namespace symskel::io {
+
+/// What to do with a file that has faces (a mesh).
+enum class MeshMode {
+  Vertices,  ///< use the mesh's vertices as the point cloud (default: keeps vertex indices, e.g. for TOSCA maps)
+  Sample,    ///< area-weighted random samples on the faces (seeded)
+};
+
+struct CloudReadOptions {
+  MeshMode meshMode = MeshMode::Vertices;
+  int meshSamples = 20000;    ///< number of samples in Sample mode
+  std::uint64_t seed = 1;     ///< seed of the area-weighted sampling
+};
+
+/// Reads a cloud by extension: .ply (ascii, binary little/big endian), .xyz/.pts/.txt/.csv, .pcd (ascii,
+/// binary), .off (OFF, NOFF, NOFF_SK, COFF; with faces = mesh), .obj (vertices; with faces = mesh), .stl
+/// (mesh). Normals and colours are kept when present. Throws InputError "FILE:LINE: what was expected" (or
+/// "FILE: byte N: ...") for anything malformed, NaN/inf coordinates, empty files, lying counts, fewer than
+/// one point.
+[[nodiscard]] core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options = {});
+
+}  // namespace symskel::io

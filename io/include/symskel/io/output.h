@@ -1,0 +1,39 @@
+// Atomic output files and labelled clouds.
+#pragma once
+
+#include "symskel/core/types.h"
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace symskel::io {
+
+/// Writes `path` atomically: `write` fills a temporary file in the same folder, which is renamed over `path`
+/// only when everything was written and flushed. Throws OutputError (and leaves any existing `path`
+/// untouched, no temporary file behind) on failure, or if `path` is one of `protectedInputs` (same file).
+void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write,
+                         const std::vector<std::filesystem::path>& protectedInputs = {});
+
+/// Per-point attributes for a labelled PLY; each vector is empty or one entry per point.
+struct PointAttributes {
+  std::vector<int> label;      ///< cluster label (-1 none)
+  std::vector<int> region;     ///< region id (-1 none)
+  std::vector<int> partner;    ///< input index of the symmetric counterpart (-1 none)
+  std::vector<std::uint8_t> synthesized;  ///< 1 for points made by completion (later issue)
+  std::vector<std::array<std::uint8_t, 3>> colors;  ///< overrides the cloud's colours when given
+};
+
+/// Binary little-endian PLY with x y z [nx ny nz] [red green blue] and the given int properties.
+void writePointCloudPly(const std::filesystem::path& path, const core::PointCloud& cloud,
+                        const PointAttributes& attributes = {},
+                        const std::vector<std::filesystem::path>& protectedInputs = {});
+
+/// A distinct, stable colour for label `label` (≥ 0); grey for -1.
+[[nodiscard]] std::array<std::uint8_t, 3> labelColor(int label);
+
+}  // namespace symskel::io

@@ -1,0 +1,53 @@
+// The result JSON contract (`"format": "symskel-result", "version": 1`) and parameter files.
+#pragma once
+
+#include "symskel/core/params.h"
+#include "symskel/core/pipeline.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace symskel::io {
+
+/// Provenance written next to the result.
+struct ResultSource {
+  std::string cloudPath;
+  std::string skeletonPath;
+  std::string surfaceMapPath;  ///< empty if none
+  std::size_t pointCount = 0;
+};
+
+/// Writes the result JSON (README: "Result file"): format, version, source, params (every value used, by
+/// the names of core::parameterTable()), skeleton {nodes, edges} (refined), symmetric_node_pairs [[i,j,votes]],
+/// axis_nodes, samples, sample_nodes, clusters, regions [{id, kind, partner, cluster, samples (input indices)}],
+/// point_pairs [[i,j]] (input indices), stats {...}, timings_ms {preprocess, electors, vote, scm, point_map,
+/// spectral, regions, total}.
+void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result,
+                     const ResultSource& source, const std::vector<std::filesystem::path>& protectedInputs = {});
+
+/// What later tools (eval, completion) need back from a result file.
+struct StoredResult {
+  core::Params params;
+  core::Skeleton skeleton;
+  std::vector<std::array<double, 3>> symmetricNodePairs;  ///< i, j, votes
+  std::vector<int> axisNodes;
+  std::vector<int> samples;
+  std::vector<int> sampleNodes;
+  std::vector<int> clusters;
+  std::vector<core::Region> regions;          ///< samples as input point indices
+  std::vector<std::pair<int, int>> pointPairs;
+};
+[[nodiscard]] StoredResult readResultJson(const std::filesystem::path& path);
+
+/// Parameter file: a JSON object of "name": value (numbers, booleans, choice strings), names as in
+/// core::parameterTable(), or nested {"similarity": {"threshold": 0.05}}; an optional "preset" key
+/// ("default" or "paper") applies first. Throws InputError (file, what) / ParameterError (name, value).
+[[nodiscard]] core::Params readParamsJson(const std::filesystem::path& path, const core::Params& base);
+void writeParamsJson(const std::filesystem::path& path, const core::Params& params,
+                     const std::vector<std::filesystem::path>& protectedInputs = {});
+/// `symskel params`: every parameter with default, paper value, unit, section, description, type, choices,
+/// bounds, as a JSON document.
+[[nodiscard]] std::string parameterTableJson(const core::Params& defaults);
+
+}  // namespace symskel::io
