@@ -2,7 +2,6 @@
 # OpenMP: no Qt and no VTK include directory is ever on its include path, so it cannot include them
 # (tests/core/isolation_test checks the sources as well).
 add_library(symskel_core
-  src/error.cpp
   src/geometry.cpp
   src/skeleton_refine.cpp
   src/skeleton_graph.cpp

@@ -1,1 +1,149 @@
-// being written
+#include "symskel/core/electors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace symskel::core {
+
+PairList allNodePairs(int nodeCount) {
+  PairList pairs;
+  if (nodeCount < 2) return pairs;
+  pairs.reserve(static_cast<std::size_t>(nodeCount) * (nodeCount - 1) / 2);
+  for (int i = 0; i < nodeCount; ++i) {
+    for (int j = i + 1; j < nodeCount; ++j) pairs.push_back({i, j});
+  }
+  return pairs;
+}
+
+PairList similarityFilter(const PairList& pairs, const NodeFeatures& features, const SimilarityOptions& options) {
+  if (!options.enabled) return pairs;
+  const double limit = options.threshold * features.sdfMax;
+  PairList kept;
+  for (const NodePair& pair : pairs) {
+    if (std::abs(features.sdf[pair.a] - features.sdf[pair.b]) < limit) kept.push_back(pair);
+  }
+  return kept;
+}
+
+PairList branchFilter(const PairList& pairs, const SkeletonTopology& topology, const BranchOptions& options) {
+  if (!options.enabled) return pairs;
+  PairList kept;
+  for (const NodePair& pair : pairs) {
+    if (!shareBranch(topology, pair.a, pair.b)) kept.push_back(pair);
+  }
+  return kept;
+}
+
+PairList profileFilter(const PairList& pairs, const NodeFeatures& features, const ProfileOptions& options) {
+  if (!options.enabled) return pairs;
+  const double limit = options.threshold * features.maxProfileDifference;
+  PairList kept;
+  for (const NodePair& pair : pairs) {
+    if ((features.profiles.row(pair.a) - features.profiles.row(pair.b)).norm() < limit) kept.push_back(pair);
+  }
+  return kept;
+}
+
+bool supportsEachOther(const Eigen::MatrixXd& geodesics, NodePair pq, NodePair st, double epsilon) {
+  // Eq. 1: d_S(p,s) = d_S(q,t) and d_S(p,t) = d_S(q,s). Swapping s and t swaps the two equalities, so the
+  // test does not depend on the orientation of {s,t}.
+  return std::abs(geodesics(pq.a, st.a) - geodesics(pq.b, st.b)) <= epsilon &&
+         std::abs(geodesics(pq.a, st.b) - geodesics(pq.b, st.a)) <= epsilon;
+}
+
+double pairDistance(const Eigen::MatrixXd& geodesics, NodePair pq, NodePair st, DeviationForm form) {
+  const double first = geodesics(pq.a, st.a) - geodesics(pq.b, st.b);
+  const double second = geodesics(pq.a, st.b) - geodesics(pq.b, st.a);
+  if (form == DeviationForm::Signed) return std::max(first, second);  // as printed below Eq. 2
+  return std::max(std::abs(first), std::abs(second));
+}
+
+namespace {
+
+// Eq. 2: the mean pair distance over all C(N_E, 2) pairs of node pairs of the elector. Electors of
+// thousands of pairs (support counted over all C(N,2) pairs) would cost N_E²/2 terms each; beyond
+// kExactTerms the mean is estimated from a seeded uniform sample of that many terms.
+constexpr std::size_t kExactTerms = 200000;
+
+double intrinsicDeviation(const Eigen::MatrixXd& geodesics, const std::vector<NodePair>& pairs, DeviationForm form,
+                          std::uint64_t seed) {
+  const std::size_t n = pairs.size();
+  if (n < 2) return 0.0;
+  const std::size_t terms = n * (n - 1) / 2;
+  double sum = 0;
+  if (terms <= kExactTerms) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) sum += pairDistance(geodesics, pairs[i], pairs[j], form);
+    }
+    return sum / static_cast<double>(terms);
+  }
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
+  std::size_t drawn = 0;
+  while (drawn < kExactTerms) {
+    const std::size_t i = pick(rng);
+    const std::size_t j = pick(rng);
+    if (i == j) continue;
+    sum += pairDistance(geodesics, pairs[i], pairs[j], form);
+    ++drawn;
+  }
+  return sum / static_cast<double>(drawn);
+}
+
+}  // namespace
+
+ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& geodesics, double spacing,
+                             const SupportOptions& options, ProgressSink* sink) {
+  ElectorResult result;
+  const int n = static_cast<int>(geodesics.rows());
+  const double allPairs = 0.5 * n * (n - 1.0);
+  result.epsilon = options.tolerance * spacing;
+  result.supportThreshold = options.fraction * allPairs;
+
+  const PairList domain = options.domain == SupportDomain::AllPairs ? allNodePairs(n) : candidates;
+  const std::size_t count = candidates.size();
+  std::vector<std::vector<NodePair>> supporters(count);
+  std::vector<char> passes(count, 0);
+
+  // Candidates are processed in chunks so that progress and cancellation are checked from this thread.
+  const std::size_t chunk = std::max<std::size_t>(64, count / 40);
+  for (std::size_t begin = 0; begin < count; begin += chunk) {
+    const std::size_t end = std::min(count, begin + chunk);
+#pragma omp parallel for schedule(dynamic, 4)
+    for (long long c = static_cast<long long>(begin); c < static_cast<long long>(end); ++c) {
+      const NodePair pq = candidates[c];
+      auto& list = supporters[c];
+      for (const NodePair& st : domain) {
+        if (st == pq) continue;
+        if (supportsEachOther(geodesics, pq, st, result.epsilon)) list.push_back(st);
+      }
+      passes[c] = !options.enabled || static_cast<double>(list.size()) > result.supportThreshold;
+    }
+    report(sink, static_cast<double>(end) / std::max<std::size_t>(count, 1) * 0.7, "electors");
+    if (isCancelled(sink)) {
+      result.status = Status::Cancelled;
+      return result;
+    }
+  }
+
+  for (std::size_t c = 0; c < count; ++c) {
+    if (!passes[c]) continue;
+    result.survivors.push_back(candidates[c]);
+    Elector elector;
+    elector.seed = candidates[c];
+    elector.pairs.reserve(supporters[c].size() + 1);
+    elector.pairs.push_back(candidates[c]);
+    elector.pairs.insert(elector.pairs.end(), supporters[c].begin(), supporters[c].end());
+    result.electors.push_back(std::move(elector));
+  }
+#pragma omp parallel for schedule(dynamic, 4)
+  for (long long e = 0; e < static_cast<long long>(result.electors.size()); ++e) {
+    Elector& elector = result.electors[e];
+    elector.deviation = intrinsicDeviation(geodesics, elector.pairs, options.deviation, static_cast<std::uint64_t>(e) + 1);
+  }
+  report(sink, 1.0, "electors");
+  return result;
+}
+
+}  // namespace symskel::core

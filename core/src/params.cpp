@@ -1,1 +1,305 @@
-// being written
+#include "symskel/core/params.h"
+
+#include "symskel/core/error.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace symskel::core {
+
+Params paperParams() {
+  Params p;
+  p.support.domain = SupportDomain::AllPairs;
+  p.support.deviation = DeviationForm::Signed;
+  p.vote.threshold = 0.1;
+  p.vote.detectAxis = false;
+  p.scm.neighbourhood = Neighbourhood::Knn;
+  p.scm.pairSource = ScmPairSource::Electors;
+  p.scm.blending = Blending::Paper;
+  p.scm.sigma = 0.01;
+  p.scm.axisPairs = false;
+  p.pointMap.method = PointMapMethod::ScmArgmax;
+  p.spectral.normalise = false;
+  return p;
+}
+
+Params presetParams(std::string_view name) {
+  if (name == "default") return Params{};
+  if (name == "paper") return paperParams();
+  throw ParameterError("unknown preset '" + std::string(name) + "'; expected 'default' or 'paper'");
+}
+
+namespace {
+
+template <class Access>
+ParamInfo doubleParam(std::string name, std::string unit, std::string section, std::string description,
+                      std::string paper, double min, double max, Access access) {
+  ParamInfo info{std::move(name), ParamType::Double, std::move(unit), std::move(section), std::move(description),
+                 std::move(paper), {}, min, max, {}, {}};
+  info.get = [access](const Params& p) { return ParamValue{access(const_cast<Params&>(p))}; };
+  info.set = [access](Params& p, const ParamValue& v) { access(p) = std::get<double>(v); };
+  return info;
+}
+
+template <class Access>
+ParamInfo intParam(std::string name, std::string unit, std::string section, std::string description,
+                   std::string paper, double min, double max, Access access) {
+  ParamInfo info{std::move(name), ParamType::Int, std::move(unit), std::move(section), std::move(description),
+                 std::move(paper), {}, min, max, {}, {}};
+  using Field = std::remove_reference_t<decltype(access(std::declval<Params&>()))>;
+  info.get = [access](const Params& p) { return ParamValue{static_cast<long long>(access(const_cast<Params&>(p)))}; };
+  info.set = [access](Params& p, const ParamValue& v) { access(p) = static_cast<Field>(std::get<long long>(v)); };
+  return info;
+}
+
+template <class Access>
+ParamInfo boolParam(std::string name, std::string section, std::string description, std::string paper,
+                    Access access) {
+  ParamInfo info{std::move(name), ParamType::Bool, "", std::move(section), std::move(description),
+                 std::move(paper), {}, 0, 1, {}, {}};
+  info.get = [access](const Params& p) { return ParamValue{static_cast<bool>(access(const_cast<Params&>(p)))}; };
+  info.set = [access](Params& p, const ParamValue& v) { access(p) = std::get<bool>(v); };
+  return info;
+}
+
+/// `choices[k]` names the enum value k.
+template <class Access>
+ParamInfo choiceParam(std::string name, std::string section, std::string description, std::string paper,
+                      std::vector<std::string> choices, Access access) {
+  ParamInfo info{std::move(name), ParamType::Choice, "", std::move(section), std::move(description),
+                 std::move(paper), choices, 0, static_cast<double>(choices.size() - 1), {}, {}};
+  using Enum = std::remove_reference_t<decltype(access(std::declval<Params&>()))>;
+  info.get = [access, choices](const Params& p) {
+    return ParamValue{choices[static_cast<std::size_t>(access(const_cast<Params&>(p)))]};
+  };
+  info.set = [access, choices](Params& p, const ParamValue& v) {
+    const auto it = std::find(choices.begin(), choices.end(), std::get<std::string>(v));
+    access(p) = static_cast<Enum>(it - choices.begin());
+  };
+  return info;
+}
+
+}  // namespace
+
+std::vector<ParamInfo> parameterTable() {
+  constexpr double kBig = 1e9;
+  std::vector<ParamInfo> t;
+  t.push_back(doubleParam("refine.spacing", "× max path length", "§3.1", "node spacing h of the refined skeleton",
+                          "0.01", 1e-4, 0.5, [](Params& p) -> double& { return p.refine.spacingFraction; }));
+  t.push_back(intParam("sampling.count", "samples", "§3.1, §4.4", "M, farthest point samples of the cloud",
+                       "about 2000", 2, 10000000, [](Params& p) -> int& { return p.sampling.sampleCount; }));
+  t.push_back(intParam("sampling.seed", "", "§3.1", "seed choosing the first farthest point sample", "—", 0, kBig,
+                       [](Params& p) -> std::uint64_t& { return p.sampling.seed; }));
+  t.push_back(boolParam("similarity.enabled", "§3.3.1", "apply the Similarity filter", "on",
+                        [](Params& p) -> bool& { return p.similarity.enabled; }));
+  t.push_back(doubleParam("similarity.threshold", "× SDFmax", "§3.3.1",
+                          "pairs pass if their approximate SDFs differ by less than this", "0.05", 0, 10,
+                          [](Params& p) -> double& { return p.similarity.threshold; }));
+  t.push_back(boolParam("branch.enabled", "§3.3.2", "drop pairs of nodes on the same branch", "on",
+                        [](Params& p) -> bool& { return p.branch.enabled; }));
+  t.push_back(boolParam("profile.enabled", "§3.3.3", "apply the Distance-Profile filter", "on",
+                        [](Params& p) -> bool& { return p.profile.enabled; }));
+  t.push_back(doubleParam("profile.threshold", "× max profile difference", "§3.3.3",
+                          "pairs pass if their terminal distance profiles differ by less than this", "0.1", 0, 10,
+                          [](Params& p) -> double& { return p.profile.threshold; }));
+  t.push_back(boolParam("support.enabled", "§3.3.4", "apply the Symmetry-Support filter", "on",
+                        [](Params& p) -> bool& { return p.support.enabled; }));
+  t.push_back(doubleParam("support.fraction", "× C(N,2)", "§3.3.4",
+                          "p_d: pairs pass with more supporting pairs than this fraction of all node pairs",
+                          "0.0001 (0.01%)", 0, 1, [](Params& p) -> double& { return p.support.fraction; }));
+  t.push_back(doubleParam("support.tolerance", "× node spacing h", "§3.3.4, Eq. 1",
+                          "ε for the distance equalities of Eq. 1", "silent", 0, 100,
+                          [](Params& p) -> double& { return p.support.tolerance; }));
+  t.push_back(choiceParam("support.domain", "§3.3.4", "node pairs the support is counted among",
+                          "silent (all pairs)", {"survivors", "all"},
+                          [](Params& p) -> SupportDomain& { return p.support.domain; }));
+  t.push_back(choiceParam("support.deviation", "Eq. 2", "pair distance of the intrinsic deviation",
+                          "signed (as printed)", {"absolute", "signed"},
+                          [](Params& p) -> DeviationForm& { return p.support.deviation; }));
+  t.push_back(doubleParam("vote.threshold", "× max votes", "§3.4", "symmetric node pairs have more votes than this",
+                          "0.1", 0, 1, [](Params& p) -> double& { return p.vote.threshold; }));
+  t.push_back(boolParam("vote.axis", "beyond §3.4", "detect axis nodes (self-symmetric {n,n} pairs)", "off",
+                        [](Params& p) -> bool& { return p.vote.detectAxis; }));
+  t.push_back(doubleParam("vote.axis_tolerance", "× node spacing h", "beyond §3.4",
+                          "an axis node is this equidistant from both nodes of a symmetric pair", "—", 0, 100,
+                          [](Params& p) -> double& { return p.vote.axisTolerance; }));
+  t.push_back(doubleParam("vote.axis_share", "share of pairs", "beyond §3.4",
+                          "an axis node is equidistant from at least this share of the symmetric pairs", "—", 0, 1,
+                          [](Params& p) -> double& { return p.vote.axisShare; }));
+  t.push_back(choiceParam("scm.neighbourhood", "§3.5", "how the sample neighbourhood η_p of a node is formed",
+                          "knn", {"mapped", "knn"}, [](Params& p) -> Neighbourhood& { return p.scm.neighbourhood; }));
+  t.push_back(intParam("scm.k", "samples", "§3.5", "k of the kNN neighbourhoods", "silent", 1, 100000,
+                       [](Params& p) -> int& { return p.scm.k; }));
+  t.push_back(choiceParam("scm.pairs", "§3.5, Algorithm 1", "node pairs transferred to the samples",
+                          "electors (Γ_ij over Π_e)", {"symmetric", "electors"},
+                          [](Params& p) -> ScmPairSource& { return p.scm.pairSource; }));
+  t.push_back(choiceParam("scm.blending", "Eq. 3", "blending of the relevant node pairs' dissimilarities",
+                          "paper", {"normalised", "paper"}, [](Params& p) -> Blending& { return p.scm.blending; }));
+  t.push_back(doubleParam("scm.sigma", "× D_max", "§3.5", "width σ of the Gaussian kernel", "0.01", 1e-6, 100,
+                          [](Params& p) -> double& { return p.scm.sigma; }));
+  t.push_back(boolParam("scm.axis_pairs", "beyond §3.5", "add {n,n} for axis nodes to the SCM", "off",
+                        [](Params& p) -> bool& { return p.scm.axisPairs; }));
+  t.push_back(choiceParam("point_map.method", "beyond §3.5", "how each sample's counterpart is found",
+                          "scm (argmax of the SCM row)", {"reflective", "scm"},
+                          [](Params& p) -> PointMapMethod& { return p.pointMap.method; }));
+  t.push_back(doubleParam("point_map.window", "× max path length", "beyond §3.5",
+                          "geodesic window of the per-node reflection fit", "—", 1e-3, 10,
+                          [](Params& p) -> double& { return p.pointMap.windowRadius; }));
+  t.push_back(doubleParam("point_map.growth", "factor", "beyond §3.5", "window growth until the fit is determined",
+                          "—", 1.01, 10, [](Params& p) -> double& { return p.pointMap.windowGrowth; }));
+  t.push_back(doubleParam("point_map.planarity", "ratio", "beyond §3.5",
+                          "second/first singular value needed for a determined fit", "—", 0, 1,
+                          [](Params& p) -> double& { return p.pointMap.planarity; }));
+  t.push_back(doubleParam("point_map.blend_radius", "× node spacing h", "beyond §3.5",
+                          "samples blend the transforms of nodes this close", "—", 0, 1000,
+                          [](Params& p) -> double& { return p.pointMap.blendRadius; }));
+  t.push_back(doubleParam("point_map.snap_radius", "× node spacing h", "beyond §3.5",
+                          "the counterpart's node must be this close to the partner node", "—", 0, 1000,
+                          [](Params& p) -> double& { return p.pointMap.snapRadius; }));
+  t.push_back(doubleParam("spectral.t", "", "§3.6", "diffusion time t of the SFE", "20", 0, 1000,
+                          [](Params& p) -> double& { return p.spectral.diffusionTime; }));
+  t.push_back(intParam("spectral.eigenpairs", "", "§3.6", "leading SCM eigenpairs in the SFE", "silent", 1, 500,
+                       [](Params& p) -> int& { return p.spectral.eigenpairs; }));
+  t.push_back(boolParam("spectral.normalise", "beyond §3.6", "embed D^-1/2 C D^-1/2 instead of the raw SCM", "off",
+                        [](Params& p) -> bool& { return p.spectral.normalise; }));
+  t.push_back(choiceParam("spectral.count_method", "§3.6", "how the number of clusters is chosen",
+                          "self-tuning", {"self-tuning", "eigengap", "manual"},
+                          [](Params& p) -> ClusterCount& { return p.spectral.countMethod; }));
+  t.push_back(intParam("spectral.clusters", "clusters", "§3.6", "cluster count when count_method = manual", "—", 0,
+                       1000, [](Params& p) -> int& { return p.spectral.clusterCount; }));
+  t.push_back(intParam("spectral.max_clusters", "clusters", "§3.6", "largest count the automatic methods consider",
+                       "silent", 2, 100, [](Params& p) -> int& { return p.spectral.maxClusters; }));
+  t.push_back(intParam("spectral.local_scale", "neighbours", "§3.6 [25]", "self-tuning local scale neighbour",
+                       "7 (Zelnik-Manor & Perona)", 1, 1000, [](Params& p) -> int& { return p.spectral.localScaleNeighbour; }));
+  t.push_back(intParam("spectral.affinity_neighbours", "neighbours", "§3.6 [25]",
+                       "SFE neighbours kept in the self-tuning affinity", "silent (dense)", 2, 10000,
+                       [](Params& p) -> int& { return p.spectral.affinityNeighbours; }));
+  t.push_back(intParam("spectral.kmeans_restarts", "", "§3.6", "k-means++ restarts", "silent", 1, 1000,
+                       [](Params& p) -> int& { return p.spectral.kmeansRestarts; }));
+  t.push_back(intParam("spectral.seed", "", "§3.6", "seed of k-means", "—", 0, kBig,
+                       [](Params& p) -> std::uint64_t& { return p.spectral.seed; }));
+  t.push_back(doubleParam("regions.pair_share", "share of samples", "§3, Fig. 1", "a cluster is a pair of regions if "
+                          "this share of its samples have a far counterpart", "silent", 0, 1,
+                          [](Params& p) -> double& { return p.regions.pairShare; }));
+  t.push_back(doubleParam("regions.far_distance", "× node spacing h", "§3, Fig. 1",
+                          "a counterpart this far along the skeleton is on the other side", "silent", 0, 1000,
+                          [](Params& p) -> double& { return p.regions.farDistance; }));
+  return t;
+}
+
+ParamInfo findParameter(std::string_view name) {
+  auto table = parameterTable();
+  for (auto& info : table) {
+    if (info.name == name) return info;
+  }
+  // Suggest names sharing the part before the dot, or containing the given text.
+  std::string suggestions;
+  const std::string prefix(name.substr(0, name.find('.')));
+  for (const auto& info : table) {
+    if (info.name.rfind(prefix + ".", 0) == 0 || info.name.find(name) != std::string::npos) {
+      suggestions += (suggestions.empty() ? "" : ", ") + info.name;
+    }
+  }
+  throw ParameterError("unknown parameter '" + std::string(name) + "'" +
+                       (suggestions.empty() ? std::string("; `symskel params` lists them all")
+                                            : "; did you mean: " + suggestions));
+}
+
+ParamValue parseParameterValue(const ParamInfo& info, std::string_view text) {
+  const std::string value(text);
+  auto fail = [&](const std::string& expected) -> ParameterError {
+    return ParameterError("parameter " + info.name + ": '" + value + "' is not " + expected);
+  };
+  switch (info.type) {
+    case ParamType::Bool: {
+      std::string lower = value;
+      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+      if (lower == "true" || lower == "1" || lower == "on" || lower == "yes") return true;
+      if (lower == "false" || lower == "0" || lower == "off" || lower == "no") return false;
+      throw fail("a boolean (true/false, on/off, 1/0)");
+    }
+    case ParamType::Int: {
+      long long parsed = 0;
+      const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), parsed);
+      if (error != std::errc{} || end != value.data() + value.size() || value.empty()) throw fail("an integer");
+      return parsed;
+    }
+    case ParamType::Double: {
+      double parsed = 0;
+      const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), parsed);
+      if (error != std::errc{} || end != value.data() + value.size() || value.empty() || !std::isfinite(parsed)) {
+        throw fail("a finite number");
+      }
+      return parsed;
+    }
+    case ParamType::Choice: {
+      if (std::find(info.choices.begin(), info.choices.end(), value) != info.choices.end()) return value;
+      std::string list;
+      for (const auto& c : info.choices) list += (list.empty() ? "" : ", ") + c;
+      throw fail("one of: " + list);
+    }
+  }
+  throw fail("valid");
+}
+
+void setParameter(Params& params, const ParamInfo& info, const ParamValue& value) {
+  auto fail = [&](const std::string& what) { return ParameterError("parameter " + info.name + ": " + what); };
+  auto checkRange = [&](double v) {
+    if (!(v >= info.min && v <= info.max)) {
+      std::ostringstream range;
+      range << "value " << v << " is outside [" << info.min << ", " << info.max << "]";
+      throw fail(range.str());
+    }
+  };
+  switch (info.type) {
+    case ParamType::Bool:
+      if (!std::holds_alternative<bool>(value)) throw fail("expected a boolean");
+      break;
+    case ParamType::Int:
+      if (!std::holds_alternative<long long>(value)) throw fail("expected an integer");
+      checkRange(static_cast<double>(std::get<long long>(value)));
+      break;
+    case ParamType::Double:
+      if (std::holds_alternative<long long>(value)) {
+        setParameter(params, info, ParamValue{static_cast<double>(std::get<long long>(value))});
+        return;
+      }
+      if (!std::holds_alternative<double>(value)) throw fail("expected a number");
+      checkRange(std::get<double>(value));
+      break;
+    case ParamType::Choice:
+      if (!std::holds_alternative<std::string>(value) ||
+          std::find(info.choices.begin(), info.choices.end(), std::get<std::string>(value)) == info.choices.end()) {
+        throw fail("expected one of its choices");
+      }
+      break;
+  }
+  info.set(params, value);
+}
+
+void setParameter(Params& params, std::string_view name, std::string_view text) {
+  const ParamInfo info = findParameter(name);
+  setParameter(params, info, parseParameterValue(info, text));
+}
+
+std::string formatParameterValue(const ParamValue& value) {
+  return std::visit(
+      [](const auto& v) -> std::string {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          return v ? "true" : "false";
+        } else if constexpr (std::is_same_v<T, std::string>) {
+          return v;
+        } else {
+          std::ostringstream out;
+          out.precision(17);
+          out << v;
+          return out.str();
+        }
+      },
+      value);
+}
+
+}  // namespace symskel::core

@@ -1,1 +1,403 @@
-// being written
+#include "symskel/core/pipeline.h"
+
+#include "symskel/core/error.h"
+#include "symskel/core/sampling.h"
+#include "symskel/core/surface_map.h"
+
+#include <chrono>
+#include <set>
+#include <string>
+
+namespace symskel::core {
+
+namespace {
+
+struct NoOptions {
+  friend bool operator==(const NoOptions&, const NoOptions&) = default;
+};
+
+/// One cached stage result with the key it was computed for: the serials of what it depends on and its options.
+template <class T, class Options>
+struct Cached {
+  std::shared_ptr<const T> value;
+  std::vector<std::uint64_t> deps;
+  Options options{};
+  std::uint64_t serial = 0;
+  double ms = 0;
+
+  [[nodiscard]] bool fresh(const std::vector<std::uint64_t>& currentDeps, const Options& currentOptions) const {
+    return value != nullptr && deps == currentDeps && options == currentOptions;
+  }
+};
+
+using Clock = std::chrono::steady_clock;
+
+double elapsedMs(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Scales a stage's own 0..1 progress into its slot of the whole run.
+class StageSink : public ProgressSink {
+ public:
+  StageSink(ProgressSink* outer, double begin, double end) : m_outer(outer), m_begin(begin), m_end(end) {}
+  void report(double fraction, std::string_view stage) override {
+    if (m_outer != nullptr) m_outer->report(m_begin + fraction * (m_end - m_begin), stage);
+  }
+  [[nodiscard]] bool cancelled() const override { return isCancelled(m_outer); }
+
+ private:
+  ProgressSink* m_outer;
+  double m_begin;
+  double m_end;
+};
+
+void validateCloud(const PointCloud& cloud, const std::string& name) {
+  constexpr std::size_t kMinimumPoints = 10;
+  if (cloud.size() < kMinimumPoints) {
+    throw InputError(name + ": " + std::to_string(cloud.size()) + " point(s); at least " +
+                     std::to_string(kMinimumPoints) + " are needed");
+  }
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (!cloud.points[i].allFinite()) {
+      throw InputError(name + ": point " + std::to_string(i) + " has a NaN or infinite coordinate");
+    }
+  }
+  if (boundingBox(cloud.points).diagonal() <= 0) throw InputError(name + ": all points are identical");
+}
+
+}  // namespace
+
+struct Pipeline::Impl {
+  std::shared_ptr<const PipelineInputs> inputs = std::make_shared<PipelineInputs>();
+  Params params;
+  std::uint64_t nextSerial = 1;
+  std::uint64_t cloudVersion = 0;
+  std::uint64_t skeletonVersion = 0;
+  std::uint64_t mapVersion = 0;
+  std::uint64_t validatedCloud = 0;
+  std::uint64_t validatedSkeleton = 0;
+  Skeleton cleanSkeleton;  // validated, duplicate edges removed
+
+  Cached<SkeletonStage, RefineOptions> skeleton;
+  Cached<SurfaceStage, NoOptions> surface;
+  Cached<SamplingResult, SamplingOptions> fps;
+  Cached<SamplingStage, NoOptions> sampling;
+  Cached<FilterStage, SimilarityOptions> similarity;
+  Cached<FilterStage, BranchOptions> branch;
+  Cached<FilterStage, ProfileOptions> profile;
+  Cached<ElectorResult, SupportOptions> electors;
+  Cached<VoteResult, VoteOptions> vote;
+  Cached<ScmResult, ScmOptions> scm;
+  Cached<PointMapResult, PointMapOptions> pointMap;
+  Cached<SpectralResult, SpectralOptions> spectral;
+  Cached<RegionResult, RegionOptions> regions;
+
+  void touchInputs(bool cloud, bool skeletonChanged, bool map) {
+    if (cloud) cloudVersion = nextSerial++;
+    if (skeletonChanged) skeletonVersion = nextSerial++;
+    if (map) mapVersion = nextSerial++;
+  }
+
+  // The dependency serials of each stage (input versions and upstream stage serials).
+  [[nodiscard]] std::vector<std::uint64_t> deps(Stage stage) const {
+    switch (stage) {
+      case Stage::Skeleton: return {skeletonVersion};
+      case Stage::Surface: return {cloudVersion, mapVersion, skeleton.serial};
+      case Stage::Sampling: return {fps.serial, surface.serial};
+      case Stage::Similarity: return {surface.serial};
+      case Stage::Branch: return {similarity.serial, skeleton.serial};
+      case Stage::Profile: return {branch.serial};
+      case Stage::Electors: return {profile.serial};
+      case Stage::Vote: return {electors.serial};
+      case Stage::Scm: return {vote.serial, sampling.serial};
+      case Stage::PointMap:
+        return {vote.serial, sampling.serial,
+                params.pointMap.method == PointMapMethod::ScmArgmax ? scm.serial : std::uint64_t{0}};
+      case Stage::Spectral: return {scm.serial};
+      case Stage::Regions: return {spectral.serial, pointMap.serial};
+    }
+    return {};
+  }
+
+  template <class T, class Options>
+  bool isFresh(const Cached<T, Options>& entry, Stage stage, const Options& options) const {
+    return entry.fresh(deps(stage), options);
+  }
+};
+
+Pipeline::Pipeline() : m_impl(std::make_unique<Impl>()) {}
+Pipeline::~Pipeline() = default;
+Pipeline::Pipeline(Pipeline&&) noexcept = default;
+Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
+
+void Pipeline::setInputs(std::shared_ptr<const PipelineInputs> inputs) {
+  m_impl->inputs = std::move(inputs);
+  m_impl->touchInputs(true, true, true);
+}
+
+void Pipeline::setCloud(PointCloud cloud, std::string name) {
+  auto next = std::make_shared<PipelineInputs>(*m_impl->inputs);
+  next->cloud = std::move(cloud);
+  next->cloudName = std::move(name);
+  m_impl->inputs = std::move(next);
+  m_impl->touchInputs(true, false, false);
+}
+
+void Pipeline::setSkeleton(Skeleton skeleton, std::string name) {
+  auto next = std::make_shared<PipelineInputs>(*m_impl->inputs);
+  next->skeleton = std::move(skeleton);
+  next->skeletonName = std::move(name);
+  m_impl->inputs = std::move(next);
+  m_impl->touchInputs(false, true, false);
+}
+
+void Pipeline::setSurfaceMap(std::vector<int> pointToInputNode) {
+  auto next = std::make_shared<PipelineInputs>(*m_impl->inputs);
+  next->surfaceMap = std::move(pointToInputNode);
+  m_impl->inputs = std::move(next);
+  m_impl->touchInputs(false, false, true);
+}
+
+void Pipeline::setParams(const Params& params) { m_impl->params = params; }
+const Params& Pipeline::params() const { return m_impl->params; }
+std::shared_ptr<const PipelineInputs> Pipeline::inputs() const { return m_impl->inputs; }
+
+std::vector<bool> Pipeline::staleStages() const {
+  const Impl& s = *m_impl;
+  const Params& p = s.params;
+  std::vector<bool> stale(kStageCount, false);
+  auto at = [&](Stage stage) -> std::vector<bool>::reference { return stale[static_cast<int>(stage)]; };
+  at(Stage::Skeleton) = !s.isFresh(s.skeleton, Stage::Skeleton, p.refine);
+  at(Stage::Surface) = at(Stage::Skeleton) || !s.isFresh(s.surface, Stage::Surface, NoOptions{});
+  const bool fpsStale = s.fps.value == nullptr || s.fps.deps != std::vector<std::uint64_t>{s.cloudVersion} ||
+                        !(s.fps.options == p.sampling);
+  at(Stage::Sampling) = fpsStale || at(Stage::Surface) || !s.isFresh(s.sampling, Stage::Sampling, NoOptions{});
+  at(Stage::Similarity) = at(Stage::Surface) || !s.isFresh(s.similarity, Stage::Similarity, p.similarity);
+  at(Stage::Branch) = at(Stage::Similarity) || !s.isFresh(s.branch, Stage::Branch, p.branch);
+  at(Stage::Profile) = at(Stage::Branch) || !s.isFresh(s.profile, Stage::Profile, p.profile);
+  at(Stage::Electors) = at(Stage::Profile) || !s.isFresh(s.electors, Stage::Electors, p.support);
+  at(Stage::Vote) = at(Stage::Electors) || !s.isFresh(s.vote, Stage::Vote, p.vote);
+  at(Stage::Scm) = at(Stage::Vote) || at(Stage::Sampling) || !s.isFresh(s.scm, Stage::Scm, p.scm);
+  at(Stage::PointMap) = at(Stage::Vote) || at(Stage::Sampling) ||
+                        (p.pointMap.method == PointMapMethod::ScmArgmax && at(Stage::Scm)) ||
+                        !s.isFresh(s.pointMap, Stage::PointMap, p.pointMap);
+  at(Stage::Spectral) = at(Stage::Scm) || !s.isFresh(s.spectral, Stage::Spectral, p.spectral);
+  at(Stage::Regions) = at(Stage::Spectral) || at(Stage::PointMap) || !s.isFresh(s.regions, Stage::Regions, p.regions);
+  return stale;
+}
+
+DetectionResult Pipeline::run(ProgressSink* sink) {
+  Impl& s = *m_impl;
+  const Params& p = s.params;
+  const PipelineInputs& in = *s.inputs;
+  DetectionResult out;
+  out.params = p;
+
+  // Runs `compute` for `entry` unless it is fresh; returns false on cancellation (the entry is not updated).
+  auto stage = [&](auto& entry, Stage id, const auto& options, double begin, double end, auto compute) -> bool {
+    if (entry.fresh(s.deps(id), options)) return true;
+    StageSink stageSink(sink, begin, end);
+    const auto start = Clock::now();
+    auto value = compute(stageSink);
+    if (value == nullptr) return false;
+    entry.value = std::move(value);
+    entry.deps = s.deps(id);
+    entry.options = options;
+    entry.serial = s.nextSerial++;
+    entry.ms = elapsedMs(start);
+    ++out.recomputedStages;
+    return true;
+  };
+  auto cancelled = [&]() {
+    out.status = Status::Cancelled;
+    return out;
+  };
+
+  if (s.validatedSkeleton != s.skeletonVersion) {
+    validateSkeleton(in.skeleton, in.skeletonName);
+    s.cleanSkeleton = withUniqueEdges(in.skeleton);
+    s.validatedSkeleton = s.skeletonVersion;
+  }
+  if (s.validatedCloud != s.cloudVersion) {
+    validateCloud(in.cloud, in.cloudName);
+    s.validatedCloud = s.cloudVersion;
+  }
+
+  // §3.1 preprocessing.
+  stage(s.skeleton, Stage::Skeleton, p.refine, 0.0, 0.05, [&](ProgressSink&) {
+    auto result = std::make_shared<SkeletonStage>();
+    result->refined = refineSkeleton(s.cleanSkeleton, p.refine);
+    result->geodesics = geodesicDistances(result->refined.skeleton);
+    result->topology = analyseTopology(result->refined.skeleton);
+    return std::shared_ptr<const SkeletonStage>(std::move(result));
+  });
+  const SkeletonStage& skel = *s.skeleton.value;
+  if (p.branch.enabled && skel.topology.junctions.empty()) {
+    throw InputError(in.skeletonName + ": the skeleton has no branching (no node with three or more bones, " +
+                     std::to_string(skel.topology.terminals.size()) +
+                     " terminal nodes): the Branch filter would leave no node pair, and the Distance-Profile "
+                     "filter needs several terminal nodes to tell symmetric nodes apart (paper §4.7)");
+  }
+  if (!stage(s.surface, Stage::Surface, NoOptions{}, 0.05, 0.08, [&](ProgressSink&) {
+        auto result = std::make_shared<SurfaceStage>();
+        result->pointToNode = in.surfaceMap.empty()
+                                  ? nearestNodeMap(in.cloud.points, skel.refined.skeleton.nodes)
+                                  : transferSurfaceMap(in.cloud.points, skel.refined, in.surfaceMap);
+        result->features = computeNodeFeatures(in.cloud.points, result->pointToNode, skel.refined.skeleton,
+                                               skel.geodesics, skel.topology);
+        return std::shared_ptr<const SurfaceStage>(std::move(result));
+      })) {
+    return cancelled();
+  }
+  // Farthest point sampling depends on the cloud alone.
+  if (!(s.fps.value != nullptr && s.fps.deps == std::vector<std::uint64_t>{s.cloudVersion} && s.fps.options == p.sampling)) {
+    StageSink stageSink(sink, 0.08, 0.25);
+    const auto start = Clock::now();
+    auto samples = std::make_shared<SamplingResult>(farthestPointSampling(in.cloud.points, p.sampling, &stageSink));
+    if (samples->status == Status::Cancelled) return cancelled();
+    s.fps.value = std::move(samples);
+    s.fps.deps = {s.cloudVersion};
+    s.fps.options = p.sampling;
+    s.fps.serial = s.nextSerial++;
+    s.fps.ms = elapsedMs(start);
+    ++out.recomputedStages;
+  }
+  stage(s.sampling, Stage::Sampling, NoOptions{}, 0.25, 0.26, [&](ProgressSink&) {
+    auto result = std::make_shared<SamplingStage>();
+    result->samples = s.fps.value->indices;
+    for (int index : result->samples) {
+      result->positions.push_back(in.cloud.points[index]);
+      result->sampleNode.push_back(s.surface.value->pointToNode[index]);
+    }
+    return std::shared_ptr<const SamplingStage>(std::move(result));
+  });
+
+  // §3.3 the filter cascade and the electors.
+  const NodeFeatures& features = s.surface.value->features;
+  stage(s.similarity, Stage::Similarity, p.similarity, 0.26, 0.28, [&](ProgressSink&) {
+    auto result = std::make_shared<FilterStage>();
+    result->pairs = similarityFilter(allNodePairs(skel.refined.skeleton.nodeCount()), features, p.similarity);
+    return std::shared_ptr<const FilterStage>(std::move(result));
+  });
+  stage(s.branch, Stage::Branch, p.branch, 0.28, 0.29, [&](ProgressSink&) {
+    auto result = std::make_shared<FilterStage>();
+    result->pairs = branchFilter(s.similarity.value->pairs, skel.topology, p.branch);
+    return std::shared_ptr<const FilterStage>(std::move(result));
+  });
+  stage(s.profile, Stage::Profile, p.profile, 0.29, 0.30, [&](ProgressSink&) {
+    auto result = std::make_shared<FilterStage>();
+    result->pairs = profileFilter(s.branch.value->pairs, features, p.profile);
+    return std::shared_ptr<const FilterStage>(std::move(result));
+  });
+  if (!stage(s.electors, Stage::Electors, p.support, 0.30, 0.45, [&](ProgressSink& stageSink) {
+        auto result = std::make_shared<ElectorResult>(
+            selectElectors(s.profile.value->pairs, skel.geodesics, skel.refined.spacing, p.support, &stageSink));
+        return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ElectorResult>(std::move(result));
+      })) {
+    return cancelled();
+  }
+  // §3.4 voting.
+  stage(s.vote, Stage::Vote, p.vote, 0.45, 0.47, [&](ProgressSink&) {
+    return std::make_shared<const VoteResult>(
+        voteNodePairs(*s.electors.value, skel.geodesics, skel.refined.spacing, p.vote));
+  });
+  // §3.5 the SCM.
+  if (!stage(s.scm, Stage::Scm, p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
+        auto result = std::make_shared<ScmResult>(buildScm(s.sampling.value->positions, s.sampling.value->sampleNode,
+                                                            skel.refined.skeleton, *s.electors.value, *s.vote.value,
+                                                            p.scm, &stageSink));
+        return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ScmResult>(std::move(result));
+      })) {
+    return cancelled();
+  }
+  if (!stage(s.pointMap, Stage::PointMap, p.pointMap, 0.65, 0.72, [&](ProgressSink& stageSink) {
+        PointMapInputs mapInputs;
+        mapInputs.points = &in.cloud.points;
+        mapInputs.pointToNode = &s.surface.value->pointToNode;
+        mapInputs.samples = &s.sampling.value->samples;
+        mapInputs.skeleton = &skel.refined.skeleton;
+        mapInputs.geodesics = &skel.geodesics;
+        mapInputs.spacing = skel.refined.spacing;
+        mapInputs.maxPathLength = skel.refined.maxPathLength;
+        mapInputs.votes = s.vote.value.get();
+        mapInputs.scm = &s.scm.value->matrix;
+        auto result = std::make_shared<PointMapResult>(computePointMap(mapInputs, p.pointMap, &stageSink));
+        return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const PointMapResult>(std::move(result));
+      })) {
+    return cancelled();
+  }
+  // §3.6 spectral analysis.
+  if (!stage(s.spectral, Stage::Spectral, p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
+        auto result = std::make_shared<SpectralResult>(spectralAnalysis(s.scm.value->matrix, p.spectral, &stageSink));
+        return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const SpectralResult>(std::move(result));
+      })) {
+    return cancelled();
+  }
+  stage(s.regions, Stage::Regions, p.regions, 0.97, 1.0, [&](ProgressSink&) {
+    RegionInputs regionInputs;
+    regionInputs.labels = &s.spectral.value->labels;
+    regionInputs.sampleNode = &s.sampling.value->sampleNode;
+    regionInputs.partnerNode = &s.pointMap.value->partnerNode;
+    regionInputs.skeleton = &skel.refined.skeleton;
+    regionInputs.geodesics = &skel.geodesics;
+    regionInputs.spacing = skel.refined.spacing;
+    return std::make_shared<const RegionResult>(extractRegions(regionInputs, p.regions));
+  });
+  if (sink != nullptr) sink->report(1.0, "done");
+
+  out.skeleton = s.skeleton.value;
+  out.sampling = s.sampling.value;
+  out.surface = s.surface.value;
+  out.similarity = s.similarity.value;
+  out.branch = s.branch.value;
+  out.profile = s.profile.value;
+  out.electors = s.electors.value;
+  out.votes = s.vote.value;
+  out.scm = s.scm.value;
+  out.pointMap = s.pointMap.value;
+  out.spectral = s.spectral.value;
+  out.regions = s.regions.value;
+
+  StageTimings& t = out.timings;
+  t.preprocess = s.skeleton.ms + s.surface.ms + s.fps.ms + s.sampling.ms;
+  t.electors = s.similarity.ms + s.branch.ms + s.profile.ms + s.electors.ms;
+  t.vote = s.vote.ms;
+  t.scm = s.scm.ms;
+  t.pointMap = s.pointMap.ms;
+  t.spectral = s.spectral.ms;
+  t.regions = s.regions.ms;
+  t.total = t.preprocess + t.electors + t.vote + t.scm + t.pointMap + t.spectral + t.regions;
+
+  DetectionStats& st = out.stats;
+  const int n = skel.refined.skeleton.nodeCount();
+  st.nodes = static_cast<std::size_t>(n);
+  st.samples = out.sampling->samples.size();
+  st.terminals = skel.topology.terminals.size();
+  st.junctions = skel.topology.junctions.size();
+  st.branches = skel.topology.branches.size();
+  st.candidatePairs = static_cast<std::size_t>(n) * (n - 1) / 2;
+  st.afterSimilarity = out.similarity->pairs.size();
+  st.afterBranch = out.branch->pairs.size();
+  st.afterProfile = out.profile->pairs.size();
+  st.afterSupport = out.electors->survivors.size();
+  std::set<NodePair> electorPairs;
+  for (const Elector& e : out.electors->electors) electorPairs.insert(e.pairs.begin(), e.pairs.end());
+  st.electorPairs = electorPairs.size();
+  st.symmetricPairs = out.votes->symmetricPairs.size();
+  st.axisNodes = out.votes->axisNodes.size();
+  st.scmNonZeros = out.scm->nonZeros;
+  st.scmCoveredSamples = out.scm->coveredSamples;
+  st.clusterCount = out.spectral->clusterCount;
+  st.regions = out.regions->regions.size();
+  for (int partner : out.pointMap->partnerPoint) st.mappedSamples += partner >= 0 ? 1 : 0;
+  return out;
+}
+
+DetectionResult detectSymmetry(const PipelineInputs& inputs, const Params& params, ProgressSink* sink) {
+  Pipeline pipeline;
+  pipeline.setInputs(std::make_shared<PipelineInputs>(inputs));
+  pipeline.setParams(params);
+  return pipeline.run(sink);
+}
+
+}  // namespace symskel::core

@@ -1,1 +1,207 @@
-// being written
+#include "symskel/core/point_map.h"
+
+#include "kdtree.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace symskel::core {
+
+bool fitReflection(const std::vector<Vec3>& from, const std::vector<Vec3>& to, const std::vector<double>& weights,
+                   Eigen::Matrix3d& rotation, Vec3& translation, double* singularRatio) {
+  double total = 0;
+  Vec3 cFrom = Vec3::Zero();
+  Vec3 cTo = Vec3::Zero();
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    total += weights[i];
+    cFrom += weights[i] * from[i];
+    cTo += weights[i] * to[i];
+  }
+  if (from.size() < 2 || total <= 0) return false;
+  cFrom /= total;
+  cTo /= total;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < from.size(); ++i) covariance += weights[i] * (to[i] - cTo) * (from[i] - cFrom).transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Vector3d s = svd.singularValues();
+  if (s(0) <= 0) return false;
+  // Umeyama (1991) with the determinant forced to −1: the best reflection rather than the best rotation.
+  // covariance = U S Vᵀ maps from → to, so R = U · diag(1, 1, −det(U Vᵀ)) · Vᵀ.
+  const double d = (svd.matrixU() * svd.matrixV().transpose()).determinant();
+  const Eigen::Vector3d signs(1.0, 1.0, -d);
+  rotation = svd.matrixU() * signs.asDiagonal() * svd.matrixV().transpose();
+  translation = cTo - rotation * cFrom;
+  if (singularRatio != nullptr) *singularRatio = s(1) / s(0);
+  return true;
+}
+
+namespace {
+
+// Each node's partner: its strongest symmetric partner, itself for axis nodes, -1 for none.
+std::vector<int> strongestPartner(const VoteResult& votes, int nodeCount) {
+  std::vector<int> partner(static_cast<std::size_t>(nodeCount), -1);
+  const auto partners = nodePartners(votes, nodeCount);
+  for (int v = 0; v < nodeCount; ++v) {
+    if (!partners[v].empty()) partner[v] = partners[v].front();
+  }
+  for (int v : votes.axisNodes) partner[v] = v;
+  return partner;
+}
+
+PointMapResult scmArgmax(const PointMapInputs& in) {
+  PointMapResult result;
+  const auto& scm = *in.scm;
+  const auto& samples = *in.samples;
+  result.partnerPoint.assign(samples.size(), -1);
+  result.partnerNode.assign(samples.size(), -1);
+  for (int i = 0; i < scm.outerSize(); ++i) {
+    double best = 0;
+    int bestJ = -1;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(scm, i); it; ++it) {
+      if (it.index() != i && it.value() > best) {
+        best = it.value();
+        bestJ = static_cast<int>(it.index());
+      }
+    }
+    if (bestJ >= 0) {
+      result.partnerPoint[i] = samples[bestJ];
+      result.partnerNode[i] = (*in.pointToNode)[samples[bestJ]];
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& options, ProgressSink* sink) {
+  const int n = in.skeleton->nodeCount();
+  PointMapResult result;
+  result.nodeRotation.assign(n, Eigen::Matrix3d::Identity());
+  result.nodeTranslation.assign(n, Vec3::Zero());
+  result.nodeHasFit.assign(n, false);
+  if (options.method == PointMapMethod::ScmArgmax) {
+    PointMapResult argmax = scmArgmax(in);
+    argmax.nodeRotation = std::move(result.nodeRotation);
+    argmax.nodeTranslation = std::move(result.nodeTranslation);
+    argmax.nodeHasFit = std::move(result.nodeHasFit);
+    return argmax;
+  }
+
+  const auto& geodesics = *in.geodesics;
+  const auto& nodes = in.skeleton->nodes;
+  const std::vector<int> partner = strongestPartner(*in.votes, n);
+
+  // Per node: a reflection fitted to the (node, partner) correspondences in a geodesic window, grown until
+  // the correspondences span at least a plane (an axis node whose window holds only the collinear spine
+  // cannot fix the mirror plane).
+  const double startRadius = options.windowRadius * in.maxPathLength;
+  const double largest = geodesics.array().isFinite().select(geodesics.array(), 0.0).maxCoeff();
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int v = 0; v < n; ++v) {
+    std::vector<Vec3> from;
+    std::vector<Vec3> to;
+    std::vector<double> weights;
+    for (double radius = startRadius; radius > 0; radius *= options.windowGrowth) {
+      from.clear();
+      to.clear();
+      weights.clear();
+      for (int u = 0; u < n; ++u) {
+        if (partner[u] < 0 || geodesics(v, u) > radius) continue;
+        from.push_back(nodes[u]);
+        to.push_back(nodes[partner[u]]);
+        weights.push_back(std::exp(-std::pow(geodesics(v, u) / (0.5 * radius), 2)));
+      }
+      Eigen::Matrix3d rotation;
+      Vec3 translation;
+      double ratio = 0;
+      const bool fitted = from.size() >= 3 && fitReflection(from, to, weights, rotation, translation, &ratio);
+      if (fitted && (ratio >= options.planarity || radius > largest)) {
+        result.nodeRotation[v] = rotation;
+        result.nodeTranslation[v] = translation;
+        result.nodeHasFit[v] = true;
+        break;
+      }
+      if (radius > largest) break;
+    }
+  }
+  report(sink, 0.3, "point map");
+  if (isCancelled(sink)) {
+    result.status = Status::Cancelled;
+    return result;
+  }
+
+  // Nodes without a fit borrow the transform of the geodesically nearest node that has one.
+  std::vector<int> source(n, -1);
+  for (int v = 0; v < n; ++v) {
+    if (result.nodeHasFit[v]) {
+      source[v] = v;
+      continue;
+    }
+    double best = std::numeric_limits<double>::infinity();
+    for (int u = 0; u < n; ++u) {
+      if (result.nodeHasFit[u] && geodesics(v, u) < best) {
+        best = geodesics(v, u);
+        source[v] = u;
+      }
+    }
+  }
+
+  const auto& points = *in.points;
+  const auto& pointToNode = *in.pointToNode;
+  const auto& samples = *in.samples;
+  result.partnerPoint.assign(samples.size(), -1);
+  result.partnerNode.assign(samples.size(), -1);
+  if (std::none_of(source.begin(), source.end(), [](int s) { return s >= 0; })) return result;
+
+  const double blendRadius = options.blendRadius * in.spacing;
+  const double snapRadius = options.snapRadius * in.spacing;
+  std::vector<std::vector<int>> blendNodes(n);
+  for (int v = 0; v < n; ++v) {
+    for (int u = 0; u < n; ++u) {
+      if (geodesics(v, u) <= blendRadius && source[u] >= 0) blendNodes[v].push_back(u);
+    }
+  }
+  const detail::PointIndex index(points);
+  const detail::PointIndex nodeIndex(nodes);
+  constexpr int kSnapCandidates = 32;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (long long s = 0; s < static_cast<long long>(samples.size()); ++s) {
+    const Vec3& x = points[samples[s]];
+    const int v = pointToNode[samples[s]];
+    // Blend the mirrored positions of the nearby nodes' transforms (inverse distance weights).
+    Vec3 mirrored = Vec3::Zero();
+    double total = 0;
+    for (int u : blendNodes[v]) {
+      const int f = source[u];
+      const double w = 1.0 / std::max((x - nodes[u]).norm(), 1e-3 * in.spacing);
+      mirrored += w * (result.nodeRotation[f] * x + result.nodeTranslation[f]);
+      total += w;
+    }
+    if (total <= 0) {
+      const int f = source[v];
+      if (f < 0) continue;
+      mirrored = result.nodeRotation[f] * x + result.nodeTranslation[f];
+    } else {
+      mirrored /= total;
+    }
+    // Snap to the nearest input point associated with (a node near) the partner node.
+    const int expected = partner[v] >= 0 ? partner[v] : nodeIndex.nearest(mirrored);
+    const std::vector<int> candidates = index.nearestK(mirrored, kSnapCandidates);
+    int chosen = candidates.empty() ? -1 : candidates.front();
+    for (int c : candidates) {
+      if (geodesics(pointToNode[c], expected) <= snapRadius) {
+        chosen = c;
+        break;
+      }
+    }
+    result.partnerPoint[s] = chosen;
+    result.partnerNode[s] = chosen >= 0 ? pointToNode[chosen] : -1;
+  }
+  report(sink, 1.0, "point map");
+  return result;
+}
+
+}  // namespace symskel::core

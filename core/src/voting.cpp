@@ -1,1 +1,58 @@
-// being written
+#include "symskel/core/voting.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace symskel::core {
+
+VoteResult voteNodePairs(const ElectorResult& electors, const Eigen::MatrixXd& geodesics, double spacing,
+                         const VoteOptions& options) {
+  const int n = static_cast<int>(geodesics.rows());
+  VoteResult result;
+  result.votes = Eigen::MatrixXd::Zero(n, n);
+  // §3.4: every elector casts one vote for each node pair it contains (Fig. 4).
+  for (const Elector& elector : electors.electors) {
+    for (const NodePair& pair : elector.pairs) {
+      result.votes(pair.a, pair.b) += 1;
+      if (pair.a != pair.b) result.votes(pair.b, pair.a) += 1;
+    }
+  }
+  result.maxVotes = n > 0 ? result.votes.maxCoeff() : 0.0;
+  if (result.maxVotes <= 0) return result;
+
+  const double limit = options.threshold * result.maxVotes;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      if (result.votes(i, j) > limit) result.symmetricPairs.push_back({{i, j}, result.votes(i, j)});
+    }
+  }
+  std::stable_sort(result.symmetricPairs.begin(), result.symmetricPairs.end(),
+                   [](const VotedPair& x, const VotedPair& y) { return x.votes > y.votes; });
+
+  if (options.detectAxis && !result.symmetricPairs.empty()) {
+    // Beyond the paper (paper-calibration.md): a node on the symmetry axis is equidistant from both nodes
+    // of (almost) every symmetric pair; such nodes become self-symmetric {n, n} pairs in the SCM.
+    const double tolerance = options.axisTolerance * spacing;
+    const double needed = options.axisShare * static_cast<double>(result.symmetricPairs.size());
+    for (int v = 0; v < n; ++v) {
+      int equidistant = 0;
+      for (const VotedPair& pair : result.symmetricPairs) {
+        if (std::abs(geodesics(v, pair.pair.a) - geodesics(v, pair.pair.b)) <= tolerance) ++equidistant;
+      }
+      if (equidistant >= needed) result.axisNodes.push_back(v);
+    }
+  }
+  return result;
+}
+
+std::vector<std::vector<int>> nodePartners(const VoteResult& votes, int nodeCount) {
+  std::vector<std::vector<int>> partners(static_cast<std::size_t>(nodeCount));
+  for (const VotedPair& pair : votes.symmetricPairs) {  // sorted strongest first
+    partners[pair.pair.a].push_back(pair.pair.b);
+    partners[pair.pair.b].push_back(pair.pair.a);
+  }
+  for (int v : votes.axisNodes) partners[v].push_back(v);
+  return partners;
+}
+
+}  // namespace symskel::core

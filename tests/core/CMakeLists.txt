@@ -1,4 +1,16 @@
 symskel_add_test(core_tests core
   isolation_test.cpp
+  skeleton_graph_test.cpp
+  skeleton_refine_test.cpp
+  sampling_test.cpp
+  node_features_test.cpp
+  electors_test.cpp
+  voting_test.cpp
+  scm_test.cpp
+  point_map_test.cpp
+  regions_test.cpp
+  params_test.cpp
+  pipeline_test.cpp
+  spectral_test.cpp
   LIBS symskel::core)
 target_compile_definitions(core_tests PRIVATE SYMSKEL_CORE_DIR="${CMAKE_SOURCE_DIR}/core")

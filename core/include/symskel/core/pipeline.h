@@ -47,6 +47,8 @@ struct SurfaceStage {
   NodeFeatures features;
 };
 
+/// §3.1 farthest point samples (the sampling itself is cached apart from the surface map: it only depends on
+/// the cloud and the sampling options).
 struct SamplingStage {
   std::vector<int> samples;          ///< #M input point indices
   std::vector<Vec3> positions;       ///< #M
@@ -115,7 +117,7 @@ struct DetectionResult {
 };
 
 /// Names of the cached stages, in order (for the studio's progress and tests of the cache).
-enum class Stage { Skeleton, Sampling, Surface, Similarity, Branch, Profile, Electors, Vote, Scm, PointMap,
+enum class Stage { Skeleton, Surface, Sampling, Similarity, Branch, Profile, Electors, Vote, Scm, PointMap,
                    Spectral, Regions };
 inline constexpr int kStageCount = 12;
 

@@ -26,7 +26,6 @@ struct RegionOptions {
   /// touch, paper-calibration.md).
   double pairShare = 0.5;
   double farDistance = 5.0;    ///< in node spacings h
-  int minRegionSize = 1;       ///< clusters with fewer samples are still reported, never dropped
   friend bool operator==(const RegionOptions&, const RegionOptions&) = default;
 };
 

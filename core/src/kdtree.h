@@ -1,0 +1,69 @@
+// Internal: a 3D kd-tree over a vector of points (nanoflann), for nearest-neighbour queries in the stages.
+#pragma once
+
+#include "symskel/core/types.h"
+
+#include <nanoflann.hpp>
+
+#include <vector>
+
+namespace symskel::core::detail {
+
+class PointIndex {
+ public:
+  using Index = unsigned int;
+  explicit PointIndex(const std::vector<Vec3>& points)
+      : m_adaptor{points}, m_tree(3, m_adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    m_tree.buildIndex();
+  }
+  PointIndex(const PointIndex&) = delete;
+  PointIndex& operator=(const PointIndex&) = delete;
+
+  /// Index of the nearest point to `query` (the indexed set must not be empty).
+  [[nodiscard]] int nearest(const Vec3& query) const {
+    Index index = 0;
+    double distanceSquared = 0;
+    m_tree.knnSearch(query.data(), 1, &index, &distanceSquared);
+    return static_cast<int>(index);
+  }
+
+  /// Up to k nearest points, closest first; squared distances in `distancesSquared` when given.
+  [[nodiscard]] std::vector<int> nearestK(const Vec3& query, int k, std::vector<double>* distancesSquared = nullptr) const {
+    const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(k), m_adaptor.points.size());
+    std::vector<Index> indices(count);
+    std::vector<double> d2(count);
+    const std::size_t found = m_tree.knnSearch(query.data(), count, indices.data(), d2.data());
+    std::vector<int> result(indices.begin(), indices.begin() + static_cast<std::ptrdiff_t>(found));
+    if (distancesSquared != nullptr) *distancesSquared = std::vector<double>(d2.begin(), d2.begin() + static_cast<std::ptrdiff_t>(found));
+    return result;
+  }
+
+  /// All points within `radius` of `query` (unordered).
+  [[nodiscard]] std::vector<int> withinRadius(const Vec3& query, double radius) const {
+    std::vector<std::pair<Index, double>> matches;
+    nanoflann::SearchParams params;
+    params.sorted = false;
+    m_tree.radiusSearch(query.data(), radius * radius, matches, params);
+    std::vector<int> result;
+    result.reserve(matches.size());
+    for (const auto& match : matches) result.push_back(static_cast<int>(match.first));
+    return result;
+  }
+
+ private:
+  struct Adaptor {
+    const std::vector<Vec3>& points;
+    [[nodiscard]] std::size_t kdtree_get_point_count() const { return points.size(); }
+    [[nodiscard]] double kdtree_get_pt(std::size_t index, std::size_t dim) const { return points[index][static_cast<int>(dim)]; }
+    template <class Box>
+    bool kdtree_get_bbox(Box& /*box*/) const {
+      return false;
+    }
+  };
+  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>, Adaptor, 3, Index>;
+
+  Adaptor m_adaptor;
+  Tree m_tree;
+};
+
+}  // namespace symskel::core::detail

@@ -1,0 +1,159 @@
+#include "symskel/core/pipeline.h"
+
+#include "fixtures.h"
+#include "symskel/core/error.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+
+namespace symskel::core {
+namespace {
+
+std::shared_ptr<PipelineInputs> stickFigureInputs() {
+  auto in = std::make_shared<PipelineInputs>();
+  in->skeleton = testfix::stickFigure();
+  in->cloud.points = testfix::tubeCloud(in->skeleton, 0.06, 1500, 3, 2);
+  in->cloudName = "stick.ply";
+  in->skeletonName = "stick.cg";
+  return in;
+}
+
+Params smallParams() {
+  Params p;
+  p.sampling.sampleCount = 600;
+  return p;
+}
+
+TEST(Pipeline, RunsEndToEndOnAStickFigure) {
+  Pipeline pipeline;
+  pipeline.setInputs(stickFigureInputs());
+  pipeline.setParams(smallParams());
+  const DetectionResult r = pipeline.run();
+  ASSERT_EQ(r.status, Status::Ok);
+  EXPECT_EQ(r.stats.terminals, 5u);
+  EXPECT_EQ(r.stats.junctions, 2u);
+  EXPECT_EQ(r.stats.samples, 600u);
+  // The cascade only ever removes pairs.
+  EXPECT_GE(r.stats.candidatePairs, r.stats.afterSimilarity);
+  EXPECT_GE(r.stats.afterSimilarity, r.stats.afterBranch);
+  EXPECT_GE(r.stats.afterBranch, r.stats.afterProfile);
+  EXPECT_GE(r.stats.afterProfile, r.stats.afterSupport);
+  EXPECT_GT(r.stats.symmetricPairs, 10u);
+  // Symmetric node pairs of a figure symmetric in x are mirror images: x of one ≈ −x of the other.
+  const auto& nodes = r.skeleton->refined.skeleton.nodes;
+  int mirrored = 0;
+  for (const VotedPair& pair : r.votes->symmetricPairs) {
+    const Vec3 a = nodes[pair.pair.a];
+    const Vec3 b = nodes[pair.pair.b];
+    mirrored += (a - Vec3(-b.x(), b.y(), b.z())).norm() < 3 * r.skeleton->refined.spacing ? 1 : 0;
+  }
+  EXPECT_GE(mirrored, 0.9 * static_cast<double>(r.votes->symmetricPairs.size()));
+  EXPECT_EQ(r.spectral->labels.size(), 600u);
+  EXPECT_GE(r.stats.clusterCount, 2);
+  EXPECT_GT(r.timings.total, 0.0);
+  EXPECT_EQ(r.recomputedStages, kStageCount + 1);  // + the farthest point sampling
+}
+
+TEST(Pipeline, AThresholdChangeRecomputesOnlyTheStagesAfterIt) {
+  Pipeline pipeline;
+  pipeline.setInputs(stickFigureInputs());
+  pipeline.setParams(smallParams());
+  const DetectionResult first = pipeline.run();
+
+  Params p = smallParams();
+  p.spectral.diffusionTime = 10;
+  pipeline.setParams(p);
+  const auto stale = pipeline.staleStages();
+  EXPECT_FALSE(stale[static_cast<int>(Stage::Scm)]);
+  EXPECT_TRUE(stale[static_cast<int>(Stage::Spectral)]);
+  EXPECT_TRUE(stale[static_cast<int>(Stage::Regions)]);
+  const DetectionResult second = pipeline.run();
+  EXPECT_EQ(second.recomputedStages, 2);
+  EXPECT_EQ(second.scm, first.scm);  // the same cached object
+
+  p.similarity.threshold = 0.1;
+  pipeline.setParams(p);
+  const DetectionResult third = pipeline.run();
+  // similarity, branch, profile, electors, vote, scm, point map, spectral, regions
+  EXPECT_EQ(third.recomputedStages, 9);
+  EXPECT_EQ(third.skeleton, first.skeleton);
+  EXPECT_EQ(third.sampling, first.sampling);
+  EXPECT_NE(third.similarity, first.similarity);
+  EXPECT_GE(third.stats.afterSimilarity, first.stats.afterSimilarity);
+  // The earlier snapshot is untouched.
+  EXPECT_EQ(first.stats.afterSimilarity, first.similarity->pairs.size());
+
+  const DetectionResult again = pipeline.run();
+  EXPECT_EQ(again.recomputedStages, 0);
+}
+
+TEST(Pipeline, ChangingTheCloudKeepsTheSkeletonStage) {
+  Pipeline pipeline;
+  auto in = stickFigureInputs();
+  pipeline.setInputs(in);
+  pipeline.setParams(smallParams());
+  const DetectionResult first = pipeline.run();
+  pipeline.setCloud([&] {
+    PointCloud c;
+    c.points = testfix::tubeCloud(in->skeleton, 0.06, 1500, 4, 2);
+    return c;
+  }());
+  const DetectionResult second = pipeline.run();
+  EXPECT_EQ(second.skeleton, first.skeleton);
+  EXPECT_NE(second.surface, first.surface);
+}
+
+class CancelAt : public ProgressSink {
+ public:
+  explicit CancelAt(std::string stage) : m_stage(std::move(stage)) {}
+  void report(double, std::string_view stage) override {
+    if (stage == m_stage) m_cancel = true;
+  }
+  [[nodiscard]] bool cancelled() const override { return m_cancel; }
+
+ private:
+  std::string m_stage;
+  std::atomic<bool> m_cancel{false};
+};
+
+TEST(Pipeline, CancellationKeepsFinishedStagesAndTheNextRunCompletes) {
+  Pipeline pipeline;
+  pipeline.setInputs(stickFigureInputs());
+  pipeline.setParams(smallParams());
+  CancelAt sink("scm");
+  const DetectionResult cancelled = pipeline.run(&sink);
+  EXPECT_EQ(cancelled.status, Status::Cancelled);
+  EXPECT_EQ(cancelled.spectral, nullptr);
+  const auto stale = pipeline.staleStages();
+  EXPECT_FALSE(stale[static_cast<int>(Stage::Vote)]);
+  EXPECT_TRUE(stale[static_cast<int>(Stage::Scm)]);
+  const DetectionResult done = pipeline.run();
+  EXPECT_EQ(done.status, Status::Ok);
+  EXPECT_EQ(done.recomputedStages, 4);  // scm, point map, spectral, regions
+}
+
+TEST(Pipeline, BadInputsAreRejectedWithTheirNames) {
+  auto in = stickFigureInputs();
+  in->cloud.points.resize(5);
+  EXPECT_THROW((void)detectSymmetry(*in, Params{}), InputError);
+
+  in = stickFigureInputs();
+  for (auto& p : in->cloud.points) p = Vec3(1, 1, 1);
+  EXPECT_THROW((void)detectSymmetry(*in, Params{}), InputError);
+
+  in = stickFigureInputs();
+  in->skeleton.nodes = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)};
+  in->skeleton.edges = {{0, 1}, {1, 2}};
+  try {
+    (void)detectSymmetry(*in, Params{});
+    FAIL() << "a path skeleton was accepted";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("stick.cg"), std::string::npos) << message;
+    EXPECT_NE(message.find("§4.7"), std::string::npos) << message;
+  }
+}
+
+}  // namespace
+}  // namespace symskel::core
