@@ -1,1 +1,617 @@
-// being written
+// §3.6 symmetry extraction through spectral analysis: SFE of the SCM, the cluster count by self-tuning
+// spectral clustering (Zelnik-Manor & Perona 2004, "ZP") or the eigengap, and k-means in SFE space.
+//
+// Decisions beyond the paper (measured on block SCMs, see tests/core/spectral_test.cpp):
+// - Eigenpairs are computed per connected component of the matrix's graph and merged. A graph with K
+//   components has the eigenvalue 1 K times; Lanczos from one start vector can silently miss copies of a
+//   repeated eigenvalue, while per component every leading eigenvalue is simple, the eigenvectors are exact
+//   component indicators (which is what the ZP rotation wants to find) and each solve is smaller.
+// - Normalised SCM: ψ_k = D^-1/2 v_k, the right eigenvectors of the random walk D^-1 C (as in diffusion maps),
+//   constant on a connected component rather than proportional to √degree. The constant ψ_1 of a connected
+//   SCM is kept: it adds 0 to every SFD, so dropping it would change no distance, only free one slot of n.
+// - λ^t for a negative λ is sign(λ)|λ|^t; the sign of a column changes no distance, so this is a convention.
+// - k-means runs on the SFE scaled by one global factor (its RMS), not per column: a per-column std
+//   normalisation divides out λ_k^t, i.e. undoes the diffusion time and gives the noise eigenvectors the same
+//   weight as the leading ones (it mis-clustered the weakly coupled block SCM of the tests).
+// - The ZP objective is minimised by Jacobi sweeps: one Givens rotation at a time applied to the current
+//   rotated vectors, its angle found by a grid plus golden-section search. Same objective and quality as ZP's
+//   gradient descent over all angles, but O(n·c) per angle and no step size to tune.
+#include "symskel/core/spectral.h"
+
+#include "symskel/core/error.h"
+
+#include <Eigen/Eigenvalues>
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymEigsSolver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <string>
+#include <string_view>
+
+namespace symskel::core {
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using Eigen::Index;
+
+constexpr std::string_view kStage = "spectral";
+constexpr Index kDenseBelow = 60;          // components smaller than this use the dense solver directly
+constexpr Index kDenseFallbackMax = 3000;  // largest component the dense solver may take when Lanczos fails
+constexpr double kCountTolerance = 1e-3;   // ZP: the largest count whose quality is within this of the best
+constexpr int kKMeansIterations = 300;
+constexpr double kTolerance = 1e-6;
+
+struct Eigenpairs {
+  Eigen::VectorXd values;   // descending
+  Eigen::MatrixXd vectors;  // rows by values.size(), orthonormal columns
+};
+
+// Component of each vertex of the graph of the off-diagonal non-zeros of the symmetric `a`, numbered in the
+// order of their smallest vertex.
+std::vector<int> connectedComponents(const SparseMatrix& a, int& count) {
+  const Index n = a.rows();
+  std::vector<int> label(static_cast<std::size_t>(n), -1);
+  std::vector<Index> stack;
+  count = 0;
+  for (Index seed = 0; seed < n; ++seed) {
+    if (label[seed] >= 0) continue;
+    label[seed] = count;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      const Index j = stack.back();
+      stack.pop_back();
+      for (SparseMatrix::InnerIterator it(a, j); it; ++it) {
+        if (it.value() != 0 && label[it.row()] < 0) {
+          label[it.row()] = count;
+          stack.push_back(it.row());
+        }
+      }
+    }
+    ++count;
+  }
+  return label;
+}
+
+Eigenpairs denseLeading(const Eigen::MatrixXd& a, Index count) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(a);  // ascending
+  count = std::min(count, a.rows());
+  return {solver.eigenvalues().reverse().head(count), solver.eigenvectors().rowwise().reverse().leftCols(count)};
+}
+
+// The `count` largest (algebraic) eigenpairs of the symmetric `a`: Lanczos with growing subspaces, then the
+// dense solver, and for huge matrices a looser tolerance keeping only the converged pairs.
+Eigenpairs sparseLeading(const SparseMatrix& a, Index count) {
+  const Index n = a.rows();
+  if (n < kDenseBelow || (count >= n - 1 && n <= kDenseFallbackMax)) return denseLeading(Eigen::MatrixXd(a), count);
+  count = std::min(count, n - 2);
+  using Solver = Spectra::SymEigsSolver<Spectra::SparseSymMatProd<double>>;
+  Spectra::SparseSymMatProd<double> op(a);
+  Index ncv = std::min(n, std::max<Index>(2 * count + 1, 40));
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    Solver solver(op, count, ncv);
+    solver.init();
+    solver.compute(Spectra::SortRule::LargestAlge, 1000, kTolerance, Spectra::SortRule::LargestAlge);
+    if (solver.info() == Spectra::CompInfo::Successful) return {solver.eigenvalues(), solver.eigenvectors()};
+    if (ncv == n) break;
+    ncv = std::min(n, 2 * ncv);
+  }
+  if (n <= kDenseFallbackMax) return denseLeading(Eigen::MatrixXd(a), count);
+  Solver solver(op, count, ncv);
+  solver.init();
+  solver.compute(Spectra::SortRule::LargestAlge, 10000, 1e-6, Spectra::SortRule::LargestAlge);
+  return {solver.eigenvalues(), solver.eigenvectors()};
+}
+
+// Eigenvector signs are arbitrary; make the largest-magnitude entry of each column positive for reproducible
+// embeddings.
+void fixSigns(Eigen::MatrixXd& vectors) {
+  for (Index k = 0; k < vectors.cols(); ++k) {
+    Index at = 0;
+    vectors.col(k).cwiseAbs().maxCoeff(&at);
+    if (vectors(at, k) < 0) vectors.col(k) *= -1.0;
+  }
+}
+
+// The `count` leading eigenpairs of the symmetric `a`, computed per connected component and merged (ties in
+// order of the components' smallest vertex).
+Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count) {
+  int components = 0;
+  const std::vector<int> component = connectedComponents(a, components);
+  Eigenpairs out;
+  if (components == 1) {
+    out = sparseLeading(a, count);
+    fixSigns(out.vectors);
+    return out;
+  }
+  const Index n = a.rows();
+  std::vector<std::vector<Index>> members(static_cast<std::size_t>(components));
+  std::vector<Index> local(static_cast<std::size_t>(n));
+  for (Index i = 0; i < n; ++i) {
+    local[i] = static_cast<Index>(members[component[i]].size());
+    members[component[i]].push_back(i);
+  }
+  std::vector<std::vector<Eigen::Triplet<double>>> triplets(static_cast<std::size_t>(components));
+  for (Index j = 0; j < n; ++j)
+    for (SparseMatrix::InnerIterator it(a, j); it; ++it)
+      triplets[component[j]].emplace_back(static_cast<int>(local[it.row()]), static_cast<int>(local[j]), it.value());
+
+  struct Candidate {
+    double value;
+    int component;
+    Index column;
+  };
+  std::vector<Eigenpairs> parts(static_cast<std::size_t>(components));
+  std::vector<Candidate> candidates;
+  for (int c = 0; c < components; ++c) {
+    const auto size = static_cast<Index>(members[c].size());
+    SparseMatrix sub(size, size);
+    sub.setFromTriplets(triplets[c].begin(), triplets[c].end());
+    std::vector<Eigen::Triplet<double>>().swap(triplets[c]);
+    parts[c] = sparseLeading(sub, std::min(count, size));
+    for (Index k = 0; k < parts[c].values.size(); ++k) candidates.push_back({parts[c].values[k], c, k});
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.value > y.value; });
+  const Index kept = std::min(count, static_cast<Index>(candidates.size()));
+  out.values.resize(kept);
+  out.vectors = Eigen::MatrixXd::Zero(n, kept);
+  for (Index k = 0; k < kept; ++k) {
+    const Candidate& pick = candidates[k];
+    out.values[k] = pick.value;
+    const auto& rows = members[pick.component];
+    for (std::size_t r = 0; r < rows.size(); ++r) out.vectors(rows[r], k) = parts[pick.component].vectors(r, pick.column);
+  }
+  fixSigns(out.vectors);
+  return out;
+}
+
+double signedPower(double value, double exponent) {
+  return value < 0 ? -std::pow(-value, exponent) : std::pow(value, exponent);
+}
+
+// ZP's affinity on the SFE (`points`, one row per covered sample). Candidate neighbours of i are its SCM
+// neighbours, of which the `neighbours` nearest in SFE space are kept (symmetrised); σ_i is the SFE distance to
+// the localScale-th of them and A_ij = exp(−d_ij² / (σ_i σ_j)). Returns L = D^-1/2 A D^-1/2.
+// Why SCM neighbours and not the kNN of the SFE points: within a cluster the SFE varies only at a scale that
+// λ^t has made tiny and that is nearly one-dimensional; the scale-invariant kNN graph resolves it as a chain,
+// whose spectrum has many eigenvalues near 1, and both count criteria then over-count (block SCMs of the
+// tests: eigengap 8–12 instead of 3–5, self-tuning 6 instead of 3). The SCM says which samples can share an
+// orbit at all; its graph inside a cluster is as well connected as the SCM itself.
+SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points, int neighbours, int localScale) {
+  const Index n = points.rows();
+  std::vector<std::vector<std::pair<double, Index>>> near(static_cast<std::size_t>(n));
+  Eigen::VectorXd sigma = Eigen::VectorXd::Zero(n);
+#pragma omp parallel for schedule(dynamic, 64) if (n > 2000)
+  for (Index i = 0; i < n; ++i) {
+    auto& list = near[i];
+    for (SparseMatrix::InnerIterator it(scm, i); it; ++it)
+      if (it.row() != i && it.value() != 0) list.emplace_back((points.row(i) - points.row(it.row())).squaredNorm(), it.row());
+    const auto kept = std::min<std::size_t>(list.size(), static_cast<std::size_t>(neighbours));
+    std::partial_sort(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(kept), list.end());
+    list.resize(kept);
+    if (!list.empty()) sigma[i] = std::sqrt(list[std::min<std::size_t>(kept, static_cast<std::size_t>(localScale)) - 1].first);
+  }
+  // Resolution: SFE distances below 1e-3 of the embedding's RMS extent are not resolved. Without this floor a
+  // cluster whose samples coincide to 1e-9 (λ^t of its inner eigenvalues) has σ ≈ 1e-9, and any sample slightly
+  // off it (e.g. one with an SCM entry into another cluster) loses every affinity and becomes its own cluster.
+  const double extent = std::sqrt((points.rowwise() - points.colwise().mean()).squaredNorm() / static_cast<double>(n));
+  sigma = sigma.cwiseMax(extent > 0 ? 1e-3 * extent : 1.0);
+
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (Index i = 0; i < n; ++i) {
+    for (const auto& [squared, j] : near[i]) {
+      const double w = std::exp(-squared / (sigma[i] * sigma[j]));
+      if (w <= 0) continue;
+      triplets.emplace_back(static_cast<int>(i), static_cast<int>(j), w);
+      triplets.emplace_back(static_cast<int>(j), static_cast<int>(i), w);
+    }
+  }
+  SparseMatrix affinity(n, n);
+  affinity.setFromTriplets(triplets.begin(), triplets.end(), [](double x, double y) { return std::max(x, y); });
+  Eigen::VectorXd scale = Eigen::VectorXd::Zero(n);
+  for (Index j = 0; j < n; ++j)
+    for (SparseMatrix::InnerIterator it(affinity, j); it; ++it) scale[it.row()] += it.value();
+  for (Index i = 0; i < n; ++i) scale[i] = scale[i] > 0 ? 1.0 / std::sqrt(scale[i]) : 0.0;
+  for (Index j = 0; j < n; ++j)
+    for (SparseMatrix::InnerIterator it(affinity, j); it; ++it) it.valueRef() *= scale[it.row()] * scale[j];
+  return affinity;
+}
+
+struct Alignment {
+  double quality = 1.0;
+  RowMatrix rotated;
+};
+
+// ZP's alignment cost J = Σ_i Σ_j Z_ij² / M_i², M_i = max_j |Z_ij|, i.e. Σ_i |Z_i|² / max_j Z_ij² (the row norm
+// is rotation invariant), minimised over rotations of the columns; quality = 1 − (J/rows − 1)/c. Rows that are
+// zero (no weight in these eigenvectors, e.g. a component none of them covers) carry no cost and are skipped.
+Alignment alignRotation(RowMatrix z) {
+  const Index n = z.rows();
+  const Index c = z.cols();
+  if (c <= 1 || n == 0) return {1.0, std::move(z)};
+  const Eigen::VectorXd norm = z.rowwise().squaredNorm();
+  const double threshold = 1e-24 * norm.maxCoeff();
+  std::vector<Index> rows;
+  for (Index i = 0; i < n; ++i)
+    if (norm[i] > threshold) rows.push_back(i);
+  if (rows.empty()) return {1.0, std::move(z)};
+  const auto cost = [&] {
+    double sum = 0;
+    for (const Index i : rows) sum += norm[i] / z.row(i).cwiseAbs2().maxCoeff();
+    return sum;
+  };
+
+  // Per pair (a, b) only rows where column a or b can hold the row maximum depend on the angle.
+  struct Row {
+    double za, zb, others, norm;
+  };
+  std::vector<Row> active;
+  const auto pairCost = [&](double angle) {
+    const double cs = std::cos(angle), sn = std::sin(angle);
+    double sum = 0;
+    for (const Row& r : active) {
+      const double u = cs * r.za - sn * r.zb, v = sn * r.za + cs * r.zb;
+      sum += r.norm / std::max({r.others, u * u, v * v});
+    }
+    return sum;
+  };
+  constexpr int kGrid = 8;
+  constexpr int kGolden = 12;
+  const double quarter = std::numbers::pi / 4;  // the cost has period π/2 in the angle
+  const double spacing = 2 * quarter / kGrid;
+
+  double total = cost();
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    const double before = total;
+    for (Index a = 0; a + 1 < c; ++a) {
+      for (Index b = a + 1; b < c; ++b) {
+        active.clear();
+        for (const Index i : rows) {
+          double others = 0;
+          for (Index j = 0; j < c; ++j)
+            if (j != a && j != b) others = std::max(others, z(i, j) * z(i, j));
+          const double za = z(i, a), zb = z(i, b);
+          if (za * za + zb * zb > others) active.push_back({za, zb, others, norm[i]});
+        }
+        if (active.empty()) continue;
+        const double start = pairCost(0);
+        double bestAngle = 0, best = start;
+        for (int g = 0; g < kGrid; ++g) {
+          const double angle = -quarter + g * spacing;
+          const double value = pairCost(angle);
+          if (value < best) best = value, bestAngle = angle;
+        }
+        const double ratio = (std::sqrt(5.0) - 1) / 2;
+        double lo = bestAngle - spacing, hi = bestAngle + spacing;
+        double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
+        double f1 = pairCost(x1), f2 = pairCost(x2);
+        for (int it = 0; it < kGolden; ++it) {
+          if (f1 < f2) {
+            hi = x2, x2 = x1, f2 = f1;
+            x1 = hi - ratio * (hi - lo), f1 = pairCost(x1);
+          } else {
+            lo = x1, x1 = x2, f1 = f2;
+            x2 = lo + ratio * (hi - lo), f2 = pairCost(x2);
+          }
+        }
+        if (f1 < best) best = f1, bestAngle = x1;
+        if (f2 < best) best = f2, bestAngle = x2;
+        if (!(best < start - 1e-12 * start)) continue;
+        const double cs = std::cos(bestAngle), sn = std::sin(bestAngle);
+        for (Index i = 0; i < n; ++i) {
+          const double za = z(i, a), zb = z(i, b);
+          z(i, a) = cs * za - sn * zb;
+          z(i, b) = sn * za + cs * zb;
+        }
+      }
+    }
+    total = cost();
+    if (before - total <= 1e-6 * static_cast<double>(rows.size())) break;
+  }
+  const double quality = 1.0 - (total / static_cast<double>(rows.size()) - 1.0) / static_cast<double>(c);
+  return {std::clamp(quality, 0.0, 1.0), std::move(z)};
+}
+
+// Portable draws from the engine (the std distributions differ between standard libraries).
+Index drawIndex(std::mt19937_64& rng, Index n) { return static_cast<Index>(rng() % static_cast<std::uint64_t>(n)); }
+double drawUnit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+struct Clustering {
+  std::vector<int> labels;
+  double inertia = std::numeric_limits<double>::infinity();
+};
+
+double squaredDistance(const RowMatrix& x, Index i, const RowMatrix& centres, Index c) {
+  double sum = 0;
+  for (Index d = 0; d < x.cols(); ++d) {
+    const double diff = x(i, d) - centres(c, d);
+    sum += diff * diff;
+  }
+  return sum;
+}
+
+// One k-means++ seeding followed by Lloyd iterations until no label changes.
+Clustering lloyd(const RowMatrix& x, Index k, std::mt19937_64& rng) {
+  const Index n = x.rows();
+  const bool parallel = n * k * x.cols() > 2000000;  // below this a fork per Lloyd step costs more than it saves
+  RowMatrix centres(k, x.cols());
+  std::vector<double> nearest(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  centres.row(0) = x.row(drawIndex(rng, n));
+  for (Index c = 1; c < k; ++c) {
+#pragma omp parallel for schedule(static) if (parallel)
+    for (Index i = 0; i < n; ++i) nearest[i] = std::min(nearest[i], squaredDistance(x, i, centres, c - 1));
+    double total = 0;
+    for (const double d : nearest) total += d;
+    Index pick = n - 1;
+    if (total > 0) {
+      const double target = drawUnit(rng) * total;
+      double sum = 0;
+      for (Index i = 0; i < n; ++i) {
+        sum += nearest[i];
+        if (sum > target) {
+          pick = i;
+          break;
+        }
+      }
+    } else {
+      pick = drawIndex(rng, n);
+    }
+    centres.row(c) = x.row(pick);
+  }
+
+  Clustering out;
+  out.labels.assign(static_cast<std::size_t>(n), -1);
+  std::vector<double> distance(static_cast<std::size_t>(n));
+  double previousInertia = std::numeric_limits<double>::infinity();
+  Index reseeds = 0;  // bounded, so that clusters emptied again and again cannot keep Lloyd going
+  for (int iteration = 0; iteration < kKMeansIterations; ++iteration) {
+    Index changed = 0;
+#pragma omp parallel for schedule(static) reduction(+ : changed) if (parallel)
+    for (Index i = 0; i < n; ++i) {
+      // Ties keep the current cluster, so that Lloyd's inertia strictly falls and the loop ends.
+      Index best = out.labels[i] >= 0 ? out.labels[i] : 0;
+      double bestDistance = squaredDistance(x, i, centres, best);
+      for (Index c = 0; c < k; ++c) {
+        const double d = squaredDistance(x, i, centres, c);
+        if (d < bestDistance) bestDistance = d, best = c;
+      }
+      distance[i] = bestDistance;
+      if (out.labels[i] != best) out.labels[i] = static_cast<int>(best), ++changed;
+    }
+    double inertia = 0;
+    for (const double d : distance) inertia += d;
+    // Lloyd's inertia never rises; stop when it no longer falls noticeably (reseeding empty clusters could cycle,
+    // and near-coincident SFE points otherwise creep for hundreds of iterations).
+    if (changed == 0 || inertia >= previousInertia * (1 - 1e-6)) break;
+    previousInertia = inertia;
+    centres.setZero();
+    std::vector<Index> members(static_cast<std::size_t>(k), 0);
+    for (Index i = 0; i < n; ++i) {
+      centres.row(out.labels[i]) += x.row(i);
+      ++members[out.labels[i]];
+    }
+    for (Index c = 0; c < k; ++c) {
+      if (members[c] > 0) {
+        centres.row(c) /= static_cast<double>(members[c]);
+        continue;
+      }
+      // An empty cluster takes the point farthest from its centre (from a cluster that can spare it).
+      Index far = -1;
+      for (Index i = 0; i < n; ++i)
+        if (members[out.labels[i]] > 1 && distance[i] > 0 && (far < 0 || distance[i] > distance[far])) far = i;
+      if (far < 0 || reseeds == k) continue;
+      ++reseeds;
+      centres.row(c) = x.row(far);
+      --members[out.labels[far]];
+      ++members[c];
+      out.labels[far] = static_cast<int>(c);
+      distance[far] = 0;
+    }
+  }
+  out.inertia = 0;
+  for (const double d : distance) out.inertia += d;
+  return out;
+}
+
+// Labels renumbered in order of first appearance, so that the smallest sample of cluster 0 precedes that of 1…
+int relabelByFirstSample(std::vector<int>& labels) {
+  std::vector<int> map;
+  for (int& label : labels) {
+    if (label < 0) continue;
+    if (static_cast<std::size_t>(label) >= map.size()) map.resize(static_cast<std::size_t>(label) + 1, -1);
+    if (map[label] < 0) map[label] = static_cast<int>(std::count_if(map.begin(), map.end(), [](int m) { return m >= 0; }));
+    label = map[label];
+  }
+  return static_cast<int>(std::count_if(map.begin(), map.end(), [](int m) { return m >= 0; }));
+}
+
+// Seeded k-means++ with restarts; false when cancelled between restarts.
+bool kMeansRows(const RowMatrix& x, int clusters, int restarts, std::uint64_t seed, ProgressSink* sink,
+                std::vector<int>& labels) {
+  const Index n = x.rows();
+  labels.clear();
+  if (n == 0) return true;
+  const Index k = std::min<Index>(clusters, n);
+  std::mt19937_64 rng(seed);
+  Clustering best;
+  for (int r = 0; r < restarts; ++r) {
+    if (isCancelled(sink)) return false;
+    Clustering run = lloyd(x, k, rng);
+    if (run.inertia < best.inertia) best = std::move(run);
+  }
+  labels = std::move(best.labels);
+  relabelByFirstSample(labels);
+  return true;
+}
+
+void validate(const SpectralOptions& o) {
+  const auto fail = [](const std::string& what) { throw ParameterError("spectral analysis: " + what); };
+  if (!std::isfinite(o.diffusionTime) || o.diffusionTime < 0) fail("the diffusion time must be ≥ 0");
+  if (o.eigenpairs < 1) fail("at least one eigenpair is needed");
+  if (o.countMethod == ClusterCount::Manual && o.clusterCount < 1) fail("a manual cluster count must be ≥ 1");
+  if (o.maxClusters < 1) fail("the largest cluster count must be ≥ 1");
+  if (o.localScaleNeighbour < 1) fail("the local-scale neighbour must be ≥ 1");
+  if (o.affinityNeighbours < 1) fail("the affinity needs at least one neighbour");
+  if (o.kmeansRestarts < 1) fail("k-means needs at least one restart");
+}
+
+}  // namespace
+
+SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions& options,
+                                ProgressSink* sink) {
+  validate(options);
+  if (scm.rows() != scm.cols()) throw InputError("spectral analysis: the SCM must be square");
+  const auto cancelled = [] {
+    SpectralResult out;
+    out.status = Status::Cancelled;
+    return out;
+  };
+  report(sink, 0.0, kStage);
+  if (isCancelled(sink)) return cancelled();
+
+  // 1. Covered samples (a non-zero off-diagonal SCM entry in their row) and the covered sub-matrix.
+  const Index m = scm.rows();
+  std::vector<char> covered(static_cast<std::size_t>(m), 0);
+  for (Index j = 0; j < m; ++j) {
+    for (SparseMatrix::InnerIterator it(scm, j); it; ++it) {
+      if (!std::isfinite(it.value()) || it.value() < 0)
+        throw InputError("spectral analysis: SCM entries must be finite and non-negative");
+      if (it.row() != j && it.value() != 0) covered[it.row()] = 1;
+    }
+  }
+  std::vector<Index> samples;
+  std::vector<Index> local(static_cast<std::size_t>(m), -1);
+  for (Index i = 0; i < m; ++i)
+    if (covered[i]) local[i] = static_cast<Index>(samples.size()), samples.push_back(i);
+  const auto mc = static_cast<Index>(samples.size());
+
+  SpectralResult result;
+  result.labels.assign(static_cast<std::size_t>(m), -1);
+  result.embedding = Eigen::MatrixXd::Zero(m, 0);
+  if (mc < 2) {
+    if (mc == 1) result.labels[samples[0]] = 0, result.clusterCount = 1;
+    report(sink, 1.0, kStage);
+    return result;
+  }
+
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(static_cast<std::size_t>(scm.nonZeros()));
+  Eigen::VectorXd degree = Eigen::VectorXd::Zero(mc);
+  for (Index j = 0; j < m; ++j) {
+    if (local[j] < 0) continue;
+    for (SparseMatrix::InnerIterator it(scm, j); it; ++it) {
+      if (local[it.row()] < 0 || it.value() == 0) continue;
+      triplets.emplace_back(static_cast<int>(local[it.row()]), static_cast<int>(local[j]), it.value());
+      degree[local[it.row()]] += it.value();
+    }
+  }
+  SparseMatrix a(mc, mc);
+  a.setFromTriplets(triplets.begin(), triplets.end());
+  std::vector<Eigen::Triplet<double>>().swap(triplets);
+
+  // 2. A = D^-1/2 C D^-1/2 (degrees are > 0: every covered row has a positive off-diagonal entry).
+  const Eigen::VectorXd invSqrtDegree = degree.cwiseSqrt().cwiseInverse();
+  if (options.normalise)
+    for (Index j = 0; j < mc; ++j)
+      for (SparseMatrix::InnerIterator it(a, j); it; ++it) it.valueRef() *= invSqrtDegree[it.row()] * invSqrtDegree[j];
+  report(sink, 0.1, kStage);
+  if (isCancelled(sink)) return cancelled();
+
+  // 3–4. SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i)) (§3.6; the printed SFE has a stray "b" and the SFD
+  // sum lacks the square on |ψ_k(x_i) − ψ_k(x_j)|: SFD is the Euclidean distance in SFE space).
+  const Eigenpairs sfe = leadingEigenpairs(a, std::min<Index>(options.eigenpairs, mc - 1));
+  const Index n = sfe.values.size();
+  result.eigenvalues.assign(sfe.values.data(), sfe.values.data() + n);
+  result.embedding = Eigen::MatrixXd::Zero(m, n);
+  RowMatrix points(mc, n);
+  for (Index k = 0; k < n; ++k) {
+    const double weight = signedPower(sfe.values[k], options.diffusionTime);
+    for (Index i = 0; i < mc; ++i) {
+      const double psi = sfe.vectors(i, k) * (options.normalise ? invSqrtDegree[i] : 1.0);
+      points(i, k) = weight * psi;
+      result.embedding(samples[i], k) = points(i, k);
+    }
+  }
+  report(sink, 0.5, kStage);
+  if (isCancelled(sink)) return cancelled();
+
+  // λ^20 leaves coordinates of order 1e-10 and below; one global factor (no effect on kNN ranks, on the
+  // self-tuning affinity or on k-means) keeps the arithmetic away from subnormals.
+  const double rms = std::sqrt(points.squaredNorm() / static_cast<double>(points.size() > 0 ? points.size() : 1));
+  if (rms > 0) points /= rms;
+
+  // 5. Cluster count. The affinity spectrum is computed in every mode: it is what one looks at to pick a manual
+  // count.
+  int count = 1;
+  const Index maxCount = std::min<Index>(options.maxClusters, mc - 1);  // c = M' would trivially align
+  if (n > 0) {
+    const SparseMatrix affinity = selfTuningAffinity(a, points, options.affinityNeighbours, options.localScaleNeighbour);
+    report(sink, 0.6, kStage);
+    if (isCancelled(sink)) return cancelled();
+    const Eigenpairs spectrum = leadingEigenpairs(affinity, std::min<Index>(options.maxClusters + 1, mc));
+    result.affinityEigenvalues.assign(spectrum.values.data(), spectrum.values.data() + spectrum.values.size());
+    report(sink, 0.75, kStage);
+    if (isCancelled(sink)) return cancelled();
+
+    if (options.countMethod == ClusterCount::SelfTuning) {
+      const Index candidates = std::min<Index>(maxCount, spectrum.vectors.cols());
+      result.countScores.assign(static_cast<std::size_t>(candidates), 1.0);  // c = 1: one column aligns trivially
+      // ZP's recursion: the rotated c − 1 vectors plus the next eigenvector start the search for c.
+      RowMatrix rotated = spectrum.vectors.leftCols(1);
+      double best = -1;
+      for (Index c = 2; c <= candidates; ++c) {
+        RowMatrix start(mc, c);
+        start.leftCols(c - 1) = rotated;
+        start.col(c - 1) = spectrum.vectors.col(c - 1);
+        Alignment alignment = alignRotation(std::move(start));
+        rotated = std::move(alignment.rotated);
+        result.countScores[c - 1] = alignment.quality;
+        best = std::max(best, alignment.quality);
+        report(sink, 0.75 + 0.15 * static_cast<double>(c) / static_cast<double>(candidates), kStage);
+        if (isCancelled(sink)) return cancelled();
+      }
+      for (Index c = candidates; c >= 2; --c) {
+        if (result.countScores[c - 1] >= best - kCountTolerance) {
+          count = static_cast<int>(c);
+          break;
+        }
+      }
+    } else if (options.countMethod == ClusterCount::Eigengap) {
+      const Index candidates = std::min<Index>(maxCount, spectrum.values.size() - 1);
+      double best = -std::numeric_limits<double>::infinity();
+      for (Index c = 1; c <= candidates; ++c) {
+        result.countScores.push_back(spectrum.values[c - 1] - spectrum.values[c]);
+        if (c >= 2 && result.countScores.back() > best) best = result.countScores.back(), count = static_cast<int>(c);
+      }
+    } else {
+      count = static_cast<int>(std::min<Index>(options.clusterCount, mc));
+    }
+  }
+  report(sink, 0.9, kStage);
+  if (isCancelled(sink)) return cancelled();
+
+  // 6. "Standard K-means clustering in the space of SFE" (§3.6).
+  std::vector<int> labels;
+  if (!kMeansRows(points, count, options.kmeansRestarts, options.seed, sink, labels)) return cancelled();
+  for (Index i = 0; i < mc; ++i) result.labels[samples[i]] = labels[i];
+  result.clusterCount = relabelByFirstSample(result.labels);
+  report(sink, 1.0, kStage);
+  return result;
+}
+
+std::vector<int> kMeans(const Eigen::MatrixXd& data, int clusters, int restarts, std::uint64_t seed) {
+  if (clusters < 1) throw ParameterError("k-means: the cluster count must be ≥ 1");
+  if (restarts < 1) throw ParameterError("k-means: at least one restart is needed");
+  std::vector<int> labels;
+  kMeansRows(RowMatrix(data), clusters, restarts, seed, nullptr, labels);
+  return labels;
+}
+
+double rotationAlignmentQuality(const Eigen::MatrixXd& vectors) { return alignRotation(RowMatrix(vectors)).quality; }
+
+}  // namespace symskel::core
