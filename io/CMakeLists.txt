@@ -1,5 +1,7 @@
-# symskel::io — file formats. Depends on core (one way) and OpenMesh, nlohmann_json.
+# symskel::io — file formats. Depends on core (one way) and nlohmann_json. The readers are SymSkel's own (not
+# OpenMesh's) so that every format reports bad input the same way: file, line or byte, what was expected.
 add_library(symskel_io
+  src/parsing.cpp
   src/cloud_io.cpp
   src/skeleton_io.cpp
   src/output.cpp
@@ -7,5 +9,5 @@ add_library(symskel_io
 )
 add_library(symskel::io ALIAS symskel_io)
 target_include_directories(symskel_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(symskel_io PUBLIC symskel::core PRIVATE OpenMeshCore nlohmann_json::nlohmann_json)
+target_link_libraries(symskel_io PUBLIC symskel::core PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(symskel_io PRIVATE -Wall -Wextra -Wpedantic)

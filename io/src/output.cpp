@@ -1,1 +1,180 @@
-// being written
+#include "symskel/io/output.h"
+
+#include "symskel/core/error.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <string>
+#include <system_error>
+
+namespace symskel::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+static_assert(std::endian::native == std::endian::little,
+              "writePointCloudPly writes binary_little_endian by copying the host's bytes");
+
+[[noreturn]] void failOutput(const fs::path& path, const std::string& what) {
+  throw OutputError(path.string() + ": " + what);
+}
+
+/// True if `a` and `b` name the same file: the same inode when both exist, else the same normalised path.
+bool sameFile(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) {
+    const bool same = fs::equivalent(a, b, ec);
+    if (!ec) return same;
+  }
+  const fs::path ca = fs::weakly_canonical(a, ec);
+  if (ec) return a.lexically_normal() == b.lexically_normal();
+  const fs::path cb = fs::weakly_canonical(b, ec);
+  if (ec) return a.lexically_normal() == b.lexically_normal();
+  return ca == cb;
+}
+
+/// Creates a new, empty file next to `path` whose name no other file has (O_EXCL) and returns its path.
+fs::path createTemporaryNextTo(const fs::path& path) {
+  std::random_device entropy;
+  std::mt19937_64 random((static_cast<std::uint64_t>(entropy()) << 32) ^ entropy() ^
+                         static_cast<std::uint64_t>(getpid()));
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    std::string name = path.filename().string();
+    name.insert(0, 1, '.');  // hidden; built in place (GCC 12 warns falsely on "." + std::string)
+    name += ".tmp-" + std::to_string(random() % 1000000000);
+    const fs::path candidate = path.parent_path() / name;
+    const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      ::close(fd);
+      return candidate;
+    }
+    if (errno != EEXIST) failOutput(path, std::string("cannot create a temporary file here: ") + std::strerror(errno));
+  }
+  failOutput(path, "cannot create a temporary file here: every name tried exists");
+}
+
+/// Writes the page cache of `file` to disk (a crash after the rename must not leave an empty file).
+void syncToDisk(const fs::path& file, const fs::path& target) {
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) failOutput(target, std::string("cannot reopen the temporary file: ") + std::strerror(errno));
+  const int result = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  if (result != 0) failOutput(target, std::string("cannot flush to disk: ") + std::strerror(error));
+}
+
+template <class T>
+void append(std::string& buffer, T value) {
+  const auto* bytes = reinterpret_cast<const char*>(&value);
+  buffer.append(bytes, sizeof(T));
+}
+
+}  // namespace
+
+void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
+                         const std::vector<fs::path>& protectedInputs) {
+  for (const fs::path& input : protectedInputs) {
+    if (sameFile(path, input)) failOutput(path, "refusing to overwrite an input file (" + input.string() + ")");
+  }
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) failOutput(path, "is a folder, expected a file name");
+  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  if (!fs::is_directory(folder, ec)) failOutput(path, "the folder " + folder.string() + " does not exist");
+
+  const fs::path temporary = createTemporaryNextTo(path.parent_path().empty() ? folder / path.filename() : path);
+  try {
+    {
+      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+      if (!out) failOutput(path, "cannot open the temporary file " + temporary.string() + " for writing");
+      write(out);
+      out.flush();
+      if (!out) failOutput(path, "writing failed (disk full?)");
+      out.close();
+      if (out.fail()) failOutput(path, "closing the file failed (disk full?)");
+    }
+    syncToDisk(temporary, path);
+    fs::rename(temporary, path, ec);
+    if (ec) failOutput(path, "cannot replace the file: " + ec.message());
+  } catch (const OutputError&) {
+    fs::remove(temporary, ec);
+    throw;
+  } catch (const std::exception& e) {
+    fs::remove(temporary, ec);
+    failOutput(path, std::string("writing failed: ") + e.what());
+  } catch (...) {
+    fs::remove(temporary, ec);
+    throw;
+  }
+}
+
+void writePointCloudPly(const fs::path& path, const core::PointCloud& cloud, const PointAttributes& attributes,
+                        const std::vector<fs::path>& protectedInputs) {
+  const std::size_t n = cloud.size();
+  const auto check = [&](std::size_t size, const char* name) {
+    if (size != 0 && size != n) {
+      failOutput(path, std::string("cannot write: ") + name + " has " + std::to_string(size) + " entries for " +
+                           std::to_string(n) + " points");
+    }
+    return size != 0;
+  };
+  const bool normals = check(cloud.normals.size(), "normals");
+  const auto& colors = attributes.colors.empty() ? cloud.colors : attributes.colors;
+  const bool hasColors = check(colors.size(), "colours");
+  const bool label = check(attributes.label.size(), "label");
+  const bool region = check(attributes.region.size(), "region");
+  const bool partner = check(attributes.partner.size(), "partner");
+  const bool synthesized = check(attributes.synthesized.size(), "synthesized");
+
+  writeFileAtomically(
+      path,
+      [&](std::ostream& out) {
+        out << "ply\nformat binary_little_endian 1.0\ncomment written by SymSkel\nelement vertex " << n << "\n"
+            << "property float x\nproperty float y\nproperty float z\n";
+        if (normals) out << "property float nx\nproperty float ny\nproperty float nz\n";
+        if (hasColors) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+        if (label) out << "property int label\n";
+        if (region) out << "property int region\n";
+        if (partner) out << "property int partner\n";
+        if (synthesized) out << "property uchar synthesized\n";
+        out << "end_header\n";
+        std::string chunk;
+        constexpr std::size_t kChunkPoints = 4096;
+        for (std::size_t i = 0; i < n; ++i) {
+          for (int c = 0; c < 3; ++c) append(chunk, static_cast<float>(cloud.points[i][c]));
+          if (normals) {
+            for (int c = 0; c < 3; ++c) append(chunk, static_cast<float>(cloud.normals[i][c]));
+          }
+          if (hasColors) chunk.append(reinterpret_cast<const char*>(colors[i].data()), 3);
+          if (label) append(chunk, static_cast<std::int32_t>(attributes.label[i]));
+          if (region) append(chunk, static_cast<std::int32_t>(attributes.region[i]));
+          if (partner) append(chunk, static_cast<std::int32_t>(attributes.partner[i]));
+          if (synthesized) append(chunk, attributes.synthesized[i]);
+          if ((i + 1) % kChunkPoints == 0 || i + 1 == n) {
+            out.write(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+            chunk.clear();
+          }
+        }
+      },
+      protectedInputs);
+}
+
+std::array<std::uint8_t, 3> labelColor(int label) {
+  // Sasha Trubetskoy's distinct colours, without grey (the colour of -1), white and black.
+  static constexpr std::array<std::array<std::uint8_t, 3>, 19> kPalette{{
+      {230, 25, 75},   {60, 180, 75},   {255, 225, 25},  {0, 130, 200},   {245, 130, 48},
+      {145, 30, 180},  {70, 240, 240},  {240, 50, 230},  {210, 245, 60},  {250, 190, 212},
+      {0, 128, 128},   {220, 190, 255}, {170, 110, 40},  {255, 250, 200}, {128, 0, 0},
+      {170, 255, 195}, {128, 128, 0},   {255, 215, 180}, {0, 0, 128},
+  }};
+  if (label < 0) return {160, 160, 160};
+  return kPalette[static_cast<std::size_t>(label) % kPalette.size()];
+}
+
+}  // namespace symskel::io

@@ -1,1 +1,324 @@
-// being written
+#include "symskel/io/result_io.h"
+
+#include "symskel/core/error.h"
+#include "symskel/io/output.h"
+#include "symskel/io/parsing.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <variant>
+
+namespace symskel::io {
+
+namespace {
+
+using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;  // keeps the documented key order in written files
+
+/// nlohmann's message without its "[json.exception.xxx.nnn] " prefix.
+std::string jsonMessage(const nlohmann::json::exception& e) {
+  const std::string what = e.what();
+  const std::size_t end = what.find("] ");
+  return end == std::string::npos ? what : what.substr(end + 2);
+}
+
+Json parseJsonFile(const std::filesystem::path& path) {
+  const std::string text = parsing::readWholeFile(path);
+  try {
+    return Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    parsing::failAtByte(path.string(), e.byte, jsonMessage(e));
+  }
+}
+
+OrderedJson valueJson(const core::ParamValue& value) {
+  return std::visit([](const auto& v) { return OrderedJson(v); }, value);
+}
+
+const char* typeName(core::ParamType type) {
+  switch (type) {
+    case core::ParamType::Bool:
+      return "bool";
+    case core::ParamType::Int:
+      return "int";
+    case core::ParamType::Double:
+      return "double";
+    case core::ParamType::Choice:
+      return "choice";
+  }
+  return "";
+}
+
+/// "name": value for every parameter, in table order.
+OrderedJson paramsJson(const core::Params& params) {
+  OrderedJson object = OrderedJson::object();
+  for (const core::ParamInfo& info : core::parameterTable()) object[info.name] = valueJson(info.get(params));
+  return object;
+}
+
+[[noreturn]] void wrongType(const core::ParamInfo& info, const Json& value, const std::string& file,
+                            const char* expected) {
+  throw ParameterError(file + ": parameter '" + info.name + "': expected " + expected + ", found " + value.dump());
+}
+
+/// `value` as the type `info` declares; ParameterError naming the file and parameter otherwise.
+core::ParamValue paramValue(const core::ParamInfo& info, const Json& value, const std::string& file) {
+  switch (info.type) {
+    case core::ParamType::Bool:
+      if (!value.is_boolean()) wrongType(info, value, file, "true or false");
+      return value.get<bool>();
+    case core::ParamType::Int:
+      if (value.is_number_unsigned()) {
+        if (value.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<long long>::max())) {
+          wrongType(info, value, file, "an integer");
+        }
+        return static_cast<long long>(value.get<std::uint64_t>());
+      }
+      if (value.is_number_integer()) return value.get<long long>();
+      if (value.is_number_float()) {
+        const double v = value.get<double>();
+        if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 9e18) return static_cast<long long>(v);
+      }
+      wrongType(info, value, file, "an integer");
+    case core::ParamType::Double:
+      if (!value.is_number()) wrongType(info, value, file, "a number");
+      return value.get<double>();
+    case core::ParamType::Choice:
+      if (!value.is_string()) wrongType(info, value, file, "a string (one of the choices)");
+      return value.get<std::string>();
+  }
+  wrongType(info, value, file, "a value");
+}
+
+/// Applies every "dotted.name": value, or nested {"section": {"name": value}}, of `object` to `params`.
+void applyParams(const Json& object, const std::string& prefix, core::Params& params, const std::string& file) {
+  for (const auto& [key, value] : object.items()) {
+    if (prefix.empty() && key == "preset") continue;
+    const std::string name = prefix + key;
+    if (value.is_object()) {
+      applyParams(value, name + ".", params, file);
+      continue;
+    }
+    const core::ParamInfo info = core::findParameter(name);
+    core::setParameter(params, info, paramValue(info, value, file));
+  }
+}
+
+core::Params paramsFromJson(const Json& root, core::Params params, const std::string& file) {
+  if (!root.is_object()) {
+    parsing::fail(file, std::string("expected a JSON object of parameters, found ") + root.type_name());
+  }
+  if (const auto preset = root.find("preset"); preset != root.end()) {
+    if (!preset->is_string())
+      parsing::fail(file, "expected \"preset\": \"default\" or \"paper\", found " + preset->dump());
+    params = core::presetParams(preset->get<std::string>());
+  }
+  applyParams(root, "", params, file);
+  return params;
+}
+
+/// Reads keys of a result file with messages naming the file and the key.
+class ResultReader {
+ public:
+  explicit ResultReader(std::string file) : m_file(std::move(file)) {}
+
+  const Json& member(const Json& object, const std::string& key) const {
+    if (!object.is_object()) parsing::fail(m_file, "expected a JSON object around key '" + key + "'");
+    const auto it = object.find(key);
+    if (it == object.end()) parsing::fail(m_file, "missing key '" + key + "'");
+    return *it;
+  }
+
+  template <class T>
+  T get(const Json& object, const std::string& key) const {
+    const Json& value = member(object, key);
+    try {
+      return value.get<T>();
+    } catch (const Json::exception& e) {
+      parsing::fail(m_file, "key '" + key + "': " + jsonMessage(e));
+    }
+  }
+
+  [[nodiscard]] const std::string& file() const { return m_file; }
+
+ private:
+  std::string m_file;
+};
+
+}  // namespace
+
+void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result, const ResultSource& source,
+                     const std::vector<std::filesystem::path>& protectedInputs) {
+  const auto array = [] { return OrderedJson::array(); };
+  OrderedJson root;
+  root["format"] = "symskel-result";
+  root["version"] = 1;
+  root["source"] = {{"cloud", source.cloudPath},
+                    {"skeleton", source.skeletonPath},
+                    {"surface_map", source.surfaceMapPath.empty() ? OrderedJson() : OrderedJson(source.surfaceMapPath)},
+                    {"points", source.pointCount}};
+  root["params"] = paramsJson(result.params);
+
+  OrderedJson nodes = array();
+  OrderedJson edges = array();
+  if (result.skeleton) {
+    for (const core::Vec3& p : result.skeleton->refined.skeleton.nodes) nodes.push_back({p.x(), p.y(), p.z()});
+    for (const auto& [a, b] : result.skeleton->refined.skeleton.edges) edges.push_back({a, b});
+  }
+  root["skeleton"] = {{"nodes", std::move(nodes)}, {"edges", std::move(edges)}};
+
+  OrderedJson pairs = array();
+  if (result.votes) {
+    for (const core::VotedPair& p : result.votes->symmetricPairs) pairs.push_back({p.pair.a, p.pair.b, p.votes});
+  }
+  root["symmetric_node_pairs"] = std::move(pairs);
+  root["axis_nodes"] = result.votes ? OrderedJson(result.votes->axisNodes) : array();
+
+  const std::vector<int> noSamples;
+  const std::vector<int>& samples = result.sampling ? result.sampling->samples : noSamples;
+  root["samples"] = samples;
+  root["sample_nodes"] = result.sampling ? OrderedJson(result.sampling->sampleNode) : array();
+  root["clusters"] = result.spectral ? OrderedJson(result.spectral->labels) : array();
+
+  const auto inputIndex = [&](int sample) {
+    return sample >= 0 && static_cast<std::size_t>(sample) < samples.size() ? samples[sample] : -1;
+  };
+  OrderedJson regions = array();
+  if (result.regions) {
+    for (const core::Region& region : result.regions->regions) {
+      OrderedJson members = array();
+      for (const int s : region.samples) members.push_back(inputIndex(s));
+      regions.push_back({{"id", region.id},
+                         {"kind", region.kind == core::RegionKind::Self ? "self" : "pair"},
+                         {"partner", region.partner < 0 ? OrderedJson() : OrderedJson(region.partner)},
+                         {"cluster", region.cluster},
+                         {"samples", std::move(members)}});
+    }
+  }
+  root["regions"] = std::move(regions);
+
+  OrderedJson pointPairs = array();
+  if (result.pointMap) {
+    const std::vector<int>& partner = result.pointMap->partnerPoint;
+    for (std::size_t s = 0; s < partner.size() && s < samples.size(); ++s) {
+      if (partner[s] >= 0) pointPairs.push_back({samples[s], partner[s]});
+    }
+  }
+  root["point_pairs"] = std::move(pointPairs);
+
+  const core::DetectionStats& st = result.stats;
+  root["stats"] = {
+      {"nodes", st.nodes},
+      {"samples", st.samples},
+      {"terminals", st.terminals},
+      {"junctions", st.junctions},
+      {"branches", st.branches},
+      {"candidate_pairs", st.candidatePairs},
+      {"after_similarity", st.afterSimilarity},
+      {"after_branch", st.afterBranch},
+      {"after_profile", st.afterProfile},
+      {"after_support", st.afterSupport},
+      {"elector_pairs", st.electorPairs},
+      {"symmetric_pairs", st.symmetricPairs},
+      {"axis_nodes", st.axisNodes},
+      {"scm_non_zeros", st.scmNonZeros},
+      {"scm_covered_samples", st.scmCoveredSamples},
+      {"cluster_count", st.clusterCount},
+      {"regions", st.regions},
+      {"mapped_samples", st.mappedSamples},
+      {"eigenvalues", result.spectral ? OrderedJson(result.spectral->eigenvalues) : array()},
+      {"count_scores", result.spectral ? OrderedJson(result.spectral->countScores) : array()},
+      {"affinity_eigenvalues", result.spectral ? OrderedJson(result.spectral->affinityEigenvalues) : array()},
+  };
+  const core::StageTimings& t = result.timings;
+  root["timings_ms"] = {
+      {"preprocess", t.preprocess}, {"electors", t.electors}, {"vote", t.vote},       {"scm", t.scm},
+      {"point_map", t.pointMap},    {"spectral", t.spectral}, {"regions", t.regions}, {"total", t.total}};
+
+  writeFileAtomically(
+      path, [&](std::ostream& out) { out << root.dump(1) << '\n'; }, protectedInputs);
+}
+
+StoredResult readResultJson(const std::filesystem::path& path) {
+  const ResultReader in(path.string());
+  const Json root = parseJsonFile(path);
+  if (!root.is_object()) parsing::fail(in.file(), std::string("expected a JSON object, found ") + root.type_name());
+  const Json& format = in.member(root, "format");
+  if (format != "symskel-result") {
+    parsing::fail(in.file(), "expected \"format\": \"symskel-result\", found " + format.dump());
+  }
+  const Json& version = in.member(root, "version");
+  if (version != 1) parsing::fail(in.file(), "unsupported version " + version.dump() + " (this build reads version 1)");
+
+  StoredResult result;
+  result.params = paramsFromJson(in.member(root, "params"), core::Params{}, in.file());
+  const Json& skeleton = in.member(root, "skeleton");
+  for (const auto& p : in.get<std::vector<std::array<double, 3>>>(skeleton, "nodes")) {
+    result.skeleton.nodes.emplace_back(p[0], p[1], p[2]);
+  }
+  result.skeleton.edges = in.get<std::vector<std::pair<int, int>>>(skeleton, "edges");
+  for (const auto& [a, b] : result.skeleton.edges) {
+    if (a < 0 || b < 0 || a >= result.skeleton.nodeCount() || b >= result.skeleton.nodeCount()) {
+      parsing::fail(in.file(), "key 'skeleton.edges': edge {" + std::to_string(a) + ", " + std::to_string(b) +
+                                   "} is out of range for " + std::to_string(result.skeleton.nodeCount()) + " nodes");
+    }
+  }
+  result.symmetricNodePairs = in.get<std::vector<std::array<double, 3>>>(root, "symmetric_node_pairs");
+  result.axisNodes = in.get<std::vector<int>>(root, "axis_nodes");
+  result.samples = in.get<std::vector<int>>(root, "samples");
+  result.sampleNodes = in.get<std::vector<int>>(root, "sample_nodes");
+  result.clusters = in.get<std::vector<int>>(root, "clusters");
+  const Json& regions = in.member(root, "regions");
+  if (!regions.is_array()) parsing::fail(in.file(), "key 'regions': expected an array");
+  for (const Json& r : regions) {
+    core::Region region;
+    region.id = in.get<int>(r, "id");
+    const std::string kind = in.get<std::string>(r, "kind");
+    if (kind != "self" && kind != "pair") {
+      parsing::fail(in.file(), "key 'regions.kind': expected \"self\" or \"pair\", found \"" + kind + "\"");
+    }
+    region.kind = kind == "self" ? core::RegionKind::Self : core::RegionKind::Pair;
+    const Json& partner = in.member(r, "partner");
+    region.partner = partner.is_null() ? -1 : in.get<int>(r, "partner");
+    region.cluster = in.get<int>(r, "cluster");
+    region.samples = in.get<std::vector<int>>(r, "samples");
+    result.regions.push_back(std::move(region));
+  }
+  result.pointPairs = in.get<std::vector<std::pair<int, int>>>(root, "point_pairs");
+  return result;
+}
+
+core::Params readParamsJson(const std::filesystem::path& path, const core::Params& base) {
+  return paramsFromJson(parseJsonFile(path), base, path.string());
+}
+
+void writeParamsJson(const std::filesystem::path& path, const core::Params& params,
+                     const std::vector<std::filesystem::path>& protectedInputs) {
+  const OrderedJson object = paramsJson(params);
+  writeFileAtomically(
+      path, [&](std::ostream& out) { out << object.dump(2) << '\n'; }, protectedInputs);
+}
+
+std::string parameterTableJson(const core::Params& defaults) {
+  OrderedJson parameters = OrderedJson::array();
+  for (const core::ParamInfo& info : core::parameterTable()) {
+    OrderedJson entry;
+    entry["name"] = info.name;
+    entry["type"] = typeName(info.type);
+    entry["default"] = valueJson(info.get(defaults));
+    entry["paper"] = info.paperValue;
+    entry["unit"] = info.unit;
+    entry["section"] = info.section;
+    entry["description"] = info.description;
+    if (info.type == core::ParamType::Choice) entry["choices"] = info.choices;
+    entry["min"] = info.min;
+    entry["max"] = info.max;
+    parameters.push_back(std::move(entry));
+  }
+  return OrderedJson{{"parameters", std::move(parameters)}}.dump(2);
+}
+
+}  // namespace symskel::io

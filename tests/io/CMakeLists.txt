@@ -1,1 +1,7 @@
-# tests/io: being written
+symskel_add_test(io_tests io
+  parsing_test.cpp
+  cloud_io_test.cpp
+  skeleton_io_test.cpp
+  output_test.cpp
+  result_io_test.cpp
+  LIBS symskel::io nlohmann_json::nlohmann_json)

@@ -22,7 +22,9 @@ struct CloudReadOptions {
 
 /// Reads a cloud by extension: .ply (ascii, binary little/big endian), .xyz/.pts/.txt/.csv, .pcd (ascii,
 /// binary), .off (OFF, NOFF, NOFF_SK, COFF; with faces = mesh), .obj (vertices; with faces = mesh), .stl
-/// (mesh). Normals and colours are kept when present. Throws InputError "FILE:LINE: what was expected" (or
+/// (mesh). Normals and colours are kept when present. In .xyz/.pts/.txt/.csv (whitespace or commas) columns
+/// 1–3 are x y z; columns 4–6 are normals only if every row has them and each is a unit vector (±0.05); line 1
+/// may be a text header or a point count (which must match). Throws InputError "FILE:LINE: what was expected" (or
 /// "FILE: byte N: ...") for anything malformed, NaN/inf coordinates, empty files, lying counts, fewer than
 /// one point.
 [[nodiscard]] core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options = {});

@@ -1,0 +1,144 @@
+// Parsing helpers shared by the cloud and skeleton readers: whole-file loading, a line tokenizer that knows
+// its line numbers, number parsing with finiteness checks, and the PLY and OBJ parsers (both formats hold
+// clouds as well as skeletons). Every failure is an InputError "FILE:LINE: what" or "FILE: byte N: what".
+#pragma once
+
+#include "symskel/core/types.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace symskel::io::parsing {
+
+/// The whole file as bytes. Throws InputError if it is missing, unreadable, a folder or empty.
+[[nodiscard]] std::string readWholeFile(const std::filesystem::path& path);
+
+[[noreturn]] void fail(const std::string& file, const std::string& what);
+[[noreturn]] void failAtLine(const std::string& file, std::size_t line, const std::string& what);
+[[noreturn]] void failAtByte(const std::string& file, std::size_t byte, const std::string& what);
+
+/// The whole token as a number (nan and inf included), or nothing.
+[[nodiscard]] std::optional<double> toDouble(std::string_view token);
+[[nodiscard]] std::optional<long long> toInteger(std::string_view token);
+
+/// `value` for an error message (integers without a decimal point).
+[[nodiscard]] std::string formatNumber(double value);
+
+/// `text` shortened to a few dozen characters for an error message.
+[[nodiscard]] std::string excerpt(std::string_view text);
+
+/// Reads non-blank lines one by one and splits them into tokens (whitespace, and commas if asked). Lines end
+/// with \n or \r\n.
+class LineReader {
+ public:
+  struct Options {
+    bool commas = false;  ///< commas separate tokens too (CSV)
+    char comment = '\0';  ///< text from this character to the end of the line is ignored ('\0': none)
+  };
+  LineReader(std::string_view text, std::string file, Options options);
+  LineReader(std::string_view text, std::string file) : LineReader(text, std::move(file), Options{}) {}
+
+  /// Moves to the next line with at least one token; false at the end of the text.
+  bool next();
+
+  [[nodiscard]] std::size_t line() const { return m_line; }           ///< 1-based number of the current line
+  [[nodiscard]] std::size_t size() const { return m_tokens.size(); }  ///< tokens on the current line
+  [[nodiscard]] std::string_view token(std::size_t i) const { return m_tokens[i]; }
+  [[nodiscard]] std::string_view text() const { return m_text; }  ///< the current line
+  [[nodiscard]] std::size_t endOffset() const { return m_pos; }   ///< first byte after the current line
+  [[nodiscard]] std::size_t remainingBytes() const { return m_all.size() - m_pos; }
+  [[nodiscard]] const std::string& file() const { return m_file; }
+
+  [[noreturn]] void fail(const std::string& what) const;
+  /// Fails unless the line has at least `count` tokens; `what` names them ("x y z").
+  void expectTokens(std::size_t count, std::string_view what) const;
+  /// Token `i` as a finite number / an integer; `what` names it in the message.
+  [[nodiscard]] double number(std::size_t i, std::string_view what) const;
+  [[nodiscard]] long long integer(std::size_t i, std::string_view what) const;
+  /// Tokens i, i+1, i+2 as a finite point.
+  [[nodiscard]] core::Vec3 point(std::size_t i, std::string_view what) const;
+
+ private:
+  std::string_view m_all;
+  std::string m_file;
+  Options m_options;
+  std::size_t m_pos = 0;
+  std::size_t m_line = 0;
+  std::string_view m_text;
+  std::vector<std::string_view> m_tokens;
+};
+
+/// Fails (at the reader's line) unless `count` items of at least `minBytes` bytes each fit in the rest of the
+/// file: a header whose count lies must not make the reader allocate for it.
+void checkCountFits(const LineReader& reader, std::size_t count, std::size_t minBytes, std::string_view what);
+
+// ---- PLY -------------------------------------------------------------------------------------------------
+
+enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+
+struct PlyProperty {
+  std::string name;
+  PlyType type = PlyType::Float32;  ///< the item type of a list
+  bool isList = false;
+  PlyType countType = PlyType::UInt8;
+};
+
+struct PlyElement {
+  std::string name;
+  std::size_t count = 0;
+  std::vector<PlyProperty> properties;
+  std::vector<std::vector<double>> scalars;          ///< per property: #count values (empty for list properties)
+  std::vector<std::vector<double>> listItems;        ///< per list property: all items, concatenated
+  std::vector<std::vector<std::size_t>> listStarts;  ///< per list property: #count + 1 offsets into listItems
+  std::size_t headerLine = 0;                        ///< line of the `element` statement
+  std::size_t firstLine = 0;                         ///< ascii: line of the first instance (one instance per line)
+  std::size_t firstByte = 0;                         ///< binary: offset of the first instance
+  std::size_t recordSize = 0;                        ///< binary: bytes per instance if the element has no list, else 0
+
+  /// Index of the property called `name`, or -1.
+  [[nodiscard]] int property(std::string_view name) const;
+};
+
+struct PlyData {
+  std::string file;
+  bool binary = false;
+  std::vector<PlyElement> elements;
+
+  [[nodiscard]] const PlyElement* element(std::string_view name) const;
+  /// Fails at the place of instance `index` of `element` (its line, or its byte offset where known).
+  [[noreturn]] void fail(const PlyElement& element, std::size_t index, const std::string& what) const;
+  /// Fails at the `element` statement of the header.
+  [[noreturn]] void failInHeader(const PlyElement& element, const std::string& what) const;
+  /// The x y z columns of `element`, checked to exist and be finite.
+  [[nodiscard]] std::vector<core::Vec3> points(const PlyElement& element, std::string_view x = "x",
+                                               std::string_view y = "y", std::string_view z = "z") const;
+};
+
+/// Parses an ascii, binary_little_endian or binary_big_endian PLY: every element and property is read (list
+/// properties included) so that unknown ones are skipped correctly; counts are checked against the file size.
+[[nodiscard]] PlyData parsePly(std::string_view bytes, const std::string& file);
+
+[[nodiscard]] bool isFloatType(PlyType type);
+
+// ---- OBJ -------------------------------------------------------------------------------------------------
+
+struct ObjData {
+  std::vector<core::Vec3> vertices;                 ///< `v x y z`
+  std::vector<std::array<std::uint8_t, 3>> colors;  ///< `v x y z r g b` (0…1) when every vertex has them
+  std::vector<core::Vec3> normals;                  ///< `vn`
+  std::vector<std::vector<int>> faces;              ///< `f`, 0-based vertex indices
+  std::vector<std::vector<int>> polylines;          ///< `l`, 0-based vertex indices
+  std::vector<std::size_t> polylineLines;           ///< line of each polyline
+};
+
+/// Parses the geometry statements of a Wavefront OBJ (v, vn, f, l; others ignored). Indices are 1-based,
+/// negative ones relative to the vertices read so far; every index is checked against the vertex count.
+[[nodiscard]] ObjData parseObj(std::string_view text, const std::string& file);
+
+}  // namespace symskel::io::parsing

@@ -1,0 +1,536 @@
+#include "symskel/io/parsing.h"
+
+#include "symskel/core/error.h"
+
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <system_error>
+
+namespace symskel::io::parsing {
+
+std::string formatNumber(double value) {
+  std::ostringstream out;
+  out.precision(15);
+  out << value;
+  return out.str();
+}
+
+namespace {
+
+std::string formatPoint(const core::Vec3& p) {
+  return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ", " + formatNumber(p.z()) + ")";
+}
+
+bool isSeparator(char c, bool commas) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f' || (commas && c == ',');
+}
+
+std::string_view withoutPlus(std::string_view token) {
+  if (token.size() > 1 && token.front() == '+') token.remove_prefix(1);
+  return token;
+}
+
+}  // namespace
+
+std::string readWholeFile(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) fail(file, "no such file");
+  if (std::filesystem::is_directory(path, ec)) fail(file, "expected a file, found a folder");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(file, std::string("cannot open the file for reading: ") + std::strerror(errno));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) fail(file, "cannot read the file");
+  if (bytes.empty()) fail(file, "the file is empty");
+  return bytes;
+}
+
+void fail(const std::string& file, const std::string& what) { throw InputError(file + ": " + what); }
+
+void failAtLine(const std::string& file, std::size_t line, const std::string& what) {
+  throw InputError(file + ":" + std::to_string(line) + ": " + what);
+}
+
+void failAtByte(const std::string& file, std::size_t byte, const std::string& what) {
+  throw InputError(file + ": byte " + std::to_string(byte) + ": " + what);
+}
+
+std::optional<double> toDouble(std::string_view token) {
+  token = withoutPlus(token);
+  double value = 0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec != std::errc() || end != token.data() + token.size() || token.empty()) return std::nullopt;
+  return value;
+}
+
+std::optional<long long> toInteger(std::string_view token) {
+  token = withoutPlus(token);
+  long long value = 0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec != std::errc() || end != token.data() + token.size() || token.empty()) return std::nullopt;
+  return value;
+}
+
+std::string excerpt(std::string_view text) {
+  constexpr std::size_t kMax = 40;
+  std::string shown(text.substr(0, kMax));
+  for (char& c : shown) {
+    if (static_cast<unsigned char>(c) < 0x20) c = '?';
+  }
+  return "'" + shown + (text.size() > kMax ? "...'" : "'");
+}
+
+// ---- LineReader -----------------------------------------------------------------------------------------
+
+LineReader::LineReader(std::string_view text, std::string file, Options options)
+    : m_all(text), m_file(std::move(file)), m_options(options) {}
+
+bool LineReader::next() {
+  while (m_pos < m_all.size()) {
+    const std::size_t newline = m_all.find('\n', m_pos);
+    const std::size_t end = newline == std::string_view::npos ? m_all.size() : newline;
+    m_text = m_all.substr(m_pos, end - m_pos);
+    m_pos = newline == std::string_view::npos ? m_all.size() : newline + 1;
+    ++m_line;
+    if (!m_text.empty() && m_text.back() == '\r') m_text.remove_suffix(1);
+    if (m_options.comment != '\0') m_text = m_text.substr(0, m_text.find(m_options.comment));
+    m_tokens.clear();
+    std::size_t i = 0;
+    while (i < m_text.size()) {
+      while (i < m_text.size() && isSeparator(m_text[i], m_options.commas)) ++i;
+      const std::size_t start = i;
+      while (i < m_text.size() && !isSeparator(m_text[i], m_options.commas)) ++i;
+      if (i > start) m_tokens.push_back(m_text.substr(start, i - start));
+    }
+    if (!m_tokens.empty()) return true;
+  }
+  m_tokens.clear();
+  m_text = {};
+  return false;
+}
+
+void LineReader::fail(const std::string& what) const { failAtLine(m_file, m_line, what); }
+
+void LineReader::expectTokens(std::size_t count, std::string_view what) const {
+  if (size() < count) {
+    fail("expected " + std::string(what) + " (" + std::to_string(count) + " values), found " + std::to_string(size()) +
+         ": " + excerpt(m_text));
+  }
+}
+
+double LineReader::number(std::size_t i, std::string_view what) const {
+  const std::string_view t = i < size() ? token(i) : std::string_view();
+  const std::optional<double> value = toDouble(t);
+  if (!value) fail("expected a number for " + std::string(what) + ", found " + excerpt(t));
+  if (!std::isfinite(*value)) fail("expected a finite number for " + std::string(what) + ", found " + excerpt(t));
+  return *value;
+}
+
+long long LineReader::integer(std::size_t i, std::string_view what) const {
+  const std::string_view t = i < size() ? token(i) : std::string_view();
+  const std::optional<long long> value = toInteger(t);
+  if (!value) fail("expected an integer for " + std::string(what) + ", found " + excerpt(t));
+  return *value;
+}
+
+core::Vec3 LineReader::point(std::size_t i, std::string_view what) const {
+  const std::string w(what);
+  return {number(i, w + " x"), number(i + 1, w + " y"), number(i + 2, w + " z")};
+}
+
+void checkCountFits(const LineReader& reader, std::size_t count, std::size_t minBytes, std::string_view what) {
+  // +1: the last line may lack its newline.
+  if (minBytes > 0 && count > (reader.remainingBytes() + 1) / minBytes) {
+    reader.fail("the header declares " + std::to_string(count) + " " + std::string(what) + ", but the remaining " +
+                std::to_string(reader.remainingBytes()) + " bytes can hold at most " +
+                std::to_string((reader.remainingBytes() + 1) / minBytes));
+  }
+}
+
+// ---- PLY ------------------------------------------------------------------------------------------------
+
+namespace {
+
+std::optional<PlyType> plyType(std::string_view name) {
+  if (name == "char" || name == "int8") return PlyType::Int8;
+  if (name == "uchar" || name == "uint8") return PlyType::UInt8;
+  if (name == "short" || name == "int16") return PlyType::Int16;
+  if (name == "ushort" || name == "uint16") return PlyType::UInt16;
+  if (name == "int" || name == "int32") return PlyType::Int32;
+  if (name == "uint" || name == "uint32") return PlyType::UInt32;
+  if (name == "float" || name == "float32") return PlyType::Float32;
+  if (name == "double" || name == "float64") return PlyType::Float64;
+  return std::nullopt;
+}
+
+std::size_t plySize(PlyType type) {
+  switch (type) {
+    case PlyType::Int8:
+    case PlyType::UInt8:
+      return 1;
+    case PlyType::Int16:
+    case PlyType::UInt16:
+      return 2;
+    case PlyType::Int32:
+    case PlyType::UInt32:
+    case PlyType::Float32:
+      return 4;
+    case PlyType::Float64:
+      return 8;
+  }
+  return 0;
+}
+
+template <class T>
+double load(const char* data, bool swap) {
+  std::array<char, sizeof(T)> raw;
+  std::memcpy(raw.data(), data, sizeof(T));
+  if (swap) std::reverse(raw.begin(), raw.end());
+  T value;
+  std::memcpy(&value, raw.data(), sizeof(T));
+  return static_cast<double>(value);
+}
+
+double loadPly(const char* data, PlyType type, bool swap) {
+  switch (type) {
+    case PlyType::Int8:
+      return load<std::int8_t>(data, swap);
+    case PlyType::UInt8:
+      return load<std::uint8_t>(data, swap);
+    case PlyType::Int16:
+      return load<std::int16_t>(data, swap);
+    case PlyType::UInt16:
+      return load<std::uint16_t>(data, swap);
+    case PlyType::Int32:
+      return load<std::int32_t>(data, swap);
+    case PlyType::UInt32:
+      return load<std::uint32_t>(data, swap);
+    case PlyType::Float32:
+      return load<float>(data, swap);
+    case PlyType::Float64:
+      return load<double>(data, swap);
+  }
+  return 0;
+}
+
+/// A list length read from the file: a non-negative integer.
+bool isValidLength(double n) { return n >= 0 && n == std::floor(n) && n < 1e18; }
+
+void prepareStorage(PlyElement& element, std::size_t count) {
+  element.scalars.assign(element.properties.size(), {});
+  element.listItems.assign(element.properties.size(), {});
+  element.listStarts.assign(element.properties.size(), {});
+  for (std::size_t p = 0; p < element.properties.size(); ++p) {
+    if (element.properties[p].isList) {
+      element.listStarts[p].reserve(count + 1);
+      element.listStarts[p].push_back(0);
+    } else {
+      element.scalars[p].reserve(count);
+    }
+  }
+}
+
+void readAsciiElement(PlyElement& element, LineReader& reader) {
+  // Every instance needs at least one token ("0 ") per property.
+  checkCountFits(reader, element.count, 2 * element.properties.size(), "'" + element.name + "' elements");
+  prepareStorage(element, element.count);
+  for (std::size_t i = 0; i < element.count; ++i) {
+    if (!reader.next()) {
+      reader.fail("the file ends after " + std::to_string(i) + " of " + std::to_string(element.count) + " '" +
+                  element.name + "' elements");
+    }
+    if (i == 0) element.firstLine = reader.line();
+    std::size_t t = 0;
+    const auto value = [&](const std::string& what) {
+      if (t >= reader.size()) {
+        reader.fail("expected " + what + " of " + element.name + " " + std::to_string(i) +
+                    ", found the end of the line");
+      }
+      const std::optional<double> v = toDouble(reader.token(t));
+      if (!v) reader.fail("expected a number for " + what + ", found " + excerpt(reader.token(t)));
+      ++t;
+      return *v;
+    };
+    for (std::size_t p = 0; p < element.properties.size(); ++p) {
+      const PlyProperty& property = element.properties[p];
+      if (!property.isList) {
+        element.scalars[p].push_back(value("property '" + property.name + "'"));
+        continue;
+      }
+      const double length = value("the length of list '" + property.name + "'");
+      if (!isValidLength(length)) reader.fail("expected a list length >= 0, found " + formatNumber(length));
+      for (std::size_t k = 0; k < static_cast<std::size_t>(length); ++k) {
+        element.listItems[p].push_back(value("item " + std::to_string(k) + " of list '" + property.name + "'"));
+      }
+      element.listStarts[p].push_back(element.listItems[p].size());
+    }
+    if (t != reader.size()) {
+      reader.fail("expected " + std::to_string(t) + " values for " + element.name + " " + std::to_string(i) +
+                  ", found " + std::to_string(reader.size()));
+    }
+  }
+}
+
+void readBinaryElement(PlyElement& element, std::string_view bytes, std::size_t& pos, bool swap,
+                       const std::string& file) {
+  std::size_t minSize = 0;
+  bool hasList = false;
+  for (const PlyProperty& property : element.properties) {
+    minSize += plySize(property.isList ? property.countType : property.type);
+    hasList = hasList || property.isList;
+  }
+  element.firstByte = pos;
+  element.recordSize = hasList ? 0 : minSize;
+  const std::size_t remaining = bytes.size() - pos;
+  if (element.count > remaining / minSize) {
+    failAtByte(file, pos,
+               "the header declares " + std::to_string(element.count) + " '" + element.name +
+                   "' elements of at least " + std::to_string(minSize) + " bytes, but only " +
+                   std::to_string(remaining) + " bytes follow");
+  }
+  prepareStorage(element, element.count);
+  for (std::size_t i = 0; i < element.count; ++i) {
+    const auto take = [&](PlyType type) {
+      const std::size_t size = plySize(type);
+      if (bytes.size() - pos < size) {
+        failAtByte(
+            file, pos,
+            "the file ends inside " + element.name + " " + std::to_string(i) + " of " + std::to_string(element.count));
+      }
+      const double v = loadPly(bytes.data() + pos, type, swap);
+      pos += size;
+      return v;
+    };
+    for (std::size_t p = 0; p < element.properties.size(); ++p) {
+      const PlyProperty& property = element.properties[p];
+      if (!property.isList) {
+        element.scalars[p].push_back(take(property.type));
+        continue;
+      }
+      const std::size_t lengthAt = pos;
+      const double length = take(property.countType);
+      if (!isValidLength(length)) {
+        failAtByte(file, lengthAt,
+                   "expected a list length >= 0 for '" + property.name + "', found " + formatNumber(length));
+      }
+      const auto n = static_cast<std::size_t>(length);
+      if (n > (bytes.size() - pos) / plySize(property.type)) {
+        failAtByte(file, lengthAt,
+                   "list '" + property.name + "' of " + element.name + " " + std::to_string(i) + " has " +
+                       std::to_string(n) + " items, more than the rest of the file holds");
+      }
+      for (std::size_t k = 0; k < n; ++k) element.listItems[p].push_back(take(property.type));
+      element.listStarts[p].push_back(element.listItems[p].size());
+    }
+  }
+}
+
+}  // namespace
+
+bool isFloatType(PlyType type) { return type == PlyType::Float32 || type == PlyType::Float64; }
+
+int PlyElement::property(std::string_view name) const {
+  for (std::size_t p = 0; p < properties.size(); ++p) {
+    if (properties[p].name == name) return static_cast<int>(p);
+  }
+  return -1;
+}
+
+const PlyElement* PlyData::element(std::string_view name) const {
+  for (const PlyElement& e : elements) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+void PlyData::fail(const PlyElement& element, std::size_t index, const std::string& what) const {
+  const std::string message = element.name + " " + std::to_string(index) + ": " + what;
+  if (!binary) failAtLine(file, element.firstLine + index, message);
+  failAtByte(file, element.firstByte + index * element.recordSize, message);
+}
+
+void PlyData::failInHeader(const PlyElement& element, const std::string& what) const {
+  failAtLine(file, element.headerLine, what);
+}
+
+std::vector<core::Vec3> PlyData::points(const PlyElement& element, std::string_view x, std::string_view y,
+                                        std::string_view z) const {
+  std::array<int, 3> columns{};
+  const std::array<std::string_view, 3> names{x, y, z};
+  for (int c = 0; c < 3; ++c) {
+    columns[c] = element.property(names[c]);
+    if (columns[c] < 0 || element.properties[columns[c]].isList) {
+      failInHeader(element,
+                   "expected a scalar property '" + std::string(names[c]) + "' in element '" + element.name + "'");
+    }
+  }
+  std::vector<core::Vec3> result;
+  result.reserve(element.count);
+  for (std::size_t i = 0; i < element.count; ++i) {
+    const core::Vec3 p(element.scalars[columns[0]][i], element.scalars[columns[1]][i], element.scalars[columns[2]][i]);
+    if (!p.allFinite()) fail(element, i, "expected finite coordinates, found " + formatPoint(p));
+    result.push_back(p);
+  }
+  return result;
+}
+
+PlyData parsePly(std::string_view bytes, const std::string& file) {
+  PlyData ply;
+  ply.file = file;
+  LineReader reader(bytes, file);
+  if (!reader.next() || reader.size() != 1 || reader.token(0) != "ply") {
+    reader.fail("expected 'ply' on the first line, found " + excerpt(reader.text()));
+  }
+  enum class Format { None, Ascii, Little, Big } format = Format::None;
+  bool ended = false;
+  while (!ended && reader.next()) {
+    const std::string_view keyword = reader.token(0);
+    if (keyword == "comment" || keyword == "obj_info") continue;
+    if (keyword == "end_header") {
+      ended = true;
+    } else if (keyword == "format") {
+      reader.expectTokens(3, "format TYPE VERSION");
+      const std::string_view type = reader.token(1);
+      if (type == "ascii") {
+        format = Format::Ascii;
+      } else if (type == "binary_little_endian") {
+        format = Format::Little;
+      } else if (type == "binary_big_endian") {
+        format = Format::Big;
+      } else {
+        reader.fail("expected ascii, binary_little_endian or binary_big_endian, found " + excerpt(type));
+      }
+    } else if (keyword == "element") {
+      reader.expectTokens(3, "element NAME COUNT");
+      const long long count = reader.integer(2, "the element count");
+      if (count < 0) reader.fail("expected an element count >= 0, found " + std::to_string(count));
+      PlyElement element;
+      element.name = std::string(reader.token(1));
+      element.count = static_cast<std::size_t>(count);
+      element.headerLine = reader.line();
+      ply.elements.push_back(std::move(element));
+    } else if (keyword == "property") {
+      if (ply.elements.empty()) reader.fail("expected an 'element' line before the first 'property'");
+      PlyProperty property;
+      const bool isList = reader.size() > 1 && reader.token(1) == "list";
+      reader.expectTokens(isList ? 5 : 3, isList ? "property list COUNT_TYPE ITEM_TYPE NAME" : "property TYPE NAME");
+      const std::size_t typeToken = isList ? 3 : 1;
+      const std::optional<PlyType> type = plyType(reader.token(typeToken));
+      if (!type)
+        reader.fail("expected a PLY type (char, uchar, short, ..., double), found " + excerpt(reader.token(typeToken)));
+      property.type = *type;
+      property.isList = isList;
+      if (isList) {
+        const std::optional<PlyType> countType = plyType(reader.token(2));
+        if (!countType || isFloatType(*countType)) {
+          reader.fail("expected an integer type for the list length, found " + excerpt(reader.token(2)));
+        }
+        property.countType = *countType;
+      }
+      property.name = std::string(reader.token(isList ? 4 : 2));
+      ply.elements.back().properties.push_back(std::move(property));
+    } else {
+      reader.fail("expected a PLY header line (format, element, property, comment, end_header), found " +
+                  excerpt(reader.text()));
+    }
+  }
+  if (!ended) reader.fail("the header has no 'end_header' line");
+  if (format == Format::None) reader.fail("the header has no 'format' line");
+  for (const PlyElement& element : ply.elements) {
+    if (element.properties.empty() && element.count > 0) {
+      ply.failInHeader(element, "element '" + element.name + "' has no properties");
+    }
+  }
+  ply.binary = format != Format::Ascii;
+  if (!ply.binary) {
+    for (PlyElement& element : ply.elements) {
+      if (element.count > 0) readAsciiElement(element, reader);
+    }
+    return ply;
+  }
+  const bool fileIsLittle = format == Format::Little;
+  const bool swap = fileIsLittle != (std::endian::native == std::endian::little);
+  std::size_t pos = reader.endOffset();
+  for (PlyElement& element : ply.elements) {
+    if (element.count > 0) readBinaryElement(element, bytes, pos, swap, file);
+  }
+  return ply;
+}
+
+// ---- OBJ ------------------------------------------------------------------------------------------------
+
+ObjData parseObj(std::string_view text, const std::string& file) {
+  ObjData obj;
+  LineReader reader(text, file, {.commas = false, .comment = '#'});
+  bool everyVertexColored = true;
+  long long farthestIndex = -1;  // the largest index seen beyond the vertices read so far
+  std::size_t farthestLine = 0;
+  const auto indices = [&](std::size_t minimum, std::string_view what) {
+    if (reader.size() < minimum + 1) {
+      reader.fail("expected at least " + std::to_string(minimum) + " vertex indices after '" + std::string(what) +
+                  "', found " + std::to_string(reader.size() - 1));
+    }
+    std::vector<int> result;
+    result.reserve(reader.size() - 1);
+    for (std::size_t t = 1; t < reader.size(); ++t) {
+      const std::string_view token = reader.token(t);
+      const std::string_view first = token.substr(0, token.find('/'));
+      const std::optional<long long> k = toInteger(first);
+      if (!k) reader.fail("expected a vertex index, found " + excerpt(token));
+      const auto count = static_cast<long long>(obj.vertices.size());
+      if (*k == 0) reader.fail("expected a vertex index, found 0 (OBJ indices are 1-based)");
+      const long long index = *k > 0 ? *k - 1 : count + *k;
+      if (index < 0) {
+        reader.fail("relative index " + std::to_string(*k) + " points before the first vertex (" +
+                    std::to_string(count) + " read so far)");
+      }
+      if (index >= count && index > farthestIndex) {
+        farthestIndex = index;
+        farthestLine = reader.line();
+      }
+      if (index > std::numeric_limits<int>::max()) reader.fail("vertex index " + std::to_string(*k) + " is too large");
+      result.push_back(static_cast<int>(index));
+    }
+    return result;
+  };
+  while (reader.next()) {
+    const std::string_view keyword = reader.token(0);
+    if (keyword == "v") {
+      reader.expectTokens(4, "v x y z");
+      obj.vertices.push_back(reader.point(1, "the vertex"));
+      bool colored = reader.size() >= 7;
+      std::array<std::uint8_t, 3> color{};
+      for (std::size_t c = 0; colored && c < 3; ++c) {
+        const std::optional<double> v = toDouble(reader.token(4 + c));
+        colored = v && *v >= 0 && *v <= 1;
+        if (colored) color[c] = static_cast<std::uint8_t>(std::lround(*v * 255));
+      }
+      everyVertexColored = everyVertexColored && colored;
+      if (everyVertexColored) obj.colors.push_back(color);
+    } else if (keyword == "vn") {
+      reader.expectTokens(4, "vn x y z");
+      obj.normals.push_back(reader.point(1, "the normal"));
+    } else if (keyword == "f") {
+      obj.faces.push_back(indices(3, "f"));
+    } else if (keyword == "l") {
+      obj.polylines.push_back(indices(2, "l"));
+      obj.polylineLines.push_back(reader.line());
+    }
+  }
+  if (farthestIndex >= static_cast<long long>(obj.vertices.size())) {
+    failAtLine(file, farthestLine,
+               "vertex index " + std::to_string(farthestIndex + 1) + " is out of range: the file has " +
+                   std::to_string(obj.vertices.size()) + " vertices");
+  }
+  if (!everyVertexColored) obj.colors.clear();
+  return obj;
+}
+
+}  // namespace symskel::io::parsing
