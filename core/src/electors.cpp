@@ -140,7 +140,8 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
 #pragma omp parallel for schedule(dynamic, 4)
   for (long long e = 0; e < static_cast<long long>(result.electors.size()); ++e) {
     Elector& elector = result.electors[e];
-    elector.deviation = intrinsicDeviation(geodesics, elector.pairs, options.deviation, static_cast<std::uint64_t>(e) + 1);
+    elector.deviation =
+        intrinsicDeviation(geodesics, elector.pairs, options.deviation, static_cast<std::uint64_t>(e) + 1);
   }
   report(sink, 1.0, "electors");
   return result;

@@ -28,13 +28,15 @@ class PointIndex {
   }
 
   /// Up to k nearest points, closest first; squared distances in `distancesSquared` when given.
-  [[nodiscard]] std::vector<int> nearestK(const Vec3& query, int k, std::vector<double>* distancesSquared = nullptr) const {
+  [[nodiscard]] std::vector<int> nearestK(const Vec3& query, int k,
+                                          std::vector<double>* distancesSquared = nullptr) const {
     const std::size_t count = std::min<std::size_t>(static_cast<std::size_t>(k), m_adaptor.points.size());
     std::vector<Index> indices(count);
     std::vector<double> d2(count);
     const std::size_t found = m_tree.knnSearch(query.data(), count, indices.data(), d2.data());
     std::vector<int> result(indices.begin(), indices.begin() + static_cast<std::ptrdiff_t>(found));
-    if (distancesSquared != nullptr) *distancesSquared = std::vector<double>(d2.begin(), d2.begin() + static_cast<std::ptrdiff_t>(found));
+    if (distancesSquared != nullptr)
+      *distancesSquared = std::vector<double>(d2.begin(), d2.begin() + static_cast<std::ptrdiff_t>(found));
     return result;
   }
 
@@ -54,7 +56,9 @@ class PointIndex {
   struct Adaptor {
     const std::vector<Vec3>& points;
     [[nodiscard]] std::size_t kdtree_get_point_count() const { return points.size(); }
-    [[nodiscard]] double kdtree_get_pt(std::size_t index, std::size_t dim) const { return points[index][static_cast<int>(dim)]; }
+    [[nodiscard]] double kdtree_get_pt(std::size_t index, std::size_t dim) const {
+      return points[index][static_cast<int>(dim)];
+    }
     template <class Box>
     bool kdtree_get_bbox(Box& /*box*/) const {
       return false;

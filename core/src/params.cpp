@@ -14,6 +14,8 @@ Params paperParams() {
   p.support.domain = SupportDomain::AllPairs;
   p.support.deviation = DeviationForm::Signed;
   p.vote.threshold = 0.1;
+  p.vote.rowRatio = 0;
+  p.vote.consistencyShare = 0;
   p.vote.detectAxis = false;
   p.scm.neighbourhood = Neighbourhood::Knn;
   p.scm.pairSource = ScmPairSource::Electors;
@@ -22,6 +24,8 @@ Params paperParams() {
   p.scm.axisPairs = false;
   p.pointMap.method = PointMapMethod::ScmArgmax;
   p.spectral.normalise = false;
+  p.spectral.rowNormalise = false;
+  p.spectral.fillUncovered = false;
   return p;
 }
 
@@ -36,18 +40,36 @@ namespace {
 template <class Access>
 ParamInfo doubleParam(std::string name, std::string unit, std::string section, std::string description,
                       std::string paper, double min, double max, Access access) {
-  ParamInfo info{std::move(name), ParamType::Double, std::move(unit), std::move(section), std::move(description),
-                 std::move(paper), {}, min, max, {}, {}};
+  ParamInfo info{std::move(name),
+                 ParamType::Double,
+                 std::move(unit),
+                 std::move(section),
+                 std::move(description),
+                 std::move(paper),
+                 {},
+                 min,
+                 max,
+                 {},
+                 {}};
   info.get = [access](const Params& p) { return ParamValue{access(const_cast<Params&>(p))}; };
   info.set = [access](Params& p, const ParamValue& v) { access(p) = std::get<double>(v); };
   return info;
 }
 
 template <class Access>
-ParamInfo intParam(std::string name, std::string unit, std::string section, std::string description,
-                   std::string paper, double min, double max, Access access) {
-  ParamInfo info{std::move(name), ParamType::Int, std::move(unit), std::move(section), std::move(description),
-                 std::move(paper), {}, min, max, {}, {}};
+ParamInfo intParam(std::string name, std::string unit, std::string section, std::string description, std::string paper,
+                   double min, double max, Access access) {
+  ParamInfo info{std::move(name),
+                 ParamType::Int,
+                 std::move(unit),
+                 std::move(section),
+                 std::move(description),
+                 std::move(paper),
+                 {},
+                 min,
+                 max,
+                 {},
+                 {}};
   using Field = std::remove_reference_t<decltype(access(std::declval<Params&>()))>;
   info.get = [access](const Params& p) { return ParamValue{static_cast<long long>(access(const_cast<Params&>(p)))}; };
   info.set = [access](Params& p, const ParamValue& v) { access(p) = static_cast<Field>(std::get<long long>(v)); };
@@ -55,10 +77,18 @@ ParamInfo intParam(std::string name, std::string unit, std::string section, std:
 }
 
 template <class Access>
-ParamInfo boolParam(std::string name, std::string section, std::string description, std::string paper,
-                    Access access) {
-  ParamInfo info{std::move(name), ParamType::Bool, "", std::move(section), std::move(description),
-                 std::move(paper), {}, 0, 1, {}, {}};
+ParamInfo boolParam(std::string name, std::string section, std::string description, std::string paper, Access access) {
+  ParamInfo info{std::move(name),
+                 ParamType::Bool,
+                 "",
+                 std::move(section),
+                 std::move(description),
+                 std::move(paper),
+                 {},
+                 0,
+                 1,
+                 {},
+                 {}};
   info.get = [access](const Params& p) { return ParamValue{static_cast<bool>(access(const_cast<Params&>(p)))}; };
   info.set = [access](Params& p, const ParamValue& v) { access(p) = std::get<bool>(v); };
   return info;
@@ -68,8 +98,17 @@ ParamInfo boolParam(std::string name, std::string section, std::string descripti
 template <class Access>
 ParamInfo choiceParam(std::string name, std::string section, std::string description, std::string paper,
                       std::vector<std::string> choices, Access access) {
-  ParamInfo info{std::move(name), ParamType::Choice, "", std::move(section), std::move(description),
-                 std::move(paper), choices, 0, static_cast<double>(choices.size() - 1), {}, {}};
+  ParamInfo info{std::move(name),
+                 ParamType::Choice,
+                 "",
+                 std::move(section),
+                 std::move(description),
+                 std::move(paper),
+                 choices,
+                 0,
+                 static_cast<double>(choices.size() - 1),
+                 {},
+                 {}};
   using Enum = std::remove_reference_t<decltype(access(std::declval<Params&>()))>;
   info.get = [access, choices](const Params& p) {
     return ParamValue{choices[static_cast<std::size_t>(access(const_cast<Params&>(p)))]};
@@ -112,14 +151,22 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("support.tolerance", "× node spacing h", "§3.3.4, Eq. 1",
                           "ε for the distance equalities of Eq. 1", "silent", 0, 100,
                           [](Params& p) -> double& { return p.support.tolerance; }));
-  t.push_back(choiceParam("support.domain", "§3.3.4", "node pairs the support is counted among",
-                          "silent (all pairs)", {"survivors", "all"},
-                          [](Params& p) -> SupportDomain& { return p.support.domain; }));
+  t.push_back(choiceParam("support.domain", "§3.3.4", "node pairs the support is counted among", "silent (all pairs)",
+                          {"survivors", "all"}, [](Params& p) -> SupportDomain& { return p.support.domain; }));
   t.push_back(choiceParam("support.deviation", "Eq. 2", "pair distance of the intrinsic deviation",
                           "signed (as printed)", {"absolute", "signed"},
                           [](Params& p) -> DeviationForm& { return p.support.deviation; }));
   t.push_back(doubleParam("vote.threshold", "× max votes", "§3.4", "symmetric node pairs have more votes than this",
                           "0.1", 0, 1, [](Params& p) -> double& { return p.vote.threshold; }));
+  t.push_back(doubleParam("vote.row_ratio", "× row maximum", "beyond §3.4",
+                          "a symmetric pair also needs this share of the largest vote of both its nodes' rows",
+                          "0 (off)", 0, 1, [](Params& p) -> double& { return p.vote.rowRatio; }));
+  t.push_back(doubleParam("vote.consistency_share", "share of pairs", "beyond §3.4, Eq. 1",
+                          "a symmetric pair must satisfy Eq. 1 with this share of the other symmetric pairs", "0 (off)",
+                          0, 1, [](Params& p) -> double& { return p.vote.consistencyShare; }));
+  t.push_back(doubleParam("vote.consistency_tolerance", "× node spacing h", "beyond §3.4, Eq. 1",
+                          "ε of Eq. 1 for the consistency test", "—", 0, 100,
+                          [](Params& p) -> double& { return p.vote.consistencyTolerance; }));
   t.push_back(boolParam("vote.axis", "beyond §3.4", "detect axis nodes (self-symmetric {n,n} pairs)", "off",
                         [](Params& p) -> bool& { return p.vote.detectAxis; }));
   t.push_back(doubleParam("vote.axis_tolerance", "× node spacing h", "beyond §3.4",
@@ -128,15 +175,15 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("vote.axis_share", "share of pairs", "beyond §3.4",
                           "an axis node is equidistant from at least this share of the symmetric pairs", "—", 0, 1,
                           [](Params& p) -> double& { return p.vote.axisShare; }));
-  t.push_back(choiceParam("scm.neighbourhood", "§3.5", "how the sample neighbourhood η_p of a node is formed",
-                          "knn", {"mapped", "knn"}, [](Params& p) -> Neighbourhood& { return p.scm.neighbourhood; }));
+  t.push_back(choiceParam("scm.neighbourhood", "§3.5", "how the sample neighbourhood η_p of a node is formed", "knn",
+                          {"mapped", "knn"}, [](Params& p) -> Neighbourhood& { return p.scm.neighbourhood; }));
   t.push_back(intParam("scm.k", "samples", "§3.5", "k of the kNN neighbourhoods", "silent", 1, 100000,
                        [](Params& p) -> int& { return p.scm.k; }));
   t.push_back(choiceParam("scm.pairs", "§3.5, Algorithm 1", "node pairs transferred to the samples",
                           "electors (Γ_ij over Π_e)", {"symmetric", "electors"},
                           [](Params& p) -> ScmPairSource& { return p.scm.pairSource; }));
-  t.push_back(choiceParam("scm.blending", "Eq. 3", "blending of the relevant node pairs' dissimilarities",
-                          "paper", {"normalised", "paper"}, [](Params& p) -> Blending& { return p.scm.blending; }));
+  t.push_back(choiceParam("scm.blending", "Eq. 3", "blending of the relevant node pairs' dissimilarities", "paper",
+                          {"normalised", "paper"}, [](Params& p) -> Blending& { return p.scm.blending; }));
   t.push_back(doubleParam("scm.sigma", "× D_max", "§3.5", "width σ of the Gaussian kernel", "0.01", 1e-6, 100,
                           [](Params& p) -> double& { return p.scm.sigma; }));
   t.push_back(boolParam("scm.axis_pairs", "beyond §3.5", "add {n,n} for axis nodes to the SCM", "off",
@@ -147,8 +194,8 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("point_map.window", "× max path length", "beyond §3.5",
                           "geodesic window of the per-node reflection fit", "—", 1e-3, 10,
                           [](Params& p) -> double& { return p.pointMap.windowRadius; }));
-  t.push_back(doubleParam("point_map.growth", "factor", "beyond §3.5", "window growth until the fit is determined",
-                          "—", 1.01, 10, [](Params& p) -> double& { return p.pointMap.windowGrowth; }));
+  t.push_back(doubleParam("point_map.growth", "factor", "beyond §3.5", "window growth until the fit is determined", "—",
+                          1.01, 10, [](Params& p) -> double& { return p.pointMap.windowGrowth; }));
   t.push_back(doubleParam("point_map.planarity", "ratio", "beyond §3.5",
                           "second/first singular value needed for a determined fit", "—", 0, 1,
                           [](Params& p) -> double& { return p.pointMap.planarity; }));
@@ -164,15 +211,21 @@ std::vector<ParamInfo> parameterTable() {
                        [](Params& p) -> int& { return p.spectral.eigenpairs; }));
   t.push_back(boolParam("spectral.normalise", "beyond §3.6", "embed D^-1/2 C D^-1/2 instead of the raw SCM", "off",
                         [](Params& p) -> bool& { return p.spectral.normalise; }));
-  t.push_back(choiceParam("spectral.count_method", "§3.6", "how the number of clusters is chosen",
-                          "self-tuning", {"self-tuning", "eigengap", "manual"},
+  t.push_back(boolParam("spectral.row_normalise", "beyond §3.6", "k-means on SFE rows scaled to unit length", "off",
+                        [](Params& p) -> bool& { return p.spectral.rowNormalise; }));
+  t.push_back(boolParam("spectral.fill_uncovered", "beyond §3.6",
+                        "samples without SCM entries join the cluster nearest along the skeleton", "off",
+                        [](Params& p) -> bool& { return p.spectral.fillUncovered; }));
+  t.push_back(choiceParam("spectral.count_method", "§3.6", "how the number of clusters is chosen", "self-tuning",
+                          {"self-tuning", "eigengap", "manual"},
                           [](Params& p) -> ClusterCount& { return p.spectral.countMethod; }));
   t.push_back(intParam("spectral.clusters", "clusters", "§3.6", "cluster count when count_method = manual", "—", 0,
                        1000, [](Params& p) -> int& { return p.spectral.clusterCount; }));
   t.push_back(intParam("spectral.max_clusters", "clusters", "§3.6", "largest count the automatic methods consider",
                        "silent", 2, 100, [](Params& p) -> int& { return p.spectral.maxClusters; }));
   t.push_back(intParam("spectral.local_scale", "neighbours", "§3.6 [25]", "self-tuning local scale neighbour",
-                       "7 (Zelnik-Manor & Perona)", 1, 1000, [](Params& p) -> int& { return p.spectral.localScaleNeighbour; }));
+                       "7 (Zelnik-Manor & Perona)", 1, 1000,
+                       [](Params& p) -> int& { return p.spectral.localScaleNeighbour; }));
   t.push_back(intParam("spectral.affinity_neighbours", "neighbours", "§3.6 [25]",
                        "SFE neighbours kept in the self-tuning affinity", "silent (dense)", 2, 10000,
                        [](Params& p) -> int& { return p.spectral.affinityNeighbours; }));
@@ -180,9 +233,10 @@ std::vector<ParamInfo> parameterTable() {
                        [](Params& p) -> int& { return p.spectral.kmeansRestarts; }));
   t.push_back(intParam("spectral.seed", "", "§3.6", "seed of k-means", "—", 0, kBig,
                        [](Params& p) -> std::uint64_t& { return p.spectral.seed; }));
-  t.push_back(doubleParam("regions.pair_share", "share of samples", "§3, Fig. 1", "a cluster is a pair of regions if "
-                          "this share of its samples have a far counterpart", "silent", 0, 1,
-                          [](Params& p) -> double& { return p.regions.pairShare; }));
+  t.push_back(doubleParam("regions.pair_share", "share of samples", "§3, Fig. 1",
+                          "a cluster is a pair of regions if "
+                          "this share of its samples have a far counterpart",
+                          "silent", 0, 1, [](Params& p) -> double& { return p.regions.pairShare; }));
   t.push_back(doubleParam("regions.far_distance", "× node spacing h", "§3, Fig. 1",
                           "a counterpart this far along the skeleton is on the other side", "silent", 0, 1000,
                           [](Params& p) -> double& { return p.regions.farDistance; }));
@@ -202,9 +256,9 @@ ParamInfo findParameter(std::string_view name) {
       suggestions += (suggestions.empty() ? "" : ", ") + info.name;
     }
   }
-  throw ParameterError("unknown parameter '" + std::string(name) + "'" +
-                       (suggestions.empty() ? std::string("; `symskel params` lists them all")
-                                            : "; did you mean: " + suggestions));
+  throw ParameterError(
+      "unknown parameter '" + std::string(name) + "'" +
+      (suggestions.empty() ? std::string("; `symskel params` lists them all") : "; did you mean: " + suggestions));
 }
 
 ParamValue parseParameterValue(const ParamInfo& info, std::string_view text) {

@@ -101,20 +101,31 @@ struct Pipeline::Impl {
   // The dependency serials of each stage (input versions and upstream stage serials).
   [[nodiscard]] std::vector<std::uint64_t> deps(Stage stage) const {
     switch (stage) {
-      case Stage::Skeleton: return {skeletonVersion};
-      case Stage::Surface: return {cloudVersion, mapVersion, skeleton.serial};
-      case Stage::Sampling: return {fps.serial, surface.serial};
-      case Stage::Similarity: return {surface.serial};
-      case Stage::Branch: return {similarity.serial, skeleton.serial};
-      case Stage::Profile: return {branch.serial};
-      case Stage::Electors: return {profile.serial};
-      case Stage::Vote: return {electors.serial};
-      case Stage::Scm: return {vote.serial, sampling.serial};
+      case Stage::Skeleton:
+        return {skeletonVersion};
+      case Stage::Surface:
+        return {cloudVersion, mapVersion, skeleton.serial};
+      case Stage::Sampling:
+        return {fps.serial, surface.serial};
+      case Stage::Similarity:
+        return {surface.serial};
+      case Stage::Branch:
+        return {similarity.serial, skeleton.serial};
+      case Stage::Profile:
+        return {branch.serial};
+      case Stage::Electors:
+        return {profile.serial};
+      case Stage::Vote:
+        return {electors.serial};
+      case Stage::Scm:
+        return {vote.serial, sampling.serial};
       case Stage::PointMap:
         return {vote.serial, sampling.serial,
                 params.pointMap.method == PointMapMethod::ScmArgmax ? scm.serial : std::uint64_t{0}};
-      case Stage::Spectral: return {scm.serial};
-      case Stage::Regions: return {spectral.serial, pointMap.serial};
+      case Stage::Spectral:
+        return {scm.serial};
+      case Stage::Regions:
+        return {spectral.serial, pointMap.serial};
     }
     return {};
   }
@@ -240,9 +251,8 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
   }
   if (!stage(s.surface, Stage::Surface, NoOptions{}, 0.05, 0.08, [&](ProgressSink&) {
         auto result = std::make_shared<SurfaceStage>();
-        result->pointToNode = in.surfaceMap.empty()
-                                  ? nearestNodeMap(in.cloud.points, skel.refined.skeleton.nodes)
-                                  : transferSurfaceMap(in.cloud.points, skel.refined, in.surfaceMap);
+        result->pointToNode = in.surfaceMap.empty() ? nearestNodeMap(in.cloud.points, skel.refined.skeleton.nodes)
+                                                    : transferSurfaceMap(in.cloud.points, skel.refined, in.surfaceMap);
         result->features = computeNodeFeatures(in.cloud.points, result->pointToNode, skel.refined.skeleton,
                                                skel.geodesics, skel.topology);
         return std::shared_ptr<const SurfaceStage>(std::move(result));
@@ -250,7 +260,8 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
     return cancelled();
   }
   // Farthest point sampling depends on the cloud alone.
-  if (!(s.fps.value != nullptr && s.fps.deps == std::vector<std::uint64_t>{s.cloudVersion} && s.fps.options == p.sampling)) {
+  if (!(s.fps.value != nullptr && s.fps.deps == std::vector<std::uint64_t>{s.cloudVersion} &&
+        s.fps.options == p.sampling)) {
     StageSink stageSink(sink, 0.08, 0.25);
     const auto start = Clock::now();
     auto samples = std::make_shared<SamplingResult>(farthestPointSampling(in.cloud.points, p.sampling, &stageSink));
@@ -304,8 +315,8 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
   // §3.5 the SCM.
   if (!stage(s.scm, Stage::Scm, p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
         auto result = std::make_shared<ScmResult>(buildScm(s.sampling.value->positions, s.sampling.value->sampleNode,
-                                                            skel.refined.skeleton, *s.electors.value, *s.vote.value,
-                                                            p.scm, &stageSink));
+                                                           skel.refined.skeleton, *s.electors.value, *s.vote.value,
+                                                           p.scm, &stageSink));
         return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ScmResult>(std::move(result));
       })) {
     return cancelled();
@@ -329,6 +340,10 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
   // §3.6 spectral analysis.
   if (!stage(s.spectral, Stage::Spectral, p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
         auto result = std::make_shared<SpectralResult>(spectralAnalysis(s.scm.value->matrix, p.spectral, &stageSink));
+        if (p.spectral.fillUncovered && result->status == Status::Ok) {
+          result->labels =
+              fillUnlabelled(result->labels, s.sampling.value->sampleNode, s.sampling.value->positions, skel.geodesics);
+        }
         return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const SpectralResult>(std::move(result));
       })) {
     return cancelled();

@@ -24,7 +24,8 @@ bool fitReflection(const std::vector<Vec3>& from, const std::vector<Vec3>& to, c
   cFrom /= total;
   cTo /= total;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < from.size(); ++i) covariance += weights[i] * (to[i] - cTo) * (from[i] - cFrom).transpose();
+  for (std::size_t i = 0; i < from.size(); ++i)
+    covariance += weights[i] * (to[i] - cTo) * (from[i] - cFrom).transpose();
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Vector3d s = svd.singularValues();
   if (s(0) <= 0) return false;
@@ -110,6 +111,9 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
       weights.clear();
       for (int u = 0; u < n; ++u) {
         if (partner[u] < 0 || geodesics(v, u) > radius) continue;
+        // Only correspondences that start on v's side: in an asymmetric pose the map from the other side is
+        // the inverse of this side's map, not the same reflection.
+        if (geodesics(v, u) > geodesics(v, partner[u]) + in.spacing) continue;
         from.push_back(nodes[u]);
         to.push_back(nodes[partner[u]]);
         weights.push_back(std::exp(-std::pow(geodesics(v, u) / (0.5 * radius), 2)));

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <limits>
 #include <map>
 
 namespace symskel::core {
@@ -60,6 +61,31 @@ std::vector<int> splitSides(const std::vector<int>& members, const RegionInputs&
 }
 
 }  // namespace
+
+std::vector<int> fillUnlabelled(const std::vector<int>& labels, const std::vector<int>& sampleNode,
+                                const std::vector<Vec3>& samples, const Eigen::MatrixXd& geodesics) {
+  std::vector<int> filled = labels;
+  std::vector<int> labelled;
+  for (std::size_t s = 0; s < labels.size(); ++s) {
+    if (labels[s] >= 0) labelled.push_back(static_cast<int>(s));
+  }
+  if (labelled.empty()) return filled;
+  for (std::size_t s = 0; s < labels.size(); ++s) {
+    if (labels[s] >= 0) continue;
+    double bestGeodesic = std::numeric_limits<double>::infinity();
+    double bestEuclidean = std::numeric_limits<double>::infinity();
+    for (int t : labelled) {
+      const double g = geodesics(sampleNode[s], sampleNode[t]);
+      const double e = (samples[s] - samples[t]).squaredNorm();
+      if (g < bestGeodesic || (g == bestGeodesic && e < bestEuclidean)) {
+        bestGeodesic = g;
+        bestEuclidean = e;
+        filled[s] = labels[t];
+      }
+    }
+  }
+  return filled;
+}
 
 RegionResult extractRegions(const RegionInputs& in, const RegionOptions& options) {
   RegionResult result;

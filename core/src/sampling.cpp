@@ -23,7 +23,8 @@ SamplingResult farthestPointSampling(const std::vector<Vec3>& points, const Samp
     const Vec3 c = points[current];
     double bestDistance = -1;
     int best = current;
-#pragma omp parallel
+    // Threads pay only on large clouds: a parallel region per pick costs more than a small cloud's loop.
+#pragma omp parallel if (n > 100000)
     {
       double localBest = -1;
       int localIndex = current;

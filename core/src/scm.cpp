@@ -12,8 +12,8 @@ namespace symskel::core {
 namespace {
 
 struct RelevantPair {
-  std::uint64_t key;  // point pair i < j as i·M + j
-  float distance;     // d̃({x_i, x_j}, {n_p, n_q})
+  std::uint64_t key;    // point pair i < j as i·M + j
+  float distance;       // d̃({x_i, x_j}, {n_p, n_q})
   float dissimilarity;  // D_{n_p, n_q}
 };
 
@@ -112,7 +112,8 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     result.status = Status::Cancelled;
     return result;
   }
-  std::sort(relevant.begin(), relevant.end(), [](const RelevantPair& x, const RelevantPair& y) { return x.key < y.key; });
+  std::sort(relevant.begin(), relevant.end(),
+            [](const RelevantPair& x, const RelevantPair& y) { return x.key < y.key; });
 
   // Eq. 3 per point pair.
   std::vector<std::pair<std::uint64_t, double>> blended;
@@ -138,7 +139,8 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
       weighted += w * relevant[r].dissimilarity;
       weights += w;
     }
-    const double dissimilarity = options.blending == Blending::Paper ? weighted : (weights > 0 ? weighted / weights : 0.0);
+    const double dissimilarity =
+        options.blending == Blending::Paper ? weighted : (weights > 0 ? weighted / weights : 0.0);
     blended.emplace_back(relevant[begin].key, dissimilarity);
     begin = end;
   }
@@ -159,6 +161,7 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     // Gaussian kernel C_ij = exp(−(D / (σ·D_max))²); identical dissimilarities everywhere (an exactly symmetric
     // skeleton gives D = 0) make every relevant pair fully symmetric.
     const double c = scale > 0 ? std::exp(-std::pow(d / scale, 2)) : 1.0;
+    if (c <= 0) continue;  // underflow: as dissimilar as a pair with no relevant node pair
     triplets.emplace_back(i, j, c);
     triplets.emplace_back(j, i, c);
     covered[i] = covered[j] = 1;
@@ -166,7 +169,7 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
   for (std::uint64_t i = 0; i < m; ++i) triplets.emplace_back(static_cast<int>(i), static_cast<int>(i), 1.0);
   result.matrix.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
   result.matrix.setFromTriplets(triplets.begin(), triplets.end());
-  result.nonZeros = 2 * blended.size();
+  result.nonZeros = triplets.size() - m;
   result.coveredSamples = static_cast<int>(std::count(covered.begin(), covered.end(), 1));
   report(sink, 1.0, "scm");
   return result;

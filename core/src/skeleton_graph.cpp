@@ -30,7 +30,8 @@ void validateSkeleton(const Skeleton& skeleton, const std::string& source) {
       throw InputError(source + ": edge " + std::to_string(e) + " (" + std::to_string(a) + ", " + std::to_string(b) +
                        ") refers to a node outside 0.." + std::to_string(n - 1));
     }
-    if (a == b) throw InputError(source + ": edge " + std::to_string(e) + " is a self-loop on node " + std::to_string(a));
+    if (a == b)
+      throw InputError(source + ": edge " + std::to_string(e) + " is a self-loop on node " + std::to_string(a));
   }
   std::vector<int> component;
   const int components = connectedComponents(skeleton, component);
@@ -105,7 +106,8 @@ Skeleton largestComponent(const Skeleton& skeleton, std::vector<int>* keptNodes)
 std::vector<std::vector<std::pair<int, double>>> adjacency(const Skeleton& skeleton) {
   std::vector<std::vector<std::pair<int, double>>> result(skeleton.nodes.size());
   for (const auto& [a, b] : skeleton.edges) {
-    const double length = (skeleton.nodes[static_cast<std::size_t>(a)] - skeleton.nodes[static_cast<std::size_t>(b)]).norm();
+    const double length =
+        (skeleton.nodes[static_cast<std::size_t>(a)] - skeleton.nodes[static_cast<std::size_t>(b)]).norm();
     result[static_cast<std::size_t>(a)].emplace_back(b, length);
     result[static_cast<std::size_t>(b)].emplace_back(a, length);
   }
@@ -189,7 +191,9 @@ SkeletonTopology analyseTopology(const Skeleton& skeleton) {
   }
   // Cycles made only of degree-2 nodes have no end node: each is one branch.
   for (int start = 0; start < n; ++start) {
-    if (!topology.branchesOfNode[static_cast<std::size_t>(start)].empty() || graph[static_cast<std::size_t>(start)].empty()) continue;
+    if (!topology.branchesOfNode[static_cast<std::size_t>(start)].empty() ||
+        graph[static_cast<std::size_t>(start)].empty())
+      continue;
     std::vector<int> nodes{start};
     int previous = -1;
     int current = start;

@@ -20,9 +20,9 @@
 
 #include "symskel/core/error.h"
 
-#include <Eigen/Eigenvalues>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymEigsSolver.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -137,8 +137,12 @@ Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count) {
   }
   std::vector<std::vector<Eigen::Triplet<double>>> triplets(static_cast<std::size_t>(components));
   for (Index j = 0; j < n; ++j)
-    for (SparseMatrix::InnerIterator it(a, j); it; ++it)
+    for (SparseMatrix::InnerIterator it(a, j); it; ++it) {
+      // Stored zeros do not connect components (connectedComponents skips them), so they must not be copied
+      // into a component's sub-matrix either: their row may belong to another component.
+      if (it.value() == 0 || component[it.row()] != component[j]) continue;
       triplets[component[j]].emplace_back(static_cast<int>(local[it.row()]), static_cast<int>(local[j]), it.value());
+    }
 
   struct Candidate {
     double value;
@@ -164,7 +168,8 @@ Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count) {
     const Candidate& pick = candidates[k];
     out.values[k] = pick.value;
     const auto& rows = members[pick.component];
-    for (std::size_t r = 0; r < rows.size(); ++r) out.vectors(rows[r], k) = parts[pick.component].vectors(r, pick.column);
+    for (std::size_t r = 0; r < rows.size(); ++r)
+      out.vectors(rows[r], k) = parts[pick.component].vectors(r, pick.column);
   }
   fixSigns(out.vectors);
   return out;
@@ -190,11 +195,13 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
   for (Index i = 0; i < n; ++i) {
     auto& list = near[i];
     for (SparseMatrix::InnerIterator it(scm, i); it; ++it)
-      if (it.row() != i && it.value() != 0) list.emplace_back((points.row(i) - points.row(it.row())).squaredNorm(), it.row());
+      if (it.row() != i && it.value() != 0)
+        list.emplace_back((points.row(i) - points.row(it.row())).squaredNorm(), it.row());
     const auto kept = std::min<std::size_t>(list.size(), static_cast<std::size_t>(neighbours));
     std::partial_sort(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(kept), list.end());
     list.resize(kept);
-    if (!list.empty()) sigma[i] = std::sqrt(list[std::min<std::size_t>(kept, static_cast<std::size_t>(localScale)) - 1].first);
+    if (!list.empty())
+      sigma[i] = std::sqrt(list[std::min<std::size_t>(kept, static_cast<std::size_t>(localScale)) - 1].first);
   }
   // Resolution: SFE distances below 1e-3 of the embedding's RMS extent are not resolved. Without this floor a
   // cluster whose samples coincide to 1e-9 (λ^t of its inner eigenvalues) has σ ≈ 1e-9, and any sample slightly
@@ -424,7 +431,8 @@ int relabelByFirstSample(std::vector<int>& labels) {
   for (int& label : labels) {
     if (label < 0) continue;
     if (static_cast<std::size_t>(label) >= map.size()) map.resize(static_cast<std::size_t>(label) + 1, -1);
-    if (map[label] < 0) map[label] = static_cast<int>(std::count_if(map.begin(), map.end(), [](int m) { return m >= 0; }));
+    if (map[label] < 0)
+      map[label] = static_cast<int>(std::count_if(map.begin(), map.end(), [](int m) { return m >= 0; }));
     label = map[label];
   }
   return static_cast<int>(std::count_if(map.begin(), map.end(), [](int m) { return m >= 0; }));
@@ -550,7 +558,8 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
   int count = 1;
   const Index maxCount = std::min<Index>(options.maxClusters, mc - 1);  // c = M' would trivially align
   if (n > 0) {
-    const SparseMatrix affinity = selfTuningAffinity(a, points, options.affinityNeighbours, options.localScaleNeighbour);
+    const SparseMatrix affinity =
+        selfTuningAffinity(a, points, options.affinityNeighbours, options.localScaleNeighbour);
     report(sink, 0.6, kStage);
     if (isCancelled(sink)) return cancelled();
     const Eigenpairs spectrum = leadingEigenpairs(affinity, std::min<Index>(options.maxClusters + 1, mc));
@@ -575,7 +584,28 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
         report(sink, 0.75 + 0.15 * static_cast<double>(c) / static_cast<double>(candidates), kStage);
         if (isCancelled(sink)) return cancelled();
       }
-      for (Index c = candidates; c >= 2; --c) {
+      // Each exactly separate component of the SCM graph (eigenvalue 1 of the normalised SCM) aligns
+      // perfectly on its own, so up to their number every count scores 1 and the alignment says nothing about
+      // how to split a component that holds the connected body. Beyond the paper: then the components are
+      // taken as given and the alignment chooses among the larger counts (measured: K = 2 with 84% of a
+      // humanoid in one cluster otherwise).
+      Index components = 0;
+      if (options.normalise) {
+        while (components < n && sfe.values[components] >= 1.0 - 1e-9) ++components;
+      }
+      // Only when one component holds most of the samples (the connected body; its eigenvector of eigenvalue 1
+      // is non-zero exactly on it) is it split further; separate blocks of similar size are the clusters.
+      Index largestComponent = 0;
+      for (Index k = 0; k < components; ++k) {
+        largestComponent = std::max<Index>(largestComponent, (sfe.vectors.col(k).array().abs() > 1e-12).count());
+      }
+      constexpr double kDominantShare = 0.75;
+      const bool dominant = static_cast<double>(largestComponent) >= kDominantShare * static_cast<double>(mc);
+      const Index smallest = dominant && components >= 2 && components < candidates ? components + 1 : 2;
+      double bestAllowed = -1;
+      for (Index c = smallest; c <= candidates; ++c) bestAllowed = std::max(bestAllowed, result.countScores[c - 1]);
+      if (smallest > 2) best = bestAllowed;
+      for (Index c = candidates; c >= smallest; --c) {
         if (result.countScores[c - 1] >= best - kCountTolerance) {
           count = static_cast<int>(c);
           break;
@@ -595,7 +625,13 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
   report(sink, 0.9, kStage);
   if (isCancelled(sink)) return cancelled();
 
-  // 6. "Standard K-means clustering in the space of SFE" (§3.6).
+  // 6. "Standard K-means clustering in the space of SFE" (§3.6), optionally on unit rows.
+  if (options.rowNormalise) {
+    for (Index i = 0; i < mc; ++i) {
+      const double norm = points.row(i).norm();
+      if (norm > 0) points.row(i) /= norm;
+    }
+  }
   std::vector<int> labels;
   if (!kMeansRows(points, count, options.kmeansRestarts, options.seed, sink, labels)) return cancelled();
   for (Index i = 0; i < mc; ++i) result.labels[samples[i]] = labels[i];

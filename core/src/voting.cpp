@@ -21,10 +21,27 @@ VoteResult voteNodePairs(const ElectorResult& electors, const Eigen::MatrixXd& g
   if (result.maxVotes <= 0) return result;
 
   const double limit = options.threshold * result.maxVotes;
+  const Eigen::VectorXd rowMax = result.votes.rowwise().maxCoeff();
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
-      if (result.votes(i, j) > limit) result.symmetricPairs.push_back({{i, j}, result.votes(i, j)});
+      const double v = result.votes(i, j);
+      if (v > limit && v >= options.rowRatio * rowMax(i) && v >= options.rowRatio * rowMax(j)) {
+        result.symmetricPairs.push_back({{i, j}, v});
+      }
     }
+  }
+  if (options.consistencyShare > 0 && result.symmetricPairs.size() > 1) {
+    const double tolerance = options.consistencyTolerance * spacing;
+    const double others = static_cast<double>(result.symmetricPairs.size() - 1);
+    std::vector<VotedPair> consistent;
+    for (const VotedPair& pair : result.symmetricPairs) {
+      int agreeing = 0;
+      for (const VotedPair& other : result.symmetricPairs) {
+        if (!(other.pair == pair.pair) && supportsEachOther(geodesics, pair.pair, other.pair, tolerance)) ++agreeing;
+      }
+      if (agreeing >= options.consistencyShare * others) consistent.push_back(pair);
+    }
+    result.symmetricPairs = std::move(consistent);
   }
   std::stable_sort(result.symmetricPairs.begin(), result.symmetricPairs.end(),
                    [](const VotedPair& x, const VotedPair& y) { return x.votes > y.votes; });

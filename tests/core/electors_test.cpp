@@ -53,7 +53,8 @@ class RefinedY : public ::testing::Test {
 
 TEST_F(RefinedY, BranchFilterRemovesPairsOnOneBranch) {
   const PairList all = allNodePairs(refined.skeleton.nodeCount());
-  EXPECT_EQ(all.size(), static_cast<std::size_t>(refined.skeleton.nodeCount() * (refined.skeleton.nodeCount() - 1) / 2));
+  EXPECT_EQ(all.size(),
+            static_cast<std::size_t>(refined.skeleton.nodeCount() * (refined.skeleton.nodeCount() - 1) / 2));
   const PairList kept = branchFilter(all, topology, BranchOptions{});
   for (const NodePair& pair : kept) EXPECT_FALSE(shareBranch(topology, pair.a, pair.b));
   for (const NodePair& pair : mirrorPairs) EXPECT_NE(std::find(kept.begin(), kept.end(), pair), kept.end());

@@ -25,7 +25,7 @@ inline Skeleton ySkeleton() {
 /// A stick figure symmetric in x: pelvis 0, chest 1, head 2, left/right hands 3/4, left/right feet 5/6.
 inline Skeleton stickFigure() {
   Skeleton s;
-  s.nodes = {Vec3(0, 0, 0),     Vec3(0, 1, 0),     Vec3(0, 1.5, 0), Vec3(-0.9, 0.6, 0),
+  s.nodes = {Vec3(0, 0, 0),     Vec3(0, 1, 0),       Vec3(0, 1.5, 0),   Vec3(-0.9, 0.6, 0),
              Vec3(0.9, 0.6, 0), Vec3(-0.3, -1.1, 0), Vec3(0.3, -1.1, 0)};
   s.edges = {{0, 1}, {1, 2}, {1, 3}, {1, 4}, {0, 5}, {0, 6}};
   return s;

@@ -10,7 +10,8 @@
 namespace {
 
 TEST(CoreIsolation, NoSourceIncludesQtOrVtk) {
-  const std::regex forbidden(R"(#\s*include\s*[<"](Q[A-Za-z]+|qt|vtk)[^>"]*[>"])", std::regex::icase);
+  // Qt headers are <QClass> or <QtModule/...>; VTK headers are <vtkClass.h>.
+  const std::regex forbidden(R"(#\s*include\s*[<"](Q[A-Z][A-Za-z]*|Qt[A-Za-z]*/|vtk)[^>"]*[>"])");
   int files = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(SYMSKEL_CORE_DIR)) {
     if (!entry.is_regular_file()) continue;

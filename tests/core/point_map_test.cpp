@@ -1,7 +1,7 @@
 #include "symskel/core/point_map.h"
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include <random>
 

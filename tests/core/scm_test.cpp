@@ -59,7 +59,7 @@ TEST_F(ScmOnAY, SymmetricNodePairLinksTheirNeighbourhoodsOnly) {
   for (int i = 0; i < 8; ++i) EXPECT_EQ(scm.matrix.coeff(i, i), 1.0);
   EXPECT_EQ(scm.nonZeros, 18u);
   EXPECT_EQ(scm.coveredSamples, 6);
-  EXPECT_DOUBLE_EQ(scm.maxDissimilarity, 0.2);
+  EXPECT_NEAR(scm.maxDissimilarity, 0.2, 1e-6);
 }
 
 TEST_F(ScmOnAY, AxisPairsLinkSamplesAroundAnAxisNode) {

@@ -21,7 +21,12 @@ TEST(SkeletonRefine, SpacingIsOnePercentOfTheMaximalPathLength) {
     EXPECT_GT(length, 0.66 * refined.spacing);
     EXPECT_LT(length, 1.5 * refined.spacing);
   }
-  EXPECT_GT(refined.skeleton.nodeCount(), 250);
+  // Each bone of length L gets round(L / h) segments.
+  int expectedNodes = input.nodeCount();
+  for (const auto& [a, b] : input.edges) {
+    expectedNodes += static_cast<int>(std::lround((input.nodes[a] - input.nodes[b]).norm() / refined.spacing)) - 1;
+  }
+  EXPECT_EQ(refined.skeleton.nodeCount(), expectedNodes);
 }
 
 TEST(SkeletonRefine, InputNodesComeFirstAndInsertedNodesRememberTheirBone) {

@@ -89,6 +89,7 @@ bool matchesBlocks(const std::vector<int>& labels, const std::vector<int>& block
 SpectralOptions withMethod(ClusterCount method) {
   SpectralOptions options;
   options.countMethod = method;
+  options.maxClusters = 12;
   return options;
 }
 
@@ -130,7 +131,7 @@ TEST(Spectral, CountScoresPeakAtTheTrueCount) {
   const SpectralResult selfTuning = spectralAnalysis(input.scm, withMethod(ClusterCount::SelfTuning));
   ASSERT_EQ(selfTuning.countScores.size(), 12u);
   EXPECT_EQ(selfTuning.countScores[0], 1.0);
-  EXPECT_GT(selfTuning.countScores[4], 0.999);     // five exact component indicators align perfectly
+  EXPECT_GT(selfTuning.countScores[4], 0.999);         // five exact component indicators align perfectly
   EXPECT_LT(selfTuning.countScores[5], 0.999 - 1e-3);  // a sixth vector splits a block and cannot
   const SpectralResult gap = spectralAnalysis(input.scm, withMethod(ClusterCount::Eigengap));
   ASSERT_EQ(gap.countScores.size(), 12u);
@@ -149,8 +150,10 @@ TEST(Spectral, UncoveredSamplesGetMinusOne) {
   EXPECT_EQ(result.clusterCount, 2);
   EXPECT_TRUE(matchesBlocks(result.labels, input.block));
   for (std::size_t i = 0; i < input.block.size(); ++i) {
-    if (input.block[i] < 0) EXPECT_EQ(result.embedding.row(static_cast<Eigen::Index>(i)).squaredNorm(), 0.0) << i;
-    else EXPECT_GT(result.embedding.row(static_cast<Eigen::Index>(i)).squaredNorm(), 0.0) << i;
+    if (input.block[i] < 0)
+      EXPECT_EQ(result.embedding.row(static_cast<Eigen::Index>(i)).squaredNorm(), 0.0) << i;
+    else
+      EXPECT_GT(result.embedding.row(static_cast<Eigen::Index>(i)).squaredNorm(), 0.0) << i;
   }
 }
 
@@ -219,8 +222,8 @@ TEST(Spectral, EigenvaluesDescendingAndEmbeddingScaledByLambdaToTheT) {
       const Eigen::VectorXd e = result.embedding.col(k);
       // Normalised: e = λ^t ψ with D^-1 C ψ = λ ψ and ψᵀ D ψ = 1 (ψ = D^-1/2 v, |v| = 1).
       // Raw: e = λ^t v with C v = λ v and |v| = 1.
-      const Eigen::VectorXd image = normalise ? Eigen::VectorXd(degree.cwiseInverse().asDiagonal() * (c * e))
-                                              : Eigen::VectorXd(c * e);
+      const Eigen::VectorXd image =
+          normalise ? Eigen::VectorXd(degree.cwiseInverse().asDiagonal() * (c * e)) : Eigen::VectorXd(c * e);
       EXPECT_LT((image - lambda * e).norm(), 1e-7 * e.norm()) << "column " << k;
       const double squaredNorm = normalise ? e.dot(degree.asDiagonal() * e) : e.squaredNorm();
       EXPECT_NEAR(std::sqrt(squaredNorm), std::pow(std::abs(lambda), 3.0), 1e-9 * std::pow(std::abs(lambda), 3.0))
@@ -291,9 +294,9 @@ TEST(RotationAlignment, IndicatorsAlignAndNoiseDoesNot) {
   for (int i = 0; i < kRows; ++i) indicators(i, (i * 7) % kColumns) = magnitude(rng);
   EXPECT_NEAR(rotationAlignmentQuality(indicators), 1.0, 1e-12);
   const Eigen::MatrixXd mixed = indicators * randomOrthogonal(kColumns, rng);
-  EXPECT_LT(1.0 - (mixed.rowwise().squaredNorm().array() / mixed.cwiseAbs2().rowwise().maxCoeff().array()).mean() /
-                      kColumns,
-            0.8);  // the input itself is far from aligned …
+  EXPECT_LT(
+      1.0 - (mixed.rowwise().squaredNorm().array() / mixed.cwiseAbs2().rowwise().maxCoeff().array()).mean() / kColumns,
+      0.8);                                            // the input itself is far from aligned …
   EXPECT_GT(rotationAlignmentQuality(mixed), 0.9999);  // … but a rotation aligns it
 
   std::normal_distribution<double> normal;

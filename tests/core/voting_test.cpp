@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace symskel::core {
 namespace {
 
@@ -16,6 +18,8 @@ TEST(Voting, EveryElectorVotesForEachOfItsPairs) {
   electors.electors.push_back({{1, 3}, {{1, 3}}, 0.0});
   VoteOptions options;
   options.detectAxis = false;
+  options.rowRatio = 0;
+  options.consistencyShare = 0;
   const VoteResult votes = voteNodePairs(electors, d, 0.1, options);
   EXPECT_EQ(votes.votes(1, 2), 2);
   EXPECT_EQ(votes.votes(2, 1), 2);
@@ -27,6 +31,28 @@ TEST(Voting, EveryElectorVotesForEachOfItsPairs) {
   EXPECT_EQ(votes.symmetricPairs[0].pair, NodePair({0, 3}));
   options.threshold = 0.1;  // the paper's threshold keeps it
   EXPECT_EQ(voteNodePairs(electors, d, 0.1, options).symmetricPairs.size(), 3u);
+}
+
+TEST(Voting, RowRatioAndConsistencyDropLocallyStrongButWrongPairs) {
+  const Eigen::MatrixXd d = geodesicDistances(testfix::stickFigure());
+  // Hands {3,4} and feet {5,6} are true pairs and support each other; {3,6} (left hand, right foot) is voted
+  // as often but agrees with neither; {2,3} is weaker than node 3's best pair.
+  ElectorResult electors;
+  for (int k = 0; k < 4; ++k) electors.electors.push_back({{3, 4}, {{3, 4}, {5, 6}}, 0.0});
+  for (int k = 0; k < 4; ++k) electors.electors.push_back({{3, 6}, {{3, 6}}, 0.0});
+  for (int k = 0; k < 3; ++k) electors.electors.push_back({{2, 3}, {{2, 3}}, 0.0});
+  VoteOptions options;
+  options.detectAxis = false;
+  options.consistencyShare = 0;
+  options.rowRatio = 0;
+  EXPECT_EQ(voteNodePairs(electors, d, 0.05, options).symmetricPairs.size(), 4u);
+  options.rowRatio = 0.9;  // {2,3} has 3 votes, node 3's best has 4
+  EXPECT_EQ(voteNodePairs(electors, d, 0.05, options).symmetricPairs.size(), 3u);
+  options.consistencyShare = 0.5;  // {3,6} satisfies Eq. 1 with neither {3,4} nor {5,6}
+  const VoteResult votes = voteNodePairs(electors, d, 0.05, options);
+  ASSERT_EQ(votes.symmetricPairs.size(), 2u);
+  EXPECT_EQ(votes.symmetricPairs[0].pair, NodePair({3, 4}));
+  EXPECT_EQ(votes.symmetricPairs[1].pair, NodePair({5, 6}));
 }
 
 TEST(Voting, AxisNodesAreEquidistantFromSymmetricPairs) {
@@ -44,10 +70,13 @@ TEST(Voting, AxisNodesAreEquidistantFromSymmetricPairs) {
   electors.electors = {elector};
   const VoteResult votes = voteNodePairs(electors, d, refined.spacing, VoteOptions{});
   ASSERT_FALSE(votes.axisNodes.empty());
-  for (int v : votes.axisNodes) EXPECT_NEAR(nodes[v].x(), 0.0, 1e-9) << v;  // the stem and the junction
-  int stemNodes = 0;
-  for (const Vec3& p : nodes) stemNodes += std::abs(p.x()) < 1e-9 ? 1 : 0;
-  EXPECT_EQ(static_cast<int>(votes.axisNodes.size()), stemNodes);
+  // Every stem node (x = 0) is on the axis; an arm node is only within one spacing of the junction, where
+  // |d(v, L_i) − d(v, R_i)| = 2·d(v, junction) ≤ 2h.
+  for (int v = 0; v < refined.skeleton.nodeCount(); ++v) {
+    const bool onAxis = std::find(votes.axisNodes.begin(), votes.axisNodes.end(), v) != votes.axisNodes.end();
+    if (std::abs(nodes[v].x()) < 1e-9) EXPECT_TRUE(onAxis) << v;
+    if (onAxis && std::abs(nodes[v].x()) > 1e-9) EXPECT_LE(d(v, 0), 1.01 * refined.spacing) << v;
+  }
   const auto partners = nodePartners(votes, refined.skeleton.nodeCount());
   EXPECT_EQ(partners[votes.axisNodes.front()].back(), votes.axisNodes.front());
 }

@@ -25,13 +25,13 @@ struct SimilarityOptions {
 };
 
 struct BranchOptions {
-  bool enabled = true;      ///< §3.3.2: drop pairs whose two nodes lie on one branch
+  bool enabled = true;  ///< §3.3.2: drop pairs whose two nodes lie on one branch
   friend bool operator==(const BranchOptions&, const BranchOptions&) = default;
 };
 
 struct ProfileOptions {
   bool enabled = true;
-  double threshold = 0.1;   ///< §3.3.3: ‖profile_i − profile_j‖₂ < threshold · max difference (paper: 0.1)
+  double threshold = 0.1;  ///< §3.3.3: ‖profile_i − profile_j‖₂ < threshold · max difference (paper: 0.1)
   friend bool operator==(const ProfileOptions&, const ProfileOptions&) = default;
 };
 
@@ -74,22 +74,21 @@ struct SupportOptions {
 [[nodiscard]] double pairDistance(const Eigen::MatrixXd& geodesics, NodePair pq, NodePair st, DeviationForm form);
 
 struct Elector {
-  NodePair seed;               ///< the node pair that passed all four filters
-  std::vector<NodePair> pairs; ///< seed first, then its supporting pairs Σ (E = {seed} ∪ Σ)
-  double deviation = 0;        ///< D_E of Eq. 2
+  NodePair seed;                ///< the node pair that passed all four filters
+  std::vector<NodePair> pairs;  ///< seed first, then its supporting pairs Σ (E = {seed} ∪ Σ)
+  double deviation = 0;         ///< D_E of Eq. 2
 };
 
 struct ElectorResult {
-  PairList survivors;              ///< pairs that passed the Symmetry-Support filter (the electors' seeds)
-  std::vector<Elector> electors;   ///< one per survivor, same order
-  double epsilon = 0;              ///< ε of Eq. 1 in coordinate units
-  double supportThreshold = 0;     ///< p_d · C(N, 2)
+  PairList survivors;             ///< pairs that passed the Symmetry-Support filter (the electors' seeds)
+  std::vector<Elector> electors;  ///< one per survivor, same order
+  double epsilon = 0;             ///< ε of Eq. 1 in coordinate units
+  double supportThreshold = 0;    ///< p_d · C(N, 2)
   Status status = Status::Ok;
 };
 
 /// §3.3.4 and Eq. 2. `candidates` are the pairs that passed the first three filters; `spacing` is h.
-[[nodiscard]] ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& geodesics,
-                                           double spacing, const SupportOptions& options,
-                                           ProgressSink* sink = nullptr);
+[[nodiscard]] ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& geodesics, double spacing,
+                                           const SupportOptions& options, ProgressSink* sink = nullptr);
 
 }  // namespace symskel::core

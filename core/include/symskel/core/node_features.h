@@ -15,7 +15,7 @@ struct NodeFeatures {
   /// no associated point takes the value of the nearest node (along the skeleton) that has one.
   std::vector<double> sdf;
   double sdfMax = 0;
-  std::vector<int> pointCount;     ///< #N points associated with each node
+  std::vector<int> pointCount;  ///< #N points associated with each node
   /// #N by #T: geodesic distances from each node to all terminal nodes, sorted ascending (distance profile).
   Eigen::MatrixXd profiles;
   /// The maximal L2 difference between the profiles of two nodes, over all node pairs (§3.3.3's scale).

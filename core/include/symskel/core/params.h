@@ -46,14 +46,14 @@ enum class ParamType { Bool, Int, Double, Choice };
 using ParamValue = std::variant<bool, long long, double, std::string>;
 
 struct ParamInfo {
-  std::string name;          ///< dotted, e.g. "similarity.threshold"
+  std::string name;  ///< dotted, e.g. "similarity.threshold"
   ParamType type = ParamType::Double;
-  std::string unit;          ///< e.g. "× SDFmax", "samples", "" for plain numbers
-  std::string section;       ///< the paper section, e.g. "§3.3.1"
-  std::string description;   ///< one line
-  std::string paperValue;    ///< the paper's value, or "silent" where it gives none, "—" beyond the paper
+  std::string unit;                  ///< e.g. "× SDFmax", "samples", "" for plain numbers
+  std::string section;               ///< the paper section, e.g. "§3.3.1"
+  std::string description;           ///< one line
+  std::string paperValue;            ///< the paper's value, or "silent" where it gives none, "—" beyond the paper
   std::vector<std::string> choices;  ///< for Choice
-  double min = 0;            ///< inclusive bounds for Int and Double
+  double min = 0;                    ///< inclusive bounds for Int and Double
   double max = 0;
   std::function<ParamValue(const Params&)> get;
   std::function<void(Params&, const ParamValue&)> set;

@@ -29,15 +29,15 @@ namespace symskel::core {
 struct PipelineInputs {
   PointCloud cloud;
   Skeleton skeleton;
-  std::vector<int> surfaceMap;   ///< empty, or per point an input skeleton node (-1: unmapped)
-  std::string cloudName = "cloud";        ///< used in error messages (a file name)
+  std::vector<int> surfaceMap;      ///< empty, or per point an input skeleton node (-1: unmapped)
+  std::string cloudName = "cloud";  ///< used in error messages (a file name)
   std::string skeletonName = "skeleton";
 };
 
 /// §3.1: the refined skeleton and everything pre-computed on it.
 struct SkeletonStage {
   RefinedSkeleton refined;
-  Eigen::MatrixXd geodesics;     ///< #N by #N
+  Eigen::MatrixXd geodesics;  ///< #N by #N
   SkeletonTopology topology;
 };
 
@@ -50,9 +50,9 @@ struct SurfaceStage {
 /// §3.1 farthest point samples (the sampling itself is cached apart from the surface map: it only depends on
 /// the cloud and the sampling options).
 struct SamplingStage {
-  std::vector<int> samples;          ///< #M input point indices
-  std::vector<Vec3> positions;       ///< #M
-  std::vector<int> sampleNode;       ///< #M node of each sample
+  std::vector<int> samples;     ///< #M input point indices
+  std::vector<Vec3> positions;  ///< #M
+  std::vector<int> sampleNode;  ///< #M node of each sample
 };
 
 /// Survivors of one of the first three filters (Fig. 3 b–d).
@@ -69,7 +69,7 @@ struct StageTimings {
   double pointMap = 0;
   double spectral = 0;
   double regions = 0;
-  double total = 0;       ///< sum of the above
+  double total = 0;  ///< sum of the above
 };
 
 /// Counts behind the paper's Fig. 3 and the studio's panels.
@@ -83,8 +83,8 @@ struct DetectionStats {
   std::size_t afterSimilarity = 0;
   std::size_t afterBranch = 0;
   std::size_t afterProfile = 0;
-  std::size_t afterSupport = 0;   ///< = number of electors
-  std::size_t electorPairs = 0;   ///< |Π_e|, distinct node pairs over all electors
+  std::size_t afterSupport = 0;  ///< = number of electors
+  std::size_t electorPairs = 0;  ///< |Π_e|, distinct node pairs over all electors
   std::size_t symmetricPairs = 0;
   std::size_t axisNodes = 0;
   std::size_t scmNonZeros = 0;
@@ -112,13 +112,25 @@ struct DetectionResult {
   std::shared_ptr<const RegionResult> regions;
   StageTimings timings;
   DetectionStats stats;
-  int recomputedStages = 0;   ///< how many stages this run computed (the rest came from the cache)
+  int recomputedStages = 0;  ///< how many stages this run computed (the rest came from the cache)
   Status status = Status::Ok;
 };
 
 /// Names of the cached stages, in order (for the studio's progress and tests of the cache).
-enum class Stage { Skeleton, Surface, Sampling, Similarity, Branch, Profile, Electors, Vote, Scm, PointMap,
-                   Spectral, Regions };
+enum class Stage {
+  Skeleton,
+  Surface,
+  Sampling,
+  Similarity,
+  Branch,
+  Profile,
+  Electors,
+  Vote,
+  Scm,
+  PointMap,
+  Spectral,
+  Regions
+};
 inline constexpr int kStageCount = 12;
 
 class Pipeline {

@@ -26,7 +26,7 @@ struct PointMapOptions {
   PointMapMethod method = PointMapMethod::ReflectiveAlignment;
   double windowRadius = 0.15;  ///< geodesic window for the fit, as a fraction of the maximal path length
   double windowGrowth = 1.3;   ///< factor by which an axis node's window grows until the fit is determined
-  double planarity = 0.05;     ///< second/first singular value of the cross-covariance needed for a fit
+  double planarity = 0.01;     ///< second/first singular value of the cross-covariance needed for a fit
   double blendRadius = 2.0;    ///< samples blend the transforms of nodes within this many node spacings
   double snapRadius = 3.0;     ///< the partner point must map to a node within this many spacings of the
                                ///< partner node (along the skeleton)
@@ -34,8 +34,8 @@ struct PointMapOptions {
 };
 
 struct PointMapResult {
-  std::vector<int> partnerPoint;   ///< #M input point index of each sample's counterpart, -1 for none
-  std::vector<int> partnerNode;    ///< #M the node the counterpart is associated with, -1 for none
+  std::vector<int> partnerPoint;  ///< #M input point index of each sample's counterpart, -1 for none
+  std::vector<int> partnerNode;   ///< #M the node the counterpart is associated with, -1 for none
   /// #N per node: the reflection x ↦ R x + t (det R = −1) fitted at that node; identity where none was fitted.
   std::vector<Eigen::Matrix3d> nodeRotation;
   std::vector<Vec3> nodeTranslation;
@@ -44,12 +44,12 @@ struct PointMapResult {
 };
 
 struct PointMapInputs {
-  const std::vector<Vec3>* points = nullptr;       ///< all input points
-  const std::vector<int>* pointToNode = nullptr;   ///< all input points' nodes
-  const std::vector<int>* samples = nullptr;       ///< #M input indices of the samples
-  const Skeleton* skeleton = nullptr;              ///< refined skeleton
+  const std::vector<Vec3>* points = nullptr;      ///< all input points
+  const std::vector<int>* pointToNode = nullptr;  ///< all input points' nodes
+  const std::vector<int>* samples = nullptr;      ///< #M input indices of the samples
+  const Skeleton* skeleton = nullptr;             ///< refined skeleton
   const Eigen::MatrixXd* geodesics = nullptr;
-  double spacing = 0;                              ///< h
+  double spacing = 0;  ///< h
   double maxPathLength = 0;
   const VoteResult* votes = nullptr;
   const Eigen::SparseMatrix<double>* scm = nullptr;  ///< needed by ScmArgmax only

@@ -15,9 +15,9 @@ enum class RegionKind { Self, Pair };
 struct Region {
   int id = 0;
   RegionKind kind = RegionKind::Self;
-  int partner = -1;            ///< the other region of a pair, -1 for self-symmetric regions
-  int cluster = 0;             ///< the cluster (orbit) it came from
-  std::vector<int> samples;    ///< sample indices (0 … M−1), ascending
+  int partner = -1;          ///< the other region of a pair, -1 for self-symmetric regions
+  int cluster = 0;           ///< the cluster (orbit) it came from
+  std::vector<int> samples;  ///< sample indices (0 … M−1), ascending
 };
 
 struct RegionOptions {
@@ -25,15 +25,15 @@ struct RegionOptions {
   /// farther than `farDistance` along the skeleton (paper: silent; spatial connectivity fails where legs
   /// touch, paper-calibration.md).
   double pairShare = 0.5;
-  double farDistance = 5.0;    ///< in node spacings h
+  double farDistance = 5.0;  ///< in node spacings h
   friend bool operator==(const RegionOptions&, const RegionOptions&) = default;
 };
 
 struct RegionInputs {
-  const std::vector<int>* labels = nullptr;         ///< #M cluster per sample (-1: none)
-  const std::vector<int>* sampleNode = nullptr;     ///< #M
-  const std::vector<int>* partnerNode = nullptr;    ///< #M counterpart's node per sample (-1: none)
-  const Skeleton* skeleton = nullptr;               ///< refined skeleton
+  const std::vector<int>* labels = nullptr;       ///< #M cluster per sample (-1: none)
+  const std::vector<int>* sampleNode = nullptr;   ///< #M
+  const std::vector<int>* partnerNode = nullptr;  ///< #M counterpart's node per sample (-1: none)
+  const Skeleton* skeleton = nullptr;             ///< refined skeleton
   const Eigen::MatrixXd* geodesics = nullptr;
   double spacing = 0;
 };
@@ -42,6 +42,11 @@ struct RegionResult {
   std::vector<Region> regions;
   std::vector<int> regionOfSample;  ///< #M, -1 for samples in no cluster
 };
+
+/// `labels` with every -1 replaced by the label of the labelled sample whose node is nearest along the
+/// skeleton (Euclidean distance between the samples breaks ties). Unchanged if no sample is labelled.
+[[nodiscard]] std::vector<int> fillUnlabelled(const std::vector<int>& labels, const std::vector<int>& sampleNode,
+                                              const std::vector<Vec3>& samples, const Eigen::MatrixXd& geodesics);
 
 /// A pair cluster is split in two sides by the sign of the smallest eigenvector of a signed node graph:
 /// skeleton edges between the cluster's nodes pull nodes to the same side, counterpart links (node of a

@@ -35,7 +35,7 @@ enum class Blending {
 
 struct ScmOptions {
   Neighbourhood neighbourhood = Neighbourhood::Mapped;
-  int k = 10;                   ///< k of the kNN neighbourhood (paper: silent; 10 measured best of 5–40)
+  int k = 10;  ///< k of the kNN neighbourhood (paper: silent; 10 measured best of 5–40)
   ScmPairSource pairSource = ScmPairSource::Symmetric;
   Blending blending = Blending::NormalisedMean;
   /// Gaussian kernel width as a fraction of D_max (paper: σ = 0.01). With the normalised blending 0.01 zeroes
@@ -51,9 +51,9 @@ struct ScmResult {
   /// Node-pair dissimilarity D_{n_p,n_q} = min over electors containing the pair of D_E, for every node pair
   /// used (axis pairs: the median over the symmetric pairs).
   std::vector<std::pair<NodePair, double>> nodePairDissimilarity;
-  double maxDissimilarity = 0;         ///< D_max over the point pairs
-  std::size_t nonZeros = 0;            ///< off-diagonal stored entries
-  int coveredSamples = 0;              ///< samples with at least one off-diagonal entry
+  double maxDissimilarity = 0;  ///< D_max over the point pairs
+  std::size_t nonZeros = 0;     ///< off-diagonal stored entries
+  int coveredSamples = 0;       ///< samples with at least one off-diagonal entry
   Status status = Status::Ok;
 };
 

@@ -36,10 +36,10 @@ int connectedComponents(const Skeleton& skeleton, std::vector<int>& componentOfN
 /// exactly one. A branch is a maximal chain of nodes between two junction/terminal nodes, traced one by one;
 /// a cycle without junctions is one branch.
 struct SkeletonTopology {
-  std::vector<int> degree;                     ///< #N
-  std::vector<int> junctions;                  ///< node indices, ascending
-  std::vector<int> terminals;                  ///< node indices, ascending
-  std::vector<std::vector<int>> branches;      ///< per branch: its nodes in order, end points included
+  std::vector<int> degree;                       ///< #N
+  std::vector<int> junctions;                    ///< node indices, ascending
+  std::vector<int> terminals;                    ///< node indices, ascending
+  std::vector<std::vector<int>> branches;        ///< per branch: its nodes in order, end points included
   std::vector<std::vector<int>> branchesOfNode;  ///< #N: the branches each node lies on (junctions: several)
 };
 

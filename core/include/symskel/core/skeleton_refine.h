@@ -14,12 +14,12 @@ struct RefineOptions {
 };
 
 struct RefinedSkeleton {
-  Skeleton skeleton;              ///< the refined skeleton; its first nodes are the input nodes, in order
-  std::vector<int> inputNode;     ///< per refined node: its input node index, or -1 for an inserted node
-  std::vector<int> inputEdge;     ///< per refined node: the input edge it was inserted on, -1 for input nodes
+  Skeleton skeleton;           ///< the refined skeleton; its first nodes are the input nodes, in order
+  std::vector<int> inputNode;  ///< per refined node: its input node index, or -1 for an inserted node
+  std::vector<int> inputEdge;  ///< per refined node: the input edge it was inserted on, -1 for input nodes
   std::vector<std::pair<int, int>> inputEdges;  ///< the input skeleton's edges (what inputEdge refers to)
-  double spacing = 0;             ///< the target spacing h (same unit as the coordinates)
-  double maxPathLength = 0;       ///< the maximal geodesic distance between two nodes of the input skeleton
+  double spacing = 0;                           ///< the target spacing h (same unit as the coordinates)
+  double maxPathLength = 0;  ///< the maximal geodesic distance between two nodes of the input skeleton
 };
 
 /// Each bone of length L is split into max(1, round(L / h)) equal segments. The input must be valid

@@ -25,9 +25,19 @@ struct SpectralOptions {
   /// Embed D^-1/2 C D^-1/2 instead of the raw SCM C (beyond the paper: with the raw SCM the eigengap always
   /// gave K = 2 with 62–85% of the samples in one cluster; normalised K = 4–10, paper-calibration.md).
   bool normalise = true;
+  /// Beyond the paper: k-means on the SFE rows scaled to unit length (Ng, Jordan & Weiss 2001), so that
+  /// clusters are directions in SFE space; without it small separate orbits, whose normalised eigenvectors
+  /// have large entries, take all the clusters and the main body stays one (measured: 70% in one cluster).
+  bool rowNormalise = true;
+  /// Beyond the paper: samples without any SCM entry (no relevant node pair; paper: in no region) take the
+  /// cluster of the sample whose node is nearest along the skeleton (done by the pipeline, see
+  /// fillUnlabelled). Measured: 5–8% of a quadruped's samples, which otherwise stay in no region.
+  bool fillUncovered = true;
   ClusterCount countMethod = ClusterCount::SelfTuning;
-  int clusterCount = 0;       ///< used when countMethod == Manual (≥ 1)
-  int maxClusters = 12;       ///< largest count the automatic methods consider
+  int clusterCount = 0;  ///< used when countMethod == Manual (≥ 1)
+  /// Largest count the automatic methods consider (paper: silent). 10: with 12 the self-tuning alignment
+  /// over-segmented the synthetic shapes (K = 12 on 5 of 7, measured), with 8 it gave K = 2 on one.
+  int maxClusters = 10;
   int localScaleNeighbour = 7;  ///< Zelnik-Manor & Perona's local scale σ_i: distance to the 7th neighbour
   int affinityNeighbours = 20;  ///< the self-tuning affinity is kept for this many SFE neighbours per sample
   int kmeansRestarts = 10;      ///< k-means++ restarts; the lowest inertia wins
@@ -36,16 +46,16 @@ struct SpectralOptions {
 };
 
 struct SpectralResult {
-  std::vector<double> eigenvalues;     ///< the n leading eigenvalues of the (normalised) SCM, descending
-  Eigen::MatrixXd embedding;           ///< #M by n: SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i))
+  std::vector<double> eigenvalues;  ///< the n leading eigenvalues of the (normalised) SCM, descending
+  Eigen::MatrixXd embedding;        ///< #M by n: SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i))
   /// The leading eigenvalues of the self-tuning affinity matrix built on the SFE (for the eigengap plot).
   std::vector<double> affinityEigenvalues;
   /// Per candidate count c = 1 … maxClusters: the criterion of the automatic method (self-tuning: alignment
   /// quality, higher is better; eigengap: λ_c − λ_{c+1}); empty for Manual.
   std::vector<double> countScores;
   int clusterCount = 0;
-  std::vector<int> labels;             ///< #M cluster of each sample in 0 … clusterCount−1, -1 for samples
-                                       ///< with no off-diagonal SCM entry (no symmetry found there)
+  std::vector<int> labels;  ///< #M cluster of each sample in 0 … clusterCount−1, -1 for samples
+                            ///< with no off-diagonal SCM entry (no symmetry found there)
   Status status = Status::Ok;
 };
 

@@ -15,6 +15,16 @@ struct VoteOptions {
   /// measured to give near one-to-one node pairs (np 0.95 → 0.97, paper-calibration.md); at 0.1 each limb
   /// node gets ~5 partners.
   double threshold = 0.5;
+  /// Beyond the paper: a pair must also have at least rowRatio × the largest vote in the rows of both its
+  /// nodes, which removes the weaker "sliding" pairs around junctions while keeping nodes with several
+  /// comparable partners. 0 = off (the paper).
+  double rowRatio = 0.9;
+  /// Beyond the paper: a symmetric pair must satisfy Eq. 1, within consistencyTolerance · h, with at least
+  /// consistencyShare of the other symmetric pairs, i.e. belong to the prominent symmetry. Removes pairs that
+  /// are locally plausible but globally wrong (a hind-leg root paired with the front junction of a
+  /// quadruped). 0 = off (the paper).
+  double consistencyShare = 0.5;
+  double consistencyTolerance = 2.0;
   /// Beyond the paper: mark axis nodes (equidistant from both nodes of the symmetric pairs) so that
   /// self-symmetric regions can arise (the Branch filter removes every {n, n} pair). Paper: off.
   bool detectAxis = true;
@@ -31,15 +41,15 @@ struct VotedPair {
 };
 
 struct VoteResult {
-  Eigen::MatrixXd votes;                 ///< #N by #N symmetric vote matrix (§3.4, Fig. 4)
+  Eigen::MatrixXd votes;  ///< #N by #N symmetric vote matrix (§3.4, Fig. 4)
   double maxVotes = 0;
-  std::vector<VotedPair> symmetricPairs; ///< P_node, sorted by descending votes
-  std::vector<int> axisNodes;            ///< nodes on the symmetry axis, ascending (empty unless detectAxis)
+  std::vector<VotedPair> symmetricPairs;  ///< P_node, sorted by descending votes
+  std::vector<int> axisNodes;             ///< nodes on the symmetry axis, ascending (empty unless detectAxis)
 };
 
 /// Every elector casts one vote for each node pair it contains.
-[[nodiscard]] VoteResult voteNodePairs(const ElectorResult& electors, const Eigen::MatrixXd& geodesics,
-                                       double spacing, const VoteOptions& options);
+[[nodiscard]] VoteResult voteNodePairs(const ElectorResult& electors, const Eigen::MatrixXd& geodesics, double spacing,
+                                       const VoteOptions& options);
 
 /// For each node, its partners among the symmetric pairs (axis nodes: themselves), strongest first.
 [[nodiscard]] std::vector<std::vector<int>> nodePartners(const VoteResult& votes, int nodeCount);
