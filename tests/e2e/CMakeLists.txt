@@ -1,1 +1,4 @@
-# tests/e2e: being written
+# End-to-end: the whole detection on seeded synthetic shapes, scored against their known symmetry.
+symskel_add_test(e2e_tests e2e
+  detection_test.cpp
+  LIBS symskel::test_support symskel::core)
