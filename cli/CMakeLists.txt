@@ -1,5 +1,16 @@
-add_executable(symskel main.cpp)
-target_link_libraries(symskel PRIVATE symskel::io symskel::core)
+# symskel — the command-line executable. Links io and core only (cli -> io -> core); nanoflann for the
+# nearest-sample lookup of the labelled PLY.
+add_executable(symskel
+  main.cpp
+  arguments.cpp
+  console.cpp
+  progress_line.cpp
+  labelled_cloud.cpp
+  commands/detect.cpp
+  commands/params.cpp
+)
+target_include_directories(symskel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(symskel PRIVATE symskel::io symskel::core nanoflann::nanoflann)
 target_compile_definitions(symskel PRIVATE SYMSKEL_VERSION="${PROJECT_VERSION}" SYMSKEL_GIT_REVISION="${SYMSKEL_GIT_REVISION}")
 target_compile_options(symskel PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS symskel RUNTIME DESTINATION bin)

@@ -1,1 +1,10 @@
-# tests/cli: being written
+# tests/cli: the real `symskel` binary run on the bundled sample, the shared real shapes and broken inputs.
+symskel_add_test(cli_tests cli
+  cli_runner.cpp
+  main_test.cpp
+  params_test.cpp
+  detect_test.cpp
+  detect_shapes_test.cpp
+  LIBS symskel::io symskel::core nlohmann_json::nlohmann_json)
+add_dependencies(cli_tests symskel)
+target_compile_definitions(cli_tests PRIVATE SYMSKEL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/samples")

@@ -16,8 +16,8 @@ enum class MeshMode {
 
 struct CloudReadOptions {
   MeshMode meshMode = MeshMode::Vertices;
-  int meshSamples = 20000;    ///< number of samples in Sample mode
-  std::uint64_t seed = 1;     ///< seed of the area-weighted sampling
+  int meshSamples = 20000;  ///< number of samples in Sample mode
+  std::uint64_t seed = 1;   ///< seed of the area-weighted sampling
 };
 
 /// Reads a cloud by extension: .ply (ascii, binary little/big endian), .xyz/.pts/.txt/.csv, .pcd (ascii,

@@ -21,10 +21,10 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
 
 /// Per-point attributes for a labelled PLY; each vector is empty or one entry per point.
 struct PointAttributes {
-  std::vector<int> label;      ///< cluster label (-1 none)
-  std::vector<int> region;     ///< region id (-1 none)
-  std::vector<int> partner;    ///< input index of the symmetric counterpart (-1 none)
-  std::vector<std::uint8_t> synthesized;  ///< 1 for points made by completion (later issue)
+  std::vector<int> label;                           ///< cluster label (-1 none)
+  std::vector<int> region;                          ///< region id (-1 none)
+  std::vector<int> partner;                         ///< input index of the symmetric counterpart (-1 none)
+  std::vector<std::uint8_t> synthesized;            ///< 1 for points made by completion (later issue)
   std::vector<std::array<std::uint8_t, 3>> colors;  ///< overrides the cloud's colours when given
 };
 

@@ -23,8 +23,8 @@ struct ResultSource {
 /// axis_nodes, samples, sample_nodes, clusters, regions [{id, kind, partner, cluster, samples (input indices)}],
 /// point_pairs [[i,j]] (input indices), stats {...}, timings_ms {preprocess, electors, vote, scm, point_map,
 /// spectral, regions, total}.
-void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result,
-                     const ResultSource& source, const std::vector<std::filesystem::path>& protectedInputs = {});
+void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result, const ResultSource& source,
+                     const std::vector<std::filesystem::path>& protectedInputs = {});
 
 /// What later tools (eval, completion) need back from a result file.
 struct StoredResult {
@@ -35,7 +35,7 @@ struct StoredResult {
   std::vector<int> samples;
   std::vector<int> sampleNodes;
   std::vector<int> clusters;
-  std::vector<core::Region> regions;          ///< samples as input point indices
+  std::vector<core::Region> regions;  ///< samples as input point indices
   std::vector<std::pair<int, int>> pointPairs;
 };
 [[nodiscard]] StoredResult readResultJson(const std::filesystem::path& path);

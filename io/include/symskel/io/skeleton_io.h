@@ -22,8 +22,7 @@ void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skel
 
 /// A skeleton-to-surface map: one integer per line, the 0-based input skeleton node of each point in order,
 /// -1 for an unmapped point. Throws InputError if the count differs from `pointCount` or a value is malformed.
-[[nodiscard]] std::vector<int> readSurfaceMap(const std::filesystem::path& path, std::size_t pointCount,
-                                              int nodeCount);
+[[nodiscard]] std::vector<int> readSurfaceMap(const std::filesystem::path& path, std::size_t pointCount, int nodeCount);
 void writeSurfaceMap(const std::filesystem::path& path, const std::vector<int>& pointToNode,
                      const std::vector<std::filesystem::path>& protectedInputs = {});
 

@@ -1,0 +1,286 @@
+// `symskel detect`: the whole detection (Algorithm 1) on a cloud and its skeleton, written as a result JSON and
+// optionally a labelled PLY, with a one-screen summary on stdout.
+#include "command.h"
+#include "console.h"
+#include "labelled_cloud.h"
+#include "progress_line.h"
+
+#include "symskel/core/error.h"
+#include "symskel/core/params.h"
+#include "symskel/core/pipeline.h"
+#include "symskel/core/skeleton_graph.h"
+#include "symskel/io/cloud_io.h"
+#include "symskel/io/output.h"
+#include "symskel/io/result_io.h"
+#include "symskel/io/skeleton_io.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace symskel::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct DetectInputs {
+  std::string cloudPath;
+  std::string skeletonPath;
+  std::optional<std::string> mapPath;
+  std::optional<std::string> paramsPath;
+  std::string outPath;
+  std::optional<std::string> labelsPath;
+  [[nodiscard]] std::vector<fs::path> inputFiles() const {
+    std::vector<fs::path> files = {cloudPath, skeletonPath};
+    if (mapPath) files.emplace_back(*mapPath);
+    if (paramsPath) files.emplace_back(*paramsPath);
+    return files;
+  }
+};
+
+/// Fails before any work if `output` would replace an input or its folder does not exist, so that a long run
+/// does not end in an error that was known from the start. io checks the inputs again when writing.
+void checkOutputPath(const std::string& output, const std::vector<fs::path>& inputs, const std::string& option) {
+  for (const fs::path& input : inputs) {
+    std::error_code error;
+    if (fs::equivalent(output, input, error)) {
+      throw OutputError("refusing to overwrite the input " + input.string() + " (--" + option + " " + output + ")");
+    }
+  }
+  std::error_code error;
+  if (fs::is_directory(output, error)) throw OutputError("cannot write " + output + ": it is a folder");
+  const fs::path folder = fs::path(output).parent_path();
+  if (!folder.empty() && !fs::is_directory(folder, error)) {
+    throw OutputError("cannot write " + output + ": the folder " + folder.string() + " does not exist");
+  }
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code error;
+  const fs::path canonicalA = fs::weakly_canonical(a, error);
+  if (error) return a == b;
+  const fs::path canonicalB = fs::weakly_canonical(b, error);
+  if (error) return a == b;
+  return canonicalA == canonicalB;
+}
+
+/// The preset, then the parameter file, then each --set in command-line order.
+core::Params resolveParams(const ParsedOptions& options) {
+  core::Params params = core::presetParams(options.valueOr("preset", "default"));
+  if (const auto file = options.optionalValue("params")) params = io::readParamsJson(*file, params);
+  for (const std::string& assignment : options.values("set")) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      throw UsageError("--set expects NAME=VALUE (e.g. --set similarity.threshold=0.05), got '" + assignment + "'");
+    }
+    core::setParameter(params, assignment.substr(0, equals), assignment.substr(equals + 1));
+  }
+  return params;
+}
+
+io::MeshMode parseMeshMode(const std::string& text) {
+  if (text == "vertices") return io::MeshMode::Vertices;
+  if (text == "sample") return io::MeshMode::Sample;
+  throw UsageError("--mesh-mode expects 'vertices' or 'sample', got '" + text + "'");
+}
+
+/// Renumbers a point → input-node map after the skeleton was reduced to the nodes `keptNodes` (new → old).
+std::vector<int> restrictSurfaceMap(const std::vector<int>& map, const std::vector<int>& keptNodes, int oldCount) {
+  std::vector<int> newIndex(static_cast<std::size_t>(oldCount), -1);
+  for (std::size_t k = 0; k < keptNodes.size(); ++k)
+    newIndex[static_cast<std::size_t>(keptNodes[k])] = static_cast<int>(k);
+  std::vector<int> restricted(map.size(), -1);
+  for (std::size_t p = 0; p < map.size(); ++p) {
+    if (map[p] >= 0 && map[p] < oldCount) restricted[p] = newIndex[static_cast<std::size_t>(map[p])];
+  }
+  return restricted;
+}
+
+int componentCount(const core::Skeleton& skeleton) {
+  for (const auto& [a, b] : skeleton.edges) {
+    if (a < 0 || b < 0 || a >= skeleton.nodeCount() || b >= skeleton.nodeCount()) return 1;
+  }
+  std::vector<int> component;
+  return core::connectedComponents(skeleton, component);
+}
+
+std::string milliseconds(double value) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(value < 10 ? 1 : 0) << value;
+  return out.str();
+}
+
+struct InputSummary {
+  std::size_t points = 0;
+  bool normals = false;
+  int skeletonNodes = 0;
+  std::size_t skeletonEdges = 0;
+  int keptNodes = -1;  ///< nodes of the largest component, -1 without --largest-component
+};
+
+void printSummary(std::ostream& out, const DetectInputs& files, const InputSummary& input,
+                  const core::DetectionResult& result) {
+  const core::DetectionStats& s = result.stats;
+  const core::StageTimings& t = result.timings;
+  std::size_t selfRegions = 0;
+  std::size_t pairRegions = 0;
+  if (result.regions) {
+    for (const core::Region& region : result.regions->regions) {
+      (region.kind == core::RegionKind::Self ? selfRegions : pairRegions) += 1;
+    }
+  }
+  out << "cloud        " << files.cloudPath << ": " << input.points << " points"
+      << (input.normals ? " with normals" : "") << '\n';
+  out << "skeleton     " << files.skeletonPath << ": " << input.skeletonNodes << " nodes, " << input.skeletonEdges
+      << " edges";
+  if (input.keptNodes >= 0) out << " (largest component: " << input.keptNodes << " nodes)";
+  out << '\n';
+  out << "surface map  " << (files.mapPath ? *files.mapPath : "nearest refined node") << '\n';
+  out << "refined      " << s.nodes << " nodes";
+  if (result.skeleton) out << " (spacing " << std::setprecision(4) << result.skeleton->refined.spacing << ")";
+  out << "; " << s.terminals << " terminals, " << s.junctions << " junctions, " << s.branches << " branches\n";
+  out << "samples      " << s.samples << '\n';
+  out << "filters      " << s.candidatePairs << " candidates -> " << s.afterSimilarity << " similarity -> "
+      << s.afterBranch << " branch -> " << s.afterProfile << " profile -> " << s.afterSupport << " support\n";
+  out << "electors     " << s.afterSupport << " (" << s.electorPairs << " distinct node pairs)\n";
+  out << "voting       " << s.symmetricPairs << " symmetric node pairs, " << s.axisNodes << " axis nodes\n";
+  out << "SCM          " << s.scmNonZeros << " non-zeros, " << s.scmCoveredSamples << " of " << s.samples
+      << " samples covered\n";
+  out << "clusters     " << s.clusterCount << '\n';
+  out << "regions      " << s.regions << " (" << selfRegions << " self-symmetric, " << pairRegions / 2 << " pairs of "
+      << "mutually symmetric regions)\n";
+  out << "point map    " << s.mappedSamples << " of " << s.samples << " samples mapped\n";
+  out << "time (ms)    preprocess " << milliseconds(t.preprocess) << ", electors " << milliseconds(t.electors)
+      << ", vote " << milliseconds(t.vote) << ", SCM " << milliseconds(t.scm) << ", point map "
+      << milliseconds(t.pointMap) << ", spectral " << milliseconds(t.spectral) << ", regions "
+      << milliseconds(t.regions) << "; total " << milliseconds(t.total) << '\n';
+  out << "wrote        " << files.outPath;
+  if (files.labelsPath) out << ", " << *files.labelsPath;
+  out << '\n';
+}
+
+int runDetect(const ParsedOptions& options) {
+  DetectInputs files;
+  files.cloudPath = options.value("cloud");
+  files.skeletonPath = options.value("skeleton");
+  files.mapPath = options.optionalValue("map");
+  files.paramsPath = options.optionalValue("params");
+  files.outPath = options.value("out");
+  files.labelsPath = options.optionalValue("labels");
+  const bool quiet = options.has("quiet");
+  const bool keepLargest = options.has("largest-component");
+
+  const std::vector<fs::path> protectedInputs = files.inputFiles();
+  checkOutputPath(files.outPath, protectedInputs, "out");
+  if (files.labelsPath) {
+    checkOutputPath(*files.labelsPath, protectedInputs, "labels");
+    if (sameFile(files.outPath, *files.labelsPath)) throw UsageError("--out and --labels name the same file");
+  }
+
+  const core::Params params = resolveParams(options);
+  io::CloudReadOptions readOptions;
+  readOptions.meshMode = parseMeshMode(options.valueOr("mesh-mode", "vertices"));
+
+  auto inputs = std::make_shared<core::PipelineInputs>();
+  inputs->cloudName = files.cloudPath;
+  inputs->skeletonName = files.skeletonPath;
+  inputs->cloud = io::readPointCloud(files.cloudPath, readOptions);
+  inputs->skeleton = io::readSkeleton(files.skeletonPath);
+
+  InputSummary summary;
+  summary.points = inputs->cloud.size();
+  summary.normals = inputs->cloud.hasNormals();
+  summary.skeletonNodes = inputs->skeleton.nodeCount();
+  summary.skeletonEdges = inputs->skeleton.edges.size();
+  if (files.mapPath) {
+    inputs->surfaceMap = io::readSurfaceMap(*files.mapPath, inputs->cloud.size(), inputs->skeleton.nodeCount());
+  }
+  if (keepLargest) {
+    std::vector<int> keptNodes;
+    core::Skeleton largest = core::largestComponent(inputs->skeleton, &keptNodes);
+    if (!inputs->surfaceMap.empty()) {
+      inputs->surfaceMap = restrictSurfaceMap(inputs->surfaceMap, keptNodes, inputs->skeleton.nodeCount());
+    }
+    inputs->skeleton = std::move(largest);
+    summary.keptNodes = inputs->skeleton.nodeCount();
+  }
+
+  core::Pipeline pipeline;
+  pipeline.setInputs(inputs);
+  pipeline.setParams(params);
+  ProgressLine progress(std::cerr, !quiet, stderrIsTerminal());
+  core::DetectionResult result;
+  try {
+    result = pipeline.run(&progress);
+  } catch (const InputError& error) {
+    progress.finish();
+    const std::string message = error.what();
+    const int components = keepLargest ? 1 : componentCount(inputs->skeleton);
+    if (components <= 1 || message.find("--largest-component") != std::string::npos) throw;
+    printError(message);
+    printHint("the skeleton " + files.skeletonPath + " has " + std::to_string(components) +
+              " connected components; --largest-component keeps the largest one");
+    return kExitInput;
+  }
+  progress.finish();
+  if (result.status == core::Status::Cancelled) {
+    std::cerr << "symskel: cancelled; nothing written\n";
+    return kExitCancelled;
+  }
+
+  const io::ResultSource source{files.cloudPath, files.skeletonPath, files.mapPath.value_or(""), inputs->cloud.size()};
+  std::error_code error;
+  const bool outExisted = fs::exists(files.outPath, error);
+  io::writeResultJson(files.outPath, result, source, protectedInputs);
+  if (files.labelsPath) {
+    try {
+      io::writePointCloudPly(*files.labelsPath, inputs->cloud, labelledAttributes(inputs->cloud, result),
+                             protectedInputs);
+    } catch (...) {
+      // All outputs or none: a result JSON without the labels the user asked for is a partial run.
+      if (!outExisted) fs::remove(files.outPath, error);
+      throw;
+    }
+  }
+
+  if (!quiet) printSummary(std::cout, files, summary, result);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command detectCommand() {
+  Command command;
+  command.name = "detect";
+  command.summary = "detect intrinsic symmetry on a point cloud with its curve skeleton";
+  command.description =
+      "Runs the detection of Jiang et al. 2013 (refine the skeleton, select symmetry electors, vote for\n"
+      "symmetric node pairs, build the symmetry correspondence matrix, cluster it spectrally, extract regions)\n"
+      "and writes the result JSON (--out) and optionally a labelled PLY (--labels: per point label, region,\n"
+      "partner, coloured by region). Parameters: the preset, then --params, then each --set in order;\n"
+      "`symskel params` lists the names. A summary goes to stdout, progress to stderr.";
+  command.options = {
+      {"cloud", "FILE", "point cloud or mesh: .ply .xyz .pts .txt .csv .pcd .off .obj .stl", true},
+      {"skeleton", "FILE", "curve skeleton: .cg .obj .ply .polylines.txt .swc .tgf .skeleton", true},
+      {"map", "MAP.txt", "the extraction's point -> skeleton node map (one 0-based node per line, -1 none)"},
+      {"params", "FILE.json", "parameter file (\"name\": value, optional \"preset\")"},
+      {"preset", "default|paper", "base parameters: SymSkel's defaults or the paper as printed (default: default)"},
+      {"set", "NAME=VALUE", "set one parameter, e.g. similarity.threshold=0.05", false, true},
+      {"largest-component", "", "keep only the largest connected component of the skeleton"},
+      {"mesh-mode", "vertices|sample", "meshes: use the vertices (default) or area-weighted samples"},
+      {"out", "RESULT.json", "the result file to write", true},
+      {"labels", "OUT.ply", "also write the cloud labelled and coloured by region"},
+      {"quiet", "", "print neither progress nor summary (errors still go to stderr)"},
+  };
+  command.run = runDetect;
+  return command;
+}
+
+}  // namespace symskel::cli

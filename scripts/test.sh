@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Configures and builds SymSkel with its tests, then runs every test (labels core, io, e2e, cli, gui).
+# Without a $DISPLAY the run goes under Xvfb (GUI tests need an X server with OpenGL: ../shared/notes/vtk-qt6.md).
+#   scripts/test.sh [CTEST_ARGS...]     e.g. scripts/test.sh -L cli
+# Environment: SYMSKEL_BUILD_DIR, SYMSKEL_BUILD_TYPE, SYMSKEL_CMAKE_ARGS as for scripts/build.sh.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_dir="${SYMSKEL_BUILD_DIR:-${root}/build}"
+
+"${root}/scripts/build.sh"
+
+ctest_command=(ctest --test-dir "${build_dir}" --output-on-failure -j2 --no-tests=error --timeout 900 "$@")
+if [[ -z "${DISPLAY:-}" ]] && command -v xvfb-run >/dev/null; then
+  xvfb-run -a -s "-screen 0 1280x800x24" "${ctest_command[@]}"
+else
+  "${ctest_command[@]}"
+fi

@@ -1,0 +1,44 @@
+// Runs the real `symskel` binary (SYMSKEL_CLI_PATH) in a scratch folder and captures its exit code and output.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace symskel::cli::test {
+
+struct RunResult {
+  int exitCode = -1;  ///< the process's exit code; -1 if it died from a signal (a crash)
+  std::string out;    ///< stdout
+  std::string err;    ///< stderr
+};
+
+/// A fresh folder under the system's temporary folder, removed with everything in it on destruction.
+class ScratchDir {
+ public:
+  ScratchDir();
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return m_path; }
+  [[nodiscard]] std::filesystem::path operator/(const std::string& name) const { return m_path / name; }
+
+ private:
+  std::filesystem::path m_path;
+};
+
+/// Runs `symskel ARGUMENTS...` with stdin from /dev/null; stdout and stderr go to files in `scratch`.
+[[nodiscard]] RunResult runSymskel(const std::vector<std::string>& arguments, const ScratchDir& scratch);
+
+/// The lines of `text`, without the line breaks; a final empty line is dropped.
+[[nodiscard]] std::vector<std::string> lines(const std::string& text);
+
+[[nodiscard]] std::string readText(const std::filesystem::path& path);
+void writeText(const std::filesystem::path& path, const std::string& text);
+
+/// resources/samples/ of the checkout (the bundled humanoid).
+[[nodiscard]] std::filesystem::path samplesDir();
+/// ../shared/data (real shapes); may be missing outside the project's machines.
+[[nodiscard]] std::filesystem::path sharedData();
+
+}  // namespace symskel::cli::test

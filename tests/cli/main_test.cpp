@@ -1,0 +1,84 @@
+// The command table, help, version and usage errors of cli/main.cpp.
+#include "cli_runner.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace symskel::cli::test {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+TEST(CliMain, VersionPrintsNameAndVersion) {
+  const ScratchDir scratch;
+  const RunResult run = runSymskel({"--version"}, scratch);
+  EXPECT_EQ(run.exitCode, 0);
+  EXPECT_THAT(run.out, StartsWith("symskel "));
+  EXPECT_THAT(run.out, HasSubstr("git "));
+}
+
+TEST(CliMain, HelpListsEveryCommand) {
+  const ScratchDir scratch;
+  const RunResult run = runSymskel({"--help"}, scratch);
+  EXPECT_EQ(run.exitCode, 0);
+  EXPECT_THAT(run.out, HasSubstr("detect"));
+  EXPECT_THAT(run.out, HasSubstr("params"));
+  EXPECT_THAT(run.out, HasSubstr("Exit codes"));
+}
+
+TEST(CliMain, CommandHelpListsItsOptionsWithoutRequiringThem) {
+  const ScratchDir scratch;
+  const RunResult run = runSymskel({"detect", "--help"}, scratch);
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  for (const char* option : {"--cloud", "--skeleton", "--map", "--params", "--preset", "--set", "--largest-component",
+                             "--mesh-mode", "--out", "--labels", "--quiet"}) {
+    EXPECT_THAT(run.out, HasSubstr(option));
+  }
+}
+
+TEST(CliMain, NoArgumentsIsAUsageError) {
+  const ScratchDir scratch;
+  const RunResult run = runSymskel({}, scratch);
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_THAT(run.err, HasSubstr("Usage"));
+}
+
+TEST(CliMain, UnknownCommandIsAUsageError) {
+  const ScratchDir scratch;
+  const RunResult run = runSymskel({"frobnicate"}, scratch);
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_THAT(run.err, StartsWith("symskel: error: unknown command 'frobnicate'"));
+}
+
+TEST(CliMain, UnknownOptionIsAUsageError) {
+  const ScratchDir scratch;
+  const RunResult run =
+      runSymskel({"detect", "--cloud", "a.ply", "--skeleton", "a.cg", "--out", "r.json", "--frob"}, scratch);
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_THAT(run.err, StartsWith("symskel: error: unknown option '--frob'"));
+}
+
+TEST(CliMain, MissingRequiredOptionIsAUsageError) {
+  const ScratchDir scratch;
+  const RunResult run = runSymskel({"detect", "--cloud", "a.ply", "--out", "r.json"}, scratch);
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_THAT(run.err, HasSubstr("--skeleton"));
+}
+
+TEST(CliMain, OptionWithoutItsValueIsAUsageError) {
+  const ScratchDir scratch;
+  const RunResult run = runSymskel({"detect", "--cloud"}, scratch);
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_THAT(run.err, HasSubstr("--cloud needs a value"));
+}
+
+TEST(CliMain, PositionalArgumentIsAUsageError) {
+  const ScratchDir scratch;
+  const RunResult run = runSymskel({"params", "extra"}, scratch);
+  EXPECT_EQ(run.exitCode, 2);
+  EXPECT_THAT(run.err, HasSubstr("unexpected argument 'extra'"));
+}
+
+}  // namespace
+}  // namespace symskel::cli::test
