@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Builds the symskel CLI and runs `symskel detect` on the bundled humanoid (resources/samples/): prints the
-# summary and writes out/test_animation.result.json and out/test_animation.labels.ply (coloured by region).
+# Builds the symskel CLI and runs `symskel detect` on the bundled elephant (resources/samples/): prints the
+# summary and writes out/elephant.result.json and out/elephant.labels.ply (coloured by region).
 # Environment: SYMSKEL_BUILD_DIR as for scripts/build.sh.
 set -euo pipefail
 
@@ -12,7 +12,7 @@ export SYMSKEL_BUILD_DIR
 cd "${root}"  # so that the summary names the files as in the README
 mkdir -p out
 "${SYMSKEL_BUILD_DIR}/cli/symskel" detect \
-  --cloud resources/samples/test_animation.off \
-  --skeleton resources/samples/test_animation.skeleton \
-  --out out/test_animation.result.json \
-  --labels out/test_animation.labels.ply
+  --cloud resources/samples/elephant.obj \
+  --skeleton resources/samples/elephant.tgf \
+  --out out/elephant.result.json \
+  --labels out/elephant.labels.ply
