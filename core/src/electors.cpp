@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 
 namespace symskel::core {
 
@@ -137,6 +138,9 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     elector.pairs.insert(elector.pairs.end(), supporters[c].begin(), supporters[c].end());
     result.electors.push_back(std::move(elector));
   }
+  std::set<NodePair> distinct;
+  for (const Elector& elector : result.electors) distinct.insert(elector.pairs.begin(), elector.pairs.end());
+  result.distinctPairs = distinct.size();
 #pragma omp parallel for schedule(dynamic, 4)
   for (long long e = 0; e < static_cast<long long>(result.electors.size()); ++e) {
     Elector& elector = result.electors[e];

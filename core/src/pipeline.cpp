@@ -5,7 +5,6 @@
 #include "symskel/core/surface_map.h"
 
 #include <chrono>
-#include <set>
 #include <string>
 
 namespace symskel::core {
@@ -130,6 +129,10 @@ struct Pipeline::Impl {
     return {};
   }
 
+  // Farthest point sampling depends on the cloud alone (cached apart from the Sampling stage, which also
+  // needs the surface map).
+  [[nodiscard]] std::vector<std::uint64_t> fpsDeps() const { return {cloudVersion}; }
+
   template <class T, class Options>
   bool isFresh(const Cached<T, Options>& entry, Stage stage, const Options& options) const {
     return entry.fresh(deps(stage), options);
@@ -180,8 +183,7 @@ std::vector<bool> Pipeline::staleStages() const {
   auto at = [&](Stage stage) -> std::vector<bool>::reference { return stale[static_cast<int>(stage)]; };
   at(Stage::Skeleton) = !s.isFresh(s.skeleton, Stage::Skeleton, p.refine);
   at(Stage::Surface) = at(Stage::Skeleton) || !s.isFresh(s.surface, Stage::Surface, NoOptions{});
-  const bool fpsStale = s.fps.value == nullptr || s.fps.deps != std::vector<std::uint64_t>{s.cloudVersion} ||
-                        !(s.fps.options == p.sampling);
+  const bool fpsStale = !s.fps.fresh(s.fpsDeps(), p.sampling);
   at(Stage::Sampling) = fpsStale || at(Stage::Surface) || !s.isFresh(s.sampling, Stage::Sampling, NoOptions{});
   at(Stage::Similarity) = at(Stage::Surface) || !s.isFresh(s.similarity, Stage::Similarity, p.similarity);
   at(Stage::Branch) = at(Stage::Similarity) || !s.isFresh(s.branch, Stage::Branch, p.branch);
@@ -205,14 +207,15 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
   out.params = p;
 
   // Runs `compute` for `entry` unless it is fresh; returns false on cancellation (the entry is not updated).
-  auto stage = [&](auto& entry, Stage id, const auto& options, double begin, double end, auto compute) -> bool {
-    if (entry.fresh(s.deps(id), options)) return true;
+  auto stage = [&](auto& entry, const std::vector<std::uint64_t>& deps, const auto& options, double begin, double end,
+                   auto compute) -> bool {
+    if (entry.fresh(deps, options)) return true;
     StageSink stageSink(sink, begin, end);
     const auto start = Clock::now();
     auto value = compute(stageSink);
     if (value == nullptr) return false;
     entry.value = std::move(value);
-    entry.deps = s.deps(id);
+    entry.deps = deps;
     entry.options = options;
     entry.serial = s.nextSerial++;
     entry.ms = elapsedMs(start);
@@ -235,7 +238,7 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
   }
 
   // §3.1 preprocessing.
-  stage(s.skeleton, Stage::Skeleton, p.refine, 0.0, 0.05, [&](ProgressSink&) {
+  stage(s.skeleton, s.deps(Stage::Skeleton), p.refine, 0.0, 0.05, [&](ProgressSink&) {
     auto result = std::make_shared<SkeletonStage>();
     result->refined = refineSkeleton(s.cleanSkeleton, p.refine);
     result->geodesics = geodesicDistances(result->refined.skeleton);
@@ -249,7 +252,7 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
                      " terminal nodes): the Branch filter would leave no node pair, and the Distance-Profile "
                      "filter needs several terminal nodes to tell symmetric nodes apart (paper §4.7)");
   }
-  if (!stage(s.surface, Stage::Surface, NoOptions{}, 0.05, 0.08, [&](ProgressSink&) {
+  if (!stage(s.surface, s.deps(Stage::Surface), NoOptions{}, 0.05, 0.08, [&](ProgressSink&) {
         auto result = std::make_shared<SurfaceStage>();
         result->pointToNode = in.surfaceMap.empty() ? nearestNodeMap(in.cloud.points, skel.refined.skeleton.nodes)
                                                     : transferSurfaceMap(in.cloud.points, skel.refined, in.surfaceMap);
@@ -259,21 +262,13 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
       })) {
     return cancelled();
   }
-  // Farthest point sampling depends on the cloud alone.
-  if (!(s.fps.value != nullptr && s.fps.deps == std::vector<std::uint64_t>{s.cloudVersion} &&
-        s.fps.options == p.sampling)) {
-    StageSink stageSink(sink, 0.08, 0.25);
-    const auto start = Clock::now();
-    auto samples = std::make_shared<SamplingResult>(farthestPointSampling(in.cloud.points, p.sampling, &stageSink));
-    if (samples->status == Status::Cancelled) return cancelled();
-    s.fps.value = std::move(samples);
-    s.fps.deps = {s.cloudVersion};
-    s.fps.options = p.sampling;
-    s.fps.serial = s.nextSerial++;
-    s.fps.ms = elapsedMs(start);
-    ++out.recomputedStages;
+  if (!stage(s.fps, s.fpsDeps(), p.sampling, 0.08, 0.25, [&](ProgressSink& stageSink) {
+        auto result = std::make_shared<SamplingResult>(farthestPointSampling(in.cloud.points, p.sampling, &stageSink));
+        return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const SamplingResult>(std::move(result));
+      })) {
+    return cancelled();
   }
-  stage(s.sampling, Stage::Sampling, NoOptions{}, 0.25, 0.26, [&](ProgressSink&) {
+  stage(s.sampling, s.deps(Stage::Sampling), NoOptions{}, 0.25, 0.26, [&](ProgressSink&) {
     auto result = std::make_shared<SamplingStage>();
     result->samples = s.fps.value->indices;
     for (int index : result->samples) {
@@ -285,22 +280,22 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
 
   // §3.3 the filter cascade and the electors.
   const NodeFeatures& features = s.surface.value->features;
-  stage(s.similarity, Stage::Similarity, p.similarity, 0.26, 0.28, [&](ProgressSink&) {
+  stage(s.similarity, s.deps(Stage::Similarity), p.similarity, 0.26, 0.28, [&](ProgressSink&) {
     auto result = std::make_shared<FilterStage>();
     result->pairs = similarityFilter(allNodePairs(skel.refined.skeleton.nodeCount()), features, p.similarity);
     return std::shared_ptr<const FilterStage>(std::move(result));
   });
-  stage(s.branch, Stage::Branch, p.branch, 0.28, 0.29, [&](ProgressSink&) {
+  stage(s.branch, s.deps(Stage::Branch), p.branch, 0.28, 0.29, [&](ProgressSink&) {
     auto result = std::make_shared<FilterStage>();
     result->pairs = branchFilter(s.similarity.value->pairs, skel.topology, p.branch);
     return std::shared_ptr<const FilterStage>(std::move(result));
   });
-  stage(s.profile, Stage::Profile, p.profile, 0.29, 0.30, [&](ProgressSink&) {
+  stage(s.profile, s.deps(Stage::Profile), p.profile, 0.29, 0.30, [&](ProgressSink&) {
     auto result = std::make_shared<FilterStage>();
     result->pairs = profileFilter(s.branch.value->pairs, features, p.profile);
     return std::shared_ptr<const FilterStage>(std::move(result));
   });
-  if (!stage(s.electors, Stage::Electors, p.support, 0.30, 0.45, [&](ProgressSink& stageSink) {
+  if (!stage(s.electors, s.deps(Stage::Electors), p.support, 0.30, 0.45, [&](ProgressSink& stageSink) {
         auto result = std::make_shared<ElectorResult>(
             selectElectors(s.profile.value->pairs, skel.geodesics, skel.refined.spacing, p.support, &stageSink));
         return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ElectorResult>(std::move(result));
@@ -308,12 +303,12 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
     return cancelled();
   }
   // §3.4 voting.
-  stage(s.vote, Stage::Vote, p.vote, 0.45, 0.47, [&](ProgressSink&) {
+  stage(s.vote, s.deps(Stage::Vote), p.vote, 0.45, 0.47, [&](ProgressSink&) {
     return std::make_shared<const VoteResult>(
         voteNodePairs(*s.electors.value, skel.geodesics, skel.refined.spacing, p.vote));
   });
   // §3.5 the SCM.
-  if (!stage(s.scm, Stage::Scm, p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
+  if (!stage(s.scm, s.deps(Stage::Scm), p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
         auto result = std::make_shared<ScmResult>(buildScm(s.sampling.value->positions, s.sampling.value->sampleNode,
                                                            skel.refined.skeleton, *s.electors.value, *s.vote.value,
                                                            p.scm, &stageSink));
@@ -321,7 +316,7 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
       })) {
     return cancelled();
   }
-  if (!stage(s.pointMap, Stage::PointMap, p.pointMap, 0.65, 0.72, [&](ProgressSink& stageSink) {
+  if (!stage(s.pointMap, s.deps(Stage::PointMap), p.pointMap, 0.65, 0.72, [&](ProgressSink& stageSink) {
         PointMapInputs mapInputs;
         mapInputs.points = &in.cloud.points;
         mapInputs.pointToNode = &s.surface.value->pointToNode;
@@ -338,7 +333,7 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
     return cancelled();
   }
   // §3.6 spectral analysis.
-  if (!stage(s.spectral, Stage::Spectral, p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
+  if (!stage(s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
         auto result = std::make_shared<SpectralResult>(spectralAnalysis(s.scm.value->matrix, p.spectral, &stageSink));
         if (p.spectral.fillUncovered && result->status == Status::Ok) {
           result->labels =
@@ -348,7 +343,7 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
       })) {
     return cancelled();
   }
-  stage(s.regions, Stage::Regions, p.regions, 0.97, 1.0, [&](ProgressSink&) {
+  stage(s.regions, s.deps(Stage::Regions), p.regions, 0.97, 1.0, [&](ProgressSink&) {
     RegionInputs regionInputs;
     regionInputs.labels = &s.spectral.value->labels;
     regionInputs.sampleNode = &s.sampling.value->sampleNode;
@@ -395,9 +390,7 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
   st.afterBranch = out.branch->pairs.size();
   st.afterProfile = out.profile->pairs.size();
   st.afterSupport = out.electors->survivors.size();
-  std::set<NodePair> electorPairs;
-  for (const Elector& e : out.electors->electors) electorPairs.insert(e.pairs.begin(), e.pairs.end());
-  st.electorPairs = electorPairs.size();
+  st.electorPairs = out.electors->distinctPairs;
   st.symmetricPairs = out.votes->symmetricPairs.size();
   st.axisNodes = out.votes->axisNodes.size();
   st.scmNonZeros = out.scm->nonZeros;

@@ -82,6 +82,7 @@ struct Elector {
 struct ElectorResult {
   PairList survivors;             ///< pairs that passed the Symmetry-Support filter (the electors' seeds)
   std::vector<Elector> electors;  ///< one per survivor, same order
+  std::size_t distinctPairs = 0;  ///< |Π_e|: distinct node pairs over all electors
   double epsilon = 0;             ///< ε of Eq. 1 in coordinate units
   double supportThreshold = 0;    ///< p_d · C(N, 2)
   Status status = Status::Ok;
