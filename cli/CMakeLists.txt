@@ -1,5 +1,4 @@
-# symskel — the command-line executable. Links io and core only (cli -> io -> core); nanoflann for the
-# nearest-sample lookup of the labelled PLY.
+# symskel — the command-line executable. Links io and core only (cli -> io -> core).
 add_executable(symskel
   main.cpp
   arguments.cpp
@@ -10,7 +9,7 @@ add_executable(symskel
   commands/params.cpp
 )
 target_include_directories(symskel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(symskel PRIVATE symskel::io symskel::core nanoflann::nanoflann)
+target_link_libraries(symskel PRIVATE symskel::io symskel::core)
 target_compile_definitions(symskel PRIVATE SYMSKEL_VERSION="${PROJECT_VERSION}" SYMSKEL_GIT_REVISION="${SYMSKEL_GIT_REVISION}")
 target_compile_options(symskel PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS symskel RUNTIME DESTINATION bin)

@@ -1,30 +1,12 @@
 #include "labelled_cloud.h"
 
-#include <nanoflann.hpp>
+#include "symskel/core/point_index.h"
 
 #include <cstdint>
 #include <vector>
 
 namespace symskel::cli {
 namespace {
-
-/// nanoflann's dataset interface over the sample positions (its method names are nanoflann's).
-// NOLINTBEGIN(readability-identifier-naming)
-struct SampleCloud {
-  const std::vector<core::Vec3>* positions = nullptr;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return positions->size(); }
-  [[nodiscard]] double kdtree_get_pt(std::size_t index, std::size_t dim) const {
-    return (*positions)[index][static_cast<Eigen::Index>(dim)];
-  }
-  template <class Box>
-  bool kdtree_get_bbox(Box& /*box*/) const {
-    return false;
-  }
-};
-// NOLINTEND(readability-identifier-naming)
-
-using SampleTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SampleCloud>, SampleCloud,
-                                                       3, std::uint32_t>;
 
 int entry(const std::vector<int>* values, std::size_t index) {
   return values != nullptr && index < values->size() ? (*values)[index] : -1;
@@ -49,12 +31,9 @@ io::PointAttributes labelledAttributes(const core::PointCloud& cloud, const core
     positions.reserve(samples.size());
     for (const int point : samples) positions.push_back(cloud.points.at(static_cast<std::size_t>(point)));
 
-    const SampleCloud dataset{&positions};
-    const SampleTree tree(3, dataset, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+    const core::PointIndex index(positions);
     for (std::size_t point = 0; point < pointCount; ++point) {
-      std::uint32_t nearest = 0;
-      double squaredDistance = 0;
-      tree.knnSearch(cloud.points[point].data(), 1, &nearest, &squaredDistance);
+      const auto nearest = static_cast<std::size_t>(index.nearest(cloud.points[point]));
       attributes.label[point] = entry(labels, nearest);
       attributes.region[point] = entry(regions, nearest);
     }

@@ -19,5 +19,5 @@ add_library(symskel_core
 )
 add_library(symskel::core ALIAS symskel_core)
 target_include_directories(symskel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(symskel_core PUBLIC Eigen3::Eigen PRIVATE Spectra::Spectra nanoflann::nanoflann OpenMP::OpenMP_CXX)
+target_link_libraries(symskel_core PUBLIC Eigen3::Eigen nanoflann::nanoflann PRIVATE Spectra::Spectra OpenMP::OpenMP_CXX)
 target_compile_options(symskel_core PRIVATE -Wall -Wextra -Wpedantic)

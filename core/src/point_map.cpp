@@ -1,6 +1,6 @@
 #include "symskel/core/point_map.h"
 
-#include "kdtree.h"
+#include "symskel/core/point_index.h"
 
 #include <Eigen/Dense>
 
@@ -168,8 +168,8 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
       if (geodesics(v, u) <= blendRadius && source[u] >= 0) blendNodes[v].push_back(u);
     }
   }
-  const detail::PointIndex index(points);
-  const detail::PointIndex nodeIndex(nodes);
+  const PointIndex index(points);
+  const PointIndex nodeIndex(nodes);
   constexpr int kSnapCandidates = 32;
 #pragma omp parallel for schedule(dynamic, 64)
   for (long long s = 0; s < static_cast<long long>(samples.size()); ++s) {

@@ -1,6 +1,6 @@
 #include "symskel/core/scm.h"
 
-#include "kdtree.h"
+#include "symskel/core/point_index.h"
 #include "symskel/core/skeleton_graph.h"
 
 #include <algorithm>
@@ -30,7 +30,7 @@ std::vector<std::vector<int>> neighbourhoods(const std::vector<Vec3>& samples, c
   const int n = skeleton.nodeCount();
   std::vector<std::vector<int>> eta(static_cast<std::size_t>(n));
   if (options.neighbourhood == Neighbourhood::Knn) {
-    const detail::PointIndex index(samples);
+    const PointIndex index(samples);
     for (int p = 0; p < n; ++p) eta[p] = index.nearestK(skeleton.nodes[p], options.k);
   } else {
     const auto graph = adjacency(skeleton);

@@ -1,7 +1,7 @@
 #include "symskel/core/surface_map.h"
 
-#include "kdtree.h"
 #include "symskel/core/error.h"
+#include "symskel/core/point_index.h"
 
 #include <limits>
 #include <string>
@@ -11,7 +11,7 @@ namespace symskel::core {
 std::vector<int> nearestNodeMap(const std::vector<Vec3>& points, const std::vector<Vec3>& nodes) {
   std::vector<int> map(points.size(), -1);
   if (nodes.empty()) return map;
-  const detail::PointIndex index(nodes);
+  const PointIndex index(nodes);
 #pragma omp parallel for schedule(static)
   for (long long i = 0; i < static_cast<long long>(points.size()); ++i) map[i] = index.nearest(points[i]);
   return map;
@@ -35,7 +35,7 @@ std::vector<int> transferSurfaceMap(const std::vector<Vec3>& points, const Refin
     candidates[refined.inputEdges[e].second].push_back(static_cast<int>(r));
   }
   const auto& nodes = refined.skeleton.nodes;
-  const detail::PointIndex index(nodes);
+  const PointIndex index(nodes);
   std::vector<int> map(points.size(), -1);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const int v = pointToInputNode[i];

@@ -6,7 +6,7 @@ add_library(symskel_test_support STATIC
 )
 add_library(symskel::test_support ALIAS symskel_test_support)
 target_include_directories(symskel_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(symskel_test_support PUBLIC symskel::core PRIVATE nanoflann::nanoflann)
+target_link_libraries(symskel_test_support PUBLIC symskel::core)
 target_compile_options(symskel_test_support PRIVATE -Wall -Wextra -Wpedantic)
 
 # Its own tests call no core function, so they build and run while the core is still in progress.

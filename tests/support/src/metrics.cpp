@@ -1,6 +1,6 @@
 #include "symskel/testing/metrics.h"
 
-#include "point_index.h"
+#include "symskel/core/point_index.h"
 
 #include <algorithm>
 #include <cmath>
@@ -156,7 +156,7 @@ double orbitConsistency(const core::DetectionResult& result, const SyntheticShap
   std::vector<Vec3> positions;
   positions.reserve(samples.size());
   for (const int s : samples) positions.push_back(shape.cloud.points[s]);
-  const detail::PointIndex index(positions);
+  const core::PointIndex index(positions);
   int counted = 0;
   int consistent = 0;
   for (std::size_t m = 0; m < samples.size(); ++m) {

@@ -6,7 +6,7 @@
 // transforms, blended across each joint over the joint's radius so that bent limbs stay closed.
 #include "symskel/testing/synthetic_shapes.h"
 
-#include "point_index.h"
+#include "symskel/core/point_index.h"
 
 #include <Eigen/Geometry>
 
@@ -693,13 +693,12 @@ SyntheticShape makeQuadruped(const SyntheticOptions& options) {
 
 double meanSpacing(const std::vector<core::Vec3>& points) {
   if (points.size() < 2) return 0;
-  const detail::PointIndex index(points);
+  const core::PointIndex index(points);
   double sum = 0;
   for (const Vec3& p : points) {
-    std::size_t neighbours[2] = {0, 0};
-    double distances[2] = {0, 0};
-    index.nearest(p, 2, neighbours, distances);
-    sum += distances[1];  // [0] is the point itself (or a duplicate at distance 0)
+    std::vector<double> squared;
+    (void)index.nearestK(p, 2, &squared);
+    sum += std::sqrt(squared[1]);  // [0] is the point itself (or a duplicate at distance 0)
   }
   return sum / static_cast<double>(points.size());
 }

@@ -1,4 +1,5 @@
-// Internal: a 3D kd-tree over a vector of points (nanoflann), for nearest-neighbour queries in the stages.
+// A 3D kd-tree over a vector of points (nanoflann) for nearest-neighbour queries: the stages, the CLI and the
+// test support all use it. The indexed vector must outlive the index.
 #pragma once
 
 #include "symskel/core/types.h"
@@ -7,7 +8,7 @@
 
 #include <vector>
 
-namespace symskel::core::detail {
+namespace symskel::core {
 
 class PointIndex {
  public:
@@ -70,4 +71,4 @@ class PointIndex {
   Tree m_tree;
 };
 
-}  // namespace symskel::core::detail
+}  // namespace symskel::core
