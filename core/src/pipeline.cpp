@@ -199,7 +199,7 @@ std::vector<bool> Pipeline::staleStages() const {
   return stale;
 }
 
-DetectionResult Pipeline::run(ProgressSink* sink) {
+DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   Impl& s = *m_impl;
   const Params& p = s.params;
   const PipelineInputs& in = *s.inputs;
@@ -307,52 +307,57 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
     return std::make_shared<const VoteResult>(
         voteNodePairs(*s.electors.value, skel.geodesics, skel.refined.spacing, p.vote));
   });
-  // §3.5 the SCM.
-  if (!stage(s.scm, s.deps(Stage::Scm), p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
-        auto result = std::make_shared<ScmResult>(buildScm(s.sampling.value->positions, s.sampling.value->sampleNode,
-                                                           skel.refined.skeleton, *s.electors.value, *s.vote.value,
-                                                           p.scm, &stageSink));
-        return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ScmResult>(std::move(result));
-      })) {
-    return cancelled();
+  const bool complete = last > Stage::Vote;
+  if (complete) {
+    // §3.5 the SCM.
+    if (!stage(s.scm, s.deps(Stage::Scm), p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
+          auto result = std::make_shared<ScmResult>(buildScm(s.sampling.value->positions, s.sampling.value->sampleNode,
+                                                             skel.refined.skeleton, *s.electors.value, *s.vote.value,
+                                                             p.scm, &stageSink));
+          return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ScmResult>(std::move(result));
+        })) {
+      return cancelled();
+    }
+    if (!stage(s.pointMap, s.deps(Stage::PointMap), p.pointMap, 0.65, 0.72, [&](ProgressSink& stageSink) {
+          PointMapInputs mapInputs;
+          mapInputs.points = &in.cloud.points;
+          mapInputs.pointToNode = &s.surface.value->pointToNode;
+          mapInputs.samples = &s.sampling.value->samples;
+          mapInputs.skeleton = &skel.refined.skeleton;
+          mapInputs.geodesics = &skel.geodesics;
+          mapInputs.spacing = skel.refined.spacing;
+          mapInputs.maxPathLength = skel.refined.maxPathLength;
+          mapInputs.votes = s.vote.value.get();
+          mapInputs.scm = &s.scm.value->matrix;
+          auto result = std::make_shared<PointMapResult>(computePointMap(mapInputs, p.pointMap, &stageSink));
+          return result->status == Status::Cancelled ? nullptr
+                                                     : std::shared_ptr<const PointMapResult>(std::move(result));
+        })) {
+      return cancelled();
+    }
+    // §3.6 spectral analysis.
+    if (!stage(s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
+          auto result = std::make_shared<SpectralResult>(spectralAnalysis(s.scm.value->matrix, p.spectral, &stageSink));
+          if (p.spectral.fillUncovered && result->status == Status::Ok) {
+            result->labels = fillUnlabelled(result->labels, s.sampling.value->sampleNode, s.sampling.value->positions,
+                                            skel.geodesics);
+          }
+          return result->status == Status::Cancelled ? nullptr
+                                                     : std::shared_ptr<const SpectralResult>(std::move(result));
+        })) {
+      return cancelled();
+    }
+    stage(s.regions, s.deps(Stage::Regions), p.regions, 0.97, 1.0, [&](ProgressSink&) {
+      RegionInputs regionInputs;
+      regionInputs.labels = &s.spectral.value->labels;
+      regionInputs.sampleNode = &s.sampling.value->sampleNode;
+      regionInputs.partnerNode = &s.pointMap.value->partnerNode;
+      regionInputs.skeleton = &skel.refined.skeleton;
+      regionInputs.geodesics = &skel.geodesics;
+      regionInputs.spacing = skel.refined.spacing;
+      return std::make_shared<const RegionResult>(extractRegions(regionInputs, p.regions));
+    });
   }
-  if (!stage(s.pointMap, s.deps(Stage::PointMap), p.pointMap, 0.65, 0.72, [&](ProgressSink& stageSink) {
-        PointMapInputs mapInputs;
-        mapInputs.points = &in.cloud.points;
-        mapInputs.pointToNode = &s.surface.value->pointToNode;
-        mapInputs.samples = &s.sampling.value->samples;
-        mapInputs.skeleton = &skel.refined.skeleton;
-        mapInputs.geodesics = &skel.geodesics;
-        mapInputs.spacing = skel.refined.spacing;
-        mapInputs.maxPathLength = skel.refined.maxPathLength;
-        mapInputs.votes = s.vote.value.get();
-        mapInputs.scm = &s.scm.value->matrix;
-        auto result = std::make_shared<PointMapResult>(computePointMap(mapInputs, p.pointMap, &stageSink));
-        return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const PointMapResult>(std::move(result));
-      })) {
-    return cancelled();
-  }
-  // §3.6 spectral analysis.
-  if (!stage(s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
-        auto result = std::make_shared<SpectralResult>(spectralAnalysis(s.scm.value->matrix, p.spectral, &stageSink));
-        if (p.spectral.fillUncovered && result->status == Status::Ok) {
-          result->labels =
-              fillUnlabelled(result->labels, s.sampling.value->sampleNode, s.sampling.value->positions, skel.geodesics);
-        }
-        return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const SpectralResult>(std::move(result));
-      })) {
-    return cancelled();
-  }
-  stage(s.regions, s.deps(Stage::Regions), p.regions, 0.97, 1.0, [&](ProgressSink&) {
-    RegionInputs regionInputs;
-    regionInputs.labels = &s.spectral.value->labels;
-    regionInputs.sampleNode = &s.sampling.value->sampleNode;
-    regionInputs.partnerNode = &s.pointMap.value->partnerNode;
-    regionInputs.skeleton = &skel.refined.skeleton;
-    regionInputs.geodesics = &skel.geodesics;
-    regionInputs.spacing = skel.refined.spacing;
-    return std::make_shared<const RegionResult>(extractRegions(regionInputs, p.regions));
-  });
   if (sink != nullptr) sink->report(1.0, "done");
 
   out.skeleton = s.skeleton.value;
@@ -363,19 +368,24 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
   out.profile = s.profile.value;
   out.electors = s.electors.value;
   out.votes = s.vote.value;
-  out.scm = s.scm.value;
-  out.pointMap = s.pointMap.value;
-  out.spectral = s.spectral.value;
-  out.regions = s.regions.value;
+  out.complete = complete;
+  if (complete) {
+    out.scm = s.scm.value;
+    out.pointMap = s.pointMap.value;
+    out.spectral = s.spectral.value;
+    out.regions = s.regions.value;
+  }
 
   StageTimings& t = out.timings;
   t.preprocess = s.skeleton.ms + s.surface.ms + s.fps.ms + s.sampling.ms;
   t.electors = s.similarity.ms + s.branch.ms + s.profile.ms + s.electors.ms;
   t.vote = s.vote.ms;
-  t.scm = s.scm.ms;
-  t.pointMap = s.pointMap.ms;
-  t.spectral = s.spectral.ms;
-  t.regions = s.regions.ms;
+  if (complete) {
+    t.scm = s.scm.ms;
+    t.pointMap = s.pointMap.ms;
+    t.spectral = s.spectral.ms;
+    t.regions = s.regions.ms;
+  }
   t.total = t.preprocess + t.electors + t.vote + t.scm + t.pointMap + t.spectral + t.regions;
 
   DetectionStats& st = out.stats;
@@ -393,6 +403,7 @@ DetectionResult Pipeline::run(ProgressSink* sink) {
   st.electorPairs = out.electors->distinctPairs;
   st.symmetricPairs = out.votes->symmetricPairs.size();
   st.axisNodes = out.votes->axisNodes.size();
+  if (!complete) return out;
   st.scmNonZeros = out.scm->nonZeros;
   st.scmCoveredSamples = out.scm->coveredSamples;
   st.clusterCount = out.spectral->clusterCount;

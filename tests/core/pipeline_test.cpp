@@ -88,6 +88,26 @@ TEST(Pipeline, AThresholdChangeRecomputesOnlyTheStagesAfterIt) {
   EXPECT_EQ(again.recomputedStages, 0);
 }
 
+TEST(Pipeline, ARunUpToVotingGivesTheCountsAndTheFullRunReusesThem) {
+  Pipeline pipeline;
+  pipeline.setInputs(stickFigureInputs());
+  pipeline.setParams(smallParams());
+  const DetectionResult partial = pipeline.run(nullptr, Stage::Vote);
+  ASSERT_EQ(partial.status, Status::Ok);
+  EXPECT_FALSE(partial.complete);
+  ASSERT_NE(partial.votes, nullptr);
+  EXPECT_EQ(partial.scm, nullptr);
+  EXPECT_EQ(partial.spectral, nullptr);
+  EXPECT_GT(partial.stats.symmetricPairs, 0u);
+  EXPECT_EQ(partial.stats.clusterCount, 0);
+
+  const DetectionResult full = pipeline.run();
+  ASSERT_TRUE(full.complete);
+  EXPECT_EQ(full.votes, partial.votes);  // the same cached stage, not a recomputation
+  EXPECT_EQ(full.stats.afterSupport, partial.stats.afterSupport);
+  EXPECT_EQ(full.recomputedStages, 4);  // SCM, point map, spectral, regions
+}
+
 TEST(Pipeline, ChangingTheCloudKeepsTheSkeletonStage) {
   Pipeline pipeline;
   auto in = stickFigureInputs();

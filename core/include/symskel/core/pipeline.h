@@ -112,6 +112,9 @@ struct DetectionResult {
   std::shared_ptr<const RegionResult> regions;
   StageTimings timings;
   DetectionStats stats;
+  /// False for a run that stopped after voting (run(sink, Stage::Vote)): scm, pointMap, spectral and regions
+  /// are null. The studio shows the filter counts and the vote matrix from such a run first.
+  bool complete = true;
   int recomputedStages = 0;  ///< how many stages this run computed (the rest came from the cache)
   Status status = Status::Ok;
 };
@@ -152,10 +155,11 @@ class Pipeline {
   [[nodiscard]] const Params& params() const;
   [[nodiscard]] std::shared_ptr<const PipelineInputs> inputs() const;
 
-  /// Brings every stage up to date and returns the snapshot. Throws InputError for unusable inputs (with the
-  /// cloud's or skeleton's name). On cancellation returns status Cancelled with the stages finished so far
-  /// cached; results of stages not reached are null.
-  [[nodiscard]] DetectionResult run(ProgressSink* sink = nullptr);
+  /// Brings every stage up to `last` up to date and returns the snapshot. Throws InputError for unusable inputs
+  /// (with the cloud's or skeleton's name). On cancellation returns status Cancelled with the stages finished
+  /// so far cached; results of stages not reached are null. `last` may be Stage::Vote (a partial result, see
+  /// DetectionResult::complete) or Stage::Regions (everything).
+  [[nodiscard]] DetectionResult run(ProgressSink* sink = nullptr, Stage last = Stage::Regions);
 
   /// Which stages the next run() would recompute (true = stale).
   [[nodiscard]] std::vector<bool> staleStages() const;
