@@ -4,7 +4,6 @@ add_executable(symskel
   arguments.cpp
   console.cpp
   progress_line.cpp
-  labelled_cloud.cpp
   commands/detect.cpp
   commands/params.cpp
 )

@@ -6,6 +6,7 @@ add_library(symskel_io
   src/skeleton_io.cpp
   src/output.cpp
   src/result_io.cpp
+  src/labelled_cloud.cpp
 )
 add_library(symskel::io ALIAS symskel_io)
 target_include_directories(symskel_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

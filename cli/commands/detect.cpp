@@ -2,8 +2,8 @@
 // optionally a labelled PLY, with a one-screen summary on stdout.
 #include "command.h"
 #include "console.h"
-#include "labelled_cloud.h"
 #include "progress_line.h"
+#include "symskel/io/labelled_cloud.h"
 
 #include "symskel/core/error.h"
 #include "symskel/core/params.h"
@@ -241,7 +241,7 @@ int runDetect(const ParsedOptions& options) {
   io::writeResultJson(files.outPath, result, source, protectedInputs);
   if (files.labelsPath) {
     try {
-      io::writePointCloudPly(*files.labelsPath, inputs->cloud, labelledAttributes(inputs->cloud, result),
+      io::writePointCloudPly(*files.labelsPath, inputs->cloud, io::labelledAttributes(inputs->cloud, result),
                              protectedInputs);
     } catch (...) {
       // All outputs or none: a result JSON without the labels the user asked for is a partial run.

@@ -1,11 +1,11 @@
-#include "labelled_cloud.h"
+#include "symskel/io/labelled_cloud.h"
 
 #include "symskel/core/point_index.h"
 
 #include <cstdint>
 #include <vector>
 
-namespace symskel::cli {
+namespace symskel::io {
 namespace {
 
 int entry(const std::vector<int>* values, std::size_t index) {
@@ -14,9 +14,9 @@ int entry(const std::vector<int>* values, std::size_t index) {
 
 }  // namespace
 
-io::PointAttributes labelledAttributes(const core::PointCloud& cloud, const core::DetectionResult& result) {
+PointAttributes labelledAttributes(const core::PointCloud& cloud, const core::DetectionResult& result) {
   const std::size_t pointCount = cloud.size();
-  io::PointAttributes attributes;
+  PointAttributes attributes;
   attributes.label.assign(pointCount, -1);
   attributes.region.assign(pointCount, -1);
   attributes.partner.assign(pointCount, -1);
@@ -46,8 +46,8 @@ io::PointAttributes labelledAttributes(const core::PointCloud& cloud, const core
   }
 
   attributes.colors.reserve(pointCount);
-  for (const int region : attributes.region) attributes.colors.push_back(io::labelColor(region));
+  for (const int region : attributes.region) attributes.colors.push_back(labelColor(region));
   return attributes;
 }
 
-}  // namespace symskel::cli
+}  // namespace symskel::io
