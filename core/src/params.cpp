@@ -3,6 +3,7 @@
 #include "symskel/core/error.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -347,10 +348,10 @@ std::string formatParameterValue(const ParamValue& value) {
         } else if constexpr (std::is_same_v<T, std::string>) {
           return v;
         } else {
-          std::ostringstream out;
-          out.precision(17);
-          out << v;
-          return out.str();
+          // The shortest text that reads back as the same value (0.1, not 0.10000000000000001).
+          std::array<char, 32> text{};
+          const auto end = std::to_chars(text.data(), text.data() + text.size(), v).ptr;
+          return std::string(text.data(), end);
         }
       },
       value);
