@@ -1,0 +1,35 @@
+# symskel-studio — the Qt6 Widgets + VTK 9 workstation (gui -> io -> core). VTK is hosted in a Qt6 QOpenGLWidget
+# through vtkGenericOpenGLRenderWindow, because Debian 12's VTK Qt module is built for Qt5
+# (../shared/notes/vtk-qt6.md).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Concurrent Svg LinguistTools)
+# An explicit component list: a bare find_package(VTK) fails on the Qt5 GUISupportQt module.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonColor CommonTransforms RenderingCore RenderingOpenGL2 RenderingUI
+  RenderingFreeType RenderingAnnotation RenderingLOD InteractionStyle InteractionWidgets FiltersCore
+  FiltersSources FiltersGeneral FiltersExtraction IOImage)
+
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+
+# The studio's code is a static library so that the GUI tests (tests/gui) drive the very objects the executable
+# runs; symskel-studio itself is main.cpp. Together they are the folder's one product target.
+file(GLOB SYMSKEL_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/panels/*.cpp)
+list(REMOVE_ITEM SYMSKEL_STUDIO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(symskel_studio STATIC ${SYMSKEL_STUDIO_SOURCES} ${CMAKE_SOURCE_DIR}/resources/studio.qrc)
+target_include_directories(symskel_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(symskel_studio PUBLIC symskel::io symskel::core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+                      Qt6::Concurrent Qt6::Svg ${VTK_LIBRARIES})
+target_compile_definitions(symskel_studio PUBLIC
+  SYMSKEL_VERSION="${PROJECT_VERSION}" SYMSKEL_GIT_REVISION="${SYMSKEL_GIT_REVISION}"
+  SYMSKEL_SOURCE_SAMPLES="${CMAKE_SOURCE_DIR}/resources/samples")
+target_compile_options(symskel_studio PRIVATE -Wall -Wextra)
+vtk_module_autoinit(TARGETS symskel_studio MODULES ${VTK_LIBRARIES})
+
+# Icons (resources/studio.qrc) are compiled into the library, so the tests see them too (MainWindow calls
+# Q_INIT_RESOURCE, which a static library needs); the translations go into the executable.
+add_executable(symskel-studio main.cpp)
+target_link_libraries(symskel-studio PRIVATE symskel_studio)
+qt_add_translations(symskel-studio TS_FILES ${CMAKE_SOURCE_DIR}/translations/symskel_zh_CN.ts)
+target_compile_options(symskel-studio PRIVATE -Wall -Wextra)
+install(TARGETS symskel-studio RUNTIME DESTINATION bin)

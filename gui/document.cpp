@@ -1,0 +1,534 @@
+#include "document.h"
+
+#include "detection_worker.h"
+#include "undo_commands.h"
+
+#include "symskel/core/error.h"
+#include "symskel/io/cloud_io.h"
+#include "symskel/io/output.h"
+#include "symskel/io/skeleton_io.h"
+
+#include <QCoreApplication>
+#include <QDeadlineTimer>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QLocale>
+#include <QUndoStack>
+#include <QtConcurrent>
+
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <utility>
+
+namespace symskel::gui {
+namespace {
+
+constexpr int kSessionVersion = 1;
+
+std::filesystem::path toPath(const QString& path) { return std::filesystem::path(path.toStdString()); }
+
+// What a background load produced: the parts read (null/empty when not asked for), or the reader's message.
+struct LoadOutcome {
+  std::optional<core::PointCloud> cloud;
+  std::optional<core::Skeleton> skeleton;
+  std::optional<std::vector<int>> map;
+  QString error;
+};
+
+QJsonValue toJson(const core::ParamValue& value) {
+  if (const auto* b = std::get_if<bool>(&value)) return *b;
+  if (const auto* i = std::get_if<long long>(&value)) return static_cast<qint64>(*i);
+  if (const auto* d = std::get_if<double>(&value)) return *d;
+  return QString::fromStdString(std::get<std::string>(value));
+}
+
+core::ParamValue fromJson(const core::ParamInfo& info, const QJsonValue& value, const QString& file) {
+  auto fail = [&](const char* expected) -> core::ParamValue {
+    throw InputError(file.toStdString() + ": params." + info.name + ": expected " + expected);
+  };
+  switch (info.type) {
+    case core::ParamType::Bool:
+      return value.isBool() ? core::ParamValue(value.toBool()) : fail("true or false");
+    case core::ParamType::Int:
+      return value.isDouble() ? core::ParamValue(static_cast<long long>(value.toDouble())) : fail("an integer");
+    case core::ParamType::Double:
+      return value.isDouble() ? core::ParamValue(value.toDouble()) : fail("a number");
+    case core::ParamType::Choice:
+      return value.isString() ? core::ParamValue(value.toString().toStdString()) : fail("a choice name");
+  }
+  return fail("a value");
+}
+
+}  // namespace
+
+Document::Document(QObject* parent)
+    : QObject(parent), m_undo(new QUndoStack(this)), m_worker(new DetectionWorker(this)) {
+  connect(m_worker, &DetectionWorker::resultReady, this, &Document::onWorkerResult, Qt::QueuedConnection);
+  connect(m_worker, &DetectionWorker::failed, this, &Document::onWorkerFailed, Qt::QueuedConnection);
+  connect(m_worker, &DetectionWorker::cancelled, this, &Document::onWorkerCancelled, Qt::QueuedConnection);
+  connect(
+      m_worker, &DetectionWorker::progress, this,
+      [this](double fraction, const QString& stage, int serial) {
+        // At most 10 updates a second reach the views: with a QOpenGLWidget in the window every repaint
+        // composes the whole window, which on software OpenGL costs tens of milliseconds.
+        // A QProgressBar even repaints at once. The clock starts with the run, so that a short run (a filter
+        // threshold change: ~30 ms to the counts) shows its result without a single progress repaint first.
+        if (serial != m_request || m_progressClock.elapsed() < 150) return;
+        m_progressClock.start();
+        emit progress(fraction, stage);
+      },
+      Qt::QueuedConnection);
+  connect(m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+}
+
+Document::~Document() = default;
+
+// ---- inputs ---------------------------------------------------------------------------------------------
+
+void Document::openCloud(const QString& path, bool sampleMesh) {
+  loadInBackground(path, {}, {}, sampleMesh, tr("Open cloud %1").arg(QFileInfo(path).fileName()));
+}
+
+void Document::openSkeleton(const QString& path) {
+  loadInBackground({}, path, {}, false, tr("Open skeleton %1").arg(QFileInfo(path).fileName()));
+}
+
+void Document::openSurfaceMap(const QString& path) {
+  loadInBackground({}, {}, path, false, tr("Open surface map %1").arg(QFileInfo(path).fileName()));
+}
+
+void Document::openPair(const QString& cloudPath, const QString& skeletonPath, bool sampleMesh) {
+  loadInBackground(cloudPath, skeletonPath, {}, sampleMesh,
+                   tr("Open %1 and %2").arg(QFileInfo(cloudPath).fileName(), QFileInfo(skeletonPath).fileName()));
+}
+
+void Document::loadInBackground(const QString& cloudFile, const QString& skeletonFile, const QString& mapFile,
+                                bool sampleMesh, const QString& description, std::optional<core::Params> params) {
+  auto absolute = [](const QString& file) { return file.isEmpty() ? file : QFileInfo(file).absoluteFilePath(); };
+  const QString cloudPath = absolute(cloudFile);
+  const QString skeletonPath = absolute(skeletonFile);
+  const QString mapPath = absolute(mapFile);
+  // The map is checked against the cloud and skeleton it will be used with: the ones being loaded, or the current.
+  const std::size_t pointCount = m_inputs.hasCloud() ? m_inputs.data->cloud.size() : 0;
+  const int nodeCount = m_inputs.hasSkeleton() ? m_inputs.data->skeleton.nodeCount() : 0;
+  if (!mapPath.isEmpty() && cloudPath.isEmpty() && (pointCount == 0 || nodeCount == 0)) {
+    const QString message = tr("%1: open a cloud and its skeleton before their surface map").arg(mapPath);
+    m_lastError = message;
+    log(LogLevel::Error, message);
+    emit loadFailed(message);
+    return;
+  }
+  ++m_loading;
+  emit loadingChanged(true);
+  log(LogLevel::Info, tr("Loading: %1").arg(description));
+
+  auto* watcher = new QFutureWatcher<LoadOutcome>(this);
+  connect(watcher, &QFutureWatcher<LoadOutcome>::finished, this, [=, this]() {
+    const LoadOutcome outcome = watcher->result();
+    watcher->deleteLater();
+    --m_loading;
+    if (!outcome.error.isEmpty()) {
+      m_lastError = outcome.error;
+      log(LogLevel::Error, outcome.error);
+      emit loadFailed(outcome.error);
+      emit loadingChanged(isLoading());
+      return;
+    }
+    Inputs next = m_inputs;
+    auto data =
+        next.data ? std::make_shared<core::PipelineInputs>(*next.data) : std::make_shared<core::PipelineInputs>();
+    if (outcome.cloud) {
+      data->cloud = *outcome.cloud;
+      data->cloudName = cloudPath.toStdString();
+      next.cloudPath = cloudPath;
+      next.meshSampled = sampleMesh;
+      ++next.cloudVersion;
+    }
+    if (outcome.skeleton) {
+      data->skeleton = *outcome.skeleton;
+      data->skeletonName = skeletonPath.toStdString();
+      next.skeletonPath = skeletonPath;
+      ++next.skeletonVersion;
+    }
+    if (outcome.map) {
+      data->surfaceMap = *outcome.map;
+      next.mapPath = mapPath;
+      ++next.mapVersion;
+    } else if ((outcome.cloud || outcome.skeleton) && !data->surfaceMap.empty()) {
+      data->surfaceMap.clear();  // a map belongs to the cloud and skeleton it was made for
+      next.mapPath.clear();
+      ++next.mapVersion;
+    }
+    next.data = std::move(data);
+    m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, params.value_or(m_params), description));
+    emit loadingChanged(isLoading());
+  });
+  watcher->setFuture(QtConcurrent::run([=]() {
+    LoadOutcome outcome;
+    try {
+      if (!cloudPath.isEmpty()) {
+        io::CloudReadOptions options;
+        options.meshMode = sampleMesh ? io::MeshMode::Sample : io::MeshMode::Vertices;
+        outcome.cloud = io::readPointCloud(toPath(cloudPath), options);
+      }
+      if (!skeletonPath.isEmpty()) outcome.skeleton = io::readSkeleton(toPath(skeletonPath));
+      if (!mapPath.isEmpty()) {
+        const std::size_t points = outcome.cloud ? outcome.cloud->size() : pointCount;
+        const int nodes = outcome.skeleton ? outcome.skeleton->nodeCount() : nodeCount;
+        outcome.map = io::readSurfaceMap(toPath(mapPath), points, nodes);
+      }
+    } catch (const std::exception& error) {
+      outcome.error = QString::fromStdString(error.what());
+    }
+    return outcome;
+  }));
+}
+
+std::vector<Document::Sample> Document::bundledSamples() {
+  // Installed: <prefix>/share/symskel/samples; in the build tree: the source's resources/samples.
+  QStringList folders;
+  if (const QByteArray env = qgetenv("SYMSKEL_SAMPLES_DIR"); !env.isEmpty()) folders << QString::fromLocal8Bit(env);
+  folders << QCoreApplication::applicationDirPath() + "/../share/symskel/samples" << SYMSKEL_SOURCE_SAMPLES;
+  for (const QString& folder : folders) {
+    const QDir dir(folder);
+    if (!dir.exists("elephant.obj")) continue;
+    return {{tr("Elephant (mesh vertices, 25-joint skeleton)"), dir.absoluteFilePath("elephant.obj"),
+             dir.absoluteFilePath("elephant.tgf")},
+            {tr("Test animation (low-poly humanoid)"), dir.absoluteFilePath("test_animation.off"),
+             dir.absoluteFilePath("test_animation.skeleton")}};
+  }
+  return {};
+}
+
+void Document::applyInputs(const Inputs& inputs) {
+  m_inputs = inputs;
+  ++m_request;  // results of the previous inputs are stale
+  m_result = {};
+  m_lastComplete = {};
+  ++m_resultSerial;
+  m_selectedNode = -1;
+  m_selectedPair = {-1, -1};
+  m_selectedRegion = -1;
+  m_selectedSamples.clear();
+  emit inputsChanged();
+  emit resultChanged();
+  emit selectionChanged();
+  scheduleRun();
+}
+
+// ---- parameters -----------------------------------------------------------------------------------------
+
+void Document::setParameter(const QString& name, const core::ParamValue& value) {
+  const core::ParamInfo info = core::findParameter(name.toStdString());
+  core::Params next = m_params;
+  core::setParameter(next, info, value);
+  if (next == m_params) return;
+  const QString text = tr("Set %1 = %2").arg(name, QString::fromStdString(core::formatParameterValue(info.get(next))));
+  m_undo->push(new ParamsCommand(this, m_params, next, name, text));
+}
+
+void Document::setParams(const core::Params& params, const QString& description) {
+  if (params == m_params) return;
+  m_undo->push(new ParamsCommand(this, m_params, params, {}, description));
+}
+
+void Document::applyParams(const core::Params& params, bool run) {
+  m_params = params;
+  emit paramsChanged();
+  if (run) scheduleRun();
+}
+
+// ---- detection ------------------------------------------------------------------------------------------
+
+void Document::setAutoRun(bool on) {
+  m_autoRun = on;
+  if (on && !resultIsCurrent()) scheduleRun();
+}
+
+void Document::scheduleRun() {
+  if (m_autoRun) run();
+}
+
+void Document::run() {
+  if (!m_inputs.hasCloud() || !m_inputs.hasSkeleton()) return;
+  DetectionRequest request;
+  request.inputs = m_inputs.data;
+  request.cloudVersion = m_inputs.cloudVersion;
+  request.skeletonVersion = m_inputs.skeletonVersion;
+  request.mapVersion = m_inputs.mapVersion;
+  request.params = m_params;
+  request.serial = ++m_request;
+  const int serial = request.serial;
+  m_worker->submit(std::move(request));
+  m_progressClock.start();
+  // A filter threshold change needs a few milliseconds of the worker to give the new counts. Giving it up to
+  // 25 ms before this thread goes back to the event loop queues that result ahead of the repaint the change
+  // caused (Qt posts repaints at low priority): on software OpenGL a repaint of the window takes 40–60 ms and
+  // starves the worker, which otherwise put the counts 150–200 ms behind the change instead of one frame.
+  m_worker->waitForPartial(serial, 25);
+  if (!m_busy) {
+    m_busy = true;
+    emit busyChanged(true);
+  }
+  emit runStarted();
+}
+
+void Document::cancel() {
+  if (!m_busy) return;
+  m_worker->cancel();
+  ++m_request;               // whatever the cancelled run still delivers is ignored
+  if (!m_result.complete) {  // the cancelled run's partial result goes; the last complete one comes back
+    m_result = m_lastComplete;
+    ++m_resultSerial;
+    emit resultChanged();
+  }
+  m_busy = false;
+  emit busyChanged(false);
+  const QString message = tr("Cancelled; the previous result is kept");
+  log(LogLevel::Warning, message);
+  emit runFinished(false, message);
+}
+
+void Document::onWorkerResult(const core::DetectionResult& result, int request) {
+  if (request != m_request) return;  // superseded
+  m_result = result;
+  ++m_resultSerial;
+  if (result.complete) m_lastComplete = result;
+  // A selection that no longer exists in the new result is dropped.
+  const int nodes = result.skeleton ? result.skeleton->refined.skeleton.nodeCount() : 0;
+  bool selectionChangedNow = false;
+  if (m_selectedNode >= nodes || m_selectedPair.b >= nodes) {
+    m_selectedNode = -1;
+    m_selectedPair = {-1, -1};
+    selectionChangedNow = true;
+  }
+  const int samples = result.sampling ? static_cast<int>(result.sampling->samples.size()) : 0;
+  if (!m_selectedSamples.empty() && m_selectedSamples.back() >= samples) {
+    m_selectedSamples.clear();
+    selectionChangedNow = true;
+  }
+  emit resultChanged();
+  if (selectionChangedNow) emit selectionChanged();
+  if (!result.complete) return;
+  m_busy = false;
+  emit busyChanged(false);
+  const core::DetectionStats& s = result.stats;
+  const QString message =
+      tr("Detection finished: %1 symmetric node pairs, %2 clusters, %3 regions; %4 of %5 stages recomputed in %6 ms")
+          .arg(s.symmetricPairs)
+          .arg(s.clusterCount)
+          .arg(s.regions)
+          .arg(result.recomputedStages)
+          .arg(core::kStageCount + 1)
+          .arg(QLocale().toString(result.timings.total, 'f', 0));
+  log(LogLevel::Info, message);
+  emit runFinished(true, message);
+}
+
+void Document::onWorkerFailed(const QString& message, int request) {
+  if (request != m_request) return;
+  m_lastError = message;
+  m_busy = false;
+  emit busyChanged(false);
+  log(LogLevel::Error, message);
+  emit runFinished(false, message);
+}
+
+void Document::onWorkerCancelled(int request) {
+  // A superseded run reports cancelled too; only a run nobody replaced ends the busy state (Document::cancel
+  // already did that for the user's Cancel).
+  if (request != m_request) return;
+  m_busy = false;
+  emit busyChanged(false);
+  emit runFinished(false, tr("Cancelled"));
+}
+
+bool Document::waitUntilIdle(int timeoutMs) {
+  QDeadlineTimer deadline(timeoutMs);
+  while (m_busy || m_loading > 0) {
+    if (deadline.hasExpired()) return false;
+    QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 20);
+  }
+  QCoreApplication::processEvents();
+  return true;
+}
+
+// ---- selection ------------------------------------------------------------------------------------------
+
+void Document::selectNode(int node) {
+  if (node == m_selectedNode) return;
+  m_selectedNode = node;
+  emit selectionChanged();
+}
+
+void Document::selectPair(core::NodePair pair) {
+  if (pair.a > pair.b) std::swap(pair.a, pair.b);
+  if (pair == m_selectedPair) return;
+  m_selectedPair = pair;
+  emit selectionChanged();
+}
+
+void Document::selectRegion(int region) {
+  if (region == m_selectedRegion) return;
+  m_selectedRegion = region;
+  emit selectionChanged();
+}
+
+void Document::selectSamples(std::vector<int> samples) {
+  std::sort(samples.begin(), samples.end());
+  samples.erase(std::unique(samples.begin(), samples.end()), samples.end());
+  if (samples == m_selectedSamples) return;
+  m_selectedSamples = std::move(samples);
+  emit selectionChanged();
+}
+
+void Document::clearSelection() {
+  m_selectedNode = -1;
+  m_selectedPair = {-1, -1};
+  m_selectedRegion = -1;
+  m_selectedSamples.clear();
+  emit selectionChanged();
+}
+
+void Document::showPairs(PairLayer layer) {
+  if (layer == m_shownPairs) return;
+  m_shownPairs = layer;
+  emit shownPairsChanged();
+}
+
+// ---- sessions -------------------------------------------------------------------------------------------
+
+QJsonObject Document::sessionJson(const QJsonObject& view) const {
+  QJsonObject params;
+  for (const core::ParamInfo& info : core::parameterTable()) {
+    params.insert(QString::fromStdString(info.name), toJson(info.get(m_params)));
+  }
+  QJsonObject inputs;
+  inputs.insert("cloud", m_inputs.cloudPath);
+  inputs.insert("skeleton", m_inputs.skeletonPath);
+  inputs.insert("surface_map", m_inputs.mapPath);
+  inputs.insert("sample_mesh", m_inputs.meshSampled);
+  QJsonObject session;
+  session.insert("format", "symskel-session");
+  session.insert("version", kSessionVersion);
+  session.insert("inputs", inputs);
+  session.insert("params", params);
+  session.insert("view", view);
+  return session;
+}
+
+void Document::saveSession(const QString& path, const QJsonObject& view) {
+  const QByteArray bytes = QJsonDocument(sessionJson(view)).toJson(QJsonDocument::Indented);
+  std::vector<std::filesystem::path> inputs;
+  for (const QString& input : {m_inputs.cloudPath, m_inputs.skeletonPath, m_inputs.mapPath}) {
+    if (!input.isEmpty()) inputs.push_back(toPath(input));
+  }
+  io::writeFileAtomically(
+      toPath(path), [&](std::ostream& out) { out.write(bytes.constData(), bytes.size()); }, inputs);
+  m_sessionPath = path;
+  m_undo->setClean();
+  log(LogLevel::Info, tr("Session saved: %1").arg(path));
+}
+
+QJsonObject Document::openSession(const QString& path) {
+  const std::string file = path.toStdString();
+  QFile in(path);
+  if (!in.open(QIODevice::ReadOnly)) throw InputError(file + ": cannot open the session file");
+  QJsonParseError parseError{};
+  const QJsonDocument json = QJsonDocument::fromJson(in.readAll(), &parseError);
+  if (parseError.error != QJsonParseError::NoError) {
+    throw InputError(file + ": byte " + std::to_string(parseError.offset) +
+                     ": not JSON: " + parseError.errorString().toStdString());
+  }
+  const QJsonObject session = json.object();
+  if (session.value("format").toString() != "symskel-session") {
+    throw InputError(file + ": not a SymSkel session (expected \"format\": \"symskel-session\")");
+  }
+  if (session.value("version").toInt() != kSessionVersion) {
+    throw InputError(file + ": session version " + std::to_string(session.value("version").toInt()) +
+                     " (this SymSkel reads version " + std::to_string(kSessionVersion) + ")");
+  }
+  core::Params params;
+  const QJsonObject storedParams = session.value("params").toObject();
+  for (auto it = storedParams.begin(); it != storedParams.end(); ++it) {
+    core::ParamInfo info;
+    try {
+      info = core::findParameter(it.key().toStdString());
+    } catch (const ParameterError& error) {
+      throw InputError(file + ": " + error.what());
+    }
+    core::setParameter(params, info, fromJson(info, it.value(), path));
+  }
+  // Input paths are stored as given; a relative path is relative to the session file.
+  const QDir base = QFileInfo(path).absoluteDir();
+  const QJsonObject inputs = session.value("inputs").toObject();
+  auto resolve = [&](const char* key) {
+    const QString stored = inputs.value(key).toString();
+    return stored.isEmpty() ? stored : QDir::cleanPath(base.absoluteFilePath(stored));
+  };
+  const QString cloud = resolve("cloud");
+  const QString skeleton = resolve("skeleton");
+  const QString map = resolve("surface_map");
+  for (const QString& input : {cloud, skeleton, map}) {
+    if (!input.isEmpty() && !QFileInfo::exists(input)) {
+      throw InputError(file + ": the session's input " + input.toStdString() + " does not exist");
+    }
+  }
+  if (cloud.isEmpty() != skeleton.isEmpty()) {
+    throw InputError(file + ": a session names both a cloud and a skeleton, or neither");
+  }
+  m_sessionPath = path;
+  if (cloud.isEmpty()) {
+    setParams(params, tr("Open session %1").arg(QFileInfo(path).fileName()));
+  } else {
+    loadInBackground(cloud, skeleton, map, inputs.value("sample_mesh").toBool(),
+                     tr("Open session %1").arg(QFileInfo(path).fileName()), params);
+  }
+  return session.value("view").toObject();
+}
+
+bool Document::isModified() const { return !m_undo->isClean(); }
+
+void Document::log(LogLevel level, const QString& message) { emit logMessage(level, message); }
+
+// ---- pairs per layer ------------------------------------------------------------------------------------
+
+std::vector<core::NodePair> pairsOfLayer(const core::DetectionResult& result, PairLayer layer) {
+  switch (layer) {
+    case PairLayer::None:
+      return {};
+    case PairLayer::Similarity:
+      return result.similarity ? result.similarity->pairs : std::vector<core::NodePair>{};
+    case PairLayer::Branch:
+      return result.branch ? result.branch->pairs : std::vector<core::NodePair>{};
+    case PairLayer::Profile:
+      return result.profile ? result.profile->pairs : std::vector<core::NodePair>{};
+    case PairLayer::Electors:
+      return result.electors ? result.electors->survivors : std::vector<core::NodePair>{};
+    case PairLayer::ElectorPairs: {
+      if (!result.electors) return {};
+      std::vector<core::NodePair> pairs;
+      for (const core::Elector& elector : result.electors->electors) {
+        pairs.insert(pairs.end(), elector.pairs.begin(), elector.pairs.end());
+      }
+      std::sort(pairs.begin(), pairs.end());
+      pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+      return pairs;
+    }
+    case PairLayer::Symmetric: {
+      if (!result.votes) return {};
+      std::vector<core::NodePair> pairs;
+      for (const core::VotedPair& voted : result.votes->symmetricPairs) pairs.push_back(voted.pair);
+      return pairs;
+    }
+  }
+  return {};
+}
+
+}  // namespace symskel::gui

@@ -1,0 +1,193 @@
+// The studio's one Document (STYLE.md 7): it owns the inputs (cloud, skeleton, surface map), the parameters, the
+// latest detection result and the selection shared by every view. Panels are thin views: they read from here,
+// call the mutators, and repaint on the change signals. Loads and parameter changes are QUndoStack commands.
+// Detection runs on a worker thread (DetectionWorker); a newer request cancels an older one in flight.
+#pragma once
+
+#include "symskel/core/params.h"
+#include "symskel/core/pipeline.h"
+#include "symskel/core/types.h"
+
+#include <QElapsedTimer>
+#include <QJsonObject>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+class QUndoStack;
+
+namespace symskel::gui {
+
+class DetectionWorker;
+
+/// Which node pairs the 3D view draws: the survivors of one step of the cascade (Fig. 3) or the result.
+enum class PairLayer { None, Similarity, Branch, Profile, Electors, ElectorPairs, Symmetric };
+
+enum class LogLevel { Info, Warning, Error };
+
+/// What was loaded, and from where (paths are kept for sessions and window titles).
+struct Inputs {
+  std::shared_ptr<const core::PipelineInputs> data;  ///< null until a cloud is loaded
+  QString cloudPath;
+  QString skeletonPath;
+  QString mapPath;
+  bool meshSampled = false;  ///< the cloud was area-sampled from a mesh (io::MeshMode::Sample)
+  /// Bumped when the part changes, so that the worker's pipeline invalidates only the stages depending on it.
+  int cloudVersion = 0;
+  int skeletonVersion = 0;
+  int mapVersion = 0;
+  [[nodiscard]] bool hasCloud() const { return data != nullptr && !data->cloud.empty(); }
+  [[nodiscard]] bool hasSkeleton() const { return data != nullptr && data->skeleton.nodeCount() > 0; }
+};
+
+class Document : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit Document(QObject* parent = nullptr);
+  ~Document() override;
+
+  // ---- inputs -------------------------------------------------------------------------------------------
+  /// Reads the file in the background; on success an undoable load replaces the cloud (the skeleton stays),
+  /// on failure `loadFailed` carries the reader's one-line message and nothing changes.
+  void openCloud(const QString& path, bool sampleMesh = false);
+  void openSkeleton(const QString& path);
+  /// A per-point skeleton-node map (io::readSurfaceMap) for the loaded cloud and skeleton.
+  void openSurfaceMap(const QString& path);
+  /// Loads a cloud and its skeleton as one undoable step (bundled samples, sessions, the command line).
+  void openPair(const QString& cloudPath, const QString& skeletonPath, bool sampleMesh = false);
+  [[nodiscard]] const Inputs& inputs() const { return m_inputs; }
+  [[nodiscard]] bool isLoading() const { return m_loading > 0; }
+  /// The bundled samples as {display name, cloud path, skeleton path} (resources/samples, located at run time).
+  struct Sample {
+    QString name;
+    QString cloudPath;
+    QString skeletonPath;
+  };
+  [[nodiscard]] static std::vector<Sample> bundledSamples();
+
+  // ---- parameters ---------------------------------------------------------------------------------------
+  [[nodiscard]] const core::Params& params() const { return m_params; }
+  /// Undoable; consecutive changes of the same parameter merge into one undo step (slider drags).
+  /// Throws ParameterError for a bad value (nothing changes).
+  void setParameter(const QString& name, const core::ParamValue& value);
+  /// Undoable replacement of every parameter (presets, parameter files, sessions).
+  void setParams(const core::Params& params, const QString& description);
+  QUndoStack* undoStack() const { return m_undo; }
+
+  // ---- detection ----------------------------------------------------------------------------------------
+  /// Run automatically after every change of inputs or parameters (default on).
+  [[nodiscard]] bool autoRun() const { return m_autoRun; }
+  void setAutoRun(bool on);
+  /// Schedules a detection with the current inputs and parameters (no-op without cloud and skeleton).
+  void run();
+  /// Cancels the computation in flight; the previous result stays.
+  void cancel();
+  [[nodiscard]] bool isBusy() const { return m_busy; }
+  /// The latest finished result (possibly partial: result().complete false while the later stages run).
+  /// Default-constructed (null stages) before the first run.
+  [[nodiscard]] const core::DetectionResult& result() const { return m_result; }
+  [[nodiscard]] bool hasResult() const { return m_result.votes != nullptr; }
+  /// False while the shown result was computed with other parameters than the current ones (a run is pending,
+  /// failed or was cancelled).
+  [[nodiscard]] bool resultIsCurrent() const { return hasResult() && m_result.params == m_params; }
+  /// Increases with every new result (views use it to skip redundant rebuilds).
+  [[nodiscard]] int resultSerial() const { return m_resultSerial; }
+  /// Blocks (running the event loop) until no load or detection is pending; false on timeout. For scripted
+  /// mode and tests only.
+  bool waitUntilIdle(int timeoutMs);
+  [[nodiscard]] QString lastError() const { return m_lastError; }
+
+  // ---- selection, shared by the 3D view and the panels ---------------------------------------------------
+  [[nodiscard]] int selectedNode() const { return m_selectedNode; }  ///< refined skeleton node, -1 for none
+  void selectNode(int node);
+  [[nodiscard]] bool hasSelectedPair() const { return m_selectedPair.a >= 0; }
+  [[nodiscard]] core::NodePair selectedPair() const { return m_selectedPair; }  ///< {-1, -1} for none
+  void selectPair(core::NodePair pair);
+  [[nodiscard]] int selectedRegion() const { return m_selectedRegion; }  ///< region id, -1 for none
+  void selectRegion(int region);
+  /// Sample indices (into result().sampling->samples) picked in the SFE scatter or the 3D view.
+  [[nodiscard]] const std::vector<int>& selectedSamples() const { return m_selectedSamples; }
+  void selectSamples(std::vector<int> samples);
+  void clearSelection();
+  [[nodiscard]] PairLayer shownPairs() const { return m_shownPairs; }
+  void showPairs(PairLayer layer);
+
+  // ---- sessions -----------------------------------------------------------------------------------------
+  /// Saves a `.symskel` session (JSON: format version, input paths, every parameter, `view`). Atomic.
+  /// Throws symskel::Error on failure.
+  void saveSession(const QString& path, const QJsonObject& view);
+  /// Opens a session: loads its inputs and parameters (one undo step) and returns its `view` object.
+  /// Throws symskel::Error with the file and what was wrong.
+  QJsonObject openSession(const QString& path);
+  /// The session as JSON (what saveSession writes; also the autosave).
+  [[nodiscard]] QJsonObject sessionJson(const QJsonObject& view) const;
+  [[nodiscard]] QString sessionPath() const { return m_sessionPath; }
+  /// True when inputs or parameters changed since the last save or open.
+  [[nodiscard]] bool isModified() const;
+
+  void log(LogLevel level, const QString& message);
+
+ signals:
+  void inputsChanged();
+  void paramsChanged();
+  /// A new result (partial or complete) replaced the previous one.
+  void resultChanged();
+  void runStarted();
+  /// fraction in [0, 1] of the whole run, and the stage being computed.
+  void progress(double fraction, const QString& stage);
+  /// ok = false on an error (message) or a cancellation (message says so).
+  void runFinished(bool ok, const QString& message);
+  void busyChanged(bool busy);
+  void loadingChanged(bool loading);
+  void loadFailed(const QString& message);
+  void selectionChanged();
+  void shownPairsChanged();
+  void logMessage(LogLevel level, const QString& message);
+  void modifiedChanged(bool modified);
+
+ private:
+  friend class InputsCommand;
+  friend class ParamsCommand;
+
+  /// Used by the undo commands: swap state without pushing a command.
+  void applyInputs(const Inputs& inputs);
+  void applyParams(const core::Params& params, bool run);
+  void scheduleRun();
+  void onWorkerResult(const core::DetectionResult& result, int request);
+  void onWorkerFailed(const QString& message, int request);
+  void onWorkerCancelled(int request);
+  /// Reads the named files (empty: keep the current part) off the GUI thread, then pushes one InputsCommand
+  /// that also applies `params` when given (sessions).
+  void loadInBackground(const QString& cloudPath, const QString& skeletonPath, const QString& mapPath, bool sampleMesh,
+                        const QString& description, std::optional<core::Params> params = {});
+
+  Inputs m_inputs;
+  core::Params m_params;
+  QUndoStack* m_undo = nullptr;
+  DetectionWorker* m_worker = nullptr;
+  core::DetectionResult m_result;
+  core::DetectionResult m_lastComplete;  ///< restored when a run is cancelled after its partial result
+  int m_resultSerial = 0;
+  int m_request = 0;  ///< serial of the latest detection request
+  bool m_autoRun = true;
+  bool m_busy = false;
+  int m_loading = 0;
+  QString m_lastError;
+  int m_selectedNode = -1;
+  core::NodePair m_selectedPair{-1, -1};
+  int m_selectedRegion = -1;
+  std::vector<int> m_selectedSamples;
+  PairLayer m_shownPairs = PairLayer::Symmetric;
+  QString m_sessionPath;
+  QElapsedTimer m_progressClock;  ///< since the run started or the last progress update passed on
+};
+
+/// Node pairs of `layer` in `result` (empty when that stage is not available).
+[[nodiscard]] std::vector<core::NodePair> pairsOfLayer(const core::DetectionResult& result, PairLayer layer);
+
+}  // namespace symskel::gui

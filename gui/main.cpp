@@ -1,0 +1,166 @@
+// symskel-studio: the interactive workstation, and its scripted mode for documentation, tests and reproducible
+// figures: `symskel-studio --cloud A --skeleton B [--params P.json] [--session S] [--run] [--screenshot OUT.png]
+// [--size WxH] [--quit]` opens, runs, saves a screenshot of the whole window and quits, non-zero if anything
+// failed.
+#include "document.h"
+#include "main_window.h"
+#include "vtk_view.h"
+
+#include "symskel/io/result_io.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QStandardPaths>
+#include <QThread>
+#include <QTimer>
+#include <QTranslator>
+
+#include <cstdio>
+#include <exception>
+
+namespace {
+
+using symskel::gui::Document;
+using symskel::gui::MainWindow;
+
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+constexpr int kRunTimeoutMs = 30 * 60 * 1000;
+
+int fail(int code, const QString& message) {
+  std::fprintf(stderr, "symskel-studio: %s\n", message.toLocal8Bit().constData());
+  return code;
+}
+
+void installTranslations(QApplication& app, const QString& language) {
+  const QLocale locale = language.isEmpty() ? QLocale::system() : QLocale(language);
+  QLocale::setDefault(locale);
+  auto* own = new QTranslator(&app);
+  if (own->load(locale, "symskel", "_", ":/i18n")) app.installTranslator(own);
+  auto* qt = new QTranslator(&app);
+  if (qt->load(locale, "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath))) app.installTranslator(qt);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  symskel::gui::VtkView::setDefaultSurfaceFormat();  // before the QApplication exists (vtk-qt6.md)
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("SymSkel");
+  QApplication::setApplicationName("SymSkel Studio");
+  QApplication::setApplicationVersion(QStringLiteral(SYMSKEL_VERSION " (" SYMSKEL_GIT_REVISION ")"));
+  QApplication::setWindowIcon(QIcon(":/icons/symskel.svg"));
+  QApplication::setDesktopFileName("symskel-studio");
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QApplication::translate(
+      "main", "SymSkel Studio: skeleton-based intrinsic symmetry detection on point clouds (Jiang et al. 2013)"));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption cloud("cloud", QApplication::translate("main", "Point cloud or mesh to open."), "file");
+  const QCommandLineOption skeleton("skeleton", QApplication::translate("main", "Its curve skeleton."), "file");
+  const QCommandLineOption params("params", QApplication::translate("main", "Parameter file (JSON)."), "file");
+  const QCommandLineOption session("session", QApplication::translate("main", "Session to open (.symskel)."), "file");
+  const QCommandLineOption run("run", QApplication::translate("main", "Run the detection and wait for it."));
+  const QCommandLineOption screenshot(
+      "screenshot", QApplication::translate("main", "Save a screenshot of the window (PNG) when done."), "png");
+  const QCommandLineOption size("size", QApplication::translate("main", "Window size, e.g. 1600x1000."), "WxH");
+  const QCommandLineOption quit("quit", QApplication::translate("main", "Quit when done (non-zero exit on failure)."));
+  const QCommandLineOption lang("lang", QApplication::translate("main", "Interface language, e.g. zh_CN or en."),
+                                "code");
+  const QCommandLineOption noRecovery("no-recovery",
+                                      QApplication::translate("main", "Do not offer to recover an autosaved session."));
+  parser.addOptions({cloud, skeleton, params, session, run, screenshot, size, quit, lang, noRecovery});
+  parser.addPositionalArgument("files", QApplication::translate("main", "Files to open (clouds, skeletons, sessions)."),
+                               "[files...]");
+  parser.process(app);
+  installTranslations(app, parser.value(lang));
+
+  const bool scripted = parser.isSet(quit) || parser.isSet(screenshot) || parser.isSet(run);
+  for (const QCommandLineOption* option : {&cloud, &skeleton, &params, &session}) {
+    const QString path = parser.value(*option);
+    if (!path.isEmpty() && !QFileInfo(path).isFile()) {
+      return fail(kExitUsage,
+                  QApplication::translate("main", "%1: no such file (--%2)").arg(path, option->names().front()));
+    }
+  }
+  QSize windowSize(1600, 1000);
+  if (parser.isSet(size)) {
+    const QStringList parts = parser.value(size).split('x');
+    bool okWidth = false;
+    bool okHeight = false;
+    if (parts.size() == 2) windowSize = QSize(parts[0].toInt(&okWidth), parts[1].toInt(&okHeight));
+    if (!okWidth || !okHeight || windowSize.width() < 320 || windowSize.height() < 240 || windowSize.width() > 8192 ||
+        windowSize.height() > 8192) {
+      return fail(kExitUsage, QApplication::translate(
+                                  "main", "--size %1: expected WIDTHxHEIGHT, e.g. 1600x1000 (320x240 to 8192x8192)")
+                                  .arg(parser.value(size)));
+    }
+  }
+
+  Document doc;
+  const QString autosave = scripted ? QString()
+                                    : QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                                          QStringLiteral("/autosave.symskel");
+  MainWindow window(&doc, autosave);
+  window.setInteractive(!scripted);
+  if (scripted || parser.isSet(size)) window.resize(windowSize);
+  window.show();
+
+  QString failure;
+  QObject::connect(&doc, &Document::loadFailed, [&](const QString& message) { failure = message; });
+  if (!scripted && !parser.isSet(noRecovery) && !parser.isSet(session) && !parser.isSet(cloud)) {
+    window.offerRecovery();
+  }
+  if (parser.isSet(session) && !window.openSessionFrom(parser.value(session))) failure = doc.lastError();
+  if (parser.isSet(cloud) && parser.isSet(skeleton)) {
+    doc.openPair(parser.value(cloud), parser.value(skeleton));
+  } else if (parser.isSet(cloud)) {
+    doc.openCloud(parser.value(cloud));
+  } else if (parser.isSet(skeleton)) {
+    doc.openSkeleton(parser.value(skeleton));
+  }
+  if (!parser.positionalArguments().isEmpty()) window.openFiles(parser.positionalArguments());
+  if (parser.isSet(params)) {
+    try {
+      doc.setParams(symskel::io::readParamsJson(parser.value(params).toStdString(), doc.params()),
+                    QApplication::translate("main", "Load parameters %1").arg(parser.value(params)));
+    } catch (const std::exception& error) {
+      failure = QString::fromStdString(error.what());
+    }
+  }
+  if (!scripted) return app.exec();
+
+  // Scripted: wait for the loads and the run, then report.
+  if (failure.isEmpty() && !doc.waitUntilIdle(kRunTimeoutMs)) failure = QStringLiteral("timed out");
+  if (failure.isEmpty() && parser.isSet(run)) {
+    if (!doc.inputs().hasCloud() || !doc.inputs().hasSkeleton()) {
+      failure =
+          QApplication::translate("main", "--run needs a cloud and a skeleton (--cloud and --skeleton, or --session)");
+    } else {
+      if (!doc.resultIsCurrent()) doc.run();
+      if (!doc.waitUntilIdle(kRunTimeoutMs)) failure = QStringLiteral("timed out");
+      if (failure.isEmpty() && !(doc.resultIsCurrent() && doc.result().complete)) failure = doc.lastError();
+      if (failure.isEmpty() && !doc.resultIsCurrent()) failure = QStringLiteral("the detection did not finish");
+    }
+  }
+  if (parser.isSet(screenshot)) {
+    // Let the views take the last result and render before grabbing.
+    for (int i = 0; i < 5; ++i) {
+      QApplication::processEvents();
+      QThread::msleep(20);
+    }
+    const QString path = parser.value(screenshot);
+    if (!window.grabWindow().save(path, "PNG")) {
+      failure =
+          failure.isEmpty() ? QApplication::translate("main", "%1: cannot write the screenshot").arg(path) : failure;
+    }
+  }
+  if (!failure.isEmpty()) return fail(kExitFailure, failure);
+  if (parser.isSet(quit)) return 0;
+  return app.exec();
+}

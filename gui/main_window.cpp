@@ -1,0 +1,615 @@
+#include "main_window.h"
+
+#include "document.h"
+#include "panels/clusters_panel.h"
+#include "panels/data_panel.h"
+#include "panels/filters_panel.h"
+#include "panels/log_panel.h"
+#include "panels/vote_matrix_panel.h"
+#include "scene_view.h"
+
+#include "symskel/core/error.h"
+#include "symskel/io/labelled_cloud.h"
+#include "symskel/io/output.h"
+#include "symskel/io/result_io.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
+#include "progress_indicator.h"
+
+#include <exception>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+
+// Q_INIT_RESOURCE must be called from the global namespace.
+static void initStudioResources() { Q_INIT_RESOURCE(studio); }
+
+namespace symskel::gui {
+namespace {
+
+constexpr int kMaxRecentFiles = 10;
+constexpr int kAutosaveIntervalMs = 30'000;
+
+std::filesystem::path toPath(const QString& path) { return std::filesystem::path(path.toStdString()); }
+
+enum class FileKind { Cloud, Skeleton, SurfaceMap, Session };
+
+// Formats only a skeleton reader accepts; OBJ and PLY hold clouds (or meshes) unless opened as skeletons.
+FileKind kindOf(const QString& path) {
+  const QString name = QFileInfo(path).fileName().toLower();
+  if (name.endsWith(".symskel")) return FileKind::Session;
+  for (const char* suffix : {".cg", ".tgf", ".swc", ".skeleton", ".skel", ".polylines.txt"}) {
+    if (name.endsWith(QLatin1String(suffix))) return FileKind::Skeleton;
+  }
+  if (name.endsWith(".map") || name.endsWith(".map.txt")) return FileKind::SurfaceMap;
+  return FileKind::Cloud;
+}
+
+const QString kCloudFilter = QObject::tr(
+    "Point clouds and meshes (*.ply *.xyz *.pts *.txt *.csv *.pcd *.off *.noff *.coff *.obj *.stl);;All files (*)");
+const QString kSkeletonFilter =
+    QObject::tr("Skeletons (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel);;All files (*)");
+const QString kSessionFilter = QObject::tr("SymSkel sessions (*.symskel)");
+
+}  // namespace
+
+MainWindow::MainWindow(Document* doc, QString autosavePath, QWidget* parent)
+    : QMainWindow(parent), m_doc(doc), m_autosavePath(std::move(autosavePath)) {
+  initStudioResources();
+  setObjectName("SymSkelStudio");
+  setWindowIcon(QIcon(":/icons/symskel.svg"));
+  setAcceptDrops(true);
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::AllowNestedDocks);
+
+  m_scene = new SceneView(doc, this);
+  setCentralWidget(m_scene);
+  createDocks();
+  createMenus();
+
+  m_status = new QLabel;
+  m_progress = new ProgressIndicator;
+  m_progress->setRange(0, 1000);
+  m_progress->setMaximumWidth(220);
+  m_progress->setVisible(false);
+  statusBar()->addWidget(m_status, 1);
+  statusBar()->addPermanentWidget(m_progress);
+
+  connect(doc, &Document::busyChanged, m_progress, &QWidget::setVisible);
+  connect(doc, &Document::progress, this, [this](double fraction, const QString& stage) {
+    m_progress->setValue(static_cast<int>(fraction * 1000));
+    m_progress->setFormat(stage + QStringLiteral(" %p%"));
+  });
+  connect(doc, &Document::runFinished, this, [this](bool, const QString& message) { m_status->setText(message); });
+  connect(doc, &Document::loadFailed, this, [this](const QString& message) {
+    m_status->setText(message);
+    if (m_interactive) showError(tr("Cannot open the file"), message);
+  });
+  connect(doc, &Document::inputsChanged, this, [this] {
+    const Inputs& in = m_doc->inputs();
+    for (const QString& path : {in.cloudPath, in.skeletonPath}) {
+      if (!path.isEmpty()) addRecentFile(path);
+    }
+    updateTitle();
+  });
+  connect(doc, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+
+  if (!m_autosavePath.isEmpty()) {
+    m_autosaveTimer = new QTimer(this);
+    m_autosaveTimer->setInterval(kAutosaveIntervalMs);
+    connect(m_autosaveTimer, &QTimer::timeout, this, &MainWindow::autosave);
+    m_autosaveTimer->start();
+    // A change is saved for recovery soon after it happens, not only every 30 s.
+    auto* soon = new QTimer(this);
+    soon->setSingleShot(true);
+    soon->setInterval(2000);
+    connect(soon, &QTimer::timeout, this, &MainWindow::autosave);
+    connect(doc, &Document::paramsChanged, soon, qOverload<>(&QTimer::start));
+    connect(doc, &Document::inputsChanged, soon, qOverload<>(&QTimer::start));
+  }
+
+  QSettings settings;
+  resize(1500, 950);
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+  rebuildRecentMenu();
+  updateTitle();
+  m_status->setText(tr("Open a cloud and its skeleton, drop files here, or pick a bundled sample (File ▸ Samples)."));
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks() {
+  auto dock = [this](QWidget* panel, const QString& title, const char* name, Qt::DockWidgetArea area) {
+    auto* widget = new QDockWidget(title, this);
+    widget->setObjectName(QString::fromLatin1(name));
+    widget->setWidget(panel);
+    widget->setFeatures(QDockWidget::DockWidgetClosable | QDockWidget::DockWidgetMovable |
+                        QDockWidget::DockWidgetFloatable);
+    addDockWidget(area, widget);
+    return widget;
+  };
+  m_data = new DataPanel(m_doc);
+  m_filters = new FiltersPanel(m_doc);
+  m_votes = new VoteMatrixPanel(m_doc);
+  m_clusters = new ClustersPanel(m_doc);
+  m_log = new LogPanel(m_doc);
+  QDockWidget* data = dock(m_data, tr("Data"), "dock.data", Qt::LeftDockWidgetArea);
+  QDockWidget* filters = dock(m_filters, tr("Filters"), "dock.filters", Qt::LeftDockWidgetArea);
+  QDockWidget* votes = dock(m_votes, tr("Vote matrix"), "dock.votes", Qt::RightDockWidgetArea);
+  QDockWidget* clusters = dock(m_clusters, tr("Clusters"), "dock.clusters", Qt::RightDockWidgetArea);
+  QDockWidget* log = dock(m_log, tr("Log"), "dock.log", Qt::BottomDockWidgetArea);
+  tabifyDockWidget(data, filters);
+  filters->raise();
+  tabifyDockWidget(votes, clusters);
+  votes->raise();
+  resizeDocks({filters, votes}, {380, 460}, Qt::Horizontal);
+  resizeDocks({log}, {170}, Qt::Vertical);
+
+  connect(m_data, &DataPanel::openCloudRequested, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a point cloud or mesh"), {}, kCloudFilter);
+    if (!path.isEmpty()) m_doc->openCloud(path);
+  });
+  connect(m_data, &DataPanel::openSkeletonRequested, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a skeleton"), {}, kSkeletonFilter);
+    if (!path.isEmpty()) m_doc->openSkeleton(path);
+  });
+  connect(m_data, &DataPanel::openSurfaceMapRequested, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a surface map"), {}, tr("All files (*)"));
+    if (!path.isEmpty()) m_doc->openSurfaceMap(path);
+  });
+}
+
+void MainWindow::createMenus() {
+  // File
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(QIcon(":/icons/open-cloud.svg"), tr("Open &cloud…"), QKeySequence::Open, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a point cloud or mesh"), {}, kCloudFilter);
+    if (!path.isEmpty()) m_doc->openCloud(path);
+  });
+  file->addAction(tr("Open mesh, &sampled…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a mesh and sample its surface"), {}, kCloudFilter);
+    if (!path.isEmpty()) m_doc->openCloud(path, true);
+  });
+  file->addAction(QIcon(":/icons/open-skeleton.svg"), tr("Open s&keleton…"), QKeySequence(tr("Ctrl+K")), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a skeleton"), {}, kSkeletonFilter);
+    if (!path.isEmpty()) m_doc->openSkeleton(path);
+  });
+  file->addAction(tr("Open surface &map…"), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a surface map"), {}, tr("All files (*)"));
+    if (!path.isEmpty()) m_doc->openSurfaceMap(path);
+  });
+  QMenu* samples = file->addMenu(tr("Sa&mples"));
+  for (const Document::Sample& sample : Document::bundledSamples()) {
+    samples->addAction(sample.name, this, [this, sample] { m_doc->openPair(sample.cloudPath, sample.skeletonPath); });
+  }
+  samples->setEnabled(!samples->isEmpty());
+  m_recentMenu = file->addMenu(tr("&Recent files"));
+  file->addSeparator();
+  file->addAction(tr("Open s&ession…"), QKeySequence(tr("Ctrl+Shift+O")), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a session"), {}, kSessionFilter);
+    if (!path.isEmpty()) openSessionFrom(path);
+  });
+  file->addAction(QIcon(":/icons/save.svg"), tr("&Save session"), QKeySequence::Save, this, [this] {
+    const QString path = m_doc->sessionPath().isEmpty() ? chooseSaveFile(tr("Save session"), kSessionFilter, "symskel")
+                                                        : m_doc->sessionPath();
+    if (!path.isEmpty()) saveSessionTo(path);
+  });
+  file->addAction(tr("Save session &as…"), QKeySequence::SaveAs, this, [this] {
+    const QString path = chooseSaveFile(tr("Save session"), kSessionFilter, "symskel");
+    if (!path.isEmpty()) saveSessionTo(path);
+  });
+  file->addSeparator();
+  QMenu* exportMenu = file->addMenu(QIcon(":/icons/export.svg"), tr("&Export"));
+  exportMenu->addAction(tr("Result &JSON…"), this, &MainWindow::exportResultJson);
+  exportMenu->addAction(tr("&Labelled cloud (PLY)…"), this, &MainWindow::exportLabelledPly);
+  exportMenu->addAction(tr("Symmetric node &pairs (CSV)…"), this, &MainWindow::exportNodePairsCsv);
+  exportMenu->addSeparator();
+  exportMenu->addAction(tr("3D view &screenshot (PNG)…"), QKeySequence(tr("Ctrl+P")), this,
+                        &MainWindow::exportScreenshot);
+  exportMenu->addAction(tr("&Window screenshot (PNG)…"), this, [this] {
+    const QString path = chooseSaveFile(tr("Save a screenshot of the window"), tr("PNG images (*.png)"), "png");
+    if (!path.isEmpty() && !grabWindow().save(path)) showError(tr("Export failed"), tr("%1: cannot write").arg(path));
+  });
+  exportMenu->addAction(tr("&Vote matrix (PNG/SVG)…"), this, [this] {
+    const QString path =
+        chooseSaveFile(tr("Export the vote matrix"), tr("PNG images (*.png);;SVG drawings (*.svg)"), "png");
+    if (!path.isEmpty() && !m_votes->exportImage(path))
+      showError(tr("Export failed"), tr("%1: cannot write").arg(path));
+  });
+  exportMenu->addAction(tr("SFE s&catter (PNG/SVG)…"), this, [this] {
+    const QString path =
+        chooseSaveFile(tr("Export the SFE scatter"), tr("PNG images (*.png);;SVG drawings (*.svg)"), "png");
+    if (!path.isEmpty() && !m_clusters->exportScatter(path))
+      showError(tr("Export failed"), tr("%1: cannot write").arg(path));
+  });
+  exportMenu->addAction(tr("&Eigenvalue plot (PNG/SVG)…"), this, [this] {
+    const QString path =
+        chooseSaveFile(tr("Export the eigenvalue plot"), tr("PNG images (*.png);;SVG drawings (*.svg)"), "png");
+    if (!path.isEmpty() && !m_clusters->exportEigenvalues(path)) {
+      showError(tr("Export failed"), tr("%1: cannot write").arg(path));
+    }
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  // Edit
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = m_doc->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setIcon(QIcon(":/icons/undo.svg"));
+  QAction* redo = m_doc->undoStack()->createRedoAction(this, tr("&Redo"));
+  // The platform's redo keys (Ctrl+Shift+Z on Linux), and Ctrl+Y as well; a key listed twice would be ambiguous.
+  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+  for (const QKeySequence& key : {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)}) {
+    if (!redoKeys.contains(key)) redoKeys << key;
+  }
+  redo->setShortcuts(redoKeys);
+  redo->setIcon(QIcon(":/icons/redo.svg"));
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction(tr("&Clear selection"), QKeySequence(Qt::Key_Escape), m_doc, &Document::clearSelection);
+  edit->addSeparator();
+  QMenu* presets = edit->addMenu(tr("Parameter &preset"));
+  presets->addAction(tr("SymSkel defaults (measured)"), this,
+                     [this] { m_doc->setParams(core::presetParams("default"), tr("Preset: SymSkel defaults")); });
+  presets->addAction(tr("The paper as printed"), this,
+                     [this] { m_doc->setParams(core::presetParams("paper"), tr("Preset: the paper as printed")); });
+  edit->addAction(tr("&Load parameters…"), this, &MainWindow::loadParameters);
+  edit->addAction(tr("&Save parameters…"), this, &MainWindow::saveParameters);
+
+  // View: the 3D view's own actions, then the docks.
+  m_viewMenu = menuBar()->addMenu(tr("&View"));
+  m_viewMenu->addActions(m_scene->viewActions());
+  m_viewMenu->addSeparator();
+  QMenu* layers = m_viewMenu->addMenu(tr("&Layers"));
+  layers->addActions(m_scene->layerActions());
+  QMenu* colours = m_viewMenu->addMenu(tr("&Colour points by"));
+  colours->addActions(m_scene->colourModeActions());
+  m_viewMenu->addSeparator();
+  QMenu* panels = m_viewMenu->addMenu(tr("&Panels"));
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) panels->addAction(dock->toggleViewAction());
+
+  // Run
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
+  QAction* runNow =
+      run->addAction(QIcon(":/icons/run.svg"), tr("&Detect symmetry"), QKeySequence(Qt::Key_F5), m_doc, &Document::run);
+  QAction* cancel =
+      run->addAction(QIcon(":/icons/cancel.svg"), tr("&Cancel"), QKeySequence(tr("Ctrl+.")), m_doc, &Document::cancel);
+  cancel->setEnabled(false);
+  connect(m_doc, &Document::busyChanged, cancel, &QAction::setEnabled);
+  QAction* autoRun = run->addAction(tr("&Automatic re-run"));
+  autoRun->setCheckable(true);
+  autoRun->setChecked(m_doc->autoRun());
+  autoRun->setToolTip(tr("Re-run the detection after every change of inputs or parameters"));
+  connect(autoRun, &QAction::toggled, m_doc, &Document::setAutoRun);
+
+  // Help
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About SymSkel Studio"), this, &MainWindow::about);
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+
+  QToolBar* tools = addToolBar(tr("Main"));
+  tools->setObjectName("toolbar.main");
+  tools->addAction(file->actions().at(0));
+  tools->addAction(file->actions().at(2));
+  tools->addSeparator();
+  tools->addAction(undo);
+  tools->addAction(redo);
+  tools->addSeparator();
+  tools->addAction(runNow);
+  tools->addAction(cancel);
+  QToolBar* viewTools = addToolBar(tr("View"));
+  viewTools->setObjectName("toolbar.view");
+  viewTools->addActions(m_scene->viewActions());
+}
+
+void MainWindow::openFiles(const QStringList& paths) {
+  QString cloud;
+  QString skeleton;
+  for (const QString& path : paths) {
+    switch (kindOf(path)) {
+      case FileKind::Session:
+        openSessionFrom(path);
+        return;
+      case FileKind::Skeleton:
+        skeleton = path;
+        break;
+      case FileKind::SurfaceMap:
+        m_doc->openSurfaceMap(path);
+        break;
+      case FileKind::Cloud:
+        // Two clouds dropped together: the second PLY/OBJ is taken as the skeleton (both formats hold either).
+        if (cloud.isEmpty()) {
+          cloud = path;
+        } else {
+          skeleton = path;
+        }
+        break;
+    }
+  }
+  if (!cloud.isEmpty() && !skeleton.isEmpty()) {
+    m_doc->openPair(cloud, skeleton);
+  } else if (!cloud.isEmpty()) {
+    m_doc->openCloud(cloud);
+  } else if (!skeleton.isEmpty()) {
+    m_doc->openSkeleton(skeleton);
+  }
+}
+
+bool MainWindow::saveSessionTo(const QString& path) {
+  try {
+    m_doc->saveSession(path, m_scene->viewState());
+    addRecentFile(path);
+    updateTitle();
+    return true;
+  } catch (const std::exception& error) {
+    showError(tr("Cannot save the session"), QString::fromStdString(error.what()));
+    return false;
+  }
+}
+
+bool MainWindow::openSessionFrom(const QString& path) {
+  try {
+    const QJsonObject view = m_doc->openSession(path);
+    // The camera applies once the inputs are in (a new cloud resets the camera first).
+    auto* once = new QObject(this);
+    connect(m_doc, &Document::inputsChanged, once, [this, view, once] {
+      m_scene->setViewState(view);
+      once->deleteLater();
+    });
+    if (!m_doc->isLoading()) {
+      m_scene->setViewState(view);
+      once->deleteLater();
+    }
+    addRecentFile(path);
+    return true;
+  } catch (const std::exception& error) {
+    m_doc->log(LogLevel::Error, QString::fromStdString(error.what()));
+    if (m_interactive) showError(tr("Cannot open the session"), QString::fromStdString(error.what()));
+    return false;
+  }
+}
+
+QImage MainWindow::grabWindow() { return grab().toImage(); }
+
+bool MainWindow::offerRecovery(bool ask) {
+  if (m_autosavePath.isEmpty() || !QFileInfo::exists(m_autosavePath)) return false;
+  if (ask && QMessageBox::question(this, tr("Recover the last session?"),
+                                   tr("SymSkel Studio did not close normally last time. Restore the session it "
+                                      "autosaved (inputs, parameters and view)?")) != QMessageBox::Yes) {
+    QFile::remove(m_autosavePath);
+    return false;
+  }
+  const bool ok = openSessionFrom(m_autosavePath);
+  if (ok) m_doc->log(LogLevel::Info, tr("Recovered the autosaved session %1").arg(m_autosavePath));
+  return ok;
+}
+
+void MainWindow::autosave() {
+  if (m_autosavePath.isEmpty() || !m_doc->inputs().hasCloud()) return;
+  try {
+    QDir().mkpath(QFileInfo(m_autosavePath).absolutePath());
+    const QByteArray bytes = QJsonDocument(m_doc->sessionJson(m_scene->viewState())).toJson();
+    io::writeFileAtomically(toPath(m_autosavePath),
+                            [&](std::ostream& out) { out.write(bytes.constData(), bytes.size()); });
+  } catch (const std::exception& error) {
+    m_doc->log(LogLevel::Warning, tr("Autosave failed: %1").arg(QString::fromStdString(error.what())));
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (m_interactive && m_doc->isModified() && m_doc->inputs().hasCloud()) {
+    const auto answer = QMessageBox::question(this, tr("Unsaved session"),
+                                              tr("The session has unsaved changes. Save it before closing?"),
+                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QMessageBox::Save) {
+      const QString path = m_doc->sessionPath().isEmpty()
+                               ? chooseSaveFile(tr("Save session"), kSessionFilter, "symskel")
+                               : m_doc->sessionPath();
+      if (path.isEmpty() || !saveSessionTo(path)) {
+        event->ignore();
+        return;
+      }
+    }
+  }
+  m_doc->cancel();
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  if (!m_autosavePath.isEmpty()) QFile::remove(m_autosavePath);  // a normal exit leaves nothing to recover
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (url.isLocalFile()) paths << url.toLocalFile();
+  }
+  if (!paths.isEmpty()) {
+    openFiles(paths);
+    event->acceptProposedAction();
+  }
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recentFiles").toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kMaxRecentFiles) recent.removeLast();
+  settings.setValue("recentFiles", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  m_recentMenu->clear();
+  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  for (const QString& path : recent) {
+    m_recentMenu->addAction(QFileInfo(path).fileName(), this, [this, path] { openFiles({path}); })->setToolTip(path);
+  }
+  m_recentMenu->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::updateTitle() {
+  const Inputs& in = m_doc->inputs();
+  QString name =
+      m_doc->sessionPath().isEmpty() ? QFileInfo(in.cloudPath).fileName() : QFileInfo(m_doc->sessionPath()).fileName();
+  if (name.isEmpty()) name = tr("untitled");
+  setWindowTitle(tr("%1%2 — SymSkel Studio").arg(name, m_doc->isModified() ? QStringLiteral("*") : QString()));
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+  m_doc->log(LogLevel::Error, message);
+  if (m_interactive) QMessageBox::warning(this, title, message);
+}
+
+QString MainWindow::chooseSaveFile(const QString& title, const QString& filters, const QString& suffix) {
+  QFileDialog dialog(this, title, QFileInfo(m_doc->inputs().cloudPath).absolutePath(), filters);
+  dialog.setAcceptMode(QFileDialog::AcceptSave);
+  dialog.setDefaultSuffix(suffix);
+  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
+  return dialog.selectedFiles().front();
+}
+
+namespace {
+
+std::vector<std::filesystem::path> protectedInputs(const Inputs& in) {
+  std::vector<std::filesystem::path> inputs;
+  for (const QString& path : {in.cloudPath, in.skeletonPath, in.mapPath}) {
+    if (!path.isEmpty()) inputs.push_back(toPath(path));
+  }
+  return inputs;
+}
+
+}  // namespace
+
+void MainWindow::exportResultJson() {
+  if (!m_doc->hasResult() || !m_doc->result().complete) {
+    showError(tr("Nothing to export"), tr("Run the detection first."));
+    return;
+  }
+  const QString path = chooseSaveFile(tr("Export the result"), tr("SymSkel results (*.json)"), "json");
+  if (path.isEmpty()) return;
+  const Inputs& in = m_doc->inputs();
+  io::ResultSource source{in.cloudPath.toStdString(), in.skeletonPath.toStdString(), in.mapPath.toStdString(),
+                          in.data->cloud.size()};
+  try {
+    io::writeResultJson(toPath(path), m_doc->result(), source, protectedInputs(in));
+    m_doc->log(LogLevel::Info, tr("Result written: %1").arg(path));
+  } catch (const std::exception& error) {
+    showError(tr("Export failed"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::exportLabelledPly() {
+  if (!m_doc->hasResult() || !m_doc->result().complete) {
+    showError(tr("Nothing to export"), tr("Run the detection first."));
+    return;
+  }
+  const QString path = chooseSaveFile(tr("Export the labelled cloud"), tr("PLY clouds (*.ply)"), "ply");
+  if (path.isEmpty()) return;
+  const Inputs& in = m_doc->inputs();
+  try {
+    io::writePointCloudPly(toPath(path), in.data->cloud, io::labelledAttributes(in.data->cloud, m_doc->result()),
+                           protectedInputs(in));
+    m_doc->log(LogLevel::Info, tr("Labelled cloud written: %1").arg(path));
+  } catch (const std::exception& error) {
+    showError(tr("Export failed"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::exportNodePairsCsv() {
+  const core::DetectionResult& r = m_doc->result();
+  if (!r.votes || !r.skeleton) {
+    showError(tr("Nothing to export"), tr("Run the detection first."));
+    return;
+  }
+  const QString path = chooseSaveFile(tr("Export the symmetric node pairs"), tr("CSV tables (*.csv)"), "csv");
+  if (path.isEmpty()) return;
+  try {
+    io::writeFileAtomically(
+        toPath(path),
+        [&](std::ostream& out) {
+          const auto& nodes = r.skeleton->refined.skeleton.nodes;
+          out << "node_a,node_b,votes,xa,ya,za,xb,yb,zb\n" << std::setprecision(9);
+          for (const core::VotedPair& voted : r.votes->symmetricPairs) {
+            const core::Vec3& a = nodes[voted.pair.a];
+            const core::Vec3& b = nodes[voted.pair.b];
+            out << voted.pair.a << ',' << voted.pair.b << ',' << voted.votes << ',' << a.x() << ',' << a.y() << ','
+                << a.z() << ',' << b.x() << ',' << b.y() << ',' << b.z() << '\n';
+          }
+        },
+        protectedInputs(m_doc->inputs()));
+    m_doc->log(LogLevel::Info, tr("Node pairs written: %1").arg(path));
+  } catch (const std::exception& error) {
+    showError(tr("Export failed"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::exportScreenshot() {
+  const QString path = chooseSaveFile(tr("Save a screenshot of the 3D view"), tr("PNG images (*.png)"), "png");
+  if (!path.isEmpty() && !m_scene->saveScreenshot(path))
+    showError(tr("Export failed"), tr("%1: cannot write").arg(path));
+}
+
+void MainWindow::loadParameters() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Load parameters"), {}, tr("Parameter files (*.json)"));
+  if (path.isEmpty()) return;
+  try {
+    m_doc->setParams(io::readParamsJson(toPath(path), m_doc->params()),
+                     tr("Load parameters %1").arg(QFileInfo(path).fileName()));
+  } catch (const std::exception& error) {
+    showError(tr("Cannot load the parameters"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::saveParameters() {
+  const QString path = chooseSaveFile(tr("Save parameters"), tr("Parameter files (*.json)"), "json");
+  if (path.isEmpty()) return;
+  try {
+    io::writeParamsJson(toPath(path), m_doc->params(), protectedInputs(m_doc->inputs()));
+  } catch (const std::exception& error) {
+    showError(tr("Cannot save the parameters"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::about() {
+  QMessageBox::about(
+      this, tr("About SymSkel Studio"),
+      tr("<h3>SymSkel Studio %1</h3><p>Revision %2</p>"
+         "<p>Intrinsic symmetry of imperfect point clouds through their curve skeletons.</p>"
+         "<p>Implements W. Jiang, K. Xu, Z.-Q. Cheng, H. Zhang, <i>Skeleton-based intrinsic symmetry detection "
+         "on point clouds</i>, Graphical Models 75(4), 2013.</p>")
+          .arg(QStringLiteral(SYMSKEL_VERSION), QStringLiteral(SYMSKEL_GIT_REVISION)));
+}
+
+}  // namespace symskel::gui

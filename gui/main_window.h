@@ -1,0 +1,91 @@
+// The studio's main window: the 3D view in the centre, the panels as docks, menus for files, export, undo,
+// view and run, the status bar with progress, drag and drop, recent files, autosave and crash recovery.
+#pragma once
+
+#include <QMainWindow>
+#include <QStringList>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QTimer;
+
+namespace symskel::gui {
+
+class ProgressIndicator;
+
+class ClustersPanel;
+class DataPanel;
+class Document;
+class FiltersPanel;
+class LogPanel;
+class SceneView;
+class VoteMatrixPanel;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  /// `autosavePath`: where the crash-recovery session is kept (empty: no autosave, e.g. in tests).
+  explicit MainWindow(Document* doc, QString autosavePath = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  [[nodiscard]] Document* document() const { return m_doc; }
+  [[nodiscard]] SceneView* scene() const { return m_scene; }
+  [[nodiscard]] FiltersPanel* filtersPanel() const { return m_filters; }
+  [[nodiscard]] VoteMatrixPanel* voteMatrixPanel() const { return m_votes; }
+  [[nodiscard]] ClustersPanel* clustersPanel() const { return m_clusters; }
+  [[nodiscard]] LogPanel* logPanel() const { return m_log; }
+
+  /// Opens a file by its kind (cloud, skeleton, session), as drag and drop and the command line do.
+  void openFiles(const QStringList& paths);
+  /// Saves the session; returns false (and tells the user) on failure.
+  bool saveSessionTo(const QString& path);
+  bool openSessionFrom(const QString& path);
+  /// The whole window as an image (scripted screenshots, README figures).
+  [[nodiscard]] QImage grabWindow();
+  /// Offers to recover an autosaved session left by a crash; returns true if one was restored.
+  bool offerRecovery(bool ask = true);
+  /// Whether to ask before discarding unsaved changes on close (off in scripted mode).
+  void setInteractive(bool interactive) { m_interactive = interactive; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void createDocks();
+  void createMenus();
+  void addRecentFile(const QString& path);
+  void rebuildRecentMenu();
+  void updateTitle();
+  void autosave();
+  void showError(const QString& title, const QString& message);
+  QString chooseSaveFile(const QString& title, const QString& filters, const QString& suffix);
+
+  void exportResultJson();
+  void exportLabelledPly();
+  void exportNodePairsCsv();
+  void exportScreenshot();
+  void loadParameters();
+  void saveParameters();
+  void about();
+
+  Document* m_doc;
+  SceneView* m_scene = nullptr;
+  DataPanel* m_data = nullptr;
+  FiltersPanel* m_filters = nullptr;
+  VoteMatrixPanel* m_votes = nullptr;
+  ClustersPanel* m_clusters = nullptr;
+  LogPanel* m_log = nullptr;
+  QMenu* m_recentMenu = nullptr;
+  QMenu* m_viewMenu = nullptr;
+  ProgressIndicator* m_progress = nullptr;
+  QLabel* m_status = nullptr;
+  QTimer* m_autosaveTimer = nullptr;
+  QString m_autosavePath;
+  bool m_interactive = true;
+};
+
+}  // namespace symskel::gui

@@ -1,0 +1,268 @@
+#include "panels/heatmap_widget.h"
+
+#include <QHelpEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QToolTip>
+#include <QWheelEvent>
+
+#include <algorithm>
+#include <cmath>
+
+namespace symskel::gui {
+namespace {
+
+constexpr double kMargin = 6;          ///< pixels around the fitted matrix
+constexpr double kMaximumScale = 64;   ///< widget pixels per cell at the deepest zoom
+constexpr int kDragThreshold = 3;      ///< pixels a press may move and still be a click
+constexpr double kOutlineScale = 5;    ///< pixels per cell from which symmetric pairs are outlined
+const QColor kSelection(255, 140, 0);  ///< orange: contrasts with viridis everywhere
+
+}  // namespace
+
+HeatmapWidget::HeatmapWidget(QWidget* parent) : QWidget(parent) {
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(160, 160);
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+  setCursor(Qt::CrossCursor);
+}
+
+void HeatmapWidget::setMatrix(const QImage& image, std::vector<int> order, std::vector<int> separators,
+                              std::vector<QPoint> marked) {
+  const bool sameSize = order.size() == m_order.size();
+  m_image = image;
+  m_order = std::move(order);
+  m_separators = std::move(separators);
+  m_marked = std::move(marked);
+  m_position.assign(m_order.size(), -1);
+  for (std::size_t k = 0; k < m_order.size(); ++k) {
+    if (m_order[k] >= 0 && static_cast<std::size_t>(m_order[k]) < m_position.size()) m_position[m_order[k]] = int(k);
+  }
+  m_placeholder.clear();
+  if (!sameSize || m_fitted) fitToView();
+  update();
+}
+
+void HeatmapWidget::setImage(const QImage& image) {
+  m_image = image;
+  update();
+}
+
+void HeatmapWidget::clear(const QString& placeholder) {
+  m_image = QImage();
+  m_order.clear();
+  m_position.clear();
+  m_separators.clear();
+  m_marked.clear();
+  m_selectedColumn = m_selectedRow = m_selectedNode = -1;
+  m_hover = {-1, -1};
+  m_placeholder = placeholder;
+  update();
+}
+
+void HeatmapWidget::setSelectedPair(int i, int j) {
+  const int n = size();
+  m_selectedColumn = (i >= 0 && i < n) ? m_position[i] : -1;
+  m_selectedRow = (j >= 0 && j < n) ? m_position[j] : -1;
+  update();
+}
+
+void HeatmapWidget::setSelectedNode(int node) {
+  m_selectedNode = (node >= 0 && node < size()) ? m_position[node] : -1;
+  update();
+}
+
+double HeatmapWidget::minimumScale() const {
+  const int n = std::max(1, size());
+  return std::max(1e-3, (std::min(width(), height()) - 2 * kMargin) / n) * 0.5;
+}
+
+void HeatmapWidget::fitToView() {
+  const int n = std::max(1, size());
+  const double side = std::max(1.0, std::min(width(), height()) - 2 * kMargin);
+  m_scale = side / n;
+  m_offset = QPointF((width() - side) / 2, (height() - side) / 2);
+  m_fitted = true;
+  update();
+}
+
+QPointF HeatmapWidget::toMatrix(const QPointF& widgetPos) const { return (widgetPos - m_offset) / m_scale; }
+
+QRectF HeatmapWidget::cellRect(int column, int row) const {
+  return {m_offset.x() + column * m_scale, m_offset.y() + row * m_scale, m_scale, m_scale};
+}
+
+QPoint HeatmapWidget::cellAt(const QPoint& widgetPos) const {
+  const QPointF m = toMatrix(QPointF(widgetPos) + QPointF(0.5, 0.5));
+  const int column = static_cast<int>(std::floor(m.x()));
+  const int row = static_cast<int>(std::floor(m.y()));
+  if (column < 0 || row < 0 || column >= size() || row >= size()) return {-1, -1};
+  return {m_order[column], m_order[row]};
+}
+
+QPoint HeatmapWidget::cellCentre(int i, int j) const {
+  if (i < 0 || j < 0 || i >= size() || j >= size()) return {-1, -1};
+  const QPointF centre = cellRect(m_position[i], m_position[j]).center();
+  return {static_cast<int>(std::floor(centre.x())), static_cast<int>(std::floor(centre.y()))};
+}
+
+void HeatmapWidget::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), palette().color(QPalette::Window).darker(108));
+  if (m_image.isNull()) {
+    painter.setPen(palette().color(QPalette::PlaceholderText));
+    painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap, m_placeholder);
+    return;
+  }
+  const int n = size();
+  const QRectF matrix(m_offset, QSizeF(n * m_scale, n * m_scale));
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
+  painter.drawImage(matrix, m_image);
+
+  // Only what is on screen: at deep zoom most cells are outside.
+  const QRectF visible = matrix.intersected(QRectF(rect()));
+  const int first = std::max(0, static_cast<int>(std::floor(toMatrix(visible.topLeft()).x())) - 1);
+  const int firstRow = std::max(0, static_cast<int>(std::floor(toMatrix(visible.topLeft()).y())) - 1);
+  const int last = std::min(n - 1, static_cast<int>(std::ceil(toMatrix(visible.bottomRight()).x())) + 1);
+  const int lastRow = std::min(n - 1, static_cast<int>(std::ceil(toMatrix(visible.bottomRight()).y())) + 1);
+  auto onScreen = [&](int column, int row) {
+    return column >= first && column <= last && row >= firstRow && row <= lastRow;
+  };
+
+  // Branch boundaries.
+  painter.setPen(QPen(QColor(255, 255, 255, 60), 0));
+  for (int k : m_separators) {
+    const double x = m_offset.x() + k * m_scale;
+    const double y = m_offset.y() + k * m_scale;
+    painter.drawLine(QPointF(x, matrix.top()), QPointF(x, matrix.bottom()));
+    painter.drawLine(QPointF(matrix.left(), y), QPointF(matrix.right(), y));
+  }
+
+  // Symmetric pairs outlined in white, once cells are large enough for an outline not to hide their colour.
+  if (m_scale >= kOutlineScale) {
+    painter.setPen(QPen(Qt::white, m_scale >= 12 ? 1.5 : 1.0));
+    painter.setBrush(Qt::NoBrush);
+    for (const QPoint& cell : m_marked) {
+      if (onScreen(cell.x(), cell.y())) painter.drawRect(cellRect(cell.x(), cell.y()).adjusted(0.5, 0.5, -0.5, -0.5));
+    }
+  }
+
+  // The selected node's row and column.
+  if (m_selectedNode >= 0) {
+    const QColor band(255, 255, 255, 40);
+    painter.fillRect(QRectF(matrix.left(), m_offset.y() + m_selectedNode * m_scale, matrix.width(), m_scale), band);
+    painter.fillRect(QRectF(m_offset.x() + m_selectedNode * m_scale, matrix.top(), m_scale, matrix.height()), band);
+    painter.setPen(QPen(kSelection, 0));
+    painter.drawRect(QRectF(matrix.left(), m_offset.y() + m_selectedNode * m_scale, matrix.width(), m_scale));
+    painter.drawRect(QRectF(m_offset.x() + m_selectedNode * m_scale, matrix.top(), m_scale, matrix.height()));
+  }
+
+  // The selected pair, in both triangles; never smaller than 7 px so it stays findable when zoomed out.
+  if (m_selectedColumn >= 0 && m_selectedRow >= 0) {
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.setPen(QPen(kSelection, 2));
+    for (const auto& [column, row] : {std::pair{m_selectedColumn, m_selectedRow}, {m_selectedRow, m_selectedColumn}}) {
+      QRectF r = cellRect(column, row);
+      const double grow = std::max(0.0, (7 - r.width()) / 2) + 1;
+      painter.drawRect(r.adjusted(-grow, -grow, grow, grow));
+    }
+    painter.setRenderHint(QPainter::Antialiasing, false);
+  }
+
+  if (m_hover.x() >= 0 && m_scale >= 4) {
+    painter.setPen(QPen(QColor(255, 255, 255, 180), 0));
+    painter.drawRect(cellRect(m_hover.x(), m_hover.y()));
+  }
+
+  painter.setPen(QPen(palette().color(QPalette::Mid), 0));
+  painter.drawRect(matrix);
+}
+
+void HeatmapWidget::resizeEvent(QResizeEvent*) {
+  if (m_fitted) fitToView();
+}
+
+void HeatmapWidget::wheelEvent(QWheelEvent* event) {
+  if (m_image.isNull()) return;
+  const double steps = event->angleDelta().y() / 120.0;
+  const double scale = std::clamp(m_scale * std::pow(1.2, steps), minimumScale(), kMaximumScale);
+  // Keep the matrix point under the cursor fixed.
+  const QPointF cursor = event->position();
+  const QPointF anchor = toMatrix(cursor);
+  m_scale = scale;
+  m_offset = cursor - anchor * m_scale;
+  m_fitted = false;
+  update();
+  event->accept();
+}
+
+void HeatmapWidget::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton && event->button() != Qt::MiddleButton) return;
+  m_pressed = true;
+  m_dragging = event->button() == Qt::MiddleButton;
+  m_pressPos = event->position().toPoint();
+  m_pressOffset = m_offset;
+  if (m_dragging) setCursor(Qt::ClosedHandCursor);
+}
+
+void HeatmapWidget::mouseMoveEvent(QMouseEvent* event) {
+  const QPoint pos = event->position().toPoint();
+  if (m_pressed) {
+    if (!m_dragging && (pos - m_pressPos).manhattanLength() > kDragThreshold) {
+      m_dragging = true;
+      setCursor(Qt::ClosedHandCursor);
+    }
+    if (m_dragging) {
+      m_offset = m_pressOffset + QPointF(pos - m_pressPos);
+      m_fitted = false;
+      update();
+      return;
+    }
+  }
+  const QPoint cell = cellAt(pos);
+  const QPoint display = cell.x() < 0 ? QPoint(-1, -1) : QPoint(m_position[cell.x()], m_position[cell.y()]);
+  if (display != m_hover) {
+    m_hover = display;
+    update();
+    emit cellHovered(cell.x(), cell.y());
+  }
+}
+
+void HeatmapWidget::mouseReleaseEvent(QMouseEvent* event) {
+  if (!m_pressed) return;
+  const bool click = !m_dragging && event->button() == Qt::LeftButton;
+  m_pressed = false;
+  m_dragging = false;
+  setCursor(Qt::CrossCursor);
+  if (click) {
+    const QPoint cell = cellAt(event->position().toPoint());
+    if (cell.x() >= 0) emit cellClicked(cell.x(), cell.y());
+  }
+}
+
+void HeatmapWidget::leaveEvent(QEvent*) {
+  if (m_hover.x() >= 0) {
+    m_hover = {-1, -1};
+    update();
+    emit cellHovered(-1, -1);
+  }
+}
+
+bool HeatmapWidget::event(QEvent* event) {
+  if (event->type() == QEvent::ToolTip) {
+    auto* help = static_cast<QHelpEvent*>(event);
+    const QPoint cell = cellAt(help->pos());
+    if (cell.x() >= 0 && m_toolTip) {
+      const QRectF r = cellRect(m_position[cell.x()], m_position[cell.y()]);
+      QToolTip::showText(help->globalPos(), m_toolTip(cell.x(), cell.y()), this, r.toAlignedRect());
+    } else {
+      QToolTip::hideText();
+      event->ignore();
+    }
+    return true;
+  }
+  return QWidget::event(event);
+}
+
+}  // namespace symskel::gui

@@ -1,0 +1,306 @@
+#include "panels/log_panel.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QDateTime>
+#include <QFontDatabase>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLocale>
+#include <QPainter>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QResizeEvent>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QStyledItemDelegate>
+#include <QTableWidget>
+#include <QTextCursor>
+#include <QTextDocumentFragment>
+#include <QVBoxLayout>
+#include "progress_indicator.h"
+
+#include <algorithm>
+
+namespace symskel::gui {
+namespace {
+
+constexpr int kProgressSteps = 1000;
+constexpr int kShareRole = Qt::UserRole + 1;  ///< a stage's share of the total time, in [0, 1]
+
+enum Column { StageColumn, TimeColumn, ShareColumn, ColumnCount };
+
+/// Paints a stage's share of the run as a horizontal bar behind its percentage.
+class ShareDelegate : public QStyledItemDelegate {
+ public:
+  using QStyledItemDelegate::QStyledItemDelegate;
+
+  void paint(QPainter* painter, const QStyleOptionViewItem& option, const QModelIndex& index) const override {
+    QStyledItemDelegate::paint(painter, option, QModelIndex());
+    const QVariant share = index.data(kShareRole);
+    if (share.isValid()) {
+      const QRectF bar = QRectF(option.rect).adjusted(3, 4, -3, -4);
+      painter->save();
+      painter->setRenderHint(QPainter::Antialiasing, false);
+      painter->fillRect(
+          QRectF(bar.topLeft(), QSizeF(bar.width() * std::clamp(share.toDouble(), 0.0, 1.0), bar.height())),
+          QColor(0x4c, 0x78, 0xa8, 110));
+      painter->restore();
+    }
+    painter->save();
+    painter->setPen(option.palette.color(QPalette::Text));
+    painter->drawText(option.rect.adjusted(6, 0, -6, 0), Qt::AlignRight | Qt::AlignVCenter,
+                      index.data(Qt::DisplayRole).toString());
+    painter->restore();
+  }
+};
+
+/// The core reports stages by code ("scm"); the log shows words.
+QString stageTitle(const QString& code) {
+  if (code == QLatin1String("sampling")) return LogPanel::tr("Farthest point sampling (§3.1)");
+  if (code == QLatin1String("electors")) return LogPanel::tr("Electors: filters and intrinsic deviation (§3.3)");
+  if (code == QLatin1String("scm")) return LogPanel::tr("Symmetry correspondence matrix (§3.5)");
+  if (code == QLatin1String("point map")) return LogPanel::tr("Point-level symmetric map");
+  if (code == QLatin1String("spectral")) return LogPanel::tr("Spectral analysis and clustering (§3.6)");
+  if (code == QLatin1String("done")) return LogPanel::tr("Finishing");
+  return code;
+}
+
+QTableWidgetItem* cell(const QString& text, Qt::Alignment alignment) {
+  auto* item = new QTableWidgetItem(text);
+  item->setTextAlignment(alignment);
+  item->setFlags(Qt::ItemIsEnabled);
+  return item;
+}
+
+}  // namespace
+
+LogPanel::LogPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
+  // The content scrolls when the dock is smaller than it: the panel never forces the window to grow.
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* content = new QWidget(scroll);
+  scroll->setWidget(content);
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  outer->addWidget(scroll);
+  auto* layout = new QVBoxLayout(content);
+  layout->setContentsMargins(6, 6, 6, 6);
+  layout->setSpacing(6);
+
+  // Progress and timings share one pane of the splitter, the log has the other.
+  m_splitter = new QSplitter(Qt::Vertical, content);
+  m_splitter->setChildrenCollapsible(false);
+  auto* runPane = new QWidget(m_splitter);
+  auto* runLayout = new QVBoxLayout(runPane);
+  runLayout->setContentsMargins(0, 0, 0, 0);
+  runLayout->setSpacing(6);
+
+  // Progress.
+  auto* progressBox = new QGroupBox(tr("Progress"), runPane);
+  auto* progressLayout = new QVBoxLayout(progressBox);
+  progressLayout->setContentsMargins(6, 6, 6, 6);
+  auto* barRow = new QHBoxLayout;
+  m_progress = new ProgressIndicator(progressBox);
+  m_progress->setObjectName(QStringLiteral("runProgress"));
+  m_progress->setRange(0, kProgressSteps);
+  m_progress->setValue(0);
+  m_progress->setTextVisible(true);
+  m_progress->setFormat(QStringLiteral("%p %"));
+  m_cancel = new QPushButton(tr("Cancel"), progressBox);
+  m_cancel->setObjectName(QStringLiteral("cancelRun"));
+  m_cancel->setIcon(style()->standardIcon(QStyle::SP_DialogCancelButton));
+  m_cancel->setToolTip(tr("Stop the detection in flight; the previous result stays"));
+  barRow->addWidget(m_progress, 1);
+  barRow->addWidget(m_cancel);
+  progressLayout->addLayout(barRow);
+  m_stage = new QLabel(tr("Idle"), progressBox);
+  m_stage->setObjectName(QStringLiteral("runStage"));
+  // No word wrap: it would give the scrolled content a height-for-width that keeps it from shrinking.
+  m_stage->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  progressLayout->addWidget(m_stage);
+  runLayout->addWidget(progressBox);
+  connect(m_cancel, &QPushButton::clicked, m_doc, &Document::cancel);
+
+  // Timings per stage.
+  auto* timingsBox = new QGroupBox(tr("Stage timings"), runPane);
+  auto* timingsLayout = new QVBoxLayout(timingsBox);
+  timingsLayout->setContentsMargins(6, 6, 6, 6);
+  m_timings = new QTableWidget(0, ColumnCount, timingsBox);
+  m_timings->setObjectName(QStringLiteral("stageTimings"));
+  m_timings->setHorizontalHeaderLabels({tr("Stage"), tr("Time (ms)"), tr("Share")});
+  m_timings->horizontalHeaderItem(TimeColumn)
+      ->setToolTip(tr("Wall-clock time of the stage's last computation; a cached stage keeps the time it took then"));
+  m_timings->verticalHeader()->setVisible(false);
+  m_timings->verticalHeader()->setDefaultSectionSize(m_timings->fontMetrics().height() + 4);
+  m_timings->horizontalHeader()->setSectionResizeMode(StageColumn, QHeaderView::Stretch);
+  m_timings->horizontalHeader()->setSectionResizeMode(TimeColumn, QHeaderView::ResizeToContents);
+  m_timings->horizontalHeader()->setSectionResizeMode(ShareColumn, QHeaderView::Fixed);
+  m_timings->horizontalHeader()->resizeSection(ShareColumn, 110);
+  m_timings->setItemDelegateForColumn(ShareColumn, new ShareDelegate(m_timings));
+  m_timings->setSelectionMode(QAbstractItemView::NoSelection);
+  m_timings->setFocusPolicy(Qt::NoFocus);
+  m_timings->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  m_timings->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+  m_timings->setRowCount(7);
+  // Every stage stays visible without scrolling.
+  // All stages fit without scrolling when there is room; four rows at least when the dock is short.
+  const int header = m_timings->horizontalHeader()->sizeHint().height() + 2 * m_timings->frameWidth() + 4;
+  const int row = m_timings->verticalHeader()->defaultSectionSize();
+  m_timings->setMinimumHeight(header + 4 * row);
+  m_timings->setMaximumHeight(header + 7 * row);
+  timingsLayout->addWidget(m_timings);
+  m_cache = new QLabel(timingsBox);
+  m_cache->setObjectName(QStringLiteral("recomputedStages"));
+  m_cache->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  timingsLayout->addWidget(m_cache);
+  timingsLayout->addStretch(1);
+
+  // Log.
+  auto* logBox = new QGroupBox(tr("Log"), m_splitter);
+  auto* logLayout = new QVBoxLayout(logBox);
+  logLayout->setContentsMargins(6, 6, 6, 6);
+  m_log = new QPlainTextEdit(logBox);
+  m_log->setObjectName(QStringLiteral("logView"));
+  m_log->setReadOnly(true);
+  m_log->setMaximumBlockCount(10000);
+  m_log->setLineWrapMode(QPlainTextEdit::WidgetWidth);
+  m_log->setMinimumHeight(4 * m_log->fontMetrics().height());
+  m_log->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  logLayout->addWidget(m_log, 1);
+  auto* buttons = new QHBoxLayout;
+  buttons->addStretch(1);
+  auto* copy = new QPushButton(tr("Copy"), logBox);
+  copy->setToolTip(tr("Copy the selected lines, or the whole log, to the clipboard"));
+  auto* clear = new QPushButton(tr("Clear"), logBox);
+  buttons->addWidget(copy);
+  buttons->addWidget(clear);
+  logLayout->addLayout(buttons);
+  connect(clear, &QPushButton::clicked, m_log, &QPlainTextEdit::clear);
+  connect(copy, &QPushButton::clicked, this, [this] {
+    const QString selected = m_log->textCursor().selection().toPlainText();
+    QApplication::clipboard()->setText(selected.isEmpty() ? logText() : selected);
+  });
+
+  runLayout->addWidget(timingsBox, 1);
+  m_splitter->addWidget(runPane);
+  m_splitter->addWidget(logBox);
+  m_splitter->setStretchFactor(0, 2);
+  m_splitter->setStretchFactor(1, 3);
+  layout->addWidget(m_splitter, 1);
+
+  connect(m_doc, &Document::logMessage, this, &LogPanel::append);
+  connect(m_doc, &Document::progress, this, &LogPanel::onProgress);
+  connect(m_doc, &Document::runStarted, this, [this] {
+    m_progress->setRange(0, kProgressSteps);
+    m_progress->setValue(0);
+    m_stage->setText(tr("Starting…"));
+  });
+  connect(m_doc, &Document::runFinished, this, &LogPanel::onRunFinished);
+  connect(m_doc, &Document::busyChanged, this, &LogPanel::refreshBusy);
+  connect(m_doc, &Document::loadingChanged, this, &LogPanel::refreshBusy);
+  connect(m_doc, &Document::resultChanged, this, &LogPanel::refreshTimings);
+  refreshBusy();
+  refreshTimings();
+}
+
+void LogPanel::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  const Qt::Orientation orientation = width() > 1.4 * height() ? Qt::Horizontal : Qt::Vertical;
+  if (m_splitter->orientation() != orientation) m_splitter->setOrientation(orientation);
+}
+
+QString LogPanel::logText() const { return m_log->toPlainText(); }
+
+void LogPanel::append(LogLevel level, const QString& message) {
+  const QString time = QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss.zzz"));
+  QString colour;
+  QString prefix;
+  if (level == LogLevel::Warning) {
+    colour = QStringLiteral("#a85d00");
+    prefix = tr("Warning: ");
+  } else if (level == LogLevel::Error) {
+    colour = QStringLiteral("#c62828");
+    prefix = tr("Error: ");
+  }
+  const QString body = (prefix + message).toHtmlEscaped();
+  const QString styled =
+      colour.isEmpty() ? body : QStringLiteral("<span style=\"color:%1\">%2</span>").arg(colour, body);
+  m_log->appendHtml(QStringLiteral("<span style=\"color:#808080\">%1</span>&nbsp;&nbsp;%2").arg(time, styled));
+}
+
+void LogPanel::onProgress(double fraction, const QString& stage) {
+  m_progress->setRange(0, kProgressSteps);
+  m_progress->setValue(static_cast<int>(std::clamp(fraction, 0.0, 1.0) * kProgressSteps));
+  m_stage->setText(stageTitle(stage));
+}
+
+void LogPanel::onRunFinished(bool ok, const QString& message) {
+  m_progress->setRange(0, kProgressSteps);
+  if (ok) m_progress->setValue(kProgressSteps);
+  m_stage->setText(message);
+  m_stage->setToolTip(message);
+}
+
+void LogPanel::refreshBusy() {
+  m_cancel->setEnabled(m_doc->isBusy());
+  // A load has no fraction: the bar runs as a busy indicator.
+  if (m_doc->isLoading() && !m_doc->isBusy()) {
+    m_progress->setRange(0, 0);
+    m_stage->setText(tr("Loading…"));
+  } else if (m_progress->maximum() == 0) {
+    m_progress->setRange(0, kProgressSteps);
+    m_progress->setValue(0);
+    if (!m_doc->isBusy()) m_stage->setText(tr("Idle"));
+  }
+}
+
+void LogPanel::refreshTimings() {
+  const core::DetectionResult& result = m_doc->result();
+  const core::StageTimings& t = result.timings;
+  struct Row {
+    QString name;
+    bool available;
+    double ms;
+  };
+  const std::vector<Row> rows{
+      {tr("Preprocessing (§3.1)"), result.skeleton != nullptr && result.sampling != nullptr, t.preprocess},
+      {tr("Electors (§3.3)"), result.electors != nullptr, t.electors},
+      {tr("Voting (§3.4)"), result.votes != nullptr, t.vote},
+      {tr("SCM (§3.5)"), result.scm != nullptr, t.scm},
+      {tr("Point map"), result.pointMap != nullptr, t.pointMap},
+      {tr("Spectral (§3.6)"), result.spectral != nullptr, t.spectral},
+      {tr("Regions"), result.regions != nullptr, t.regions},
+  };
+  const bool any = m_doc->hasResult();
+  m_timings->setRowCount(static_cast<int>(rows.size()));
+  const double total = std::max(t.total, 1e-9);
+  const auto right = Qt::AlignRight | Qt::AlignVCenter;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto r = static_cast<int>(i);
+    const bool shown = any && rows[i].available;
+    m_timings->setItem(r, StageColumn, cell(rows[i].name, Qt::AlignLeft | Qt::AlignVCenter));
+    m_timings->setItem(r, TimeColumn, cell(shown ? QString::number(rows[i].ms, 'f', 1) : QStringLiteral("—"), right));
+    auto* share = cell(shown ? QStringLiteral("%1 %").arg(100.0 * rows[i].ms / total, 0, 'f', 0) : QString(), right);
+    if (shown) share->setData(kShareRole, rows[i].ms / total);
+    m_timings->setItem(r, ShareColumn, share);
+  }
+  if (!any) {
+    m_cache->setText(tr("No run yet."));
+    return;
+  }
+  // The pipeline caches the farthest point sampling apart from the sampling stage: kStageCount + 1 entries, of
+  // which a partial run (stopped after voting) covers those up to and including Vote.
+  const int entries = result.complete ? core::kStageCount + 1 : static_cast<int>(core::Stage::Vote) + 2;
+  const int stages = std::max(entries, result.recomputedStages);
+  m_cache->setText(tr("Total <b>%1 ms</b> · recomputed <b>%2</b> of %3 stages (%4 from the stage cache)")
+                       .arg(QLocale().toString(t.total, 'f', 1))
+                       .arg(result.recomputedStages)
+                       .arg(stages)
+                       .arg(std::max(0, stages - result.recomputedStages)));
+}
+
+}  // namespace symskel::gui

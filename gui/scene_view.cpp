@@ -1,0 +1,1137 @@
+#include "scene_view.h"
+
+#include "colour_maps.h"
+#include "vtk_adapter.h"
+#include "vtk_view.h"
+
+#include "symskel/core/point_index.h"
+
+#include <vtkActor.h>
+#include <vtkAxesActor.h>
+#include <vtkCamera.h>
+#include <vtkCaptionActor2D.h>
+#include <vtkCellPicker.h>
+#include <vtkCommand.h>
+#include <vtkCubeSource.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkInteractorObserver.h>
+#include <vtkOrientationMarkerWidget.h>
+#include <vtkPointPicker.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
+
+#include <QAction>
+#include <QActionGroup>
+#include <QColorDialog>
+#include <QJsonArray>
+#include <QLocale>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentMap>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <random>
+
+namespace symskel::gui {
+namespace {
+
+constexpr Rgb kPlainColour{214, 212, 204};
+constexpr Rgb kPairColour{245, 245, 245};
+constexpr Rgb kMapColour{110, 220, 255};
+constexpr Rgb kHighlightColour{255, 40, 150};
+constexpr Rgb kDimTarget{64, 70, 82};
+
+constexpr std::array<ColourMode, 6> kColourModes{ColourMode::Plain,  ColourMode::InputColour,
+                                                 ColourMode::Region, ColourMode::Cluster,
+                                                 ColourMode::Sdf,    ColourMode::PartnerDistance};
+constexpr std::array<const char*, 6> kColourModeKeys{"plain", "input", "region", "cluster", "sdf", "partner-distance"};
+constexpr std::array<SceneLayer, 6> kLayers{SceneLayer::Cloud,    SceneLayer::Skeleton, SceneLayer::NodePairs,
+                                            SceneLayer::PointMap, SceneLayer::Legend,   SceneLayer::Axes};
+constexpr std::array<const char*, 6> kLayerKeys{"cloud", "skeleton", "nodePairs", "pointMap", "legend", "axes"};
+
+Rgb rgbOf(const QColor& colour) {
+  return {static_cast<std::uint8_t>(colour.red()), static_cast<std::uint8_t>(colour.green()),
+          static_cast<std::uint8_t>(colour.blue())};
+}
+
+QColor qColour(Rgb rgb) { return {rgb[0], rgb[1], rgb[2]}; }
+
+/// Mappers colour by the polydata's own RGB array (point or cell data).
+void colourByArray(vtkMapper* mapper, bool cellData) {
+  mapper->ScalarVisibilityOn();
+  mapper->SetColorModeToDirectScalars();
+  if (cellData)
+    mapper->SetScalarModeToUseCellData();
+  else
+    mapper->SetScalarModeToUsePointData();
+}
+
+vtkSmartPointer<vtkActor> lineActor(vtkRenderer* renderer, double width) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  colourByArray(mapper, true);
+  mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetLineWidth(static_cast<float>(width));
+  actor->GetProperty()->SetLighting(false);
+  actor->PickableOff();
+  renderer->AddActor(actor);
+  return actor;
+}
+
+std::size_t stableHash(const std::vector<core::Vec3>& points) {
+  std::size_t hash = points.size();
+  const std::size_t stride = std::max<std::size_t>(1, points.size() / 997);
+  for (std::size_t i = 0; i < points.size(); i += stride)
+    for (int c = 0; c < 3; ++c) hash = hash * 1000003U ^ std::hash<double>{}(points[i][c]);
+  return hash;
+}
+
+bool sameCloud(const std::shared_ptr<const core::PipelineInputs>& a,
+               const std::shared_ptr<const core::PipelineInputs>& b) {
+  const bool aHas = a != nullptr && !a->cloud.empty();
+  const bool bHas = b != nullptr && !b->cloud.empty();
+  if (!aHas || !bHas) return aHas == bHas;
+  if (&a->cloud == &b->cloud) return true;
+  return a->cloud.size() == b->cloud.size() && a->cloud.hasColors() == b->cloud.hasColors() &&
+         stableHash(a->cloud.points) == stableHash(b->cloud.points);
+}
+
+double autoPointSize(std::size_t count, QSize view) {
+  if (count == 0) return 3;
+  // Points that just close the surface of a shape filling half the view: 6.5 px for 6K points in a 1200 × 850
+  // view, 1.5 px for 1M; proportional to the view's linear size.
+  const double viewScale = std::sqrt(std::max(1, view.width() * view.height()) / (1200.0 * 850.0));
+  const double size = 6.5 * viewScale * std::pow(6000.0 / static_cast<double>(count), 0.3);
+  return std::clamp(std::round(size * 2) / 2, 1.5, 6.0);
+}
+
+QJsonArray toJson(const double* v) { return QJsonArray{v[0], v[1], v[2]}; }
+
+bool fromJson(const QJsonValue& value, double* out) {
+  const QJsonArray array = value.toArray();
+  if (array.size() != 3) return false;
+  for (int i = 0; i < 3; ++i) out[i] = array[i].toDouble();
+  return std::isfinite(out[0]) && std::isfinite(out[1]) && std::isfinite(out[2]);
+}
+
+}  // namespace
+
+SceneView::SceneView(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
+  m_view = new VtkView(this);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(m_view);
+  m_legend = new LegendWidget(this);
+  m_legend->move(10, 10);
+  m_legend->raise();
+
+  setUpScene();
+  createActions();
+
+  connect(m_doc, &Document::inputsChanged, this, &SceneView::onInputsChanged);
+  connect(m_doc, &Document::resultChanged, this, &SceneView::onResultChanged);
+  connect(m_doc, &Document::selectionChanged, this, &SceneView::onSelectionChanged);
+  connect(m_doc, &Document::shownPairsChanged, this, &SceneView::onShownPairsChanged);
+  connect(m_view, &VtkView::clicked, this, &SceneView::pick);
+  connect(m_view, &QOpenGLWidget::frameSwapped, this, &SceneView::rendered);
+  onInputsChanged();
+}
+
+SceneView::~SceneView() {
+  m_view->interactor()->GetInteractorStyle()->RemoveObserver(m_observers[0]);
+  m_view->interactor()->GetInteractorStyle()->RemoveObserver(m_observers[1]);
+  m_view->renderer()->RemoveObserver(m_observers[2]);
+  m_axesWidget->SetEnabled(0);
+}
+
+// ---- set-up ---------------------------------------------------------------------------------------------
+
+void SceneView::setUpScene() {
+  vtkRenderer* base = m_view->renderer();
+  vtkGenericOpenGLRenderWindow* window = m_view->renderWindow();
+  // The skeleton, the pairs and the selection are drawn over the cloud (a second layer sharing the camera):
+  // the skeleton lies inside the surface the points sample, and would otherwise be hidden.
+  m_overlay = vtkSmartPointer<vtkRenderer>::New();
+  m_overlay->SetLayer(1);
+  m_overlay->InteractiveOff();
+  m_overlay->SetActiveCamera(base->GetActiveCamera());
+  window->SetNumberOfLayers(2);
+  window->AddRenderer(m_overlay);
+  applyBackground();
+
+  m_cloudMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  colourByArray(m_cloudMapper, false);
+  m_cloudMapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  m_cloudActor = vtkSmartPointer<vtkActor>::New();
+  m_cloudActor->SetMapper(m_cloudMapper);
+  base->AddActor(m_cloudActor);
+
+  m_bonesActor = lineActor(m_overlay, 3.0);
+  m_bonesActor->GetProperty()->SetRenderLinesAsTubes(true);
+  m_bonesActor->GetProperty()->SetLighting(true);
+
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+  sphere->SetThetaResolution(18);
+  sphere->SetPhiResolution(12);
+  sphere->SetRadius(1.0);
+  auto cube = vtkSmartPointer<vtkCubeSource>::New();
+  cube->SetXLength(1.6);
+  cube->SetYLength(1.6);
+  cube->SetZLength(1.6);
+  for (std::size_t i = 0; i < m_nodeActors.size(); ++i) {
+    m_nodeData[i] = vtkSmartPointer<vtkPolyData>::New();
+    m_nodeMappers[i] = vtkSmartPointer<vtkGlyph3DMapper>::New();
+    m_nodeMappers[i]->SetInputData(m_nodeData[i]);
+    m_nodeMappers[i]->SetSourceConnection(i == 2 ? cube->GetOutputPort() : sphere->GetOutputPort());
+    m_nodeMappers[i]->SetScaleArray(kScaleArray);
+    m_nodeMappers[i]->SetScaleModeToScaleByMagnitude();
+    m_nodeMappers[i]->OrientOff();
+    colourByArray(m_nodeMappers[i], false);
+    m_nodeActors[i] = vtkSmartPointer<vtkActor>::New();
+    m_nodeActors[i]->SetMapper(m_nodeMappers[i]);
+    m_nodeActors[i]->GetProperty()->SetSpecular(0.3);
+    m_nodeActors[i]->GetProperty()->SetSpecularPower(30);
+    m_overlay->AddActor(m_nodeActors[i]);
+  }
+
+  m_pairsActor = lineActor(m_overlay, 1.5);
+  m_mapActor = lineActor(m_overlay, 1.0);
+
+  m_selectedPairActor = lineActor(m_overlay, 7.0);
+  m_selectedPairActor->GetProperty()->SetRenderLinesAsTubes(true);
+  m_selectedPairActor->GetProperty()->SetLighting(true);
+  m_selectedNodesMapper = vtkSmartPointer<vtkGlyph3DMapper>::New();
+  m_selectedNodesMapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  m_selectedNodesMapper->SetSourceConnection(sphere->GetOutputPort());
+  m_selectedNodesMapper->SetScaleModeToNoDataScaling();
+  colourByArray(m_selectedNodesMapper, false);
+  m_selectedNodesActor = vtkSmartPointer<vtkActor>::New();
+  m_selectedNodesActor->SetMapper(m_selectedNodesMapper);
+  m_selectedNodesActor->PickableOff();
+  m_overlay->AddActor(m_selectedNodesActor);
+
+  auto samplesMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  colourByArray(samplesMapper, false);
+  samplesMapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  m_selectedSamplesActor = vtkSmartPointer<vtkActor>::New();
+  m_selectedSamplesActor->SetMapper(samplesMapper);
+  m_selectedSamplesActor->GetProperty()->SetRenderPointsAsSpheres(true);
+  m_selectedSamplesActor->GetProperty()->SetPointSize(11);
+  m_selectedSamplesActor->PickableOff();
+  m_overlay->AddActor(m_selectedSamplesActor);
+
+  m_axes = vtkSmartPointer<vtkAxesActor>::New();
+  for (vtkCaptionActor2D* caption :
+       {m_axes->GetXAxisCaptionActor2D(), m_axes->GetYAxisCaptionActor2D(), m_axes->GetZAxisCaptionActor2D()}) {
+    caption->GetCaptionTextProperty()->SetBold(false);
+    caption->GetCaptionTextProperty()->SetItalic(false);
+    caption->GetCaptionTextProperty()->SetShadow(false);
+    caption->GetCaptionTextProperty()->SetColor(0.95, 0.95, 0.95);
+  }
+  m_axesWidget = vtkSmartPointer<vtkOrientationMarkerWidget>::New();
+  m_axesWidget->SetOrientationMarker(m_axes);
+  m_axesWidget->SetInteractor(m_view->interactor());
+  m_axesWidget->SetCurrentRenderer(base);
+  m_axesWidget->SetViewport(0.0, 0.0, 0.14, 0.2);
+
+  m_cloudActor->SetVisibility(m_layerVisible[0]);
+  m_bonesActor->SetVisibility(m_layerVisible[1]);
+  for (auto& actor : m_nodeActors) actor->SetVisibility(m_layerVisible[1]);
+  m_pairsActor->SetVisibility(m_layerVisible[2]);
+  m_mapActor->SetVisibility(m_layerVisible[3]);
+  m_axesWidget->SetEnabled(m_layerVisible[5] ? 1 : 0);
+  m_axesWidget->InteractiveOff();
+
+  vtkInteractorObserver* style = m_view->interactor()->GetInteractorStyle();
+  m_observers[0] = style->AddObserver(vtkCommand::StartInteractionEvent, this, &SceneView::onStartInteraction);
+  m_observers[1] = style->AddObserver(vtkCommand::EndInteractionEvent, this, &SceneView::onEndInteraction);
+  m_observers[2] = base->AddObserver(vtkCommand::StartEvent, this, &SceneView::onStartRender);
+}
+
+void SceneView::createActions() {
+  auto addAction = [this](QList<QAction*>& list, const QString& text, const QString& tip, auto slot) {
+    auto* action = new QAction(text, this);
+    action->setToolTip(tip);
+    action->setStatusTip(tip);
+    connect(action, &QAction::triggered, this, slot);
+    list.append(action);
+    return action;
+  };
+  auto separator = [this](QList<QAction*>& list) {
+    auto* action = new QAction(this);
+    action->setSeparator(true);
+    list.append(action);
+  };
+
+  QAction* reset = addAction(m_viewActions, tr("&Reset View"), tr("Show the whole scene from the default direction"),
+                             [this] { resetCamera(); });
+  reset->setShortcut(Qt::Key_Home);
+  reset->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+  addAction(m_viewActions, tr("&Fit View"), tr("Fit the whole scene into the view, keeping the direction"),
+            [this] { fitView(); });
+  separator(m_viewActions);
+  const std::array<std::pair<StandardView, QString>, 6> views{{{StandardView::PlusX, tr("View Along +&X")},
+                                                               {StandardView::MinusX, tr("View Along −X")},
+                                                               {StandardView::PlusY, tr("View Along +&Y")},
+                                                               {StandardView::MinusY, tr("View Along −Y")},
+                                                               {StandardView::PlusZ, tr("View Along +&Z")},
+                                                               {StandardView::MinusZ, tr("View Along −Z")}}};
+  for (const auto& [view, text] : views)
+    addAction(m_viewActions, text, tr("Look along this axis"), [this, view = view] { setStandardView(view); });
+  separator(m_viewActions);
+  m_parallelAction =
+      addAction(m_viewActions, tr("&Parallel Projection"), tr("Orthographic instead of perspective projection"),
+                [this](bool on) { setParallelProjection(on); });
+  m_parallelAction->setCheckable(true);
+  addAction(m_viewActions, tr("&Background Colour…"), tr("Choose the 3D view's background colour"), [this] {
+    const QColor colour = QColorDialog::getColor(m_background, this, tr("Background Colour"));
+    if (colour.isValid()) setBackgroundColour(colour);
+  });
+  m_gradientAction = addAction(m_viewActions, tr("&Gradient Background"), tr("Shade the background top to bottom"),
+                               [this](bool on) { setGradientBackground(on); });
+  m_gradientAction->setCheckable(true);
+  m_gradientAction->setChecked(m_gradient);
+  separator(m_viewActions);
+  addAction(m_viewActions, tr("&Larger Points"), tr("Draw the cloud's points larger"),
+            [this] { setPointSize(std::min(pointSize() + 0.5, 20.0)); });
+  addAction(m_viewActions, tr("&Smaller Points"), tr("Draw the cloud's points smaller"),
+            [this] { setPointSize(std::max(pointSize() - 0.5, 1.0)); });
+  addAction(m_viewActions, tr("Automatic Point Size"), tr("Choose the point size from the number of points"),
+            [this] { setPointSize(0); });
+  // Short labels for a toolbar without icons (menus show the full text).
+  const QStringList iconTexts{tr("Reset"),    tr("Fit"),      tr("+X"),       tr("−X"),       tr("+Y"),
+                              tr("−Y"),       tr("+Z"),       tr("−Z"),       tr("Parallel"), tr("Background"),
+                              tr("Gradient"), tr("Points +"), tr("Points −"), tr("Auto Size")};
+  qsizetype next = 0;
+  for (QAction* action : m_viewActions)
+    if (!action->isSeparator()) action->setIconText(iconTexts[next++]);
+
+  const std::array<QString, 6> layerNames{tr("&Cloud"),           tr("&Skeleton"), tr("Node &Pairs"),
+                                          tr("Point &Map Lines"), tr("&Legend"),   tr("Orientation &Axes")};
+  const std::array<QString, 6> layerTips{tr("Show the point cloud"),
+                                         tr("Show the refined skeleton with its junctions and terminals"),
+                                         tr("Show the node pairs of the chosen filter stage as lines"),
+                                         tr("Show the point-level symmetric map as lines (subsampled)"),
+                                         tr("Show the colour legend"),
+                                         tr("Show the orientation axes")};
+  for (std::size_t i = 0; i < kLayers.size(); ++i) {
+    const SceneLayer layer = kLayers[i];
+    QAction* action =
+        addAction(m_layerActions, layerNames[i], layerTips[i], [this, layer](bool on) { setLayerVisible(layer, on); });
+    action->setCheckable(true);
+    action->setChecked(m_layerVisible[i]);
+  }
+
+  m_colourModeGroup = new QActionGroup(this);
+  m_colourModeGroup->setExclusive(true);
+  const std::array<QString, 6> modeNames{tr("Plain"),   tr("Input Colour"), tr("Region"),
+                                         tr("Cluster"), tr("SDF"),          tr("Distance to Partner")};
+  const std::array<QString, 6> modeTips{
+      tr("One colour for every point"),
+      tr("The colours stored in the cloud file"),
+      tr("The symmetry region of each point's nearest sample"),
+      tr("The spectral cluster (orbit) of each point's nearest sample"),
+      tr("The approximate shape diameter (SDF) of each point's skeleton node"),
+      tr("Distance between the nearest sample and its symmetric partner, relative to the bounding-box diagonal")};
+  for (std::size_t i = 0; i < kColourModes.size(); ++i) {
+    const ColourMode mode = kColourModes[i];
+    QAction* action = addAction(m_colourModeActions, modeNames[i], modeTips[i], [this, mode] { setColourMode(mode); });
+    action->setCheckable(true);
+    action->setChecked(mode == m_colourMode);
+    action->setData(QString::fromLatin1(kColourModeKeys[i]));
+    m_colourModeGroup->addAction(action);
+  }
+  addActions(m_viewActions);
+}
+
+// ---- document signals -------------------------------------------------------------------------------------
+
+void SceneView::onInputsChanged() {
+  const auto data = m_doc->inputs().data;
+  const bool cloudChanged = !sameCloud(m_inputs, data);
+  m_inputs = data;
+  if (cloudChanged) {
+    rebuildCloudGeometry();
+    m_sampling.reset();
+    m_pointToSample.clear();
+  }
+  updatePointToSample();
+  rebuildSkeleton();
+  updateBounds();
+  recolourCloud();
+  rebuildPairs();
+  rebuildPointMap();
+  rebuildSelection();
+  updateActionStates();
+  updateLegend();
+  applyPointSize();
+  if (cloudChanged || !m_cameraFitted) {
+    if (m_pendingCamera && m_inputs != nullptr) {
+      setViewState(QJsonObject{{"camera", *m_pendingCamera}});
+      m_pendingCamera.reset();
+      m_cameraFitted = true;
+    } else {
+      resetCamera();
+    }
+  }
+  sceneChanged();
+}
+
+void SceneView::onResultChanged() {
+  updatePointToSample();
+  rebuildSkeleton();
+  updateBounds();
+  recolourCloud();
+  rebuildPairs();
+  rebuildPointMap();
+  rebuildSelection();
+  updateActionStates();
+  updateLegend();
+  if (!m_cameraFitted) resetCamera();
+  sceneChanged();
+}
+
+void SceneView::onSelectionChanged() {
+  if (m_doc->selectedRegion() != m_colouredRegion) recolourCloud();
+  rebuildSelection();
+  updateLegend();
+  sceneChanged();
+}
+
+void SceneView::onShownPairsChanged() {
+  rebuildPairs();
+  updateLegend();
+  sceneChanged();
+}
+
+void SceneView::sceneChanged() {
+  ++m_sceneSerial;
+  m_view->scheduleRender();
+}
+
+// ---- consistency of the result with the inputs -------------------------------------------------------------
+
+bool SceneView::resultFitsCloud() const {
+  const core::DetectionResult& result = m_doc->result();
+  if (m_inputs == nullptr || m_inputs->cloud.empty() || !result.surface || !result.sampling) return false;
+  const std::size_t count = m_inputs->cloud.size();
+  if (result.surface->pointToNode.size() != count) return false;
+  return std::all_of(result.sampling->samples.begin(), result.sampling->samples.end(),
+                     [count](int s) { return s >= 0 && static_cast<std::size_t>(s) < count; }) &&
+         result.sampling->positions.size() == result.sampling->samples.size();
+}
+
+bool SceneView::resultFitsSkeleton() const {
+  const core::DetectionResult& result = m_doc->result();
+  if (!result.skeleton) return false;
+  if (m_inputs == nullptr || m_inputs->skeleton.nodeCount() == 0) return true;
+  const auto& refined = result.skeleton->refined.skeleton.nodes;
+  const auto& input = m_inputs->skeleton.nodes;
+  return input.size() <= refined.size() && std::equal(input.begin(), input.end(), refined.begin());
+}
+
+// ---- the cloud ------------------------------------------------------------------------------------------------
+
+void SceneView::rebuildCloudGeometry() {
+  m_interactionSubset.clear();
+  m_cloudSubset = nullptr;
+  if (m_inputs == nullptr || m_inputs->cloud.empty()) {
+    m_cloudFull = vtkSmartPointer<vtkPolyData>::New();
+    m_cloudMapper->SetInputData(m_cloudFull);
+    return;
+  }
+  const auto& points = m_inputs->cloud.points;
+  m_cloudFull = cloudPolyData(points);
+  if (points.size() > kInteractionPoints) {
+    // A fixed random subset (seeded: the same points every time) keeps rotation fluid on big clouds.
+    std::vector<int> all(points.size());
+    std::iota(all.begin(), all.end(), 0);
+    std::mt19937 random(1);
+    for (std::size_t i = 0; i < kInteractionPoints; ++i) {
+      std::uniform_int_distribution<std::size_t> pickOne(i, all.size() - 1);
+      std::swap(all[i], all[pickOne(random)]);
+    }
+    m_interactionSubset.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(kInteractionPoints));
+    std::sort(m_interactionSubset.begin(), m_interactionSubset.end());
+    m_cloudSubset = cloudPolyData(points, &m_interactionSubset);
+  }
+  m_cloudMapper->SetInputData(m_cloudFull);
+}
+
+void SceneView::updatePointToSample() {
+  const core::DetectionResult& result = m_doc->result();
+  if (!resultFitsCloud()) {
+    m_pointToSample.clear();
+    m_sampling.reset();
+    return;
+  }
+  if (result.sampling == m_sampling && m_pointToSample.size() == m_inputs->cloud.size()) return;
+  m_sampling = result.sampling;
+  const auto& points = m_inputs->cloud.points;
+  const core::PointIndex index(m_sampling->positions);
+  m_pointToSample.assign(points.size(), 0);
+  // Each point takes its nearest FPS sample's labels; chunks of the kNN queries run on the thread pool.
+  constexpr std::size_t kChunk = 32768;
+  std::vector<std::size_t> chunks;
+  for (std::size_t begin = 0; begin < points.size(); begin += kChunk) chunks.push_back(begin);
+  QtConcurrent::blockingMap(chunks, [&](std::size_t begin) {
+    const std::size_t end = std::min(points.size(), begin + kChunk);
+    for (std::size_t i = begin; i < end; ++i) m_pointToSample[i] = index.nearest(points[i]);
+  });
+}
+
+bool SceneView::isColourModeAvailable(ColourMode mode) const {
+  const core::DetectionResult& result = m_doc->result();
+  const bool fits = !m_pointToSample.empty();
+  switch (mode) {
+    case ColourMode::Plain:
+      return true;
+    case ColourMode::InputColour:
+      return m_inputs != nullptr && m_inputs->cloud.hasColors();
+    case ColourMode::Region:
+      return fits && result.regions && result.regions->regionOfSample.size() == m_sampling->samples.size();
+    case ColourMode::Cluster:
+      return fits && result.spectral && result.spectral->labels.size() == m_sampling->samples.size();
+    case ColourMode::Sdf:
+      return fits && result.skeleton &&
+             result.surface->features.sdf.size() == result.skeleton->refined.skeleton.nodes.size();
+    case ColourMode::PartnerDistance:
+      return fits && result.pointMap && result.pointMap->partnerPoint.size() == m_sampling->samples.size();
+  }
+  return false;
+}
+
+void SceneView::recolourCloud() {
+  m_colouredRegion = m_doc->selectedRegion();
+  if (m_inputs == nullptr || m_inputs->cloud.empty()) return;
+  const core::DetectionResult& result = m_doc->result();
+  const auto& cloud = m_inputs->cloud;
+  const std::size_t count = cloud.size();
+  std::vector<Rgb> colours(count, kPlainColour);
+  const ColourMode mode = isColourModeAvailable(m_colourMode) ? m_colourMode : ColourMode::Plain;
+
+  // Per-sample colours, spread to the points through their nearest sample.
+  std::vector<Rgb> sampleColours;
+  switch (mode) {
+    case ColourMode::Plain:
+      break;
+    case ColourMode::InputColour:
+      std::copy(cloud.colors.begin(), cloud.colors.end(), colours.begin());
+      break;
+    case ColourMode::Region:
+      for (const int region : result.regions->regionOfSample) sampleColours.push_back(rgbOf(labelColour(region)));
+      break;
+    case ColourMode::Cluster:
+      for (const int label : result.spectral->labels) sampleColours.push_back(rgbOf(labelColour(label)));
+      break;
+    case ColourMode::Sdf: {
+      const auto& sdf = result.surface->features.sdf;
+      const auto [low, high] = std::minmax_element(sdf.begin(), sdf.end());
+      const double range = *high - *low;
+      std::vector<Rgb> nodeColours;
+      for (const double value : sdf)
+        nodeColours.push_back(rgbOf(sequentialColour(range > 0 ? (value - *low) / range : 0.5)));
+      const auto& pointToNode = result.surface->pointToNode;
+      for (std::size_t i = 0; i < count; ++i) {
+        const int node = pointToNode[i];
+        if (node >= 0 && static_cast<std::size_t>(node) < nodeColours.size())
+          colours[i] = nodeColours[static_cast<std::size_t>(node)];
+      }
+      break;
+    }
+    case ColourMode::PartnerDistance: {
+      const auto& partner = result.pointMap->partnerPoint;
+      const double diagonal = std::max(m_cloudDiagonal, 1e-12);
+      std::vector<double> distance(partner.size(), -1);
+      double maxDistance = 0;
+      for (std::size_t s = 0; s < partner.size(); ++s) {
+        if (partner[s] < 0 || static_cast<std::size_t>(partner[s]) >= count) continue;
+        distance[s] = (m_sampling->positions[s] - cloud.points[static_cast<std::size_t>(partner[s])]).norm() / diagonal;
+        maxDistance = std::max(maxDistance, distance[s]);
+      }
+      for (const double d : distance)
+        sampleColours.push_back(
+            d < 0 ? rgbOf(labelColour(-1))
+                  : rgbOf(sequentialColour(maxDistance > 0 ? d / maxDistance : 0.0, SequentialMap::Inferno)));
+      break;
+    }
+  }
+  if (!sampleColours.empty())
+    for (std::size_t i = 0; i < count; ++i) colours[i] = sampleColours[static_cast<std::size_t>(m_pointToSample[i])];
+
+  // A selected region stands out: every other point fades towards the background.
+  if (m_colouredRegion >= 0 && result.regions && !m_pointToSample.empty() &&
+      result.regions->regionOfSample.size() == m_sampling->samples.size()) {
+    const auto& regionOfSample = result.regions->regionOfSample;
+    for (std::size_t i = 0; i < count; ++i) {
+      if (regionOfSample[static_cast<std::size_t>(m_pointToSample[i])] == m_colouredRegion) continue;
+      for (int c = 0; c < 3; ++c)
+        colours[i][c] = static_cast<std::uint8_t>((colours[i][c] * 3 + kDimTarget[c] * 7) / 10);
+    }
+  }
+  setCloudColours(m_cloudFull, colours);
+  if (m_cloudSubset) setCloudColours(m_cloudSubset, colours, &m_interactionSubset);
+}
+
+// ---- skeleton, pairs, map, selection ----------------------------------------------------------------------
+
+void SceneView::rebuildSkeleton() {
+  const core::DetectionResult& result = m_doc->result();
+  std::shared_ptr<const void> source;
+  if (resultFitsSkeleton()) {
+    source = result.skeleton;
+  } else if (m_inputs != nullptr && m_inputs->skeleton.nodeCount() > 0) {
+    source = m_inputs;
+  }
+  if (source == m_skeletonSource) return;
+  m_skeletonSource = source;
+  m_skeleton = nullptr;
+  m_topology = nullptr;
+  if (source == result.skeleton && source != nullptr) {
+    m_skeleton = &result.skeleton->refined.skeleton;
+    m_topology = &result.skeleton->topology;
+  } else if (source != nullptr) {
+    const core::Skeleton& input = m_inputs->skeleton;
+    const bool edgesValid = std::all_of(input.edges.begin(), input.edges.end(), [&](const auto& edge) {
+      return edge.first >= 0 && edge.second >= 0 && edge.first < input.nodeCount() && edge.second < input.nodeCount();
+    });
+    m_inputTopology = edgesValid ? core::analyseTopology(input) : core::SkeletonTopology{};
+    m_skeleton = &input;
+    m_topology = &m_inputTopology;
+  }
+
+  std::array<vtkSmartPointer<vtkPolyData>, 3> nodes;
+  vtkSmartPointer<vtkPolyData> bones;
+  if (m_skeleton != nullptr) {
+    SkeletonPolyData data = skeletonPolyData(*m_skeleton, *m_topology);
+    bones = data.bones;
+    nodes = {data.nodes, data.junctions, data.terminals};
+    m_nodeIds = {{{}, m_topology->junctions, m_topology->terminals}};
+    for (int node = 0; node < m_skeleton->nodeCount(); ++node) {
+      const auto n = static_cast<std::size_t>(node);
+      const int degree = n < m_topology->degree.size() ? m_topology->degree[n] : 0;
+      if (degree != 1 && degree < 3) m_nodeIds[0].push_back(node);
+    }
+  } else {
+    bones = vtkSmartPointer<vtkPolyData>::New();
+    for (auto& polyData : nodes) polyData = vtkSmartPointer<vtkPolyData>::New();
+    m_nodeIds = {};
+  }
+  vtkMapper::SafeDownCast(m_bonesActor->GetMapper())->SetInputDataObject(bones);
+  const double radius = nodeRadius();
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    m_nodeData[i] = nodes[i];
+    m_nodeMappers[i]->SetInputData(nodes[i]);
+    m_nodeMappers[i]->SetScaleFactor(radius);
+  }
+  m_selectedNodesMapper->SetScaleFactor(radius * 2.6);
+}
+
+double SceneView::nodeRadius() const {
+  const core::DetectionResult& result = m_doc->result();
+  if (m_skeleton == nullptr) return 1;
+  const double diagonal = core::boundingBox(m_skeleton->nodes).diagonal();
+  if (m_skeletonSource == result.skeleton && result.skeleton->refined.spacing > 0)
+    return std::clamp(0.5 * result.skeleton->refined.spacing, 0.005 * diagonal, 0.01 * diagonal);
+  return 0.007 * diagonal;
+}
+
+void SceneView::rebuildPairs() {
+  std::vector<core::NodePair> pairs;
+  if (m_skeleton != nullptr && m_skeletonSource == m_doc->result().skeleton)
+    pairs = pairsOfLayer(m_doc->result(), m_doc->shownPairs());
+  m_pairLinesTotal = pairs.size();
+  m_pairLinesDrawn = 0;
+  auto lines = m_skeleton != nullptr ? nodePairLines(*m_skeleton, pairs, kMaxPairLines, kPairColour, &m_pairLinesDrawn)
+                                     : vtkSmartPointer<vtkPolyData>::New();
+  vtkMapper::SafeDownCast(m_pairsActor->GetMapper())->SetInputDataObject(lines);
+}
+
+void SceneView::rebuildPointMap() {
+  const core::DetectionResult& result = m_doc->result();
+  m_mapLinesDrawn = 0;
+  m_mapLinesTotal = 0;
+  vtkSmartPointer<vtkPolyData> lines;
+  if (resultFitsCloud() && result.pointMap) {
+    lines = pointMapLines(m_inputs->cloud.points, result.sampling->samples, result.pointMap->partnerPoint, kMaxMapLines,
+                          kMapColour, &m_mapLinesTotal, &m_mapLinesDrawn);
+  } else {
+    lines = vtkSmartPointer<vtkPolyData>::New();
+  }
+  vtkMapper::SafeDownCast(m_mapActor->GetMapper())->SetInputDataObject(lines);
+}
+
+void SceneView::rebuildSelection() {
+  std::vector<core::Vec3> nodes;
+  std::vector<core::NodePair> pair;
+  if (m_skeleton != nullptr) {
+    auto valid = [&](int node) { return node >= 0 && node < m_skeleton->nodeCount(); };
+    if (valid(m_doc->selectedNode()))
+      nodes.push_back(m_skeleton->nodes[static_cast<std::size_t>(m_doc->selectedNode())]);
+    const core::NodePair selected = m_doc->selectedPair();
+    if (m_doc->hasSelectedPair() && valid(selected.a) && valid(selected.b)) {
+      nodes.push_back(m_skeleton->nodes[static_cast<std::size_t>(selected.a)]);
+      nodes.push_back(m_skeleton->nodes[static_cast<std::size_t>(selected.b)]);
+      pair.push_back(selected);
+    }
+  }
+  m_selectedNodesMapper->SetInputData(markerPolyData(nodes, kHighlightColour));
+  vtkMapper::SafeDownCast(m_selectedPairActor->GetMapper())
+      ->SetInputDataObject(m_skeleton != nullptr ? nodePairLines(*m_skeleton, pair, 1, kHighlightColour)
+                                                 : vtkSmartPointer<vtkPolyData>::New());
+
+  std::vector<core::Vec3> samples;
+  if (resultFitsCloud()) {
+    const auto& positions = m_doc->result().sampling->positions;
+    for (const int s : m_doc->selectedSamples())
+      if (s >= 0 && static_cast<std::size_t>(s) < positions.size())
+        samples.push_back(positions[static_cast<std::size_t>(s)]);
+  }
+  vtkMapper::SafeDownCast(m_selectedSamplesActor->GetMapper())
+      ->SetInputDataObject(markerPolyData(samples, kHighlightColour));
+}
+
+// ---- legend and actions ------------------------------------------------------------------------------------
+
+void SceneView::updateLegend() {
+  const core::DetectionResult& result = m_doc->result();
+  const QLocale locale;
+  LegendContent content;
+  const bool hasCloud = m_inputs != nullptr && !m_inputs->cloud.empty();
+  const bool available = isColourModeAvailable(m_colourMode);
+  // The categorical list takes at most about half the view's height.
+  const int kMaxEntries = std::clamp((height() * 2 / 5 - 120) / 18, 3, 12);
+
+  if (hasCloud && m_layerVisible[0]) {
+    content.title = colourModeName();
+    if (!available) {
+      content.notes << (m_colourMode == ColourMode::InputColour
+                            ? tr("The cloud has no colours: plain")
+                            : tr("%1 not computed yet: plain").arg(colourModeName()));
+    } else if (m_colourMode == ColourMode::Region) {
+      const auto& regions = result.regions->regions;
+      content.title = tr("Symmetry regions (%n), samples", "", static_cast<int>(regions.size()));
+      for (const auto& region : regions) {
+        if (static_cast<int>(content.entries.size()) == kMaxEntries) break;
+        // "0 ↔ 1": region 0 mirrors region 1; "2 self": a self-symmetric region.
+        const QString name = region.kind == core::RegionKind::Self ? tr("%1 self").arg(region.id)
+                                                                   : tr("%1 ↔ %2").arg(region.id).arg(region.partner);
+        content.entries.push_back({labelColour(region.id),
+                                   tr("%1 · %2").arg(name, locale.toString(static_cast<int>(region.samples.size()))),
+                                   LegendEntry::Shape::Square});
+      }
+      content.moreEntries = std::max(0, static_cast<int>(regions.size()) - kMaxEntries);
+      if (std::count(result.regions->regionOfSample.begin(), result.regions->regionOfSample.end(), -1) > 0)
+        content.entries.push_back({labelColour(-1), tr("in no region")});
+    } else if (m_colourMode == ColourMode::Cluster) {
+      const auto& labels = result.spectral->labels;
+      std::map<int, int> sizes;
+      for (const int label : labels) ++sizes[label];
+      content.title = tr("Clusters (K = %1), samples").arg(result.spectral->clusterCount);
+      for (const auto& [label, size] : sizes) {
+        if (static_cast<int>(content.entries.size()) == kMaxEntries) break;
+        content.entries.push_back({labelColour(label), label < 0
+                                                           ? tr("none · %1").arg(locale.toString(size))
+                                                           : tr("%1 · %2").arg(label).arg(locale.toString(size))});
+      }
+      content.moreEntries = std::max(0, static_cast<int>(sizes.size()) - kMaxEntries);
+    } else if (m_colourMode == ColourMode::Sdf) {
+      const auto& sdf = result.surface->features.sdf;
+      const auto [low, high] = std::minmax_element(sdf.begin(), sdf.end());
+      content.title = tr("SDF of the skeleton node");
+      content.colourBar = true;
+      content.barMin = locale.toString(*low, 'g', 3);
+      content.barMax = locale.toString(*high, 'g', 3);
+    } else if (m_colourMode == ColourMode::PartnerDistance) {
+      const auto& partner = result.pointMap->partnerPoint;
+      const double diagonal = std::max(m_cloudDiagonal, 1e-12);
+      double maxDistance = 0;
+      for (std::size_t s = 0; s < partner.size(); ++s)
+        if (partner[s] >= 0)
+          maxDistance = std::max(
+              maxDistance,
+              (m_sampling->positions[s] - m_inputs->cloud.points[static_cast<std::size_t>(partner[s])]).norm() /
+                  diagonal);
+      content.title = tr("Distance to the partner (÷ diagonal)");
+      content.colourBar = true;
+      content.barMap = SequentialMap::Inferno;
+      content.barMin = locale.toString(0.0, 'f', 2);
+      content.barMax = locale.toString(maxDistance, 'f', 3);
+      content.entries.push_back({labelColour(-1), tr("no partner")});
+    } else if (m_colourMode == ColourMode::Plain) {
+      content.title.clear();
+    }
+  }
+
+  if (m_skeleton != nullptr && m_layerVisible[1]) {
+    content.symbols.push_back({qColour(kJunctionColour),
+                               tr("junction (%n)", "", static_cast<int>(m_topology->junctions.size())),
+                               LegendEntry::Shape::Disc});
+    content.symbols.push_back({qColour(kTerminalColour),
+                               tr("terminal (%n)", "", static_cast<int>(m_topology->terminals.size())),
+                               LegendEntry::Shape::Square});
+    content.symbols.push_back({labelColour(0),
+                               tr("skeleton: %n branches", "", static_cast<int>(m_topology->branches.size())),
+                               LegendEntry::Shape::Line});
+  }
+  if (m_layerVisible[2] && m_doc->shownPairs() != PairLayer::None && m_skeletonSource == result.skeleton &&
+      result.skeleton) {
+    const std::array<QString, 7> layerNames{tr("none"),          tr("after Similarity"), tr("after Branch"),
+                                            tr("after Profile"), tr("electors"),         tr("electors' pairs"),
+                                            tr("symmetric")};
+    const QString name = layerNames[static_cast<std::size_t>(m_doc->shownPairs())];
+    const QString count = m_pairLinesDrawn < m_pairLinesTotal
+                              ? tr("showing %1 of %2")
+                                    .arg(locale.toString(static_cast<qulonglong>(m_pairLinesDrawn)),
+                                         locale.toString(static_cast<qulonglong>(m_pairLinesTotal)))
+                              : locale.toString(static_cast<qulonglong>(m_pairLinesTotal));
+    content.symbols.push_back(
+        {qColour(kPairColour), tr("node pairs, %1: %2").arg(name, count), LegendEntry::Shape::Line});
+  }
+  if (m_layerVisible[3] && m_mapLinesTotal > 0) {
+    content.symbols.push_back({qColour(kMapColour),
+                               tr("point map: %1 of %2 samples")
+                                   .arg(locale.toString(static_cast<qulonglong>(m_mapLinesDrawn)),
+                                        locale.toString(static_cast<qulonglong>(m_mapLinesTotal))),
+                               LegendEntry::Shape::Line});
+  }
+  if (m_doc->selectedNode() >= 0) content.notes << tr("selected node %1").arg(m_doc->selectedNode());
+  if (m_doc->hasSelectedPair())
+    content.notes << tr("selected pair %1 – %2").arg(m_doc->selectedPair().a).arg(m_doc->selectedPair().b);
+  if (m_doc->selectedRegion() >= 0) content.notes << tr("selected region %1").arg(m_doc->selectedRegion());
+  if (!m_doc->selectedSamples().empty())
+    content.notes << tr("%n selected samples", "", static_cast<int>(m_doc->selectedSamples().size()));
+  if (hasCloud) content.notes << tr("%1 points").arg(locale.toString(static_cast<qulonglong>(m_inputs->cloud.size())));
+
+  m_legend->setContent(std::move(content));
+  m_legend->setVisible(m_layerVisible[4] && (m_inputs != nullptr));
+}
+
+void SceneView::updateActionStates() {
+  for (std::size_t i = 0; i < kColourModes.size(); ++i)
+    m_colourModeActions[static_cast<qsizetype>(i)]->setEnabled(isColourModeAvailable(kColourModes[i]));
+}
+
+// ---- view settings -------------------------------------------------------------------------------------------
+
+void SceneView::setColourMode(ColourMode mode) {
+  const auto index =
+      static_cast<qsizetype>(std::find(kColourModes.begin(), kColourModes.end(), mode) - kColourModes.begin());
+  m_colourModeActions[index]->setChecked(true);
+  if (mode == m_colourMode) return;
+  m_colourMode = mode;
+  recolourCloud();
+  updateLegend();
+  sceneChanged();
+  emit colourModeChanged(mode);
+}
+
+QString SceneView::colourModeName() const {
+  const auto index =
+      static_cast<qsizetype>(std::find(kColourModes.begin(), kColourModes.end(), m_colourMode) - kColourModes.begin());
+  return m_colourModeActions[index]->text();
+}
+
+bool SceneView::isLayerVisible(SceneLayer layer) const { return m_layerVisible[static_cast<std::size_t>(layer)]; }
+
+void SceneView::setLayerVisible(SceneLayer layer, bool visible) {
+  const auto index = static_cast<std::size_t>(layer);
+  m_layerActions[static_cast<qsizetype>(index)]->setChecked(visible);
+  m_layerVisible[index] = visible;
+  switch (layer) {
+    case SceneLayer::Cloud:
+      m_cloudActor->SetVisibility(visible);
+      break;
+    case SceneLayer::Skeleton:
+      m_bonesActor->SetVisibility(visible);
+      for (auto& actor : m_nodeActors) actor->SetVisibility(visible);
+      break;
+    case SceneLayer::NodePairs:
+      m_pairsActor->SetVisibility(visible);
+      break;
+    case SceneLayer::PointMap:
+      m_mapActor->SetVisibility(visible);
+      break;
+    case SceneLayer::Legend:
+      break;
+    case SceneLayer::Axes:
+      m_axesWidget->SetEnabled(visible ? 1 : 0);
+      m_axesWidget->InteractiveOff();
+      break;
+  }
+  updateLegend();
+  sceneChanged();
+}
+
+double SceneView::pointSize() const {
+  return m_pointSize > 0 ? m_pointSize : autoPointSize(m_inputs != nullptr ? m_inputs->cloud.size() : 0, size());
+}
+
+void SceneView::setPointSize(double pixels) {
+  m_pointSize = std::max(0.0, pixels);
+  applyPointSize();
+  sceneChanged();
+}
+
+void SceneView::applyPointSize() {
+  // Shaded spheres only where they show: below 3 px they look like squares and cost a third more per frame.
+  const double size = pointSize();
+  m_cloudActor->GetProperty()->SetPointSize(static_cast<float>(size));
+  m_cloudActor->GetProperty()->SetRenderPointsAsSpheres(size >= 3);
+}
+
+void SceneView::setBackgroundColour(const QColor& colour) {
+  m_background = colour;
+  applyBackground();
+  sceneChanged();
+}
+
+void SceneView::setGradientBackground(bool on) {
+  m_gradient = on;
+  m_gradientAction->setChecked(on);
+  applyBackground();
+  sceneChanged();
+}
+
+void SceneView::applyBackground() {
+  vtkRenderer* base = m_view->renderer();
+  const QColor bottom = m_background;
+  const QColor top = m_background.darker(200);
+  base->SetBackground(bottom.redF(), bottom.greenF(), bottom.blueF());
+  base->SetBackground2(top.redF(), top.greenF(), top.blueF());
+  base->SetGradientBackground(m_gradient);
+}
+
+bool SceneView::isParallelProjection() const {
+  return m_view->renderer()->GetActiveCamera()->GetParallelProjection() != 0;
+}
+
+void SceneView::setParallelProjection(bool on) {
+  m_parallelAction->setChecked(on);
+  m_view->renderer()->GetActiveCamera()->SetParallelProjection(on);
+  sceneChanged();
+}
+
+void SceneView::updateBounds() {
+  core::BoundingBox box;
+  bool any = false;
+  auto include = [&](const std::vector<core::Vec3>& points) {
+    if (points.empty()) return;
+    const core::BoundingBox b = core::boundingBox(points);
+    box = any ? core::BoundingBox{box.min.cwiseMin(b.min), box.max.cwiseMax(b.max)} : b;
+    any = true;
+  };
+  if (m_inputs != nullptr) include(m_inputs->cloud.points);
+  m_cloudDiagonal = any ? box.diagonal() : 0;
+  if (m_skeleton != nullptr) include(m_skeleton->nodes);
+  m_bounds = any ? std::array<double, 6>{box.min.x(), box.max.x(), box.min.y(), box.max.y(), box.min.z(), box.max.z()}
+                 : std::array<double, 6>{1, -1, 1, -1, 1, -1};
+}
+
+void SceneView::fitView() {
+  if (m_bounds[0] > m_bounds[1]) return;
+  std::array<double, 6> bounds = m_bounds;
+  m_view->renderer()->ResetCamera(bounds.data());
+  // ResetCamera fits the bounding box's sphere; the shape itself fills less, and even a cube seen along its
+  // diagonal (0.82 of the sphere's diameter) still fits after this zoom.
+  m_view->renderer()->GetActiveCamera()->Zoom(1.2);
+  sceneChanged();
+}
+
+void SceneView::resetCamera() {
+  vtkCamera* camera = m_view->renderer()->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  // Three-quarter view, y up (the convention of the bundled samples and most mesh formats).
+  camera->SetPosition(0.55, 0.4, 1.0);
+  camera->SetViewUp(0, 1, 0);
+  m_cameraFitted = m_bounds[0] <= m_bounds[1];
+  fitView();
+}
+
+void SceneView::setStandardView(StandardView view) {
+  // Direction, then view up: y stays up where it can, as in the default view.
+  static constexpr std::array<std::array<double, 6>, 6> kViews{{
+      {1, 0, 0, 0, 1, 0},
+      {-1, 0, 0, 0, 1, 0},
+      {0, 1, 0, 0, 0, -1},
+      {0, -1, 0, 0, 0, 1},
+      {0, 0, 1, 0, 1, 0},
+      {0, 0, -1, 0, 1, 0},
+  }};
+  const auto& v = kViews[static_cast<std::size_t>(view)];
+  vtkCamera* camera = m_view->renderer()->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(-v[0], -v[1], -v[2]);
+  camera->SetViewUp(v[3], v[4], v[5]);
+  fitView();
+}
+
+// ---- output and state -----------------------------------------------------------------------------------------
+
+QImage SceneView::screenshot() {
+  m_view->scheduleRender();
+  return grab().toImage();
+}
+
+bool SceneView::saveScreenshot(const QString& pngPath) { return screenshot().save(pngPath, "PNG"); }
+
+QJsonObject SceneView::viewState() const {
+  vtkCamera* camera = m_view->renderer()->GetActiveCamera();
+  const QJsonObject cameraJson{
+      {"position", toJson(camera->GetPosition())},   {"focalPoint", toJson(camera->GetFocalPoint())},
+      {"viewUp", toJson(camera->GetViewUp())},       {"parallel", camera->GetParallelProjection() != 0},
+      {"parallelScale", camera->GetParallelScale()}, {"viewAngle", camera->GetViewAngle()}};
+  QJsonObject layers;
+  for (std::size_t i = 0; i < kLayers.size(); ++i) layers[QString::fromLatin1(kLayerKeys[i])] = m_layerVisible[i];
+  const auto mode = static_cast<std::size_t>(std::find(kColourModes.begin(), kColourModes.end(), m_colourMode) -
+                                             kColourModes.begin());
+  return {{"camera", m_pendingCamera ? *m_pendingCamera : cameraJson},
+          {"colourMode", QString::fromLatin1(kColourModeKeys[mode])},
+          {"layers", layers},
+          {"pointSize", m_pointSize},
+          {"background", m_background.name()},
+          {"gradient", m_gradient}};
+}
+
+void SceneView::setViewState(const QJsonObject& state) {
+  if (state.contains("colourMode")) {
+    const QString key = state["colourMode"].toString();
+    for (std::size_t i = 0; i < kColourModes.size(); ++i)
+      if (key == QLatin1String(kColourModeKeys[i])) setColourMode(kColourModes[i]);
+  }
+  const QJsonObject layers = state["layers"].toObject();
+  for (std::size_t i = 0; i < kLayers.size(); ++i) {
+    const QString key = QString::fromLatin1(kLayerKeys[i]);
+    if (layers.contains(key)) setLayerVisible(kLayers[i], layers[key].toBool());
+  }
+  if (state.contains("pointSize")) setPointSize(state["pointSize"].toDouble());
+  if (state.contains("background")) {
+    const QColor colour(state["background"].toString());
+    if (colour.isValid()) setBackgroundColour(colour);
+  }
+  if (state.contains("gradient")) setGradientBackground(state["gradient"].toBool());
+  if (state.contains("camera")) {
+    const QJsonObject cameraJson = state["camera"].toObject();
+    if (m_doc->isLoading() || m_inputs == nullptr) {
+      // The inputs arrive after the session's view: the camera waits for them (a load resets the camera).
+      m_pendingCamera = cameraJson;
+    } else {
+      double position[3];
+      double focal[3];
+      double up[3];
+      if (fromJson(cameraJson["position"], position) && fromJson(cameraJson["focalPoint"], focal) &&
+          fromJson(cameraJson["viewUp"], up)) {
+        vtkCamera* camera = m_view->renderer()->GetActiveCamera();
+        camera->SetPosition(position);
+        camera->SetFocalPoint(focal);
+        camera->SetViewUp(up);
+        camera->SetParallelProjection(cameraJson["parallel"].toBool());
+        m_parallelAction->setChecked(cameraJson["parallel"].toBool());
+        if (cameraJson["parallelScale"].toDouble() > 0)
+          camera->SetParallelScale(cameraJson["parallelScale"].toDouble());
+        if (cameraJson["viewAngle"].toDouble() > 0) camera->SetViewAngle(cameraJson["viewAngle"].toDouble());
+        camera->OrthogonalizeViewUp();
+      }
+    }
+  }
+  sceneChanged();
+}
+
+QPointF SceneView::widgetPosition(const core::Vec3& world) const {
+  vtkRenderer* renderer = m_view->renderer();
+  renderer->SetWorldPoint(world.x(), world.y(), world.z(), 1.0);
+  renderer->WorldToDisplay();
+  const double* display = renderer->GetDisplayPoint();
+  const double ratio = m_view->devicePixelRatioF();
+  return {display[0] / ratio, m_view->height() - 1 - display[1] / ratio};
+}
+
+void SceneView::pickAt(const QPointF& widgetPosition) {
+  const double ratio = m_view->devicePixelRatioF();
+  pick(QPoint(static_cast<int>(std::lround(widgetPosition.x() * ratio)),
+              static_cast<int>(std::lround((m_view->height() - 1 - widgetPosition.y()) * ratio))));
+}
+
+void SceneView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  m_legend->move(10, 10);
+  if (m_pointSize <= 0) applyPointSize();
+  updateLegend();
+}
+
+// ---- picking and level of detail --------------------------------------------------------------------------------
+
+void SceneView::pick(const QPoint& displayPosition) {
+  const double x = displayPosition.x();
+  const double y = displayPosition.y();
+  if (m_skeleton != nullptr && m_layerVisible[1]) {
+    auto picker = vtkSmartPointer<vtkPointPicker>::New();
+    picker->SetTolerance(0.008);
+    picker->PickFromListOn();
+    for (auto& actor : m_nodeActors) picker->AddPickList(actor);
+    if (picker->Pick(x, y, 0, m_overlay) != 0 && picker->GetPointId() >= 0) {
+      for (std::size_t i = 0; i < m_nodeActors.size(); ++i) {
+        const auto id = static_cast<std::size_t>(picker->GetPointId());
+        if (picker->GetActor() == m_nodeActors[i] && id < m_nodeIds[i].size()) {
+          m_doc->selectNode(m_nodeIds[i][id]);
+          return;
+        }
+      }
+    }
+  }
+  if (m_inputs != nullptr && !m_inputs->cloud.empty() && m_layerVisible[0]) {
+    // The cell picker returns the front-most vertex within the tolerance (a point picker takes the one nearest
+    // the ray, which may lie on the far side of the shape).
+    auto picker = vtkSmartPointer<vtkCellPicker>::New();
+    picker->SetTolerance(0.004);
+    picker->PickFromListOn();
+    picker->AddPickList(m_cloudActor);
+    if (picker->Pick(x, y, 0, m_view->renderer()) != 0 && picker->GetPointId() >= 0) {
+      const auto point = static_cast<std::size_t>(picker->GetPointId());
+      const core::DetectionResult& result = m_doc->result();
+      if (point < m_pointToSample.size() && result.regions &&
+          result.regions->regionOfSample.size() == m_sampling->samples.size()) {
+        m_doc->selectRegion(result.regions->regionOfSample[static_cast<std::size_t>(m_pointToSample[point])]);
+        return;
+      }
+      if (resultFitsCloud() && m_skeletonSource == result.skeleton) {
+        m_doc->selectNode(result.surface->pointToNode[point]);
+        return;
+      }
+    }
+  }
+  m_doc->clearSelection();
+}
+
+void SceneView::onStartInteraction() {
+  if (!m_cloudSubset) return;
+  // Measured on llvmpipe, 1M points: 230–330 ms per still frame, 60 ms with the 200K subset as flat squares,
+  // slightly larger so that the thinned cloud still looks closed.
+  m_cloudMapper->SetInputData(m_cloudSubset);
+  m_cloudActor->GetProperty()->SetRenderPointsAsSpheres(false);
+  m_cloudActor->GetProperty()->SetPointSize(static_cast<float>(pointSize() * 1.6));
+}
+
+void SceneView::onEndInteraction() {
+  if (!m_cloudSubset) return;
+  m_cloudMapper->SetInputData(m_cloudFull);
+  applyPointSize();
+  m_view->scheduleRender();
+}
+
+void SceneView::onStartRender() {
+  // One clipping range for both layers, from everything in the scene (the overlay shares the camera).
+  std::array<double, 6> bounds = m_bounds;
+  if (bounds[0] <= bounds[1]) m_view->renderer()->ResetCameraClippingRange(bounds.data());
+}
+
+}  // namespace symskel::gui

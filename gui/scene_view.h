@@ -1,0 +1,223 @@
+// The studio's central 3D view of the Document: the cloud (coloured by region, cluster, SDF, partner distance,
+// input colour or plain), the refined skeleton (branches, junctions, terminals), the node pairs of the layer the
+// Document chooses, the point-level symmetric map and the selection. Clicking a node or a point selects it in the
+// Document; every change signal of the Document rebuilds only the parts it touches.
+#pragma once
+
+#include "document.h"
+#include "legend_widget.h"
+
+#include <vtkSmartPointer.h>
+
+#include <QColor>
+#include <QImage>
+#include <QJsonObject>
+#include <QList>
+#include <QString>
+#include <QWidget>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+class QAction;
+class QActionGroup;
+class vtkActor;
+class vtkAxesActor;
+class vtkCamera;
+class vtkGlyph3DMapper;
+class vtkOrientationMarkerWidget;
+class vtkPolyData;
+class vtkPolyDataMapper;
+class vtkRenderer;
+
+namespace symskel::gui {
+
+class VtkView;
+
+/// What the cloud's colours show.
+enum class ColourMode { Plain, InputColour, Region, Cluster, Sdf, PartnerDistance };
+
+/// The toggleable layers of the view.
+enum class SceneLayer { Cloud, Skeleton, NodePairs, PointMap, Legend, Axes };
+
+/// Camera directions of the standard views (the camera looks along the named axis).
+enum class StandardView { PlusX, MinusX, PlusY, MinusY, PlusZ, MinusZ };
+
+class SceneView : public QWidget {
+  Q_OBJECT
+
+ public:
+  /// At most this many node-pair lines are drawn (evenly subsampled), and point-map lines.
+  static constexpr std::size_t kMaxPairLines = 5000;
+  static constexpr std::size_t kMaxMapLines = 300;
+  /// Clouds larger than this are drawn from a random subset of this size while the camera moves.
+  static constexpr std::size_t kInteractionPoints = 200000;
+
+  explicit SceneView(Document* doc, QWidget* parent = nullptr);
+  ~SceneView() override;
+
+  // ---- actions for the main window's View menu and toolbar ----------------------------------------------
+  /// Reset and fit view, the six standard views, parallel projection, background colour, gradient, larger /
+  /// smaller / automatic point size (separator actions between the groups; short icon texts for a toolbar).
+  [[nodiscard]] QList<QAction*> viewActions() const { return m_viewActions; }
+  /// One checkable action per SceneLayer, in the enum's order.
+  [[nodiscard]] QList<QAction*> layerActions() const { return m_layerActions; }
+  /// One checkable, exclusive action per ColourMode, in the enum's order (disabled while unavailable).
+  [[nodiscard]] QList<QAction*> colourModeActions() const { return m_colourModeActions; }
+  [[nodiscard]] QActionGroup* colourModeGroup() const { return m_colourModeGroup; }
+
+  // ---- view settings ------------------------------------------------------------------------------------
+  [[nodiscard]] ColourMode colourMode() const { return m_colourMode; }
+  void setColourMode(ColourMode mode);
+  /// The mode's user-visible name (translated), e.g. "Region".
+  [[nodiscard]] QString colourModeName() const;
+  /// False while the result (or the cloud) lacks what the mode shows; the cloud is then drawn plain.
+  [[nodiscard]] bool isColourModeAvailable(ColourMode mode) const;
+
+  [[nodiscard]] bool isLayerVisible(SceneLayer layer) const;
+  void setLayerVisible(SceneLayer layer, bool visible);
+
+  /// The cloud's point size in pixels as drawn; setPointSize(0) chooses it from the point count and view size.
+  [[nodiscard]] double pointSize() const;
+  void setPointSize(double pixels);
+  [[nodiscard]] QColor backgroundColour() const { return m_background; }
+  void setBackgroundColour(const QColor& colour);
+  [[nodiscard]] bool isGradientBackground() const { return m_gradient; }
+  void setGradientBackground(bool on);
+  [[nodiscard]] bool isParallelProjection() const;
+  void setParallelProjection(bool on);
+
+  /// Fits the camera to the scene, keeping its direction.
+  void fitView();
+  /// The default three-quarter view of the whole scene.
+  void resetCamera();
+  void setStandardView(StandardView view);
+
+  // ---- output, sessions, tests ---------------------------------------------------------------------------
+  /// The 3D view's pixels with the legend drawn over them.
+  [[nodiscard]] QImage screenshot();
+  bool saveScreenshot(const QString& pngPath);
+  /// Camera (position, focal point, view up, parallel and its scale, view angle), colour mode, layers, point
+  /// size, background. Applied to the camera after the next load when inputs are still loading.
+  [[nodiscard]] QJsonObject viewState() const;
+  void setViewState(const QJsonObject& state);
+
+  /// Increases with every rebuild of the scene's content (tests wait for it; `rendered` follows).
+  [[nodiscard]] int sceneSerial() const { return m_sceneSerial; }
+  [[nodiscard]] const LegendContent& legend() const { return m_legend->content(); }
+  /// Node-pair lines drawn and in the shown layer (the legend's "showing 5,000 of 12,345").
+  [[nodiscard]] std::size_t pairLinesDrawn() const { return m_pairLinesDrawn; }
+  [[nodiscard]] std::size_t pairLinesTotal() const { return m_pairLinesTotal; }
+  /// Widget coordinates (logical pixels) where `world` is drawn, for tests that click on a node.
+  [[nodiscard]] QPointF widgetPosition(const core::Vec3& world) const;
+  /// Selects what is under the widget position, as a click there would.
+  void pickAt(const QPointF& widgetPosition);
+  [[nodiscard]] VtkView* vtkView() const { return m_view; }
+
+ signals:
+  /// A frame of the 3D view reached the screen.
+  void rendered();
+  void colourModeChanged(ColourMode mode);
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  void createActions();
+  void setUpScene();
+
+  void onInputsChanged();
+  void onResultChanged();
+  void onSelectionChanged();
+  void onShownPairsChanged();
+
+  /// True if the result's samples and surface map belong to the loaded cloud.
+  [[nodiscard]] bool resultFitsCloud() const;
+  /// True if the result's refined skeleton was refined from the loaded skeleton (its first nodes are the input's).
+  [[nodiscard]] bool resultFitsSkeleton() const;
+  void rebuildCloudGeometry();
+  void updatePointToSample();
+  void recolourCloud();
+  void rebuildSkeleton();
+  void rebuildPairs();
+  void rebuildPointMap();
+  void rebuildSelection();
+  void updateLegend();
+  void updateActionStates();
+  void sceneChanged();
+  void applyPointSize();
+  void applyBackground();
+
+  void pick(const QPoint& displayPosition);
+  void onStartInteraction();
+  void onEndInteraction();
+  void onStartRender();
+
+  [[nodiscard]] double nodeRadius() const;
+  /// Bounds of the cloud and the skeleton (xmin > xmax when empty), kept up to date by the rebuilds.
+  void updateBounds();
+
+  Document* m_doc;
+  VtkView* m_view = nullptr;
+  LegendWidget* m_legend = nullptr;
+
+  QList<QAction*> m_viewActions;
+  QList<QAction*> m_layerActions;
+  QList<QAction*> m_colourModeActions;
+  QActionGroup* m_colourModeGroup = nullptr;
+  QAction* m_parallelAction = nullptr;
+  QAction* m_gradientAction = nullptr;
+
+  ColourMode m_colourMode = ColourMode::Region;
+  std::array<bool, 6> m_layerVisible{true, true, true, false, true, true};
+  double m_pointSize = 0;  ///< 0: automatic
+  QColor m_background{40, 46, 58};
+  bool m_gradient = true;
+  std::optional<QJsonObject> m_pendingCamera;  ///< from setViewState while inputs were loading
+
+  // The cloud as drawn: full geometry and the subset shown while the camera moves.
+  std::shared_ptr<const core::PipelineInputs> m_inputs;
+  std::vector<int> m_interactionSubset;
+  vtkSmartPointer<vtkPolyData> m_cloudFull;
+  vtkSmartPointer<vtkPolyData> m_cloudSubset;
+  std::vector<int> m_pointToSample;  ///< #points nearest FPS sample, empty without a usable sampling
+  std::shared_ptr<const core::SamplingStage> m_sampling;
+  int m_colouredRegion = -1;
+
+  // The skeleton drawn, and what it was built from (to rebuild only on change).
+  std::shared_ptr<const void> m_skeletonSource;
+  const core::Skeleton* m_skeleton = nullptr;  ///< what m_skeletonSource holds
+  const core::SkeletonTopology* m_topology = nullptr;
+  core::SkeletonTopology m_inputTopology;  ///< topology of the input skeleton, drawn before a result exists
+
+  vtkSmartPointer<vtkRenderer> m_overlay;  ///< layer 1: skeleton, lines and selection, drawn over the cloud
+  vtkSmartPointer<vtkActor> m_cloudActor;
+  vtkSmartPointer<vtkPolyDataMapper> m_cloudMapper;
+  vtkSmartPointer<vtkActor> m_bonesActor;
+  std::array<vtkSmartPointer<vtkActor>, 3> m_nodeActors;  ///< ordinary, junction, terminal glyphs
+  std::array<vtkSmartPointer<vtkGlyph3DMapper>, 3> m_nodeMappers;
+  std::array<vtkSmartPointer<vtkPolyData>, 3> m_nodeData;
+  std::array<std::vector<int>, 3> m_nodeIds;  ///< skeleton node of each glyph
+  vtkSmartPointer<vtkActor> m_pairsActor;
+  vtkSmartPointer<vtkActor> m_mapActor;
+  vtkSmartPointer<vtkActor> m_selectedNodesActor;
+  vtkSmartPointer<vtkGlyph3DMapper> m_selectedNodesMapper;
+  vtkSmartPointer<vtkActor> m_selectedPairActor;
+  vtkSmartPointer<vtkActor> m_selectedSamplesActor;
+  vtkSmartPointer<vtkAxesActor> m_axes;
+  vtkSmartPointer<vtkOrientationMarkerWidget> m_axesWidget;
+  std::array<unsigned long, 3> m_observers{};
+
+  std::size_t m_pairLinesDrawn = 0;
+  std::size_t m_pairLinesTotal = 0;
+  std::size_t m_mapLinesDrawn = 0;
+  std::size_t m_mapLinesTotal = 0;
+  int m_sceneSerial = 0;
+  std::array<double, 6> m_bounds{1, -1, 1, -1, 1, -1};
+  double m_cloudDiagonal = 0;
+  bool m_cameraFitted = false;
+};
+
+}  // namespace symskel::gui

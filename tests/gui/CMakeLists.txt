@@ -1,0 +1,13 @@
+# tests/gui: the studio's Document, panels and main window driven in-process under a real display (Xvfb when
+# there is none: scripts/test.sh), plus the scripted mode of the symskel-studio binary.
+find_package(Qt6 REQUIRED COMPONENTS Test)
+symskel_add_test(gui_tests gui
+  gui_main.cpp
+  studio_fixture.cpp
+  document_test.cpp
+  main_window_test.cpp
+  OWN_MAIN
+  LIBS symskel_studio Qt6::Test)
+add_dependencies(gui_tests symskel-studio)
+target_compile_definitions(gui_tests PRIVATE SYMSKEL_STUDIO_PATH="$<TARGET_FILE:symskel-studio>"
+                           SYMSKEL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/samples")

@@ -1,0 +1,1898 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>QObject</name>
+    <message>
+        <source>Point clouds and meshes (*.ply *.xyz *.pts *.txt *.csv *.pcd *.off *.noff *.coff *.obj *.stl);;All files (*)</source>
+        <translation>点云和网格 (*.ply *.xyz *.pts *.txt *.csv *.pcd *.off *.noff *.coff *.obj *.stl);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Skeletons (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel);;All files (*)</source>
+        <translation>骨架 (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>SymSkel sessions (*.symskel)</source>
+        <translation>SymSkel 会话 (*.symskel)</translation>
+    </message>
+    <message>
+        <source>%1 votes</source>
+        <translation>%1 票</translation>
+    </message>
+    <message>
+        <source>threshold %1 × max = %2 votes</source>
+        <translation>阈值 %1 × 最大值 = %2 票</translation>
+    </message>
+    <message>
+        <source>log scale</source>
+        <translation>对数刻度</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>SymSkel Studio: skeleton-based intrinsic symmetry detection on point clouds (Jiang et al. 2013)</source>
+        <translation>SymSkel Studio：基于骨架的点云内蕴对称检测（Jiang 等，2013）</translation>
+    </message>
+    <message>
+        <source>Point cloud or mesh to open.</source>
+        <translation>要打开的点云或网格。</translation>
+    </message>
+    <message>
+        <source>Its curve skeleton.</source>
+        <translation>其曲线骨架。</translation>
+    </message>
+    <message>
+        <source>Parameter file (JSON).</source>
+        <translation>参数文件（JSON）。</translation>
+    </message>
+    <message>
+        <source>Session to open (.symskel).</source>
+        <translation>要打开的会话（.symskel）。</translation>
+    </message>
+    <message>
+        <source>Run the detection and wait for it.</source>
+        <translation>运行检测并等待其完成。</translation>
+    </message>
+    <message>
+        <source>Save a screenshot of the window (PNG) when done.</source>
+        <translation>完成后保存窗口截图（PNG）。</translation>
+    </message>
+    <message>
+        <source>Window size, e.g. 1600x1000.</source>
+        <translation>窗口大小，例如 1600x1000。</translation>
+    </message>
+    <message>
+        <source>Quit when done (non-zero exit on failure).</source>
+        <translation>完成后退出（失败时返回非零退出码）。</translation>
+    </message>
+    <message>
+        <source>Interface language, e.g. zh_CN or en.</source>
+        <translation>界面语言，例如 zh_CN 或 en。</translation>
+    </message>
+    <message>
+        <source>Do not offer to recover an autosaved session.</source>
+        <translation>不提示恢复自动保存的会话。</translation>
+    </message>
+    <message>
+        <source>Files to open (clouds, skeletons, sessions).</source>
+        <translation>要打开的文件（点云、骨架、会话）。</translation>
+    </message>
+    <message>
+        <source>%1: no such file (--%2)</source>
+        <translation>%1：文件不存在（--%2）</translation>
+    </message>
+    <message>
+        <source>--size %1: expected WIDTHxHEIGHT, e.g. 1600x1000 (320x240 to 8192x8192)</source>
+        <translation>--size %1：应为 宽x高，例如 1600x1000（320x240 至 8192x8192）</translation>
+    </message>
+    <message>
+        <source>Load parameters %1</source>
+        <translation>加载参数 %1</translation>
+    </message>
+    <message>
+        <source>--run needs a cloud and a skeleton (--cloud and --skeleton, or --session)</source>
+        <translation>--run 需要点云和骨架（--cloud 和 --skeleton，或 --session）</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the screenshot</source>
+        <translation>%1：无法写入截图</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::ClustersPanel</name>
+    <message>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <source>Export the SFE scatter or the spectrum plot as PNG or SVG</source>
+        <translation>将 SFE 散点图或谱图导出为 PNG 或 SVG</translation>
+    </message>
+    <message>
+        <source>SFE scatter…</source>
+        <translation>SFE 散点图…</translation>
+    </message>
+    <message>
+        <source>Spectrum plot…</source>
+        <translation>谱图…</translation>
+    </message>
+    <message>
+        <source>Symmetry regions</source>
+        <translation>对称区域</translation>
+    </message>
+    <message>
+        <source>Region</source>
+        <translation>区域</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>Partner</source>
+        <translation>对应区域</translation>
+    </message>
+    <message>
+        <source>Cluster</source>
+        <translation>聚类</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>样本数</translation>
+    </message>
+    <message>
+        <source>Share</source>
+        <translation>占比</translation>
+    </message>
+    <message>
+        <source>Self-symmetric, or one of a pair of mutually symmetric regions</source>
+        <translation>自对称，或一对相互对称区域中的一个</translation>
+    </message>
+    <message>
+        <source>The SFE cluster (orbit) the region came from</source>
+        <translation>该区域所属的 SFE 聚类（轨道）</translation>
+    </message>
+    <message>
+        <source>Share of all samples</source>
+        <translation>占全部样本的比例</translation>
+    </message>
+    <message>
+        <source>SFE component on the horizontal axis: λᵢᵗ ψᵢ (paper §3.6)</source>
+        <translation>横轴上的 SFE 分量：λᵢᵗ ψᵢ（论文 §3.6）</translation>
+    </message>
+    <message>
+        <source>SFE component on the vertical axis: λᵢᵗ ψᵢ (paper §3.6)</source>
+        <translation>纵轴上的 SFE 分量：λᵢᵗ ψᵢ（论文 §3.6）</translation>
+    </message>
+    <message>
+        <source>Colour the samples by their SFE cluster or by their symmetry region</source>
+        <translation>按 SFE 聚类或对称区域为样本着色</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>适应窗口</translation>
+    </message>
+    <message>
+        <source>Zoom to all samples (also: double click)</source>
+        <translation>缩放以显示全部样本（也可双击）</translation>
+    </message>
+    <message>
+        <source>Principal axes</source>
+        <translation>主轴</translation>
+    </message>
+    <message>
+        <source>SFE components</source>
+        <translation>SFE 分量</translation>
+    </message>
+    <message>
+        <source>The principal axes of the SFE rows as k-means clusters them</source>
+        <translation>k-means 聚类所用的 SFE 行向量主轴</translation>
+    </message>
+    <message>
+        <source>The SFE coordinates λᵢᵗ ψᵢ themselves (paper §3.6)</source>
+        <translation>SFE 坐标 λᵢᵗ ψᵢ 本身（论文 §3.6）</translation>
+    </message>
+    <message>
+        <source>Axes:</source>
+        <translation>坐标轴：</translation>
+    </message>
+    <message>
+        <source>Colour:</source>
+        <translation>颜色：</translation>
+    </message>
+    <message>
+        <source>x:</source>
+        <translation>x：</translation>
+    </message>
+    <message>
+        <source>y:</source>
+        <translation>y：</translation>
+    </message>
+    <message>
+        <source>Drag: lasso selection · Click: pick a sample · Shift: add to the selection · Wheel: zoom · Right or middle drag: pan · Double click: fit</source>
+        <translation>拖动：套索选择 · 单击：选取样本 · Shift：添加到选择 · 滚轮：缩放 · 右键或中键拖动：平移 · 双击：适应窗口</translation>
+    </message>
+    <message>
+        <source>Embedding (SFE)</source>
+        <translation>嵌入（SFE）</translation>
+    </message>
+    <message>
+        <source>Spectrum</source>
+        <translation>谱</translation>
+    </message>
+    <message>
+        <source>The samples in two components of the symmetry factored embedding (§3.6)</source>
+        <translation>样本在对称因子嵌入（SFE）两个分量上的分布（§3.6）</translation>
+    </message>
+    <message>
+        <source>The eigenvalues and the criterion behind the automatic cluster count (§3.6)</source>
+        <translation>特征值及自动确定聚类数所依据的准则（§3.6）</translation>
+    </message>
+    <message>
+        <source>Spectral parameters</source>
+        <translation>谱聚类参数</translation>
+    </message>
+    <message>
+        <source>Diffusion time t</source>
+        <translation>扩散时间 t</translation>
+    </message>
+    <message>
+        <source>Kernel width σ</source>
+        <translation>核宽度 σ</translation>
+    </message>
+    <message>
+        <source>Neighbours k</source>
+        <translation>近邻数 k</translation>
+    </message>
+    <message>
+        <source>Eigenpairs n</source>
+        <translation>特征对数 n</translation>
+    </message>
+    <message>
+        <source>Automatic (self-tuning)</source>
+        <translation>自动（自调节）</translation>
+    </message>
+    <message>
+        <source>Automatic (eigengap)</source>
+        <translation>自动（特征间隙）</translation>
+    </message>
+    <message>
+        <source>Manual</source>
+        <translation>手动</translation>
+    </message>
+    <message>
+        <source>Cluster count</source>
+        <translation>聚类数</translation>
+    </message>
+    <message>
+        <source>Constant on one connected part of the SCM</source>
+        <translation>在 SCM 的一个连通部分上为常数</translation>
+    </message>
+    <message>
+        <source>pair</source>
+        <translation>成对</translation>
+    </message>
+    <message>
+        <source>self</source>
+        <translation>自对称</translation>
+    </message>
+    <message>
+        <source>%1 samples in no region</source>
+        <translation>%1 个样本不属于任何区域</translation>
+    </message>
+    <message>
+        <source>No result: load a cloud and its skeleton, then run.</source>
+        <translation>无结果：请加载点云及其骨架，然后运行。</translation>
+    </message>
+    <message>
+        <source>Computing… (showing the previous clusters)</source>
+        <translation>计算中…（显示上一次的聚类）</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>计算中…</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; clusters, &lt;b&gt;%2&lt;/b&gt; regions</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; 个聚类，&lt;b&gt;%2&lt;/b&gt; 个区域</translation>
+    </message>
+    <message>
+        <source>computing…</source>
+        <translation>计算中…</translation>
+    </message>
+    <message>
+        <source>All %1 samples plotted.</source>
+        <translation>已绘制全部 %1 个样本。</translation>
+    </message>
+    <message>
+        <source>Cluster count: %1</source>
+        <translation>聚类数：%1</translation>
+    </message>
+    <message>
+        <source>Export SFE scatter</source>
+        <translation>导出 SFE 散点图</translation>
+    </message>
+    <message>
+        <source>Export spectrum plot</source>
+        <translation>导出谱图</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>PNG 图像 (*.png);;SVG 矢量图 (*.svg)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>已导出 %1</translation>
+    </message>
+    <message>
+        <source>Could not write %1</source>
+        <translation>无法写入 %1</translation>
+    </message>
+    <message>
+        <source>%1 pairs, %2 self-symmetric</source>
+        <translation>%1 对成对区域，%2 个自对称区域</translation>
+    </message>
+    <message>
+        <source>%1 of %2 samples have no SFE coordinates (not plotted)</source>
+        <translation>%2 个样本中有 %1 个没有 SFE 坐标（未绘制）</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::DataPanel</name>
+    <message>
+        <source>Cloud…</source>
+        <translation>点云…</translation>
+    </message>
+    <message>
+        <source>Open a point cloud or mesh (PLY, XYZ, PTS, TXT, CSV, PCD, OFF, OBJ, STL)</source>
+        <translation>打开点云或网格（PLY、XYZ、PTS、TXT、CSV、PCD、OFF、OBJ、STL）</translation>
+    </message>
+    <message>
+        <source>Skeleton…</source>
+        <translation>骨架…</translation>
+    </message>
+    <message>
+        <source>Open a curve skeleton (CG, OBJ polylines, PLY edges, CGAL polylines, SWC, TGF, .skeleton)</source>
+        <translation>打开曲线骨架（CG、OBJ 折线、PLY 边、CGAL 折线、SWC、TGF、.skeleton）</translation>
+    </message>
+    <message>
+        <source>Surface map…</source>
+        <translation>表面映射…</translation>
+    </message>
+    <message>
+        <source>Open a point → skeleton node map (one node index per point)</source>
+        <translation>打开 点 → 骨架节点 映射（每个点一个节点索引）</translation>
+    </message>
+    <message>
+        <source>Bundled samples…</source>
+        <translation>内置示例…</translation>
+    </message>
+    <message>
+        <source>Loading…</source>
+        <translation>加载中…</translation>
+    </message>
+    <message>
+        <source>Point cloud</source>
+        <translation>点云</translation>
+    </message>
+    <message>
+        <source>Skeleton</source>
+        <translation>骨架</translation>
+    </message>
+    <message>
+        <source>Preprocessing (§3.1)</source>
+        <translation>预处理（§3.1）</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>采样数</translation>
+    </message>
+    <message>
+        <source>Node spacing</source>
+        <translation>节点间距</translation>
+    </message>
+    <message>
+        <source>normals</source>
+        <translation>法向</translation>
+    </message>
+    <message>
+        <source>colours</source>
+        <translation>颜色</translation>
+    </message>
+    <message>
+        <source>sampled from a mesh</source>
+        <translation>由网格采样</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2 points%3&lt;br&gt;box %4 × %5 × %6, diagonal %7</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2 个点%3&lt;br&gt;包围盒 %4 × %5 × %6，对角线 %7</translation>
+    </message>
+    <message>
+        <source>&lt;i&gt;No cloud: open one, drop a file here, or pick a bundled sample.&lt;/i&gt;</source>
+        <translation>&lt;i&gt;无点云：请打开文件、将文件拖放到此处，或选择内置示例。&lt;/i&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2 nodes, %3 edges</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;%2 个节点，%3 条边</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;surface map: %1</source>
+        <translation>&lt;br&gt;表面映射：%1</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;surface map: nearest node</source>
+        <translation>&lt;br&gt;表面映射：最近节点</translation>
+    </message>
+    <message>
+        <source>&lt;i&gt;No skeleton.&lt;/i&gt;</source>
+        <translation>&lt;i&gt;无骨架。&lt;/i&gt;</translation>
+    </message>
+    <message>
+        <source>Refined: %1 nodes, h = %2&lt;br&gt;%3 terminals, %4 junctions, %5 branches</source>
+        <translation>细化后：%1 个节点，h = %2&lt;br&gt;%3 个端点，%4 个分支节点，%5 条分支</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::Document</name>
+    <message>
+        <source>Open cloud %1</source>
+        <translation>打开点云 %1</translation>
+    </message>
+    <message>
+        <source>Open skeleton %1</source>
+        <translation>打开骨架 %1</translation>
+    </message>
+    <message>
+        <source>Open surface map %1</source>
+        <translation>打开表面映射 %1</translation>
+    </message>
+    <message>
+        <source>Open %1 and %2</source>
+        <translation>打开 %1 和 %2</translation>
+    </message>
+    <message>
+        <source>%1: open a cloud and its skeleton before their surface map</source>
+        <translation>%1：请先打开点云及其骨架，再打开表面映射</translation>
+    </message>
+    <message>
+        <source>Loading: %1</source>
+        <translation>正在加载：%1</translation>
+    </message>
+    <message>
+        <source>Elephant (mesh vertices, 25-joint skeleton)</source>
+        <translation>大象（网格顶点，25 关节骨架）</translation>
+    </message>
+    <message>
+        <source>Test animation (low-poly humanoid)</source>
+        <translation>测试动画（低多边形人形）</translation>
+    </message>
+    <message>
+        <source>Set %1 = %2</source>
+        <translation>设置 %1 = %2</translation>
+    </message>
+    <message>
+        <source>Cancelled; the previous result is kept</source>
+        <translation>已取消，保留上一次的结果</translation>
+    </message>
+    <message>
+        <source>Detection finished: %1 symmetric node pairs, %2 clusters, %3 regions; %4 of %5 stages recomputed in %6 ms</source>
+        <translation>检测完成：%1 个对称节点对，%2 个聚类，%3 个区域；重新计算了 %5 个阶段中的 %4 个，用时 %6 ms</translation>
+    </message>
+    <message>
+        <source>Cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <source>Session saved: %1</source>
+        <translation>会话已保存：%1</translation>
+    </message>
+    <message>
+        <source>Open session %1</source>
+        <translation>打开会话 %1</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::FiltersPanel</name>
+    <message>
+        <source>Preset:</source>
+        <translation>预设：</translation>
+    </message>
+    <message>
+        <source>SymSkel defaults</source>
+        <translation>SymSkel 默认值</translation>
+    </message>
+    <message>
+        <source>Paper (as printed)</source>
+        <translation>论文（原文）</translation>
+    </message>
+    <message>
+        <source>Custom</source>
+        <translation>自定义</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;default&lt;/b&gt;: SymSkel&apos;s measured defaults.&lt;br&gt;&lt;b&gt;paper&lt;/b&gt;: the method exactly as printed (support over all pairs, signed Eq. 2, vote threshold 0.1, no axis nodes, …).</source>
+        <translation>&lt;b&gt;default&lt;/b&gt;：SymSkel 经实测确定的默认值。&lt;br&gt;&lt;b&gt;paper&lt;/b&gt;：与论文原文完全一致的方法（在所有节点对上统计支撑、带符号的式 2、投票阈值 0.1、不检测轴节点……）。</translation>
+    </message>
+    <message>
+        <source>Similarity  (§3.3.1)</source>
+        <translation>相似性（§3.3.1）</translation>
+    </message>
+    <message>
+        <source>SDF threshold</source>
+        <translation>SDF 阈值</translation>
+    </message>
+    <message>
+        <source>Branch  (§3.3.2)</source>
+        <translation>分支（§3.3.2）</translation>
+    </message>
+    <message>
+        <source>Distance profile  (§3.3.3)</source>
+        <translation>距离分布（§3.3.3）</translation>
+    </message>
+    <message>
+        <source>Profile threshold</source>
+        <translation>距离分布阈值</translation>
+    </message>
+    <message>
+        <source>Symmetry support  (§3.3.4)</source>
+        <translation>对称支撑（§3.3.4）</translation>
+    </message>
+    <message>
+        <source>Fraction p_d</source>
+        <translation>比例 p_d</translation>
+    </message>
+    <message>
+        <source>Tolerance ε</source>
+        <translation>容差 ε</translation>
+    </message>
+    <message>
+        <source>Counted among</source>
+        <translation>统计范围</translation>
+    </message>
+    <message>
+        <source>Deviation (Eq. 2)</source>
+        <translation>偏差（式 2）</translation>
+    </message>
+    <message>
+        <source>Voting  (§3.4)</source>
+        <translation>投票（§3.4）</translation>
+    </message>
+    <message>
+        <source>Vote threshold</source>
+        <translation>投票阈值</translation>
+    </message>
+    <message>
+        <source>Row ratio</source>
+        <translation>行比值</translation>
+    </message>
+    <message>
+        <source>Consistency share</source>
+        <translation>一致性比例</translation>
+    </message>
+    <message>
+        <source>Consistency ε</source>
+        <translation>一致性 ε</translation>
+    </message>
+    <message>
+        <source>Axis nodes</source>
+        <translation>轴节点</translation>
+    </message>
+    <message>
+        <source>Axis tolerance</source>
+        <translation>轴容差</translation>
+    </message>
+    <message>
+        <source>Axis share</source>
+        <translation>轴比例</translation>
+    </message>
+    <message>
+        <source>Preset “%1”</source>
+        <translation>预设“%1”</translation>
+    </message>
+    <message>
+        <source>Electors</source>
+        <translation>选举者</translation>
+    </message>
+    <message>
+        <source>Elector pairs</source>
+        <translation>选举者节点对</translation>
+    </message>
+    <message>
+        <source>Symmetric</source>
+        <translation>对称</translation>
+    </message>
+    <message>
+        <source>Survivors</source>
+        <translation>保留</translation>
+    </message>
+    <message>
+        <source>Show</source>
+        <translation>显示</translation>
+    </message>
+    <message>
+        <source>Draw these node pairs in the 3D view</source>
+        <translation>在三维视图中绘制这些节点对</translation>
+    </message>
+    <message>
+        <source>%1 nodes · %2 candidate pairs</source>
+        <translation>%1 个节点 · %2 个候选节点对</translation>
+    </message>
+    <message>
+        <source>C(N, 2) unordered pairs of the %1 refined skeleton nodes (%2 terminals, %3 junctions, %4 branches)</source>
+        <translation>%1 个细化骨架节点构成的 C(N, 2) 个无序节点对（%2 个端点，%3 个分支节点，%4 条分支）</translation>
+    </message>
+    <message>
+        <source>Not run yet</source>
+        <translation>尚未运行</translation>
+    </message>
+    <message>
+        <source>No skeleton loaded</source>
+        <translation>未加载骨架</translation>
+    </message>
+    <message>
+        <source>%1 distinct pairs</source>
+        <translation>%1 个不同的节点对</translation>
+    </message>
+    <message>
+        <source>|Π_e|: distinct node pairs over the %1 electors (seed and supporting pairs)</source>
+        <translation>|Π_e|：%1 个选举者中互不相同的节点对（种子节点对和支撑节点对）</translation>
+    </message>
+    <message>
+        <source>%1 of %2 nodes</source>
+        <translation>%2 个节点中的 %1 个</translation>
+    </message>
+    <message>
+        <source>Nodes equidistant from both nodes of the symmetric pairs (self-symmetric {n, n})</source>
+        <translation>到对称节点对两端节点等距的节点（自对称 {n, n}）</translation>
+    </message>
+    <message>
+        <source>electors</source>
+        <translation>个选举者</translation>
+    </message>
+    <message>
+        <source>pairs</source>
+        <translation>对</translation>
+    </message>
+    <message>
+        <source>%1 → %2 %3 (%4%)</source>
+        <translation>%1 → %2 %3（%4%）</translation>
+    </message>
+    <message>
+        <source>%1% of all %2 candidate pairs</source>
+        <translation>占全部 %2 个候选节点对的 %1%</translation>
+    </message>
+    <message numerus="yes">
+        <source>Last run: filters and Eq. 2 %1 ms · voting %2 ms · %n stage(s) recomputed%3</source>
+        <translation>
+            <numerusform>上次运行：过滤与式 2 %1 ms · 投票 %2 ms · 重新计算了 %n 个阶段%3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> · later stages pending</source>
+        <translation> · 后续阶段待计算</translation>
+    </message>
+    <message>
+        <source>Computing…</source>
+        <translation>计算中…</translation>
+    </message>
+    <message>
+        <source>Up to date</source>
+        <translation>已是最新</translation>
+    </message>
+    <message>
+        <source>Partial result</source>
+        <translation>部分结果</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::LegendWidget</name>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>……以及另外 %n 项</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::LogPanel</name>
+    <message>
+        <source>Farthest point sampling (§3.1)</source>
+        <translation>最远点采样（§3.1）</translation>
+    </message>
+    <message>
+        <source>Electors: filters and intrinsic deviation (§3.3)</source>
+        <translation>选举者：过滤与内蕴偏差（§3.3）</translation>
+    </message>
+    <message>
+        <source>Symmetry correspondence matrix (§3.5)</source>
+        <translation>对称对应矩阵（§3.5）</translation>
+    </message>
+    <message>
+        <source>Point-level symmetric map</source>
+        <translation>点级对称映射</translation>
+    </message>
+    <message>
+        <source>Spectral analysis and clustering (§3.6)</source>
+        <translation>谱分析与聚类（§3.6）</translation>
+    </message>
+    <message>
+        <source>Finishing</source>
+        <translation>收尾</translation>
+    </message>
+    <message>
+        <source>Progress</source>
+        <translation>进度</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Stop the detection in flight; the previous result stays</source>
+        <translation>停止正在进行的检测，保留上一次的结果</translation>
+    </message>
+    <message>
+        <source>Idle</source>
+        <translation>空闲</translation>
+    </message>
+    <message>
+        <source>Stage timings</source>
+        <translation>各阶段耗时</translation>
+    </message>
+    <message>
+        <source>Stage</source>
+        <translation>阶段</translation>
+    </message>
+    <message>
+        <source>Time (ms)</source>
+        <translation>时间 (ms)</translation>
+    </message>
+    <message>
+        <source>Share</source>
+        <translation>占比</translation>
+    </message>
+    <message>
+        <source>Wall-clock time of the stage&apos;s last computation; a cached stage keeps the time it took then</source>
+        <translation>该阶段最近一次计算的实际耗时；使用缓存的阶段保留其当时的耗时</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>日志</translation>
+    </message>
+    <message>
+        <source>Copy</source>
+        <translation>复制</translation>
+    </message>
+    <message>
+        <source>Copy the selected lines, or the whole log, to the clipboard</source>
+        <translation>将选中的行或整个日志复制到剪贴板</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>清除</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>正在启动…</translation>
+    </message>
+    <message>
+        <source>Warning: </source>
+        <translation>警告：</translation>
+    </message>
+    <message>
+        <source>Error: </source>
+        <translation>错误：</translation>
+    </message>
+    <message>
+        <source>Loading…</source>
+        <translation>加载中…</translation>
+    </message>
+    <message>
+        <source>Preprocessing (§3.1)</source>
+        <translation>预处理（§3.1）</translation>
+    </message>
+    <message>
+        <source>Electors (§3.3)</source>
+        <translation>选举者（§3.3）</translation>
+    </message>
+    <message>
+        <source>Voting (§3.4)</source>
+        <translation>投票（§3.4）</translation>
+    </message>
+    <message>
+        <source>SCM (§3.5)</source>
+        <translation>SCM（§3.5）</translation>
+    </message>
+    <message>
+        <source>Point map</source>
+        <translation>点映射</translation>
+    </message>
+    <message>
+        <source>Spectral (§3.6)</source>
+        <translation>谱分析（§3.6）</translation>
+    </message>
+    <message>
+        <source>Regions</source>
+        <translation>区域</translation>
+    </message>
+    <message>
+        <source>No run yet.</source>
+        <translation>尚未运行。</translation>
+    </message>
+    <message>
+        <source>Total &lt;b&gt;%1 ms&lt;/b&gt; · recomputed &lt;b&gt;%2&lt;/b&gt; of %3 stages (%4 from the stage cache)</source>
+        <translation>总计 &lt;b&gt;%1 ms&lt;/b&gt; · 重新计算了 %3 个阶段中的 &lt;b&gt;%2&lt;/b&gt; 个（%4 个来自阶段缓存）</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::MainWindow</name>
+    <message>
+        <source>Cannot open the file</source>
+        <translation>无法打开文件</translation>
+    </message>
+    <message>
+        <source>Open a cloud and its skeleton, drop files here, or pick a bundled sample (File ▸ Samples).</source>
+        <translation>请打开点云及其骨架、将文件拖放到此处，或选择内置示例（文件 ▸ 示例）。</translation>
+    </message>
+    <message>
+        <source>Data</source>
+        <translation>数据</translation>
+    </message>
+    <message>
+        <source>Filters</source>
+        <translation>过滤器</translation>
+    </message>
+    <message>
+        <source>Vote matrix</source>
+        <translation>投票矩阵</translation>
+    </message>
+    <message>
+        <source>Clusters</source>
+        <translation>聚类</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>日志</translation>
+    </message>
+    <message>
+        <source>Open a point cloud or mesh</source>
+        <translation>打开点云或网格</translation>
+    </message>
+    <message>
+        <source>Open a skeleton</source>
+        <translation>打开骨架</translation>
+    </message>
+    <message>
+        <source>Open a surface map</source>
+        <translation>打开表面映射</translation>
+    </message>
+    <message>
+        <source>All files (*)</source>
+        <translation>所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Open &amp;cloud…</source>
+        <translation>打开点云(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Open mesh, &amp;sampled…</source>
+        <translation>打开网格并采样(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>Open a mesh and sample its surface</source>
+        <translation>打开网格并在其表面采样</translation>
+    </message>
+    <message>
+        <source>Open s&amp;keleton…</source>
+        <translation>打开骨架(&amp;K)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation>Ctrl+K</translation>
+    </message>
+    <message>
+        <source>Open surface &amp;map…</source>
+        <translation>打开表面映射(&amp;M)…</translation>
+    </message>
+    <message>
+        <source>Sa&amp;mples</source>
+        <translation>示例(&amp;M)</translation>
+    </message>
+    <message>
+        <source>&amp;Recent files</source>
+        <translation>最近的文件(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Open s&amp;ession…</source>
+        <translation>打开会话(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+O</source>
+        <translation>Ctrl+Shift+O</translation>
+    </message>
+    <message>
+        <source>Open a session</source>
+        <translation>打开会话</translation>
+    </message>
+    <message>
+        <source>&amp;Save session</source>
+        <translation>保存会话(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save session</source>
+        <translation>保存会话</translation>
+    </message>
+    <message>
+        <source>Save session &amp;as…</source>
+        <translation>会话另存为(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>导出(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Result &amp;JSON…</source>
+        <translation>结果 JSON(&amp;J)…</translation>
+    </message>
+    <message>
+        <source>&amp;Labelled cloud (PLY)…</source>
+        <translation>带标签的点云 (PLY)(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>Symmetric node &amp;pairs (CSV)…</source>
+        <translation>对称节点对 (CSV)(&amp;P)…</translation>
+    </message>
+    <message>
+        <source>3D view &amp;screenshot (PNG)…</source>
+        <translation>三维视图截图 (PNG)(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+P</source>
+        <translation>Ctrl+P</translation>
+    </message>
+    <message>
+        <source>&amp;Window screenshot (PNG)…</source>
+        <translation>窗口截图 (PNG)(&amp;W)…</translation>
+    </message>
+    <message>
+        <source>Save a screenshot of the window</source>
+        <translation>保存窗口截图</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG 图像 (*.png)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>导出失败</translation>
+    </message>
+    <message>
+        <source>%1: cannot write</source>
+        <translation>%1：无法写入</translation>
+    </message>
+    <message>
+        <source>&amp;Vote matrix (PNG/SVG)…</source>
+        <translation>投票矩阵 (PNG/SVG)(&amp;V)…</translation>
+    </message>
+    <message>
+        <source>Export the vote matrix</source>
+        <translation>导出投票矩阵</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png);;SVG drawings (*.svg)</source>
+        <translation>PNG 图像 (*.png);;SVG 矢量图 (*.svg)</translation>
+    </message>
+    <message>
+        <source>SFE s&amp;catter (PNG/SVG)…</source>
+        <translation>SFE 散点图 (PNG/SVG)(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Export the SFE scatter</source>
+        <translation>导出 SFE 散点图</translation>
+    </message>
+    <message>
+        <source>&amp;Eigenvalue plot (PNG/SVG)…</source>
+        <translation>特征值图 (PNG/SVG)(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Export the eigenvalue plot</source>
+        <translation>导出特征值图</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>撤销(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Clear selection</source>
+        <translation>清除选择(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Parameter &amp;preset</source>
+        <translation>参数预设(&amp;P)</translation>
+    </message>
+    <message>
+        <source>SymSkel defaults (measured)</source>
+        <translation>SymSkel 默认值（实测）</translation>
+    </message>
+    <message>
+        <source>Preset: SymSkel defaults</source>
+        <translation>预设：SymSkel 默认值</translation>
+    </message>
+    <message>
+        <source>The paper as printed</source>
+        <translation>论文原文</translation>
+    </message>
+    <message>
+        <source>Preset: the paper as printed</source>
+        <translation>预设：论文原文</translation>
+    </message>
+    <message>
+        <source>&amp;Load parameters…</source>
+        <translation>加载参数(&amp;L)…</translation>
+    </message>
+    <message>
+        <source>&amp;Save parameters…</source>
+        <translation>保存参数(&amp;S)…</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Layers</source>
+        <translation>图层(&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;Colour points by</source>
+        <translation>点着色方式(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>面板(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Run</source>
+        <translation>运行(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Detect symmetry</source>
+        <translation>检测对称性(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>取消(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Ctrl+.</source>
+        <translation>Ctrl+.</translation>
+    </message>
+    <message>
+        <source>&amp;Automatic re-run</source>
+        <translation>自动重新运行(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Re-run the detection after every change of inputs or parameters</source>
+        <translation>每次输入或参数改变后重新运行检测</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About SymSkel Studio</source>
+        <translation>关于 SymSkel Studio(&amp;A)</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>关于 &amp;Qt</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>主工具栏</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>视图</translation>
+    </message>
+    <message>
+        <source>Cannot save the session</source>
+        <translation>无法保存会话</translation>
+    </message>
+    <message>
+        <source>Cannot open the session</source>
+        <translation>无法打开会话</translation>
+    </message>
+    <message>
+        <source>Recover the last session?</source>
+        <translation>恢复上一次的会话？</translation>
+    </message>
+    <message>
+        <source>SymSkel Studio did not close normally last time. Restore the session it autosaved (inputs, parameters and view)?</source>
+        <translation>SymSkel Studio 上次未正常关闭。是否恢复自动保存的会话（输入、参数和视图）？</translation>
+    </message>
+    <message>
+        <source>Recovered the autosaved session %1</source>
+        <translation>已恢复自动保存的会话 %1</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>自动保存失败：%1</translation>
+    </message>
+    <message>
+        <source>Unsaved session</source>
+        <translation>会话未保存</translation>
+    </message>
+    <message>
+        <source>The session has unsaved changes. Save it before closing?</source>
+        <translation>会话有未保存的更改。是否在关闭前保存？</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <source>%1%2 — SymSkel Studio</source>
+        <translation>%1%2 — SymSkel Studio</translation>
+    </message>
+    <message>
+        <source>Nothing to export</source>
+        <translation>没有可导出的内容</translation>
+    </message>
+    <message>
+        <source>Run the detection first.</source>
+        <translation>请先运行检测。</translation>
+    </message>
+    <message>
+        <source>Export the result</source>
+        <translation>导出结果</translation>
+    </message>
+    <message>
+        <source>SymSkel results (*.json)</source>
+        <translation>SymSkel 结果 (*.json)</translation>
+    </message>
+    <message>
+        <source>Result written: %1</source>
+        <translation>结果已写入：%1</translation>
+    </message>
+    <message>
+        <source>Export the labelled cloud</source>
+        <translation>导出带标签的点云</translation>
+    </message>
+    <message>
+        <source>PLY clouds (*.ply)</source>
+        <translation>PLY 点云 (*.ply)</translation>
+    </message>
+    <message>
+        <source>Labelled cloud written: %1</source>
+        <translation>带标签的点云已写入：%1</translation>
+    </message>
+    <message>
+        <source>Export the symmetric node pairs</source>
+        <translation>导出对称节点对</translation>
+    </message>
+    <message>
+        <source>CSV tables (*.csv)</source>
+        <translation>CSV 表格 (*.csv)</translation>
+    </message>
+    <message>
+        <source>Node pairs written: %1</source>
+        <translation>节点对已写入：%1</translation>
+    </message>
+    <message>
+        <source>Save a screenshot of the 3D view</source>
+        <translation>保存三维视图截图</translation>
+    </message>
+    <message>
+        <source>Load parameters</source>
+        <translation>加载参数</translation>
+    </message>
+    <message>
+        <source>Parameter files (*.json)</source>
+        <translation>参数文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>Load parameters %1</source>
+        <translation>加载参数 %1</translation>
+    </message>
+    <message>
+        <source>Cannot load the parameters</source>
+        <translation>无法加载参数</translation>
+    </message>
+    <message>
+        <source>Save parameters</source>
+        <translation>保存参数</translation>
+    </message>
+    <message>
+        <source>Cannot save the parameters</source>
+        <translation>无法保存参数</translation>
+    </message>
+    <message>
+        <source>About SymSkel Studio</source>
+        <translation>关于 SymSkel Studio</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;Revision %2&lt;/p&gt;&lt;p&gt;Intrinsic symmetry of imperfect point clouds through their curve skeletons.&lt;/p&gt;&lt;p&gt;Implements W. Jiang, K. Xu, Z.-Q. Cheng, H. Zhang, &lt;i&gt;Skeleton-based intrinsic symmetry detection on point clouds&lt;/i&gt;, Graphical Models 75(4), 2013.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;修订版本 %2&lt;/p&gt;&lt;p&gt;借助曲线骨架检测不完美点云的内蕴对称性。&lt;/p&gt;&lt;p&gt;实现了 W. Jiang、K. Xu、Z.-Q. Cheng、H. Zhang 的论文 &lt;i&gt;Skeleton-based intrinsic symmetry detection on point clouds&lt;/i&gt;（基于骨架的点云内蕴对称检测），Graphical Models 75(4)，2013。&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::ParameterEditor</name>
+    <message>
+        <source>Unit: %1</source>
+        <translation>单位：%1</translation>
+    </message>
+    <message>
+        <source>Paper: %1 · SymSkel default: %2</source>
+        <translation>论文取值：%1 · SymSkel 默认值：%2</translation>
+    </message>
+    <message>
+        <source>Range: [%1, %2]</source>
+        <translation>范围：[%1, %2]</translation>
+    </message>
+    <message>
+        <source>Choices: %1</source>
+        <translation>可选值：%1</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::SceneView</name>
+    <message>
+        <source>&amp;Reset View</source>
+        <translation>重置视图(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Show the whole scene from the default direction</source>
+        <translation>从默认方向显示整个场景</translation>
+    </message>
+    <message>
+        <source>&amp;Fit View</source>
+        <translation>适应视图(&amp;F)</translation>
+    </message>
+    <message>
+        <source>Fit the whole scene into the view, keeping the direction</source>
+        <translation>保持观察方向，使整个场景适应视图</translation>
+    </message>
+    <message>
+        <source>View Along +&amp;X</source>
+        <translation>沿 +X 方向观察(&amp;X)</translation>
+    </message>
+    <message>
+        <source>View Along −X</source>
+        <translation>沿 −X 方向观察</translation>
+    </message>
+    <message>
+        <source>View Along +&amp;Y</source>
+        <translation>沿 +Y 方向观察(&amp;Y)</translation>
+    </message>
+    <message>
+        <source>View Along −Y</source>
+        <translation>沿 −Y 方向观察</translation>
+    </message>
+    <message>
+        <source>View Along +&amp;Z</source>
+        <translation>沿 +Z 方向观察(&amp;Z)</translation>
+    </message>
+    <message>
+        <source>View Along −Z</source>
+        <translation>沿 −Z 方向观察</translation>
+    </message>
+    <message>
+        <source>Look along this axis</source>
+        <translation>沿此坐标轴方向观察</translation>
+    </message>
+    <message>
+        <source>&amp;Parallel Projection</source>
+        <translation>平行投影(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Orthographic instead of perspective projection</source>
+        <translation>使用正交投影而非透视投影</translation>
+    </message>
+    <message>
+        <source>&amp;Background Colour…</source>
+        <translation>背景颜色(&amp;B)…</translation>
+    </message>
+    <message>
+        <source>Choose the 3D view&apos;s background colour</source>
+        <translation>选择三维视图的背景颜色</translation>
+    </message>
+    <message>
+        <source>Background Colour</source>
+        <translation>背景颜色</translation>
+    </message>
+    <message>
+        <source>&amp;Gradient Background</source>
+        <translation>渐变背景(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Shade the background top to bottom</source>
+        <translation>背景自上而下渐变</translation>
+    </message>
+    <message>
+        <source>&amp;Larger Points</source>
+        <translation>增大点尺寸(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Draw the cloud&apos;s points larger</source>
+        <translation>以更大的尺寸绘制点云中的点</translation>
+    </message>
+    <message>
+        <source>&amp;Smaller Points</source>
+        <translation>减小点尺寸(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Draw the cloud&apos;s points smaller</source>
+        <translation>以更小的尺寸绘制点云中的点</translation>
+    </message>
+    <message>
+        <source>Automatic Point Size</source>
+        <translation>自动点尺寸</translation>
+    </message>
+    <message>
+        <source>Choose the point size from the number of points</source>
+        <translation>根据点数自动选择点尺寸</translation>
+    </message>
+    <message>
+        <source>&amp;Cloud</source>
+        <translation>点云(&amp;C)</translation>
+    </message>
+    <message>
+        <source>&amp;Skeleton</source>
+        <translation>骨架(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Node &amp;Pairs</source>
+        <translation>节点对(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Point &amp;Map Lines</source>
+        <translation>点映射连线(&amp;M)</translation>
+    </message>
+    <message>
+        <source>&amp;Legend</source>
+        <translation>图例(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Orientation &amp;Axes</source>
+        <translation>方向坐标轴(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Show the point cloud</source>
+        <translation>显示点云</translation>
+    </message>
+    <message>
+        <source>Show the refined skeleton with its junctions and terminals</source>
+        <translation>显示细化骨架及其分支节点和端点</translation>
+    </message>
+    <message>
+        <source>Show the node pairs of the chosen filter stage as lines</source>
+        <translation>以连线显示所选过滤阶段的节点对</translation>
+    </message>
+    <message>
+        <source>Show the point-level symmetric map as lines (subsampled)</source>
+        <translation>以连线显示点级对称映射（降采样）</translation>
+    </message>
+    <message>
+        <source>Show the colour legend</source>
+        <translation>显示颜色图例</translation>
+    </message>
+    <message>
+        <source>Show the orientation axes</source>
+        <translation>显示方向坐标轴</translation>
+    </message>
+    <message>
+        <source>Plain</source>
+        <translation>单色</translation>
+    </message>
+    <message>
+        <source>Input Colour</source>
+        <translation>输入颜色</translation>
+    </message>
+    <message>
+        <source>Region</source>
+        <translation>区域</translation>
+    </message>
+    <message>
+        <source>Cluster</source>
+        <translation>聚类</translation>
+    </message>
+    <message>
+        <source>SDF</source>
+        <translation>SDF</translation>
+    </message>
+    <message>
+        <source>Distance to Partner</source>
+        <translation>到对称点的距离</translation>
+    </message>
+    <message>
+        <source>One colour for every point</source>
+        <translation>所有点使用同一颜色</translation>
+    </message>
+    <message>
+        <source>The colours stored in the cloud file</source>
+        <translation>点云文件中存储的颜色</translation>
+    </message>
+    <message>
+        <source>The symmetry region of each point&apos;s nearest sample</source>
+        <translation>每个点的最近样本所属的对称区域</translation>
+    </message>
+    <message>
+        <source>The spectral cluster (orbit) of each point&apos;s nearest sample</source>
+        <translation>每个点的最近样本所属的谱聚类（轨道）</translation>
+    </message>
+    <message>
+        <source>The approximate shape diameter (SDF) of each point&apos;s skeleton node</source>
+        <translation>每个点对应骨架节点的近似形状直径（SDF）</translation>
+    </message>
+    <message>
+        <source>Distance between the nearest sample and its symmetric partner, relative to the bounding-box diagonal</source>
+        <translation>最近样本与其对称点之间的距离，相对于包围盒对角线</translation>
+    </message>
+    <message>
+        <source>in no region</source>
+        <translation>不属于任何区域</translation>
+    </message>
+    <message>
+        <source>SDF of the skeleton node</source>
+        <translation>骨架节点的 SDF</translation>
+    </message>
+    <message>
+        <source>Distance to the partner (÷ diagonal)</source>
+        <translation>到对称点的距离（÷ 对角线）</translation>
+    </message>
+    <message>
+        <source>no partner</source>
+        <translation>无对称点</translation>
+    </message>
+    <message numerus="yes">
+        <source>junction (%n)</source>
+        <translation>
+            <numerusform>分支节点（%n）</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>terminal (%n)</source>
+        <translation>
+            <numerusform>端点（%n）</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>skeleton: %n branches</source>
+        <translation>
+            <numerusform>骨架：%n 条分支</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>after Similarity</source>
+        <translation>相似性过滤后</translation>
+    </message>
+    <message>
+        <source>after Branch</source>
+        <translation>分支过滤后</translation>
+    </message>
+    <message>
+        <source>after Profile</source>
+        <translation>距离分布过滤后</translation>
+    </message>
+    <message>
+        <source>electors</source>
+        <translation>选举者</translation>
+    </message>
+    <message>
+        <source>electors&apos; pairs</source>
+        <translation>选举者节点对</translation>
+    </message>
+    <message>
+        <source>symmetric</source>
+        <translation>对称</translation>
+    </message>
+    <message>
+        <source>showing %1 of %2</source>
+        <translation>显示 %2 中的 %1</translation>
+    </message>
+    <message>
+        <source>node pairs, %1: %2</source>
+        <translation>节点对，%1：%2</translation>
+    </message>
+    <message>
+        <source>point map: %1 of %2 samples</source>
+        <translation>点映射：%2 个样本中的 %1 个</translation>
+    </message>
+    <message>
+        <source>selected node %1</source>
+        <translation>选中节点 %1</translation>
+    </message>
+    <message>
+        <source>selected pair %1 – %2</source>
+        <translation>选中节点对 %1 – %2</translation>
+    </message>
+    <message>
+        <source>selected region %1</source>
+        <translation>选中区域 %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n selected samples</source>
+        <translation>
+            <numerusform>选中 %n 个样本</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 points</source>
+        <translation>%1 个点</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>重置</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>适应</translation>
+    </message>
+    <message>
+        <source>+X</source>
+        <translation>+X</translation>
+    </message>
+    <message>
+        <source>−X</source>
+        <translation>−X</translation>
+    </message>
+    <message>
+        <source>+Y</source>
+        <translation>+Y</translation>
+    </message>
+    <message>
+        <source>−Y</source>
+        <translation>−Y</translation>
+    </message>
+    <message>
+        <source>+Z</source>
+        <translation>+Z</translation>
+    </message>
+    <message>
+        <source>−Z</source>
+        <translation>−Z</translation>
+    </message>
+    <message>
+        <source>Parallel</source>
+        <translation>平行投影</translation>
+    </message>
+    <message>
+        <source>Background</source>
+        <translation>背景</translation>
+    </message>
+    <message>
+        <source>Gradient</source>
+        <translation>渐变</translation>
+    </message>
+    <message>
+        <source>Points +</source>
+        <translation>点 +</translation>
+    </message>
+    <message>
+        <source>Points −</source>
+        <translation>点 −</translation>
+    </message>
+    <message>
+        <source>Auto Size</source>
+        <translation>自动大小</translation>
+    </message>
+    <message>
+        <source>The cloud has no colours: plain</source>
+        <translation>点云没有颜色：使用单色</translation>
+    </message>
+    <message>
+        <source>%1 not computed yet: plain</source>
+        <translation>%1 尚未计算：使用单色</translation>
+    </message>
+    <message numerus="yes">
+        <source>Symmetry regions (%n), samples</source>
+        <translation>
+            <numerusform>对称区域（%n）· 样本数</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 self</source>
+        <translation>%1 自对称</translation>
+    </message>
+    <message>
+        <source>%1 ↔ %2</source>
+        <translation>%1 ↔ %2</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>Clusters (K = %1), samples</source>
+        <translation>聚类（K = %1）· 样本数</translation>
+    </message>
+    <message>
+        <source>none · %1</source>
+        <translation>无 · %1</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::SfeScatter</name>
+    <message>
+        <source>Symmetry factored embedding</source>
+        <translation>对称因子嵌入</translation>
+    </message>
+    <message>
+        <source>PC%1</source>
+        <translation>PC%1</translation>
+    </message>
+    <message>
+        <source>principal axis %1 (%2 % of variance)</source>
+        <translation>主轴 %1（方差占比 %2 %）</translation>
+    </message>
+    <message>
+        <source>SFE component ψ%1 (λ = %2)</source>
+        <translation>SFE 分量 ψ%1（λ = %2）</translation>
+    </message>
+    <message>
+        <source>Region %1</source>
+        <translation>区域 %1</translation>
+    </message>
+    <message>
+        <source>Cluster %1</source>
+        <translation>聚类 %1</translation>
+    </message>
+    <message>
+        <source>No embedding yet: run the detection.</source>
+        <translation>尚无嵌入：请运行检测。</translation>
+    </message>
+    <message>
+        <source>No sample has SFE coordinates (no symmetric pairs).</source>
+        <translation>没有样本具有 SFE 坐标（无对称节点对）。</translation>
+    </message>
+    <message>
+        <source>Sample %1</source>
+        <translation>样本 %1</translation>
+    </message>
+    <message>
+        <source>No cluster</source>
+        <translation>无聚类</translation>
+    </message>
+    <message>
+        <source>No region</source>
+        <translation>无区域</translation>
+    </message>
+    <message>
+        <source>Region %1 (pair with region %2)</source>
+        <translation>区域 %1（与区域 %2 成对）</translation>
+    </message>
+    <message>
+        <source>Region %1 (self-symmetric)</source>
+        <translation>区域 %1（自对称）</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::SpectrumPlot</name>
+    <message>
+        <source>Spectrum and cluster count</source>
+        <translation>谱与聚类数</translation>
+    </message>
+    <message>
+        <source>Affinity eigenvalues</source>
+        <translation>亲和矩阵特征值</translation>
+    </message>
+    <message>
+        <source>SCM eigenvalues (SFE)</source>
+        <translation>SCM 特征值（SFE）</translation>
+    </message>
+    <message>
+        <source>Chosen count K</source>
+        <translation>选定的聚类数 K</translation>
+    </message>
+    <message>
+        <source>No spectrum yet: run the detection.</source>
+        <translation>尚无谱：请运行检测。</translation>
+    </message>
+    <message>
+        <source>index i</source>
+        <translation>序号 i</translation>
+    </message>
+    <message>
+        <source>eigenvalue λᵢ</source>
+        <translation>特征值 λᵢ</translation>
+    </message>
+    <message>
+        <source>gap λ%1 − λ%2 = %3</source>
+        <translation>间隙 λ%1 − λ%2 = %3</translation>
+    </message>
+    <message>
+        <source>Manual cluster count K = %1: no automatic criterion.</source>
+        <translation>手动聚类数 K = %1：无自动准则。</translation>
+    </message>
+    <message>
+        <source>eigengap λc − λc+1</source>
+        <translation>特征间隙 λc − λc+1</translation>
+    </message>
+    <message>
+        <source>alignment quality</source>
+        <translation>对齐质量</translation>
+    </message>
+    <message>
+        <source>cluster count c</source>
+        <translation>聚类数 c</translation>
+    </message>
+    <message>
+        <source>Affinity λ%1 = %2</source>
+        <translation>亲和矩阵 λ%1 = %2</translation>
+    </message>
+    <message>
+        <source>SCM λ%1 = %2</source>
+        <translation>SCM λ%1 = %2</translation>
+    </message>
+    <message>
+        <source>c = %1: score %2</source>
+        <translation>c = %1：得分 %2</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::VoteMatrixPanel</name>
+    <message>
+        <source>Fit</source>
+        <translation>适应窗口</translation>
+    </message>
+    <message>
+        <source>Show the whole matrix (wheel: zoom around the cursor, drag: pan)</source>
+        <translation>显示整个矩阵（滚轮：以光标为中心缩放，拖动：平移）</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>对数</translation>
+    </message>
+    <message>
+        <source>Logarithmic colour scale: log(1 + votes)</source>
+        <translation>对数颜色刻度：log(1 + 票数)</translation>
+    </message>
+    <message>
+        <source>Threshold </source>
+        <translation>阈值 </translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>导出…</translation>
+    </message>
+    <message>
+        <source>Save the heatmap with its legend as PNG or SVG</source>
+        <translation>将热力图及其图例保存为 PNG 或 SVG</translation>
+    </message>
+    <message>
+        <source>Elector seed</source>
+        <translation>选举者种子</translation>
+    </message>
+    <message>
+        <source>Deviation D_E</source>
+        <translation>偏差 D_E</translation>
+    </message>
+    <message>
+        <source>Pairs |E|</source>
+        <translation>节点对数 |E|</translation>
+    </message>
+    <message>
+        <source>Vote</source>
+        <translation>票数</translation>
+    </message>
+    <message>
+        <source>Intrinsic deviation of the elector (Eq. 2)</source>
+        <translation>选举者的内蕴偏差（式 2）</translation>
+    </message>
+    <message>
+        <source>The seed and its supporting pairs Σ</source>
+        <translation>种子节点对及其支撑节点对 Σ</translation>
+    </message>
+    <message>
+        <source>Each elector casts one vote (weight 1) for every pair it contains (§3.4)</source>
+        <translation>每个选举者为其包含的每个节点对投一票（权重 1）（§3.4）</translation>
+    </message>
+    <message>
+        <source>Double-click an elector to select its seed pair</source>
+        <translation>双击选举者以选中其种子节点对</translation>
+    </message>
+    <message>
+        <source>Run the detection to see the vote matrix.</source>
+        <translation>运行检测以查看投票矩阵。</translation>
+    </message>
+    <message>
+        <source>Load a cloud and its skeleton, then run the detection to see the vote matrix.</source>
+        <translation>加载点云及其骨架，然后运行检测以查看投票矩阵。</translation>
+    </message>
+    <message>
+        <source>Click a cell to list the electors that voted for its node pair.</source>
+        <translation>单击单元格以列出为其节点对投票的选举者。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Pair {%1, %2}: %n elector(s) voted for it (one vote each, §3.4)</source>
+        <translation>
+            <numerusform>节点对 {%1, %2}：%n 个选举者为其投票（每个一票，§3.4）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source> — symmetric pair</source>
+        <translation> — 对称节点对</translation>
+    </message>
+    <message>
+        <source>; the %1 with the smallest deviation are listed</source>
+        <translation>；列出偏差最小的 %1 个</translation>
+    </message>
+    <message>
+        <source>1 (seed)</source>
+        <translation>1（种子）</translation>
+    </message>
+    <message>
+        <source>1 (support)</source>
+        <translation>1（支撑）</translation>
+    </message>
+    <message>
+        <source>symmetric pair</source>
+        <translation>对称节点对</translation>
+    </message>
+    <message>
+        <source>above the threshold, removed by the row-ratio or consistency test</source>
+        <translation>高于阈值，但被行比值或一致性检验剔除</translation>
+    </message>
+    <message>
+        <source>below the threshold</source>
+        <translation>低于阈值</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Nodes %1 × %2&lt;/b&gt;&lt;br&gt;%3 votes (%4 × max)&lt;br&gt;%5</source>
+        <translation>&lt;b&gt;节点 %1 × %2&lt;/b&gt;&lt;br&gt;%3 票（%4 × 最大值）&lt;br&gt;%5</translation>
+    </message>
+    <message>
+        <source>Nodes %1 × %2: %3 votes (%4 × max) — %5</source>
+        <translation>节点 %1 × %2：%3 票（%4 × 最大值）— %5</translation>
+    </message>
+    <message>
+        <source>Hover a cell for its votes; click it to select the node pair.</source>
+        <translation>悬停于单元格上查看票数；单击以选中该节点对。</translation>
+    </message>
+    <message>
+        <source>Vote matrix (§3.4): %1 nodes, %2 symmetric pairs</source>
+        <translation>投票矩阵（§3.4）：%1 个节点，%2 个对称节点对</translation>
+    </message>
+    <message>
+        <source>SymSkel vote matrix</source>
+        <translation>SymSkel 投票矩阵</translation>
+    </message>
+    <message>
+        <source>Export vote matrix</source>
+        <translation>导出投票矩阵</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+        <translation>PNG 图像 (*.png);;SVG 矢量图 (*.svg)</translation>
+    </message>
+    <message>
+        <source>Vote matrix exported to %1</source>
+        <translation>投票矩阵已导出到 %1</translation>
+    </message>
+    <message>
+        <source>Could not write %1.</source>
+        <translation>无法写入 %1。</translation>
+    </message>
+</context>
+</TS>
