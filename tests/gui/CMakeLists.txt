@@ -6,6 +6,7 @@ symskel_add_test(gui_tests gui
   studio_fixture.cpp
   document_test.cpp
   main_window_test.cpp
+  scripted_mode_test.cpp
   OWN_MAIN
   LIBS symskel_studio Qt6::Test)
 add_dependencies(gui_tests symskel-studio)

@@ -2,6 +2,7 @@
 #include "main_window.h"
 
 #include "document.h"
+#include "panels/clusters_panel.h"
 #include "panels/vote_matrix_panel.h"
 #include "parameter_editor.h"
 #include "scene_view.h"
@@ -16,6 +17,7 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QSvgRenderer>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -23,6 +25,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace symskel::gui {
@@ -199,6 +202,102 @@ TEST_F(StudioWindow, CancelStopsALongComputationAndKeepsThePreviousResult) {
   EXPECT_EQ(doc.result().spectral, previous);
   EXPECT_EQ(shownCounts(), before);
   EXPECT_FALSE(cancel->isEnabled());
+}
+
+TEST_F(StudioWindow, TheSfeScatterAndTheRegionListAreLinkedWithTheSelection) {
+  window->findChild<QDockWidget*>("dock.clusters")->raise();
+  settle();
+  ClustersPanel* clusters = window->clustersPanel();
+  int sample = -1;
+  QPointF position;
+  for (int s = 0; s < static_cast<int>(doc.result().sampling->samples.size()) && sample < 0; s += 37) {
+    position = clusters->samplePosition(s);
+    if (position.x() >= 0) sample = s;
+  }
+  ASSERT_GE(sample, 0) << "no sample is plotted";
+  QTest::mouseClick(clusters->scatterWidget(), Qt::LeftButton, {}, position.toPoint());
+  ASSERT_FALSE(doc.selectedSamples().empty());
+  // The click picks the sample under the cursor (or one drawn on top of it at the same place).
+  const QPointF picked = clusters->samplePosition(doc.selectedSamples().front());
+  EXPECT_LT(std::hypot(picked.x() - position.x(), picked.y() - position.y()), 6.0);
+
+  auto* regions = clusters->findChild<QTableWidget*>("regionsTable");
+  ASSERT_NE(regions, nullptr);
+  ASSERT_GT(regions->rowCount(), 1);
+  regions->selectRow(1);
+  EXPECT_GE(doc.selectedRegion(), 0);
+  doc.selectRegion(doc.result().regions->regions.front().id);
+  settle();
+  EXPECT_FALSE(regions->selectedItems().isEmpty());
+}
+
+TEST_F(StudioWindow, ThePlotsAndTheVoteMatrixExportAsPngAndSvg) {
+  QTemporaryDir dir;
+  for (const char* suffix : {"png", "svg"}) {
+    const QString votes = dir.filePath(QStringLiteral("votes.") + suffix);
+    const QString scatter = dir.filePath(QStringLiteral("sfe.") + suffix);
+    const QString spectrum = dir.filePath(QStringLiteral("spectrum.") + suffix);
+    ASSERT_TRUE(window->voteMatrixPanel()->exportImage(votes));
+    ASSERT_TRUE(window->clustersPanel()->exportScatter(scatter));
+    ASSERT_TRUE(window->clustersPanel()->exportEigenvalues(spectrum));
+    for (const QString& path : {votes, scatter, spectrum}) {
+      if (QLatin1String(suffix) == QLatin1String("png")) {
+        EXPECT_FALSE(QImage(path).isNull()) << path.toStdString();
+      } else {
+        QSvgRenderer svg(path);
+        EXPECT_TRUE(svg.isValid()) << path.toStdString();
+      }
+    }
+  }
+  ASSERT_TRUE(window->scene()->saveScreenshot(dir.filePath("view.png")));
+  EXPECT_EQ(QImage(dir.filePath("view.png")).size(), window->scene()->size() * window->devicePixelRatio());
+}
+
+TEST(StudioRecovery, AnAutosavedSessionIsRestoredAfterACrash) {
+  QTemporaryDir dir;
+  const QString autosave = dir.filePath("autosave.symskel");
+  core::Params changed;
+  {
+    Document doc;
+    MainWindow window(&doc, autosave);
+    window.setInteractive(false);
+    window.show();
+    ASSERT_TRUE(openSampleAndRun(doc));
+    doc.setParameter("vote.threshold", 0.35);
+    changed = doc.params();
+    // Saved for recovery within seconds of the change, without waiting for the periodic autosave.
+    ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(autosave); }, 10'000));
+    doc.cancel();
+    // The window goes without a close event, as in a crash: the autosave stays.
+  }
+  ASSERT_TRUE(QFileInfo::exists(autosave));
+  Document doc;
+  MainWindow window(&doc, autosave);
+  window.setInteractive(false);
+  window.show();
+  ASSERT_TRUE(window.offerRecovery(false));
+  ASSERT_TRUE(doc.waitUntilIdle(120'000));
+  EXPECT_EQ(doc.params(), changed);
+  EXPECT_TRUE(doc.inputs().hasCloud());
+  EXPECT_TRUE(doc.resultIsCurrent());
+  // A normal close removes it: there is nothing to recover next time.
+  window.close();
+  EXPECT_FALSE(QFileInfo::exists(autosave));
+}
+
+TEST(StudioWindowOpen, DroppedFilesOpenAsCloudAndSkeleton) {
+  Document doc;
+  MainWindow window(&doc);
+  window.setInteractive(false);
+  window.openFiles({testing::sampleSkeleton(), testing::sampleCloud()});
+  ASSERT_TRUE(doc.waitUntilIdle(120'000));
+  EXPECT_EQ(doc.inputs().cloudPath, QFileInfo(testing::sampleCloud()).absoluteFilePath());
+  EXPECT_EQ(doc.inputs().skeletonPath, QFileInfo(testing::sampleSkeleton()).absoluteFilePath());
+  EXPECT_TRUE(doc.hasResult());
+  // One load, one undo step: undo empties the document again.
+  EXPECT_EQ(doc.undoStack()->count(), 1);
+  doc.undoStack()->undo();
+  EXPECT_FALSE(doc.inputs().hasCloud());
 }
 
 }  // namespace

@@ -1,0 +1,88 @@
+// symskel-studio's scripted mode as documentation and CI use it: the real binary, run to completion.
+#include "studio_fixture.h"
+
+#include <QColor>
+#include <QFile>
+#include <QImage>
+#include <QProcess>
+#include <QSet>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace symskel::gui {
+namespace {
+
+struct Outcome {
+  int exitCode = -1;
+  QString errors;
+};
+
+Outcome runStudio(const QStringList& arguments) {
+  QProcess studio;
+  studio.start(QStringLiteral(SYMSKEL_STUDIO_PATH), arguments);
+  EXPECT_TRUE(studio.waitForFinished(180'000)) << "symskel-studio did not finish";
+  Outcome outcome;
+  outcome.exitCode = studio.exitStatus() == QProcess::NormalExit ? studio.exitCode() : -1;
+  // Qt's own notes on stderr (e.g. about XDG_RUNTIME_DIR) are not ours.
+  for (const QString& line : QString::fromLocal8Bit(studio.readAllStandardError()).split('\n', Qt::SkipEmptyParts)) {
+    if (line.startsWith("symskel-studio:")) outcome.errors += line + '\n';
+  }
+  return outcome;
+}
+
+TEST(ScriptedMode, RunsTheSampleAndSavesAScreenshotOfTheWholeWindow) {
+  QTemporaryDir dir;
+  const QString png = dir.filePath("studio.png");
+  const Outcome outcome = runStudio({"--cloud", testing::sampleCloud(), "--skeleton", testing::sampleSkeleton(),
+                                     "--run", "--screenshot", png, "--size", "1280x800", "--quit"});
+  ASSERT_EQ(outcome.exitCode, 0) << outcome.errors.toStdString();
+  EXPECT_TRUE(outcome.errors.isEmpty());
+  const QImage image(png);
+  ASSERT_FALSE(image.isNull());
+  EXPECT_EQ(image.size(), QSize(1280, 800));
+  // A rendered window, not a blank one: the region colours of the cloud give many distinct colours.
+  QSet<QRgb> colours;
+  for (int y = 0; y < image.height(); y += 3) {
+    for (int x = 0; x < image.width(); x += 3) colours.insert(image.pixel(x, y));
+  }
+  EXPECT_GT(colours.size(), 500);
+}
+
+TEST(ScriptedMode, AMissingInputIsOneLineAndExitCode2) {
+  const Outcome outcome =
+      runStudio({"--cloud", "/no/such/cloud.ply", "--skeleton", testing::sampleSkeleton(), "--quit"});
+  EXPECT_EQ(outcome.exitCode, 2);
+  EXPECT_EQ(outcome.errors.count('\n'), 1);
+  EXPECT_TRUE(outcome.errors.contains("/no/such/cloud.ply")) << outcome.errors.toStdString();
+}
+
+TEST(ScriptedMode, ABadSizeIsRejected) {
+  const Outcome outcome = runStudio({"--size", "1280by800", "--quit"});
+  EXPECT_EQ(outcome.exitCode, 2);
+  EXPECT_TRUE(outcome.errors.contains("--size 1280by800")) << outcome.errors.toStdString();
+}
+
+TEST(ScriptedMode, AnUnreadableCloudFailsWithTheReadersMessage) {
+  QTemporaryDir dir;
+  const QString bad = dir.filePath("truncated.ply");
+  QFile file(bad);
+  ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+  file.write(
+      "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+      "end_header\n0 0 0\n");
+  file.close();
+  const Outcome outcome = runStudio({"--cloud", bad, "--skeleton", testing::sampleSkeleton(), "--run", "--quit"});
+  EXPECT_EQ(outcome.exitCode, 1);
+  EXPECT_EQ(outcome.errors.count('\n'), 1);
+  EXPECT_TRUE(outcome.errors.contains("truncated.ply")) << outcome.errors.toStdString();
+}
+
+TEST(ScriptedMode, RunWithoutASkeletonSaysWhatIsMissing) {
+  const Outcome outcome = runStudio({"--cloud", testing::sampleCloud(), "--run", "--quit"});
+  EXPECT_EQ(outcome.exitCode, 1);
+  EXPECT_TRUE(outcome.errors.contains("--skeleton")) << outcome.errors.toStdString();
+}
+
+}  // namespace
+}  // namespace symskel::gui
