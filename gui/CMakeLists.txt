@@ -33,3 +33,9 @@ target_link_libraries(symskel-studio PRIVATE symskel_studio)
 qt_add_translations(symskel-studio TS_FILES ${CMAKE_SOURCE_DIR}/translations/symskel_zh_CN.ts)
 target_compile_options(symskel-studio PRIVATE -Wall -Wextra)
 install(TARGETS symskel-studio RUNTIME DESTINATION bin)
+# Desktop integration and the bundled samples (Document::bundledSamples finds them in <prefix>/share/symskel).
+install(FILES ${CMAKE_SOURCE_DIR}/resources/symskel-studio.desktop DESTINATION share/applications)
+install(FILES ${CMAKE_SOURCE_DIR}/resources/icons/symskel.svg DESTINATION share/icons/hicolor/scalable/apps
+        RENAME symskel-studio.svg)
+install(FILES ${CMAKE_SOURCE_DIR}/resources/symskel-mime.xml DESTINATION share/mime/packages RENAME symskel.xml)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/resources/samples/ DESTINATION share/symskel/samples)
