@@ -3,6 +3,7 @@
 // [--size WxH] [--quit]` opens, runs, saves a screenshot of the whole window and quits, non-zero if anything
 // failed.
 #include "document.h"
+#include "image_files.h"
 #include "main_window.h"
 #include "vtk_view.h"
 
@@ -154,10 +155,10 @@ int main(int argc, char** argv) {
       QApplication::processEvents();
       QThread::msleep(20);
     }
-    const QString path = parser.value(screenshot);
-    if (!window.grabWindow().save(path, "PNG")) {
-      failure =
-          failure.isEmpty() ? QApplication::translate("main", "%1: cannot write the screenshot").arg(path) : failure;
+    try {
+      symskel::gui::writeImageFile(parser.value(screenshot), window.grabWindow());
+    } catch (const std::exception& error) {
+      if (failure.isEmpty()) failure = QString::fromStdString(error.what());
     }
   }
   if (!failure.isEmpty()) return fail(kExitFailure, failure);

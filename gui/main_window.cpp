@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include "document.h"
+#include "image_files.h"
 #include "panels/clusters_panel.h"
 #include "panels/data_panel.h"
 #include "panels/filters_panel.h"
@@ -228,7 +229,12 @@ void MainWindow::createMenus() {
                         &MainWindow::exportScreenshot);
   exportMenu->addAction(tr("&Window screenshot (PNG)…"), this, [this] {
     const QString path = chooseSaveFile(tr("Save a screenshot of the window"), tr("PNG images (*.png)"), "png");
-    if (!path.isEmpty() && !grabWindow().save(path)) showError(tr("Export failed"), tr("%1: cannot write").arg(path));
+    if (path.isEmpty()) return;
+    try {
+      writeImageFile(path, grabWindow());
+    } catch (const std::exception& error) {
+      showError(tr("Export failed"), QString::fromStdString(error.what()));
+    }
   });
   exportMenu->addAction(tr("&Vote matrix (PNG/SVG)…"), this, [this] {
     const QString path =
