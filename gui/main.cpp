@@ -12,6 +12,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileInfo>
 #include <QLibraryInfo>
 #include <QLocale>
@@ -73,15 +74,18 @@ int main(int argc, char** argv) {
   const QCommandLineOption quit("quit", QApplication::translate("main", "Quit when done (non-zero exit on failure)."));
   const QCommandLineOption lang("lang", QApplication::translate("main", "Interface language, e.g. zh_CN or en."),
                                 "code");
+  const QCommandLineOption panelShots(
+      "panel-screenshots",
+      QApplication::translate("main", "Also save each panel alone as DIR/<panel>.png when done (documentation)."), "dir");
   const QCommandLineOption noRecovery("no-recovery",
                                       QApplication::translate("main", "Do not offer to recover an autosaved session."));
-  parser.addOptions({cloud, skeleton, params, session, run, screenshot, size, quit, lang, noRecovery});
+  parser.addOptions({cloud, skeleton, params, session, run, screenshot, panelShots, size, quit, lang, noRecovery});
   parser.addPositionalArgument("files", QApplication::translate("main", "Files to open (clouds, skeletons, sessions)."),
                                "[files...]");
   parser.process(app);
   installTranslations(app, parser.value(lang));
 
-  const bool scripted = parser.isSet(quit) || parser.isSet(screenshot) || parser.isSet(run);
+  const bool scripted = parser.isSet(quit) || parser.isSet(screenshot) || parser.isSet(run) || parser.isSet(panelShots);
   for (const QCommandLineOption* option : {&cloud, &skeleton, &params, &session}) {
     const QString path = parser.value(*option);
     if (!path.isEmpty() && !QFileInfo(path).isFile()) {
@@ -159,6 +163,20 @@ int main(int argc, char** argv) {
       symskel::gui::writeImageFile(parser.value(screenshot), window.grabWindow());
     } catch (const std::exception& error) {
       if (failure.isEmpty()) failure = QString::fromStdString(error.what());
+    }
+  }
+  if (parser.isSet(panelShots) && failure.isEmpty()) {
+    const QDir folder(parser.value(panelShots));
+    for (QDockWidget* dock : window.findChildren<QDockWidget*>()) {
+      dock->raise();  // a tabbed panel is painted only while its tab is in front
+      for (int i = 0; i < 3; ++i) QApplication::processEvents();
+      const QString name = dock->objectName().section('.', -1);  // dock.filters -> filters
+      try {
+        symskel::gui::writeImageFile(folder.filePath(name + ".png"), dock->widget()->grab().toImage());
+      } catch (const std::exception& error) {
+        failure = QString::fromStdString(error.what());
+        break;
+      }
     }
   }
   if (!failure.isEmpty()) return fail(kExitFailure, failure);

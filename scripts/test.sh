@@ -6,6 +6,11 @@
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# Qt wants a private runtime folder; a root shell in a container often has none (Qt then warns on every start).
+if [[ -z "${XDG_RUNTIME_DIR:-}" ]]; then
+  export XDG_RUNTIME_DIR="/tmp/runtime-$(id -u)"
+  mkdir -p -m 700 "${XDG_RUNTIME_DIR}"
+fi
 build_dir="${SYMSKEL_BUILD_DIR:-${root}/build}"
 
 "${root}/scripts/build.sh"
