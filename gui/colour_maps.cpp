@@ -11,25 +11,16 @@ namespace {
 
 using Stop = std::array<double, 3>;
 
-// Nine evenly spaced stops of matplotlib's viridis and inferno (van der Walt & Smith, CC0), linearly interpolated.
-constexpr std::array<Stop, 9> kViridis{{{0.267, 0.005, 0.329},
-                                        {0.283, 0.141, 0.458},
-                                        {0.254, 0.265, 0.530},
-                                        {0.207, 0.372, 0.553},
-                                        {0.164, 0.471, 0.558},
-                                        {0.128, 0.567, 0.551},
-                                        {0.135, 0.659, 0.518},
-                                        {0.267, 0.749, 0.441},
-                                        {0.993, 0.906, 0.144}}};
-constexpr std::array<Stop, 9> kInferno{{{0.001, 0.000, 0.014},
-                                        {0.122, 0.047, 0.282},
-                                        {0.331, 0.059, 0.427},
-                                        {0.533, 0.134, 0.417},
-                                        {0.735, 0.216, 0.330},
-                                        {0.890, 0.343, 0.197},
-                                        {0.976, 0.538, 0.043},
-                                        {0.978, 0.764, 0.164},
-                                        {0.988, 0.998, 0.645}}};
+constexpr Stop rgb(int hex) {
+  return {((hex >> 16) & 0xff) / 255.0, ((hex >> 8) & 0xff) / 255.0, (hex & 0xff) / 255.0};
+}
+
+// Nine evenly spaced stops of matplotlib's viridis on [0, 1] (van der Walt & Smith, CC0), linearly interpolated.
+constexpr std::array<Stop, 9> kViridis{{rgb(0x440154), rgb(0x472d7b), rgb(0x3b528b), rgb(0x2c728e), rgb(0x21908c),
+                                        rgb(0x27ad81), rgb(0x5dc863), rgb(0xaadc32), rgb(0xfde725)}};
+// Inferno on [0.2, 1] only: its near-black low end would vanish on the 3D view's dark background.
+constexpr std::array<Stop, 9> kInferno{{rgb(0x420a68), rgb(0x6a176e), rgb(0x932667), rgb(0xbc3754), rgb(0xdd513a),
+                                        rgb(0xf37819), rgb(0xfca50a), rgb(0xf6d746), rgb(0xfcffa4)}};
 
 }  // namespace
 

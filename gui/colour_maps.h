@@ -11,6 +11,7 @@ namespace symskel::gui {
 /// Categorical colour of a label (region, cluster, branch); grey for -1. Same palette as io::labelColor.
 [[nodiscard]] QColor labelColour(int label);
 
+/// Inferno leaves out its darkest fifth, so that low values stay visible on a dark background.
 enum class SequentialMap { Viridis, Inferno };
 
 /// Colour of t ∈ [0, 1] (clamped) on a perceptually uniform map.

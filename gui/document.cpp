@@ -4,6 +4,7 @@
 #include "undo_commands.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/skeleton_graph.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/output.h"
 #include "symskel/io/skeleton_io.h"
@@ -164,6 +165,12 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
       data->surfaceMap.clear();  // a map belongs to the cloud and skeleton it was made for
       next.mapPath.clear();
       ++next.mapVersion;
+    }
+    if (!data->cloud.empty() && data->skeleton.nodeCount() > 0 && (outcome.cloud || outcome.skeleton) &&
+        !core::skeletonFitsCloud(data->skeleton, data->cloud.points)) {
+      log(LogLevel::Warning, tr("%1 does not fit %2: its position or size differs from the cloud's (another shape, "
+                                "or other units?); the detection runs, but its result means nothing")
+                                 .arg(QFileInfo(next.skeletonPath).fileName(), QFileInfo(next.cloudPath).fileName()));
     }
     next.data = std::move(data);
     m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, params.value_or(m_params), description));

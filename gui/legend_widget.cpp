@@ -9,9 +9,9 @@
 namespace symskel::gui {
 namespace {
 
-constexpr int kPadding = 10;
-constexpr int kSwatch = 12;
-constexpr int kBarWidth = 180;
+constexpr int kNormalPadding = 10;
+constexpr int kNormalSwatch = 12;
+constexpr int kNormalBarWidth = 180;
 constexpr int kBarHeight = 12;
 
 }  // namespace
@@ -24,6 +24,13 @@ LegendWidget::LegendWidget(QWidget* parent) : QWidget(parent) {
 
 void LegendWidget::setContent(LegendContent content) {
   m_content = std::move(content);
+  resize(sizeHint());
+  update();
+}
+
+void LegendWidget::setCompact(bool compact) {
+  if (compact == m_compact) return;
+  m_compact = compact;
   resize(sizeHint());
   update();
 }
@@ -43,6 +50,11 @@ void LegendWidget::paintEvent(QPaintEvent* /*event*/) {
 
 QSize LegendWidget::layout(QPainter* painter) const {
   QFont body = font();
+  if (m_compact) body.setPointSizeF(body.pointSizeF() * 0.85);
+  const int padding = m_compact ? 6 : kNormalPadding;
+  const int swatchSize = m_compact ? 9 : kNormalSwatch;
+  const int swatchGap = m_compact ? 5 : 8;  // between a swatch and its text
+  const int barWidth = m_compact ? 130 : kNormalBarWidth;
   QFont bold = body;
   bold.setBold(true);
   QFont small = body;
@@ -53,9 +65,9 @@ QSize LegendWidget::layout(QPainter* painter) const {
   const QColor text(235, 238, 242);
   const QColor dim(170, 176, 186);
 
-  int y = kPadding;
+  int y = padding;
   int width = 0;
-  const int lineHeight = std::max(bodyMetrics.height(), kSwatch + 4);
+  const int lineHeight = std::max(bodyMetrics.height(), swatchSize + (m_compact ? 2 : 4));
 
   auto drawText = [&](const QFont& font, const QFontMetrics& metrics, const QColor& colour, int x,
                       const QString& string) {
@@ -67,7 +79,7 @@ QSize LegendWidget::layout(QPainter* painter) const {
   };
   auto drawEntry = [&](const LegendEntry& entry) {
     if (painter != nullptr) {
-      const QRectF swatch(kPadding, y + (lineHeight - kSwatch) / 2.0, kSwatch, kSwatch);
+      const QRectF swatch(padding, y + (lineHeight - swatchSize) / 2.0, swatchSize, swatchSize);
       painter->setPen(QPen(QColor(0, 0, 0, 160), 1));
       painter->setBrush(entry.colour);
       switch (entry.shape) {
@@ -83,31 +95,32 @@ QSize LegendWidget::layout(QPainter* painter) const {
           break;
       }
     }
-    drawText(body, bodyMetrics, text, kPadding + kSwatch + 8, entry.text);
+    drawText(body, bodyMetrics, text, padding + swatchSize + swatchGap, entry.text);
     y += lineHeight;
   };
 
   if (!m_content.title.isEmpty()) {
-    drawText(bold, boldMetrics, text, kPadding, m_content.title);
+    drawText(bold, boldMetrics, text, padding, m_content.title);
     y += lineHeight + 2;
     for (const auto& entry : m_content.entries) drawEntry(entry);
     if (m_content.moreEntries > 0) {
-      drawText(small, smallMetrics, dim, kPadding + kSwatch + 8, tr("… and %n more", "", m_content.moreEntries));
+      drawText(small, smallMetrics, dim, padding + swatchSize + swatchGap,
+               tr("… and %n more", "", m_content.moreEntries));
       y += lineHeight;
     }
     if (m_content.colourBar) {
       if (painter != nullptr) {
-        const QRect bar(kPadding, y, kBarWidth, kBarHeight);
-        painter->drawImage(bar, colourBar(kBarWidth, kBarHeight, m_content.barMap));
+        const QRect bar(padding, y, barWidth, kBarHeight);
+        painter->drawImage(bar, colourBar(barWidth, kBarHeight, m_content.barMap));
         painter->setPen(QColor(0, 0, 0, 160));
         painter->setBrush(Qt::NoBrush);
         painter->drawRect(bar);
       }
-      width = std::max(width, kPadding + kBarWidth);
+      width = std::max(width, padding + barWidth);
       y += kBarHeight + 2;
-      drawText(small, smallMetrics, text, kPadding, m_content.barMin);
+      drawText(small, smallMetrics, text, padding, m_content.barMin);
       const int maxWidth = smallMetrics.horizontalAdvance(m_content.barMax);
-      drawText(small, smallMetrics, text, kPadding + kBarWidth - maxWidth, m_content.barMax);
+      drawText(small, smallMetrics, text, padding + barWidth - maxWidth, m_content.barMax);
       y += lineHeight;
     }
   }
@@ -115,14 +128,18 @@ QSize LegendWidget::layout(QPainter* painter) const {
     if (!m_content.title.isEmpty()) y += 6;
     for (const auto& symbol : m_content.symbols) drawEntry(symbol);
   }
-  if (!m_content.notes.isEmpty()) {
+  if (!m_content.notes.isEmpty() || !m_content.warnings.isEmpty()) {
     y += 4;
     for (const auto& note : m_content.notes) {
-      drawText(small, smallMetrics, dim, kPadding, note);
+      drawText(small, smallMetrics, dim, padding, note);
       y += smallMetrics.height() + 2;
     }
+    for (const auto& warning : m_content.warnings) {
+      drawText(body, bodyMetrics, QColor(255, 183, 77), padding, warning);
+      y += bodyMetrics.height() + 2;
+    }
   }
-  return {width + kPadding, y + kPadding - 2};
+  return {width + padding, y + padding - 2};
 }
 
 }  // namespace symskel::gui

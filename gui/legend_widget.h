@@ -30,6 +30,7 @@ struct LegendContent {
   QString barMax;
   std::vector<LegendEntry> symbols;  ///< the other layers' glyphs (skeleton, pairs, map lines)
   QStringList notes;                 ///< small grey lines at the bottom
+  QStringList warnings;              ///< amber lines under the notes (inputs that do not fit together)
 };
 
 class LegendWidget : public QWidget {
@@ -40,6 +41,9 @@ class LegendWidget : public QWidget {
 
   void setContent(LegendContent content);
   [[nodiscard]] const LegendContent& content() const { return m_content; }
+  /// Smaller type and padding, for a small 3D view that the legend would otherwise cover.
+  void setCompact(bool compact);
+  [[nodiscard]] bool isCompact() const { return m_compact; }
   [[nodiscard]] QSize sizeHint() const override;
 
  protected:
@@ -50,6 +54,7 @@ class LegendWidget : public QWidget {
   QSize layout(QPainter* painter) const;
 
   LegendContent m_content;
+  bool m_compact = false;
 };
 
 }  // namespace symskel::gui

@@ -76,7 +76,8 @@ int main(int argc, char** argv) {
                                 "code");
   const QCommandLineOption panelShots(
       "panel-screenshots",
-      QApplication::translate("main", "Also save each panel alone as DIR/<panel>.png when done (documentation)."), "dir");
+      QApplication::translate("main", "Also save each panel alone as DIR/<panel>.png when done (documentation)."),
+      "dir");
   const QCommandLineOption noRecovery("no-recovery",
                                       QApplication::translate("main", "Do not offer to recover an autosaved session."));
   parser.addOptions({cloud, skeleton, params, session, run, screenshot, panelShots, size, quit, lang, noRecovery});
@@ -118,6 +119,13 @@ int main(int argc, char** argv) {
 
   QString failure;
   QObject::connect(&doc, &Document::loadFailed, [&](const QString& message) { failure = message; });
+  if (scripted) {  // no one reads the log panel of a scripted run: warnings go to stderr (errors end the run)
+    QObject::connect(&doc, &Document::logMessage, [](symskel::gui::LogLevel level, const QString& message) {
+      if (level == symskel::gui::LogLevel::Warning) {
+        std::fprintf(stderr, "symskel-studio: warning: %s\n", message.toLocal8Bit().constData());
+      }
+    });
+  }
   if (!scripted && !parser.isSet(noRecovery) && !parser.isSet(session) && !parser.isSet(cloud)) {
     window.offerRecovery();
   }

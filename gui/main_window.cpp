@@ -98,7 +98,7 @@ MainWindow::MainWindow(Document* doc, QString autosavePath, QWidget* parent)
   connect(doc, &Document::busyChanged, m_progress, &QWidget::setVisible);
   connect(doc, &Document::progress, this, [this](double fraction, const QString& stage) {
     m_progress->setValue(static_cast<int>(fraction * 1000));
-    m_progress->setFormat(stage + QStringLiteral(" %p%"));
+    m_progress->setFormat(ProgressIndicator::stageTitle(stage) + QStringLiteral(" %p%"));
   });
   connect(doc, &Document::runFinished, this, [this](bool, const QString& message) { m_status->setText(message); });
   connect(doc, &Document::loadFailed, this, [this](const QString& message) {
@@ -109,6 +109,11 @@ MainWindow::MainWindow(Document* doc, QString autosavePath, QWidget* parent)
     const Inputs& in = m_doc->inputs();
     for (const QString& path : {in.cloudPath, in.skeletonPath}) {
       if (!path.isEmpty()) addRecentFile(path);
+    }
+    if (in.hasCloud() && !in.hasSkeleton()) {
+      m_status->setText(tr("Open the cloud's skeleton (File ▸ Open skeleton…, Ctrl+K) to detect its symmetry."));
+    } else if (!in.hasCloud() && in.hasSkeleton()) {
+      m_status->setText(tr("Open the point cloud of this skeleton (File ▸ Open cloud…, Ctrl+O)."));
     }
     updateTitle();
   });

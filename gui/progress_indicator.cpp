@@ -9,6 +9,16 @@
 
 namespace symskel::gui {
 
+QString ProgressIndicator::stageTitle(const QString& code) {
+  if (code == QLatin1String("sampling")) return tr("Farthest point sampling (§3.1)");
+  if (code == QLatin1String("electors")) return tr("Electors: filters and intrinsic deviation (§3.3)");
+  if (code == QLatin1String("scm")) return tr("Symmetry correspondence matrix (§3.5)");
+  if (code == QLatin1String("point map")) return tr("Point-level symmetric map");
+  if (code == QLatin1String("spectral")) return tr("Spectral analysis and clustering (§3.6)");
+  if (code == QLatin1String("done")) return tr("Finishing");
+  return code;
+}
+
 ProgressIndicator::ProgressIndicator(QWidget* parent) : QWidget(parent) {
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
 }

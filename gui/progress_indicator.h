@@ -15,6 +15,10 @@ class ProgressIndicator : public QWidget {
  public:
   explicit ProgressIndicator(QWidget* parent = nullptr);
 
+  /// The words for a stage code of the core's progress reports ("scm" → "Symmetry correspondence matrix (§3.5)");
+  /// unknown codes come back as they are.
+  [[nodiscard]] static QString stageTitle(const QString& code);
+
   /// minimum == maximum: busy without a fraction (drawn still, not animated).
   void setRange(int minimum, int maximum);
   void setValue(int value);

@@ -5,6 +5,9 @@
 #include "vtk_view.h"
 
 #include "symskel/core/point_index.h"
+#include "symskel/core/skeleton_graph.h"
+
+#include <Eigen/Geometry>
 
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
@@ -37,6 +40,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <random>
 
@@ -166,7 +170,6 @@ void SceneView::setUpScene() {
   m_overlay->SetActiveCamera(base->GetActiveCamera());
   window->SetNumberOfLayers(2);
   window->AddRenderer(m_overlay);
-  applyBackground();
 
   m_cloudMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   colourByArray(m_cloudMapper, false);
@@ -235,13 +238,13 @@ void SceneView::setUpScene() {
     caption->GetCaptionTextProperty()->SetBold(false);
     caption->GetCaptionTextProperty()->SetItalic(false);
     caption->GetCaptionTextProperty()->SetShadow(false);
-    caption->GetCaptionTextProperty()->SetColor(0.95, 0.95, 0.95);
   }
   m_axesWidget = vtkSmartPointer<vtkOrientationMarkerWidget>::New();
   m_axesWidget->SetOrientationMarker(m_axes);
   m_axesWidget->SetInteractor(m_view->interactor());
   m_axesWidget->SetCurrentRenderer(base);
   m_axesWidget->SetViewport(0.0, 0.0, 0.14, 0.2);
+  applyBackground();  // after the axes: it colours their letters
 
   m_cloudActor->SetVisibility(m_layerVisible[0]);
   m_bonesActor->SetVisibility(m_layerVisible[1]);
@@ -709,7 +712,7 @@ void SceneView::updateLegend() {
   const bool hasCloud = m_inputs != nullptr && !m_inputs->cloud.empty();
   const bool available = isColourModeAvailable(m_colourMode);
   // The categorical list takes at most about half the view's height.
-  const int kMaxEntries = std::clamp((height() * 2 / 5 - 120) / 18, 3, 12);
+  const int kMaxEntries = std::clamp((height() * 2 / 5 - 120) / (m_legend->isCompact() ? 14 : 18), 3, 12);
 
   if (hasCloud && m_layerVisible[0]) {
     content.title = colourModeName();
@@ -804,6 +807,12 @@ void SceneView::updateLegend() {
                                         locale.toString(static_cast<qulonglong>(m_mapLinesTotal))),
                                LegendEntry::Shape::Line});
   }
+  if (hasCloud && !m_doc->inputs().hasSkeleton())
+    content.warnings << tr("No skeleton: open the cloud's skeleton")
+                     << tr("(File ▸ Open skeleton…) to detect symmetry.");
+  if (m_skeletonMismatch)
+    content.warnings << tr("The skeleton does not fit the cloud (position or scale):")
+                     << tr("is it this cloud's skeleton, in the same units?");
   if (m_doc->selectedNode() >= 0) content.notes << tr("selected node %1").arg(m_doc->selectedNode());
   if (m_doc->hasSelectedPair())
     content.notes << tr("selected pair %1 – %2").arg(m_doc->selectedPair().a).arg(m_doc->selectedPair().b);
@@ -909,6 +918,12 @@ void SceneView::applyBackground() {
   base->SetBackground(bottom.redF(), bottom.greenF(), bottom.blueF());
   base->SetBackground2(top.redF(), top.greenF(), top.blueF());
   base->SetGradientBackground(m_gradient);
+  // The axis letters stay readable on a light background (the default one is dark).
+  const double ink = m_background.lightnessF() > 0.6 ? 0.1 : 0.95;
+  for (vtkCaptionActor2D* caption :
+       {m_axes->GetXAxisCaptionActor2D(), m_axes->GetYAxisCaptionActor2D(), m_axes->GetZAxisCaptionActor2D()}) {
+    caption->GetCaptionTextProperty()->SetColor(ink, ink, ink);
+  }
 }
 
 bool SceneView::isParallelProjection() const {
@@ -932,6 +947,10 @@ void SceneView::updateBounds() {
   };
   if (m_inputs != nullptr) include(m_inputs->cloud.points);
   m_cloudDiagonal = any ? box.diagonal() : 0;
+  // A skeleton of another shape, or in other units: the detection still runs, so the view says why its result
+  // means nothing.
+  m_skeletonMismatch =
+      m_inputs != nullptr && m_skeleton != nullptr && !core::skeletonFitsCloud(*m_skeleton, m_inputs->cloud.points);
   if (m_skeleton != nullptr) include(m_skeleton->nodes);
   m_bounds = any ? std::array<double, 6>{box.min.x(), box.max.x(), box.min.y(), box.max.y(), box.min.z(), box.max.z()}
                  : std::array<double, 6>{1, -1, 1, -1, 1, -1};
@@ -939,11 +958,36 @@ void SceneView::updateBounds() {
 
 void SceneView::fitView() {
   if (m_bounds[0] > m_bounds[1]) return;
+  // Fits the bounding box's corners as the camera sees them, in width and height: fitting the box's sphere
+  // (vtkRenderer::ResetCamera) leaves a compact shape small, and any fixed zoom after it cuts off an elongated
+  // one seen from the side.
+  vtkCamera* camera = m_view->renderer()->GetActiveCamera();
+  camera->OrthogonalizeViewUp();
+  Eigen::Vector3d direction;
+  Eigen::Vector3d up;
+  camera->GetDirectionOfProjection(direction.data());
+  camera->GetViewUp(up.data());
+  const Eigen::Vector3d right = direction.cross(up).normalized();
+  const Eigen::Vector3d centre((m_bounds[0] + m_bounds[1]) / 2, (m_bounds[2] + m_bounds[3]) / 2,
+                               (m_bounds[4] + m_bounds[5]) / 2);
+  const double aspect = m_view->height() > 0 ? double(m_view->width()) / m_view->height() : 1.0;
+  const double tanHalfAngle = std::tan(camera->GetViewAngle() * std::numbers::pi / 360);
+  constexpr double kMargin = 1.08;
+  double halfHeight = 1e-9;  // of the view at the focal point, parallel projection
+  double distance = 1e-9;    // from the focal point, perspective
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d p(m_bounds[corner & 1], m_bounds[2 + ((corner >> 1) & 1)], m_bounds[4 + ((corner >> 2) & 1)]);
+    const Eigen::Vector3d v = p - centre;
+    const double extent = kMargin * std::max(std::abs(v.dot(up)), std::abs(v.dot(right)) / aspect);
+    halfHeight = std::max(halfHeight, extent);
+    distance = std::max(distance, extent / tanHalfAngle - v.dot(direction));
+  }
+  camera->SetFocalPoint(centre.data());
+  const Eigen::Vector3d position = centre - distance * direction;
+  camera->SetPosition(position.data());
+  camera->SetParallelScale(halfHeight);
   std::array<double, 6> bounds = m_bounds;
-  m_view->renderer()->ResetCamera(bounds.data());
-  // ResetCamera fits the bounding box's sphere; the shape itself fills less, and even a cube seen along its
-  // diagonal (0.82 of the sphere's diameter) still fits after this zoom.
-  m_view->renderer()->GetActiveCamera()->Zoom(1.2);
+  m_view->renderer()->ResetCameraClippingRange(bounds.data());
   sceneChanged();
 }
 
@@ -1063,7 +1107,9 @@ void SceneView::pickAt(const QPointF& widgetPosition) {
 
 void SceneView::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
-  m_legend->move(10, 10);
+  // Below about 720 × 520 the full-size legend would hide a good part of the shape.
+  m_legend->setCompact(width() < 720 || height() < 520);
+  m_legend->move(m_legend->isCompact() ? 6 : 10, m_legend->isCompact() ? 6 : 10);
   if (m_pointSize <= 0) applyPointSize();
   updateLegend();
 }

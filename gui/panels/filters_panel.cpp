@@ -1,6 +1,7 @@
 #include "panels/filters_panel.h"
 
 #include "parameter_editor.h"
+#include "progress_indicator.h"
 
 #include "symskel/core/error.h"
 
@@ -147,8 +148,11 @@ FiltersPanel::FiltersPanel(Document* doc, QWidget* parent) : QWidget(parent), m_
   connect(m_doc, &Document::inputsChanged, this, &FiltersPanel::refreshCounts);
   connect(m_doc, &Document::shownPairsChanged, this, &FiltersPanel::refreshShown);
   connect(m_doc, &Document::busyChanged, this, &FiltersPanel::setBusy);
-  connect(m_doc, &Document::progress, this, [this](double, const QString& stage) {
-    if (m_doc->isBusy()) m_status->setText(stage);
+  // The stage itself is in the Log panel and the status bar; the header has room for the percentage only.
+  connect(m_doc, &Document::progress, this, [this](double fraction, const QString& stage) {
+    if (!m_doc->isBusy()) return;
+    m_status->setText(tr("Computing… %1 %").arg(static_cast<int>(100 * fraction)));
+    m_status->setToolTip(ProgressIndicator::stageTitle(stage));
   });
   connect(m_doc, &Document::runFinished, this, [this](bool ok, const QString& message) {
     if (!ok) m_status->setText(message.section(QLatin1Char('\n'), 0, 0));

@@ -139,12 +139,18 @@ void HeatmapWidget::paintEvent(QPaintEvent*) {
     painter.drawLine(QPointF(matrix.left(), y), QPointF(matrix.right(), y));
   }
 
-  // Symmetric pairs outlined in white, once cells are large enough for an outline not to hide their colour.
+  // Symmetric pairs outlined, once cells are large enough for an outline not to hide their colour. Each outline
+  // contrasts with its cell: white alone vanishes on the yellow of the most voted cells, where most pairs are.
   if (m_scale >= kOutlineScale) {
-    painter.setPen(QPen(Qt::white, m_scale >= 12 ? 1.5 : 1.0));
     painter.setBrush(Qt::NoBrush);
+    const double width = m_scale >= 12 ? 1.5 : 1.0;
+    const QPen light(Qt::white, width);
+    const QPen dark(QColor(20, 20, 20), width);
     for (const QPoint& cell : m_marked) {
-      if (onScreen(cell.x(), cell.y())) painter.drawRect(cellRect(cell.x(), cell.y()).adjusted(0.5, 0.5, -0.5, -0.5));
+      if (!onScreen(cell.x(), cell.y())) continue;
+      const bool bright = m_image.valid(cell) && qGray(m_image.pixel(cell)) > 140;
+      painter.setPen(bright ? dark : light);
+      painter.drawRect(cellRect(cell.x(), cell.y()).adjusted(0.5, 0.5, -0.5, -0.5));
     }
   }
 

@@ -19,6 +19,7 @@
 #include <QTableWidget>
 #include <QTextCursor>
 #include <QTextDocumentFragment>
+#include <QToolTip>
 #include <QVBoxLayout>
 #include "progress_indicator.h"
 
@@ -57,16 +58,29 @@ class ShareDelegate : public QStyledItemDelegate {
   }
 };
 
-/// The core reports stages by code ("scm"); the log shows words.
-QString stageTitle(const QString& code) {
-  if (code == QLatin1String("sampling")) return LogPanel::tr("Farthest point sampling (§3.1)");
-  if (code == QLatin1String("electors")) return LogPanel::tr("Electors: filters and intrinsic deviation (§3.3)");
-  if (code == QLatin1String("scm")) return LogPanel::tr("Symmetry correspondence matrix (§3.5)");
-  if (code == QLatin1String("point map")) return LogPanel::tr("Point-level symmetric map");
-  if (code == QLatin1String("spectral")) return LogPanel::tr("Spectral analysis and clustering (§3.6)");
-  if (code == QLatin1String("done")) return LogPanel::tr("Finishing");
-  return code;
-}
+/// A one-line label that elides its plain text instead of clipping it, and shows the whole text as its tooltip.
+/// Word wrap would give the scrolled panel a height-for-width that keeps it from shrinking with the dock.
+class ElidedLabel : public QLabel {
+ public:
+  using QLabel::QLabel;
+  [[nodiscard]] QSize minimumSizeHint() const override { return {0, QLabel::minimumSizeHint().height()}; }
+
+ protected:
+  bool event(QEvent* event) override {
+    if (event->type() == QEvent::ToolTip && toolTip().isEmpty()) {
+      QToolTip::showText(static_cast<QHelpEvent*>(event)->globalPos(), text(), this);
+      return true;
+    }
+    return QLabel::event(event);
+  }
+  void paintEvent(QPaintEvent*) override {
+    QPainter painter(this);
+    painter.setPen(palette().color(foregroundRole()));
+    const QRect area = contentsRect();
+    painter.drawText(area, Qt::AlignLeft | Qt::AlignVCenter,
+                     fontMetrics().elidedText(text(), Qt::ElideRight, area.width()));
+  }
+};
 
 QTableWidgetItem* cell(const QString& text, Qt::Alignment alignment) {
   auto* item = new QTableWidgetItem(text);
@@ -91,18 +105,16 @@ LogPanel::LogPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc)
   layout->setContentsMargins(6, 6, 6, 6);
   layout->setSpacing(6);
 
-  // Progress and timings share one pane of the splitter, the log has the other.
+  // Progress, timings and log are three panes: side by side when the dock is wide and short (its default place
+  // under the 3D view), stacked when it is tall.
   m_splitter = new QSplitter(Qt::Vertical, content);
   m_splitter->setChildrenCollapsible(false);
-  auto* runPane = new QWidget(m_splitter);
-  auto* runLayout = new QVBoxLayout(runPane);
-  runLayout->setContentsMargins(0, 0, 0, 0);
-  runLayout->setSpacing(6);
 
-  // Progress.
-  auto* progressBox = new QGroupBox(tr("Progress"), runPane);
+  // Progress, and what the last run cost.
+  auto* progressBox = new QGroupBox(tr("Progress"), m_splitter);
   auto* progressLayout = new QVBoxLayout(progressBox);
   progressLayout->setContentsMargins(6, 6, 6, 6);
+  progressLayout->setSpacing(4);
   auto* barRow = new QHBoxLayout;
   m_progress = new ProgressIndicator(progressBox);
   m_progress->setObjectName(QStringLiteral("runProgress"));
@@ -117,16 +129,18 @@ LogPanel::LogPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc)
   barRow->addWidget(m_progress, 1);
   barRow->addWidget(m_cancel);
   progressLayout->addLayout(barRow);
-  m_stage = new QLabel(tr("Idle"), progressBox);
+  m_stage = new ElidedLabel(tr("Idle"), progressBox);
   m_stage->setObjectName(QStringLiteral("runStage"));
-  // No word wrap: it would give the scrolled content a height-for-width that keeps it from shrinking.
-  m_stage->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   progressLayout->addWidget(m_stage);
-  runLayout->addWidget(progressBox);
+  m_cache = new ElidedLabel(progressBox);
+  m_cache->setObjectName(QStringLiteral("recomputedStages"));
+  m_cache->setForegroundRole(QPalette::PlaceholderText);
+  progressLayout->addWidget(m_cache);
+  progressLayout->addStretch(1);
   connect(m_cancel, &QPushButton::clicked, m_doc, &Document::cancel);
 
   // Timings per stage.
-  auto* timingsBox = new QGroupBox(tr("Stage timings"), runPane);
+  auto* timingsBox = new QGroupBox(tr("Stage timings"), m_splitter);
   auto* timingsLayout = new QVBoxLayout(timingsBox);
   timingsLayout->setContentsMargins(6, 6, 6, 6);
   m_timings = new QTableWidget(0, ColumnCount, timingsBox);
@@ -146,17 +160,14 @@ LogPanel::LogPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc)
   m_timings->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_timings->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   m_timings->setRowCount(7);
-  // Every stage stays visible without scrolling.
-  // All stages fit without scrolling when there is room; four rows at least when the dock is short.
-  const int header = m_timings->horizontalHeader()->sizeHint().height() + 2 * m_timings->frameWidth() + 4;
+  // All stages fit without scrolling when there is room; three rows at least, so that the panel fits the
+  // default dock height under the 3D view without a scroll bar of its own.
+  const int header = m_timings->horizontalHeader()->sizeHint().height() + 2 * m_timings->frameWidth();
   const int row = m_timings->verticalHeader()->defaultSectionSize();
-  m_timings->setMinimumHeight(header + 4 * row);
-  m_timings->setMaximumHeight(header + 7 * row);
+  m_timings->setMinimumHeight(header + 3 * row);
+  m_timings->setMaximumHeight(header + 7 * row + 2);
+  m_timings->setMinimumWidth(280);
   timingsLayout->addWidget(m_timings);
-  m_cache = new QLabel(timingsBox);
-  m_cache->setObjectName(QStringLiteral("recomputedStages"));
-  m_cache->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-  timingsLayout->addWidget(m_cache);
   timingsLayout->addStretch(1);
 
   // Log.
@@ -168,7 +179,7 @@ LogPanel::LogPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc)
   m_log->setReadOnly(true);
   m_log->setMaximumBlockCount(10000);
   m_log->setLineWrapMode(QPlainTextEdit::WidgetWidth);
-  m_log->setMinimumHeight(4 * m_log->fontMetrics().height());
+  m_log->setMinimumHeight(3 * m_log->fontMetrics().height());
   m_log->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   logLayout->addWidget(m_log, 1);
   auto* buttons = new QHBoxLayout;
@@ -185,11 +196,12 @@ LogPanel::LogPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc)
     QApplication::clipboard()->setText(selected.isEmpty() ? logText() : selected);
   });
 
-  runLayout->addWidget(timingsBox, 1);
-  m_splitter->addWidget(runPane);
+  m_splitter->addWidget(progressBox);
+  m_splitter->addWidget(timingsBox);
   m_splitter->addWidget(logBox);
   m_splitter->setStretchFactor(0, 2);
-  m_splitter->setStretchFactor(1, 3);
+  m_splitter->setStretchFactor(1, 2);
+  m_splitter->setStretchFactor(2, 4);
   layout->addWidget(m_splitter, 1);
 
   connect(m_doc, &Document::logMessage, this, &LogPanel::append);
@@ -210,7 +222,23 @@ LogPanel::LogPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc)
 void LogPanel::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
   const Qt::Orientation orientation = width() > 1.4 * height() ? Qt::Horizontal : Qt::Vertical;
-  if (m_splitter->orientation() != orientation) m_splitter->setOrientation(orientation);
+  if (m_splitter->orientation() == orientation && m_splitterArranged) return;
+  m_splitter->setOrientation(orientation);
+  m_splitterArranged = true;
+  // A new arrangement starts from shares that suit it; later drags of the handles are kept.
+  const int length = orientation == Qt::Horizontal ? width() : height();
+  if (orientation == Qt::Horizontal) {
+    int names = 0;
+    for (int r = 0; r < m_timings->rowCount(); ++r)
+      if (const QTableWidgetItem* item = m_timings->item(r, StageColumn))
+        names = std::max(names, m_timings->fontMetrics().horizontalAdvance(item->text()));
+    const int timings = names + m_timings->horizontalHeader()->sectionSize(TimeColumn) +
+                        m_timings->horizontalHeader()->sectionSize(ShareColumn) + 60;
+    const int progress = std::max(320, length / 4);
+    m_splitter->setSizes({progress, timings, std::max(1, length - progress - timings)});
+  } else {
+    m_splitter->setSizes({length / 5, 2 * length / 5, 2 * length / 5});
+  }
 }
 
 QString LogPanel::logText() const { return m_log->toPlainText(); }
@@ -235,14 +263,13 @@ void LogPanel::append(LogLevel level, const QString& message) {
 void LogPanel::onProgress(double fraction, const QString& stage) {
   m_progress->setRange(0, kProgressSteps);
   m_progress->setValue(static_cast<int>(std::clamp(fraction, 0.0, 1.0) * kProgressSteps));
-  m_stage->setText(stageTitle(stage));
+  m_stage->setText(ProgressIndicator::stageTitle(stage));
 }
 
 void LogPanel::onRunFinished(bool ok, const QString& message) {
   m_progress->setRange(0, kProgressSteps);
   if (ok) m_progress->setValue(kProgressSteps);
   m_stage->setText(message);
-  m_stage->setToolTip(message);
 }
 
 void LogPanel::refreshBusy() {
@@ -296,7 +323,7 @@ void LogPanel::refreshTimings() {
   // which a partial run (stopped after voting) covers those up to and including Vote.
   const int entries = result.complete ? core::kStageCount + 1 : static_cast<int>(core::Stage::Vote) + 2;
   const int stages = std::max(entries, result.recomputedStages);
-  m_cache->setText(tr("Total <b>%1 ms</b> · recomputed <b>%2</b> of %3 stages (%4 from the stage cache)")
+  m_cache->setText(tr("Total %1 ms · recomputed %2 of %3 stages (%4 from the stage cache)")
                        .arg(QLocale().toString(t.total, 'f', 1))
                        .arg(result.recomputedStages)
                        .arg(stages)

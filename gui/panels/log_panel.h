@@ -45,6 +45,7 @@ class LogPanel : public QWidget {
   QSplitter* m_splitter = nullptr;
   QTableWidget* m_timings = nullptr;
   QLabel* m_cache = nullptr;
+  bool m_splitterArranged = false;  ///< the splitter's shares were set for its orientation
 };
 
 }  // namespace symskel::gui

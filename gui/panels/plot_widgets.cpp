@@ -250,6 +250,7 @@ bool PlotWidget::exportTo(const QString& path, QSize size) const {
     QSvgGenerator generator;
     generator.setOutputDevice(&file);
     generator.setSize(size);
+    generator.setResolution(96);  // the default 72 dpi makes viewers show the drawing a third larger than `size`
     generator.setViewBox(area);
     generator.setTitle(windowTitle());
     QPainter painter;
@@ -354,7 +355,8 @@ QString SfeScatter::axisName(int k) const {
 QString SfeScatter::axisTitle(int k) const {
   if (m_projection == Projection::Principal) {
     const double share = k < static_cast<int>(m_axisVariance.size()) ? m_axisVariance[static_cast<std::size_t>(k)] : 0;
-    return tr("principal axis %1 (%2 % of variance)").arg(k + 1).arg(100 * share, 0, 'f', 0);
+    // Short, so that the vertical title fits the plot's height in a docked panel.
+    return tr("PC%1 · %2 % of variance").arg(k + 1).arg(100 * share, 0, 'f', 0);
   }
   const auto& values = m_spectral->eigenvalues;
   const double lambda = k < static_cast<int>(values.size()) ? values[static_cast<std::size_t>(k)] : 0;

@@ -80,6 +80,19 @@ void paintLegend(QPainter& painter, const QRectF& area, double maxVotes, double 
   if (logScale) painter.drawText(below, Qt::AlignHCenter | Qt::AlignVCenter, QObject::tr("log scale"));
 }
 
+/// A table cell showing formatted text that sorts by its number (DisplayRole doubles print as 0.13441, 0.143101).
+class NumericItem : public QTableWidgetItem {
+ public:
+  NumericItem(const QString& text, double value) : QTableWidgetItem(text), m_value(value) {}
+  bool operator<(const QTableWidgetItem& other) const override {
+    const auto* numeric = dynamic_cast<const NumericItem*>(&other);
+    return numeric != nullptr ? m_value < numeric->m_value : QTableWidgetItem::operator<(other);
+  }
+
+ private:
+  double m_value;
+};
+
 }  // namespace
 
 /// The panel's legend under the heatmap.
@@ -218,8 +231,10 @@ void VoteMatrixPanel::rebuild() {
     m_order.clear();
     m_separators.clear();
     m_symmetric.clear();
-    m_heatmap->clear(m_doc->inputs().hasSkeleton()
-                         ? tr("Run the detection to see the vote matrix.")
+    const Inputs& inputs = m_doc->inputs();
+    m_heatmap->clear(inputs.hasSkeleton() && inputs.hasCloud() ? tr("Run the detection to see the vote matrix.")
+                     : inputs.hasCloud()
+                         ? tr("Open the cloud's skeleton (File ▸ Open skeleton…) to see the vote matrix.")
                          : tr("Load a cloud and its skeleton, then run the detection to see the vote matrix."));
     m_legend->setState(0, 0, false);
     m_export->setEnabled(false);
@@ -329,8 +344,7 @@ void VoteMatrixPanel::refreshElectors() {
     const core::Elector& e = *voters[row];
     auto* seed = new QTableWidgetItem(QStringLiteral("{%1, %2}").arg(e.seed.a).arg(e.seed.b));
     seed->setData(Qt::UserRole, QPoint(e.seed.a, e.seed.b));
-    auto* deviation = new QTableWidgetItem;
-    deviation->setData(Qt::DisplayRole, e.deviation);
+    QTableWidgetItem* deviation = new NumericItem(QLocale().toString(e.deviation, 'f', 4), e.deviation);
     auto* size = new QTableWidgetItem;
     size->setData(Qt::DisplayRole, static_cast<int>(e.pairs.size()));
     auto* role = new QTableWidgetItem(e.seed == pair ? tr("1 (seed)") : tr("1 (support)"));
@@ -392,8 +406,8 @@ void VoteMatrixPanel::paintExport(QPainter& painter, const QSize& size, bool vec
                    tr("Vote matrix (§3.4): %1 nodes, %2 symmetric pairs")
                        .arg(m_n)
                        .arg(static_cast<qulonglong>(votes.symmetricPairs.size())));
+  const double limit = m_doc->params().vote.threshold * votes.maxVotes;
   if (vectorCells) {
-    const double limit = m_doc->params().vote.threshold * votes.maxVotes;
     painter.fillRect(matrix, kZeroCell);
     for (int row = 0; row < m_n; ++row) {
       for (int column = 0; column < m_n; ++column) {
@@ -415,10 +429,14 @@ void VoteMatrixPanel::paintExport(QPainter& painter, const QSize& size, bool vec
   }
   std::vector<int> position(static_cast<std::size_t>(m_n));
   for (int k = 0; k < m_n; ++k) position[m_order[k]] = k;
-  painter.setPen(QPen(Qt::white, std::max(0.5, cell / 8)));
+  // Outlines that contrast with their cell (white alone vanishes on the most voted, yellow cells).
+  const QPen light(Qt::white, std::max(0.5, cell / 8));
+  const QPen dark(QColor(20, 20, 20), std::max(0.5, cell / 8));
   painter.setBrush(Qt::NoBrush);
   for (const core::VotedPair& voted : votes.symmetricPairs) {
     for (const auto& [a, b] : {std::pair{voted.pair.a, voted.pair.b}, {voted.pair.b, voted.pair.a}}) {
+      const QColor colour = cellColour(votes.votes(a, b), votes.maxVotes, limit, m_logScale->isChecked());
+      painter.setPen(qGray(colour.rgb()) > 140 ? dark : light);
       painter.drawRect(QRectF(matrix.left() + position[a] * cell, matrix.top() + position[b] * cell, cell, cell));
     }
   }
@@ -442,6 +460,7 @@ bool VoteMatrixPanel::exportImage(const QString& path) {
     QSvgGenerator svg;
     svg.setFileName(path);
     svg.setSize(size);
+    svg.setResolution(96);  // the default 72 dpi makes viewers show the drawing a third larger than `size`
     svg.setViewBox(QRect(QPoint(0, 0), size));
     svg.setTitle(tr("SymSkel vote matrix"));
     QPainter painter;

@@ -8,6 +8,24 @@
 namespace symskel::core {
 namespace {
 
+TEST(SkeletonGraph, ASkeletonFitsItsCloudButNotAnotherScaleOrPlace) {
+  Skeleton skeleton;
+  skeleton.nodes = {Vec3(0, 0, 0), Vec3(0, 8, 0), Vec3(-3, 4, 0), Vec3(3, 4, 0)};
+  skeleton.edges = {{0, 1}, {1, 2}, {1, 3}};
+  std::vector<Vec3> cloud;
+  for (int i = 0; i <= 10; ++i) {
+    for (const double x : {-4.0, 4.0}) cloud.emplace_back(x, i, 1.0);
+  }
+  EXPECT_TRUE(skeletonFitsCloud(skeleton, cloud));
+  Skeleton unitBox = skeleton;
+  for (Vec3& node : unitBox.nodes) node /= 50.0;  // normalised: far too small
+  EXPECT_FALSE(skeletonFitsCloud(unitBox, cloud));
+  Skeleton elsewhere = skeleton;
+  for (Vec3& node : elsewhere.nodes) node += Vec3(100, 0, 0);
+  EXPECT_FALSE(skeletonFitsCloud(elsewhere, cloud));
+  EXPECT_TRUE(skeletonFitsCloud(Skeleton{}, cloud));
+}
+
 TEST(SkeletonGraph, GeodesicsFollowTheBones) {
   const Eigen::MatrixXd d = geodesicDistances(testfix::ySkeleton());
   EXPECT_NEAR(d(1, 2), 2 * std::sqrt(2.0), 1e-12);  // arm to arm through the junction

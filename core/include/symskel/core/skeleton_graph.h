@@ -18,6 +18,12 @@ void validateSkeleton(const Skeleton& skeleton, const std::string& source);
 /// The skeleton with duplicate edges ({i,j} given twice, or as {j,i}) removed.
 [[nodiscard]] Skeleton withUniqueEdges(const Skeleton& skeleton);
 
+/// Whether `skeleton` plausibly belongs to the cloud `points`: its bounding-box centre lies in the cloud's box
+/// grown by 10% of the cloud's diagonal, and its diagonal is 0.15–2 × the cloud's. A skeleton of another shape or
+/// in other units (e.g. normalised to the unit box) fails; the detection would run and mean nothing (§4.7).
+/// True when either is empty.
+[[nodiscard]] bool skeletonFitsCloud(const Skeleton& skeleton, const std::vector<Vec3>& points);
+
 /// Connected-component label of every node (0-based, component 0 holds node 0); returns the count.
 int connectedComponents(const Skeleton& skeleton, std::vector<int>& componentOfNode);
 
