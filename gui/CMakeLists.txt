@@ -26,11 +26,11 @@ target_compile_definitions(symskel_studio PUBLIC
 target_compile_options(symskel_studio PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS symskel_studio MODULES ${VTK_LIBRARIES})
 
-# Icons (resources/studio.qrc) are compiled into the library, so the tests see them too (MainWindow calls
-# Q_INIT_RESOURCE, which a static library needs); the translations go into the executable.
+# Icons (resources/studio.qrc) and translations (:/i18n/symskel_zh_CN.qm) are compiled into the library, so the
+# tests see them too (MainWindow calls Q_INIT_RESOURCE for the .qrc, which a static library needs).
 add_executable(symskel-studio main.cpp)
 target_link_libraries(symskel-studio PRIVATE symskel_studio)
-qt_add_translations(symskel-studio TS_FILES ${CMAKE_SOURCE_DIR}/translations/symskel_zh_CN.ts)
+qt_add_translations(symskel_studio TS_FILES ${CMAKE_SOURCE_DIR}/translations/symskel_zh_CN.ts)
 target_compile_options(symskel-studio PRIVATE -Wall -Wextra)
 install(TARGETS symskel-studio RUNTIME DESTINATION bin)
 # Desktop integration and the bundled samples (Document::bundledSamples finds them in <prefix>/share/symskel).

@@ -7,6 +7,7 @@ symskel_add_test(gui_tests gui
   document_test.cpp
   main_window_test.cpp
   scripted_mode_test.cpp
+  translation_test.cpp
   OWN_MAIN
   LIBS symskel_studio Qt6::Test)
 add_dependencies(gui_tests symskel-studio)

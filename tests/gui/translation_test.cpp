@@ -1,0 +1,49 @@
+// The Simplified Chinese translation is embedded and complete: with it installed every menu and every action of
+// the main window reads in Chinese.
+#include "document.h"
+#include "main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QLocale>
+#include <QMenu>
+#include <QMenuBar>
+#include <QTranslator>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace symskel::gui {
+namespace {
+
+bool hasChinese(const QString& text) {
+  return std::any_of(text.begin(), text.end(), [](QChar c) { return c.unicode() >= 0x4E00 && c.unicode() <= 0x9FFF; });
+}
+
+TEST(Translation, TheMainWindowReadsInChinese) {
+  QTranslator translator;
+  ASSERT_TRUE(translator.load(QLocale(QLocale::Chinese, QLocale::China), "symskel", "_", ":/i18n"));
+  QApplication::installTranslator(&translator);
+  {
+    Document doc;
+    MainWindow window(&doc);
+    window.setInteractive(false);
+    int actions = 0;
+    QStringList untranslated;
+    for (QAction* menu : window.menuBar()->actions()) {
+      EXPECT_TRUE(hasChinese(menu->text())) << menu->text().toStdString();
+      for (QAction* action : menu->menu()->actions()) {
+        if (action->isSeparator() || action->text().isEmpty()) continue;
+        ++actions;
+        if (!hasChinese(action->text())) untranslated << action->text();
+      }
+    }
+    EXPECT_GT(actions, 20);
+    EXPECT_TRUE(untranslated.isEmpty()) << untranslated.join(" | ").toStdString();
+  }
+  QApplication::removeTranslator(&translator);
+}
+
+}  // namespace
+}  // namespace symskel::gui
