@@ -59,7 +59,8 @@ enum class FileKind { Cloud, Skeleton, SurfaceMap, Session };
 FileKind kindOf(const QString& path) {
   const QString name = QFileInfo(path).fileName().toLower();
   if (name.endsWith(".symskel")) return FileKind::Session;
-  for (const char* suffix : {".cg", ".tgf", ".swc", ".skeleton", ".skel", ".polylines.txt"}) {
+  for (const char* suffix :
+       {".cg", ".tgf", ".swc", ".skeleton", ".skel", ".polylines.txt", ".joints.csv", ".joints.json"}) {
     if (name.endsWith(QLatin1String(suffix))) return FileKind::Skeleton;
   }
   if (name.endsWith(".map") || name.endsWith(".map.txt")) return FileKind::SurfaceMap;
@@ -68,8 +69,8 @@ FileKind kindOf(const QString& path) {
 
 const QString kCloudFilter = QObject::tr(
     "Point clouds and meshes (*.ply *.xyz *.pts *.txt *.csv *.pcd *.off *.noff *.coff *.obj *.stl);;All files (*)");
-const QString kSkeletonFilter =
-    QObject::tr("Skeletons (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel);;All files (*)");
+const QString kSkeletonFilter = QObject::tr(
+    "Skeletons (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel *.csv *.json);;All files (*)");
 const QString kSessionFilter = QObject::tr("SymSkel sessions (*.symskel)");
 
 }  // namespace

@@ -4,6 +4,7 @@ add_library(symskel_io
   src/parsing.cpp
   src/cloud_io.cpp
   src/skeleton_io.cpp
+  src/joint_skeleton.cpp
   src/output.cpp
   src/result_io.cpp
   src/labelled_cloud.cpp

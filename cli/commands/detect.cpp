@@ -268,7 +268,8 @@ Command detectCommand() {
       "`symskel params` lists the names. A summary goes to stdout, progress to stderr.";
   command.options = {
       {"cloud", "FILE", "point cloud or mesh: .ply .xyz .pts .txt .csv .pcd .off .obj .stl", true},
-      {"skeleton", "FILE", "curve skeleton: .cg .obj .ply .polylines.txt .swc .tgf .skeleton", true},
+      {"skeleton", "FILE",
+       "curve skeleton: .cg .obj .ply .polylines.txt .swc .tgf .skeleton, or Kinect joints .csv .json", true},
       {"map", "MAP.txt", "the extraction's point -> skeleton node map (one 0-based node per line, -1 none)"},
       {"params", "FILE.json", "parameter file (\"name\": value, optional \"preset\")"},
       {"preset", "default|paper", "base parameters: SymSkel's defaults or the paper as printed (default: default)"},

@@ -1,6 +1,7 @@
 #include "symskel/io/skeleton_io.h"
 
 #include "symskel/core/error.h"
+#include "symskel/io/joint_skeleton.h"
 #include "symskel/io/output.h"
 #include "symskel/io/parsing.h"
 
@@ -341,6 +342,8 @@ core::Skeleton readSkeleton(const std::filesystem::path& path) {
   const std::string name = lowerName(path);
   using Reader = core::Skeleton (*)(std::string_view, const std::string&);
   Reader reader = nullptr;
+  // No other skeleton format is CSV or JSON: both are joint sets (.joints.csv / .joints.json by convention).
+  if (endsWith(name, ".csv") || endsWith(name, ".json")) return readJointSkeleton(path).skeleton;
   if (endsWith(name, ".polylines.txt")) {
     reader = readPolylines;
   } else if (endsWith(name, ".cg")) {
@@ -357,7 +360,7 @@ core::Skeleton readSkeleton(const std::filesystem::path& path) {
     reader = readParentList;
   } else {
     fail(file, "unknown skeleton extension " + excerpt(path.extension().string()) +
-                   " (supported: .cg, .obj, .ply, .polylines.txt, .swc, .tgf, .skeleton)");
+                   " (supported: .cg, .obj, .ply, .polylines.txt, .swc, .tgf, .skeleton, .csv and .json joints)");
   }
   core::Skeleton skeleton = reader(parsing::readWholeFile(path), file);
   if (skeleton.nodeCount() < 2) {

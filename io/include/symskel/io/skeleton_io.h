@@ -11,7 +11,8 @@ namespace symskel::io {
 /// Reads a skeleton by extension / name: .cg (`# D:3 NV:n NE:m`, `v x y z`, `e i j`, 1-based), .obj (`v` +
 /// `l` polylines), .ply (vertex + edge elements), .polylines.txt (CGAL: `n x1 y1 z1 … xn yn zn` per line,
 /// shared end points merged), .swc (`id type x y z radius parent`), .tgf (`id x y z`, `#`, `a b`), .skeleton
-/// (`id x y z parent`, parent -1 = root). Throws InputError naming file and line for malformed content,
+/// (`id x y z parent`, parent -1 = root), .csv / .json (Kinect v1/v2 and Azure Kinect joint sets, bones from the
+/// SDK's hierarchy: joint_skeleton.h). Throws InputError naming file and line for malformed content,
 /// out-of-range or 0-based indices in a 1-based format, self-loops, NaN/inf. Connectivity is checked by the
 /// pipeline (core::validateSkeleton), not here.
 [[nodiscard]] core::Skeleton readSkeleton(const std::filesystem::path& path);
