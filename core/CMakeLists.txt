@@ -6,6 +6,7 @@ add_library(symskel_core
   src/skeleton_refine.cpp
   src/skeleton_graph.cpp
   src/sampling.cpp
+  src/skeleton_extraction.cpp
   src/surface_map.cpp
   src/node_features.cpp
   src/electors.cpp

@@ -3,6 +3,7 @@ symskel_add_test(core_tests core
   skeleton_graph_test.cpp
   skeleton_refine_test.cpp
   sampling_test.cpp
+  skeleton_extraction_test.cpp
   node_features_test.cpp
   surface_map_test.cpp
   electors_test.cpp
@@ -13,5 +14,5 @@ symskel_add_test(core_tests core
   params_test.cpp
   pipeline_test.cpp
   spectral_test.cpp
-  LIBS symskel::core)
+  LIBS symskel::core symskel::test_support)
 target_compile_definitions(core_tests PRIVATE SYMSKEL_CORE_DIR="${CMAKE_SOURCE_DIR}/core")

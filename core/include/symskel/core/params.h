@@ -7,6 +7,7 @@
 #include "symskel/core/regions.h"
 #include "symskel/core/sampling.h"
 #include "symskel/core/scm.h"
+#include "symskel/core/skeleton_extraction.h"
 #include "symskel/core/skeleton_refine.h"
 #include "symskel/core/spectral.h"
 #include "symskel/core/voting.h"
@@ -20,6 +21,9 @@
 namespace symskel::core {
 
 struct Params {
+  /// Only used for a cloud without a skeleton (`symskel skeletonize`, `detect` without --skeleton, the studio's
+  /// "Extract skeleton"): Cao et al. 2010, which the paper cites for its skeletons.
+  SkeletonExtractionOptions extraction;
   RefineOptions refine;
   SamplingOptions sampling;
   SimilarityOptions similarity;

@@ -1,0 +1,718 @@
+// Cao, Tagliasacchi, Olson, Zhang, Su 2010 (SMI), "Point cloud skeletons via Laplacian-based contraction".
+// §3.1 point-cloud Laplacian, §3.2 contraction, §4 topological thinning and re-centring. Where the paper leaves a
+// detail open, this follows the authors' MATLAB code (cloudcontr) and says so.
+#include "symskel/core/skeleton_extraction.h"
+
+#include "symskel/core/error.h"
+#include "symskel/core/point_index.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+#include <string>
+#include <tuple>
+
+namespace symskel::core {
+
+namespace {
+
+using SparseMatrix = Eigen::SparseMatrix<double>;
+using Triplet = Eigen::Triplet<double>;
+
+/// The authors' code scales the cloud so that its largest bounding-box side is 1.6; the defaults are tuned there.
+constexpr double kFrameSide = 1.6;
+/// Bound on |cot| of a 1-ring angle: contracted triangles degenerate to slivers, whose cotangents blow up.
+constexpr double kMaxCotangent = 1e3;
+/// cos of the largest angle a ring triangle may have and still give cotangent weights (150°).
+constexpr double kFlatTriangleCosine = -0.866;
+/// Points closer than this (× the diagonal) are one point for the contraction (a 1-ring needs distinct points).
+constexpr double kDuplicateDistance = 1e-9;
+/// A cloud whose thinnest principal extent is below this share of its widest is flat (or a line).
+constexpr double kFlatness = 1e-3;
+
+/// The 1-ring of every point (§3.1), fixed across the iterations (§3.2): CSR lists of the ring neighbours and of
+/// the ring triangles (i, a, b), given as the pair (a, b).
+struct Rings {
+  std::vector<int> neighbourStart{0};
+  std::vector<int> neighbours;
+  std::vector<int> triangleStart{0};
+  std::vector<std::array<int, 2>> triangles;
+
+  [[nodiscard]] int size() const { return static_cast<int>(neighbourStart.size()) - 1; }
+};
+
+/// One point's 1-ring from the local Delaunay triangulation of its kNN projected onto their PCA plane (§3.1).
+/// The Delaunay neighbours of the centre are the points whose bisectors bound its Voronoi cell, in the cell's
+/// cyclic order; two consecutive bisector edges meet at a Voronoi vertex, the circumcentre of a Delaunay
+/// triangle of the umbrella. The cell starts as a square of half-size ρ (the kNN radius): a circumcentre farther
+/// than that belongs to a triangle the local neighbourhood cannot certify (boundaries, sparse sides), which is
+/// dropped, leaving an open umbrella.
+void localRing(const Vec3& centre, const std::vector<Vec3>& points, const std::vector<int>& knn,
+               std::vector<int>& ringOut, std::vector<std::array<int, 2>>& trianglesOut) {
+  ringOut.clear();
+  trianglesOut.clear();
+  if (knn.size() < 2) return;
+  Vec3 mean = centre;
+  for (const int j : knn) mean += points[j];
+  mean /= static_cast<double>(knn.size() + 1);
+  Eigen::Matrix3d covariance = (centre - mean) * (centre - mean).transpose();
+  for (const int j : knn) covariance += (points[j] - mean) * (points[j] - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> pca(covariance);
+  const Vec3 u = pca.eigenvectors().col(2);
+  const Vec3 v = pca.eigenvectors().col(1);
+
+  const std::size_t count = knn.size();
+  std::vector<Eigen::Vector2d> local(count);
+  double radius = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    const Vec3 d = points[knn[j]] - centre;
+    local[j] = {d.dot(u), d.dot(v)};
+    radius = std::max(radius, local[j].norm());
+  }
+  if (radius <= 0) return;
+
+  // Voronoi cell of the origin: vertices and, per edge from vertex t to t+1, the neighbour whose bisector it
+  // lies on (-1: the bounding square). Sutherland–Hodgman clipping by each bisector half-plane x·q <= |q|²/2.
+  std::vector<Eigen::Vector2d> cell = {{-radius, -radius}, {radius, -radius}, {radius, radius}, {-radius, radius}};
+  std::vector<int> label = {-1, -1, -1, -1};
+  std::vector<Eigen::Vector2d> nextCell;
+  std::vector<int> nextLabel;
+  for (std::size_t j = 0; j < count; ++j) {
+    const Eigen::Vector2d& q = local[j];
+    const double limit = 0.5 * q.squaredNorm();
+    if (limit <= 0) continue;
+    nextCell.clear();
+    nextLabel.clear();
+    const std::size_t n = cell.size();
+    for (std::size_t t = 0; t < n; ++t) {
+      const Eigen::Vector2d& a = cell[t];
+      const Eigen::Vector2d& b = cell[(t + 1) % n];
+      const double fa = a.dot(q) - limit;
+      const double fb = b.dot(q) - limit;
+      const bool inA = fa <= 0;
+      const bool inB = fb <= 0;
+      if (inA) {
+        nextCell.push_back(a);
+        nextLabel.push_back(label[t]);
+      }
+      if (inA != inB) {
+        const Eigen::Vector2d x = a + (fa / (fa - fb)) * (b - a);
+        nextCell.push_back(x);
+        nextLabel.push_back(inA ? static_cast<int>(j) : label[t]);
+      }
+    }
+    cell.swap(nextCell);
+    label.swap(nextLabel);
+    if (cell.size() < 3) return;
+  }
+  const std::size_t n = label.size();
+  for (std::size_t t = 0; t < n; ++t) {
+    if (label[t] < 0) continue;
+    const int a = knn[label[t]];
+    if (std::find(ringOut.begin(), ringOut.end(), a) == ringOut.end()) ringOut.push_back(a);
+    const int next = label[(t + 1) % n];
+    if (next >= 0 && next != label[t]) trianglesOut.push_back({a, knn[next]});
+  }
+}
+
+Rings buildRings(const std::vector<Vec3>& points, int k, ProgressSink* sink, bool& cancelled) {
+  const int n = static_cast<int>(points.size());
+  const PointIndex index(points);
+  std::vector<std::vector<int>> ring(n);
+  std::vector<std::vector<std::array<int, 2>>> triangles(n);
+  constexpr int kChunk = 4096;
+  cancelled = false;
+  for (int begin = 0; begin < n && !cancelled; begin += kChunk) {
+    const int end = std::min(n, begin + kChunk);
+#pragma omp parallel for schedule(dynamic, 64)
+    for (int i = begin; i < end; ++i) {
+      std::vector<int> knn = index.nearestK(points[i], k + 1);
+      std::erase(knn, i);
+      if (static_cast<int>(knn.size()) > k) knn.resize(k);
+      localRing(points[i], points, knn, ring[i], triangles[i]);
+    }
+    report(sink, 0.1 * end / n, "contraction");
+    cancelled = isCancelled(sink);
+  }
+  Rings rings;
+  rings.neighbourStart.reserve(n + 1);
+  rings.triangleStart.reserve(n + 1);
+  for (int i = 0; i < n; ++i) {
+    rings.neighbours.insert(rings.neighbours.end(), ring[i].begin(), ring[i].end());
+    rings.triangles.insert(rings.triangles.end(), triangles[i].begin(), triangles[i].end());
+    rings.neighbourStart.push_back(static_cast<int>(rings.neighbours.size()));
+    rings.triangleStart.push_back(static_cast<int>(rings.triangles.size()));
+  }
+  return rings;
+}
+
+int findRoot(std::vector<int>& parent, int x) {
+  while (parent[x] != x) {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+/// Connected components of the symmetrised 1-ring graph; returns the points of the largest, ascending.
+std::vector<int> largestRingComponent(const Rings& rings, int& componentCount) {
+  const int n = rings.size();
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int i = 0; i < n; ++i) {
+    for (int e = rings.neighbourStart[i]; e < rings.neighbourStart[i + 1]; ++e) {
+      const int a = findRoot(parent, i);
+      const int b = findRoot(parent, rings.neighbours[e]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  std::vector<int> size(n, 0);
+  for (int i = 0; i < n; ++i) ++size[findRoot(parent, i)];
+  componentCount = static_cast<int>(std::count_if(size.begin(), size.end(), [](int s) { return s > 0; }));
+  const int best = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+  std::vector<int> kept;
+  for (int i = 0; i < n; ++i) {
+    if (findRoot(parent, i) == best) kept.push_back(i);
+  }
+  return kept;
+}
+
+/// The rings restricted to `kept` (a union of components, so no ring leaves it), renumbered.
+Rings restrictRings(const Rings& rings, const std::vector<int>& kept) {
+  std::vector<int> newIndex(rings.size(), -1);
+  for (int i = 0; i < static_cast<int>(kept.size()); ++i) newIndex[kept[i]] = i;
+  Rings out;
+  for (const int i : kept) {
+    for (int e = rings.neighbourStart[i]; e < rings.neighbourStart[i + 1]; ++e)
+      out.neighbours.push_back(newIndex[rings.neighbours[e]]);
+    for (int t = rings.triangleStart[i]; t < rings.triangleStart[i + 1]; ++t)
+      out.triangles.push_back({newIndex[rings.triangles[t][0]], newIndex[rings.triangles[t][1]]});
+    out.neighbourStart.push_back(static_cast<int>(out.neighbours.size()));
+    out.triangleStart.push_back(static_cast<int>(out.triangles.size()));
+  }
+  return out;
+}
+
+double cotangent(const Vec3& apex, const Vec3& a, const Vec3& b) {
+  const Vec3 da = a - apex;
+  const Vec3 db = b - apex;
+  const double sine = da.cross(db).norm();
+  const double cosine = da.dot(db);
+  return std::clamp(cosine / std::max(sine, std::numeric_limits<double>::min()), 0.0, kMaxCotangent);
+}
+
+/// The cotangent Laplacian on the fixed 1-rings at positions `p` (§3.1, "as for a mesh"): w_ia gets half the cot
+/// of the angle opposite edge ia in each ring triangle of i; the weights are symmetrised, (W + Wᵀ)/2, so that
+/// every ring edge is one spring; L = W − diag(W·1). #P by #P.
+SparseMatrix laplacian(const std::vector<Vec3>& p, const Rings& rings) {
+  const int n = rings.size();
+  std::vector<Triplet> triplets;
+  triplets.reserve(rings.triangles.size() * 4 + rings.neighbours.size() * 2);
+  std::vector<double> diagonal(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    // Every ring edge enters the pattern (weight 0 if in no triangle) so that the pattern never changes.
+    for (int e = rings.neighbourStart[i]; e < rings.neighbourStart[i + 1]; ++e) {
+      triplets.emplace_back(i, rings.neighbours[e], 0.0);
+      triplets.emplace_back(rings.neighbours[e], i, 0.0);
+    }
+    for (int t = rings.triangleStart[i]; t < rings.triangleStart[i + 1]; ++t) {
+      const auto [a, b] = rings.triangles[t];
+      // A triangle flattened onto a line (an angle near 180°) has two cotangents at the bound; it would pull its
+      // points along the line, not across it, and is left out (its edges stay in the pattern with weight 0).
+      const double cosineAtI = (p[a] - p[i]).normalized().dot((p[b] - p[i]).normalized());
+      const double cosineAtA = (p[i] - p[a]).normalized().dot((p[b] - p[a]).normalized());
+      const double cosineAtB = (p[i] - p[b]).normalized().dot((p[a] - p[b]).normalized());
+      if (std::min({cosineAtI, cosineAtA, cosineAtB}) < kFlatTriangleCosine ||
+          !std::isfinite(cosineAtI + cosineAtA + cosineAtB))
+        continue;
+      const double wa = 0.25 * cotangent(p[b], p[i], p[a]);  // angle at b, opposite edge ia; ½ · ½ (symmetrised)
+      const double wb = 0.25 * cotangent(p[a], p[i], p[b]);
+      triplets.emplace_back(i, a, wa);
+      triplets.emplace_back(a, i, wa);
+      triplets.emplace_back(i, b, wb);
+      triplets.emplace_back(b, i, wb);
+      diagonal[i] -= wa + wb;
+      diagonal[a] -= wa;
+      diagonal[b] -= wb;
+    }
+  }
+  for (int i = 0; i < n; ++i) triplets.emplace_back(i, i, diagonal[i]);
+  SparseMatrix L(n, n);
+  L.setFromTriplets(triplets.begin(), triplets.end());
+  return L;
+}
+
+/// A_i: the area of the 1-ring of every point at positions `p`.
+std::vector<double> ringAreas(const std::vector<Vec3>& p, const Rings& rings) {
+  const int n = rings.size();
+  std::vector<double> area(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    for (int t = rings.triangleStart[i]; t < rings.triangleStart[i + 1]; ++t) {
+      const auto [a, b] = rings.triangles[t];
+      area[i] += 0.5 * (p[a] - p[i]).cross(p[b] - p[i]).norm();
+    }
+  }
+  return area;
+}
+
+std::vector<double> ringSizes(const std::vector<Vec3>& p, const Rings& rings) {
+  const int n = rings.size();
+  std::vector<double> size(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int e = rings.neighbourStart[i]; e < rings.neighbourStart[i + 1]; ++e)
+      best = std::min(best, (p[rings.neighbours[e]] - p[i]).norm());
+    size[i] = std::isfinite(best) ? best : 0.0;
+  }
+  return size;
+}
+
+struct ContractionOutcome {
+  std::vector<Vec3> positions;
+  int iterations = 0;
+  double areaRatio = 1;
+  double sizeRatio = 1;
+  bool cancelled = false;
+};
+
+/// §3.2: P^{t+1} = argmin ‖W_L L^t P'‖² + Σ W_H,i² ‖p'_i − p_i^t‖², solved by the normal equations
+/// (W_L² LᵀL + W_H²) P' = W_H² P^t with a sparse Cholesky factorisation (its symbolic analysis done once: the
+/// rings are fixed, so is the pattern); then W_L ← s_L W_L, W_H,i ← W_H^0 √(A_i^0 / A_i^t). Stops on the area
+/// ratio (§3.2), on a stall of the mean shortest ring edge (authors' code, checked from the third iteration on,
+/// as the first steps of a dense cloud are slow), or after maxIterations.
+ContractionOutcome contract(const std::vector<Vec3>& start, const Rings& rings, const ContractionOptions& options,
+                            ProgressSink* sink) {
+  ContractionOutcome out;
+  const int n = rings.size();
+  out.positions = start;
+  const std::vector<double> area0 = ringAreas(start, rings);
+  const double totalArea0 = std::accumulate(area0.begin(), area0.end(), 0.0);
+  const std::vector<double> size0 = ringSizes(start, rings);
+  const double totalSize0 = std::accumulate(size0.begin(), size0.end(), 0.0);
+
+  double edgeSum = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int e = rings.neighbourStart[i]; e < rings.neighbourStart[i + 1]; ++e)
+      edgeSum += (start[rings.neighbours[e]] - start[i]).norm();
+  }
+  const double meanEdge = rings.neighbours.empty() ? 0.0 : edgeSum / static_cast<double>(rings.neighbours.size());
+  if (!(meanEdge > 0) || !(totalArea0 > 0)) return out;  // nothing to contract: no ring triangles
+
+  double wl = std::min(options.initialContraction / meanEdge, options.maxContraction);
+  Eigen::VectorXd wh = Eigen::VectorXd::Constant(n, options.attraction);
+  Eigen::SimplicialLDLT<SparseMatrix> solver;
+  Eigen::Index analysedNonZeros = -1;
+  Eigen::MatrixXd rhs(n, 3);
+  Eigen::MatrixXd solution(n, 3);
+
+  for (int iteration = 0; iteration < options.maxIterations; ++iteration) {
+    report(sink, 0.1 + 0.8 * iteration / options.maxIterations, "contraction");
+    if (isCancelled(sink)) {
+      out.cancelled = true;
+      return out;
+    }
+    const SparseMatrix L = laplacian(out.positions, rings);
+    SparseMatrix system = (wl * wl) * SparseMatrix(L.transpose() * L);
+    for (int i = 0; i < n; ++i) {
+      system.coeffRef(i, i) += wh[i] * wh[i];
+      rhs.row(i) = wh[i] * wh[i] * out.positions[i].transpose();
+    }
+    if (system.nonZeros() != analysedNonZeros) {
+      solver.analyzePattern(system);
+      analysedNonZeros = system.nonZeros();
+    }
+    solver.factorize(system);
+    if (solver.info() != Eigen::Success) break;  // keeps the last good positions
+    solution = solver.solve(rhs);
+    if (!solution.allFinite()) break;
+    std::vector<Vec3> candidate(n);
+    for (int i = 0; i < n; ++i) candidate[i] = solution.row(i).transpose();
+    const std::vector<double> area = ringAreas(candidate, rings);
+    const double ratio = std::accumulate(area.begin(), area.end(), 0.0) / totalArea0;
+    // The authors' code watches the mean shortest 1-ring edge: it stops once an iteration shrinks it by less than
+    // a set share of its initial value, and drops a step that grows it (a sign of the contraction going wrong).
+    const std::vector<double> size = ringSizes(candidate, rings);
+    const double sizeRatio = std::accumulate(size.begin(), size.end(), 0.0) / totalSize0;
+    if (sizeRatio > out.sizeRatio) break;
+    const double decrease = out.sizeRatio - sizeRatio;
+    out.positions = std::move(candidate);
+    out.areaRatio = ratio;
+    out.sizeRatio = sizeRatio;
+    out.iterations = iteration + 1;
+    if (iteration >= 2 && decrease < options.stallDecrease) break;
+    if (out.areaRatio < options.areaRatio) break;
+    wl = std::min(wl * options.contractionGrowth, options.maxContraction);
+    for (int i = 0; i < n; ++i) {
+      const double growth = area[i] > 0 ? std::sqrt(area0[i] / area[i]) : std::numeric_limits<double>::infinity();
+      wh[i] = area0[i] > 0 ? std::min(options.attraction * growth, options.maxAttraction) : options.attraction;
+    }
+  }
+  return out;
+}
+
+/// The node graph during the thinning (§4): positions, adjacency, and which ball absorbed which.
+struct NodeGraph {
+  std::vector<Vec3> position;
+  std::vector<std::set<int>> adjacent;
+  std::vector<int> mergedInto;  ///< itself while alive
+};
+
+int triangleCount(const NodeGraph& g, int u, int v) {
+  const std::set<int>& a = g.adjacent[u].size() < g.adjacent[v].size() ? g.adjacent[u] : g.adjacent[v];
+  const std::set<int>& b = &a == &g.adjacent[u] ? g.adjacent[v] : g.adjacent[u];
+  return static_cast<int>(std::count_if(a.begin(), a.end(), [&](int w) { return b.contains(w); }));
+}
+
+/// §4 edge collapse: while a triangle is left, collapse the shortest edge that lies in one into its midpoint.
+/// (Collapsing the edge in the most triangles first grew hubs that swallowed whole limbs: 9 of 18 synthetic
+/// shapes had the right terminal count against 13 shortest-first.) Each collapse removes a node, so this ends
+/// after fewer collapses than there are nodes.
+void collapseTriangles(NodeGraph& g) {
+  using Key = std::tuple<double, int, int>;  // (length, u, v), u < v
+  std::set<Key> queue;
+  std::map<std::pair<int, int>, Key> keyOf;
+  auto update = [&](int u, int v) {
+    if (u > v) std::swap(u, v);
+    if (const auto it = keyOf.find({u, v}); it != keyOf.end()) {
+      queue.erase(it->second);
+      keyOf.erase(it);
+    }
+    if (g.mergedInto[u] != u || g.mergedInto[v] != v || !g.adjacent[u].contains(v)) return;
+    const int triangles = triangleCount(g, u, v);
+    if (triangles == 0) return;
+    const Key key{(g.position[u] - g.position[v]).norm(), u, v};
+    queue.insert(key);
+    keyOf.emplace(std::pair{u, v}, key);
+  };
+  const int n = static_cast<int>(g.position.size());
+  for (int u = 0; u < n; ++u) {
+    for (const int v : g.adjacent[u]) {
+      if (u < v) update(u, v);
+    }
+  }
+  while (!queue.empty()) {
+    const auto [length, u, v] = *queue.begin();
+    update(u, v);  // removes it
+    g.position[u] = 0.5 * (g.position[u] + g.position[v]);
+    g.mergedInto[v] = u;
+    g.adjacent[u].erase(v);
+    for (const int w : g.adjacent[v]) {
+      if (w == u) continue;
+      update(v, w);
+      g.adjacent[w].erase(v);
+      g.adjacent[w].insert(u);
+      g.adjacent[u].insert(w);
+    }
+    g.adjacent[v].clear();
+    const std::vector<int> around(g.adjacent[u].begin(), g.adjacent[u].end());
+    for (const int w : around) update(u, w);
+    for (const int x : around) {
+      for (const int y : around) {
+        if (x < y && g.adjacent[x].contains(y)) update(x, y);
+      }
+    }
+  }
+}
+
+int finalNode(std::vector<int>& mergedInto, int x) {
+  while (mergedInto[x] != x) {
+    mergedInto[x] = mergedInto[mergedInto[x]];
+    x = mergedInto[x];
+  }
+  return x;
+}
+
+/// Removes terminal branches (terminal … first junction) shorter than `length`, merging them into the junction.
+void pruneShortBranches(NodeGraph& g, double length) {
+  const int n = static_cast<int>(g.position.size());
+  std::vector<std::vector<int>> doomed;
+  for (int t = 0; t < n; ++t) {
+    if (g.mergedInto[t] != t || g.adjacent[t].size() != 1) continue;
+    std::vector<int> branch{t};
+    int previous = t;
+    int current = *g.adjacent[t].begin();
+    double along = (g.position[current] - g.position[t]).norm();
+    while (g.adjacent[current].size() == 2 && along < length) {
+      const int next =
+          *g.adjacent[current].begin() == previous ? *g.adjacent[current].rbegin() : *g.adjacent[current].begin();
+      branch.push_back(current);
+      along += (g.position[next] - g.position[current]).norm();
+      previous = current;
+      current = next;
+    }
+    if (g.adjacent[current].size() >= 3 && along < length) {
+      branch.push_back(current);  // the junction, kept
+      doomed.push_back(branch);
+    }
+  }
+  for (const std::vector<int>& branch : doomed) {
+    const int junction = branch.back();
+    if (g.mergedInto[junction] != junction || g.adjacent[junction].size() < 3) continue;  // an earlier prune
+    for (std::size_t i = 0; i + 1 < branch.size(); ++i) {
+      const int x = branch[i];
+      for (const int w : g.adjacent[x]) g.adjacent[w].erase(x);
+      g.adjacent[x].clear();
+      g.mergedInto[x] = junction;
+    }
+  }
+}
+
+void validate(const std::vector<Vec3>& points, const SkeletonExtractionOptions& options) {
+  const ContractionOptions& c = options.contraction;
+  if (c.neighbours < 4 || c.neighbours > 64)
+    throw ParameterError("skeleton extraction: neighbours must be in 4..64, got " + std::to_string(c.neighbours));
+  if (!(c.initialContraction > 0) || !(c.attraction > 0) || !(c.contractionGrowth >= 1) || !(c.maxContraction > 0) ||
+      !(c.maxAttraction >= c.attraction) || c.maxIterations < 1 || c.maxIterations > 1000 ||
+      !(c.areaRatio >= 0 && c.areaRatio < 1))
+    throw ParameterError(
+        "skeleton extraction: the contraction weights must be positive, the growth >= 1, the iterations in 1..1000 "
+        "and the area ratio in [0, 1)");
+  if (!(options.thinning.sampleRadius > 0 && options.thinning.sampleRadius < 1) ||
+      !(options.thinning.pruneLength >= 0 && options.thinning.pruneLength < 1))
+    throw ParameterError("skeleton extraction: the sample radius must be in (0, 1) and the prune length in [0, 1)");
+
+  const int minimum = minimumPoints(c);
+  if (static_cast<int>(points.size()) < minimum)
+    throw InputError("skeleton extraction needs at least " + std::to_string(minimum) + " points, the cloud has " +
+                     std::to_string(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite())
+      throw InputError("skeleton extraction: point " + std::to_string(i) + " has a non-finite coordinate");
+  }
+  Vec3 mean = Vec3::Zero();
+  for (const Vec3& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points) covariance += (p - mean) * (p - mean).transpose();
+  const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
+  if (!(spread[2] > 0)) throw InputError("skeleton extraction: all points coincide");
+  if (spread[0] < kFlatness * kFlatness * spread[2])
+    throw InputError(
+        "skeleton extraction: the cloud is flat (planar or linear); a curve skeleton needs the surface of a solid");
+}
+
+SkeletonExtraction cancelledResult() {
+  SkeletonExtraction result;
+  result.status = Status::Cancelled;
+  return result;
+}
+
+}  // namespace
+
+int minimumPoints(const ContractionOptions& options) { return 4 * (options.neighbours + 1); }
+
+SkeletonExtraction extractSkeleton(const std::vector<Vec3>& points, const SkeletonExtractionOptions& options,
+                                   ProgressSink* sink) {
+  validate(points, options);
+  SkeletonExtraction result;
+  const int total = static_cast<int>(points.size());
+
+  // The authors' frame: centred on the bounding box, largest side 1.6.
+  const BoundingBox box = boundingBox(points);
+  const Vec3 centre = 0.5 * (box.min + box.max);
+  const double scale = kFrameSide / (box.max - box.min).maxCoeff();
+  std::vector<Vec3> normalised(points.size());
+  for (int i = 0; i < total; ++i) normalised[i] = (points[i] - centre) * scale;
+  const double diagonal = box.diagonal() * scale;
+
+  // Exact duplicates become one point (the lowest index).
+  std::vector<int> uniqueOf(total, -1);
+  std::vector<Vec3> unique;
+  {
+    const PointIndex index(normalised);
+    for (int i = 0; i < total; ++i) {
+      int representative = i;
+      for (const int j : index.withinRadius(normalised[i], kDuplicateDistance * diagonal))
+        representative = std::min(representative, j);
+      if (representative == i) {
+        uniqueOf[i] = static_cast<int>(unique.size());
+        unique.push_back(normalised[i]);
+      } else {
+        uniqueOf[i] = uniqueOf[representative];
+      }
+    }
+  }
+  if (static_cast<int>(unique.size()) < total)
+    result.notes.push_back(std::to_string(total - static_cast<int>(unique.size())) +
+                           " duplicate points were contracted with their twins");
+  if (static_cast<int>(unique.size()) < minimumPoints(options.contraction))
+    throw InputError("skeleton extraction: only " + std::to_string(unique.size()) + " distinct points");
+
+  bool cancelled = false;
+  const Rings allRings = buildRings(unique, options.contraction.neighbours, sink, cancelled);
+  if (cancelled) return cancelledResult();
+
+  // Several pieces: the largest is skeletonised (a skeleton must be one connected graph).
+  int components = 0;
+  const std::vector<int> kept = largestRingComponent(allRings, components);
+  if (components > 1)
+    result.notes.push_back("the cloud falls apart into " + std::to_string(components) +
+                           " pieces; skeletonised the largest (" + std::to_string(kept.size()) + " of " +
+                           std::to_string(unique.size()) + " distinct points), the others are unmapped");
+  if (static_cast<int>(kept.size()) < minimumPoints(options.contraction))
+    throw InputError("skeleton extraction: the largest connected piece of the cloud has only " +
+                     std::to_string(kept.size()) + " points");
+  const Rings rings = components > 1 ? restrictRings(allRings, kept) : allRings;
+  std::vector<Vec3> start(kept.size());
+  for (std::size_t i = 0; i < kept.size(); ++i) start[i] = unique[kept[i]];
+
+  ContractionOutcome contraction = contract(start, rings, options.contraction, sink);
+  if (contraction.cancelled) return cancelledResult();
+  result.iterations = contraction.iterations;
+  result.areaRatio = contraction.areaRatio;
+  const std::vector<Vec3>& contracted = contraction.positions;
+  const int m = static_cast<int>(contracted.size());
+
+  // §4 farthest-point ball sampling of the contracted points: the next centre is the point farthest from all
+  // centres so far, until every point lies within r of one; each point joins its nearest centre's ball.
+  report(sink, 0.9, "thinning");
+  const double radius = options.thinning.sampleRadius * diagonal;
+  std::vector<double> nearestDistance(m, std::numeric_limits<double>::infinity());
+  std::vector<int> ball(m, -1);
+  std::vector<int> centres;
+  std::mt19937_64 rng(options.seed);
+  int next = static_cast<int>(std::uniform_int_distribution<int>(0, m - 1)(rng));
+  for (;;) {
+    const int b = static_cast<int>(centres.size());
+    centres.push_back(next);
+    const Vec3 c = contracted[next];
+    double farthest = -1;
+    int farthestIndex = next;
+#pragma omp parallel if (m > 50000)
+    {
+      double localFarthest = -1;
+      int localIndex = next;
+#pragma omp for nowait schedule(static)
+      for (int i = 0; i < m; ++i) {
+        const double d = (contracted[i] - c).norm();
+        if (d < nearestDistance[i]) {
+          nearestDistance[i] = d;
+          ball[i] = b;
+        }
+        if (nearestDistance[i] > localFarthest || (nearestDistance[i] == localFarthest && i < localIndex)) {
+          localFarthest = nearestDistance[i];
+          localIndex = i;
+        }
+      }
+#pragma omp critical
+      {
+        if (localFarthest > farthest || (localFarthest == farthest && localIndex < farthestIndex)) {
+          farthest = localFarthest;
+          farthestIndex = localIndex;
+        }
+      }
+    }
+    if (farthest <= radius) break;
+    next = farthestIndex;
+    if (centres.size() % 64 == 0 && isCancelled(sink)) return cancelledResult();
+  }
+
+  // Connectivity (§4): balls are adjacent when a ring edge joins their points.
+  const int balls = static_cast<int>(centres.size());
+  NodeGraph graph;
+  graph.position.assign(balls, Vec3::Zero());
+  graph.adjacent.resize(balls);
+  graph.mergedInto.resize(balls);
+  std::iota(graph.mergedInto.begin(), graph.mergedInto.end(), 0);
+  std::vector<int> ballSize(balls, 0);
+  for (int i = 0; i < m; ++i) {
+    graph.position[ball[i]] += contracted[i];
+    ++ballSize[ball[i]];
+    for (int e = rings.neighbourStart[i]; e < rings.neighbourStart[i + 1]; ++e) {
+      const int other = ball[rings.neighbours[e]];
+      if (other != ball[i]) {
+        graph.adjacent[ball[i]].insert(other);
+        graph.adjacent[other].insert(ball[i]);
+      }
+    }
+  }
+  for (int b = 0; b < balls; ++b) graph.position[b] /= static_cast<double>(ballSize[b]);
+  if (isCancelled(sink)) return cancelledResult();
+  report(sink, 0.95, "thinning");
+  collapseTriangles(graph);
+  if (options.thinning.pruneLength > 0) pruneShortBranches(graph, options.thinning.pruneLength * diagonal);
+
+  // Compact the surviving nodes.
+  std::vector<int> nodeOfBall(balls, -1);
+  int nodeCount = 0;
+  for (int b = 0; b < balls; ++b) {
+    if (graph.mergedInto[b] == b) nodeOfBall[b] = nodeCount++;
+  }
+  for (int b = 0; b < balls; ++b) nodeOfBall[b] = nodeOfBall[finalNode(graph.mergedInto, b)];
+  result.skeleton.nodes.resize(nodeCount);
+  for (int b = 0; b < balls; ++b) {
+    if (graph.mergedInto[b] != b) continue;
+    result.skeleton.nodes[nodeOfBall[b]] = graph.position[b] / scale + centre;
+    for (const int w : graph.adjacent[b]) {
+      if (b < w) result.skeleton.edges.emplace_back(nodeOfBall[b], nodeOfBall[w]);
+    }
+  }
+
+  // The point → node map and the contracted positions, for every input point.
+  std::vector<int> keptOfUnique(unique.size(), -1);
+  for (int i = 0; i < m; ++i) keptOfUnique[kept[i]] = i;
+  std::vector<std::vector<int>> originalsOf(m);
+  result.pointToNode.assign(total, -1);
+  result.contracted.resize(total);
+  for (int i = 0; i < total; ++i) {
+    const int k = keptOfUnique[uniqueOf[i]];
+    if (k >= 0) {
+      result.pointToNode[i] = nodeOfBall[ball[k]];
+      originalsOf[k].push_back(i);
+      result.contracted[i] = contracted[k] / scale + centre;
+    } else {
+      result.contracted[i] = points[i];
+    }
+  }
+
+  // §4 end, re-centring: each node moves to the mean of the original points whose contracted positions lie
+  // within r of the node's (contracted) position. Not the whole merged ball: after the collapses a ball can
+  // span a bend, whose mean lies off the axis.
+  if (options.recentre) {
+    const PointIndex contractedIndex(contracted);
+    for (int b = 0; b < balls; ++b) {
+      if (graph.mergedInto[b] != b) continue;
+      Vec3 sum = Vec3::Zero();
+      int count = 0;
+      for (const int i : contractedIndex.withinRadius(graph.position[b], radius)) {
+        for (const int original : originalsOf[i]) {
+          sum += points[original];
+          ++count;
+        }
+      }
+      if (count == 0) continue;
+      Vec3 centroid = sum / count;
+      // On a limb (two neighbours) the mean above leans into a bend; the centroid of the original points in a
+      // thin slab across the local skeleton direction is the centre of the cross-section.
+      if (graph.adjacent[b].size() == 2) {
+        const Vec3 along =
+            (graph.position[*graph.adjacent[b].rbegin()] - graph.position[*graph.adjacent[b].begin()]).normalized();
+        const double halfWidth = 0.5 * radius / scale;
+        Vec3 slabSum = Vec3::Zero();
+        int slabCount = 0;
+        for (const int i : contractedIndex.withinRadius(graph.position[b], 2 * radius)) {
+          for (const int original : originalsOf[i]) {
+            if (std::abs((points[original] - centroid).dot(along)) > halfWidth) continue;
+            slabSum += points[original];
+            ++slabCount;
+          }
+        }
+        if (slabCount > 0) centroid = slabSum / slabCount;
+      }
+      result.skeleton.nodes[nodeOfBall[b]] = centroid;
+    }
+  }
+  report(sink, 1.0, "thinning");
+  return result;
+}
+
+}  // namespace symskel::core
