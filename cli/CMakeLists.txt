@@ -4,8 +4,10 @@ add_executable(symskel
   arguments.cpp
   console.cpp
   progress_line.cpp
+  command_support.cpp
   commands/detect.cpp
   commands/params.cpp
+  commands/skeletonize.cpp
 )
 target_include_directories(symskel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(symskel PRIVATE symskel::io symskel::core)

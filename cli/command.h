@@ -22,5 +22,6 @@ struct Command {
 
 [[nodiscard]] Command detectCommand();
 [[nodiscard]] Command paramsCommand();
+[[nodiscard]] Command skeletonizeCommand();
 
 }  // namespace symskel::cli

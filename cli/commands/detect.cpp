@@ -1,6 +1,7 @@
 // `symskel detect`: the whole detection (Algorithm 1) on a cloud and its skeleton, written as a result JSON and
 // optionally a labelled PLY, with a one-screen summary on stdout.
 #include "command.h"
+#include "command_support.h"
 #include "console.h"
 #include "progress_line.h"
 #include "symskel/io/labelled_cloud.h"
@@ -8,6 +9,7 @@
 #include "symskel/core/error.h"
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
+#include "symskel/core/skeleton_extraction.h"
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/output.h"
@@ -38,58 +40,13 @@ struct DetectInputs {
   std::string outPath;
   std::optional<std::string> labelsPath;
   [[nodiscard]] std::vector<fs::path> inputFiles() const {
-    std::vector<fs::path> files = {cloudPath, skeletonPath};
+    std::vector<fs::path> files = {cloudPath};
+    if (!skeletonPath.empty()) files.emplace_back(skeletonPath);
     if (mapPath) files.emplace_back(*mapPath);
     if (paramsPath) files.emplace_back(*paramsPath);
     return files;
   }
 };
-
-/// Fails before any work if `output` would replace an input or its folder does not exist, so that a long run
-/// does not end in an error that was known from the start. io checks the inputs again when writing.
-void checkOutputPath(const std::string& output, const std::vector<fs::path>& inputs, const std::string& option) {
-  for (const fs::path& input : inputs) {
-    std::error_code error;
-    if (fs::equivalent(output, input, error)) {
-      throw OutputError("refusing to overwrite the input " + input.string() + " (--" + option + " " + output + ")");
-    }
-  }
-  std::error_code error;
-  if (fs::is_directory(output, error)) throw OutputError("cannot write " + output + ": it is a folder");
-  const fs::path folder = fs::path(output).parent_path();
-  if (!folder.empty() && !fs::is_directory(folder, error)) {
-    throw OutputError("cannot write " + output + ": the folder " + folder.string() + " does not exist");
-  }
-}
-
-bool sameFile(const std::string& a, const std::string& b) {
-  std::error_code error;
-  const fs::path canonicalA = fs::weakly_canonical(a, error);
-  if (error) return a == b;
-  const fs::path canonicalB = fs::weakly_canonical(b, error);
-  if (error) return a == b;
-  return canonicalA == canonicalB;
-}
-
-/// The preset, then the parameter file, then each --set in command-line order.
-core::Params resolveParams(const ParsedOptions& options) {
-  core::Params params = core::presetParams(options.valueOr("preset", "default"));
-  if (const auto file = options.optionalValue("params")) params = io::readParamsJson(*file, params);
-  for (const std::string& assignment : options.values("set")) {
-    const std::size_t equals = assignment.find('=');
-    if (equals == std::string::npos || equals == 0) {
-      throw UsageError("--set expects NAME=VALUE (e.g. --set similarity.threshold=0.05), got '" + assignment + "'");
-    }
-    core::setParameter(params, assignment.substr(0, equals), assignment.substr(equals + 1));
-  }
-  return params;
-}
-
-io::MeshMode parseMeshMode(const std::string& text) {
-  if (text == "vertices") return io::MeshMode::Vertices;
-  if (text == "sample") return io::MeshMode::Sample;
-  throw UsageError("--mesh-mode expects 'vertices' or 'sample', got '" + text + "'");
-}
 
 /// Renumbers a point → input-node map after the skeleton was reduced to the nodes `keptNodes` (new → old).
 std::vector<int> restrictSurfaceMap(const std::vector<int>& map, const std::vector<int>& keptNodes, int oldCount) {
@@ -138,11 +95,15 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
   }
   out << "cloud        " << files.cloudPath << ": " << input.points << " points"
       << (input.normals ? " with normals" : "") << '\n';
-  out << "skeleton     " << files.skeletonPath << ": " << input.skeletonNodes << " nodes, " << input.skeletonEdges
-      << " edges";
+  out << "skeleton     " << (files.skeletonPath.empty() ? "extracted (Cao et al. 2010)" : files.skeletonPath) << ": "
+      << input.skeletonNodes << " nodes, " << input.skeletonEdges << " edges";
   if (input.keptNodes >= 0) out << " (largest component: " << input.keptNodes << " nodes)";
   out << '\n';
-  out << "surface map  " << (files.mapPath ? *files.mapPath : "nearest refined node") << '\n';
+  out << "surface map  "
+      << (files.mapPath                ? *files.mapPath
+          : files.skeletonPath.empty() ? std::string("the extraction's point -> node map")
+                                       : std::string("nearest refined node"))
+      << '\n';
   out << "refined      " << s.nodes << " nodes";
   if (result.skeleton) out << " (spacing " << std::setprecision(4) << result.skeleton->refined.spacing << ")";
   out << "; " << s.terminals << " terminals, " << s.junctions << " junctions, " << s.branches << " branches\n";
@@ -169,13 +130,14 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
 int runDetect(const ParsedOptions& options) {
   DetectInputs files;
   files.cloudPath = options.value("cloud");
-  files.skeletonPath = options.value("skeleton");
+  files.skeletonPath = options.valueOr("skeleton", "");
   files.mapPath = options.optionalValue("map");
   files.paramsPath = options.optionalValue("params");
   files.outPath = options.value("out");
   files.labelsPath = options.optionalValue("labels");
   const bool quiet = options.has("quiet");
   const bool keepLargest = options.has("largest-component");
+  if (files.skeletonPath.empty() && files.mapPath) throw UsageError("--map needs the --skeleton it belongs to");
 
   const std::vector<fs::path> protectedInputs = files.inputFiles();
   checkOutputPath(files.outPath, protectedInputs, "out");
@@ -192,7 +154,20 @@ int runDetect(const ParsedOptions& options) {
   inputs->cloudName = files.cloudPath;
   inputs->skeletonName = files.skeletonPath;
   inputs->cloud = io::readPointCloud(files.cloudPath, readOptions);
-  inputs->skeleton = io::readSkeleton(files.skeletonPath);
+  if (files.skeletonPath.empty()) {
+    // No skeleton given: extract one (Cao et al. 2010) and use its point -> node map for the SDF and the SCM.
+    core::SkeletonExtraction extraction =
+        extractWithProgress(inputs->cloud.points, files.cloudPath, params.extraction, quiet);
+    if (extraction.status == core::Status::Cancelled) {
+      std::cerr << "symskel: cancelled; nothing written\n";
+      return kExitCancelled;
+    }
+    inputs->skeleton = std::move(extraction.skeleton);
+    inputs->surfaceMap = std::move(extraction.pointToNode);
+    inputs->skeletonName = files.cloudPath + " (extracted skeleton)";
+  } else {
+    inputs->skeleton = io::readSkeleton(files.skeletonPath);
+  }
 
   InputSummary summary;
   summary.points = inputs->cloud.size();
@@ -269,7 +244,8 @@ Command detectCommand() {
   command.options = {
       {"cloud", "FILE", "point cloud or mesh: .ply .xyz .pts .txt .csv .pcd .off .obj .stl", true},
       {"skeleton", "FILE",
-       "curve skeleton: .cg .obj .ply .polylines.txt .swc .tgf .skeleton, or Kinect joints .csv .json", true},
+       "curve skeleton: .cg .obj .ply .polylines.txt .swc .tgf .skeleton, or Kinect joints .csv .json; without it\n"
+       "a skeleton is extracted first (see `symskel skeletonize`)"},
       {"map", "MAP.txt", "the extraction's point -> skeleton node map (one 0-based node per line, -1 none)"},
       {"params", "FILE.json", "parameter file (\"name\": value, optional \"preset\")"},
       {"preset", "default|paper", "base parameters: SymSkel's defaults or the paper as printed (default: default)"},

@@ -61,9 +61,9 @@ TEST(CliMain, UnknownOptionIsAUsageError) {
 
 TEST(CliMain, MissingRequiredOptionIsAUsageError) {
   const ScratchDir scratch;
-  const RunResult run = runSymskel({"detect", "--cloud", "a.ply", "--out", "r.json"}, scratch);
+  const RunResult run = runSymskel({"detect", "--cloud", "a.ply", "--skeleton", "a.cg"}, scratch);
   EXPECT_EQ(run.exitCode, 2);
-  EXPECT_THAT(run.err, HasSubstr("--skeleton"));
+  EXPECT_THAT(run.err, HasSubstr("--out"));
 }
 
 TEST(CliMain, OptionWithoutItsValueIsAUsageError) {

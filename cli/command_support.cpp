@@ -1,0 +1,72 @@
+#include "command_support.h"
+
+#include "console.h"
+#include "progress_line.h"
+
+#include "symskel/core/error.h"
+#include "symskel/io/result_io.h"
+
+#include <iostream>
+#include <system_error>
+
+namespace symskel::cli {
+
+namespace fs = std::filesystem;
+
+void checkOutputPath(const std::string& output, const std::vector<fs::path>& inputs, const std::string& option) {
+  for (const fs::path& input : inputs) {
+    std::error_code error;
+    if (fs::equivalent(output, input, error)) {
+      throw OutputError("refusing to overwrite the input " + input.string() + " (--" + option + " " + output + ")");
+    }
+  }
+  std::error_code error;
+  if (fs::is_directory(output, error)) throw OutputError("cannot write " + output + ": it is a folder");
+  const fs::path folder = fs::path(output).parent_path();
+  if (!folder.empty() && !fs::is_directory(folder, error)) {
+    throw OutputError("cannot write " + output + ": the folder " + folder.string() + " does not exist");
+  }
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+  std::error_code error;
+  const fs::path canonicalA = fs::weakly_canonical(a, error);
+  if (error) return a == b;
+  const fs::path canonicalB = fs::weakly_canonical(b, error);
+  if (error) return a == b;
+  return canonicalA == canonicalB;
+}
+
+core::Params resolveParams(const ParsedOptions& options) {
+  core::Params params = core::presetParams(options.valueOr("preset", "default"));
+  if (const auto file = options.optionalValue("params")) params = io::readParamsJson(*file, params);
+  for (const std::string& assignment : options.values("set")) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0) {
+      throw UsageError("--set expects NAME=VALUE (e.g. --set similarity.threshold=0.05), got '" + assignment + "'");
+    }
+    core::setParameter(params, assignment.substr(0, equals), assignment.substr(equals + 1));
+  }
+  return params;
+}
+
+io::MeshMode parseMeshMode(const std::string& text) {
+  if (text == "vertices") return io::MeshMode::Vertices;
+  if (text == "sample") return io::MeshMode::Sample;
+  throw UsageError("--mesh-mode expects 'vertices' or 'sample', got '" + text + "'");
+}
+
+core::SkeletonExtraction extractWithProgress(const std::vector<core::Vec3>& points, const std::string& cloudPath,
+                                             const core::SkeletonExtractionOptions& options, bool quiet) {
+  ProgressLine progress(std::cerr, !quiet, stderrIsTerminal());
+  try {
+    core::SkeletonExtraction extraction = core::extractSkeleton(points, options, &progress);
+    progress.finish();
+    return extraction;
+  } catch (const InputError& error) {
+    progress.finish();
+    throw InputError(cloudPath + ": " + error.what());
+  }
+}
+
+}  // namespace symskel::cli

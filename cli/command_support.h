@@ -1,0 +1,35 @@
+// What several commands share: output checks before any work, the parameter resolution (preset, file, --set), the
+// mesh mode option.
+#pragma once
+
+#include "arguments.h"
+
+#include "symskel/core/params.h"
+#include "symskel/core/skeleton_extraction.h"
+#include "symskel/io/cloud_io.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace symskel::cli {
+
+/// Fails before any work if `output` would replace an input or its folder does not exist, so that a long run
+/// does not end in an error that was known from the start. io checks the inputs again when writing.
+void checkOutputPath(const std::string& output, const std::vector<std::filesystem::path>& inputs,
+                     const std::string& option);
+
+[[nodiscard]] bool sameFile(const std::string& a, const std::string& b);
+
+/// The preset, then the parameter file, then each --set in command-line order.
+[[nodiscard]] core::Params resolveParams(const ParsedOptions& options);
+
+[[nodiscard]] io::MeshMode parseMeshMode(const std::string& text);
+
+/// core::extractSkeleton with progress on stderr (unless `quiet`); an InputError names `cloudPath`. The status is
+/// Cancelled after Ctrl-C.
+[[nodiscard]] core::SkeletonExtraction extractWithProgress(const std::vector<core::Vec3>& points,
+                                                           const std::string& cloudPath,
+                                                           const core::SkeletonExtractionOptions& options, bool quiet);
+
+}  // namespace symskel::cli
