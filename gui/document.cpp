@@ -4,6 +4,7 @@
 #include "undo_commands.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/skeleton_extraction.h"
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/output.h"
@@ -22,6 +23,7 @@
 #include <QUndoStack>
 #include <QtConcurrent>
 
+#include <chrono>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -197,6 +199,112 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
   }));
 }
 
+namespace {
+
+// Cancellation and progress of a skeleton extraction, from the worker thread pool to the Document.
+class ExtractionSink final : public core::ProgressSink {
+ public:
+  ExtractionSink(Document* doc, std::shared_ptr<std::atomic<bool>> cancel) : m_doc(doc), m_cancel(std::move(cancel)) {}
+  void report(double fraction, std::string_view stage) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - m_last < std::chrono::milliseconds(150)) return;
+    m_last = now;
+    QMetaObject::invokeMethod(
+        m_doc, [doc = m_doc, fraction, text = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()))] {
+          emit doc->progress(fraction, text);
+        });
+  }
+  [[nodiscard]] bool cancelled() const override { return m_cancel->load(); }
+
+ private:
+  Document* m_doc;
+  std::shared_ptr<std::atomic<bool>> m_cancel;
+  std::chrono::steady_clock::time_point m_last{};
+};
+
+struct ExtractionOutcome {
+  std::optional<core::SkeletonExtraction> extraction;
+  QString error;
+};
+
+}  // namespace
+
+void Document::extractSkeleton() {
+  if (!m_inputs.hasCloud() || m_extracting) return;
+  m_extracting = true;
+  m_extractionCancel = std::make_shared<std::atomic<bool>>(false);
+  if (!m_busy) {
+    m_busy = true;
+    emit busyChanged(true);
+  }
+  log(LogLevel::Info, tr("Extracting a skeleton from %1 (Laplacian-based contraction, Cao et al. 2010)")
+                          .arg(QFileInfo(m_inputs.cloudPath).fileName()));
+  auto* watcher = new QFutureWatcher<ExtractionOutcome>(this);
+  const auto inputs = m_inputs.data;
+  const core::SkeletonExtractionOptions options = m_params.extraction;
+  const auto cancel = m_extractionCancel;
+  connect(watcher, &QFutureWatcher<ExtractionOutcome>::finished, this, [this, watcher, cancel] {
+    ExtractionOutcome outcome = watcher->result();
+    watcher->deleteLater();
+    m_extracting = false;
+    m_busy = false;
+    emit busyChanged(false);
+    if (!outcome.error.isEmpty()) {
+      m_lastError = outcome.error;
+      log(LogLevel::Error, outcome.error);
+      emit loadFailed(outcome.error);
+      emit runFinished(false, outcome.error);
+      return;
+    }
+    if (cancel->load() || outcome.extraction->status == core::Status::Cancelled) {
+      log(LogLevel::Warning, tr("Skeleton extraction cancelled"));
+      emit runFinished(false, tr("Skeleton extraction cancelled"));
+      return;
+    }
+    core::SkeletonExtraction& extraction = *outcome.extraction;
+    for (const std::string& note : extraction.notes) log(LogLevel::Info, QString::fromStdString(note));
+    Inputs next = m_inputs;
+    auto data = std::make_shared<core::PipelineInputs>(*next.data);
+    data->skeleton = std::move(extraction.skeleton);
+    data->surfaceMap = std::move(extraction.pointToNode);
+    data->skeletonName = tr("skeleton extracted from %1").arg(QFileInfo(next.cloudPath).fileName()).toStdString();
+    next.skeletonPath.clear();  // not a file: "Save skeleton…" writes one
+    next.mapPath.clear();
+    ++next.skeletonVersion;
+    ++next.mapVersion;
+    log(LogLevel::Info, tr("Extracted a skeleton of %1 nodes in %2 contraction iterations")
+                            .arg(data->skeleton.nodeCount())
+                            .arg(extraction.iterations));
+    next.data = std::move(data);
+    m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, m_params, tr("Extract skeleton")));
+  });
+  watcher->setFuture(QtConcurrent::run([this, inputs, options, cancel]() {
+    ExtractionOutcome outcome;
+    try {
+      ExtractionSink sink(this, cancel);
+      outcome.extraction = core::extractSkeleton(inputs->cloud.points, options, &sink);
+    } catch (const std::exception& error) {
+      outcome.error = QString::fromStdString(inputs->cloudName + ": " + error.what());
+    }
+    return outcome;
+  }));
+}
+
+void Document::saveSkeleton(const QString& path) const {
+  if (!m_inputs.hasSkeleton()) throw InputError("there is no skeleton to save");
+  std::vector<std::filesystem::path> inputs;
+  for (const QString& input : {m_inputs.cloudPath, m_inputs.skeletonPath, m_inputs.mapPath}) {
+    if (!input.isEmpty()) inputs.push_back(toPath(input));
+  }
+  io::writeSkeleton(toPath(path), m_inputs.data->skeleton, inputs);
+  if (!m_inputs.data->surfaceMap.empty()) {
+    // The map goes next to it, so that the extraction's point -> node map is not lost: SKEL.cg -> SKEL.map.txt.
+    const QFileInfo info(path);
+    io::writeSurfaceMap(toPath(info.absolutePath() + "/" + info.completeBaseName() + ".map.txt"),
+                        m_inputs.data->surfaceMap, inputs);
+  }
+}
+
 std::vector<Document::Sample> Document::bundledSamples() {
   // Installed: <prefix>/share/symskel/samples; in the build tree: the source's resources/samples.
   QStringList folders;
@@ -288,6 +396,10 @@ void Document::run() {
 
 void Document::cancel() {
   if (!m_busy) return;
+  if (m_extracting) {  // the extraction's watcher ends the busy state once the contraction has stopped
+    m_extractionCancel->store(true);
+    return;
+  }
   m_worker->cancel();
   ++m_request;               // whatever the cancelled run still delivers is ignored
   if (!m_result.complete) {  // the cancelled run's partial result goes; the last complete one comes back
@@ -421,6 +533,8 @@ QJsonObject Document::sessionJson(const QJsonObject& view) const {
   inputs.insert("skeleton", m_inputs.skeletonPath);
   inputs.insert("surface_map", m_inputs.mapPath);
   inputs.insert("sample_mesh", m_inputs.meshSampled);
+  // A skeleton extracted here and not saved: the session extracts it again (deterministic for its seed).
+  inputs.insert("extracted_skeleton", m_inputs.hasSkeleton() && m_inputs.skeletonPath.isEmpty());
   QJsonObject session;
   session.insert("format", "symskel-session");
   session.insert("version", kSessionVersion);
@@ -487,13 +601,21 @@ QJsonObject Document::openSession(const QString& path) {
       throw InputError(file + ": the session's input " + input.toStdString() + " does not exist");
     }
   }
-  if (cloud.isEmpty() != skeleton.isEmpty()) {
-    throw InputError(file + ": a session names both a cloud and a skeleton, or neither");
+  const bool extracted = inputs.value("extracted_skeleton").toBool();
+  if (cloud.isEmpty() != (skeleton.isEmpty() && !extracted)) {
+    throw InputError(file + ": a session names both a cloud and a skeleton (or an extracted one), or neither");
   }
   m_sessionPath = path;
   if (cloud.isEmpty()) {
     setParams(params, tr("Open session %1").arg(QFileInfo(path).fileName()));
   } else {
+    if (extracted && skeleton.isEmpty()) {
+      auto* once = new QObject(this);
+      connect(this, &Document::inputsChanged, once, [this, once] {
+        once->deleteLater();
+        extractSkeleton();
+      });
+    }
     loadInBackground(cloud, skeleton, map, inputs.value("sample_mesh").toBool(),
                      tr("Open session %1").arg(QFileInfo(path).fileName()), params);
   }

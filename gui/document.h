@@ -14,6 +14,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -58,6 +59,13 @@ class Document : public QObject {
   void openSkeleton(const QString& path);
   /// A per-point skeleton-node map (io::readSurfaceMap) for the loaded cloud and skeleton.
   void openSurfaceMap(const QString& path);
+  /// Extracts a skeleton and its point -> node map from the loaded cloud in the background (core::extractSkeleton
+  /// with params().extraction; progress and Cancel as for a detection). On success an undoable step replaces the
+  /// skeleton and the surface map; on failure `loadFailed` carries the message.
+  void extractSkeleton();
+  [[nodiscard]] bool isExtracting() const { return m_extracting; }
+  /// Writes the current (input) skeleton as .cg or .ply; throws symskel::Error.
+  void saveSkeleton(const QString& path) const;
   /// Loads a cloud and its skeleton as one undoable step (bundled samples, sessions, the command line).
   void openPair(const QString& cloudPath, const QString& skeletonPath, bool sampleMesh = false);
   [[nodiscard]] const Inputs& inputs() const { return m_inputs; }
@@ -177,6 +185,8 @@ class Document : public QObject {
   bool m_autoRun = true;
   bool m_busy = false;
   int m_loading = 0;
+  bool m_extracting = false;
+  std::shared_ptr<std::atomic<bool>> m_extractionCancel;
   QString m_lastError;
   int m_selectedNode = -1;
   core::NodePair m_selectedPair{-1, -1};

@@ -180,6 +180,16 @@ void MainWindow::createDocks() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open a skeleton"), {}, kSkeletonFilter);
     if (!path.isEmpty()) m_doc->openSkeleton(path);
   });
+  connect(m_data, &DataPanel::saveSkeletonRequested, this, [this] {
+    const QString path = chooseSaveFile(tr("Save the skeleton"), tr("Skeletons (*.cg *.ply)"), "cg");
+    if (path.isEmpty()) return;
+    try {
+      m_doc->saveSkeleton(path);
+      m_doc->log(LogLevel::Info, tr("Skeleton written: %1").arg(path));
+    } catch (const std::exception& error) {
+      showError(tr("Cannot save the skeleton"), QString::fromStdString(error.what()));
+    }
+  });
   connect(m_data, &DataPanel::openSurfaceMapRequested, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open a surface map"), {}, tr("All files (*)"));
     if (!path.isEmpty()) m_doc->openSurfaceMap(path);
@@ -310,6 +320,7 @@ void MainWindow::createMenus() {
       run->addAction(QIcon(":/icons/cancel.svg"), tr("&Cancel"), QKeySequence(tr("Ctrl+.")), m_doc, &Document::cancel);
   cancel->setEnabled(false);
   connect(m_doc, &Document::busyChanged, cancel, &QAction::setEnabled);
+  run->addAction(tr("E&xtract skeleton"), QKeySequence(tr("Ctrl+E")), m_doc, &Document::extractSkeleton);
   QAction* autoRun = run->addAction(tr("&Automatic re-run"));
   autoRun->setCheckable(true);
   autoRun->setChecked(m_doc->autoRun());

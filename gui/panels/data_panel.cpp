@@ -78,6 +78,30 @@ DataPanel::DataPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
   (new QVBoxLayout(skeletonBox))->addWidget(m_skeleton = infoLabel("data.skeleton"));
   layout->addWidget(skeletonBox);
 
+  auto* extraction = new QGroupBox(tr("Skeleton extraction (Cao et al. 2010)"));
+  auto* extractionLayout = new QVBoxLayout(extraction);
+  auto* extractionForm = new QFormLayout;
+  extractionForm->addRow(tr("Neighbours k"), new ParameterEditor(doc, "skeleton.neighbours"));
+  extractionForm->addRow(tr("Ball radius"), new ParameterEditor(doc, "skeleton.sample_radius"));
+  extractionForm->addRow(tr("Prune twigs"), new ParameterEditor(doc, "skeleton.prune_length"));
+  extractionLayout->addLayout(extractionForm);
+  auto* extractionButtons = new QHBoxLayout;
+  m_extract = new QPushButton(tr("Extract skeleton"));
+  m_extract->setObjectName("data.extract");
+  m_extract->setToolTip(
+      tr("Extract a curve skeleton and its point → node map from the cloud (Laplacian-based "
+         "contraction); it replaces the current skeleton (undoable)"));
+  m_saveSkeleton = new QPushButton(tr("Save skeleton…"));
+  m_saveSkeleton->setObjectName("data.saveSkeleton");
+  m_saveSkeleton->setToolTip(tr("Write the skeleton as .cg or .ply, and its point → node map next to it"));
+  extractionButtons->addWidget(m_extract);
+  extractionButtons->addWidget(m_saveSkeleton);
+  extractionLayout->addLayout(extractionButtons);
+  layout->addWidget(extraction);
+  connect(m_extract, &QPushButton::clicked, doc, &Document::extractSkeleton);
+  connect(m_saveSkeleton, &QPushButton::clicked, this, &DataPanel::saveSkeletonRequested);
+  connect(doc, &Document::busyChanged, this, &DataPanel::refresh);
+
   auto* preprocess = new QGroupBox(tr("Preprocessing (§3.1)"));
   auto* form = new QFormLayout(preprocess);
   form->addRow(tr("Samples"), new ParameterEditor(doc, "sampling.count"));
@@ -94,6 +118,8 @@ DataPanel::DataPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
 
 void DataPanel::refresh() {
   const Inputs& in = m_doc->inputs();
+  m_extract->setEnabled(in.hasCloud() && !m_doc->isBusy());
+  m_saveSkeleton->setEnabled(in.hasSkeleton());
   if (in.hasCloud()) {
     const core::PointCloud& cloud = in.data->cloud;
     const core::BoundingBox box = core::boundingBox(cloud.points);
@@ -112,12 +138,13 @@ void DataPanel::refresh() {
   }
   if (in.hasSkeleton()) {
     const core::Skeleton& skeleton = in.data->skeleton;
-    QString text = tr("<b>%1</b><br>%2 nodes, %3 edges")
-                       .arg(QFileInfo(in.skeletonPath).fileName().toHtmlEscaped())
-                       .arg(skeleton.nodeCount())
-                       .arg(skeleton.edges.size());
+    const QString name = in.skeletonPath.isEmpty() ? tr("extracted from the cloud (not saved)")
+                                                   : QFileInfo(in.skeletonPath).fileName().toHtmlEscaped();
+    QString text = tr("<b>%1</b><br>%2 nodes, %3 edges").arg(name).arg(skeleton.nodeCount()).arg(skeleton.edges.size());
     if (!in.mapPath.isEmpty()) {
       text += tr("<br>surface map: %1").arg(QFileInfo(in.mapPath).fileName().toHtmlEscaped());
+    } else if (!in.data->surfaceMap.empty()) {
+      text += tr("<br>surface map: the extraction's");
     } else {
       text += tr("<br>surface map: nearest node");
     }

@@ -25,6 +25,7 @@ class DataPanel : public QWidget {
   void openCloudRequested();
   void openSkeletonRequested();
   void openSurfaceMapRequested();
+  void saveSkeletonRequested();
 
  private:
   void refresh();
@@ -35,6 +36,8 @@ class DataPanel : public QWidget {
   QLabel* m_refined = nullptr;
   ProgressIndicator* m_loading = nullptr;
   QComboBox* m_samples = nullptr;
+  QPushButton* m_extract = nullptr;
+  QPushButton* m_saveSkeleton = nullptr;
 };
 
 }  // namespace symskel::gui

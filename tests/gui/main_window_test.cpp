@@ -253,6 +253,32 @@ TEST_F(StudioWindow, ThePlotsAndTheVoteMatrixExportAsPngAndSvg) {
   EXPECT_EQ(QImage(dir.filePath("view.png")).size(), window->scene()->size() * window->devicePixelRatio());
 }
 
+TEST(StudioSkeleton, ExtractingASkeletonFromTheDataPanelRunsTheDetectionAndIsUndoable) {
+  Document doc;
+  MainWindow window(&doc);
+  window.setInteractive(false);
+  window.show();
+  doc.openCloud(testing::sampleCloud());
+  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_FALSE(doc.inputs().hasSkeleton());
+  auto* extract = window.findChild<QPushButton*>("data.extract");
+  ASSERT_NE(extract, nullptr);
+  ASSERT_TRUE(extract->isEnabled());
+  QTest::mouseClick(extract, Qt::LeftButton);
+  ASSERT_TRUE(waitFor([&] { return doc.inputs().hasSkeleton(); }, 60'000)) << doc.lastError().toStdString();
+  ASSERT_TRUE(doc.waitUntilIdle(120'000));
+  EXPECT_EQ(doc.inputs().data->surfaceMap.size(), doc.inputs().data->cloud.size());
+  EXPECT_TRUE(doc.hasResult() && doc.result().complete);
+
+  QTemporaryDir dir;
+  doc.saveSkeleton(dir.filePath("extracted.cg"));
+  EXPECT_TRUE(QFileInfo::exists(dir.filePath("extracted.cg")));
+  EXPECT_TRUE(QFileInfo::exists(dir.filePath("extracted.map.txt")));
+
+  doc.undoStack()->undo();
+  EXPECT_FALSE(doc.inputs().hasSkeleton());
+}
+
 TEST(StudioRecovery, AnAutosavedSessionIsRestoredAfterACrash) {
   QTemporaryDir dir;
   const QString autosave = dir.filePath("autosave.symskel");
