@@ -8,10 +8,6 @@
         <translation>点云和网格 (*.ply *.xyz *.pts *.txt *.csv *.pcd *.off *.noff *.coff *.obj *.stl);;所有文件 (*)</translation>
     </message>
     <message>
-        <source>Skeletons (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel);;All files (*)</source>
-        <translation>骨架 (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel);;所有文件 (*)</translation>
-    </message>
-    <message>
         <source>SymSkel sessions (*.symskel)</source>
         <translation>SymSkel 会话 (*.symskel)</translation>
     </message>
@@ -26,6 +22,10 @@
     <message>
         <source>log scale</source>
         <translation>对数刻度</translation>
+    </message>
+    <message>
+        <source>Skeletons (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel *.csv *.json);;All files (*)</source>
+        <translation>骨架 (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel *.csv *.json);;所有文件 (*)</translation>
     </message>
 </context>
 <context>
@@ -95,8 +95,8 @@
         <translation>--run 需要点云和骨架（--cloud 和 --skeleton，或 --session）</translation>
     </message>
     <message>
-        <source>%1: cannot write the screenshot</source>
-        <translation>%1：无法写入截图</translation>
+        <source>Also save each panel alone as DIR/&lt;panel&gt;.png when done (documentation).</source>
+        <translation>完成后另将每个面板单独保存为 DIR/&lt;panel&gt;.png（用于文档）。</translation>
     </message>
 </context>
 <context>
@@ -432,6 +432,46 @@
         <source>Refined: %1 nodes, h = %2&lt;br&gt;%3 terminals, %4 junctions, %5 branches</source>
         <translation>细化后：%1 个节点，h = %2&lt;br&gt;%3 个端点，%4 个分支节点，%5 条分支</translation>
     </message>
+    <message>
+        <source>Skeleton extraction (Cao et al. 2010)</source>
+        <translation>骨架提取（Cao 等，2010）</translation>
+    </message>
+    <message>
+        <source>Neighbours k</source>
+        <translation>近邻数 k</translation>
+    </message>
+    <message>
+        <source>Ball radius</source>
+        <translation>球半径</translation>
+    </message>
+    <message>
+        <source>Prune twigs</source>
+        <translation>剪除短枝</translation>
+    </message>
+    <message>
+        <source>Extract skeleton</source>
+        <translation>提取骨架</translation>
+    </message>
+    <message>
+        <source>Extract a curve skeleton and its point → node map from the cloud (Laplacian-based contraction); it replaces the current skeleton (undoable)</source>
+        <translation>从点云提取曲线骨架及其 点 → 节点 映射（基于拉普拉斯的收缩）；将替换当前骨架（可撤销）</translation>
+    </message>
+    <message>
+        <source>Save skeleton…</source>
+        <translation>保存骨架…</translation>
+    </message>
+    <message>
+        <source>Write the skeleton as .cg or .ply, and its point → node map next to it</source>
+        <translation>将骨架写为 .cg 或 .ply，并在同一目录写入其 点 → 节点 映射</translation>
+    </message>
+    <message>
+        <source>extracted from the cloud (not saved)</source>
+        <translation>从点云提取（未保存）</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;surface map: the extraction's</source>
+        <translation>&lt;br&gt;表面映射：提取所得</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::Document</name>
@@ -491,6 +531,30 @@
         <source>Open session %1</source>
         <translation>打开会话 %1</translation>
     </message>
+    <message>
+        <source>%1 does not fit %2: its position or size differs from the cloud's (another shape, or other units?); the detection runs, but its result means nothing</source>
+        <translation>%1 与 %2 不匹配：其位置或尺寸与点云不同（是另一个形状，或单位不同？）；检测仍会运行，但结果没有意义</translation>
+    </message>
+    <message>
+        <source>Extracting a skeleton from %1 (Laplacian-based contraction, Cao et al. 2010)</source>
+        <translation>正在从 %1 提取骨架（基于拉普拉斯的收缩，Cao 等，2010）</translation>
+    </message>
+    <message>
+        <source>Skeleton extraction cancelled</source>
+        <translation>骨架提取已取消</translation>
+    </message>
+    <message>
+        <source>skeleton extracted from %1</source>
+        <translation>从 %1 提取的骨架</translation>
+    </message>
+    <message>
+        <source>Extracted a skeleton of %1 nodes in %2 contraction iterations</source>
+        <translation>已提取骨架：%1 个节点，收缩迭代 %2 次</translation>
+    </message>
+    <message>
+        <source>Extract skeleton</source>
+        <translation>提取骨架</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::FiltersPanel</name>
@@ -511,7 +575,7 @@
         <translation>自定义</translation>
     </message>
     <message>
-        <source>&lt;b&gt;default&lt;/b&gt;: SymSkel&apos;s measured defaults.&lt;br&gt;&lt;b&gt;paper&lt;/b&gt;: the method exactly as printed (support over all pairs, signed Eq. 2, vote threshold 0.1, no axis nodes, …).</source>
+        <source>&lt;b&gt;default&lt;/b&gt;: SymSkel's measured defaults.&lt;br&gt;&lt;b&gt;paper&lt;/b&gt;: the method exactly as printed (support over all pairs, signed Eq. 2, vote threshold 0.1, no axis nodes, …).</source>
         <translation>&lt;b&gt;default&lt;/b&gt;：SymSkel 经实测确定的默认值。&lt;br&gt;&lt;b&gt;paper&lt;/b&gt;：与论文原文完全一致的方法（在所有节点对上统计支撑、带符号的式 2、投票阈值 0.1、不检测轴节点……）。</translation>
     </message>
     <message>
@@ -664,9 +728,7 @@
     </message>
     <message numerus="yes">
         <source>Last run: filters and Eq. 2 %1 ms · voting %2 ms · %n stage(s) recomputed%3</source>
-        <translation>
-            <numerusform>上次运行：过滤与式 2 %1 ms · 投票 %2 ms · 重新计算了 %n 个阶段%3</numerusform>
-        </translation>
+        <translation><numerusform>上次运行：过滤与式 2 %1 ms · 投票 %2 ms · 重新计算了 %n 个阶段%3</numerusform></translation>
     </message>
     <message>
         <source> · later stages pending</source>
@@ -684,42 +746,20 @@
         <source>Partial result</source>
         <translation>部分结果</translation>
     </message>
+    <message>
+        <source>Computing… %1 %</source>
+        <translation>计算中… %1 %</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::LegendWidget</name>
     <message numerus="yes">
         <source>… and %n more</source>
-        <translation>
-            <numerusform>……以及另外 %n 项</numerusform>
-        </translation>
+        <translation><numerusform>……以及另外 %n 项</numerusform></translation>
     </message>
 </context>
 <context>
     <name>symskel::gui::LogPanel</name>
-    <message>
-        <source>Farthest point sampling (§3.1)</source>
-        <translation>最远点采样（§3.1）</translation>
-    </message>
-    <message>
-        <source>Electors: filters and intrinsic deviation (§3.3)</source>
-        <translation>选举者：过滤与内蕴偏差（§3.3）</translation>
-    </message>
-    <message>
-        <source>Symmetry correspondence matrix (§3.5)</source>
-        <translation>对称对应矩阵（§3.5）</translation>
-    </message>
-    <message>
-        <source>Point-level symmetric map</source>
-        <translation>点级对称映射</translation>
-    </message>
-    <message>
-        <source>Spectral analysis and clustering (§3.6)</source>
-        <translation>谱分析与聚类（§3.6）</translation>
-    </message>
-    <message>
-        <source>Finishing</source>
-        <translation>收尾</translation>
-    </message>
     <message>
         <source>Progress</source>
         <translation>进度</translation>
@@ -753,7 +793,7 @@
         <translation>占比</translation>
     </message>
     <message>
-        <source>Wall-clock time of the stage&apos;s last computation; a cached stage keeps the time it took then</source>
+        <source>Wall-clock time of the stage's last computation; a cached stage keeps the time it took then</source>
         <translation>该阶段最近一次计算的实际耗时；使用缓存的阶段保留其当时的耗时</translation>
     </message>
     <message>
@@ -821,8 +861,8 @@
         <translation>尚未运行。</translation>
     </message>
     <message>
-        <source>Total &lt;b&gt;%1 ms&lt;/b&gt; · recomputed &lt;b&gt;%2&lt;/b&gt; of %3 stages (%4 from the stage cache)</source>
-        <translation>总计 &lt;b&gt;%1 ms&lt;/b&gt; · 重新计算了 %3 个阶段中的 &lt;b&gt;%2&lt;/b&gt; 个（%4 个来自阶段缓存）</translation>
+        <source>Total %1 ms · recomputed %2 of %3 stages (%4 from the stage cache)</source>
+        <translation>总计 %1 ms · 重新计算了 %3 个阶段中的 %2 个（%4 个来自阶段缓存）</translation>
     </message>
 </context>
 <context>
@@ -1231,6 +1271,38 @@
         <source>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;Revision %2&lt;/p&gt;&lt;p&gt;Intrinsic symmetry of imperfect point clouds through their curve skeletons.&lt;/p&gt;&lt;p&gt;Implements W. Jiang, K. Xu, Z.-Q. Cheng, H. Zhang, &lt;i&gt;Skeleton-based intrinsic symmetry detection on point clouds&lt;/i&gt;, Graphical Models 75(4), 2013.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;修订版本 %2&lt;/p&gt;&lt;p&gt;借助曲线骨架检测不完美点云的内蕴对称性。&lt;/p&gt;&lt;p&gt;实现了 W. Jiang、K. Xu、Z.-Q. Cheng、H. Zhang 的论文 &lt;i&gt;Skeleton-based intrinsic symmetry detection on point clouds&lt;/i&gt;（基于骨架的点云内蕴对称检测），Graphical Models 75(4)，2013。&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Open the cloud's skeleton (File ▸ Open skeleton…, Ctrl+K) to detect its symmetry.</source>
+        <translation>打开该点云的骨架（文件 ▸ 打开骨架…，Ctrl+K）以检测其对称性。</translation>
+    </message>
+    <message>
+        <source>Open the point cloud of this skeleton (File ▸ Open cloud…, Ctrl+O).</source>
+        <translation>打开该骨架对应的点云（文件 ▸ 打开点云…，Ctrl+O）。</translation>
+    </message>
+    <message>
+        <source>Save the skeleton</source>
+        <translation>保存骨架</translation>
+    </message>
+    <message>
+        <source>Skeletons (*.cg *.ply)</source>
+        <translation>骨架 (*.cg *.ply)</translation>
+    </message>
+    <message>
+        <source>Skeleton written: %1</source>
+        <translation>骨架已写入：%1</translation>
+    </message>
+    <message>
+        <source>Cannot save the skeleton</source>
+        <translation>无法保存骨架</translation>
+    </message>
+    <message>
+        <source>E&amp;xtract skeleton</source>
+        <translation>提取骨架(&amp;X)</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::ParameterEditor</name>
@@ -1249,6 +1321,33 @@
     <message>
         <source>Choices: %1</source>
         <translation>可选值：%1</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::ProgressIndicator</name>
+    <message>
+        <source>Farthest point sampling (§3.1)</source>
+        <translation>最远点采样（§3.1）</translation>
+    </message>
+    <message>
+        <source>Electors: filters and intrinsic deviation (§3.3)</source>
+        <translation>选举者：过滤与内蕴偏差（§3.3）</translation>
+    </message>
+    <message>
+        <source>Symmetry correspondence matrix (§3.5)</source>
+        <translation>对称对应矩阵（§3.5）</translation>
+    </message>
+    <message>
+        <source>Point-level symmetric map</source>
+        <translation>点级对称映射</translation>
+    </message>
+    <message>
+        <source>Spectral analysis and clustering (§3.6)</source>
+        <translation>谱分析与聚类（§3.6）</translation>
+    </message>
+    <message>
+        <source>Finishing</source>
+        <translation>收尾</translation>
     </message>
 </context>
 <context>
@@ -1310,7 +1409,7 @@
         <translation>背景颜色(&amp;B)…</translation>
     </message>
     <message>
-        <source>Choose the 3D view&apos;s background colour</source>
+        <source>Choose the 3D view's background colour</source>
         <translation>选择三维视图的背景颜色</translation>
     </message>
     <message>
@@ -1330,7 +1429,7 @@
         <translation>增大点尺寸(&amp;L)</translation>
     </message>
     <message>
-        <source>Draw the cloud&apos;s points larger</source>
+        <source>Draw the cloud's points larger</source>
         <translation>以更大的尺寸绘制点云中的点</translation>
     </message>
     <message>
@@ -1338,7 +1437,7 @@
         <translation>减小点尺寸(&amp;S)</translation>
     </message>
     <message>
-        <source>Draw the cloud&apos;s points smaller</source>
+        <source>Draw the cloud's points smaller</source>
         <translation>以更小的尺寸绘制点云中的点</translation>
     </message>
     <message>
@@ -1430,15 +1529,15 @@
         <translation>点云文件中存储的颜色</translation>
     </message>
     <message>
-        <source>The symmetry region of each point&apos;s nearest sample</source>
+        <source>The symmetry region of each point's nearest sample</source>
         <translation>每个点的最近样本所属的对称区域</translation>
     </message>
     <message>
-        <source>The spectral cluster (orbit) of each point&apos;s nearest sample</source>
+        <source>The spectral cluster (orbit) of each point's nearest sample</source>
         <translation>每个点的最近样本所属的谱聚类（轨道）</translation>
     </message>
     <message>
-        <source>The approximate shape diameter (SDF) of each point&apos;s skeleton node</source>
+        <source>The approximate shape diameter (SDF) of each point's skeleton node</source>
         <translation>每个点对应骨架节点的近似形状直径（SDF）</translation>
     </message>
     <message>
@@ -1463,21 +1562,15 @@
     </message>
     <message numerus="yes">
         <source>junction (%n)</source>
-        <translation>
-            <numerusform>分支节点（%n）</numerusform>
-        </translation>
+        <translation><numerusform>分支节点（%n）</numerusform></translation>
     </message>
     <message numerus="yes">
         <source>terminal (%n)</source>
-        <translation>
-            <numerusform>端点（%n）</numerusform>
-        </translation>
+        <translation><numerusform>端点（%n）</numerusform></translation>
     </message>
     <message numerus="yes">
         <source>skeleton: %n branches</source>
-        <translation>
-            <numerusform>骨架：%n 条分支</numerusform>
-        </translation>
+        <translation><numerusform>骨架：%n 条分支</numerusform></translation>
     </message>
     <message>
         <source>none</source>
@@ -1500,7 +1593,7 @@
         <translation>选举者</translation>
     </message>
     <message>
-        <source>electors&apos; pairs</source>
+        <source>electors' pairs</source>
         <translation>选举者节点对</translation>
     </message>
     <message>
@@ -1533,9 +1626,7 @@
     </message>
     <message numerus="yes">
         <source>%n selected samples</source>
-        <translation>
-            <numerusform>选中 %n 个样本</numerusform>
-        </translation>
+        <translation><numerusform>选中 %n 个样本</numerusform></translation>
     </message>
     <message>
         <source>%1 points</source>
@@ -1607,9 +1698,7 @@
     </message>
     <message numerus="yes">
         <source>Symmetry regions (%n), samples</source>
-        <translation>
-            <numerusform>对称区域（%n）· 样本数</numerusform>
-        </translation>
+        <translation><numerusform>对称区域（%n）· 样本数</numerusform></translation>
     </message>
     <message>
         <source>%1 self</source>
@@ -1631,6 +1720,22 @@
         <source>none · %1</source>
         <translation>无 · %1</translation>
     </message>
+    <message>
+        <source>No skeleton: open the cloud's skeleton</source>
+        <translation>无骨架：请打开该点云的骨架</translation>
+    </message>
+    <message>
+        <source>(File ▸ Open skeleton…) to detect symmetry.</source>
+        <translation>（文件 ▸ 打开骨架…）以检测对称性。</translation>
+    </message>
+    <message>
+        <source>The skeleton does not fit the cloud (position or scale):</source>
+        <translation>骨架与点云不匹配（位置或尺度）：</translation>
+    </message>
+    <message>
+        <source>is it this cloud's skeleton, in the same units?</source>
+        <translation>这是该点云的骨架吗？单位是否一致？</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::SfeScatter</name>
@@ -1641,10 +1746,6 @@
     <message>
         <source>PC%1</source>
         <translation>PC%1</translation>
-    </message>
-    <message>
-        <source>principal axis %1 (%2 % of variance)</source>
-        <translation>主轴 %1（方差占比 %2 %）</translation>
     </message>
     <message>
         <source>SFE component ψ%1 (λ = %2)</source>
@@ -1685,6 +1786,10 @@
     <message>
         <source>Region %1 (self-symmetric)</source>
         <translation>区域 %1（自对称）</translation>
+    </message>
+    <message>
+        <source>PC%1 · %2 % of variance</source>
+        <translation>PC%1 · 方差占比 %2 %</translation>
     </message>
 </context>
 <context>
@@ -1826,9 +1931,7 @@
     </message>
     <message numerus="yes">
         <source>Pair {%1, %2}: %n elector(s) voted for it (one vote each, §3.4)</source>
-        <translation>
-            <numerusform>节点对 {%1, %2}：%n 个选举者为其投票（每个一票，§3.4）</numerusform>
-        </translation>
+        <translation><numerusform>节点对 {%1, %2}：%n 个选举者为其投票（每个一票，§3.4）</numerusform></translation>
     </message>
     <message>
         <source> — symmetric pair</source>
@@ -1893,6 +1996,10 @@
     <message>
         <source>Could not write %1.</source>
         <translation>无法写入 %1。</translation>
+    </message>
+    <message>
+        <source>Open the cloud's skeleton (File ▸ Open skeleton…) to see the vote matrix.</source>
+        <translation>打开该点云的骨架（文件 ▸ 打开骨架…）以查看投票矩阵。</translation>
     </message>
 </context>
 </TS>
