@@ -133,12 +133,12 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("skeleton.initial_contraction", "÷ mean 1-ring edge", "Cao 2010 §3.2",
                           "initial contraction weight W_L^0", "code: 0.2", 1e-4, 100,
                           [](Params& p) -> double& { return p.extraction.contraction.initialContraction; }));
-  t.push_back(doubleParam("skeleton.attraction", "", "Cao 2010 §3.2", "initial attraction weight W_H^0", "1", 1e-4,
-                          100, [](Params& p) -> double& { return p.extraction.contraction.attraction; }));
+  t.push_back(doubleParam("skeleton.attraction", "", "Cao 2010 §3.2", "initial attraction weight W_H^0", "1", 1e-4, 100,
+                          [](Params& p) -> double& { return p.extraction.contraction.attraction; }));
   t.push_back(doubleParam("skeleton.contraction_growth", "", "Cao 2010 §3.2", "s_L, growth of W_L per iteration", "3",
                           1.01, 20, [](Params& p) -> double& { return p.extraction.contraction.contractionGrowth; }));
-  t.push_back(intParam("skeleton.iterations", "", "Cao 2010 §3.2", "contraction iterations at most", "code: 20", 1,
-                       200, [](Params& p) -> int& { return p.extraction.contraction.maxIterations; }));
+  t.push_back(intParam("skeleton.iterations", "", "Cao 2010 §3.2", "contraction iterations at most", "code: 20", 1, 200,
+                       [](Params& p) -> int& { return p.extraction.contraction.maxIterations; }));
   t.push_back(doubleParam("skeleton.area_ratio", "", "Cao 2010 §3.2",
                           "stop when the 1-ring areas fall below this share of the initial", "1e-6", 1e-12, 0.5,
                           [](Params& p) -> double& { return p.extraction.contraction.areaRatio; }));
@@ -148,8 +148,8 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("skeleton.prune_length", "× bbox diagonal", "—",
                           "terminal branches shorter than this are removed (0: keep all, as the paper)", "—", 0, 0.5,
                           [](Params& p) -> double& { return p.extraction.thinning.pruneLength; }));
-  t.push_back(boolParam("skeleton.recentre", "Cao 2010 §4", "move each node to the centre of its original points",
-                        "on", [](Params& p) -> bool& { return p.extraction.recentre; }));
+  t.push_back(boolParam("skeleton.recentre", "Cao 2010 §4", "move each node to the centre of its original points", "on",
+                        [](Params& p) -> bool& { return p.extraction.recentre; }));
   t.push_back(intParam("skeleton.seed", "", "—", "seed choosing the first ball of the sampling", "—", 0, kBig,
                        [](Params& p) -> std::uint64_t& { return p.extraction.seed; }));
   t.push_back(doubleParam("refine.spacing", "× max path length", "§3.1", "node spacing h of the refined skeleton",
