@@ -119,7 +119,7 @@ void expectFaithfulSkeleton(SyntheticShape (*make)(const SyntheticOptions&), con
       "the bones\n",
       what.c_str(), found, terminals, medialShare, boneShare);
   // Issue 4's targets are the exact terminal count and every node within 2% of the diagonal of the medial axis.
-  // Six of the eight cases of this file meet both. Humanoid seed 2 loses its head twig (4 terminals); quadruped
+  // Five of the eight cases of this file meet both. Humanoid seed 2 loses its head twig (4 terminals); quadruped
   // seed 2 has a junction node at 2.73%; the 3-view humanoid grows a torso twig (6 terminals, 2.85%). Until the
   // extraction meets the targets everywhere (issue 4 stays open), the test holds it to what it reaches now, so a
   // change can only keep or improve these figures.
