@@ -149,16 +149,17 @@ int main(int argc, char** argv) {
   if (!scripted) return app.exec();
 
   // Scripted: wait for the loads and the run, then report.
-  if (failure.isEmpty() && !doc.waitUntilIdle(kRunTimeoutMs)) failure = QStringLiteral("timed out");
+  if (failure.isEmpty() && !doc.waitUntilIdle(kRunTimeoutMs)) failure = QApplication::translate("main", "timed out");
   if (failure.isEmpty() && parser.isSet(run)) {
     if (!doc.inputs().hasCloud() || !doc.inputs().hasSkeleton()) {
       failure =
           QApplication::translate("main", "--run needs a cloud and a skeleton (--cloud and --skeleton, or --session)");
     } else {
       if (!doc.resultIsCurrent()) doc.run();
-      if (!doc.waitUntilIdle(kRunTimeoutMs)) failure = QStringLiteral("timed out");
+      if (!doc.waitUntilIdle(kRunTimeoutMs)) failure = QApplication::translate("main", "timed out");
       if (failure.isEmpty() && !(doc.resultIsCurrent() && doc.result().complete)) failure = doc.lastError();
-      if (failure.isEmpty() && !doc.resultIsCurrent()) failure = QStringLiteral("the detection did not finish");
+      if (failure.isEmpty() && !doc.resultIsCurrent())
+        failure = QApplication::translate("main", "the detection did not finish");
     }
   }
   if (parser.isSet(screenshot)) {

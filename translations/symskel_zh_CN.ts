@@ -98,6 +98,14 @@
         <source>Also save each panel alone as DIR/&lt;panel&gt;.png when done (documentation).</source>
         <translation>完成后另将每个面板单独保存为 DIR/&lt;panel&gt;.png（用于文档）。</translation>
     </message>
+    <message>
+        <source>timed out</source>
+        <translation>超时</translation>
+    </message>
+    <message>
+        <source>the detection did not finish</source>
+        <translation>检测未完成</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::ClustersPanel</name>
@@ -469,7 +477,7 @@
         <translation>从点云提取（未保存）</translation>
     </message>
     <message>
-        <source>&lt;br&gt;surface map: the extraction's</source>
+        <source>&lt;br&gt;surface map: the extraction&apos;s</source>
         <translation>&lt;br&gt;表面映射：提取所得</translation>
     </message>
 </context>
@@ -532,7 +540,7 @@
         <translation>打开会话 %1</translation>
     </message>
     <message>
-        <source>%1 does not fit %2: its position or size differs from the cloud's (another shape, or other units?); the detection runs, but its result means nothing</source>
+        <source>%1 does not fit %2: its position or size differs from the cloud&apos;s (another shape, or other units?); the detection runs, but its result means nothing</source>
         <translation>%1 与 %2 不匹配：其位置或尺寸与点云不同（是另一个形状，或单位不同？）；检测仍会运行，但结果没有意义</translation>
     </message>
     <message>
@@ -575,7 +583,7 @@
         <translation>自定义</translation>
     </message>
     <message>
-        <source>&lt;b&gt;default&lt;/b&gt;: SymSkel's measured defaults.&lt;br&gt;&lt;b&gt;paper&lt;/b&gt;: the method exactly as printed (support over all pairs, signed Eq. 2, vote threshold 0.1, no axis nodes, …).</source>
+        <source>&lt;b&gt;default&lt;/b&gt;: SymSkel&apos;s measured defaults.&lt;br&gt;&lt;b&gt;paper&lt;/b&gt;: the method exactly as printed (support over all pairs, signed Eq. 2, vote threshold 0.1, no axis nodes, …).</source>
         <translation>&lt;b&gt;default&lt;/b&gt;：SymSkel 经实测确定的默认值。&lt;br&gt;&lt;b&gt;paper&lt;/b&gt;：与论文原文完全一致的方法（在所有节点对上统计支撑、带符号的式 2、投票阈值 0.1、不检测轴节点……）。</translation>
     </message>
     <message>
@@ -728,7 +736,9 @@
     </message>
     <message numerus="yes">
         <source>Last run: filters and Eq. 2 %1 ms · voting %2 ms · %n stage(s) recomputed%3</source>
-        <translation><numerusform>上次运行：过滤与式 2 %1 ms · 投票 %2 ms · 重新计算了 %n 个阶段%3</numerusform></translation>
+        <translation>
+            <numerusform>上次运行：过滤与式 2 %1 ms · 投票 %2 ms · 重新计算了 %n 个阶段%3</numerusform>
+        </translation>
     </message>
     <message>
         <source> · later stages pending</source>
@@ -755,7 +765,9 @@
     <name>symskel::gui::LegendWidget</name>
     <message numerus="yes">
         <source>… and %n more</source>
-        <translation><numerusform>……以及另外 %n 项</numerusform></translation>
+        <translation>
+            <numerusform>……以及另外 %n 项</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -793,7 +805,7 @@
         <translation>占比</translation>
     </message>
     <message>
-        <source>Wall-clock time of the stage's last computation; a cached stage keeps the time it took then</source>
+        <source>Wall-clock time of the stage&apos;s last computation; a cached stage keeps the time it took then</source>
         <translation>该阶段最近一次计算的实际耗时；使用缓存的阶段保留其当时的耗时</translation>
     </message>
     <message>
@@ -1272,7 +1284,7 @@
         <translation>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;修订版本 %2&lt;/p&gt;&lt;p&gt;借助曲线骨架检测不完美点云的内蕴对称性。&lt;/p&gt;&lt;p&gt;实现了 W. Jiang、K. Xu、Z.-Q. Cheng、H. Zhang 的论文 &lt;i&gt;Skeleton-based intrinsic symmetry detection on point clouds&lt;/i&gt;（基于骨架的点云内蕴对称检测），Graphical Models 75(4)，2013。&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Open the cloud's skeleton (File ▸ Open skeleton…, Ctrl+K) to detect its symmetry.</source>
+        <source>Open the cloud&apos;s skeleton (File ▸ Open skeleton…, Ctrl+K) to detect its symmetry.</source>
         <translation>打开该点云的骨架（文件 ▸ 打开骨架…，Ctrl+K）以检测其对称性。</translation>
     </message>
     <message>
@@ -1409,7 +1421,7 @@
         <translation>背景颜色(&amp;B)…</translation>
     </message>
     <message>
-        <source>Choose the 3D view's background colour</source>
+        <source>Choose the 3D view&apos;s background colour</source>
         <translation>选择三维视图的背景颜色</translation>
     </message>
     <message>
@@ -1429,7 +1441,7 @@
         <translation>增大点尺寸(&amp;L)</translation>
     </message>
     <message>
-        <source>Draw the cloud's points larger</source>
+        <source>Draw the cloud&apos;s points larger</source>
         <translation>以更大的尺寸绘制点云中的点</translation>
     </message>
     <message>
@@ -1437,7 +1449,7 @@
         <translation>减小点尺寸(&amp;S)</translation>
     </message>
     <message>
-        <source>Draw the cloud's points smaller</source>
+        <source>Draw the cloud&apos;s points smaller</source>
         <translation>以更小的尺寸绘制点云中的点</translation>
     </message>
     <message>
@@ -1529,15 +1541,15 @@
         <translation>点云文件中存储的颜色</translation>
     </message>
     <message>
-        <source>The symmetry region of each point's nearest sample</source>
+        <source>The symmetry region of each point&apos;s nearest sample</source>
         <translation>每个点的最近样本所属的对称区域</translation>
     </message>
     <message>
-        <source>The spectral cluster (orbit) of each point's nearest sample</source>
+        <source>The spectral cluster (orbit) of each point&apos;s nearest sample</source>
         <translation>每个点的最近样本所属的谱聚类（轨道）</translation>
     </message>
     <message>
-        <source>The approximate shape diameter (SDF) of each point's skeleton node</source>
+        <source>The approximate shape diameter (SDF) of each point&apos;s skeleton node</source>
         <translation>每个点对应骨架节点的近似形状直径（SDF）</translation>
     </message>
     <message>
@@ -1562,15 +1574,21 @@
     </message>
     <message numerus="yes">
         <source>junction (%n)</source>
-        <translation><numerusform>分支节点（%n）</numerusform></translation>
+        <translation>
+            <numerusform>分支节点（%n）</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>terminal (%n)</source>
-        <translation><numerusform>端点（%n）</numerusform></translation>
+        <translation>
+            <numerusform>端点（%n）</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
         <source>skeleton: %n branches</source>
-        <translation><numerusform>骨架：%n 条分支</numerusform></translation>
+        <translation>
+            <numerusform>骨架：%n 条分支</numerusform>
+        </translation>
     </message>
     <message>
         <source>none</source>
@@ -1593,7 +1611,7 @@
         <translation>选举者</translation>
     </message>
     <message>
-        <source>electors' pairs</source>
+        <source>electors&apos; pairs</source>
         <translation>选举者节点对</translation>
     </message>
     <message>
@@ -1626,7 +1644,9 @@
     </message>
     <message numerus="yes">
         <source>%n selected samples</source>
-        <translation><numerusform>选中 %n 个样本</numerusform></translation>
+        <translation>
+            <numerusform>选中 %n 个样本</numerusform>
+        </translation>
     </message>
     <message>
         <source>%1 points</source>
@@ -1698,7 +1718,9 @@
     </message>
     <message numerus="yes">
         <source>Symmetry regions (%n), samples</source>
-        <translation><numerusform>对称区域（%n）· 样本数</numerusform></translation>
+        <translation>
+            <numerusform>对称区域（%n）· 样本数</numerusform>
+        </translation>
     </message>
     <message>
         <source>%1 self</source>
@@ -1721,7 +1743,7 @@
         <translation>无 · %1</translation>
     </message>
     <message>
-        <source>No skeleton: open the cloud's skeleton</source>
+        <source>No skeleton: open the cloud&apos;s skeleton</source>
         <translation>无骨架：请打开该点云的骨架</translation>
     </message>
     <message>
@@ -1733,7 +1755,7 @@
         <translation>骨架与点云不匹配（位置或尺度）：</translation>
     </message>
     <message>
-        <source>is it this cloud's skeleton, in the same units?</source>
+        <source>is it this cloud&apos;s skeleton, in the same units?</source>
         <translation>这是该点云的骨架吗？单位是否一致？</translation>
     </message>
 </context>
@@ -1931,7 +1953,9 @@
     </message>
     <message numerus="yes">
         <source>Pair {%1, %2}: %n elector(s) voted for it (one vote each, §3.4)</source>
-        <translation><numerusform>节点对 {%1, %2}：%n 个选举者为其投票（每个一票，§3.4）</numerusform></translation>
+        <translation>
+            <numerusform>节点对 {%1, %2}：%n 个选举者为其投票（每个一票，§3.4）</numerusform>
+        </translation>
     </message>
     <message>
         <source> — symmetric pair</source>
@@ -1998,7 +2022,7 @@
         <translation>无法写入 %1。</translation>
     </message>
     <message>
-        <source>Open the cloud's skeleton (File ▸ Open skeleton…) to see the vote matrix.</source>
+        <source>Open the cloud&apos;s skeleton (File ▸ Open skeleton…) to see the vote matrix.</source>
         <translation>打开该点云的骨架（文件 ▸ 打开骨架…）以查看投票矩阵。</translation>
     </message>
 </context>
