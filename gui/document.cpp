@@ -4,6 +4,7 @@
 #include "undo_commands.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/skeleton_edit.h"
 #include "symskel/core/skeleton_extraction.h"
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/io/cloud_io.h"
@@ -290,6 +291,62 @@ void Document::extractSkeleton() {
   }));
 }
 
+void Document::applySkeletonEdit(const QString& description, core::Skeleton skeleton, std::vector<int> surfaceMap) {
+  Inputs next = m_inputs;
+  auto data = std::make_shared<core::PipelineInputs>(*next.data);
+  data->skeleton = std::move(skeleton);
+  data->surfaceMap = std::move(surfaceMap);
+  next.data = std::move(data);
+  next.skeletonEdited = true;
+  ++next.skeletonVersion;
+  ++next.mapVersion;
+  m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, m_params, description));
+}
+
+namespace {
+
+const core::Skeleton& skeletonToEdit(const Inputs& inputs) {
+  if (!inputs.hasSkeleton()) throw ParameterError("there is no skeleton to edit");
+  return inputs.data->skeleton;
+}
+
+}  // namespace
+
+void Document::deleteSkeletonNode(int node) {
+  core::EditedSkeleton edit = core::deleteNode(skeletonToEdit(m_inputs), m_inputs.data->surfaceMap, node);
+  applySkeletonEdit(tr("Delete skeleton node %1").arg(node), std::move(edit.skeleton), std::move(edit.surfaceMap));
+}
+
+void Document::deleteSkeletonEdge(int a, int b) {
+  core::EditedSkeleton edit = core::deleteEdge(skeletonToEdit(m_inputs), m_inputs.data->surfaceMap, a, b);
+  applySkeletonEdit(tr("Delete skeleton edge %1–%2").arg(a).arg(b), std::move(edit.skeleton),
+                    std::move(edit.surfaceMap));
+}
+
+void Document::addSkeletonEdge(int a, int b) {
+  core::EditedSkeleton edit = core::addEdge(skeletonToEdit(m_inputs), m_inputs.data->surfaceMap, a, b);
+  applySkeletonEdit(tr("Add skeleton edge %1–%2").arg(a).arg(b), std::move(edit.skeleton), std::move(edit.surfaceMap));
+}
+
+void Document::mergeSkeletonNodes(int a, int b) {
+  core::EditedSkeleton edit = core::mergeNodes(skeletonToEdit(m_inputs), m_inputs.data->surfaceMap, a, b);
+  applySkeletonEdit(tr("Merge skeleton nodes %1 and %2").arg(a).arg(b), std::move(edit.skeleton),
+                    std::move(edit.surfaceMap));
+}
+
+void Document::moveSkeletonNode(int node, const core::Vec3& position) {
+  core::EditedSkeleton edit = core::moveNode(skeletonToEdit(m_inputs), m_inputs.data->surfaceMap, node, position);
+  applySkeletonEdit(tr("Move skeleton node %1").arg(node), std::move(edit.skeleton), std::move(edit.surfaceMap));
+}
+
+int Document::inputNodeOf(int refinedNode) const {
+  if (!m_result.skeleton || !m_inputs.hasSkeleton()) return -1;
+  const std::vector<int>& inputNode = m_result.skeleton->refined.inputNode;
+  if (refinedNode < 0 || refinedNode >= static_cast<int>(inputNode.size())) return -1;
+  const int node = inputNode[refinedNode];
+  return node < m_inputs.data->skeleton.nodeCount() ? node : -1;
+}
+
 void Document::saveSkeleton(const QString& path) const {
   if (!m_inputs.hasSkeleton()) throw InputError("there is no skeleton to save");
   std::vector<std::filesystem::path> inputs;
@@ -533,8 +590,19 @@ QJsonObject Document::sessionJson(const QJsonObject& view) const {
   inputs.insert("skeleton", m_inputs.skeletonPath);
   inputs.insert("surface_map", m_inputs.mapPath);
   inputs.insert("sample_mesh", m_inputs.meshSampled);
-  // A skeleton extracted here and not saved: the session extracts it again (deterministic for its seed).
-  inputs.insert("extracted_skeleton", m_inputs.hasSkeleton() && m_inputs.skeletonPath.isEmpty());
+  if (m_inputs.hasSkeleton() && m_inputs.skeletonEdited) {
+    // Edited by hand: the session holds the skeleton itself (and its map), not a file that no longer matches.
+    QJsonArray nodes;
+    for (const core::Vec3& node : m_inputs.data->skeleton.nodes) nodes.append(QJsonArray{node.x(), node.y(), node.z()});
+    QJsonArray edges;
+    for (const auto& [a, b] : m_inputs.data->skeleton.edges) edges.append(QJsonArray{a, b});
+    QJsonArray map;
+    for (const int node : m_inputs.data->surfaceMap) map.append(node);
+    inputs.insert("skeleton_inline", QJsonObject{{"nodes", nodes}, {"edges", edges}, {"surface_map", map}});
+  } else {
+    // A skeleton extracted here and not saved: the session extracts it again (deterministic for its seed).
+    inputs.insert("extracted_skeleton", m_inputs.hasSkeleton() && m_inputs.skeletonPath.isEmpty());
+  }
   QJsonObject session;
   session.insert("format", "symskel-session");
   session.insert("version", kSessionVersion);
@@ -602,19 +670,46 @@ QJsonObject Document::openSession(const QString& path) {
     }
   }
   const bool extracted = inputs.value("extracted_skeleton").toBool();
-  if (cloud.isEmpty() != (skeleton.isEmpty() && !extracted)) {
+  std::optional<core::Skeleton> inlineSkeleton;
+  std::vector<int> inlineMap;
+  if (inputs.contains("skeleton_inline")) {
+    const QJsonObject stored = inputs.value("skeleton_inline").toObject();
+    core::Skeleton parsed;
+    for (const QJsonValue& node : stored.value("nodes").toArray()) {
+      const QJsonArray xyz = node.toArray();
+      if (xyz.size() != 3) throw InputError(file + ": inputs.skeleton_inline.nodes: expected [x, y, z] entries");
+      parsed.nodes.emplace_back(xyz[0].toDouble(), xyz[1].toDouble(), xyz[2].toDouble());
+    }
+    for (const QJsonValue& edge : stored.value("edges").toArray()) {
+      const QJsonArray ab = edge.toArray();
+      if (ab.size() != 2) throw InputError(file + ": inputs.skeleton_inline.edges: expected [a, b] entries");
+      parsed.edges.emplace_back(ab[0].toInt(), ab[1].toInt());
+    }
+    core::validateSkeleton(parsed, file + ": inputs.skeleton_inline");
+    for (const QJsonValue& node : stored.value("surface_map").toArray()) inlineMap.push_back(node.toInt(-1));
+    inlineSkeleton = std::move(parsed);
+  }
+  if (cloud.isEmpty() != (skeleton.isEmpty() && !extracted && !inlineSkeleton)) {
     throw InputError(file + ": a session names both a cloud and a skeleton (or an extracted one), or neither");
   }
   m_sessionPath = path;
   if (cloud.isEmpty()) {
     setParams(params, tr("Open session %1").arg(QFileInfo(path).fileName()));
   } else {
-    if (extracted && skeleton.isEmpty()) {
-      auto* once = new QObject(this);
-      connect(this, &Document::inputsChanged, once, [this, once] {
-        once->deleteLater();
-        extractSkeleton();
-      });
+    if (inlineSkeleton) {
+      connect(
+          this, &Document::inputsChanged, this,
+          [this, stored = *inlineSkeleton, inlineMap] {
+            if (!inlineMap.empty() && inlineMap.size() != m_inputs.data->cloud.size()) {
+              log(LogLevel::Warning, tr("The session's skeleton map does not fit the cloud; nearest nodes are used"));
+              applySkeletonEdit(tr("Edited skeleton of the session"), stored, {});
+            } else {
+              applySkeletonEdit(tr("Edited skeleton of the session"), stored, inlineMap);
+            }
+          },
+          Qt::SingleShotConnection);
+    } else if (extracted && skeleton.isEmpty()) {
+      connect(this, &Document::inputsChanged, this, &Document::extractSkeleton, Qt::SingleShotConnection);
     }
     loadInBackground(cloud, skeleton, map, inputs.value("sample_mesh").toBool(),
                      tr("Open session %1").arg(QFileInfo(path).fileName()), params);

@@ -36,7 +36,8 @@ struct Inputs {
   QString cloudPath;
   QString skeletonPath;
   QString mapPath;
-  bool meshSampled = false;  ///< the cloud was area-sampled from a mesh (io::MeshMode::Sample)
+  bool meshSampled = false;     ///< the cloud was area-sampled from a mesh (io::MeshMode::Sample)
+  bool skeletonEdited = false;  ///< edited by hand since it was loaded: sessions store it inline
   /// Bumped when the part changes, so that the worker's pipeline invalidates only the stages depending on it.
   int cloudVersion = 0;
   int skeletonVersion = 0;
@@ -64,6 +65,16 @@ class Document : public QObject {
   /// skeleton and the surface map; on failure `loadFailed` carries the message.
   void extractSkeleton();
   [[nodiscard]] bool isExtracting() const { return m_extracting; }
+  /// Hand edits of the input skeleton (§4.7: a wrong skeleton is the main failure cause), each one undoable step
+  /// that re-runs the detection. Node indices are input skeleton nodes (inputNodeOf maps a refined node, as
+  /// selected in the views). Throw ParameterError for an edit that does not apply (nothing changes).
+  void deleteSkeletonNode(int node);
+  void deleteSkeletonEdge(int a, int b);
+  void addSkeletonEdge(int a, int b);
+  void mergeSkeletonNodes(int a, int b);
+  void moveSkeletonNode(int node, const core::Vec3& position);
+  /// The input skeleton node a refined node of the current result stands for, or -1 (an inserted node, no result).
+  [[nodiscard]] int inputNodeOf(int refinedNode) const;
   /// Writes the current (input) skeleton as .cg or .ply; throws symskel::Error.
   void saveSkeleton(const QString& path) const;
   /// Loads a cloud and its skeleton as one undoable step (bundled samples, sessions, the command line).
@@ -166,6 +177,7 @@ class Document : public QObject {
   void applyInputs(const Inputs& inputs);
   void applyParams(const core::Params& params, bool run);
   void scheduleRun();
+  void applySkeletonEdit(const QString& description, core::Skeleton skeleton, std::vector<int> surfaceMap);
   void onWorkerResult(const core::DetectionResult& result, int request);
   void onWorkerFailed(const QString& message, int request);
   void onWorkerCancelled(int request);

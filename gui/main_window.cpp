@@ -24,8 +24,10 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QJsonDocument>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -39,6 +41,7 @@
 
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <ostream>
 
@@ -327,6 +330,8 @@ void MainWindow::createMenus() {
   autoRun->setToolTip(tr("Re-run the detection after every change of inputs or parameters"));
   connect(autoRun, &QAction::toggled, m_doc, &Document::setAutoRun);
 
+  createSkeletonMenu();
+
   // Help
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About SymSkel Studio"), this, &MainWindow::about);
@@ -345,6 +350,73 @@ void MainWindow::createMenus() {
   QToolBar* viewTools = addToolBar(tr("View"));
   viewTools->setObjectName("toolbar.view");
   viewTools->addActions(m_scene->viewActions());
+}
+
+int MainWindow::selectedInputNode() {
+  const int node = m_doc->inputNodeOf(m_doc->selectedNode());
+  if (node < 0) {
+    m_status->setText(tr("Select a node of the input skeleton first (click a joint in the 3D view)"));
+  }
+  return node;
+}
+
+void MainWindow::createSkeletonMenu() {
+  // Hand repairs of the input skeleton (§4.7): select a node in the 3D view, mark it, select another.
+  QMenu* skeleton = menuBar()->addMenu(tr("S&keleton"));
+  auto guarded = [this](const std::function<void()>& edit) {
+    try {
+      edit();
+    } catch (const std::exception& error) {
+      showError(tr("Cannot edit the skeleton"), QString::fromStdString(error.what()));
+    }
+  };
+  skeleton->addAction(tr("&Mark selected node"), QKeySequence(tr("M")), this, [this] {
+    m_markedNode = selectedInputNode();
+    if (m_markedNode >= 0) m_status->setText(tr("Marked skeleton node %1; now select another node").arg(m_markedNode));
+  });
+  skeleton->addAction(tr("&Delete selected node"), QKeySequence(Qt::Key_Delete), this, [this, guarded] {
+    const int node = selectedInputNode();
+    if (node >= 0) guarded([&] { m_doc->deleteSkeletonNode(node); });
+    m_markedNode = -1;
+  });
+  auto withMarked = [this, guarded](const std::function<void(int, int)>& edit) {
+    const int node = selectedInputNode();
+    if (node < 0) return;
+    if (m_markedNode < 0) {
+      m_status->setText(tr("Mark a node first (Skeleton ▸ Mark selected node), then select the other one"));
+      return;
+    }
+    guarded([&] { edit(m_markedNode, node); });
+    m_markedNode = -1;
+  };
+  skeleton->addAction(tr("&Add edge: marked – selected"), this,
+                      [this, withMarked] { withMarked([this](int a, int b) { m_doc->addSkeletonEdge(a, b); }); });
+  skeleton->addAction(tr("D&elete edge: marked – selected"), this,
+                      [this, withMarked] { withMarked([this](int a, int b) { m_doc->deleteSkeletonEdge(a, b); }); });
+  skeleton->addAction(tr("Me&rge selected into marked"), this,
+                      [this, withMarked] { withMarked([this](int a, int b) { m_doc->mergeSkeletonNodes(a, b); }); });
+  skeleton->addAction(tr("Mo&ve selected node…"), this, [this, guarded] {
+    const int node = selectedInputNode();
+    if (node < 0) return;
+    const core::Vec3 at = m_doc->inputs().data->skeleton.nodes[node];
+    bool ok = false;
+    const QString text =
+        QInputDialog::getText(this, tr("Move skeleton node %1").arg(node), tr("New position x y z:"), QLineEdit::Normal,
+                              QStringLiteral("%1 %2 %3").arg(at.x()).arg(at.y()).arg(at.z()), &ok);
+    if (!ok) return;
+    const QStringList parts = text.simplified().split(' ');
+    bool okX = false, okY = false, okZ = false;
+    if (parts.size() == 3) {
+      const core::Vec3 position(parts[0].toDouble(&okX), parts[1].toDouble(&okY), parts[2].toDouble(&okZ));
+      if (okX && okY && okZ) {
+        guarded([&] { m_doc->moveSkeletonNode(node, position); });
+        return;
+      }
+    }
+    showError(tr("Cannot edit the skeleton"), tr("%1: expected three numbers, x y z").arg(text));
+  });
+  skeleton->addSeparator();
+  skeleton->addAction(tr("E&xtract skeleton from the cloud"), m_doc, &Document::extractSkeleton);
 }
 
 void MainWindow::openFiles(const QStringList& paths) {

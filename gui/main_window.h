@@ -71,6 +71,9 @@ class MainWindow : public QMainWindow {
   void loadParameters();
   void saveParameters();
   void about();
+  void createSkeletonMenu();
+  /// The input skeleton node behind the selected (refined) node, or -1 with a message in the status bar.
+  int selectedInputNode();
 
   Document* m_doc;
   SceneView* m_scene = nullptr;
@@ -86,6 +89,7 @@ class MainWindow : public QMainWindow {
   QTimer* m_autosaveTimer = nullptr;
   QString m_autosavePath;
   bool m_interactive = true;
+  int m_markedNode = -1;  ///< input skeleton node marked as the first end of an edge or merge
 };
 
 }  // namespace symskel::gui

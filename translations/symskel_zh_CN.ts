@@ -563,6 +563,34 @@
         <source>Extract skeleton</source>
         <translation>提取骨架</translation>
     </message>
+    <message>
+        <source>Delete skeleton node %1</source>
+        <translation>删除骨架节点 %1</translation>
+    </message>
+    <message>
+        <source>Delete skeleton edge %1–%2</source>
+        <translation>删除骨架边 %1–%2</translation>
+    </message>
+    <message>
+        <source>Add skeleton edge %1–%2</source>
+        <translation>添加骨架边 %1–%2</translation>
+    </message>
+    <message>
+        <source>Merge skeleton nodes %1 and %2</source>
+        <translation>合并骨架节点 %1 和 %2</translation>
+    </message>
+    <message>
+        <source>Move skeleton node %1</source>
+        <translation>移动骨架节点 %1</translation>
+    </message>
+    <message>
+        <source>The session&apos;s skeleton map does not fit the cloud; nearest nodes are used</source>
+        <translation>会话中的骨架映射与点云不匹配；改用最近节点</translation>
+    </message>
+    <message>
+        <source>Edited skeleton of the session</source>
+        <translation>会话中编辑过的骨架</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::FiltersPanel</name>
@@ -1314,6 +1342,70 @@
     <message>
         <source>Ctrl+E</source>
         <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>Select a node of the input skeleton first (click a joint in the 3D view)</source>
+        <translation>请先选择输入骨架的一个节点（在三维视图中单击关节）</translation>
+    </message>
+    <message>
+        <source>S&amp;keleton</source>
+        <translation>骨架(&amp;K)</translation>
+    </message>
+    <message>
+        <source>Cannot edit the skeleton</source>
+        <translation>无法编辑骨架</translation>
+    </message>
+    <message>
+        <source>&amp;Mark selected node</source>
+        <translation>标记所选节点(&amp;M)</translation>
+    </message>
+    <message>
+        <source>M</source>
+        <translation>M</translation>
+    </message>
+    <message>
+        <source>Marked skeleton node %1; now select another node</source>
+        <translation>已标记骨架节点 %1；请再选择另一个节点</translation>
+    </message>
+    <message>
+        <source>&amp;Delete selected node</source>
+        <translation>删除所选节点(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Mark a node first (Skeleton ▸ Mark selected node), then select the other one</source>
+        <translation>请先标记一个节点（骨架 ▸ 标记所选节点），再选择另一个节点</translation>
+    </message>
+    <message>
+        <source>&amp;Add edge: marked – selected</source>
+        <translation>添加边：标记节点 – 所选节点(&amp;A)</translation>
+    </message>
+    <message>
+        <source>D&amp;elete edge: marked – selected</source>
+        <translation>删除边：标记节点 – 所选节点(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Me&amp;rge selected into marked</source>
+        <translation>将所选节点合并到标记节点(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Mo&amp;ve selected node…</source>
+        <translation>移动所选节点(&amp;V)…</translation>
+    </message>
+    <message>
+        <source>Move skeleton node %1</source>
+        <translation>移动骨架节点 %1</translation>
+    </message>
+    <message>
+        <source>New position x y z:</source>
+        <translation>新位置 x y z：</translation>
+    </message>
+    <message>
+        <source>%1: expected three numbers, x y z</source>
+        <translation>%1：应为三个数 x y z</translation>
+    </message>
+    <message>
+        <source>E&amp;xtract skeleton from the cloud</source>
+        <translation>从点云提取骨架(&amp;X)</translation>
     </message>
 </context>
 <context>

@@ -193,6 +193,36 @@ TEST(Document, CancelStopsALongRunAndKeepsThePreviousResult) {
   EXPECT_EQ(doc.result().spectral, previous.spectral);
 }
 
+TEST(Document, SkeletonEditsAreUndoableAndAnEditedSkeletonTravelsInTheSession) {
+  Document doc;
+  ASSERT_TRUE(openSampleAndRun(doc));
+  const core::Skeleton original = doc.inputs().data->skeleton;
+  const int terminal = doc.result().skeleton->topology.terminals.front();
+  const int node = doc.inputNodeOf(terminal);
+  ASSERT_GE(node, 0);  // the terminals of the refined skeleton are input nodes
+
+  doc.deleteSkeletonNode(node);
+  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  EXPECT_EQ(doc.inputs().data->skeleton.nodeCount(), original.nodeCount() - 1);
+  EXPECT_TRUE(doc.resultIsCurrent());
+  // A terminal has one bone: the detection ran on the skeleton without it.
+  EXPECT_EQ(doc.result().skeleton->refined.inputEdges.size(), original.edges.size() - 1);
+  EXPECT_THROW(doc.addSkeletonEdge(0, 0), ParameterError);
+
+  QTemporaryDir dir;
+  doc.saveSession(dir.filePath("edited.symskel"), {});
+  Document reopened;
+  reopened.openSession(dir.filePath("edited.symskel"));
+  ASSERT_TRUE(reopened.waitUntilIdle(120'000));
+  EXPECT_EQ(reopened.inputs().data->skeleton.nodes, doc.inputs().data->skeleton.nodes);
+  EXPECT_EQ(reopened.inputs().data->skeleton.edges, doc.inputs().data->skeleton.edges);
+  EXPECT_EQ(countsOf(reopened.result()), countsOf(doc.result()));
+
+  doc.undoStack()->undo();
+  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  EXPECT_EQ(doc.inputs().data->skeleton.nodes, original.nodes);
+}
+
 TEST(Document, ANewRequestSupersedesTheOneInFlight) {
   Document doc;
   ASSERT_TRUE(openSampleAndRun(doc));
