@@ -2,6 +2,7 @@
 
 #include "colour_maps.h"
 #include "panels/plot_widgets.h"
+#include "panels/scrolling_panel.h"
 #include "parameter_editor.h"
 
 #include "symskel/core/error.h"
@@ -19,7 +20,6 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QPixmap>
-#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
@@ -70,18 +70,8 @@ bool isComponentIndicator(const Eigen::MatrixXd& embedding, Eigen::Index k) {
 }  // namespace
 
 ClustersPanel::ClustersPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
-  // The content scrolls when the dock is smaller than it: the panel never forces the window to grow.
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  auto* content = new QWidget(scroll);
-  scroll->setWidget(content);
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(scroll);
-  auto* layout = new QVBoxLayout(content);
-  layout->setContentsMargins(6, 6, 6, 6);
-  layout->setSpacing(6);
+  QVBoxLayout* layout = scrollingContent(this);
+  QWidget* content = layout->parentWidget();
 
   // Header: what is shown, and the exports. Status lines do not wrap: a word-wrapped label gives the scrolled
   // content a height-for-width that keeps it from shrinking with the dock.

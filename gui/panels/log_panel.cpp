@@ -13,7 +13,6 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QResizeEvent>
-#include <QScrollArea>
 #include <QSplitter>
 #include <QStyledItemDelegate>
 #include <QTableWidget>
@@ -21,6 +20,7 @@
 #include <QTextDocumentFragment>
 #include <QToolTip>
 #include <QVBoxLayout>
+#include "panels/scrolling_panel.h"
 #include "progress_indicator.h"
 
 #include <algorithm>
@@ -92,18 +92,8 @@ QTableWidgetItem* cell(const QString& text, Qt::Alignment alignment) {
 }  // namespace
 
 LogPanel::LogPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
-  // The content scrolls when the dock is smaller than it: the panel never forces the window to grow.
-  auto* scroll = new QScrollArea(this);
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  auto* content = new QWidget(scroll);
-  scroll->setWidget(content);
-  auto* outer = new QVBoxLayout(this);
-  outer->setContentsMargins(0, 0, 0, 0);
-  outer->addWidget(scroll);
-  auto* layout = new QVBoxLayout(content);
-  layout->setContentsMargins(6, 6, 6, 6);
-  layout->setSpacing(6);
+  QVBoxLayout* layout = scrollingContent(this);
+  QWidget* content = layout->parentWidget();
 
   // Progress, timings and log are three panes: side by side when the dock is wide and short (its default place
   // under the 3D view), stacked when it is tall.
