@@ -367,15 +367,7 @@ void SceneView::onInputsChanged() {
     m_sampling.reset();
     m_pointToSample.clear();
   }
-  updatePointToSample();
-  rebuildSkeleton();
-  updateBounds();
-  recolourCloud();
-  rebuildPairs();
-  rebuildPointMap();
-  rebuildSelection();
-  updateActionStates();
-  updateLegend();
+  rebuildFromResult();
   applyPointSize();
   if (cloudChanged || !m_cameraFitted) {
     if (m_pendingCamera && m_inputs != nullptr) {
@@ -389,7 +381,7 @@ void SceneView::onInputsChanged() {
   sceneChanged();
 }
 
-void SceneView::onResultChanged() {
+void SceneView::rebuildFromResult() {
   updatePointToSample();
   rebuildSkeleton();
   updateBounds();
@@ -399,6 +391,10 @@ void SceneView::onResultChanged() {
   rebuildSelection();
   updateActionStates();
   updateLegend();
+}
+
+void SceneView::onResultChanged() {
+  rebuildFromResult();
   if (!m_cameraFitted) resetCamera();
   sceneChanged();
 }

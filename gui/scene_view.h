@@ -129,6 +129,8 @@ class SceneView : public QWidget {
   void setUpScene();
 
   void onInputsChanged();
+  /// Everything drawn from the result: the point → sample map, skeleton, bounds, colours, pairs, map, selection.
+  void rebuildFromResult();
   void onResultChanged();
   void onSelectionChanged();
   void onShownPairsChanged();
