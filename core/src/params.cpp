@@ -189,7 +189,7 @@ std::vector<ParamInfo> parameterTable() {
                           "a symmetric pair also needs this share of the largest vote of both its nodes' rows",
                           "0 (off)", 0, 1, [](Params& p) -> double& { return p.vote.rowRatio; }));
   t.push_back(doubleParam("vote.consistency_share", "share of pairs", "beyond §3.4, Eq. 1",
-                          "a symmetric pair must satisfy Eq. 1 with this share of the other symmetric pairs", "0 (off)",
+                          "a symmetric pair must satisfy Eq. 1 with this share of as many pairs as the best-agreeing pair", "0 (off)",
                           0, 1, [](Params& p) -> double& { return p.vote.consistencyShare; }));
   t.push_back(doubleParam("vote.consistency_tolerance", "× node spacing h", "beyond §3.4, Eq. 1",
                           "ε of Eq. 1 for the consistency test", "—", 0, 100,

@@ -32,14 +32,19 @@ VoteResult voteNodePairs(const ElectorResult& electors, const Eigen::MatrixXd& g
   }
   if (options.consistencyShare > 0 && result.symmetricPairs.size() > 1) {
     const double tolerance = options.consistencyTolerance * spacing;
-    const double others = static_cast<double>(result.symmetricPairs.size() - 1);
-    std::vector<VotedPair> consistent;
-    for (const VotedPair& pair : result.symmetricPairs) {
-      int agreeing = 0;
-      for (const VotedPair& other : result.symmetricPairs) {
-        if (!(other.pair == pair.pair) && supportsEachOther(geodesics, pair.pair, other.pair, tolerance)) ++agreeing;
+    std::vector<int> agreeing(result.symmetricPairs.size(), 0);
+    for (std::size_t i = 0; i < result.symmetricPairs.size(); ++i) {
+      for (std::size_t j = 0; j < result.symmetricPairs.size(); ++j) {
+        if (i != j &&
+            supportsEachOther(geodesics, result.symmetricPairs[i].pair, result.symmetricPairs[j].pair, tolerance)) {
+          ++agreeing[i];
+        }
       }
-      if (agreeing >= options.consistencyShare * others) consistent.push_back(pair);
+    }
+    const int best = *std::max_element(agreeing.begin(), agreeing.end());
+    std::vector<VotedPair> consistent;
+    for (std::size_t i = 0; i < result.symmetricPairs.size(); ++i) {
+      if (agreeing[i] >= options.consistencyShare * best) consistent.push_back(result.symmetricPairs[i]);
     }
     result.symmetricPairs = std::move(consistent);
   }

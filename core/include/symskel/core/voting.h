@@ -20,17 +20,22 @@ struct VoteOptions {
   /// comparable partners. 0 = off (the paper).
   double rowRatio = 0.9;
   /// Beyond the paper: a symmetric pair must satisfy Eq. 1, within consistencyTolerance · h, with at least
-  /// consistencyShare of the other symmetric pairs, i.e. belong to the prominent symmetry. Removes pairs that
-  /// are locally plausible but globally wrong (a hind-leg root paired with the front junction of a
-  /// quadruped). 0 = off (the paper).
+  /// consistencyShare × as many other symmetric pairs as the best-agreeing pair does, i.e. belong to a
+  /// prominent symmetry. Removes pairs that are locally plausible but globally wrong (a hind-leg root paired
+  /// with the front junction of a quadruped). 0 = off (the paper). Relative to the best-agreeing pair, not to
+  /// all pairs: on an extracted skeleton whose junctions sit off-centre, each limb's pairs agree among
+  /// themselves but not with another limb's, and a share of all pairs dropped the minority limb (TOSCA david0:
+  /// the legs; rate at 5% 0.74 → 0.98 with axisTolerance 4).
   double consistencyShare = 0.5;
   double consistencyTolerance = 2.0;
   /// Beyond the paper: mark axis nodes (equidistant from both nodes of the symmetric pairs) so that
   /// self-symmetric regions can arise (the Branch filter removes every {n, n} pair). Paper: off.
   bool detectAxis = true;
   /// A node is on the axis if |d_S(n,p) − d_S(n,q)| ≤ axisTolerance · h for at least axisShare of the
-  /// symmetric node pairs {p, q}.
-  double axisTolerance = 2.0;
+  /// symmetric node pairs {p, q}. 4 h measured (2 h before): extracted skeletons place junctions a few h
+  /// off-centre, which offsets every spine node's two distances by as much (TOSCA david0 kept 2 of its ~50
+  /// spine nodes at 2 h). Limb nodes within axisTolerance / 2 spacings of their junction are marked too.
+  double axisTolerance = 4.0;
   double axisShare = 0.9;
   friend bool operator==(const VoteOptions&, const VoteOptions&) = default;
 };
