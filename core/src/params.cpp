@@ -148,6 +148,9 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("skeleton.prune_length", "× bbox diagonal", "—",
                           "terminal branches shorter than this are removed (0: keep all, as the paper)", "—", 0, 0.5,
                           [](Params& p) -> double& { return p.extraction.thinning.pruneLength; }));
+  t.push_back(doubleParam("skeleton.twig_reach", "× junction radius", "—",
+                          "terminal branches whose points stay within this of their junction are removed (0: keep all)",
+                          "—", 0, 10, [](Params& p) -> double& { return p.extraction.thinning.twigReach; }));
   t.push_back(boolParam("skeleton.recentre", "Cao 2010 §4", "move each node to the centre of its original points", "on",
                         [](Params& p) -> bool& { return p.extraction.recentre; }));
   t.push_back(intParam("skeleton.seed", "", "—", "seed choosing the first ball of the sampling", "—", 0, kBig,

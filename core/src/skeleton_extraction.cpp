@@ -5,6 +5,7 @@
 
 #include "symskel/core/error.h"
 #include "symskel/core/point_index.h"
+#include "symskel/core/sampling.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Sparse>
@@ -16,7 +17,6 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <random>
 #include <set>
 #include <string>
 #include <tuple>
@@ -431,39 +431,120 @@ int finalNode(std::vector<int>& mergedInto, int x) {
   return x;
 }
 
-/// Removes terminal branches (terminal … first junction) shorter than `length`, merging them into the junction.
-void pruneShortBranches(NodeGraph& g, double length) {
+/// A terminal branch: its nodes from the terminal inwards, up to the first junction (degree >= 3, not included).
+struct TerminalBranch {
+  std::vector<int> nodes;
+  int junction = -1;
+  double length = 0;  ///< along the nodes' positions, terminal to junction
+};
+
+std::vector<TerminalBranch> terminalBranches(const NodeGraph& g) {
+  std::vector<TerminalBranch> out;
   const int n = static_cast<int>(g.position.size());
-  std::vector<std::vector<int>> doomed;
   for (int t = 0; t < n; ++t) {
     if (g.mergedInto[t] != t || g.adjacent[t].size() != 1) continue;
-    std::vector<int> branch{t};
+    TerminalBranch branch;
+    branch.nodes.push_back(t);
     int previous = t;
     int current = *g.adjacent[t].begin();
-    double along = (g.position[current] - g.position[t]).norm();
-    while (g.adjacent[current].size() == 2 && along < length) {
+    branch.length = (g.position[current] - g.position[t]).norm();
+    while (g.adjacent[current].size() == 2) {
       const int next =
           *g.adjacent[current].begin() == previous ? *g.adjacent[current].rbegin() : *g.adjacent[current].begin();
-      branch.push_back(current);
-      along += (g.position[next] - g.position[current]).norm();
+      branch.nodes.push_back(current);
+      branch.length += (g.position[next] - g.position[current]).norm();
       previous = current;
       current = next;
     }
-    if (g.adjacent[current].size() >= 3 && along < length) {
-      branch.push_back(current);  // the junction, kept
-      doomed.push_back(branch);
+    if (g.adjacent[current].size() < 3) continue;  // the whole skeleton is one path
+    branch.junction = current;
+    out.push_back(std::move(branch));
+  }
+  return out;
+}
+
+/// The contracted points around a node at contracted position `at`: those within r of it, the radius doubled
+/// until they are at least `minimum` (the collapse can leave a node in a gap between clumps of contracted points:
+/// it moves to midpoints of midpoints).
+std::vector<int> pointsAround(const Vec3& at, const PointIndex& index, double radius, int minimum) {
+  std::vector<int> near = index.withinRadius(at, radius);
+  for (int grow = 0; static_cast<int>(near.size()) < minimum && grow < 8; ++grow) {
+    radius *= 2;
+    near = index.withinRadius(at, radius);
+  }
+  return near;
+}
+
+/// Removes twigs: terminal branches whose original points reach no farther from the junction than `reach` × the
+/// junction's cross-section radius (the farthest original point around the junction), or shorter than `length`.
+/// A limb's points run far out of the junction's cross-section; a twig grown from a part that did not contract
+/// fully (a torso's flank) holds points of that cross-section. Pruning repeats, as removing a twig can turn its
+/// junction into a limb node and lengthen the branches through it.
+void pruneBranches(NodeGraph& g, const std::vector<int>& ball, const std::vector<Vec3>& original,
+                   const PointIndex& contractedIndex, double radius, int minimum, double length, double reach) {
+  const int m = static_cast<int>(ball.size());
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<int> nodeOf(m);
+    for (int i = 0; i < m; ++i) nodeOf[i] = finalNode(g.mergedInto, ball[i]);
+    const std::vector<TerminalBranch> branches = terminalBranches(g);
+    const int count = static_cast<int>(branches.size());
+    std::vector<int> branchOf(g.position.size(), -1);
+    for (int b = 0; b < count; ++b) {
+      for (const int x : branches[b].nodes) branchOf[x] = b;
+    }
+    // Each junction's centre and cross-section radius, in the original cloud.
+    std::vector<Vec3> junctionCentre(count, Vec3::Zero());
+    std::vector<double> junctionRadius(count, 0.0);
+    for (int b = 0; b < count; ++b) {
+      const std::vector<int> near = pointsAround(g.position[branches[b].junction], contractedIndex, radius, minimum);
+      for (const int i : near) junctionCentre[b] += original[i];
+      junctionCentre[b] /= static_cast<double>(near.size());
+      for (const int i : near)
+        junctionRadius[b] = std::max(junctionRadius[b], (original[i] - junctionCentre[b]).norm());
+    }
+    std::vector<double> farthest(count, 0.0);
+    for (int i = 0; i < m; ++i) {
+      const int b = branchOf[nodeOf[i]];
+      if (b >= 0) farthest[b] = std::max(farthest[b], (original[i] - junctionCentre[b]).norm());
+    }
+    for (int b = 0; b < count; ++b) {
+      const TerminalBranch& branch = branches[b];
+      if (branch.length >= length && farthest[b] > reach * junctionRadius[b]) continue;
+      const int junction = branch.junction;
+      if (g.mergedInto[junction] != junction || g.adjacent[junction].size() < 3) continue;  // pruned this pass
+      for (const int x : branch.nodes) {
+        for (const int w : g.adjacent[x]) g.adjacent[w].erase(x);
+        g.adjacent[x].clear();
+        g.mergedInto[x] = junction;
+      }
+      changed = true;
     }
   }
-  for (const std::vector<int>& branch : doomed) {
-    const int junction = branch.back();
-    if (g.mergedInto[junction] != junction || g.adjacent[junction].size() < 3) continue;  // an earlier prune
-    for (std::size_t i = 0; i + 1 < branch.size(); ++i) {
-      const int x = branch[i];
-      for (const int w : g.adjacent[x]) g.adjacent[w].erase(x);
-      g.adjacent[x].clear();
-      g.mergedInto[x] = junction;
+}
+
+/// Moves `start` up the distance to the cloud, by at most `reach`: a junction's centroid leans towards the limbs
+/// it joins, off the medial axis of the body; the distance to the surface peaks on the axis (the centres of the
+/// maximal inscribed balls). Steps away from the nearest point, halved when they do not increase the distance.
+Vec3 climbDistance(const Vec3& start, const PointIndex& surface, const std::vector<Vec3>& points, double reach) {
+  Vec3 at = start;
+  Vec3 nearest = points[surface.nearest(at)];
+  double distance = (at - nearest).norm();
+  double step = 0.25 * distance;
+  for (int iteration = 0; iteration < 64 && step > 1e-3 * reach && distance > 0; ++iteration) {
+    Vec3 candidate = at + step * (at - nearest) / distance;
+    if ((candidate - start).norm() > reach) candidate = start + reach * (candidate - start).normalized();
+    const Vec3 candidateNearest = points[surface.nearest(candidate)];
+    const double candidateDistance = (candidate - candidateNearest).norm();
+    if (candidateDistance > distance) {
+      at = candidate;
+      nearest = candidateNearest;
+      distance = candidateDistance;
+    } else {
+      step *= 0.5;
     }
   }
+  return at;
 }
 
 void validate(const std::vector<Vec3>& points, const SkeletonExtractionOptions& options) {
@@ -476,9 +557,12 @@ void validate(const std::vector<Vec3>& points, const SkeletonExtractionOptions& 
     throw ParameterError(
         "skeleton extraction: the contraction weights must be positive, the growth >= 1, the iterations in 1..1000 "
         "and the area ratio in [0, 1)");
-  if (!(options.thinning.sampleRadius > 0 && options.thinning.sampleRadius < 1) ||
-      !(options.thinning.pruneLength >= 0 && options.thinning.pruneLength < 1))
-    throw ParameterError("skeleton extraction: the sample radius must be in (0, 1) and the prune length in [0, 1)");
+  const ThinningOptions& t = options.thinning;
+  if (!(t.sampleRadius > 0 && t.sampleRadius < 1) || !(t.pruneLength >= 0 && t.pruneLength < 1) ||
+      !(t.twigReach >= 0 && t.twigReach <= 10))
+    throw ParameterError(
+        "skeleton extraction: the sample radius must be in (0, 1), the prune length in [0, 1) and the twig reach in "
+        "[0, 10]");
 
   const int minimum = minimumPoints(c);
   if (static_cast<int>(points.size()) < minimum)
@@ -576,48 +660,12 @@ SkeletonExtraction extractSkeleton(const std::vector<Vec3>& points, const Skelet
   // centres so far, until every point lies within r of one; each point joins its nearest centre's ball.
   report(sink, 0.9, "thinning");
   const double radius = options.thinning.sampleRadius * diagonal;
-  std::vector<double> nearestDistance(m, std::numeric_limits<double>::infinity());
-  std::vector<int> ball(m, -1);
-  std::vector<int> centres;
-  std::mt19937_64 rng(options.seed);
-  int next = static_cast<int>(std::uniform_int_distribution<int>(0, m - 1)(rng));
-  for (;;) {
-    const int b = static_cast<int>(centres.size());
-    centres.push_back(next);
-    const Vec3 c = contracted[next];
-    double farthest = -1;
-    int farthestIndex = next;
-#pragma omp parallel if (m > 50000)
-    {
-      double localFarthest = -1;
-      int localIndex = next;
-#pragma omp for nowait schedule(static)
-      for (int i = 0; i < m; ++i) {
-        const double d = (contracted[i] - c).norm();
-        if (d < nearestDistance[i]) {
-          nearestDistance[i] = d;
-          ball[i] = b;
-        }
-        if (nearestDistance[i] > localFarthest || (nearestDistance[i] == localFarthest && i < localIndex)) {
-          localFarthest = nearestDistance[i];
-          localIndex = i;
-        }
-      }
-#pragma omp critical
-      {
-        if (localFarthest > farthest || (localFarthest == farthest && localIndex < farthestIndex)) {
-          farthest = localFarthest;
-          farthestIndex = localIndex;
-        }
-      }
-    }
-    if (farthest <= radius) break;
-    next = farthestIndex;
-    if (centres.size() % 64 == 0 && isCancelled(sink)) return cancelledResult();
-  }
+  const BallCover cover = farthestPointBalls(contracted, radius, options.seed, sink);
+  if (cover.status == Status::Cancelled) return cancelledResult();
+  const std::vector<int>& ball = cover.ball;
 
   // Connectivity (§4): balls are adjacent when a ring edge joins their points.
-  const int balls = static_cast<int>(centres.size());
+  const int balls = static_cast<int>(cover.centres.size());
   NodeGraph graph;
   graph.position.assign(balls, Vec3::Zero());
   graph.adjacent.resize(balls);
@@ -639,7 +687,11 @@ SkeletonExtraction extractSkeleton(const std::vector<Vec3>& points, const Skelet
   if (isCancelled(sink)) return cancelledResult();
   report(sink, 0.95, "thinning");
   collapseTriangles(graph);
-  if (options.thinning.pruneLength > 0) pruneShortBranches(graph, options.thinning.pruneLength * diagonal);
+  // A node's neighbourhood holds at least as many contracted points as a ball holds on average.
+  const int minimumAround = std::max(1, m / balls);
+  const PointIndex contractedIndex(contracted);
+  pruneBranches(graph, ball, start, contractedIndex, radius, minimumAround, options.thinning.pruneLength * diagonal,
+                options.thinning.twigReach);
 
   // Compact the surviving nodes.
   std::vector<int> nodeOfBall(balls, -1);
@@ -678,12 +730,13 @@ SkeletonExtraction extractSkeleton(const std::vector<Vec3>& points, const Skelet
   // within r of the node's (contracted) position. Not the whole merged ball: after the collapses a ball can
   // span a bend, whose mean lies off the axis.
   if (options.recentre) {
-    const PointIndex contractedIndex(contracted);
+    const PointIndex surface(points);
     for (int b = 0; b < balls; ++b) {
       if (graph.mergedInto[b] != b) continue;
       Vec3 sum = Vec3::Zero();
       int count = 0;
-      for (const int i : contractedIndex.withinRadius(graph.position[b], radius)) {
+      for (const int i : pointsAround(graph.position[b], contractedIndex, radius,
+                                      graph.adjacent[b].size() >= 3 ? minimumAround : 1)) {
         for (const int original : originalsOf[i]) {
           sum += points[original];
           ++count;
@@ -707,6 +760,8 @@ SkeletonExtraction extractSkeleton(const std::vector<Vec3>& points, const Skelet
           }
         }
         if (slabCount > 0) centroid = slabSum / slabCount;
+      } else if (graph.adjacent[b].size() >= 3) {
+        centroid = climbDistance(centroid, surface, points, 2 * radius / scale);
       }
       result.skeleton.nodes[nodeOfBall[b]] = centroid;
     }

@@ -118,14 +118,9 @@ void expectFaithfulSkeleton(SyntheticShape (*make)(const SyntheticOptions&), con
       "[ figures  ] %s: %zu terminals (true %zu), worst node %.4f of the diagonal from the medial axis, %.4f from "
       "the bones\n",
       what.c_str(), found, terminals, medialShare, boneShare);
-  // Issue 4's targets are the exact terminal count and every node within 2% of the diagonal of the medial axis.
-  // Five of the eight cases of this file meet both. Humanoid seed 2 loses its head twig (4 terminals); quadruped
-  // seed 2 has a junction node at 2.73%; the 3-view humanoid grows a torso twig (6 terminals, 2.85%). Until the
-  // extraction meets the targets everywhere (issue 4 stays open), the test holds it to what it reaches now, so a
-  // change can only keep or improve these figures.
-  const std::size_t difference = found > terminals ? found - terminals : terminals - found;
-  EXPECT_LE(difference, 1u) << found << " terminal nodes, the shape has " << terminals;
-  EXPECT_LE(medialShare, 0.03) << "worst node from the medial axis: " << medialShare
+  // Issue 4's targets: the exact terminal count, every node within 2% of the diagonal of the medial axis.
+  EXPECT_EQ(found, terminals);
+  EXPECT_LE(medialShare, 0.02) << "worst node from the medial axis: " << medialShare
                                << " of the diagonal; from the bones: " << boneShare;
 
   ASSERT_EQ(result.pointToNode.size(), points.size());

@@ -38,9 +38,14 @@ struct ContractionOptions {
 struct ThinningOptions {
   double sampleRadius = 0.02;  ///< r of the farthest-point ball sampling, × the cloud's bounding-box diagonal
                                ///< (§4 and the authors' code: 0.02·diagonal)
-  double pruneLength = 0.1;    ///< terminal branches shorter than this × the diagonal are removed after the
-                               ///< collapse (not in the paper, which keeps every branch, 0; twigs grow from
-                               ///< parts that did not contract fully)
+  double pruneLength = 0;      ///< terminal branches shorter than this × the diagonal are removed after the
+                               ///< collapse (the paper and the authors' code keep every branch: 0; no length
+                               ///< separates twigs from short limbs such as a head, see twigReach)
+  double twigReach = 1.5;      ///< a terminal branch whose original points lie within this × its junction's
+                               ///< cross-section radius (the farthest original point around the junction) of
+                               ///< the junction is a twig of a part that did not contract fully, and is removed
+                               ///< (not in the paper, which keeps every branch: 0 turns it off; measured on the
+                               ///< synthetic shapes: twigs reach at most 1.33, limbs at least 1.69)
   friend bool operator==(const ThinningOptions&, const ThinningOptions&) = default;
 };
 
@@ -50,8 +55,10 @@ struct SkeletonExtractionOptions {
   bool recentre = true;    ///< §4 end: move each node to the mean of the original points whose contracted
                            ///< positions lie within r of it (the paper: of its ball; see the source); a node
                            ///< with two neighbours then to the mean of those within a slab r thick across the
-                           ///< local skeleton direction (not in the paper: the cross-section's centre)
-  std::uint64_t seed = 1;  ///< picks the first ball of the sampling
+                           ///< local skeleton direction (not in the paper: the cross-section's centre); a
+                           ///< junction up the distance to the cloud, by at most 2r (not in the paper: its
+                           ///< mean leans into the limbs it joins, off the body's medial axis)
+  std::uint64_t seed = 1;  ///< picks the first ball of the sampling (as SamplingOptions::seed picks the first sample)
   friend bool operator==(const SkeletonExtractionOptions&, const SkeletonExtractionOptions&) = default;
 };
 
