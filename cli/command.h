@@ -21,6 +21,7 @@ struct Command {
 };
 
 [[nodiscard]] Command detectCommand();
+[[nodiscard]] Command evalCommand();
 [[nodiscard]] Command paramsCommand();
 [[nodiscard]] Command skeletonizeCommand();
 

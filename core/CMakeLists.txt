@@ -18,6 +18,7 @@ add_library(symskel_core
   src/regions.cpp
   src/params.cpp
   src/pipeline.cpp
+  src/evaluation.cpp
 )
 add_library(symskel::core ALIAS symskel_core)
 target_include_directories(symskel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

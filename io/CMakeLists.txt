@@ -1,5 +1,7 @@
-# symskel::io — file formats. Depends on core (one way) and nlohmann_json. The readers are SymSkel's own (not
-# OpenMesh's) so that every format reports bad input the same way: file, line or byte, what was expected.
+# symskel::io — file formats. Depends on core (one way), nlohmann_json and zlib (the PNG plots of curve_plot). The
+# readers are SymSkel's own (not OpenMesh's) so that every format reports bad input the same way: file, line or
+# byte, what was expected.
+find_package(ZLIB REQUIRED)
 add_library(symskel_io
   src/parsing.cpp
   src/cloud_io.cpp
@@ -8,8 +10,10 @@ add_library(symskel_io
   src/output.cpp
   src/result_io.cpp
   src/labelled_cloud.cpp
+  src/symmetry_truth.cpp
+  src/curve_plot.cpp
 )
 add_library(symskel::io ALIAS symskel_io)
 target_include_directories(symskel_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(symskel_io PUBLIC symskel::core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(symskel_io PUBLIC symskel::core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(symskel_io PRIVATE -Wall -Wextra -Wpedantic)

@@ -570,9 +570,8 @@ std::string lowerExtension(const std::filesystem::path& path) {
   return ext;
 }
 
-}  // namespace
-
-core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options) {
+/// Every supported file as a mesh (clouds without triangles).
+Mesh readMesh(const std::filesystem::path& path) {
   const std::string file = path.string();
   const std::string ext = lowerExtension(path);
   const bool known = ext == ".ply" || ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".pcd" ||
@@ -582,22 +581,33 @@ core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudRe
                    " (supported: .ply, .xyz, .pts, .txt, .csv, .pcd, .off, .obj, .stl)");
   }
   const std::string bytes = parsing::readWholeFile(path);
-  core::PointCloud cloud;
+  Mesh mesh;
   if (ext == ".ply") {
-    cloud = toCloud(readPly(bytes, file), options, file);
+    mesh = readPly(bytes, file);
   } else if (ext == ".off") {
-    cloud = toCloud(readOff(bytes, file), options, file);
+    mesh = readOff(bytes, file);
   } else if (ext == ".obj") {
-    cloud = toCloud(readObj(bytes, file), options, file);
+    mesh = readObj(bytes, file);
   } else if (ext == ".stl") {
-    cloud = toCloud(readStl(bytes, file), options, file);
+    mesh = readStl(bytes, file);
   } else if (ext == ".pcd") {
-    cloud = readPcd(bytes, file);
+    mesh.vertices = readPcd(bytes, file);
   } else {
-    cloud = readTable(bytes, file);
+    mesh.vertices = readTable(bytes, file);
   }
-  if (cloud.empty()) fail(file, "the file has no points");
-  return cloud;
+  if (mesh.vertices.empty()) fail(file, "the file has no points");
+  return mesh;
+}
+
+}  // namespace
+
+core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options) {
+  return toCloud(readMesh(path), options, path.string());
+}
+
+TriangleMesh readTriangleMesh(const std::filesystem::path& path) {
+  Mesh mesh = readMesh(path);
+  return {std::move(mesh.vertices), std::move(mesh.triangles)};
 }
 
 }  // namespace symskel::io

@@ -254,6 +254,12 @@ StoredResult readResultJson(const std::filesystem::path& path) {
   if (version != 1) parsing::fail(in.file(), "unsupported version " + version.dump() + " (this build reads version 1)");
 
   StoredResult result;
+  const Json& source = in.member(root, "source");
+  result.source.cloudPath = in.get<std::string>(source, "cloud");
+  result.source.skeletonPath = in.get<std::string>(source, "skeleton");
+  const Json& surfaceMap = in.member(source, "surface_map");
+  result.source.surfaceMapPath = surfaceMap.is_null() ? "" : in.get<std::string>(source, "surface_map");
+  result.source.pointCount = in.get<std::size_t>(source, "points");
   result.params = paramsFromJson(in.member(root, "params"), core::Params{}, in.file());
   const Json& skeleton = in.member(root, "skeleton");
   for (const auto& p : in.get<std::vector<std::array<double, 3>>>(skeleton, "nodes")) {

@@ -15,5 +15,6 @@ symskel_add_test(core_tests core
   params_test.cpp
   pipeline_test.cpp
   spectral_test.cpp
+  evaluation_test.cpp
   LIBS symskel::core symskel::test_support)
 target_compile_definitions(core_tests PRIVATE SYMSKEL_CORE_DIR="${CMAKE_SOURCE_DIR}/core")

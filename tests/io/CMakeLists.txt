@@ -1,3 +1,5 @@
+# zlib: curve_plot_test inflates the PNG it checks.
+find_package(ZLIB REQUIRED)
 symskel_add_test(io_tests io
   parsing_test.cpp
   cloud_io_test.cpp
@@ -5,4 +7,6 @@ symskel_add_test(io_tests io
   joint_skeleton_test.cpp
   output_test.cpp
   result_io_test.cpp
-  LIBS symskel::io nlohmann_json::nlohmann_json)
+  symmetry_truth_test.cpp
+  curve_plot_test.cpp
+  LIBS symskel::io nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -3,8 +3,10 @@
 
 #include "symskel/core/types.h"
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
+#include <vector>
 
 namespace symskel::io {
 
@@ -28,5 +30,13 @@ struct CloudReadOptions {
 /// "FILE: byte N: ...") for anything malformed, NaN/inf coordinates, empty files, lying counts, fewer than
 /// one point.
 [[nodiscard]] core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options = {});
+
+/// The vertices exactly as readPointCloud reads them in Vertices mode (same indices) and the faces,
+/// fan-triangulated, as 0-based vertex indices; no triangles for point formats and meshes without faces.
+struct TriangleMesh {
+  core::PointCloud vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+[[nodiscard]] TriangleMesh readTriangleMesh(const std::filesystem::path& path);
 
 }  // namespace symskel::io

@@ -28,6 +28,7 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
 
 /// What later tools (eval, completion) need back from a result file.
 struct StoredResult {
+  ResultSource source;  ///< provenance: the cloud and point count the detection ran on
   core::Params params;
   core::Skeleton skeleton;
   std::vector<std::array<double, 3>> symmetricNodePairs;  ///< i, j, votes
