@@ -1,5 +1,5 @@
 // symskel-studio: the interactive workstation, and its scripted mode for documentation, tests and reproducible
-// figures: `symskel-studio --cloud A --skeleton B [--params P.json] [--session S] [--run] [--screenshot OUT.png]
+// figures: `symskel-studio --cloud A [--skeleton B] [--params P.json] [--session S] [--run] [--screenshot OUT.png]
 // [--size WxH] [--quit]` opens, runs, saves a screenshot of the whole window and quits, non-zero if anything
 // failed.
 #include "document.h"
@@ -67,7 +67,9 @@ int main(int argc, char** argv) {
   const QCommandLineOption skeleton("skeleton", QApplication::translate("main", "Its curve skeleton."), "file");
   const QCommandLineOption params("params", QApplication::translate("main", "Parameter file (JSON)."), "file");
   const QCommandLineOption session("session", QApplication::translate("main", "Session to open (.symskel)."), "file");
-  const QCommandLineOption run("run", QApplication::translate("main", "Run the detection and wait for it."));
+  const QCommandLineOption run(
+      "run", QApplication::translate(
+                 "main", "Run the detection and wait for it (extracting a skeleton first if none is given)."));
   const QCommandLineOption screenshot(
       "screenshot", QApplication::translate("main", "Save a screenshot of the window (PNG) when done."), "png");
   const QCommandLineOption size("size", QApplication::translate("main", "Window size, e.g. 1600x1000."), "WxH");
@@ -151,10 +153,14 @@ int main(int argc, char** argv) {
   // Scripted: wait for the loads and the run, then report.
   if (failure.isEmpty() && !doc.waitUntilIdle(kRunTimeoutMs)) failure = QApplication::translate("main", "timed out");
   if (failure.isEmpty() && parser.isSet(run)) {
-    if (!doc.inputs().hasCloud() || !doc.inputs().hasSkeleton()) {
-      failure =
-          QApplication::translate("main", "--run needs a cloud and a skeleton (--cloud and --skeleton, or --session)");
-    } else {
+    if (doc.inputs().hasCloud() && !doc.inputs().hasSkeleton()) {
+      doc.extractSkeleton();  // as `symskel detect` without --skeleton does
+      if (!doc.waitUntilIdle(kRunTimeoutMs)) failure = QApplication::translate("main", "timed out");
+      if (failure.isEmpty() && !doc.inputs().hasSkeleton()) failure = doc.lastError();
+    }
+    if (failure.isEmpty() && !doc.inputs().hasCloud()) {
+      failure = QApplication::translate("main", "--run needs a cloud (--cloud or --session)");
+    } else if (failure.isEmpty()) {
       if (!doc.resultIsCurrent()) doc.run();
       if (!doc.waitUntilIdle(kRunTimeoutMs)) failure = QApplication::translate("main", "timed out");
       if (failure.isEmpty() && !(doc.resultIsCurrent() && doc.result().complete)) failure = doc.lastError();

@@ -98,6 +98,7 @@ MainWindow::MainWindow(Document* doc, QString autosavePath, QWidget* parent)
   m_progress->setVisible(false);
   statusBar()->addWidget(m_status, 1);
   statusBar()->addPermanentWidget(m_progress);
+  connect(m_scene, &SceneView::statusMessage, m_status, &QLabel::setText);
 
   connect(doc, &Document::busyChanged, m_progress, &QWidget::setVisible);
   connect(doc, &Document::progress, this, [this](double fraction, const QString& stage) {
@@ -350,6 +351,8 @@ void MainWindow::createMenus() {
   QToolBar* viewTools = addToolBar(tr("View"));
   viewTools->setObjectName("toolbar.view");
   viewTools->addActions(m_scene->viewActions());
+  viewTools->addSeparator();
+  viewTools->addAction(m_scene->moveJointsAction());
 }
 
 int MainWindow::selectedInputNode() {
@@ -415,6 +418,7 @@ void MainWindow::createSkeletonMenu() {
     }
     showError(tr("Cannot edit the skeleton"), tr("%1: expected three numbers, x y z").arg(text));
   });
+  skeleton->addAction(m_scene->moveJointsAction());
   skeleton->addSeparator();
   skeleton->addAction(tr("E&xtract skeleton from the cloud"), m_doc, &Document::extractSkeleton);
 }

@@ -33,7 +33,9 @@
 #include <QActionGroup>
 #include <QColorDialog>
 #include <QJsonArray>
+#include <QKeyEvent>
 #include <QLocale>
+#include <QMouseEvent>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentMap>
 
@@ -147,6 +149,7 @@ SceneView::SceneView(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
   connect(m_doc, &Document::shownPairsChanged, this, &SceneView::onShownPairsChanged);
   connect(m_view, &VtkView::clicked, this, &SceneView::pick);
   connect(m_view, &QOpenGLWidget::frameSwapped, this, &SceneView::rendered);
+  m_view->installEventFilter(this);
   onInputsChanged();
 }
 
@@ -354,11 +357,21 @@ void SceneView::createActions() {
     m_colourModeGroup->addAction(action);
   }
   addActions(m_viewActions);
+
+  m_moveJointsAction = new QAction(tr("Move &Joints"), this);
+  m_moveJointsAction->setIconText(tr("Move Joints"));
+  m_moveJointsAction->setShortcut(QKeySequence(tr("G")));
+  m_moveJointsAction->setCheckable(true);
+  const QString moveTip = tr("Drag the input skeleton's nodes in the 3D view (Esc cancels a drag)");
+  m_moveJointsAction->setToolTip(moveTip);
+  m_moveJointsAction->setStatusTip(moveTip);
+  connect(m_moveJointsAction, &QAction::toggled, this, &SceneView::setMovingJoints);
 }
 
 // ---- document signals -------------------------------------------------------------------------------------
 
 void SceneView::onInputsChanged() {
+  if (m_drag) finishNodeDrag(false);  // the dragged node belongs to the skeleton that was replaced
   const auto data = m_doc->inputs().data;
   const bool cloudChanged = !sameCloud(m_inputs, data);
   m_inputs = data;
@@ -584,9 +597,14 @@ void SceneView::recolourCloud() {
 // ---- skeleton, pairs, map, selection ----------------------------------------------------------------------
 
 void SceneView::rebuildSkeleton() {
+  if (m_drag) {
+    drawSkeleton();  // the dragged draft stays until the release, whatever result arrives meanwhile
+    return;
+  }
   const core::DetectionResult& result = m_doc->result();
   std::shared_ptr<const void> source;
-  if (resultFitsSkeleton()) {
+  // The joints mode draws the input skeleton: most refined nodes are inserted ones, which no edit can move.
+  if (!m_movingJoints && resultFitsSkeleton()) {
     source = result.skeleton;
   } else if (m_inputs != nullptr && m_inputs->skeleton.nodeCount() > 0) {
     source = m_inputs;
@@ -607,7 +625,10 @@ void SceneView::rebuildSkeleton() {
     m_skeleton = &input;
     m_topology = &m_inputTopology;
   }
+  drawSkeleton();
+}
 
+void SceneView::drawSkeleton() {
   std::array<vtkSmartPointer<vtkPolyData>, 3> nodes;
   vtkSmartPointer<vtkPolyData> bones;
   if (m_skeleton != nullptr) {
@@ -638,8 +659,10 @@ void SceneView::rebuildSkeleton() {
 double SceneView::nodeRadius() const {
   const core::DetectionResult& result = m_doc->result();
   if (m_skeleton == nullptr) return 1;
+  // Joints are grab targets, the ordinary ones too; sized by the loaded skeleton, steady during a drag.
+  if (m_movingJoints && m_inputs != nullptr) return 0.01 * core::boundingBox(m_inputs->skeleton.nodes).diagonal();
   const double diagonal = core::boundingBox(m_skeleton->nodes).diagonal();
-  if (m_skeletonSource == result.skeleton && result.skeleton->refined.spacing > 0)
+  if (result.skeleton && m_skeletonSource == result.skeleton && result.skeleton->refined.spacing > 0)
     return std::clamp(0.5 * result.skeleton->refined.spacing, 0.005 * diagonal, 0.01 * diagonal);
   return 0.007 * diagonal;
 }
@@ -809,6 +832,11 @@ void SceneView::updateLegend() {
   if (m_skeletonMismatch)
     content.warnings << tr("The skeleton does not fit the cloud (position or scale):")
                      << tr("is it this cloud's skeleton, in the same units?");
+  if (m_drag) {
+    content.notes << tr("moving node %1 (Esc cancels)").arg(m_drag->node);
+  } else if (m_movingJoints) {
+    content.notes << tr("drag a node to move it");
+  }
   if (m_doc->selectedNode() >= 0) content.notes << tr("selected node %1").arg(m_doc->selectedNode());
   if (m_doc->hasSelectedPair())
     content.notes << tr("selected pair %1 – %2").arg(m_doc->selectedPair().a).arg(m_doc->selectedPair().b);
@@ -1095,11 +1123,7 @@ QPointF SceneView::widgetPosition(const core::Vec3& world) const {
   return {display[0] / ratio, m_view->height() - 1 - display[1] / ratio};
 }
 
-void SceneView::pickAt(const QPointF& widgetPosition) {
-  const double ratio = m_view->devicePixelRatioF();
-  pick(QPoint(static_cast<int>(std::lround(widgetPosition.x() * ratio)),
-              static_cast<int>(std::lround((m_view->height() - 1 - widgetPosition.y()) * ratio))));
-}
+void SceneView::pickAt(const QPointF& widgetPosition) { pick(m_view->toDisplay(widgetPosition).toPoint()); }
 
 void SceneView::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
@@ -1112,23 +1136,25 @@ void SceneView::resizeEvent(QResizeEvent* event) {
 
 // ---- picking and level of detail --------------------------------------------------------------------------------
 
+int SceneView::nodeAt(const QPointF& displayPosition) const {
+  if (m_skeleton == nullptr || !m_layerVisible[1]) return -1;
+  auto picker = vtkSmartPointer<vtkPointPicker>::New();
+  picker->SetTolerance(0.008);
+  picker->PickFromListOn();
+  for (const auto& actor : m_nodeActors) picker->AddPickList(actor);
+  if (picker->Pick(displayPosition.x(), displayPosition.y(), 0, m_overlay) == 0 || picker->GetPointId() < 0) return -1;
+  const auto id = static_cast<std::size_t>(picker->GetPointId());
+  for (std::size_t i = 0; i < m_nodeActors.size(); ++i)
+    if (picker->GetActor() == m_nodeActors[i] && id < m_nodeIds[i].size()) return m_nodeIds[i][id];
+  return -1;
+}
+
 void SceneView::pick(const QPoint& displayPosition) {
   const double x = displayPosition.x();
   const double y = displayPosition.y();
-  if (m_skeleton != nullptr && m_layerVisible[1]) {
-    auto picker = vtkSmartPointer<vtkPointPicker>::New();
-    picker->SetTolerance(0.008);
-    picker->PickFromListOn();
-    for (auto& actor : m_nodeActors) picker->AddPickList(actor);
-    if (picker->Pick(x, y, 0, m_overlay) != 0 && picker->GetPointId() >= 0) {
-      for (std::size_t i = 0; i < m_nodeActors.size(); ++i) {
-        const auto id = static_cast<std::size_t>(picker->GetPointId());
-        if (picker->GetActor() == m_nodeActors[i] && id < m_nodeIds[i].size()) {
-          m_doc->selectNode(m_nodeIds[i][id]);
-          return;
-        }
-      }
-    }
+  if (const int node = nodeAt(displayPosition); node >= 0) {
+    m_doc->selectNode(node);
+    return;
   }
   if (m_inputs != nullptr && !m_inputs->cloud.empty() && m_layerVisible[0]) {
     // The cell picker returns the front-most vertex within the tolerance (a point picker takes the one nearest
@@ -1174,6 +1200,160 @@ void SceneView::onStartRender() {
   // One clipping range for both layers, from everything in the scene (the overlay shares the camera).
   std::array<double, 6> bounds = m_bounds;
   if (bounds[0] <= bounds[1]) m_view->renderer()->ResetCameraClippingRange(bounds.data());
+}
+
+// ---- moving joints ------------------------------------------------------------------------------------------
+
+void SceneView::setMovingJoints(bool on) {
+  if (on == m_movingJoints) return;
+  m_movingJoints = on;
+  m_moveJointsAction->setChecked(on);
+  if (m_drag) finishNodeDrag(false);
+  m_view->unsetCursor();
+  if (on && !m_layerVisible[1]) setLayerVisible(SceneLayer::Skeleton, true);
+  m_skeletonSource = nullptr;  // redrawn: the input skeleton with larger joints, or the refined one again
+  rebuildFromResult();
+  sceneChanged();
+  emit statusMessage(on ? tr("Move joints: drag a node of the skeleton; the camera still turns elsewhere") : QString());
+}
+
+std::optional<core::Vec3> SceneView::draggedPosition() const {
+  if (!m_drag) return std::nullopt;
+  return m_drag->skeleton.nodes[static_cast<std::size_t>(m_drag->node)];
+}
+
+bool SceneView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != m_view || !m_movingJoints) return QWidget::eventFilter(watched, event);
+  switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (m_drag) return true;  // other buttons during a drag: no camera motion under the moving node
+      return mouse->button() == Qt::LeftButton && beginNodeDrag(mouse->position());
+    }
+    case QEvent::MouseMove: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (m_drag) {
+        updateNodeDrag(mouse->position());
+        return true;
+      }
+      if (mouse->buttons() == Qt::NoButton) updateHoverCursor(mouse->position());
+      return false;
+    }
+    case QEvent::MouseButtonRelease:
+      if (!m_drag) return false;
+      if (static_cast<QMouseEvent*>(event)->button() == Qt::LeftButton) finishNodeDrag(true);
+      return true;
+    case QEvent::MouseButtonDblClick:
+    case QEvent::Wheel:
+      return m_drag.has_value();
+    case QEvent::ShortcutOverride:
+      // Esc is also Edit ▸ Clear selection: during a drag it goes to the view, which cancels the drag.
+      if (m_drag && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
+        event->accept();
+        return true;
+      }
+      return false;
+    case QEvent::KeyPress:
+      if (m_drag && static_cast<QKeyEvent*>(event)->key() == Qt::Key_Escape) {
+        finishNodeDrag(false);
+        emit statusMessage(tr("Move cancelled"));
+        return true;
+      }
+      return false;
+    default:
+      return false;
+  }
+}
+
+std::optional<core::Vec3> SceneView::dragPlanePoint(const QPointF& widgetPosition) const {
+  vtkRenderer* renderer = m_view->renderer();
+  const QPointF display = m_view->toDisplay(widgetPosition);
+  auto toWorld = [&](double depth) {
+    renderer->SetDisplayPoint(display.x(), display.y(), depth);
+    renderer->DisplayToWorld();
+    const double* world = renderer->GetWorldPoint();
+    return core::Vec3(world[0] / world[3], world[1] / world[3], world[2] / world[3]);
+  };
+  // The ray from the near to the far clipping plane under the mouse (perspective or parallel alike).
+  const core::Vec3 nearPoint = toWorld(0.0);
+  const core::Vec3 ray = toWorld(1.0) - nearPoint;
+  const double along = ray.dot(m_drag->normal);
+  if (std::abs(along) < 1e-12 * ray.norm()) return std::nullopt;
+  return nearPoint + ((m_drag->start - nearPoint).dot(m_drag->normal) / along) * ray;
+}
+
+bool SceneView::beginNodeDrag(const QPointF& widgetPosition) {
+  // In the joints mode the drawn skeleton is the input one, so a drawn node is an input node.
+  if (m_inputs == nullptr || m_skeleton != &m_inputs->skeleton) return false;
+  const int node = nodeAt(m_view->toDisplay(widgetPosition));
+  if (node < 0) return false;
+  NodeDrag drag;
+  drag.node = node;
+  drag.start = m_skeleton->nodes[static_cast<std::size_t>(node)];
+  m_view->renderer()->GetActiveCamera()->GetDirectionOfProjection(drag.normal.data());
+  drag.pressPosition = widgetPosition;
+  drag.skeleton = *m_skeleton;
+  m_drag = std::move(drag);
+  const std::optional<core::Vec3> grab = dragPlanePoint(widgetPosition);
+  if (!grab) {
+    m_drag.reset();
+    return false;
+  }
+  m_drag->grab = *grab;
+  m_skeleton = &m_drag->skeleton;
+  m_view->setFocus(Qt::MouseFocusReason);  // for Esc
+  m_view->setCursor(Qt::ClosedHandCursor);
+  onStartInteraction();
+  m_doc->selectNode(node);  // redraws the selection marker, on the draft from now on
+  updateLegend();
+  sceneChanged();
+  return true;
+}
+
+void SceneView::updateNodeDrag(const QPointF& widgetPosition) {
+  if (!m_drag->moved && (widgetPosition - m_drag->pressPosition).manhattanLength() < VtkView::kClickSlop) return;
+  const std::optional<core::Vec3> hit = dragPlanePoint(widgetPosition);
+  if (!hit) return;
+  m_drag->moved = true;
+  const core::Vec3 position = m_drag->start + (*hit - m_drag->grab);
+  m_drag->skeleton.nodes[static_cast<std::size_t>(m_drag->node)] = position;
+  // The clipping range follows the bounds: a node dragged out of the cloud's box must not vanish.
+  for (int axis = 0; axis < 3; ++axis) {
+    m_bounds[2 * axis] = std::min(m_bounds[2 * axis], position[axis]);
+    m_bounds[2 * axis + 1] = std::max(m_bounds[2 * axis + 1], position[axis]);
+  }
+  drawSkeleton();
+  rebuildSelection();
+  sceneChanged();
+}
+
+void SceneView::finishNodeDrag(bool commit) {
+  const NodeDrag drag = std::move(*m_drag);
+  m_drag.reset();
+  // The next rebuild draws the skeleton as it now is (m_skeleton pointed into the draft).
+  m_skeleton = nullptr;
+  m_skeletonSource = nullptr;
+  m_view->setCursor(Qt::OpenHandCursor);
+  onEndInteraction();
+  if (commit && drag.moved) {
+    try {
+      // The Document's inputsChanged rebuilds the view.
+      m_doc->moveSkeletonNode(drag.node, drag.skeleton.nodes[static_cast<std::size_t>(drag.node)]);
+      return;
+    } catch (const std::exception& error) {
+      emit statusMessage(QString::fromStdString(error.what()));
+    }
+  }
+  rebuildFromResult();
+  sceneChanged();
+}
+
+void SceneView::updateHoverCursor(const QPointF& widgetPosition) {
+  if (nodeAt(m_view->toDisplay(widgetPosition)) >= 0) {
+    m_view->setCursor(Qt::OpenHandCursor);
+  } else {
+    m_view->unsetCursor();
+  }
 }
 
 }  // namespace symskel::gui

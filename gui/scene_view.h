@@ -1,7 +1,8 @@
 // The studio's central 3D view of the Document: the cloud (coloured by region, cluster, SDF, partner distance,
 // input colour or plain), the refined skeleton (branches, junctions, terminals), the node pairs of the layer the
 // Document chooses, the point-level symmetric map and the selection. Clicking a node or a point selects it in the
-// Document; every change signal of the Document rebuilds only the parts it touches.
+// Document; every change signal of the Document rebuilds only the parts it touches. In the "Move joints" mode the
+// view shows the input skeleton and a left drag on one of its nodes moves it (one undoable Document edit).
 #pragma once
 
 #include "document.h"
@@ -67,6 +68,20 @@ class SceneView : public QWidget {
   /// One checkable, exclusive action per ColourMode, in the enum's order (disabled while unavailable).
   [[nodiscard]] QList<QAction*> colourModeActions() const { return m_colourModeActions; }
   [[nodiscard]] QActionGroup* colourModeGroup() const { return m_colourModeGroup; }
+  /// "Move joints" (checkable, G), for the Skeleton menu and the view's toolbar: see setMovingJoints.
+  [[nodiscard]] QAction* moveJointsAction() const { return m_moveJointsAction; }
+
+  // ---- moving joints -----------------------------------------------------------------------------------
+  /// In this mode the view draws the input skeleton (the nodes an edit can move, not the refined ones) and a left
+  /// press on one of its nodes drags it in the plane through the node facing the camera: the node and its bones
+  /// follow the mouse, Esc cancels, the release moves it with one Document::moveSkeletonNode (undoable, re-runs
+  /// the detection). A press elsewhere, and every other button, still moves the camera.
+  [[nodiscard]] bool isMovingJoints() const { return m_movingJoints; }
+  void setMovingJoints(bool on);
+  /// The input skeleton node being dragged, or -1.
+  [[nodiscard]] int draggedNode() const { return m_drag ? m_drag->node : -1; }
+  /// Where the dragged node is drawn now (the start position until the mouse moved beyond VtkView::kClickSlop).
+  [[nodiscard]] std::optional<core::Vec3> draggedPosition() const;
 
   // ---- view settings ------------------------------------------------------------------------------------
   [[nodiscard]] ColourMode colourMode() const { return m_colourMode; }
@@ -120,9 +135,13 @@ class SceneView : public QWidget {
   /// A frame of the 3D view reached the screen.
   void rendered();
   void colourModeChanged(ColourMode mode);
+  /// A line for the status bar (translated): what the joints mode expects, why a move did not apply.
+  void statusMessage(const QString& message);
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
+  /// The joints mode's mouse and Esc handling on the VTK widget, ahead of the camera interactor.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void createActions();
@@ -143,6 +162,8 @@ class SceneView : public QWidget {
   void updatePointToSample();
   void recolourCloud();
   void rebuildSkeleton();
+  /// Polydata of the nodes and bones of m_skeleton (with m_topology).
+  void drawSkeleton();
   void rebuildPairs();
   void rebuildPointMap();
   void rebuildSelection();
@@ -153,6 +174,28 @@ class SceneView : public QWidget {
   void applyBackground();
 
   void pick(const QPoint& displayPosition);
+  /// The drawn skeleton node under a display position, or -1.
+  [[nodiscard]] int nodeAt(const QPointF& displayPosition) const;
+
+  /// A node drag of the joints mode, from the press to the release or Esc.
+  struct NodeDrag {
+    int node = -1;            ///< input skeleton node
+    core::Vec3 start;         ///< its position at the press
+    core::Vec3 normal;        ///< of the drag plane: the camera's direction of projection at the press
+    core::Vec3 grab;          ///< where the press's ray met the drag plane (the node follows it, no jump)
+    QPointF pressPosition;    ///< widget coordinates
+    bool moved = false;       ///< the mouse went beyond the click slop
+    core::Skeleton skeleton;  ///< the input skeleton with the node where it is dragged: what is drawn
+  };
+  /// Starts a drag if a node is under the widget position; false (nothing changes) otherwise.
+  bool beginNodeDrag(const QPointF& widgetPosition);
+  void updateNodeDrag(const QPointF& widgetPosition);
+  /// Ends the drag; `commit` moves the node in the Document if the mouse moved, otherwise the view is restored.
+  void finishNodeDrag(bool commit);
+  /// Where the ray under the widget position meets the drag plane (none if parallel to it).
+  [[nodiscard]] std::optional<core::Vec3> dragPlanePoint(const QPointF& widgetPosition) const;
+  /// Open hand over a node in the joints mode, the default cursor elsewhere.
+  void updateHoverCursor(const QPointF& widgetPosition);
   void onStartInteraction();
   void onEndInteraction();
   void onStartRender();
@@ -171,6 +214,7 @@ class SceneView : public QWidget {
   QActionGroup* m_colourModeGroup = nullptr;
   QAction* m_parallelAction = nullptr;
   QAction* m_gradientAction = nullptr;
+  QAction* m_moveJointsAction = nullptr;
 
   ColourMode m_colourMode = ColourMode::Region;
   std::array<bool, 6> m_layerVisible{true, true, true, false, true, true};
@@ -221,6 +265,8 @@ class SceneView : public QWidget {
   double m_cloudDiagonal = 0;
   bool m_skeletonMismatch = false;  ///< the skeleton's box is far off the cloud's or of another size
   bool m_cameraFitted = false;
+  bool m_movingJoints = false;
+  std::optional<NodeDrag> m_drag;
 };
 
 }  // namespace symskel::gui

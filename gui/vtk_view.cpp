@@ -151,10 +151,9 @@ void VtkView::onFrame() {
   update();
 }
 
-QPoint VtkView::toDisplay(const QPointF& widgetPosition) const {
+QPointF VtkView::toDisplay(const QPointF& widgetPosition) const {
   const double ratio = devicePixelRatioF();
-  return {static_cast<int>(std::lround(widgetPosition.x() * ratio)),
-          static_cast<int>(std::lround((height() - 1 - widgetPosition.y()) * ratio))};
+  return {widgetPosition.x() * ratio, (height() - 1 - widgetPosition.y()) * ratio};
 }
 
 void VtkView::setEventInformation(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat) {
@@ -221,8 +220,8 @@ void VtkView::mouseReleaseEvent(QMouseEvent* event) {
   }
   if (event->button() == Qt::LeftButton && m_leftPressed) {
     m_leftPressed = false;
-    if ((event->position().toPoint() - m_pressPosition).manhattanLength() < 4)
-      emit clicked(toDisplay(event->position()));
+    if ((event->position().toPoint() - m_pressPosition).manhattanLength() < kClickSlop)
+      emit clicked(toDisplay(event->position()).toPoint());
   }
 }
 

@@ -8,6 +8,7 @@
 #include <QImage>
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QPointF>
 
 class QSurface;
 class vtkGenericOpenGLRenderWindow;
@@ -36,8 +37,14 @@ class VtkView : public QOpenGLWidget {
   /// The rendered pixels of the view (renders first).
   [[nodiscard]] QImage grabImage();
 
+  /// VTK display coordinates (device pixels, origin bottom left) of a widget position (logical pixels, origin top
+  /// left).
+  [[nodiscard]] QPointF toDisplay(const QPointF& widgetPosition) const;
+  /// A left press that moves less than this (Manhattan length, logical pixels) before its release is a click.
+  static constexpr int kClickSlop = 4;
+
  signals:
-  /// A left click that did not drag (moved < 4 px), in VTK display coordinates (device pixels, origin bottom
+  /// A left click that did not drag (moved < kClickSlop), in VTK display coordinates (device pixels, origin bottom
   /// left).
   void clicked(const QPoint& displayPosition);
 
@@ -59,7 +66,6 @@ class VtkView : public QOpenGLWidget {
   void onIsCurrent(vtkObject* caller, unsigned long event, void* callData);
   void onFrame();
   void releaseGraphics();
-  [[nodiscard]] QPoint toDisplay(const QPointF& widgetPosition) const;
   void setEventInformation(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat = 0);
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> m_window;

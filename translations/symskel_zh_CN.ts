@@ -51,10 +51,6 @@
         <translation>要打开的会话（.symskel）。</translation>
     </message>
     <message>
-        <source>Run the detection and wait for it.</source>
-        <translation>运行检测并等待其完成。</translation>
-    </message>
-    <message>
         <source>Save a screenshot of the window (PNG) when done.</source>
         <translation>完成后保存窗口截图（PNG）。</translation>
     </message>
@@ -91,10 +87,6 @@
         <translation>加载参数 %1</translation>
     </message>
     <message>
-        <source>--run needs a cloud and a skeleton (--cloud and --skeleton, or --session)</source>
-        <translation>--run 需要点云和骨架（--cloud 和 --skeleton，或 --session）</translation>
-    </message>
-    <message>
         <source>Also save each panel alone as DIR/&lt;panel&gt;.png when done (documentation).</source>
         <translation>完成后另将每个面板单独保存为 DIR/&lt;panel&gt;.png（用于文档）。</translation>
     </message>
@@ -105,6 +97,14 @@
     <message>
         <source>the detection did not finish</source>
         <translation>检测未完成</translation>
+    </message>
+    <message>
+        <source>Run the detection and wait for it (extracting a skeleton first if none is given).</source>
+        <translation>运行检测并等待其完成（未给出骨架时先提取骨架）。</translation>
+    </message>
+    <message>
+        <source>--run needs a cloud (--cloud or --session)</source>
+        <translation>--run 需要点云（--cloud 或 --session）</translation>
     </message>
 </context>
 <context>
@@ -453,10 +453,6 @@
         <translation>球半径</translation>
     </message>
     <message>
-        <source>Prune twigs</source>
-        <translation>剪除短枝</translation>
-    </message>
-    <message>
         <source>Extract skeleton</source>
         <translation>提取骨架</translation>
     </message>
@@ -479,6 +475,14 @@
     <message>
         <source>&lt;br&gt;surface map: the extraction&apos;s</source>
         <translation>&lt;br&gt;表面映射：提取所得</translation>
+    </message>
+    <message>
+        <source>Twig reach</source>
+        <translation>细枝伸展</translation>
+    </message>
+    <message>
+        <source>Prune shorter than</source>
+        <translation>剪除短于</translation>
     </message>
 </context>
 <context>
@@ -1849,6 +1853,38 @@
     <message>
         <source>is it this cloud&apos;s skeleton, in the same units?</source>
         <translation>这是该点云的骨架吗？单位是否一致？</translation>
+    </message>
+    <message>
+        <source>Move &amp;Joints</source>
+        <translation>移动关节(&amp;J)</translation>
+    </message>
+    <message>
+        <source>Move Joints</source>
+        <translation>移动关节</translation>
+    </message>
+    <message>
+        <source>G</source>
+        <translation>G</translation>
+    </message>
+    <message>
+        <source>Drag the input skeleton&apos;s nodes in the 3D view (Esc cancels a drag)</source>
+        <translation>在三维视图中拖动输入骨架的节点（按 Esc 取消拖动）</translation>
+    </message>
+    <message>
+        <source>moving node %1 (Esc cancels)</source>
+        <translation>正在移动节点 %1（按 Esc 取消）</translation>
+    </message>
+    <message>
+        <source>drag a node to move it</source>
+        <translation>拖动节点即可移动</translation>
+    </message>
+    <message>
+        <source>Move joints: drag a node of the skeleton; the camera still turns elsewhere</source>
+        <translation>移动关节：拖动骨架节点；在其他位置拖动仍可旋转视角</translation>
+    </message>
+    <message>
+        <source>Move cancelled</source>
+        <translation>已取消移动</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@ symskel_add_test(gui_tests gui
   studio_fixture.cpp
   document_test.cpp
   main_window_test.cpp
+  node_drag_test.cpp
   scripted_mode_test.cpp
   translation_test.cpp
   OWN_MAIN
