@@ -83,7 +83,8 @@ DataPanel::DataPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
   auto* extractionForm = new QFormLayout;
   extractionForm->addRow(tr("Neighbours k"), new ParameterEditor(doc, "skeleton.neighbours"));
   extractionForm->addRow(tr("Ball radius"), new ParameterEditor(doc, "skeleton.sample_radius"));
-  extractionForm->addRow(tr("Prune twigs"), new ParameterEditor(doc, "skeleton.prune_length"));
+  extractionForm->addRow(tr("Twig reach"), new ParameterEditor(doc, "skeleton.twig_reach"));
+  extractionForm->addRow(tr("Prune shorter than"), new ParameterEditor(doc, "skeleton.prune_length"));
   extractionLayout->addLayout(extractionForm);
   auto* extractionButtons = new QHBoxLayout;
   m_extract = new QPushButton(tr("Extract skeleton"));

@@ -13,8 +13,11 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QGroupBox>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QPushButton>
 #include <QSvgRenderer>
@@ -292,7 +295,15 @@ TEST(StudioRecovery, AnAutosavedSessionIsRestoredAfterACrash) {
     doc.setParameter("vote.threshold", 0.35);
     changed = doc.params();
     // Saved for recovery within seconds of the change, without waiting for the periodic autosave.
-    ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(autosave); }, 10'000));
+    // The load's own autosave may come first: wait for the one that holds the change.
+    ASSERT_TRUE(waitFor(
+        [&] {
+          QFile file(autosave);
+          if (!file.open(QIODevice::ReadOnly)) return false;
+          const QJsonObject params = QJsonDocument::fromJson(file.readAll()).object().value("params").toObject();
+          return params.value("vote.threshold").toDouble() == 0.35;
+        },
+        10'000));
     doc.cancel();
     // The window goes without a close event, as in a crash: the autosave stays.
   }

@@ -78,10 +78,19 @@ TEST(ScriptedMode, AnUnreadableCloudFailsWithTheReadersMessage) {
   EXPECT_TRUE(outcome.errors.contains("truncated.ply")) << outcome.errors.toStdString();
 }
 
-TEST(ScriptedMode, RunWithoutASkeletonSaysWhatIsMissing) {
-  const Outcome outcome = runStudio({"--cloud", testing::sampleCloud(), "--run", "--quit"});
+TEST(ScriptedMode, RunWithoutASkeletonExtractsOne) {
+  QTemporaryDir dir;
+  const Outcome outcome = runStudio(
+      {"--cloud", testing::sampleCloud(), "--run", "--panel-screenshots", dir.path(), "--size", "1280x800", "--quit"});
+  ASSERT_EQ(outcome.exitCode, 0) << outcome.errors.toStdString();
+  EXPECT_TRUE(outcome.errors.isEmpty()) << outcome.errors.toStdString();
+  EXPECT_FALSE(QImage(dir.filePath("clusters.png")).isNull());
+}
+
+TEST(ScriptedMode, RunWithoutACloudSaysWhatIsMissing) {
+  const Outcome outcome = runStudio({"--skeleton", testing::sampleSkeleton(), "--run", "--quit"});
   EXPECT_EQ(outcome.exitCode, 1);
-  EXPECT_TRUE(outcome.errors.contains("--skeleton")) << outcome.errors.toStdString();
+  EXPECT_TRUE(outcome.errors.contains("--cloud")) << outcome.errors.toStdString();
 }
 
 }  // namespace
