@@ -153,6 +153,15 @@ std::vector<ParamInfo> parameterTable() {
                           "—", 0, 10, [](Params& p) -> double& { return p.extraction.thinning.twigReach; }));
   t.push_back(boolParam("skeleton.recentre", "Cao 2010 §4", "move each node to the centre of its original points", "on",
                         [](Params& p) -> bool& { return p.extraction.recentre; }));
+  t.push_back(boolParam("skeleton.repair_junctions", "—",
+                        "move junctions to the centre of their inscribed ball, cut bones that leave the shape",
+                        "off (not in Cao 2010)", [](Params& p) -> bool& { return p.extraction.repairJunctions; }));
+  t.push_back(doubleParam("skeleton.junction_reach", "× local radius", "—",
+                          "how far along its bones a junction's new centre is sought", "—", 0, 10,
+                          [](Params& p) -> double& { return p.extraction.junctions.searchReach; }));
+  t.push_back(doubleParam("skeleton.junction_share", "× chain length", "—",
+                          "a junction moves at most this share of the chain to its nearest junction", "—", 1e-3, 0.5,
+                          [](Params& p) -> double& { return p.extraction.junctions.junctionShare; }));
   t.push_back(intParam("skeleton.seed", "", "—", "seed choosing the first ball of the sampling", "—", 0, kBig,
                        [](Params& p) -> std::uint64_t& { return p.extraction.seed; }));
   t.push_back(doubleParam("refine.spacing", "× max path length", "§3.1", "node spacing h of the refined skeleton",
@@ -191,9 +200,10 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("vote.row_ratio", "× row maximum", "beyond §3.4",
                           "a symmetric pair also needs this share of the largest vote of both its nodes' rows",
                           "0 (off)", 0, 1, [](Params& p) -> double& { return p.vote.rowRatio; }));
-  t.push_back(doubleParam("vote.consistency_share", "share of pairs", "beyond §3.4, Eq. 1",
-                          "a symmetric pair must satisfy Eq. 1 with this share of as many pairs as the best-agreeing pair", "0 (off)",
-                          0, 1, [](Params& p) -> double& { return p.vote.consistencyShare; }));
+  t.push_back(
+      doubleParam("vote.consistency_share", "share of pairs", "beyond §3.4, Eq. 1",
+                  "a symmetric pair must satisfy Eq. 1 with this share of as many pairs as the best-agreeing pair",
+                  "0 (off)", 0, 1, [](Params& p) -> double& { return p.vote.consistencyShare; }));
   t.push_back(doubleParam("vote.consistency_tolerance", "× node spacing h", "beyond §3.4, Eq. 1",
                           "ε of Eq. 1 for the consistency test", "—", 0, 100,
                           [](Params& p) -> double& { return p.vote.consistencyTolerance; }));

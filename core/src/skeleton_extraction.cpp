@@ -766,6 +766,17 @@ SkeletonExtraction extractSkeleton(const std::vector<Vec3>& points, const Skelet
       result.skeleton.nodes[nodeOfBall[b]] = centroid;
     }
   }
+  if (options.repairJunctions && result.skeleton.nodes.size() >= 3) {
+    JunctionRepair repair = repairJunctions(points, result.skeleton, result.pointToNode, options.junctions);
+    result.skeleton = std::move(repair.skeleton);
+    result.pointToNode = std::move(repair.pointToNode);
+    if (repair.movedJunctions + repair.cutBones + repair.mergedJunctions + repair.removedBranches > 0) {
+      result.notes.push_back("junction repair: " + std::to_string(repair.movedJunctions) + " junction(s) moved, " +
+                             std::to_string(repair.cutBones) + " bone(s) leaving the shape cut, " +
+                             std::to_string(repair.mergedJunctions) + " junction pair(s) merged, " +
+                             std::to_string(repair.removedBranches) + " inner branch(es) removed");
+    }
+  }
   report(sink, 1.0, "thinning");
   return result;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "symskel/core/progress.h"
+#include "symskel/core/skeleton_junctions.h"
 #include "symskel/core/types.h"
 
 #include <cstdint>
@@ -52,12 +53,15 @@ struct ThinningOptions {
 struct SkeletonExtractionOptions {
   ContractionOptions contraction;
   ThinningOptions thinning;
-  bool recentre = true;    ///< §4 end: move each node to the mean of the original points whose contracted
-                           ///< positions lie within r of it (the paper: of its ball; see the source); a node
-                           ///< with two neighbours then to the mean of those within a slab r thick across the
-                           ///< local skeleton direction (not in the paper: the cross-section's centre); a
-                           ///< junction up the distance to the cloud, by at most 2r (not in the paper: its
-                           ///< mean leans into the limbs it joins, off the body's medial axis)
+  bool recentre = true;         ///< §4 end: move each node to the mean of the original points whose contracted
+                                ///< positions lie within r of it (the paper: of its ball; see the source); a node
+                                ///< with two neighbours then to the mean of those within a slab r thick across the
+                                ///< local skeleton direction (not in the paper: the cross-section's centre); a
+                                ///< junction up the distance to the cloud, by at most 2r (not in the paper: its
+                                ///< mean leans into the limbs it joins, off the body's medial axis)
+  bool repairJunctions = true;  ///< after the re-centring: junction repair (skeleton_junctions.h; not in Cao 2010,
+                                ///< whose junctions sit where the first limb met the body)
+  JunctionOptions junctions;
   std::uint64_t seed = 1;  ///< picks the first ball of the sampling (as SamplingOptions::seed picks the first sample)
   friend bool operator==(const SkeletonExtractionOptions&, const SkeletonExtractionOptions&) = default;
 };
