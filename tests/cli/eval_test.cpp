@@ -184,5 +184,30 @@ TEST_F(CliEval, HelpDescribesTheProtocol) {
   EXPECT_THAT(runSymskel({"--help"}, m_scratch).out, HasSubstr("eval"));
 }
 
+// Issue 4's measure of the extraction: the TOSCA shapes (no skeleton given, so `detect` extracts one) scored
+// against their ground-truth symmetric maps. Measured: cat0 0.829, horse0 0.998, david0 1.000, michael0 1.000;
+// the aim is 0.80 at 5% of the diagonal.
+class CliEvalTosca : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CliEvalTosca, ExtractedSkeletonGivesEightyPercentAtFivePercent) {
+  const std::string shape = GetParam();
+  const fs::path cloud = sharedData() / "tosca_sym" / (shape + ".off");
+  const fs::path truth = sharedData() / "tosca_sym" / "corres" / (shape + ".vts");
+  if (!fs::exists(cloud) || !fs::exists(truth)) GTEST_SKIP() << "no " << cloud << " here";
+  const ScratchDir scratch;
+  const std::string result = (scratch / "r.json").string();
+  const RunResult detect = runSymskel({"detect", "--cloud", cloud.string(), "--out", result, "--quiet"}, scratch);
+  ASSERT_EQ(detect.exitCode, 0) << detect.err;
+  const RunResult eval = runSymskel({"eval", "--cloud", cloud.string(), "--result", result, "--truth", truth.string(),
+                                     "--out", (scratch / "e.json").string()},
+                                    scratch);
+  ASSERT_EQ(eval.exitCode, 0) << eval.err;
+  const nlohmann::json report = nlohmann::json::parse(readText(scratch / "e.json"));
+  EXPECT_GE(report["diagonal"]["rate_at_5pct"].get<double>(), 0.80) << shape;
+  EXPECT_GE(report["coverage"].get<double>(), 0.95) << shape;
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedData, CliEvalTosca, ::testing::Values("cat0", "horse0", "david0", "michael0"));
+
 }  // namespace
 }  // namespace symskel::cli::test
