@@ -24,7 +24,9 @@
 #include <QUndoStack>
 #include <QtConcurrent>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -42,8 +44,68 @@ struct LoadOutcome {
   std::optional<core::PointCloud> cloud;
   std::optional<core::Skeleton> skeleton;
   std::optional<std::vector<int>> map;
+  std::shared_ptr<const GroundTruth> truth;
   QString error;
 };
+
+/// True if `a` and `b` hold the same cloud, skeleton and map (they may differ in their ground truth).
+bool sameExceptTruth(const Inputs& a, const Inputs& b) {
+  return a.data == b.data && a.cloudPath == b.cloudPath && a.skeletonPath == b.skeletonPath && a.mapPath == b.mapPath &&
+         a.meshSampled == b.meshSampled && a.skeletonEdited == b.skeletonEdited && a.cloudVersion == b.cloudVersion &&
+         a.skeletonVersion == b.skeletonVersion && a.mapVersion == b.mapVersion;
+}
+
+/// Reads a ground truth for the `pointCount` points of `cloudPath`, with the mesh's faces when the points are
+/// its vertices (not for a sampled mesh: its points are not the vertices the faces index).
+std::shared_ptr<const GroundTruth> readGroundTruth(const QString& truthPath, std::size_t pointCount,
+                                                   const QString& cloudPath, bool sampledMesh) {
+  auto truth = std::make_shared<GroundTruth>();
+  truth->path = truthPath;
+  truth->map = io::readSymmetryTruth(toPath(truthPath), pointCount);
+  if (!sampledMesh && !cloudPath.isEmpty()) {
+    try {
+      io::TriangleMesh mesh = io::readTriangleMesh(toPath(cloudPath));
+      if (mesh.vertices.size() == pointCount) truth->triangles = std::move(mesh.triangles);
+    } catch (const std::exception&) {
+      // The cloud was read before; if its faces cannot be read now, the evaluation goes without √area and
+      // geodesics (the panel says so) rather than refusing a valid truth.
+    }
+  }
+  return truth;
+}
+
+/// The detection as core::evaluateCorrespondence scores it, built as `symskel eval` builds it from a result
+/// file: the samples, their detected partners, and the regions' ids, counterparts and orbits (clusters).
+core::EvaluatedDetection evaluatedDetection(const Evaluation& request) {
+  core::EvaluatedDetection detection;
+  detection.samples = request.sampling->samples;
+  detection.detectedPartner = request.pointMap->partnerPoint;
+  const std::size_t m = detection.samples.size();
+  if (!request.regions || request.regions->regions.empty()) return detection;
+  detection.sampleRegion.assign(m, -1);
+  detection.sampleOrbit.assign(m, -1);
+  int maxId = -1;
+  for (const core::Region& region : request.regions->regions) maxId = std::max({maxId, region.id, region.partner});
+  detection.regionCounterpart.assign(static_cast<std::size_t>(maxId) + 1, -1);
+  for (const core::Region& region : request.regions->regions) {
+    if (region.id < 0) continue;
+    detection.regionCounterpart[static_cast<std::size_t>(region.id)] =
+        region.kind == core::RegionKind::Self ? region.id : region.partner;
+    for (const int s : region.samples) {
+      if (s < 0 || static_cast<std::size_t>(s) >= m) continue;
+      detection.sampleRegion[static_cast<std::size_t>(s)] = region.id;
+      detection.sampleOrbit[static_cast<std::size_t>(s)] = region.cluster;
+    }
+  }
+  return detection;
+}
+
+struct EvaluationOutcome {
+  std::shared_ptr<const Evaluation> evaluation;
+  QString error;
+};
+
+constexpr const char* kDistanceKeys[] = {"euclidean", "geodesic"};
 
 QJsonValue toJson(const core::ParamValue& value) {
   if (const auto* b = std::get_if<bool>(&value)) return *b;
@@ -107,17 +169,30 @@ void Document::openSurfaceMap(const QString& path) {
   loadInBackground({}, {}, path, false, tr("Open surface map %1").arg(QFileInfo(path).fileName()));
 }
 
+void Document::openTruth(const QString& path) {
+  loadInBackground({}, {}, {}, false, tr("Load ground truth %1").arg(QFileInfo(path).fileName()), {}, path);
+}
+
+void Document::clearTruth() {
+  if (!m_inputs.truth) return;
+  Inputs next = m_inputs;
+  next.truth.reset();
+  m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, m_params, tr("Clear the ground truth")));
+}
+
 void Document::openPair(const QString& cloudPath, const QString& skeletonPath, bool sampleMesh) {
   loadInBackground(cloudPath, skeletonPath, {}, sampleMesh,
                    tr("Open %1 and %2").arg(QFileInfo(cloudPath).fileName(), QFileInfo(skeletonPath).fileName()));
 }
 
 void Document::loadInBackground(const QString& cloudFile, const QString& skeletonFile, const QString& mapFile,
-                                bool sampleMesh, const QString& description, std::optional<core::Params> params) {
+                                bool sampleMesh, const QString& description, std::optional<core::Params> params,
+                                const QString& truthFile) {
   auto absolute = [](const QString& file) { return file.isEmpty() ? file : QFileInfo(file).absoluteFilePath(); };
   const QString cloudPath = absolute(cloudFile);
   const QString skeletonPath = absolute(skeletonFile);
   const QString mapPath = absolute(mapFile);
+  const QString truthPath = absolute(truthFile);
   // The map is checked against the cloud and skeleton it will be used with: the ones being loaded, or the current.
   const std::size_t pointCount = m_inputs.hasCloud() ? m_inputs.data->cloud.size() : 0;
   const int nodeCount = m_inputs.hasSkeleton() ? m_inputs.data->skeleton.nodeCount() : 0;
@@ -128,6 +203,17 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
     emit loadFailed(message);
     return;
   }
+  if (!truthPath.isEmpty() && cloudPath.isEmpty() && pointCount == 0) {
+    const QString message = tr("%1: open a cloud before its ground truth").arg(truthPath);
+    m_lastError = message;
+    log(LogLevel::Error, message);
+    emit loadFailed(message);
+    return;
+  }
+  // The truth's mesh faces come from the cloud file it will be used with.
+  const QString truthCloud = cloudPath.isEmpty() ? m_inputs.cloudPath : cloudPath;
+  const bool truthCloudSampled = cloudPath.isEmpty() ? m_inputs.meshSampled : sampleMesh;
+  const int truthCloudVersion = m_inputs.cloudVersion;
   ++m_loading;
   emit loadingChanged(true);
   log(LogLevel::Info, tr("Loading: %1").arg(description));
@@ -144,7 +230,27 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
       emit loadingChanged(isLoading());
       return;
     }
+    if (outcome.truth && !outcome.cloud &&
+        (m_inputs.cloudPath != truthCloud || m_inputs.cloudVersion != truthCloudVersion)) {
+      const QString message = tr("%1: another cloud was opened while it was read; load it again").arg(truthPath);
+      m_lastError = message;
+      log(LogLevel::Error, message);
+      emit loadFailed(message);
+      emit loadingChanged(isLoading());
+      return;
+    }
     Inputs next = m_inputs;
+    if (outcome.truth && !outcome.cloud && !outcome.skeleton && !outcome.map) {  // the truth alone
+      next.truth = outcome.truth;
+      m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, m_params, description));
+      QStringList files;
+      for (const std::string& file : outcome.truth->map.files)
+        files << QFileInfo(QString::fromStdString(file)).fileName();
+      log(LogLevel::Info,
+          tr("Ground truth %1: %2 pairs").arg(files.join(QStringLiteral(" + "))).arg(outcome.truth->map.pairCount));
+      emit loadingChanged(isLoading());
+      return;
+    }
     auto data =
         next.data ? std::make_shared<core::PipelineInputs>(*next.data) : std::make_shared<core::PipelineInputs>();
     if (outcome.cloud) {
@@ -152,8 +258,10 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
       data->cloudName = cloudPath.toStdString();
       next.cloudPath = cloudPath;
       next.meshSampled = sampleMesh;
+      next.truth.reset();  // a ground truth belongs to the cloud it was read for
       ++next.cloudVersion;
     }
+    if (outcome.truth) next.truth = outcome.truth;
     if (outcome.skeleton) {
       data->skeleton = *outcome.skeleton;
       data->skeletonName = skeletonPath.toStdString();
@@ -192,6 +300,10 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
         const std::size_t points = outcome.cloud ? outcome.cloud->size() : pointCount;
         const int nodes = outcome.skeleton ? outcome.skeleton->nodeCount() : nodeCount;
         outcome.map = io::readSurfaceMap(toPath(mapPath), points, nodes);
+      }
+      if (!truthPath.isEmpty()) {
+        const std::size_t points = outcome.cloud ? outcome.cloud->size() : pointCount;
+        outcome.truth = readGroundTruth(truthPath, points, truthCloud, truthCloudSampled);
       }
     } catch (const std::exception& error) {
       outcome.error = QString::fromStdString(error.what());
@@ -379,6 +491,18 @@ std::vector<Document::Sample> Document::bundledSamples() {
 }
 
 void Document::applyInputs(const Inputs& inputs) {
+  const bool truthChangedNow = inputs.truth != m_inputs.truth;
+  if (truthChangedNow && (!inputs.truth || inputs.truth->triangles.empty()) &&
+      m_evaluationDistance == core::EvaluationDistance::MeshGeodesic) {
+    m_evaluationDistance = core::EvaluationDistance::Euclidean;  // no mesh to measure along
+    emit evaluationSettingsChanged();
+  }
+  if (sameExceptTruth(inputs, m_inputs)) {  // only the truth: the result stays, its scoring is redone
+    m_inputs = inputs;
+    if (truthChangedNow) emit truthChanged();
+    scheduleEvaluation();
+    return;
+  }
   m_inputs = inputs;
   ++m_request;  // results of the previous inputs are stale
   m_result = {};
@@ -389,8 +513,10 @@ void Document::applyInputs(const Inputs& inputs) {
   m_selectedRegion = -1;
   m_selectedSamples.clear();
   emit inputsChanged();
+  if (truthChangedNow) emit truthChanged();
   emit resultChanged();
   emit selectionChanged();
+  scheduleEvaluation();
   scheduleRun();
 }
 
@@ -463,6 +589,7 @@ void Document::cancel() {
     m_result = m_lastComplete;
     ++m_resultSerial;
     emit resultChanged();
+    scheduleEvaluation();
   }
   m_busy = false;
   emit busyChanged(false);
@@ -491,6 +618,7 @@ void Document::onWorkerResult(const core::DetectionResult& result, int request) 
   }
   emit resultChanged();
   if (selectionChangedNow) emit selectionChanged();
+  scheduleEvaluation();
   if (!result.complete) return;
   m_busy = false;
   emit busyChanged(false);
@@ -525,9 +653,98 @@ void Document::onWorkerCancelled(int request) {
   emit runFinished(false, tr("Cancelled"));
 }
 
+// ---- evaluation -------------------------------------------------------------------------------------------
+
+void Document::scheduleEvaluation() {
+  const auto truth = m_inputs.truth;
+  const auto drop = [this] {
+    ++m_evaluationRequest;
+    m_evaluationRequested.reset();
+    const bool changed = m_evaluation || m_evaluating || !m_evaluationError.isEmpty();
+    m_evaluation.reset();
+    m_evaluating = false;
+    m_evaluationError.clear();
+    if (changed) emit evaluationChanged();
+  };
+  if (truth && hasResult() && !m_result.complete) {
+    // The complete result follows; meanwhile the last scoring stays, if it scores against this truth.
+    if (!m_evaluationRequested || m_evaluationRequested->truth != truth ||
+        m_evaluationRequested->distance != m_evaluationDistance)
+      drop();
+    return;
+  }
+  if (!truth || !m_result.sampling || !m_result.pointMap || !m_inputs.hasCloud()) {
+    drop();
+    return;
+  }
+  auto request = std::make_shared<Evaluation>();
+  request->distance = m_evaluationDistance;
+  request->sampling = m_result.sampling;
+  request->pointMap = m_result.pointMap;
+  request->regions = m_result.regions;
+  request->truth = truth;
+  const auto same = [&](const std::shared_ptr<const Evaluation>& other) {
+    return other && other->distance == request->distance && other->sampling == request->sampling &&
+           other->pointMap == request->pointMap && other->regions == request->regions && other->truth == truth;
+  };
+  if (same(m_evaluationRequested)) return;  // scored already, or being scored
+  request->detectedPartner = request->pointMap->partnerPoint;
+  m_evaluationRequested = request;
+  const int serial = ++m_evaluationRequest;
+  const bool wasEvaluating = m_evaluating;
+  m_evaluating = true;
+  if (!wasEvaluating) emit evaluationChanged();
+
+  auto* watcher = new QFutureWatcher<EvaluationOutcome>(this);
+  connect(watcher, &QFutureWatcher<EvaluationOutcome>::finished, this, [this, watcher, serial] {
+    const EvaluationOutcome outcome = watcher->result();
+    watcher->deleteLater();
+    if (serial != m_evaluationRequest) return;  // superseded
+    m_evaluating = false;
+    m_evaluation = outcome.evaluation;
+    m_evaluationError = outcome.error;
+    if (!outcome.error.isEmpty()) log(LogLevel::Warning, outcome.error);
+    emit evaluationChanged();
+  });
+  const auto inputs = m_inputs.data;
+  watcher->setFuture(QtConcurrent::run([request, inputs]() {
+    EvaluationOutcome outcome;
+    try {
+      auto done = std::make_shared<Evaluation>(*request);
+      core::EvaluationOptions options;
+      options.distance = request->distance;
+      done->figures = core::evaluateCorrespondence(inputs->cloud.points, evaluatedDetection(*request),
+                                                   request->truth->map.partners, request->truth->triangles, options);
+      outcome.evaluation = std::move(done);
+    } catch (const std::exception& error) {
+      outcome.error = QString::fromStdString(request->truth->path.toStdString() + ": " + error.what());
+    }
+    return outcome;
+  }));
+}
+
+void Document::setEvaluationDistance(core::EvaluationDistance distance) {
+  if (distance == m_evaluationDistance) return;
+  if (distance == core::EvaluationDistance::MeshGeodesic && (!m_inputs.truth || m_inputs.truth->triangles.empty())) {
+    log(LogLevel::Warning, tr("The mesh-geodesic error needs the faces of a mesh; the cloud has none"));
+    emit evaluationSettingsChanged();  // views showing the refused choice go back
+    return;
+  }
+  m_evaluationDistance = distance;
+  emit evaluationSettingsChanged();
+  scheduleEvaluation();
+}
+
+void Document::setErrorColourLimit(double limit) {
+  if (!(limit > 0) || !std::isfinite(limit)) throw ParameterError("the error colour limit must be a positive number");
+  if (limit == m_errorColourLimit) return;
+  m_errorColourLimit = limit;
+  emit evaluationSettingsChanged();
+}
+
 bool Document::waitUntilIdle(int timeoutMs) {
   QDeadlineTimer deadline(timeoutMs);
-  while (m_busy || m_loading > 0) {
+  while (m_busy || m_loading > 0 || m_evaluating) {
     if (deadline.hasExpired()) return false;
     QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 20);
   }
@@ -590,6 +807,7 @@ QJsonObject Document::sessionJson(const QJsonObject& view) const {
   inputs.insert("skeleton", m_inputs.skeletonPath);
   inputs.insert("surface_map", m_inputs.mapPath);
   inputs.insert("sample_mesh", m_inputs.meshSampled);
+  inputs.insert("ground_truth", m_inputs.truth ? m_inputs.truth->path : QString());
   if (m_inputs.hasSkeleton() && m_inputs.skeletonEdited) {
     // Edited by hand: the session holds the skeleton itself (and its map), not a file that no longer matches.
     QJsonArray nodes;
@@ -608,6 +826,9 @@ QJsonObject Document::sessionJson(const QJsonObject& view) const {
   session.insert("version", kSessionVersion);
   session.insert("inputs", inputs);
   session.insert("params", params);
+  session.insert("evaluation",
+                 QJsonObject{{"distance", QString::fromLatin1(kDistanceKeys[static_cast<int>(m_evaluationDistance)])},
+                             {"error_colour_limit", m_errorColourLimit}});
   session.insert("view", view);
   return session;
 }
@@ -618,6 +839,8 @@ void Document::saveSession(const QString& path, const QJsonObject& view) {
   for (const QString& input : {m_inputs.cloudPath, m_inputs.skeletonPath, m_inputs.mapPath}) {
     if (!input.isEmpty()) inputs.push_back(toPath(input));
   }
+  if (m_inputs.truth)
+    for (const std::string& file : m_inputs.truth->map.files) inputs.emplace_back(file);
   io::writeFileAtomically(
       toPath(path), [&](std::ostream& out) { out.write(bytes.constData(), bytes.size()); }, inputs);
   m_sessionPath = path;
@@ -664,7 +887,8 @@ QJsonObject Document::openSession(const QString& path) {
   const QString cloud = resolve("cloud");
   const QString skeleton = resolve("skeleton");
   const QString map = resolve("surface_map");
-  for (const QString& input : {cloud, skeleton, map}) {
+  const QString truth = resolve("ground_truth");
+  for (const QString& input : {cloud, skeleton, map, truth}) {
     if (!input.isEmpty() && !QFileInfo::exists(input)) {
       throw InputError(file + ": the session's input " + input.toStdString() + " does not exist");
     }
@@ -692,7 +916,31 @@ QJsonObject Document::openSession(const QString& path) {
   if (cloud.isEmpty() != (skeleton.isEmpty() && !extracted && !inlineSkeleton)) {
     throw InputError(file + ": a session names both a cloud and a skeleton (or an extracted one), or neither");
   }
+  if (!truth.isEmpty() && cloud.isEmpty())
+    throw InputError(file + ": inputs.ground_truth: a ground truth needs the session's cloud");
+  const QJsonObject evaluation = session.value("evaluation").toObject();
+  std::optional<core::EvaluationDistance> distance;
+  if (evaluation.contains("distance")) {
+    const QString key = evaluation.value("distance").toString();
+    if (key == QLatin1String(kDistanceKeys[0])) {
+      distance = core::EvaluationDistance::Euclidean;
+    } else if (key == QLatin1String(kDistanceKeys[1])) {
+      distance = core::EvaluationDistance::MeshGeodesic;
+    } else {
+      throw InputError(file + ": evaluation.distance: expected \"euclidean\" or \"geodesic\"");
+    }
+  }
+  const double colourLimit = evaluation.value("error_colour_limit").toDouble(m_errorColourLimit);
+  if (!(colourLimit > 0) || !std::isfinite(colourLimit))
+    throw InputError(file + ": evaluation.error_colour_limit: expected a positive number");
   m_sessionPath = path;
+  setErrorColourLimit(colourLimit);
+  if (distance && !truth.isEmpty()) {
+    // Applied once the truth (with its faces) is in; Euclidean needs nothing.
+    connect(
+        this, &Document::truthChanged, this, [this, d = *distance] { setEvaluationDistance(d); },
+        Qt::SingleShotConnection);
+  }
   if (cloud.isEmpty()) {
     setParams(params, tr("Open session %1").arg(QFileInfo(path).fileName()));
   } else {
@@ -712,7 +960,7 @@ QJsonObject Document::openSession(const QString& path) {
       connect(this, &Document::inputsChanged, this, &Document::extractSkeleton, Qt::SingleShotConnection);
     }
     loadInBackground(cloud, skeleton, map, inputs.value("sample_mesh").toBool(),
-                     tr("Open session %1").arg(QFileInfo(path).fileName()), params);
+                     tr("Open session %1").arg(QFileInfo(path).fileName()), params, truth);
   }
   return session.value("view").toObject();
 }

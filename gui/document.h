@@ -4,9 +4,11 @@
 // Detection runs on a worker thread (DetectionWorker); a newer request cancels an older one in flight.
 #pragma once
 
+#include "symskel/core/evaluation.h"
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/types.h"
+#include "symskel/io/symmetry_truth.h"
 
 #include <QElapsedTimer>
 #include <QJsonObject>
@@ -14,6 +16,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -30,6 +33,28 @@ enum class PairLayer { None, Similarity, Branch, Profile, Electors, ElectorPairs
 
 enum class LogLevel { Info, Warning, Error };
 
+/// A ground-truth symmetric map of the loaded cloud (File ▸ Load Ground Truth…), as `symskel eval` reads it.
+struct GroundTruth {
+  QString path;           ///< the file opened: X.vts (its X.sym.vts is found next to it) or a partner list
+  io::SymmetryTruth map;  ///< #points: each point's true partners (0-based), and the files read
+  /// The cloud's mesh faces (0-based vertex indices) when the cloud is a mesh's vertices: they give the √area
+  /// normalisation and the mesh-geodesic distance. Empty for point formats and sampled meshes.
+  std::vector<std::array<int, 3>> triangles;
+};
+
+/// The latest scoring of the detection against the ground truth (core::evaluateCorrespondence).
+struct Evaluation {
+  core::CorrespondenceEvaluation figures;
+  core::EvaluationDistance distance = core::EvaluationDistance::Euclidean;
+  /// What was scored: figures.sampleError is per sample of `sampling`, detectedPartner its detected partners
+  /// (input point indices, -1 for none).
+  std::shared_ptr<const core::SamplingStage> sampling;
+  std::shared_ptr<const core::PointMapResult> pointMap;
+  std::shared_ptr<const core::RegionResult> regions;
+  std::shared_ptr<const GroundTruth> truth;
+  std::vector<int> detectedPartner;
+};
+
 /// What was loaded, and from where (paths are kept for sessions and window titles).
 struct Inputs {
   std::shared_ptr<const core::PipelineInputs> data;  ///< null until a cloud is loaded
@@ -38,6 +63,8 @@ struct Inputs {
   QString mapPath;
   bool meshSampled = false;     ///< the cloud was area-sampled from a mesh (io::MeshMode::Sample)
   bool skeletonEdited = false;  ///< edited by hand since it was loaded: sessions store it inline
+  /// The cloud's ground truth, null for none; another cloud clears it. Changing only the truth keeps the result.
+  std::shared_ptr<const GroundTruth> truth;
   /// Bumped when the part changes, so that the worker's pipeline invalidates only the stages depending on it.
   int cloudVersion = 0;
   int skeletonVersion = 0;
@@ -81,6 +108,14 @@ class Document : public QObject {
   void openPair(const QString& cloudPath, const QString& skeletonPath, bool sampleMesh = false);
   [[nodiscard]] const Inputs& inputs() const { return m_inputs; }
   [[nodiscard]] bool isLoading() const { return m_loading > 0; }
+  /// Reads a ground-truth symmetric map of the loaded cloud in the background (io::readSymmetryTruth: X.vts with
+  /// X.sym.vts next to it, or a per-point partner list). On success an undoable step sets it (the detection
+  /// result stays), on failure — another point count, a bad line, no cloud — `loadFailed` carries the one-line
+  /// message and nothing changes.
+  void openTruth(const QString& path);
+  /// Undoable removal of the ground truth.
+  void clearTruth();
+  [[nodiscard]] bool hasTruth() const { return m_inputs.truth != nullptr; }
   /// The bundled samples as {display name, cloud path, skeleton path} (resources/samples, located at run time).
   struct Sample {
     QString name;
@@ -116,10 +151,25 @@ class Document : public QObject {
   [[nodiscard]] bool resultIsCurrent() const { return hasResult() && m_result.params == m_params; }
   /// Increases with every new result (views use it to skip redundant rebuilds).
   [[nodiscard]] int resultSerial() const { return m_resultSerial; }
-  /// Blocks (running the event loop) until no load or detection is pending; false on timeout. For scripted
+  /// Blocks (running the event loop) until no load, detection or evaluation is pending; false on timeout. For scripted
   /// mode and tests only.
   bool waitUntilIdle(int timeoutMs);
   [[nodiscard]] QString lastError() const { return m_lastError; }
+
+  // ---- evaluation against the ground truth ----------------------------------------------------------------
+  /// Recomputed off the GUI thread whenever a complete result or the truth or the distance changes; null while
+  /// there is no truth or no complete result, or when the scoring failed (evaluationError says why). A partial
+  /// result keeps the previous scoring until the complete one arrives.
+  [[nodiscard]] std::shared_ptr<const Evaluation> evaluation() const { return m_evaluation; }
+  [[nodiscard]] bool isEvaluating() const { return m_evaluating; }
+  [[nodiscard]] QString evaluationError() const { return m_evaluationError; }
+  /// How the error is measured (default Euclidean). MeshGeodesic needs the truth's triangles: without them the
+  /// setting is refused with a logged warning.
+  [[nodiscard]] core::EvaluationDistance evaluationDistance() const { return m_evaluationDistance; }
+  void setEvaluationDistance(core::EvaluationDistance distance);
+  /// The normalised error at which the 3D view's error colouring saturates (default 0.1 of the diagonal).
+  [[nodiscard]] double errorColourLimit() const { return m_errorColourLimit; }
+  void setErrorColourLimit(double limit);
 
   // ---- selection, shared by the 3D view and the panels ---------------------------------------------------
   [[nodiscard]] int selectedNode() const { return m_selectedNode; }  ///< refined skeleton node, -1 for none
@@ -166,6 +216,12 @@ class Document : public QObject {
   void loadFailed(const QString& message);
   void selectionChanged();
   void shownPairsChanged();
+  /// The ground truth was loaded, replaced or cleared (inputsChanged does not fire for the truth alone).
+  void truthChanged();
+  /// evaluation(), isEvaluating() or evaluationError() changed.
+  void evaluationChanged();
+  /// The evaluation distance or the error colour limit changed.
+  void evaluationSettingsChanged();
   void logMessage(LogLevel level, const QString& message);
   void modifiedChanged(bool modified);
 
@@ -184,7 +240,10 @@ class Document : public QObject {
   /// Reads the named files (empty: keep the current part) off the GUI thread, then pushes one InputsCommand
   /// that also applies `params` when given (sessions).
   void loadInBackground(const QString& cloudPath, const QString& skeletonPath, const QString& mapPath, bool sampleMesh,
-                        const QString& description, std::optional<core::Params> params = {});
+                        const QString& description, std::optional<core::Params> params = {},
+                        const QString& truthPath = {});
+  /// Scores the current complete result against the truth in the background (or drops the scoring).
+  void scheduleEvaluation();
 
   Inputs m_inputs;
   core::Params m_params;
@@ -205,6 +264,13 @@ class Document : public QObject {
   int m_selectedRegion = -1;
   std::vector<int> m_selectedSamples;
   PairLayer m_shownPairs = PairLayer::Symmetric;
+  std::shared_ptr<const Evaluation> m_evaluation;
+  bool m_evaluating = false;
+  int m_evaluationRequest = 0;  ///< serial of the latest scoring; older ones are dropped when they finish
+  std::shared_ptr<const Evaluation> m_evaluationRequested;  ///< what the latest scoring scores (no figures)
+  QString m_evaluationError;
+  core::EvaluationDistance m_evaluationDistance = core::EvaluationDistance::Euclidean;
+  double m_errorColourLimit = 0.1;
   QString m_sessionPath;
   QElapsedTimer m_progressClock;  ///< since the run started or the last progress update passed on
 };

@@ -1,10 +1,11 @@
 // symskel-studio: the interactive workstation, and its scripted mode for documentation, tests and reproducible
-// figures: `symskel-studio --cloud A [--skeleton B] [--params P.json] [--session S] [--run] [--screenshot OUT.png]
-// [--size WxH] [--quit]` opens, runs, saves a screenshot of the whole window and quits, non-zero if anything
-// failed.
+// figures: `symskel-studio --cloud A [--skeleton B] [--truth T] [--params P.json] [--session S] [--run]
+// [--screenshot OUT.png] [--size WxH] [--quit]` opens, runs, saves a screenshot of the whole window and quits,
+// non-zero if anything failed. With --truth the screenshot shows the Evaluation panel and the error colouring.
 #include "document.h"
 #include "image_files.h"
 #include "main_window.h"
+#include "scene_view.h"
 #include "vtk_view.h"
 
 #include "symskel/io/result_io.h"
@@ -67,6 +68,12 @@ int main(int argc, char** argv) {
   const QCommandLineOption skeleton("skeleton", QApplication::translate("main", "Its curve skeleton."), "file");
   const QCommandLineOption params("params", QApplication::translate("main", "Parameter file (JSON)."), "file");
   const QCommandLineOption session("session", QApplication::translate("main", "Session to open (.symskel)."), "file");
+  const QCommandLineOption truth(
+      "truth",
+      QApplication::translate("main",
+                              "Ground-truth symmetric map of the cloud (X.vts with X.sym.vts, or a partner list): "
+                              "the Evaluation panel scores the detection, points are coloured by their error."),
+      "file");
   const QCommandLineOption run(
       "run", QApplication::translate(
                  "main", "Run the detection and wait for it (extracting a skeleton first if none is given)."));
@@ -82,14 +89,15 @@ int main(int argc, char** argv) {
       "dir");
   const QCommandLineOption noRecovery("no-recovery",
                                       QApplication::translate("main", "Do not offer to recover an autosaved session."));
-  parser.addOptions({cloud, skeleton, params, session, run, screenshot, panelShots, size, quit, lang, noRecovery});
+  parser.addOptions(
+      {cloud, skeleton, truth, params, session, run, screenshot, panelShots, size, quit, lang, noRecovery});
   parser.addPositionalArgument("files", QApplication::translate("main", "Files to open (clouds, skeletons, sessions)."),
                                "[files...]");
   parser.process(app);
   installTranslations(app, parser.value(lang));
 
   const bool scripted = parser.isSet(quit) || parser.isSet(screenshot) || parser.isSet(run) || parser.isSet(panelShots);
-  for (const QCommandLineOption* option : {&cloud, &skeleton, &params, &session}) {
+  for (const QCommandLineOption* option : {&cloud, &skeleton, &truth, &params, &session}) {
     const QString path = parser.value(*option);
     if (!path.isEmpty() && !QFileInfo(path).isFile()) {
       return fail(kExitUsage,
@@ -146,6 +154,20 @@ int main(int argc, char** argv) {
                     QApplication::translate("main", "Load parameters %1").arg(parser.value(params)));
     } catch (const std::exception& error) {
       failure = QString::fromStdString(error.what());
+    }
+  }
+  if (parser.isSet(truth)) {
+    // The truth names the cloud's points: it is read once the cloud is in.
+    const QString truthPath = parser.value(truth);
+    const auto openTruth = [&doc, &window, truthPath] {
+      doc.openTruth(truthPath);
+      window.scene()->setColourMode(symskel::gui::ColourMode::Error);
+      window.showEvaluationPanel();
+    };
+    if (doc.isLoading()) {
+      QObject::connect(&doc, &Document::inputsChanged, &window, openTruth, Qt::SingleShotConnection);
+    } else {
+      openTruth();
     }
   }
   if (!scripted) return app.exec();

@@ -4,8 +4,10 @@
 #include "image_files.h"
 #include "panels/clusters_panel.h"
 #include "panels/data_panel.h"
+#include "panels/evaluation_panel.h"
 #include "panels/filters_panel.h"
 #include "panels/log_panel.h"
+#include "panels/plot_widgets.h"
 #include "panels/vote_matrix_panel.h"
 #include "scene_view.h"
 
@@ -56,7 +58,7 @@ constexpr int kAutosaveIntervalMs = 30'000;
 
 std::filesystem::path toPath(const QString& path) { return std::filesystem::path(path.toStdString()); }
 
-enum class FileKind { Cloud, Skeleton, SurfaceMap, Session };
+enum class FileKind { Cloud, Skeleton, SurfaceMap, Truth, Session };
 
 // Formats only a skeleton reader accepts; OBJ and PLY hold clouds (or meshes) unless opened as skeletons.
 FileKind kindOf(const QString& path) {
@@ -67,6 +69,7 @@ FileKind kindOf(const QString& path) {
     if (name.endsWith(QLatin1String(suffix))) return FileKind::Skeleton;
   }
   if (name.endsWith(".map") || name.endsWith(".map.txt")) return FileKind::SurfaceMap;
+  if (name.endsWith(".vts")) return FileKind::Truth;  // TOSCA/BCICP ground truth (X.vts, X.sym.vts)
   return FileKind::Cloud;
 }
 
@@ -75,6 +78,7 @@ const QString kCloudFilter = QObject::tr(
 const QString kSkeletonFilter = QObject::tr(
     "Skeletons (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel *.csv *.json);;All files (*)");
 const QString kSessionFilter = QObject::tr("SymSkel sessions (*.symskel)");
+const QString kTruthFilter = QObject::tr("Ground-truth symmetric maps (*.vts *.txt);;All files (*)");
 
 }  // namespace
 
@@ -136,6 +140,7 @@ MainWindow::MainWindow(Document* doc, QString autosavePath, QWidget* parent)
     connect(soon, &QTimer::timeout, this, &MainWindow::autosave);
     connect(doc, &Document::paramsChanged, soon, qOverload<>(&QTimer::start));
     connect(doc, &Document::inputsChanged, soon, qOverload<>(&QTimer::start));
+    connect(doc, &Document::truthChanged, soon, qOverload<>(&QTimer::start));
   }
 
   QSettings settings;
@@ -164,14 +169,17 @@ void MainWindow::createDocks() {
   m_votes = new VoteMatrixPanel(m_doc);
   m_clusters = new ClustersPanel(m_doc);
   m_log = new LogPanel(m_doc);
+  m_evaluation = new EvaluationPanel(m_doc);
   QDockWidget* data = dock(m_data, tr("Data"), "dock.data", Qt::LeftDockWidgetArea);
   QDockWidget* filters = dock(m_filters, tr("Filters"), "dock.filters", Qt::LeftDockWidgetArea);
   QDockWidget* votes = dock(m_votes, tr("Vote matrix"), "dock.votes", Qt::RightDockWidgetArea);
   QDockWidget* clusters = dock(m_clusters, tr("Clusters"), "dock.clusters", Qt::RightDockWidgetArea);
   QDockWidget* log = dock(m_log, tr("Log"), "dock.log", Qt::BottomDockWidgetArea);
+  QDockWidget* evaluation = dock(m_evaluation, tr("Evaluation"), "dock.evaluation", Qt::RightDockWidgetArea);
   tabifyDockWidget(data, filters);
   filters->raise();
   tabifyDockWidget(votes, clusters);
+  tabifyDockWidget(clusters, evaluation);
   votes->raise();
   resizeDocks({filters, votes}, {380, 460}, Qt::Horizontal);
   resizeDocks({log}, {170}, Qt::Vertical);
@@ -193,6 +201,13 @@ void MainWindow::createDocks() {
     } catch (const std::exception& error) {
       showError(tr("Cannot save the skeleton"), QString::fromStdString(error.what()));
     }
+  });
+  connect(m_evaluation, &EvaluationPanel::loadTruthRequested, this, &MainWindow::loadTruth);
+  connect(m_evaluation, &EvaluationPanel::colourByErrorRequested, this,
+          [this] { m_scene->setColourMode(ColourMode::Error); });
+  // A new ground truth is what the Evaluation panel shows: bring it forward.
+  connect(m_doc, &Document::truthChanged, this, [this] {
+    if (m_doc->hasTruth()) showEvaluationPanel();
   });
   connect(m_data, &DataPanel::openSurfaceMapRequested, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open a surface map"), {}, tr("All files (*)"));
@@ -219,6 +234,10 @@ void MainWindow::createMenus() {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open a surface map"), {}, tr("All files (*)"));
     if (!path.isEmpty()) m_doc->openSurfaceMap(path);
   });
+  m_loadTruthAction = file->addAction(tr("Load &Ground Truth…"), this, &MainWindow::loadTruth);
+  m_loadTruthAction->setStatusTip(
+      tr("Score the detection against a ground-truth symmetric map of the cloud (X.vts + X.sym.vts, or a partner "
+         "list)"));
   QMenu* samples = file->addMenu(tr("Sa&mples"));
   for (const Document::Sample& sample : Document::bundledSamples()) {
     samples->addAction(sample.name, this, [this, sample] { m_doc->openPair(sample.cloudPath, sample.skeletonPath); });
@@ -244,6 +263,16 @@ void MainWindow::createMenus() {
   exportMenu->addAction(tr("Result &JSON…"), this, &MainWindow::exportResultJson);
   exportMenu->addAction(tr("&Labelled cloud (PLY)…"), this, &MainWindow::exportLabelledPly);
   exportMenu->addAction(tr("Symmetric node &pairs (CSV)…"), this, &MainWindow::exportNodePairsCsv);
+  exportMenu->addAction(tr("&Correspondence-rate curve (PNG/SVG)…"), this, [this] {
+    if (!m_evaluation->curve()->data()) {
+      showError(tr("Nothing to export"), tr("Load a ground truth and run the detection first."));
+      return;
+    }
+    const QString path = chooseSaveFile(tr("Export the correspondence-rate curve"),
+                                        tr("PNG images (*.png);;SVG drawings (*.svg)"), "png");
+    if (!path.isEmpty() && !m_evaluation->curve()->exportTo(path, QSize(640, 420)))
+      showError(tr("Export failed"), tr("%1: cannot write").arg(path));
+  });
   exportMenu->addSeparator();
   exportMenu->addAction(tr("3D view &screenshot (PNG)…"), QKeySequence(tr("Ctrl+P")), this,
                         &MainWindow::exportScreenshot);
@@ -426,6 +455,7 @@ void MainWindow::createSkeletonMenu() {
 void MainWindow::openFiles(const QStringList& paths) {
   QString cloud;
   QString skeleton;
+  QString truth;
   for (const QString& path : paths) {
     switch (kindOf(path)) {
       case FileKind::Session:
@@ -436,6 +466,9 @@ void MainWindow::openFiles(const QStringList& paths) {
         break;
       case FileKind::SurfaceMap:
         m_doc->openSurfaceMap(path);
+        break;
+      case FileKind::Truth:
+        truth = path;
         break;
       case FileKind::Cloud:
         // Two clouds dropped together: the second PLY/OBJ is taken as the skeleton (both formats hold either).
@@ -454,6 +487,22 @@ void MainWindow::openFiles(const QStringList& paths) {
   } else if (!skeleton.isEmpty()) {
     m_doc->openSkeleton(skeleton);
   }
+  if (truth.isEmpty()) return;
+  if (!m_doc->isLoading()) {
+    m_doc->openTruth(truth);
+    return;
+  }
+  // A truth names the points of the cloud: with a cloud in the same drop it is read once the cloud is in (not at
+  // all if the cloud fails to load).
+  auto* once = new QObject(this);
+  connect(
+      m_doc, &Document::inputsChanged, once,
+      [this, truth, once] {
+        m_doc->openTruth(truth);
+        once->deleteLater();
+      },
+      Qt::SingleShotConnection);
+  connect(m_doc, &Document::loadFailed, once, &QObject::deleteLater);
 }
 
 bool MainWindow::saveSessionTo(const QString& path) {
@@ -671,6 +720,23 @@ void MainWindow::exportNodePairsCsv() {
     m_doc->log(LogLevel::Info, tr("Node pairs written: %1").arg(path));
   } catch (const std::exception& error) {
     showError(tr("Export failed"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::loadTruth() {
+  if (!m_doc->inputs().hasCloud()) {
+    showError(tr("Cannot load a ground truth"), tr("Open the cloud first: a ground truth names its points."));
+    return;
+  }
+  const QString path = QFileDialog::getOpenFileName(this, tr("Load a ground-truth symmetric map"),
+                                                    QFileInfo(m_doc->inputs().cloudPath).absolutePath(), kTruthFilter);
+  if (!path.isEmpty()) m_doc->openTruth(path);
+}
+
+void MainWindow::showEvaluationPanel() {
+  if (auto* dock = m_evaluation->parentWidget(); dock != nullptr) {
+    dock->show();
+    dock->raise();
   }
 }
 

@@ -17,6 +17,7 @@ class ProgressIndicator;
 class ClustersPanel;
 class DataPanel;
 class Document;
+class EvaluationPanel;
 class FiltersPanel;
 class LogPanel;
 class SceneView;
@@ -36,8 +37,14 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] VoteMatrixPanel* voteMatrixPanel() const { return m_votes; }
   [[nodiscard]] ClustersPanel* clustersPanel() const { return m_clusters; }
   [[nodiscard]] LogPanel* logPanel() const { return m_log; }
+  [[nodiscard]] EvaluationPanel* evaluationPanel() const { return m_evaluation; }
+  /// File ▸ Load Ground Truth… (asks for the file, then Document::openTruth).
+  [[nodiscard]] QAction* loadTruthAction() const { return m_loadTruthAction; }
+  /// Brings the Evaluation panel to the front of its dock tabs (scripted screenshots).
+  void showEvaluationPanel();
 
-  /// Opens a file by its kind (cloud, skeleton, session), as drag and drop and the command line do.
+  /// Opens a file by its kind (cloud, skeleton, surface map, ground truth `.vts`, session), as drag and drop and
+  /// the command line do; a ground truth is read once a cloud opened with it is in.
   void openFiles(const QStringList& paths);
   /// Saves the session; returns false (and tells the user) on failure.
   bool saveSessionTo(const QString& path);
@@ -68,6 +75,7 @@ class MainWindow : public QMainWindow {
   void exportLabelledPly();
   void exportNodePairsCsv();
   void exportScreenshot();
+  void loadTruth();
   void loadParameters();
   void saveParameters();
   void about();
@@ -82,6 +90,8 @@ class MainWindow : public QMainWindow {
   VoteMatrixPanel* m_votes = nullptr;
   ClustersPanel* m_clusters = nullptr;
   LogPanel* m_log = nullptr;
+  EvaluationPanel* m_evaluation = nullptr;
+  QAction* m_loadTruthAction = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_viewMenu = nullptr;
   ProgressIndicator* m_progress = nullptr;

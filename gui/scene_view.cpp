@@ -21,6 +21,7 @@
 #include <vtkGlyph3DMapper.h>
 #include <vtkInteractorObserver.h>
 #include <vtkOrientationMarkerWidget.h>
+#include <vtkPointData.h>
 #include <vtkPointPicker.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -28,6 +29,7 @@
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <QAction>
 #include <QActionGroup>
@@ -54,11 +56,13 @@ constexpr Rgb kPairColour{245, 245, 245};
 constexpr Rgb kMapColour{110, 220, 255};
 constexpr Rgb kHighlightColour{255, 40, 150};
 constexpr Rgb kDimTarget{64, 70, 82};
+constexpr Rgb kUnmappedColour{40, 190, 255};  ///< Error colouring: an evaluated sample without a detected partner
 
-constexpr std::array<ColourMode, 6> kColourModes{ColourMode::Plain,  ColourMode::InputColour,
-                                                 ColourMode::Region, ColourMode::Cluster,
-                                                 ColourMode::Sdf,    ColourMode::PartnerDistance};
-constexpr std::array<const char*, 6> kColourModeKeys{"plain", "input", "region", "cluster", "sdf", "partner-distance"};
+constexpr std::array<ColourMode, 7> kColourModes{
+    ColourMode::Plain, ColourMode::InputColour,     ColourMode::Region, ColourMode::Cluster,
+    ColourMode::Sdf,   ColourMode::PartnerDistance, ColourMode::Error};
+constexpr std::array<const char*, 7> kColourModeKeys{"plain", "input", "region", "cluster", "sdf", "partner-distance",
+                                                     "error"};
 constexpr std::array<SceneLayer, 6> kLayers{SceneLayer::Cloud,    SceneLayer::Skeleton, SceneLayer::NodePairs,
                                             SceneLayer::PointMap, SceneLayer::Legend,   SceneLayer::Axes};
 constexpr std::array<const char*, 6> kLayerKeys{"cloud", "skeleton", "nodePairs", "pointMap", "legend", "axes"};
@@ -147,6 +151,10 @@ SceneView::SceneView(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
   connect(m_doc, &Document::resultChanged, this, &SceneView::onResultChanged);
   connect(m_doc, &Document::selectionChanged, this, &SceneView::onSelectionChanged);
   connect(m_doc, &Document::shownPairsChanged, this, &SceneView::onShownPairsChanged);
+  connect(m_doc, &Document::evaluationChanged, this, &SceneView::onEvaluationChanged);
+  connect(m_doc, &Document::evaluationSettingsChanged, this, [this] {
+    if (m_colourMode == ColourMode::Error) onEvaluationChanged();
+  });
   connect(m_view, &VtkView::clicked, this, &SceneView::pick);
   connect(m_view, &QOpenGLWidget::frameSwapped, this, &SceneView::rendered);
   m_view->installEventFilter(this);
@@ -339,15 +347,17 @@ void SceneView::createActions() {
 
   m_colourModeGroup = new QActionGroup(this);
   m_colourModeGroup->setExclusive(true);
-  const std::array<QString, 6> modeNames{tr("Plain"),   tr("Input Colour"), tr("Region"),
-                                         tr("Cluster"), tr("SDF"),          tr("Distance to Partner")};
-  const std::array<QString, 6> modeTips{
+  const std::array<QString, 7> modeNames{tr("Plain"), tr("Input Colour"),        tr("Region"), tr("Cluster"),
+                                         tr("SDF"),   tr("Distance to Partner"), tr("Error")};
+  const std::array<QString, 7> modeTips{
       tr("One colour for every point"),
       tr("The colours stored in the cloud file"),
       tr("The symmetry region of each point's nearest sample"),
       tr("The spectral cluster (orbit) of each point's nearest sample"),
       tr("The approximate shape diameter (SDF) of each point's skeleton node"),
-      tr("Distance between the nearest sample and its symmetric partner, relative to the bounding-box diagonal")};
+      tr("Distance between the nearest sample and its symmetric partner, relative to the bounding-box diagonal"),
+      tr("Error of the nearest sample's detected partner against the ground truth (File ▸ Load Ground Truth…), "
+         "relative to the bounding-box diagonal")};
   for (std::size_t i = 0; i < kColourModes.size(); ++i) {
     const ColourMode mode = kColourModes[i];
     QAction* action = addAction(m_colourModeActions, modeNames[i], modeTips[i], [this, mode] { setColourMode(mode); });
@@ -421,6 +431,14 @@ void SceneView::onSelectionChanged() {
 
 void SceneView::onShownPairsChanged() {
   rebuildPairs();
+  updateLegend();
+  sceneChanged();
+}
+
+void SceneView::onEvaluationChanged() {
+  updateActionStates();
+  if (m_colourMode != ColourMode::Error) return;
+  recolourCloud();
   updateLegend();
   sceneChanged();
 }
@@ -518,6 +536,12 @@ bool SceneView::isColourModeAvailable(ColourMode mode) const {
              result.surface->features.sdf.size() == result.skeleton->refined.skeleton.nodes.size();
     case ColourMode::PartnerDistance:
       return fits && result.pointMap && result.pointMap->partnerPoint.size() == m_sampling->samples.size();
+    case ColourMode::Error: {
+      // The scoring of these very samples: a partial result of a new run keeps the previous scoring meanwhile.
+      const auto evaluation = m_doc->evaluation();
+      return fits && evaluation && evaluation->sampling == m_sampling &&
+             evaluation->figures.sampleError.size() == m_sampling->samples.size();
+    }
   }
   return false;
 }
@@ -574,6 +598,21 @@ void SceneView::recolourCloud() {
         sampleColours.push_back(
             d < 0 ? rgbOf(labelColour(-1))
                   : rgbOf(sequentialColour(maxDistance > 0 ? d / maxDistance : 0.0, SequentialMap::Inferno)));
+      break;
+    }
+    case ColourMode::Error: {
+      const auto evaluation = m_doc->evaluation();
+      const double limit = m_doc->errorColourLimit();
+      const auto& error = evaluation->figures.sampleError;
+      for (std::size_t s = 0; s < error.size(); ++s) {
+        if (error[s] < 0) {
+          sampleColours.push_back(rgbOf(labelColour(-1)));  // no true partner: not evaluated
+        } else if (evaluation->detectedPartner[s] < 0) {
+          sampleColours.push_back(kUnmappedColour);
+        } else {  // +inf (no geodesic path within reach) saturates like any error beyond the limit
+          sampleColours.push_back(rgbOf(sequentialColour(std::min(error[s] / limit, 1.0), SequentialMap::Inferno)));
+        }
+      }
       break;
     }
   }
@@ -789,6 +828,26 @@ void SceneView::updateLegend() {
       content.barMin = locale.toString(0.0, 'f', 2);
       content.barMax = locale.toString(maxDistance, 'f', 3);
       content.entries.push_back({labelColour(-1), tr("no partner")});
+    } else if (m_colourMode == ColourMode::Error) {
+      const auto evaluation = m_doc->evaluation();
+      const core::CorrespondenceEvaluation& e = evaluation->figures;
+      content.title = evaluation->distance == core::EvaluationDistance::MeshGeodesic
+                          ? tr("Error along the mesh ÷ diagonal")
+                          : tr("Error ÷ diagonal");
+      content.colourBar = true;
+      content.barMap = SequentialMap::Inferno;
+      content.barMin = locale.toString(0.0, 'f', 2);
+      content.barMax = tr("≥ %1").arg(locale.toString(m_doc->errorColourLimit(), 'f', 3));
+      const std::size_t unmapped = e.evaluatedCount - e.mappedCount;
+      content.entries.push_back(
+          {qColour(kUnmappedColour),
+           tr("no detected partner · %1").arg(locale.toString(static_cast<qulonglong>(unmapped)))});
+      content.entries.push_back(
+          {labelColour(-1), tr("not evaluated (no true partner) · %1")
+                                .arg(locale.toString(static_cast<qulonglong>(e.sampleCount - e.evaluatedCount)))});
+      content.notes << tr("rate at 5%: %1 of %2 samples")
+                           .arg(locale.toString(100.0 * e.diagonal.atReport, 'f', 1) + QStringLiteral(" %"),
+                                locale.toString(static_cast<qulonglong>(e.evaluatedCount)));
     } else if (m_colourMode == ColourMode::Plain) {
       content.title.clear();
     }
@@ -1166,6 +1225,7 @@ void SceneView::pick(const QPoint& displayPosition) {
     if (picker->Pick(x, y, 0, m_view->renderer()) != 0 && picker->GetPointId() >= 0) {
       const auto point = static_cast<std::size_t>(picker->GetPointId());
       const core::DetectionResult& result = m_doc->result();
+      if (m_colourMode == ColourMode::Error && isColourModeAvailable(ColourMode::Error)) describeError(point);
       if (point < m_pointToSample.size() && result.regions &&
           result.regions->regionOfSample.size() == m_sampling->samples.size()) {
         m_doc->selectRegion(result.regions->regionOfSample[static_cast<std::size_t>(m_pointToSample[point])]);
@@ -1178,6 +1238,45 @@ void SceneView::pick(const QPoint& displayPosition) {
     }
   }
   m_doc->clearSelection();
+}
+
+QColor SceneView::pointColour(std::size_t point) const {
+  if (!m_cloudFull) return {};
+  auto* array = vtkUnsignedCharArray::SafeDownCast(m_cloudFull->GetPointData()->GetArray(kColourArray));
+  if (array == nullptr || point >= static_cast<std::size_t>(array->GetNumberOfTuples())) return {};
+  const std::uint8_t* rgb = array->GetPointer(static_cast<vtkIdType>(3 * point));
+  return {rgb[0], rgb[1], rgb[2]};
+}
+
+void SceneView::describeError(std::size_t point) {
+  if (point >= m_pointToSample.size()) return;
+  const auto evaluation = m_doc->evaluation();
+  const auto s = static_cast<std::size_t>(m_pointToSample[point]);
+  const int samplePoint = m_sampling->samples[s];
+  const QLocale locale;
+  QStringList truePartners;
+  const auto& partners = evaluation->truth->map.partners;
+  if (samplePoint >= 0 && static_cast<std::size_t>(samplePoint) < partners.size())
+    for (const int partner : partners[static_cast<std::size_t>(samplePoint)]) truePartners << QString::number(partner);
+  const int detected = evaluation->detectedPartner[s];
+  const double error = evaluation->figures.sampleError[s];
+  QString message;
+  if (error < 0) {
+    message = tr("Sample %1 (point %2): no true partner, not evaluated").arg(s).arg(samplePoint);
+  } else if (detected < 0) {
+    message = tr("Sample %1 (point %2): no detected partner; true partner %3")
+                  .arg(s)
+                  .arg(samplePoint)
+                  .arg(truePartners.join(QStringLiteral(", ")));
+  } else {
+    message = tr("Sample %1 (point %2): detected partner %3, true partner %4, error %5 of the diagonal")
+                  .arg(s)
+                  .arg(samplePoint)
+                  .arg(detected)
+                  .arg(truePartners.join(QStringLiteral(", ")),
+                       std::isfinite(error) ? locale.toString(error, 'f', 4) : QStringLiteral("∞"));
+  }
+  emit statusMessage(message);
 }
 
 void SceneView::onStartInteraction() {

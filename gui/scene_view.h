@@ -1,8 +1,9 @@
 // The studio's central 3D view of the Document: the cloud (coloured by region, cluster, SDF, partner distance,
-// input colour or plain), the refined skeleton (branches, junctions, terminals), the node pairs of the layer the
-// Document chooses, the point-level symmetric map and the selection. Clicking a node or a point selects it in the
-// Document; every change signal of the Document rebuilds only the parts it touches. In the "Move joints" mode the
-// view shows the input skeleton and a left drag on one of its nodes moves it (one undoable Document edit).
+// error against a ground truth, input colour or plain), the refined skeleton (branches, junctions, terminals), the node
+// pairs of the layer the Document chooses, the point-level symmetric map and the selection. Clicking a node or a point
+// selects it in the Document; every change signal of the Document rebuilds only the parts it touches. In the "Move
+// joints" mode the view shows the input skeleton and a left drag on one of its nodes moves it (one undoable Document
+// edit).
 #pragma once
 
 #include "document.h"
@@ -38,7 +39,8 @@ namespace symskel::gui {
 class VtkView;
 
 /// What the cloud's colours show.
-enum class ColourMode { Plain, InputColour, Region, Cluster, Sdf, PartnerDistance };
+/// Error: each sample's normalised error against the ground truth (Document::evaluation).
+enum class ColourMode { Plain, InputColour, Region, Cluster, Sdf, PartnerDistance, Error };
 
 /// The toggleable layers of the view.
 enum class SceneLayer { Cloud, Skeleton, NodePairs, PointMap, Legend, Axes };
@@ -127,6 +129,8 @@ class SceneView : public QWidget {
   [[nodiscard]] std::size_t pairLinesTotal() const { return m_pairLinesTotal; }
   /// Widget coordinates (logical pixels) where `world` is drawn, for tests that click on a node.
   [[nodiscard]] QPointF widgetPosition(const core::Vec3& world) const;
+  /// The colour point `point` of the cloud is drawn in (invalid without a cloud or out of range), for tests.
+  [[nodiscard]] QColor pointColour(std::size_t point) const;
   /// Selects what is under the widget position, as a click there would.
   void pickAt(const QPointF& widgetPosition);
   [[nodiscard]] VtkView* vtkView() const { return m_view; }
@@ -153,6 +157,7 @@ class SceneView : public QWidget {
   void onResultChanged();
   void onSelectionChanged();
   void onShownPairsChanged();
+  void onEvaluationChanged();
 
   /// True if the result's samples and surface map belong to the loaded cloud.
   [[nodiscard]] bool resultFitsCloud() const;
@@ -174,6 +179,8 @@ class SceneView : public QWidget {
   void applyBackground();
 
   void pick(const QPoint& displayPosition);
+  /// The status line of a picked point in the Error colouring: its sample's detected and true partners and error.
+  void describeError(std::size_t point);
   /// The drawn skeleton node under a display position, or -1.
   [[nodiscard]] int nodeAt(const QPointF& displayPosition) const;
 

@@ -27,6 +27,10 @@
         <source>Skeletons (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel *.csv *.json);;All files (*)</source>
         <translation>骨架 (*.cg *.obj *.ply *.txt *.polylines.txt *.swc *.tgf *.skeleton *.skel *.csv *.json);;所有文件 (*)</translation>
     </message>
+    <message>
+        <source>Ground-truth symmetric maps (*.vts *.txt);;All files (*)</source>
+        <translation>真值对称映射 (*.vts *.txt);;所有文件 (*)</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -105,6 +109,10 @@
     <message>
         <source>--run needs a cloud (--cloud or --session)</source>
         <translation>--run 需要点云（--cloud 或 --session）</translation>
+    </message>
+    <message>
+        <source>Ground-truth symmetric map of the cloud (X.vts with X.sym.vts, or a partner list): the Evaluation panel scores the detection, points are coloured by their error.</source>
+        <translation>点云的真值对称映射（X.vts 及 X.sym.vts，或对称点列表）：“评估”面板为检测结果评分，各点按误差着色。</translation>
     </message>
 </context>
 <context>
@@ -594,6 +602,197 @@
     <message>
         <source>Edited skeleton of the session</source>
         <translation>会话中编辑过的骨架</translation>
+    </message>
+    <message>
+        <source>Load ground truth %1</source>
+        <translation>加载真值 %1</translation>
+    </message>
+    <message>
+        <source>Clear the ground truth</source>
+        <translation>清除真值</translation>
+    </message>
+    <message>
+        <source>%1: open a cloud before its ground truth</source>
+        <translation>%1：请先打开点云，再加载其真值</translation>
+    </message>
+    <message>
+        <source>%1: another cloud was opened while it was read; load it again</source>
+        <translation>%1：读取期间打开了另一个点云；请重新加载</translation>
+    </message>
+    <message>
+        <source>Ground truth %1: %2 pairs</source>
+        <translation>真值 %1：%2 对</translation>
+    </message>
+    <message>
+        <source>The mesh-geodesic error needs the faces of a mesh; the cloud has none</source>
+        <translation>网格测地误差需要网格的面；该点云没有面</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::EvaluationPanel</name>
+    <message>
+        <source>Load Ground Truth…</source>
+        <translation>加载真值…</translation>
+    </message>
+    <message>
+        <source>A ground-truth symmetric map of the cloud: X.vts with X.sym.vts next to it (TOSCA/BCICP, 1-based vertex pairs), or a list of each point&apos;s 0-based partner (-1 for none)</source>
+        <translation>点云的真值对称映射：X.vts 及其旁边的 X.sym.vts（TOSCA/BCICP，从 1 开始编号的顶点对），或每个点的对称点列表（从 0 开始编号，-1 表示无）</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>清除</translation>
+    </message>
+    <message>
+        <source>Forget the ground truth (undoable)</source>
+        <translation>清除真值（可撤销）</translation>
+    </message>
+    <message>
+        <source>Euclidean</source>
+        <translation>欧氏距离</translation>
+    </message>
+    <message>
+        <source>Mesh geodesic</source>
+        <translation>网格测地距离</translation>
+    </message>
+    <message>
+        <source>How the error between the detected and the true partner is measured: straight line, or shortest path along the mesh edges (meshes only; slower)</source>
+        <translation>检测到的对称点与真实对称点之间误差的度量方式：直线距离，或沿网格边的最短路径（仅限网格；较慢）</translation>
+    </message>
+    <message>
+        <source>Error distance</source>
+        <translation>误差距离</translation>
+    </message>
+    <message>
+        <source>The error (÷ bounding-box diagonal) at which the 3D view&apos;s error colouring saturates</source>
+        <translation>三维视图误差着色达到饱和时的误差（÷ 包围盒对角线）</translation>
+    </message>
+    <message>
+        <source>Colour by Error</source>
+        <translation>按误差着色</translation>
+    </message>
+    <message>
+        <source>Colour the cloud by each sample&apos;s error in the 3D view</source>
+        <translation>在三维视图中按每个样本的误差为点云着色</translation>
+    </message>
+    <message>
+        <source>Colour limit ε</source>
+        <translation>着色上限 ε</translation>
+    </message>
+    <message>
+        <source>Figures</source>
+        <translation>指标</translation>
+    </message>
+    <message>
+        <source>Rate at 5%</source>
+        <translation>5% 处对应率</translation>
+    </message>
+    <message>
+        <source>Rate at 10%</source>
+        <translation>10% 处对应率</translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation>覆盖率</translation>
+    </message>
+    <message>
+        <source>Orbit consistency</source>
+        <translation>轨道一致性</translation>
+    </message>
+    <message>
+        <source>Region consistency</source>
+        <translation>区域一致性</translation>
+    </message>
+    <message>
+        <source>Evaluated</source>
+        <translation>已评估</translation>
+    </message>
+    <message>
+        <source>Share of the evaluated samples whose detected partner lies within 5% of the bounding-box diagonal (and of √area, for meshes) of the true one (Kim et al. 2010)</source>
+        <translation>检测到的对称点与真实对称点的距离在包围盒对角线（网格还有 √面积）5% 以内的已评估样本比例（Kim 等，2010）</translation>
+    </message>
+    <message>
+        <source>The same within 10%</source>
+        <translation>同上，阈值为 10%</translation>
+    </message>
+    <message>
+        <source>Share of the evaluated samples with a detected partner</source>
+        <translation>有检测到的对称点的已评估样本比例</translation>
+    </message>
+    <message>
+        <source>Share of the evaluated samples whose true partner lies in the sample&apos;s orbit (cluster)</source>
+        <translation>真实对称点位于该样本所在轨道（聚类）中的已评估样本比例</translation>
+    </message>
+    <message>
+        <source>Share whose true partner lies in the expected region: the same one for a self-symmetric region, the partner region for a pair</source>
+        <translation>真实对称点位于预期区域中的比例：自对称区域为其本身，成对区域为其配对区域</translation>
+    </message>
+    <message>
+        <source>Samples with a true partner: the denominator of every share</source>
+        <translation>有真实对称点的样本数：各比例的分母</translation>
+    </message>
+    <message>
+        <source>%1: %2 pairs, %3 of %4 points with a true partner</source>
+        <translation>%1：%2 对，%4 个点中 %3 个有真实对称点</translation>
+    </message>
+    <message>
+        <source>No mesh faces: no √area normalisation, Euclidean error only</source>
+        <translation>没有网格面：无 √面积 归一化，仅欧氏误差</translation>
+    </message>
+    <message>
+        <source>Mesh: %1 triangles</source>
+        <translation>网格：%1 个三角形</translation>
+    </message>
+    <message>
+        <source>No ground truth loaded.</source>
+        <translation>未加载真值。</translation>
+    </message>
+    <message>
+        <source>Open a cloud, then its ground truth.</source>
+        <translation>请先打开点云，再加载其真值。</translation>
+    </message>
+    <message>
+        <source>Load a ground truth (File ▸ Load Ground Truth…): X.vts with X.sym.vts, or a partner list.</source>
+        <translation>请加载真值（文件 ▸ 加载真值…）：X.vts 及 X.sym.vts，或对称点列表。</translation>
+    </message>
+    <message>
+        <source>Scoring…</source>
+        <translation>正在评分…</translation>
+    </message>
+    <message>
+        <source>Run the detection to score it against the truth.</source>
+        <translation>运行检测后即可对照真值评分。</translation>
+    </message>
+    <message>
+        <source>Scores of the previous result; the detection is running.</source>
+        <translation>这是上一个结果的评分；检测正在运行。</translation>
+    </message>
+    <message>
+        <source>Error along the mesh edges.</source>
+        <translation>误差沿网格边度量。</translation>
+    </message>
+    <message>
+        <source>Euclidean error.</source>
+        <translation>欧氏误差。</translation>
+    </message>
+    <message>
+        <source>%1 (diagonal) · %2 (√area)</source>
+        <translation>%1（对角线）· %2（√面积）</translation>
+    </message>
+    <message>
+        <source>%1 (%2 of %3)</source>
+        <translation>%1（%3 个中的 %2 个）</translation>
+    </message>
+    <message>
+        <source>— (no regions)</source>
+        <translation>—（无区域）</translation>
+    </message>
+    <message>
+        <source>%1 of %2 samples; %3 in no region</source>
+        <translation>%2 个样本中的 %1 个；%3 个不属于任何区域</translation>
+    </message>
+    <message>
+        <source>%1 of %2 samples</source>
+        <translation>%2 个样本中的 %1 个</translation>
     </message>
 </context>
 <context>
@@ -1411,6 +1610,42 @@
         <source>E&amp;xtract skeleton from the cloud</source>
         <translation>从点云提取骨架(&amp;X)</translation>
     </message>
+    <message>
+        <source>Evaluation</source>
+        <translation>评估</translation>
+    </message>
+    <message>
+        <source>Load &amp;Ground Truth…</source>
+        <translation>加载真值(&amp;G)…</translation>
+    </message>
+    <message>
+        <source>Score the detection against a ground-truth symmetric map of the cloud (X.vts + X.sym.vts, or a partner list)</source>
+        <translation>对照点云的真值对称映射（X.vts + X.sym.vts，或对称点列表）为检测结果评分</translation>
+    </message>
+    <message>
+        <source>&amp;Correspondence-rate curve (PNG/SVG)…</source>
+        <translation>对应率曲线(&amp;C) (PNG/SVG)…</translation>
+    </message>
+    <message>
+        <source>Load a ground truth and run the detection first.</source>
+        <translation>请先加载真值并运行检测。</translation>
+    </message>
+    <message>
+        <source>Export the correspondence-rate curve</source>
+        <translation>导出对应率曲线</translation>
+    </message>
+    <message>
+        <source>Cannot load a ground truth</source>
+        <translation>无法加载真值</translation>
+    </message>
+    <message>
+        <source>Open the cloud first: a ground truth names its points.</source>
+        <translation>请先打开点云：真值引用的是点云中的点。</translation>
+    </message>
+    <message>
+        <source>Load a ground-truth symmetric map</source>
+        <translation>加载真值对称映射</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::ParameterEditor</name>
@@ -1456,6 +1691,45 @@
     <message>
         <source>Finishing</source>
         <translation>收尾</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::RateCurvePlot</name>
+    <message>
+        <source>Correspondence rate</source>
+        <translation>对应率</translation>
+    </message>
+    <message>
+        <source>ε ÷ bounding-box diagonal</source>
+        <translation>ε ÷ 包围盒对角线</translation>
+    </message>
+    <message>
+        <source>ε ÷ √area</source>
+        <translation>ε ÷ √面积</translation>
+    </message>
+    <message>
+        <source>No evaluation yet.</source>
+        <translation>尚无评估。</translation>
+    </message>
+    <message>
+        <source>ε: error ÷ normalising length</source>
+        <translation>ε：误差 ÷ 归一化长度</translation>
+    </message>
+    <message>
+        <source>correspondence rate</source>
+        <translation>对应率</translation>
+    </message>
+    <message>
+        <source>%1%: %2</source>
+        <translation>%1%：%2</translation>
+    </message>
+    <message>
+        <source>ε = %1: %2 of the samples (diagonal)</source>
+        <translation>ε = %1：样本的 %2（对角线）</translation>
+    </message>
+    <message>
+        <source>%1 (√area)</source>
+        <translation>%1（√面积）</translation>
     </message>
 </context>
 <context>
@@ -1885,6 +2159,50 @@
     <message>
         <source>Move cancelled</source>
         <translation>已取消移动</translation>
+    </message>
+    <message>
+        <source>Error</source>
+        <translation>误差</translation>
+    </message>
+    <message>
+        <source>Error of the nearest sample&apos;s detected partner against the ground truth (File ▸ Load Ground Truth…), relative to the bounding-box diagonal</source>
+        <translation>最近样本检测到的对称点相对于真值的误差（文件 ▸ 加载真值…），相对于包围盒对角线</translation>
+    </message>
+    <message>
+        <source>Error along the mesh ÷ diagonal</source>
+        <translation>沿网格的误差 ÷ 对角线</translation>
+    </message>
+    <message>
+        <source>Error ÷ diagonal</source>
+        <translation>误差 ÷ 对角线</translation>
+    </message>
+    <message>
+        <source>≥ %1</source>
+        <translation>≥ %1</translation>
+    </message>
+    <message>
+        <source>no detected partner · %1</source>
+        <translation>未检测到对称点 · %1</translation>
+    </message>
+    <message>
+        <source>not evaluated (no true partner) · %1</source>
+        <translation>未评估（无真实对称点）· %1</translation>
+    </message>
+    <message>
+        <source>rate at 5%: %1 of %2 samples</source>
+        <translation>5% 处对应率：%2 个样本的 %1</translation>
+    </message>
+    <message>
+        <source>Sample %1 (point %2): no true partner, not evaluated</source>
+        <translation>样本 %1（点 %2）：无真实对称点，未评估</translation>
+    </message>
+    <message>
+        <source>Sample %1 (point %2): no detected partner; true partner %3</source>
+        <translation>样本 %1（点 %2）：未检测到对称点；真实对称点 %3</translation>
+    </message>
+    <message>
+        <source>Sample %1 (point %2): detected partner %3, true partner %4, error %5 of the diagonal</source>
+        <translation>样本 %1（点 %2）：检测到的对称点 %3，真实对称点 %4，误差为对角线的 %5</translation>
     </message>
 </context>
 <context>

@@ -1,8 +1,10 @@
-// The Clusters panel's two plots, painted with QPainter (no chart library): the 2D scatter of the symmetry
-// factored embedding (SFE, paper §3.6) and the spectrum behind the automatic cluster count. Each paints into
-// any QPainter, so that the figure on screen and the exported PNG/SVG are the same drawing.
+// The studio's plots, painted with QPainter (no chart library): the Clusters panel's 2D scatter of the symmetry
+// factored embedding (SFE, paper §3.6) and the spectrum behind the automatic cluster count, and the Evaluation
+// panel's correspondence-rate curve. Each paints into any QPainter, so that the figure on screen and the
+// exported PNG/SVG are the same drawing.
 #pragma once
 
+#include "symskel/core/evaluation.h"
 #include "symskel/core/regions.h"
 #include "symskel/core/spectral.h"
 
@@ -147,6 +149,38 @@ class SpectrumPlot : public PlotWidget {
 
   std::shared_ptr<const core::SpectralResult> m_spectral;
   core::ClusterCount m_method = core::ClusterCount::SelfTuning;
+};
+
+/// The correspondence-rate curve of a scoring against a ground truth (Kim et al. 2010 / SHREC): the share of
+/// evaluated samples whose error is within ε, for ε relative to the bounding-box diagonal and, for meshes, to
+/// √area; the rates at the report thresholds (5%, 10%) marked. Hovering reads the curve off at the cursor.
+class RateCurvePlot : public PlotWidget {
+  Q_OBJECT
+
+ public:
+  explicit RateCurvePlot(QWidget* parent = nullptr);
+
+  /// A null `evaluation` clears the plot; `message` is then drawn in its place (e.g. what is missing).
+  void setData(std::shared_ptr<const core::CorrespondenceEvaluation> evaluation, const QString& message = {});
+  [[nodiscard]] const std::shared_ptr<const core::CorrespondenceEvaluation>& data() const { return m_evaluation; }
+  /// The report thresholds marked on the curve (default 0.05 and 0.10, as core::EvaluationOptions).
+  void setMarkers(double first, double second);
+
+  void paintPlot(QPainter& painter, const QRectF& area) const override;
+  [[nodiscard]] QSize sizeHint() const override { return {400, 280}; }
+  [[nodiscard]] QSize minimumSizeHint() const override { return {220, 180}; }
+
+ protected:
+  void mouseMoveEvent(QMouseEvent* event) override;
+
+ private:
+  struct Layout;
+  [[nodiscard]] Layout layout(const QRectF& area) const;
+
+  std::shared_ptr<const core::CorrespondenceEvaluation> m_evaluation;
+  QString m_message;
+  double m_firstMarker = 0.05;
+  double m_secondMarker = 0.10;
 };
 
 }  // namespace symskel::gui

@@ -5,6 +5,7 @@ symskel_add_test(gui_tests gui
   gui_main.cpp
   studio_fixture.cpp
   document_test.cpp
+  evaluation_panel_test.cpp
   main_window_test.cpp
   node_drag_test.cpp
   scripted_mode_test.cpp
