@@ -23,7 +23,10 @@
 #include <QTranslator>
 
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -52,7 +55,18 @@ void installTranslations(QApplication& app, const QString& language) {
 
 int main(int argc, char** argv) {
   symskel::gui::VtkView::setDefaultSurfaceFormat();  // before the QApplication exists (vtk-qt6.md)
-  QApplication app(argc, argv);
+  // Qt takes `-session NAME` / `--session NAME` for X11 session management and removes it before the parser sees
+  // it; the studio's own --session is handed over under a second name.
+  std::string sessionFlag = "--open-session";
+  std::vector<char*> arguments(argv, argv + argc);
+  for (char*& argument : arguments) {
+    if (std::strcmp(argument, "--session") == 0 || std::strcmp(argument, "-session") == 0) {
+      argument = sessionFlag.data();
+    }
+  }
+  arguments.push_back(nullptr);
+  int argumentCount = argc;
+  QApplication app(argumentCount, arguments.data());
   QApplication::setOrganizationName("SymSkel");
   QApplication::setApplicationName("SymSkel Studio");
   QApplication::setApplicationVersion(QStringLiteral(SYMSKEL_VERSION " (" SYMSKEL_GIT_REVISION ")"));
@@ -67,7 +81,8 @@ int main(int argc, char** argv) {
   const QCommandLineOption cloud("cloud", QApplication::translate("main", "Point cloud or mesh to open."), "file");
   const QCommandLineOption skeleton("skeleton", QApplication::translate("main", "Its curve skeleton."), "file");
   const QCommandLineOption params("params", QApplication::translate("main", "Parameter file (JSON)."), "file");
-  const QCommandLineOption session("session", QApplication::translate("main", "Session to open (.symskel)."), "file");
+  const QCommandLineOption session(QStringList{"session", "open-session"},
+                                   QApplication::translate("main", "Session to open (.symskel)."), "file");
   const QCommandLineOption truth(
       "truth",
       QApplication::translate("main",

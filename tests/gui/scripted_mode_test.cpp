@@ -57,6 +57,13 @@ TEST(ScriptedMode, AMissingInputIsOneLineAndExitCode2) {
   EXPECT_TRUE(outcome.errors.contains("/no/such/cloud.ply")) << outcome.errors.toStdString();
 }
 
+// Qt claims `--session NAME` for X11 session management; the studio's own option must still reach the parser.
+TEST(ScriptedMode, TheSessionOptionWithASpaceReachesTheStudio) {
+  const Outcome outcome = runStudio({"--session", "/no/such/session.symskel", "--quit"});
+  EXPECT_EQ(outcome.exitCode, 2);
+  EXPECT_TRUE(outcome.errors.contains("/no/such/session.symskel")) << outcome.errors.toStdString();
+}
+
 TEST(ScriptedMode, ABadSizeIsRejected) {
   const Outcome outcome = runStudio({"--size", "1280by800", "--quit"});
   EXPECT_EQ(outcome.exitCode, 2);
