@@ -48,14 +48,26 @@ struct Graph {
 // medial axis (Blum); for a position inside the shape it approximates the inscribed-ball radius.
 class DepthField {
  public:
-  explicit DepthField(const std::vector<Vec3>& points) : m_points(points), m_index(points) {}
+  explicit DepthField(const std::vector<Vec3>& points) : m_points(points), m_index(points) {
+    m_low = m_high = points.empty() ? Vec3::Zero() : points.front();
+    for (const Vec3& p : points) {
+      m_low = m_low.cwiseMin(p);
+      m_high = m_high.cwiseMax(p);
+    }
+  }
   [[nodiscard]] double depth(const Vec3& at) const { return (m_points[m_index.nearest(at)] - at).norm(); }
+  /// Whether `at` lies in the cloud's bounding box. Outside an open scan the distance to the cloud grows without
+  /// bound, so neither a centre nor a step of the ascent may leave the box (a medial ball's centre never does).
+  [[nodiscard]] bool inBox(const Vec3& at) const {
+    return (at.array() >= m_low.array()).all() && (at.array() <= m_high.array()).all();
+  }
   // Steps away from the nearest cloud point while the depth grows: towards the centre of the largest ball.
   [[nodiscard]] Vec3 ascend(Vec3 at, int steps) const {
     double current = depth(at);
     for (int step = 0; step < steps && current > 0; ++step) {
       const Vec3 away = (at - m_points[m_index.nearest(at)]).normalized();
       const Vec3 next = at + 0.5 * current * away;
+      if (!inBox(next)) break;
       const double deeper = depth(next);
       if (deeper <= current) break;
       at = next;
@@ -67,6 +79,8 @@ class DepthField {
  private:
   const std::vector<Vec3>& m_points;
   PointIndex m_index;
+  Vec3 m_low;
+  Vec3 m_high;
 };
 
 double meanSpacing(const std::vector<Vec3>& points, const PointIndex& index) {
@@ -350,6 +364,7 @@ class Repairer {
   }
 
   [[nodiscard]] bool inside(const Vec3& a, const Vec3& b) const {
+    if (!m_field.inBox(a) || !m_field.inBox(b)) return false;
     // Twice the cutting touch: a centre that might lie outside is only passed over, while a bone cut loses it.
     return staysInside(m_field, a, b, 0.5 * m_spacing, 2 * m_options.crossing * m_spacing,
                        m_options.crossingDepth * m_spacing);
