@@ -10,6 +10,8 @@ add_executable(symskel
   commands/eval.cpp
   commands/params.cpp
   commands/skeletonize.cpp
+  commands/complete.cpp
+  commands/sweep.cpp
 )
 target_include_directories(symskel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(symskel PRIVATE symskel::io symskel::core nlohmann_json::nlohmann_json)

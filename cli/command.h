@@ -24,5 +24,7 @@ struct Command {
 [[nodiscard]] Command evalCommand();
 [[nodiscard]] Command paramsCommand();
 [[nodiscard]] Command skeletonizeCommand();
+[[nodiscard]] Command completeCommand();
+[[nodiscard]] Command sweepCommand();
 
 }  // namespace symskel::cli

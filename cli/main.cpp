@@ -17,7 +17,9 @@ namespace symskel::cli {
 namespace {
 
 /// Every command, in the order `symskel --help` lists them.
-std::vector<Command> commandTable() { return {detectCommand(), evalCommand(), skeletonizeCommand(), paramsCommand()}; }
+std::vector<Command> commandTable() {
+  return {detectCommand(), evalCommand(), sweepCommand(), skeletonizeCommand(), completeCommand(), paramsCommand()};
+}
 
 std::string versionText() {
   return std::string("symskel ") + SYMSKEL_VERSION + " (git " + SYMSKEL_GIT_REVISION + ")\n";

@@ -19,7 +19,11 @@ add_library(symskel_core
   src/regions.cpp
   src/params.cpp
   src/pipeline.cpp
+  src/completion.cpp
   src/evaluation.cpp
+  src/evaluated_detection.cpp
+  src/virtual_scan.cpp
+  src/synthetic_shapes.cpp
 )
 add_library(symskel::core ALIAS symskel_core)
 target_include_directories(symskel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -10,6 +10,7 @@ add_library(symskel_io
   src/output.cpp
   src/result_io.cpp
   src/labelled_cloud.cpp
+  src/completed_cloud.cpp
   src/symmetry_truth.cpp
   src/curve_plot.cpp
 )

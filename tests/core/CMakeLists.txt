@@ -17,5 +17,7 @@ symskel_add_test(core_tests core
   pipeline_test.cpp
   spectral_test.cpp
   evaluation_test.cpp
+  completion_test.cpp
+  virtual_scan_test.cpp
   LIBS symskel::core symskel::test_support)
 target_compile_definitions(core_tests PRIVATE SYMSKEL_CORE_DIR="${CMAKE_SOURCE_DIR}/core")

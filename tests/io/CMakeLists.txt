@@ -8,5 +8,6 @@ symskel_add_test(io_tests io
   output_test.cpp
   result_io_test.cpp
   symmetry_truth_test.cpp
+  completed_cloud_test.cpp
   curve_plot_test.cpp
   LIBS symskel::io nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -1,7 +1,7 @@
-# symskel::test_support — seeded synthetic shapes with known symmetry and the detection scores, for the
-# end-to-end tests and `symskel eval`. Needs core for its types only (metrics read DetectionResult fields).
+# symskel::test_support — the detection scores on seeded synthetic shapes with known symmetry, for the end-to-end
+# tests; the shapes themselves are core's (core/synthetic_shapes.h), re-exported as symskel::testing. Needs core
+# for its types (metrics read DetectionResult fields).
 add_library(symskel_test_support STATIC
-  src/synthetic_shapes.cpp
   src/metrics.cpp
 )
 add_library(symskel::test_support ALIAS symskel_test_support)
@@ -9,7 +9,7 @@ target_include_directories(symskel_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(symskel_test_support PUBLIC symskel::core)
 target_compile_options(symskel_test_support PRIVATE -Wall -Wextra -Wpedantic)
 
-# Its own tests call no core function, so they build and run while the core is still in progress.
+# Its own tests check the shapes' construction and the metrics.
 symskel_add_test(test_support_tests core
   synthetic_shapes_test.cpp
   metrics_test.cpp

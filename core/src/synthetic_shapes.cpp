@@ -4,9 +4,10 @@
 // the symmetric rest pose and kept if they lie at x < 0 and inside no other tube. The kept half is mirrored
 // (point i + K is the mirror of point i), then posed by linear blend skinning of forward-kinematics bone
 // transforms, blended across each joint over the joint's radius so that bent limbs stay closed.
-#include "symskel/testing/synthetic_shapes.h"
+#include "symskel/core/synthetic_shapes.h"
 
-#include "symskel/core/point_index.h"
+#include "symskel/core/error.h"
+#include "symskel/core/virtual_scan.h"
 
 #include <Eigen/Geometry>
 
@@ -15,12 +16,12 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <string>
 
-namespace symskel::testing {
+namespace symskel::core {
 
 namespace {
 
-using core::Vec3;
 using Mat3 = Eigen::Matrix3d;
 
 constexpr double kPi = std::numbers::pi;
@@ -35,9 +36,11 @@ std::uint64_t splitMix(std::uint64_t x) {
 /// Independent random streams per purpose, so that e.g. adding noise leaves the sampled geometry unchanged.
 enum class Stream : std::uint64_t { Sampling = 1, Pose = 2, Noise = 3, Views = 4 };
 
-std::mt19937_64 makeStream(std::uint64_t seed, Stream stream) {
-  return std::mt19937_64(splitMix(splitMix(seed) ^ static_cast<std::uint64_t>(stream)));
+std::uint64_t streamSeed(std::uint64_t seed, Stream stream) {
+  return splitMix(splitMix(seed) ^ static_cast<std::uint64_t>(stream));
 }
+
+std::mt19937_64 makeStream(std::uint64_t seed, Stream stream) { return std::mt19937_64(streamSeed(seed, stream)); }
 
 Vec3 mirror(const Vec3& p) { return {-p.x(), p.y(), p.z()}; }
 
@@ -214,7 +217,7 @@ struct HalfShape {
 
 /// The full rest-pose rig: the mirrored skeleton, its tubes (one per bone) and the bone hierarchy.
 struct Rig {
-  core::Skeleton skeleton;
+  Skeleton skeleton;
   std::vector<int> nodePartner;
   std::vector<int> bonePartner;
   std::vector<Tube> tubes;
@@ -477,63 +480,11 @@ void applyPose(const Rig& rig, SyntheticShape& shape, const std::vector<double>&
   }
 }
 
-/// Keeps the points seen by `views` orthographic scanners spread around the y axis, 20° above the horizon.
-std::vector<bool> visiblePoints(const SyntheticShape& shape, int views, double spacing, double noiseSigma,
-                                std::mt19937_64& rng) {
-  const auto& points = shape.cloud.points;
-  const auto& normals = shape.cloud.normals;
-  std::vector<bool> visible(points.size(), false);
-  const double azimuth0 = std::uniform_real_distribution<double>(0, 2 * kPi)(rng);
-  const double elevation = 20.0 * kPi / 180.0;
-  const double cell = spacing;
-  for (int view = 0; view < views; ++view) {
-    const double azimuth = azimuth0 + 2 * kPi * view / views;
-    const Vec3 toScanner(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
-                         std::cos(elevation) * std::cos(azimuth));
-    const Vec3 b1 = toScanner.unitOrthogonal();
-    const Vec3 b2 = toScanner.cross(b1);
-    double min1 = 1e300, min2 = 1e300, max1 = -1e300, max2 = -1e300;
-    for (const Vec3& p : points) {
-      min1 = std::min(min1, p.dot(b1));
-      max1 = std::max(max1, p.dot(b1));
-      min2 = std::min(min2, p.dot(b2));
-      max2 = std::max(max2, p.dot(b2));
-    }
-    const int w = static_cast<int>((max1 - min1) / cell) + 3;
-    const int h = static_cast<int>((max2 - min2) / cell) + 3;
-    auto cellOf = [&](const Vec3& p) {
-      return std::pair<int, int>{static_cast<int>((p.dot(b1) - min1) / cell) + 1,
-                                 static_cast<int>((p.dot(b2) - min2) / cell) + 1};
-    };
-    // Depth = distance in front of the scanner's plane, smaller = nearer; each point splats over 3×3 cells.
-    std::vector<double> nearest(static_cast<std::size_t>(w) * h, 1e300);
-    for (const Vec3& p : points) {
-      const auto [cx, cy] = cellOf(p);
-      const double depth = -p.dot(toScanner);
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          double& slot = nearest[static_cast<std::size_t>(cy + dy) * w + (cx + dx)];
-          slot = std::min(slot, depth);
-        }
-      }
-    }
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const double facing = normals[i].dot(toScanner);
-      if (facing <= 0.1) continue;
-      // A slanted surface spans more depth within a splat.
-      const double slope = std::min(std::sqrt(1 - facing * facing) / facing, 5.0);
-      const double tolerance = cell * (2 + 2 * slope) + 3 * noiseSigma;
-      const auto [cx, cy] = cellOf(points[i]);
-      if (-points[i].dot(toScanner) <= nearest[static_cast<std::size_t>(cy) * w + cx] + tolerance) visible[i] = true;
-    }
-  }
-  return visible;
-}
-
 SyntheticShape makeShape(const HalfShape& half, const SyntheticOptions& options) {
-  if (options.points < 2) throw std::invalid_argument("synthetic shapes: need at least two points");
-  if (options.noise < 0) throw std::invalid_argument("synthetic shapes: the noise must be >= 0");
-  if (options.views < 0) throw std::invalid_argument("synthetic shapes: the view count must be >= 0");
+  if (options.points < 2)
+    throw ParameterError("synthetic shapes: need at least two points, got " + std::to_string(options.points));
+  if (options.noise < 0) throw ParameterError("synthetic shapes: the noise must be >= 0");
+  if (options.views < 0) throw ParameterError("synthetic shapes: the view count must be >= 0");
   Rig rig = buildRig(half);
 
   std::mt19937_64 samplingRng = makeStream(options.seed, Stream::Sampling);
@@ -569,7 +520,7 @@ SyntheticShape makeShape(const HalfShape& half, const SyntheticOptions& options)
   if (planePoint) store(total - 1, samplePlanePoint(rig, samplingRng), false, static_cast<int>(total) - 1);
 
   if (options.asymmetricPose) {
-    std::mt19937_64 poseRng = makeStream(options.seed, Stream::Pose);
+    std::mt19937_64 poseRng = makeStream(options.poseSeed.value_or(options.seed), Stream::Pose);
     drawPose(half, rig, poseRng);
     applyPose(rig, shape, axial);
   }
@@ -583,8 +534,14 @@ SyntheticShape makeShape(const HalfShape& half, const SyntheticOptions& options)
   }
 
   if (options.views > 0) {
-    std::mt19937_64 viewRng = makeStream(options.seed, Stream::Views);
-    const std::vector<bool> keep = visiblePoints(shape, options.views, spacing, sigma, viewRng);
+    VirtualScanOptions scan;
+    scan.views = options.views;
+    scan.seed = streamSeed(options.seed, Stream::Views);
+    scan.elevation = 20;
+    scan.up = Vec3::UnitY();
+    scan.cellSize = spacing;
+    scan.noiseSigma = sigma;
+    const std::vector<bool> keep = virtualScan(shape.cloud.points, shape.cloud.normals, scan).visible;
     std::vector<int> newIndex(total, -1);
     int kept = 0;
     for (std::size_t i = 0; i < total; ++i) {
@@ -691,16 +648,4 @@ SyntheticShape makeQuadruped(const SyntheticOptions& options) {
   return makeShape(q, options);
 }
 
-double meanSpacing(const std::vector<core::Vec3>& points) {
-  if (points.size() < 2) return 0;
-  const core::PointIndex index(points);
-  double sum = 0;
-  for (const Vec3& p : points) {
-    std::vector<double> squared;
-    (void)index.nearestK(p, 2, &squared);
-    sum += std::sqrt(squared[1]);  // [0] is the point itself (or a duplicate at distance 0)
-  }
-  return sum / static_cast<double>(points.size());
-}
-
-}  // namespace symskel::testing
+}  // namespace symskel::core

@@ -1,0 +1,472 @@
+// `symskel complete`: fills holes of a scan from their intrinsic symmetric counterparts (paper §4.6) and writes
+// the completed scan with a per-point `synthesized` flag, plus an optional JSON report per hole.
+#include "command.h"
+#include "command_support.h"
+#include "console.h"
+#include "progress_line.h"
+
+#include "symskel/core/completion.h"
+#include "symskel/core/error.h"
+#include "symskel/core/params.h"
+#include "symskel/core/pipeline.h"
+#include "symskel/core/skeleton_extraction.h"
+#include "symskel/core/skeleton_graph.h"
+#include "symskel/core/surface_map.h"
+#include "symskel/io/cloud_io.h"
+#include "symskel/io/completed_cloud.h"
+#include "symskel/io/output.h"
+#include "symskel/io/parsing.h"
+#include "symskel/io/result_io.h"
+#include "symskel/io/skeleton_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace symskel::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using OrderedJson = nlohmann::ordered_json;
+
+/// A --hole as given: the parsed hole and, for indices, the file it came from.
+struct HoleArgument {
+  std::string text;
+  core::Hole hole;
+  std::string indexFile;  ///< empty for a sphere
+};
+
+/// "sphere:X,Y,Z,R" or "indices:FILE" (the file is read later, with the other inputs).
+HoleArgument parseHole(const std::string& text) {
+  HoleArgument argument;
+  argument.text = text;
+  const auto fail = [&](const std::string& what) {
+    throw UsageError("--hole '" + text + "': " + what +
+                     " (expected sphere:X,Y,Z,R with R > 0, or indices:FILE with one 0-based point index per line)");
+  };
+  if (text.rfind("indices:", 0) == 0) {
+    argument.indexFile = text.substr(8);
+    if (argument.indexFile.empty()) fail("no file after 'indices:'");
+    argument.hole.kind = core::Hole::Kind::Indices;
+    return argument;
+  }
+  if (text.rfind("sphere:", 0) != 0) fail("unknown kind");
+  std::vector<double> numbers;
+  std::string rest = text.substr(7);
+  std::size_t start = 0;
+  while (start <= rest.size()) {
+    const std::size_t comma = std::min(rest.find(',', start), rest.size());
+    const std::optional<double> value = io::parsing::toDouble(rest.substr(start, comma - start));
+    if (!value || !std::isfinite(*value)) fail("'" + rest.substr(start, comma - start) + "' is not a finite number");
+    numbers.push_back(*value);
+    start = comma + 1;
+  }
+  if (numbers.size() != 4) fail("expected 4 numbers, found " + std::to_string(numbers.size()));
+  if (!(numbers[3] > 0)) fail("the radius must be > 0");
+  argument.hole = core::Hole::sphere(core::Vec3(numbers[0], numbers[1], numbers[2]), numbers[3]);
+  return argument;
+}
+
+/// One 0-based point index per line (or separated by spaces / commas); '#' starts a comment.
+std::vector<int> readIndexFile(const std::string& path) {
+  const std::string text = io::parsing::readWholeFile(path);
+  io::parsing::LineReader reader(text, path, {.commas = true, .comment = '#'});
+  std::vector<int> indices;
+  while (reader.next()) {
+    for (std::size_t i = 0; i < reader.size(); ++i) {
+      const long long value = reader.integer(i, "a point index");
+      if (value < 0 || value > std::numeric_limits<int>::max()) {
+        reader.fail("expected a point index >= 0, found " + std::to_string(value));
+      }
+      indices.push_back(static_cast<int>(value));
+    }
+  }
+  if (indices.empty()) io::parsing::fail(path, "expected at least one point index");
+  return indices;
+}
+
+/// The completion's own settings, as `--set completion.NAME=VALUE` (not part of the detection's parameters).
+struct CompletionSetting {
+  std::string name;
+  std::function<void(core::CompletionOptions&, double)> set;
+  std::function<double(const core::CompletionOptions&)> get;
+  double min = 0;
+  double max = 0;
+};
+
+std::vector<CompletionSetting> completionSettings() {
+  using O = core::CompletionOptions;
+  return {
+      {"completion.band", [](O& o, double v) { o.bandFraction = v; }, [](const O& o) { return o.bandFraction; }, 0, 10},
+      {"completion.minBand", [](O& o, double v) { o.minBandSpacings = v; },
+       [](const O& o) { return o.minBandSpacings; }, 0, 100},
+      {"completion.minSourcePoints", [](O& o, double v) { o.minSourcePoints = static_cast<int>(v); },
+       [](const O& o) { return o.minSourcePoints; }, 1, 1e6},
+      {"completion.window", [](O& o, double v) { o.windowRadius = v; }, [](const O& o) { return o.windowRadius; }, 0,
+       1},
+      {"completion.windowGrowth", [](O& o, double v) { o.windowGrowth = v; }, [](const O& o) { return o.windowGrowth; },
+       1.01, 10},
+      {"completion.determinacy", [](O& o, double v) { o.planeDeterminacy = v; },
+       [](const O& o) { return o.planeDeterminacy; }, 0, 1},
+      {"completion.tangent", [](O& o, double v) { o.tangentSpacings = v; },
+       [](const O& o) { return o.tangentSpacings; }, 0, 100},
+      {"completion.blend", [](O& o, double v) { o.blendSigma = v; }, [](const O& o) { return o.blendSigma; }, 0.01,
+       100},
+      {"completion.icp", [](O& o, double v) { o.icp = v != 0; }, [](const O& o) { return o.icp ? 1.0 : 0.0; }, 0, 1},
+      {"completion.icpIterations", [](O& o, double v) { o.icpIterations = static_cast<int>(v); },
+       [](const O& o) { return o.icpIterations; }, 0, 1000},
+      {"completion.icpReject", [](O& o, double v) { o.icpRejectFactor = v; },
+       [](const O& o) { return o.icpRejectFactor; }, 1, 100},
+      {"completion.icpTolerance", [](O& o, double v) { o.icpTolerance = v; }, [](const O& o) { return o.icpTolerance; },
+       0, 1},
+      {"completion.keep", [](O& o, double v) { o.keepDistance = v; }, [](const O& o) { return o.keepDistance; }, 0,
+       100},
+      {"completion.smooth", [](O& o, double v) { o.smoothRadius = v; }, [](const O& o) { return o.smoothRadius; }, 0,
+       100},
+      {"completion.minGap", [](O& o, double v) { o.minGap = v; }, [](const O& o) { return o.minGap; }, 0, 100},
+      {"completion.thinning", [](O& o, double v) { o.thinning = v; }, [](const O& o) { return o.thinning; }, 0, 100},
+  };
+}
+
+/// Splits the --set assignments into the completion's (applied to `completion`) and the detection's (returned
+/// as options for resolveParams, with --preset and --params).
+ParsedOptions splitSettings(const ParsedOptions& options, core::CompletionOptions& completion) {
+  ParsedOptions detection;
+  if (const auto preset = options.optionalValue("preset")) detection.add("preset", *preset);
+  if (const auto params = options.optionalValue("params")) detection.add("params", *params);
+  const std::vector<CompletionSetting> settings = completionSettings();
+  for (const std::string& assignment : options.values("set")) {
+    if (assignment.rfind("completion.", 0) != 0) {
+      detection.add("set", assignment);
+      continue;
+    }
+    const std::size_t equals = assignment.find('=');
+    const std::string name = assignment.substr(0, equals);
+    const auto setting =
+        std::find_if(settings.begin(), settings.end(), [&](const CompletionSetting& s) { return s.name == name; });
+    if (setting == settings.end()) {
+      std::string known;
+      for (const CompletionSetting& s : settings) known += (known.empty() ? "" : ", ") + s.name;
+      throw ParameterError("unknown completion setting '" + name + "' (known: " + known + ")");
+    }
+    if (equals == std::string::npos) throw UsageError("--set expects NAME=VALUE, got '" + assignment + "'");
+    const std::string text = assignment.substr(equals + 1);
+    std::optional<double> value = io::parsing::toDouble(text);
+    if (text == "true" || text == "on") value = 1;
+    if (text == "false" || text == "off") value = 0;
+    if (!value || !(*value >= setting->min && *value <= setting->max)) {
+      throw ParameterError(name + ": expected a number in [" + io::parsing::formatNumber(setting->min) + ", " +
+                           io::parsing::formatNumber(setting->max) + "], found '" + text + "'");
+    }
+    setting->set(completion, *value);
+  }
+  return detection;
+}
+
+std::string noteText(core::CompletionNote note) {
+  switch (note) {
+    case core::CompletionNote::NoTargetNodes:
+      return "no skeleton node lies in or near the hole";
+    case core::CompletionNote::NoIntactPartner:
+      return "part of the hole is out of reach of every node with an intact symmetric partner";
+    case core::CompletionNote::PlaneUndetermined:
+      return "a mirror plane was not fixed by the node pairs around it";
+    case core::CompletionNote::IcpNoOverlap:
+      return "too little overlap with the surface around the hole; ICP skipped";
+    case core::CompletionNote::IcpNotImproved:
+      return "ICP did not lower the residual; the skeleton transport was kept";
+    case core::CompletionNote::NothingMissing:
+      return "every transported point in the hole lies on existing surface";
+  }
+  return "";
+}
+
+OrderedJson vectorJson(const core::Vec3& v) { return OrderedJson::array({v.x(), v.y(), v.z()}); }
+
+OrderedJson reportJson(const std::vector<HoleArgument>& holes, const core::CompletionResult& completion,
+                       const core::CompletionOptions& options, const std::string& cloudPath,
+                       const std::string& skeletonSource, const std::string& resultPath, std::size_t inputPoints,
+                       const std::string& outPath, bool onlyNew) {
+  OrderedJson report;
+  report["format"] = "symskel-completion";
+  report["version"] = 1;
+  report["source"] = {
+      {"cloud", cloudPath}, {"skeleton", skeletonSource}, {"result", resultPath}, {"points", inputPoints}};
+  OrderedJson settings = OrderedJson::object();
+  for (const CompletionSetting& s : completionSettings()) settings[s.name] = s.get(options);
+  report["options"] = settings;
+  report["output"] = {
+      {"file", outPath}, {"only_new", onlyNew}, {"points", (onlyNew ? 0 : inputPoints) + completion.points.size()}};
+  report["points_added"] = completion.points.size();
+  OrderedJson list = OrderedJson::array();
+  for (std::size_t h = 0; h < completion.holes.size(); ++h) {
+    const core::HoleCompletion& hole = completion.holes[h];
+    OrderedJson entry;
+    entry["hole"] = holes[h].text;
+    entry["centre"] = vectorJson(hole.centre);
+    entry["radius"] = hole.radius;
+    entry["spacing"] = hole.spacing;
+    OrderedJson pairs = OrderedJson::array();
+    for (const core::SourceTarget& pair : hole.pairs) {
+      pairs.push_back(
+          {{"source", pair.source}, {"target", pair.target}, {"votes", pair.votes}, {"plane_angle", pair.planeAngle}});
+    }
+    entry["node_pairs"] = pairs;
+    entry["transported"] = hole.transported;
+    entry["icp"] = {{"iterations", hole.icpIterations},
+                    {"correspondences", hole.icpCorrespondences},
+                    {"initial_residual", hole.initialResidual},
+                    {"residual", hole.icpResidual}};
+    entry["icp_residual"] = hole.icpResidual;
+    entry["points_added"] = hole.pointsAdded;
+    OrderedJson notes = OrderedJson::array();
+    for (const core::CompletionNote note : hole.notes) notes.push_back(noteText(note));
+    entry["notes"] = notes;
+    list.push_back(entry);
+  }
+  report["holes"] = list;
+  return report;
+}
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+/// Fails before any work for an output that would replace an input, exists without --force, or lies in a
+/// missing folder.
+void checkNewOutput(const std::string& path, const std::vector<fs::path>& inputs, const std::string& option,
+                    bool force) {
+  checkOutputPath(path, inputs, option);
+  std::error_code error;
+  if (!force && fs::exists(path, error)) {
+    throw OutputError(path + " exists; pass --force to replace it (--" + option + ")");
+  }
+}
+
+int runComplete(const ParsedOptions& options) {
+  const std::string cloudPath = options.value("cloud");
+  const std::optional<std::string> skeletonPath = options.optionalValue("skeleton");
+  const std::optional<std::string> resultPath = options.optionalValue("result");
+  const std::string outPath = options.value("out");
+  const std::optional<std::string> reportPath = options.optionalValue("report");
+  const bool onlyNew = options.has("only-new");
+  const bool force = options.has("force");
+  const bool quiet = options.has("quiet");
+
+  std::vector<HoleArgument> holes;
+  for (const std::string& text : options.values("hole")) holes.push_back(parseHole(text));
+  const std::string outExtension = lowerExtension(outPath);
+  if (outExtension != ".ply" && outExtension != ".xyz" && outExtension != ".pcd") {
+    throw UsageError("--out " + outPath + ": expected a .ply, .xyz or .pcd file name");
+  }
+  if (reportPath && lowerExtension(*reportPath) != ".json") {
+    throw UsageError("--report " + *reportPath + ": expected a .json file name");
+  }
+  core::CompletionOptions completionOptions;
+  const ParsedOptions detectionOptions = splitSettings(options, completionOptions);
+  const core::Params params = resolveParams(detectionOptions);
+
+  std::vector<fs::path> inputs = {cloudPath};
+  if (skeletonPath) inputs.emplace_back(*skeletonPath);
+  if (resultPath) inputs.emplace_back(*resultPath);
+  if (const auto file = options.optionalValue("params")) inputs.emplace_back(*file);
+  for (const HoleArgument& hole : holes) {
+    if (!hole.indexFile.empty()) inputs.emplace_back(hole.indexFile);
+  }
+  checkNewOutput(outPath, inputs, "out", force);
+  if (reportPath) {
+    checkNewOutput(*reportPath, inputs, "report", force);
+    if (sameFile(outPath, *reportPath)) throw UsageError("--out and --report name the same file");
+  }
+
+  io::CloudReadOptions readOptions;
+  readOptions.meshMode = parseMeshMode(options.valueOr("mesh-mode", "vertices"));
+  const core::PointCloud cloud = io::readPointCloud(cloudPath, readOptions);
+  std::vector<core::Hole> coreHoles;
+  for (HoleArgument& hole : holes) {
+    if (!hole.indexFile.empty()) hole.hole = core::Hole::fromIndices(readIndexFile(hole.indexFile));
+    for (const int index : hole.hole.indices) {
+      if (static_cast<std::size_t>(index) >= cloud.size()) {
+        throw InputError(hole.indexFile + ": point index " + std::to_string(index) + " is out of range (" + cloudPath +
+                         " has " + std::to_string(cloud.size()) + " points)");
+      }
+    }
+    coreHoles.push_back(hole.hole);
+  }
+
+  // The skeleton and node pairs: from a stored result, or a detection run here up to the vote.
+  core::Skeleton storedSkeleton;
+  std::vector<int> pointToNode;
+  std::vector<core::VotedPair> storedPairs;
+  std::vector<int> storedAxis;
+  core::DetectionResult detection;
+  core::CompletionInputs completionInputs;
+  std::string skeletonSource;
+  ProgressLine progress(std::cerr, !quiet, stderrIsTerminal());
+  if (resultPath) {
+    const io::StoredResult stored = io::readResultJson(*resultPath);
+    if (stored.source.pointCount != 0 && stored.source.pointCount != cloud.size()) {
+      throw InputError(*resultPath + ": the detection ran on " + std::to_string(stored.source.pointCount) +
+                       " points, but " + cloudPath + " has " + std::to_string(cloud.size()));
+    }
+    storedSkeleton = stored.skeleton;
+    for (const int k : stored.axisNodes) {
+      if (k < 0 || k >= storedSkeleton.nodeCount()) {
+        throw InputError(*resultPath + ": key 'axis_nodes': node " + std::to_string(k) + " is out of range for " +
+                         std::to_string(storedSkeleton.nodeCount()) + " nodes");
+      }
+    }
+    storedAxis = stored.axisNodes;
+    core::validateSkeleton(storedSkeleton, *resultPath + " (skeleton)");
+    pointToNode = core::nearestNodeMap(cloud.points, storedSkeleton.nodes);
+    for (const auto& [a, b, votes] : stored.symmetricNodePairs) {
+      const int i = static_cast<int>(a);
+      const int j = static_cast<int>(b);
+      if (i < 0 || j < 0 || i >= storedSkeleton.nodeCount() || j >= storedSkeleton.nodeCount()) {
+        throw InputError(*resultPath + ": key 'symmetric_node_pairs': node " + std::to_string(std::max(i, j)) +
+                         " is out of range for " + std::to_string(storedSkeleton.nodeCount()) + " nodes");
+      }
+      storedPairs.push_back({core::makePair(i, j), votes});
+    }
+    completionInputs.cloud = &cloud;
+    completionInputs.skeleton = &storedSkeleton;
+    completionInputs.pointToNode = &pointToNode;
+    completionInputs.symmetricPairs = &storedPairs;
+    completionInputs.axisNodes = &storedAxis;
+    skeletonSource = *resultPath + " (refined skeleton)";
+  } else {
+    auto pipelineInputs = std::make_shared<core::PipelineInputs>();
+    pipelineInputs->cloud = cloud;
+    pipelineInputs->cloudName = cloudPath;
+    if (skeletonPath) {
+      pipelineInputs->skeleton = io::readSkeleton(*skeletonPath);
+      pipelineInputs->skeletonName = *skeletonPath;
+      skeletonSource = *skeletonPath;
+    } else {
+      core::SkeletonExtraction extraction = extractWithProgress(cloud.points, cloudPath, params.extraction, quiet);
+      if (extraction.status == core::Status::Cancelled) {
+        std::cerr << "symskel: cancelled; nothing written\n";
+        return kExitCancelled;
+      }
+      pipelineInputs->skeleton = std::move(extraction.skeleton);
+      pipelineInputs->surfaceMap = std::move(extraction.pointToNode);
+      pipelineInputs->skeletonName = cloudPath + " (extracted skeleton)";
+      skeletonSource = "extracted (Cao et al. 2010)";
+    }
+    core::Pipeline pipeline;
+    pipeline.setInputs(pipelineInputs);
+    pipeline.setParams(params);
+    detection = pipeline.run(&progress, core::Stage::Vote);
+    if (detection.status == core::Status::Cancelled) {
+      progress.finish();
+      std::cerr << "symskel: cancelled; nothing written\n";
+      return kExitCancelled;
+    }
+    completionInputs = core::completionInputs(cloud, detection);
+  }
+
+  const core::CompletionResult completion =
+      core::completeHoles(completionInputs, coreHoles, completionOptions, &progress);
+  progress.finish();
+  if (completion.status == core::Status::Cancelled) {
+    std::cerr << "symskel: cancelled; nothing written\n";
+    return kExitCancelled;
+  }
+
+  std::vector<std::uint8_t> synthesized;
+  core::PointCloud output;
+  if (onlyNew) {
+    output.points = completion.points;
+    output.normals = completion.normals;
+    if (cloud.hasColors()) {
+      for (const int source : completion.sourcePoint) output.colors.push_back(cloud.colors[source]);
+    }
+    synthesized.assign(output.size(), 1);
+  } else {
+    output = core::completedCloud(cloud, completion, &synthesized);
+  }
+  io::writeFlaggedCloud(outPath, output, synthesized, inputs);
+  if (reportPath) {
+    const OrderedJson report = reportJson(holes, completion, completionOptions, cloudPath, skeletonSource,
+                                          resultPath.value_or(""), cloud.size(), outPath, onlyNew);
+    try {
+      io::writeFileAtomically(
+          *reportPath, [&](std::ostream& out) { out << report.dump(2) << '\n'; }, inputs);
+    } catch (...) {
+      // All outputs or none.
+      std::error_code error;
+      fs::remove(outPath, error);
+      throw;
+    }
+  }
+
+  if (!quiet) {
+    std::cout << "cloud        " << cloudPath << ": " << cloud.size() << " points"
+              << (cloud.hasNormals() ? " with normals" : "") << '\n';
+    std::cout << "skeleton     " << skeletonSource << '\n';
+    for (std::size_t h = 0; h < completion.holes.size(); ++h) {
+      const core::HoleCompletion& hole = completion.holes[h];
+      std::cout << "hole " << std::setw(2) << h + 1 << "      " << holes[h].text << ": " << hole.pairs.size()
+                << " node pairs, " << hole.transported << " points transported, ICP residual " << std::setprecision(4)
+                << hole.icpResidual << " (from " << hole.initialResidual << ", " << hole.icpIterations
+                << " iterations), " << hole.pointsAdded << " points added\n";
+      for (const core::CompletionNote note : hole.notes) std::cout << "note         " << noteText(note) << '\n';
+    }
+    std::cout << "wrote        " << outPath << " (" << output.size() << " points, " << completion.points.size()
+              << " synthesized)";
+    if (reportPath) std::cout << ", " << *reportPath;
+    std::cout << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command completeCommand() {
+  Command command;
+  command.name = "complete";
+  command.summary = "fill holes of a scan from their symmetric counterparts (paper section 4.6)";
+  command.description =
+      "Detects the symmetric skeleton node pairs (or reads them from --result), then for each --hole carries the\n"
+      "points of the intact partner nodes over: mirrored about a plane containing the skeleton tangent, moved\n"
+      "along the skeleton with rotation-minimising frames, blended over neighbouring nodes, aligned by ICP to the\n"
+      "surface around the hole, and kept where they fill missing surface at the cloud's density. The output holds\n"
+      "every input point unchanged followed by the new points, with a per-point 'synthesized' flag (PLY property,\n"
+      "last XYZ / PCD column). With --result, the result's refined skeleton is used. Detection parameters as in\n"
+      "`symskel detect`; completion settings as --set completion.NAME=VALUE (band, minBand, minSourcePoints,\n"
+      "window, windowGrowth, determinacy, tangent, blend, icp, icpIterations, icpReject, icpTolerance, keep,\n"
+      "smooth, minGap, thinning; see core/completion.h).";
+  command.options = {
+      {"cloud", "FILE", "the incomplete point cloud or mesh: .ply .xyz .pts .txt .csv .pcd .off .obj .stl", true},
+      {"skeleton", "FILE", "its curve skeleton (formats as for detect); without it and --result one is extracted"},
+      {"result", "RESULT.json", "a `symskel detect` result for this cloud: skips the detection"},
+      {"hole", "sphere:X,Y,Z,R|indices:FILE",
+       "a missing region: a ball, or a file of 0-based indices of points bordering or in the hole", true, true},
+      {"params", "FILE.json", "detection parameter file"},
+      {"preset", "default|paper", "base detection parameters (default: default)"},
+      {"set", "NAME=VALUE", "set a detection parameter, or a completion setting completion.NAME", false, true},
+      {"mesh-mode", "vertices|sample", "meshes: use the vertices (default) or area-weighted samples"},
+      {"out", "COMPLETED.ply", "the completed scan: .ply, .xyz or .pcd (never an input; existing needs --force)", true},
+      {"report", "REPORT.json", "per hole: node pairs used, ICP residual, points added"},
+      {"only-new", "", "write only the synthesized points"},
+      {"force", "", "replace existing --out / --report files"},
+      {"quiet", "", "print neither progress nor summary (errors still go to stderr)"},
+  };
+  command.run = runComplete;
+  return command;
+}
+
+}  // namespace symskel::cli

@@ -1,0 +1,925 @@
+// `symskel sweep`: the paper's robustness experiments — Gaussian noise (Fig. 10), partial scans from a few virtual
+// views (Fig. 9) and re-posed shapes (Fig. 7) — on seeded synthetic shapes and the TOSCA shapes. Every run is
+// detected as `symskel detect` detects (core::detectSymmetry, with the given or an extracted skeleton) and scored
+// as `symskel eval` scores (core::evaluateCorrespondence); the figures go to a table (CSV + Markdown) and plots.
+#include "command.h"
+#include "command_support.h"
+#include "console.h"
+#include "progress_line.h"
+
+#include "symskel/core/error.h"
+#include "symskel/core/evaluated_detection.h"
+#include "symskel/core/evaluation.h"
+#include "symskel/core/params.h"
+#include "symskel/core/pipeline.h"
+#include "symskel/core/skeleton_extraction.h"
+#include "symskel/core/synthetic_shapes.h"
+#include "symskel/core/virtual_scan.h"
+#include "symskel/io/cloud_io.h"
+#include "symskel/io/curve_plot.h"
+#include "symskel/io/output.h"
+#include "symskel/io/symmetry_truth.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+namespace symskel::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+enum class Experiment { Noise, Views, Poses };
+
+constexpr std::array<Experiment, 3> kExperiments = {Experiment::Noise, Experiment::Views, Experiment::Poses};
+
+std::string experimentName(Experiment experiment) {
+  switch (experiment) {
+    case Experiment::Noise:
+      return "noise";
+    case Experiment::Views:
+      return "views";
+    case Experiment::Poses:
+      return "poses";
+  }
+  return "";
+}
+
+constexpr std::array<std::string_view, 2> kSyntheticShapes = {"humanoid", "quadruped"};
+constexpr std::array<std::string_view, 4> kToscaShapes = {"cat0", "horse0", "david0", "michael0"};
+
+struct ShapeSpec {
+  std::string name;
+  bool synthetic = true;
+  fs::path mesh;   ///< TOSCA: DIR/NAME.off
+  fs::path truth;  ///< TOSCA: DIR/corres/NAME.vts (with NAME.sym.vts next to it)
+};
+
+/// Everything the command line decides; the defaults are those of `symskel sweep --help`.
+struct SweepConfig {
+  fs::path outDir;
+  bool force = false;
+  std::vector<ShapeSpec> shapes;
+  std::vector<Experiment> experiments;
+  int seeds = 3;                                         ///< seeds 1 … seeds per level
+  int poses = 4;                                         ///< poses 1 … poses, plus the rest pose
+  int points = 6000;                                     ///< points of a complete synthetic shape
+  std::vector<double> noiseLevels = {0, 0.2, 0.5, 1.0};  ///< σ as a multiple of the mean point spacing
+  std::vector<int> viewCounts = {5, 3, 2, 1};
+  bool extractSynthetic = false;  ///< synthetic shapes: extract a skeleton instead of using the generator's
+  core::Params params;
+  std::string paramsLabel = "default";  ///< the preset, and whether a file or --set changed it
+  bool quiet = false;
+};
+
+/// One run: a shape, perturbed by one experiment's level, from one seed.
+struct RunSpec {
+  std::size_t shape = 0;  ///< into SweepConfig::shapes
+  Experiment experiment = Experiment::Noise;
+  double noise = 0;   ///< σ / mean spacing
+  int views = 0;      ///< 0: complete
+  int pose = -1;      ///< Poses: 0 the symmetric rest pose, k > 0 the asymmetric pose drawn from seed k; else -1
+  int seed = 1;       ///< sampling (synthetic), noise and scanner placement
+  std::string level;  ///< as printed: "0.5", "3", "rest", "2"
+};
+
+struct RunRecord {
+  RunSpec spec;
+  bool extracted = false;  ///< the skeleton was extracted (TOSCA always; synthetic with --skeleton extract)
+  std::size_t points = 0;  ///< points after the scan
+  std::size_t samples = 0;
+  std::size_t evaluated = 0;
+  double rate5 = 0;
+  double rate10 = 0;
+  double coverage = 0;
+  double orbit = 0;
+  double extractMs = 0;
+  double detectMs = 0;
+  std::vector<double> curve;  ///< rate against the bounding-box diagonal along the thresholds
+  std::string error;          ///< a run the detection or the scoring refused (its rates count as 0)
+};
+
+/// A shape before any perturbation: positions with outward normals (for the scanner), its skeleton when the
+/// generator gives one, and its true partners.
+struct BaseShape {
+  core::PointCloud cloud;
+  std::optional<core::Skeleton> skeleton;
+  std::vector<std::vector<int>> truth;
+  core::Vec3 up = core::Vec3::UnitY();  ///< the axis the virtual scanners circle
+};
+
+/// What one run detects on and is scored against.
+struct RunInput {
+  std::vector<core::Vec3> points;
+  std::optional<core::Skeleton> skeleton;
+  std::vector<std::vector<int>> truth;
+};
+
+std::string fixed(double value, int decimals = 3) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+/// Shortest decimal text for option values such as 0.2 (not 0.200000).
+std::string shortNumber(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::string item;
+  std::istringstream in(text);
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) items.push_back(item);
+  }
+  return items;
+}
+
+int parseCount(const std::string& text, const std::string& option, int minimum) {
+  std::size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || value < minimum || value > 1000000) {
+    throw UsageError("--" + option + " expects a whole number >= " + std::to_string(minimum) + ", got '" + text + "'");
+  }
+  return static_cast<int>(value);
+}
+
+double parseLevel(const std::string& text, const std::string& option) {
+  std::size_t used = 0;
+  double value = -1;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(value >= 0) || !std::isfinite(value)) {
+    throw UsageError("--" + option + " expects comma-separated numbers >= 0, got '" + text + "'");
+  }
+  return value;
+}
+
+std::vector<Experiment> parseExperiments(const std::string& text) {
+  std::vector<Experiment> experiments;
+  for (const std::string& item : splitList(text)) {
+    const auto found =
+        std::find_if(kExperiments.begin(), kExperiments.end(), [&](Experiment e) { return experimentName(e) == item; });
+    if (found == kExperiments.end()) {
+      throw UsageError("--experiments expects a comma-separated list of noise, views, poses; got '" + item + "'");
+    }
+    if (std::find(experiments.begin(), experiments.end(), *found) == experiments.end()) experiments.push_back(*found);
+  }
+  if (experiments.empty()) throw UsageError("--experiments names no experiment");
+  return experiments;
+}
+
+ShapeSpec toscaShape(const std::string& name, const fs::path& folder) {
+  return {name, false, folder / (name + ".off"), folder / "corres" / (name + ".vts")};
+}
+
+/// "all", "synthetic", "tosca", the synthetic names, or NAME with DIR/NAME.off and DIR/corres/NAME.vts.
+std::vector<ShapeSpec> parseShapes(const std::string& text, const fs::path& toscaFolder) {
+  std::vector<std::string> names;
+  for (const std::string& item : splitList(text)) {
+    std::vector<std::string> expanded = {item};
+    if (item == "all") {
+      expanded.assign(kSyntheticShapes.begin(), kSyntheticShapes.end());
+      expanded.insert(expanded.end(), kToscaShapes.begin(), kToscaShapes.end());
+    } else if (item == "synthetic") {
+      expanded.assign(kSyntheticShapes.begin(), kSyntheticShapes.end());
+    } else if (item == "tosca") {
+      expanded.assign(kToscaShapes.begin(), kToscaShapes.end());
+    }
+    for (const std::string& name : expanded) {
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    }
+  }
+  if (names.empty()) throw UsageError("--shapes names no shape");
+  std::vector<ShapeSpec> shapes;
+  for (const std::string& name : names) {
+    if (std::find(kSyntheticShapes.begin(), kSyntheticShapes.end(), name) != kSyntheticShapes.end()) {
+      shapes.push_back({name, true, {}, {}});
+      continue;
+    }
+    const ShapeSpec tosca = toscaShape(name, toscaFolder);
+    const bool known = std::find(kToscaShapes.begin(), kToscaShapes.end(), name) != kToscaShapes.end();
+    std::error_code error;
+    if (!known && !fs::exists(tosca.mesh, error)) {
+      throw UsageError("--shapes: unknown shape '" + name +
+                       "' (expected all, synthetic, tosca, humanoid, quadruped, or NAME with " + tosca.mesh.string() +
+                       ")");
+    }
+    for (const fs::path& file : {tosca.mesh, tosca.truth}) {
+      if (!fs::exists(file, error)) {
+        throw InputError(file.string() + ": no such file (the TOSCA shape '" + name +
+                         "'; --tosca DIR names the folder, --shapes synthetic leaves TOSCA out)");
+      }
+    }
+    shapes.push_back(tosca);
+  }
+  return shapes;
+}
+
+/// Refuses, before any work, to write into a folder that holds files unless --force, and a missing parent.
+void checkOutputFolder(const fs::path& folder, bool force) {
+  std::error_code error;
+  if (fs::exists(folder, error)) {
+    if (!fs::is_directory(folder, error)) {
+      throw OutputError("--out " + folder.string() + ": a file of that name exists, expected a folder");
+    }
+    if (!force && fs::directory_iterator(folder, error) != fs::directory_iterator()) {
+      throw OutputError("--out " + folder.string() +
+                        ": the folder is not empty; choose a new folder or pass --force to overwrite the sweep's "
+                        "files in it");
+    }
+    return;
+  }
+  const fs::path parent = folder.parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, error)) {
+    throw OutputError("cannot create --out " + folder.string() + ": the folder " + parent.string() + " does not exist");
+  }
+}
+
+SweepConfig parseConfig(const ParsedOptions& options) {
+  SweepConfig config;
+  config.outDir = options.value("out");
+  config.force = options.has("force");
+  config.quiet = options.has("quiet");
+  if (options.has("quick")) {
+    // Small enough for the tests: one seed, one asymmetric pose besides the rest pose, 3,000 points.
+    config.seeds = 1;
+    config.poses = 1;
+    config.points = 3000;
+  }
+  if (const auto seeds = options.optionalValue("seeds")) config.seeds = parseCount(*seeds, "seeds", 1);
+  if (const auto poses = options.optionalValue("poses")) config.poses = parseCount(*poses, "poses", 1);
+  if (const auto points = options.optionalValue("points")) config.points = parseCount(*points, "points", 200);
+  if (const auto noise = options.optionalValue("noise")) {
+    config.noiseLevels.clear();
+    for (const std::string& item : splitList(*noise)) config.noiseLevels.push_back(parseLevel(item, "noise"));
+    if (config.noiseLevels.empty()) throw UsageError("--noise names no level");
+  }
+  if (const auto views = options.optionalValue("views")) {
+    config.viewCounts.clear();
+    for (const std::string& item : splitList(*views)) config.viewCounts.push_back(parseCount(item, "views", 1));
+    if (config.viewCounts.empty()) throw UsageError("--views names no view count");
+  }
+  const std::string skeleton = options.valueOr("skeleton", "given");
+  if (skeleton != "given" && skeleton != "extract") {
+    throw UsageError("--skeleton expects 'given' or 'extract', got '" + skeleton + "'");
+  }
+  config.extractSynthetic = skeleton == "extract";
+  config.experiments = parseExperiments(options.valueOr("experiments", "noise,views,poses"));
+  config.params = resolveParams(options);
+  config.paramsLabel = "preset " + options.valueOr("preset", "default");
+  if (const auto file = options.optionalValue("params")) config.paramsLabel += " + " + *file;
+  for (const std::string& assignment : options.values("set")) config.paramsLabel += ", " + assignment;
+  config.shapes = parseShapes(options.valueOr("shapes", "all"), options.valueOr("tosca", "../shared/data/tosca_sym"));
+  checkOutputFolder(config.outDir, config.force);
+  return config;
+}
+
+/// The runs in table order: per shape, per experiment, per level, per seed. TOSCA has one pose (no pose runs),
+/// and its clean complete input does not depend on the seed (one run).
+std::vector<RunSpec> planRuns(const SweepConfig& config) {
+  std::vector<RunSpec> runs;
+  for (std::size_t s = 0; s < config.shapes.size(); ++s) {
+    const bool synthetic = config.shapes[s].synthetic;
+    for (const Experiment experiment : config.experiments) {
+      const auto add = [&](RunSpec spec, bool seedFree) {
+        spec.shape = s;
+        spec.experiment = experiment;
+        for (int seed = 1; seed <= (seedFree ? 1 : config.seeds); ++seed) {
+          spec.seed = seed;
+          runs.push_back(spec);
+        }
+      };
+      if (experiment == Experiment::Noise) {
+        for (const double noise : config.noiseLevels) {
+          RunSpec spec;
+          spec.noise = noise;
+          spec.level = shortNumber(noise);
+          add(spec, !synthetic && noise == 0);
+        }
+      } else if (experiment == Experiment::Views) {
+        for (const int views : config.viewCounts) {
+          RunSpec spec;
+          spec.views = views;
+          spec.level = std::to_string(views);
+          add(spec, false);
+        }
+      } else if (synthetic) {
+        for (int pose = 0; pose <= config.poses; ++pose) {
+          RunSpec spec;
+          spec.pose = pose;
+          spec.level = pose == 0 ? "rest" : std::to_string(pose);
+          add(spec, false);
+        }
+      }
+    }
+  }
+  return runs;
+}
+
+/// A run's seed for one purpose (3: noise, 4: the scanners), decorrelated by splitmix64's finaliser.
+std::uint64_t mixSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t x = seed * 0x9E3779B97F4A7C15ULL + stream;
+  x = (x ^ (x >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27U)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31U);
+}
+
+BaseShape syntheticBase(const std::string& name, const SweepConfig& config, const RunSpec& spec) {
+  core::SyntheticOptions options;
+  options.points = config.points;
+  options.seed = static_cast<std::uint64_t>(spec.seed);
+  if (spec.pose >= 0) {
+    options.asymmetricPose = spec.pose > 0;
+    options.poseSeed = static_cast<std::uint64_t>(std::max(spec.pose, 1));
+  }
+  core::SyntheticShape shape = name == "humanoid" ? core::makeHumanoid(options) : core::makeQuadruped(options);
+  BaseShape base;
+  base.cloud = std::move(shape.cloud);
+  base.skeleton = std::move(shape.skeleton);
+  base.truth.resize(shape.truePartner.size());
+  for (std::size_t i = 0; i < shape.truePartner.size(); ++i) {
+    if (shape.truePartner[i] >= 0) base.truth[i] = {shape.truePartner[i]};
+  }
+  base.up = core::Vec3::UnitY();
+  return base;
+}
+
+BaseShape toscaBase(const ShapeSpec& spec) {
+  io::TriangleMesh mesh = io::readTriangleMesh(spec.mesh);
+  if (mesh.triangles.empty()) throw InputError(spec.mesh.string() + ": expected a triangle mesh, found no faces");
+  BaseShape base;
+  base.cloud.points = std::move(mesh.vertices.points);
+  base.cloud.normals = core::vertexNormals(base.cloud.points, mesh.triangles);
+  base.truth = io::readSymmetryTruth(spec.truth, base.cloud.size()).partners;
+  base.up = core::Vec3::UnitZ();  // the TOSCA shapes stand on z = 0
+  return base;
+}
+
+/// Noise on the positions (σ = spec.noise × the clean mean spacing, normals kept clean as a scanner's surface
+/// model would be), then the virtual scan; the truth is restricted to the kept points and renumbered.
+RunInput perturb(const BaseShape& base, const RunSpec& spec) {
+  RunInput input;
+  input.points = base.cloud.points;
+  input.skeleton = base.skeleton;
+  const double spacing = core::meanSpacing(base.cloud.points);
+  const double sigma = spec.noise * spacing;
+  if (sigma > 0) {
+    std::mt19937_64 rng(mixSeed(static_cast<std::uint64_t>(spec.seed), 3));
+    std::normal_distribution<double> gauss(0.0, sigma);
+    for (core::Vec3& p : input.points) p += core::Vec3(gauss(rng), gauss(rng), gauss(rng));
+  }
+  if (spec.views == 0) {
+    input.truth = base.truth;
+    return input;
+  }
+  core::VirtualScanOptions scan;
+  scan.views = spec.views;
+  scan.seed = mixSeed(static_cast<std::uint64_t>(spec.seed), 4);
+  scan.up = base.up;
+  scan.cellSize = spacing;
+  scan.noiseSigma = sigma;
+  const core::VirtualScanResult seen = core::virtualScan(input.points, base.cloud.normals, scan);
+  std::vector<int> newIndex(input.points.size(), -1);
+  for (std::size_t k = 0; k < seen.kept.size(); ++k)
+    newIndex[static_cast<std::size_t>(seen.kept[k])] = static_cast<int>(k);
+  std::vector<core::Vec3> kept;
+  kept.reserve(seen.kept.size());
+  input.truth.resize(seen.kept.size());
+  for (std::size_t k = 0; k < seen.kept.size(); ++k) {
+    const auto old = static_cast<std::size_t>(seen.kept[k]);
+    kept.push_back(input.points[old]);
+    for (const int partner : base.truth[old]) {
+      if (newIndex[static_cast<std::size_t>(partner)] >= 0)
+        input.truth[k].push_back(newIndex[static_cast<std::size_t>(partner)]);
+    }
+  }
+  input.points = std::move(kept);
+  return input;
+}
+
+/// The progress of one run, shown as a share of the whole sweep; Ctrl-C cancels through the line.
+class RunProgress : public core::ProgressSink {
+ public:
+  RunProgress(ProgressLine& line, std::string label, double start, double span)
+      : m_line(line), m_label(std::move(label)), m_start(start), m_span(span) {}
+  void report(double fraction, std::string_view /*stage*/) override {
+    m_line.report(m_start + m_span * std::clamp(fraction, 0.0, 1.0), m_label);
+  }
+  [[nodiscard]] bool cancelled() const override { return m_line.cancelled(); }
+
+ private:
+  ProgressLine& m_line;
+  std::string m_label;
+  double m_start;
+  double m_span;
+};
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Detects and scores one run. Returns false if cancelled. Refusals of the detection or the scoring
+/// (InputError: e.g. a scan too sparse to extract a skeleton from) are recorded in the run, not thrown.
+bool executeRun(const SweepConfig& config, const RunInput& input, const std::string& label, RunRecord& record,
+                core::ProgressSink* sink) {
+  const ShapeSpec& shape = config.shapes[record.spec.shape];
+  record.extracted = !shape.synthetic || config.extractSynthetic || !input.skeleton;
+  record.points = input.points.size();
+  try {
+    auto inputs = std::make_shared<core::PipelineInputs>();
+    inputs->cloud.points = input.points;
+    inputs->cloudName = label;
+    if (record.extracted) {
+      const auto start = std::chrono::steady_clock::now();
+      core::SkeletonExtraction extraction = core::extractSkeleton(input.points, config.params.extraction, sink);
+      record.extractMs = millisecondsSince(start);
+      if (extraction.status == core::Status::Cancelled) return false;
+      inputs->skeleton = std::move(extraction.skeleton);
+      inputs->surfaceMap = std::move(extraction.pointToNode);
+      inputs->skeletonName = label + " (extracted skeleton)";
+    } else {
+      inputs->skeleton = *input.skeleton;
+      inputs->skeletonName = label + " (the generator's skeleton)";
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const core::DetectionResult result = core::detectSymmetry(*inputs, config.params, sink);
+    record.detectMs = millisecondsSince(start);
+    if (result.status == core::Status::Cancelled) return false;
+    const core::CorrespondenceEvaluation evaluation =
+        core::evaluateCorrespondence(input.points, core::evaluatedDetection(result), input.truth, {});
+    record.samples = evaluation.sampleCount;
+    record.evaluated = evaluation.evaluatedCount;
+    record.rate5 = evaluation.diagonal.atReport;
+    record.rate10 = evaluation.diagonal.atSecond;
+    record.coverage = evaluation.coverage;
+    record.orbit = evaluation.hasRegions ? evaluation.orbitConsistency : 0.0;
+    record.curve = evaluation.diagonal.rate;
+  } catch (const InputError& error) {
+    record.error = oneLine(error.what());
+  }
+  return true;
+}
+
+/// The runs of one table row: a shape, an experiment, a level.
+struct Group {
+  std::size_t shape = 0;
+  Experiment experiment = Experiment::Noise;
+  std::string level;
+  double x = 0;  ///< the level as a number for the summary plots (poses: 0 = rest)
+  std::vector<const RunRecord*> runs;
+
+  [[nodiscard]] std::size_t failed() const {
+    return static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [](auto* r) { return !r->error.empty(); }));
+  }
+  /// Mean over the runs; a failed run counts as 0.
+  template <class Field>
+  [[nodiscard]] double mean(Field field) const {
+    double sum = 0;
+    for (const RunRecord* run : runs) sum += run->error.empty() ? field(*run) : 0.0;
+    return runs.empty() ? 0.0 : sum / static_cast<double>(runs.size());
+  }
+  [[nodiscard]] double minRate5() const {
+    double low = 1;
+    for (const RunRecord* run : runs) low = std::min(low, run->error.empty() ? run->rate5 : 0.0);
+    return low;
+  }
+  /// Mean time of the runs that finished.
+  [[nodiscard]] double meanMs() const {
+    double sum = 0;
+    std::size_t count = 0;
+    for (const RunRecord* run : runs) {
+      if (!run->error.empty()) continue;
+      sum += run->extractMs + run->detectMs;
+      ++count;
+    }
+    return count == 0 ? 0.0 : sum / static_cast<double>(count);
+  }
+  [[nodiscard]] std::vector<double> meanCurve(std::size_t length) const {
+    std::vector<double> curve(length, 0.0);
+    for (const RunRecord* run : runs) {
+      for (std::size_t i = 0; i < length && i < run->curve.size(); ++i) curve[i] += run->curve[i];
+    }
+    for (double& value : curve) value /= static_cast<double>(std::max<std::size_t>(runs.size(), 1));
+    return curve;
+  }
+};
+
+std::vector<Group> groupRuns(const std::vector<RunRecord>& records) {
+  std::vector<Group> groups;
+  for (const RunRecord& record : records) {
+    const RunSpec& spec = record.spec;
+    if (groups.empty() || groups.back().shape != spec.shape || groups.back().experiment != spec.experiment ||
+        groups.back().level != spec.level) {
+      Group group;
+      group.shape = spec.shape;
+      group.experiment = spec.experiment;
+      group.level = spec.level;
+      group.x = spec.experiment == Experiment::Noise   ? spec.noise
+                : spec.experiment == Experiment::Views ? spec.views
+                                                       : spec.pose;
+      groups.push_back(group);
+    }
+    groups.back().runs.push_back(&record);
+  }
+  return groups;
+}
+
+std::string skeletonLabel(const RunRecord& record) { return record.extracted ? "extracted" : "given"; }
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+void writeRunsCsv(std::ostream& out, const SweepConfig& config, const std::vector<RunRecord>& records) {
+  out << "shape,source,skeleton,experiment,level,seed,points,samples,evaluated,rate_at_5pct,rate_at_10pct,coverage,"
+         "orbit_consistency,extract_ms,detect_ms,time_ms,error\n";
+  for (const RunRecord& r : records) {
+    const ShapeSpec& shape = config.shapes[r.spec.shape];
+    out << shape.name << ',' << (shape.synthetic ? "synthetic" : "tosca") << ',' << skeletonLabel(r) << ','
+        << experimentName(r.spec.experiment) << ',' << r.spec.level << ',' << r.spec.seed << ',' << r.points << ','
+        << r.samples << ',' << r.evaluated << ',' << fixed(r.rate5, 4) << ',' << fixed(r.rate10, 4) << ','
+        << fixed(r.coverage, 4) << ',' << fixed(r.orbit, 4) << ',' << fixed(r.extractMs, 1) << ','
+        << fixed(r.detectMs, 1) << ',' << fixed(r.extractMs + r.detectMs, 1) << ',' << csvField(r.error) << '\n';
+  }
+}
+
+void writeSummaryCsv(std::ostream& out, const SweepConfig& config, const std::vector<Group>& groups) {
+  out << "shape,source,skeleton,experiment,level,runs,failed,points,rate_at_5pct,rate_at_5pct_min,rate_at_10pct,"
+         "coverage,orbit_consistency,time_ms\n";
+  for (const Group& g : groups) {
+    const ShapeSpec& shape = config.shapes[g.shape];
+    out << shape.name << ',' << (shape.synthetic ? "synthetic" : "tosca") << ',' << skeletonLabel(*g.runs.front())
+        << ',' << experimentName(g.experiment) << ',' << g.level << ',' << g.runs.size() << ',' << g.failed() << ','
+        << fixed(g.mean([](const RunRecord& r) { return static_cast<double>(r.points); }), 0) << ','
+        << fixed(g.mean([](const RunRecord& r) { return r.rate5; }), 4) << ',' << fixed(g.minRate5(), 4) << ','
+        << fixed(g.mean([](const RunRecord& r) { return r.rate10; }), 4) << ','
+        << fixed(g.mean([](const RunRecord& r) { return r.coverage; }), 4) << ','
+        << fixed(g.mean([](const RunRecord& r) { return r.orbit; }), 4) << ',' << fixed(g.meanMs(), 1) << '\n';
+  }
+}
+
+/// Rate at 5% (mean over the seeds; a failed run counts as 0 and is marked "*").
+std::string rateCell(const Group& group) {
+  return fixed(group.mean([](const RunRecord& r) { return r.rate5; })) + (group.failed() > 0 ? "*" : "");
+}
+
+/// One compact table per experiment: a row per shape, a column per level, rate at 5%.
+void writeExperimentTable(std::ostream& out, const SweepConfig& config, const std::vector<Group>& groups,
+                          Experiment experiment) {
+  std::vector<std::string> levels;
+  for (const Group& g : groups) {
+    if (g.experiment == experiment && std::find(levels.begin(), levels.end(), g.level) == levels.end()) {
+      levels.push_back(g.level);
+    }
+  }
+  if (levels.empty()) return;
+  switch (experiment) {
+    case Experiment::Noise:
+      out << "### Accuracy against noise (paper Fig. 10): rate at 5%, Gaussian σ = level × mean point spacing\n\n";
+      out << "| shape | skeleton |";
+      for (const std::string& level : levels) out << " σ " << level << " |";
+      break;
+    case Experiment::Views:
+      out << "### Accuracy against missing data (paper Fig. 9): rate at 5%, partial scans from k virtual views\n\n";
+      out << "| shape | skeleton |";
+      for (const std::string& level : levels) out << ' ' << level << (level == "1" ? " view" : " views") << " |";
+      break;
+    case Experiment::Poses:
+      out << "### Accuracy across poses (paper Fig. 7): rate at 5%, clean complete shapes; synthetic shapes only "
+             "(TOSCA has one pose per shape)\n\n";
+      out << "| shape | skeleton |";
+      for (const std::string& level : levels) out << ' ' << (level == "rest" ? "rest pose" : "pose " + level) << " |";
+      break;
+  }
+  out << "\n|---|---|";
+  for (std::size_t i = 0; i < levels.size(); ++i) out << "---|";
+  out << '\n';
+  for (std::size_t s = 0; s < config.shapes.size(); ++s) {
+    std::vector<const Group*> row;
+    for (const std::string& level : levels) {
+      const auto found = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+        return g.shape == s && g.experiment == experiment && g.level == level;
+      });
+      row.push_back(found == groups.end() ? nullptr : &*found);
+    }
+    const auto first = std::find_if(row.begin(), row.end(), [](const Group* g) { return g != nullptr; });
+    if (first == row.end()) continue;
+    out << "| " << config.shapes[s].name << " | " << skeletonLabel(*(*first)->runs.front()) << " |";
+    for (const Group* g : row) out << ' ' << (g ? rateCell(*g) : "–") << " |";
+    out << '\n';
+  }
+  out << '\n';
+}
+
+void writeMarkdown(std::ostream& out, const SweepConfig& config, const std::vector<Group>& groups, double wallSeconds) {
+  bool anySynthetic = false;
+  bool anyTosca = false;
+  for (const ShapeSpec& shape : config.shapes) (shape.synthetic ? anySynthetic : anyTosca) = true;
+  out << "## Robustness sweep (`symskel sweep`, " << SYMSKEL_VERSION << ", git " << SYMSKEL_GIT_REVISION << ")\n\n";
+  out << "Parameters: " << config.paramsLabel << ". ";
+  if (anySynthetic) {
+    out << "Synthetic shapes: " << config.points << " points, "
+        << (config.seeds == 1 ? std::string("seed 1") : "seeds 1–" + std::to_string(config.seeds)) << ", skeleton "
+        << (config.extractSynthetic ? "extracted from each input (Cao et al. 2010)" : "given (the generator's joints)")
+        << ". ";
+  }
+  if (anyTosca) out << "TOSCA shapes: mesh vertices, skeleton extracted from each input (Cao et al. 2010). ";
+  out << "Rate at 5% (10%): share of the samples with a true partner whose detected partner lies within 5% (10%) of "
+         "the input's bounding-box diagonal of the true one (`symskel eval`'s protocol); mean over the seeds, a "
+         "failed run (marked *) counting as 0. Noise: Gaussian, σ = level × the mean point spacing; views: points "
+         "seen by k virtual depth scanners around the up axis, 20° above the horizon. TOSCA has one pose per shape: "
+         "the pose rows cover the synthetic shapes only. Whole sweep: "
+      << fixed(wallSeconds, 0) << " s.\n\n";
+  for (const Experiment experiment : config.experiments) writeExperimentTable(out, config, groups, experiment);
+  out << "### All figures\n\n";
+  out << "| shape | skeleton | experiment | level | runs | points | rate@5% | min | rate@10% | coverage | orbit "
+         "consistency | time (ms) |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const Group& g : groups) {
+    out << "| " << config.shapes[g.shape].name << " | " << skeletonLabel(*g.runs.front()) << " | "
+        << experimentName(g.experiment) << " | " << g.level << " | " << g.runs.size();
+    if (g.failed() > 0) out << " (" << g.failed() << " failed)";
+    out << " | " << fixed(g.mean([](const RunRecord& r) { return static_cast<double>(r.points); }), 0) << " | "
+        << rateCell(g) << " | " << fixed(g.minRate5()) << " | "
+        << fixed(g.mean([](const RunRecord& r) { return r.rate10; })) << " | "
+        << fixed(g.mean([](const RunRecord& r) { return r.coverage; })) << " | "
+        << fixed(g.mean([](const RunRecord& r) { return r.orbit; })) << " | " << fixed(g.meanMs(), 0) << " |\n";
+  }
+  std::vector<const RunRecord*> failures;
+  for (const Group& g : groups) {
+    for (const RunRecord* run : g.runs) {
+      if (!run->error.empty()) failures.push_back(run);
+    }
+  }
+  if (!failures.empty()) {
+    out << "\nFailed runs:\n\n";
+    for (const RunRecord* run : failures) {
+      out << "- " << config.shapes[run->spec.shape].name << ' ' << experimentName(run->spec.experiment) << ' '
+          << run->spec.level << " seed " << run->spec.seed << ": " << run->error << '\n';
+    }
+  }
+}
+
+std::array<std::uint8_t, 3> seriesColor(std::size_t index) {
+  static constexpr std::array<std::array<std::uint8_t, 3>, 10> kPalette = {{{31, 119, 180},
+                                                                            {255, 127, 14},
+                                                                            {44, 160, 44},
+                                                                            {214, 39, 40},
+                                                                            {148, 103, 189},
+                                                                            {140, 86, 75},
+                                                                            {227, 119, 194},
+                                                                            {127, 127, 127},
+                                                                            {188, 189, 34},
+                                                                            {23, 190, 207}}};
+  return kPalette[index % kPalette.size()];
+}
+
+std::string levelLabel(Experiment experiment, const std::string& level) {
+  switch (experiment) {
+    case Experiment::Noise:
+      return "noise " + level;
+    case Experiment::Views:
+      return level + (level == "1" ? " view" : " views");
+    case Experiment::Poses:
+      return level == "rest" ? "rest pose" : "pose " + level;
+  }
+  return level;
+}
+
+/// The plots: per shape and experiment, the mean correspondence-rate curve of every level; per experiment, the
+/// rate at 5% against the level, a series per shape.
+std::vector<std::pair<std::string, io::CurvePlot>> makePlots(const SweepConfig& config,
+                                                             const std::vector<Group>& groups,
+                                                             const std::vector<double>& thresholds) {
+  std::vector<std::pair<std::string, io::CurvePlot>> plots;
+  for (std::size_t s = 0; s < config.shapes.size(); ++s) {
+    for (const Experiment experiment : config.experiments) {
+      io::CurvePlot plot;
+      plot.xName = "epsilon";
+      plot.xLabel = "ε: error / bounding-box diagonal";
+      plot.yLabel = "correspondence rate";
+      plot.x = thresholds;
+      plot.markerX = 0.05;
+      plot.markerLabel = "5%";
+      for (const Group& g : groups) {
+        if (g.shape != s || g.experiment != experiment) continue;
+        plot.series.push_back({experimentName(experiment) + "_" + g.level, levelLabel(experiment, g.level),
+                               g.meanCurve(thresholds.size()), seriesColor(plot.series.size())});
+      }
+      if (plot.series.empty()) continue;
+      const auto first = std::find_if(groups.begin(), groups.end(),
+                                      [&](const Group& g) { return g.shape == s && g.experiment == experiment; });
+      plot.title = config.shapes[s].name + ": " + experimentName(experiment) + " (" +
+                   skeletonLabel(*first->runs.front()) + " skeleton), mean over seeds";
+      plots.emplace_back(config.shapes[s].name + "-" + experimentName(experiment), std::move(plot));
+    }
+  }
+  for (const Experiment experiment : config.experiments) {
+    std::vector<double> xs;
+    for (const Group& g : groups) {
+      if (g.experiment == experiment && std::find(xs.begin(), xs.end(), g.x) == xs.end()) xs.push_back(g.x);
+    }
+    std::sort(xs.begin(), xs.end());
+    if (xs.size() < 2) continue;
+    io::CurvePlot plot;
+    plot.title = "rate at 5% against " + experimentName(experiment) + ", mean over seeds";
+    plot.xName = experiment == Experiment::Noise ? "noise" : experiment == Experiment::Views ? "views" : "pose";
+    plot.xLabel = experiment == Experiment::Noise   ? "noise sigma / mean point spacing"
+                  : experiment == Experiment::Views ? "virtual views"
+                                                    : "pose (0: rest pose)";
+    plot.yLabel = "correspondence rate at 5%";
+    plot.x = xs;
+    for (std::size_t s = 0; s < config.shapes.size(); ++s) {
+      std::vector<double> y(xs.size(), 0.0);
+      bool complete = true;
+      for (std::size_t i = 0; i < xs.size(); ++i) {
+        const auto found = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+          return g.shape == s && g.experiment == experiment && g.x == xs[i];
+        });
+        if (found == groups.end()) {
+          complete = false;
+          break;
+        }
+        y[i] = found->mean([](const RunRecord& r) { return r.rate5; });
+      }
+      if (complete) {
+        plot.series.push_back({config.shapes[s].name, config.shapes[s].name, y, seriesColor(plot.series.size())});
+      }
+    }
+    if (!plot.series.empty()) plots.emplace_back(experimentName(experiment), std::move(plot));
+  }
+  return plots;
+}
+
+std::string runLabel(const SweepConfig& config, const RunSpec& spec) {
+  return config.shapes[spec.shape].name + " " + levelLabel(spec.experiment, spec.level) + ", seed " +
+         std::to_string(spec.seed);
+}
+
+int runSweep(const ParsedOptions& options) {
+  const SweepConfig config = parseConfig(options);
+  const auto sweepStart = std::chrono::steady_clock::now();
+  const std::vector<RunSpec> runs = planRuns(config);
+  if (runs.empty()) {
+    throw UsageError("nothing to run: the pose experiment covers the synthetic shapes only (TOSCA has one pose)");
+  }
+  std::vector<fs::path> protectedInputs;
+  std::map<std::size_t, BaseShape> toscaBases;
+  for (std::size_t s = 0; s < config.shapes.size(); ++s) {
+    if (config.shapes[s].synthetic) continue;
+    protectedInputs.push_back(config.shapes[s].mesh);
+    protectedInputs.push_back(config.shapes[s].truth);
+    if (const auto partner = io::partnerVertexList(config.shapes[s].truth)) protectedInputs.push_back(*partner);
+    toscaBases.emplace(s, toscaBase(config.shapes[s]));
+  }
+
+  const bool interactive = stderrIsTerminal();
+  ProgressLine progress(std::cerr, !config.quiet && interactive, interactive);
+  std::vector<RunRecord> records;
+  records.reserve(runs.size());
+  std::vector<double> thresholds;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunSpec& spec = runs[i];
+    const std::string label = runLabel(config, spec);
+    const std::string counter = "[" + std::to_string(i + 1) + "/" + std::to_string(runs.size()) + "] ";
+    RunProgress sink(progress, counter + label, static_cast<double>(i) / static_cast<double>(runs.size()),
+                     1.0 / static_cast<double>(runs.size()));
+    sink.report(0, "");
+    const ShapeSpec& shape = config.shapes[spec.shape];
+    const RunInput input =
+        perturb(shape.synthetic ? syntheticBase(shape.name, config, spec) : toscaBases.at(spec.shape), spec);
+    RunRecord record;
+    record.spec = spec;
+    if (!executeRun(config, input, label, record, &sink) || progress.cancelled()) {
+      progress.finish();
+      std::cerr << "symskel: cancelled; nothing written\n";
+      return kExitCancelled;
+    }
+    if (thresholds.empty() && record.error.empty()) {
+      core::EvaluationOptions defaults;
+      for (std::size_t k = 0; k < record.curve.size(); ++k) thresholds.push_back(defaults.thresholdStep * k);
+    }
+    progress.finish();
+    if (!config.quiet) {
+      std::cerr << "symskel: " << counter << label << ": ";
+      if (record.error.empty()) {
+        std::cerr << "rate@5% " << fixed(record.rate5) << ", coverage " << fixed(record.coverage) << ", "
+                  << record.points << " points, " << fixed((record.extractMs + record.detectMs) / 1000, 1) << " s\n";
+      } else {
+        std::cerr << "failed: " << record.error << '\n';
+      }
+    }
+    records.push_back(std::move(record));
+  }
+  const double wallSeconds = millisecondsSince(sweepStart) / 1000;
+
+  const std::vector<Group> groups = groupRuns(records);
+  std::error_code error;
+  fs::create_directory(config.outDir, error);
+  if (error && !fs::is_directory(config.outDir)) {
+    throw OutputError("cannot create --out " + config.outDir.string() + ": " + error.message());
+  }
+  const fs::path plotDir = config.outDir / "plots";
+  io::writeFileAtomically(
+      config.outDir / "runs.csv", [&](std::ostream& out) { writeRunsCsv(out, config, records); }, protectedInputs);
+  io::writeFileAtomically(
+      config.outDir / "summary.csv", [&](std::ostream& out) { writeSummaryCsv(out, config, groups); }, protectedInputs);
+  std::ostringstream markdown;
+  writeMarkdown(markdown, config, groups, wallSeconds);
+  io::writeFileAtomically(
+      config.outDir / "sweep.md", [&](std::ostream& out) { out << markdown.str(); }, protectedInputs);
+  std::size_t plotCount = 0;
+  if (thresholds.size() >= 2) {  // at least one run was scored
+    fs::create_directory(plotDir, error);
+    if (error && !fs::is_directory(plotDir)) {
+      throw OutputError("cannot create " + plotDir.string() + ": " + error.message());
+    }
+    for (const auto& [name, plot] : makePlots(config, groups, thresholds)) {
+      io::writeCurvePng(plotDir / (name + ".png"), plot, protectedInputs);
+      io::writeCurveSvg(plotDir / (name + ".svg"), plot, protectedInputs);
+      io::writeCurveCsv(plotDir / (name + ".csv"), plot, protectedInputs);
+      ++plotCount;
+    }
+  }
+  if (!config.quiet) {
+    std::cout << markdown.str() << "\nwrote " << (config.outDir / "runs.csv").string() << ", "
+              << (config.outDir / "summary.csv").string() << ", " << (config.outDir / "sweep.md").string() << " and "
+              << plotCount << " plots in " << plotDir.string() << " (PNG, SVG, CSV); " << records.size() << " runs in "
+              << fixed(wallSeconds, 0) << " s\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command sweepCommand() {
+  Command command;
+  command.name = "sweep";
+  command.summary = "robustness sweep: accuracy against noise, missing data and pose (paper Figs. 7, 9, 10)";
+  command.description =
+      "Reproduces the paper's robustness experiments and scores them with `symskel eval`'s protocol:\n"
+      "Gaussian noise of 0, 0.2, 0.5 and 1.0 × the mean point spacing (Fig. 10), partial scans from 5, 3, 2\n"
+      "and 1 virtual views (Fig. 9) and re-posed shapes (Fig. 7: the symmetric rest pose and seeded asymmetric\n"
+      "poses; synthetic shapes only, TOSCA has one pose per shape). Shapes: the seeded synthetic humanoid and\n"
+      "quadruped (detected with their own skeleton, or with --skeleton extract an extracted one) and the TOSCA\n"
+      "shapes cat0, horse0, david0, michael0 with their ground truth (always with an extracted skeleton).\n"
+      "Each run detects as `symskel detect` does and records the rate at 5% and 10% of the bounding-box diagonal,\n"
+      "coverage, orbit consistency and time. Writes DIR/runs.csv (one row per run), DIR/summary.csv and\n"
+      "DIR/sweep.md (mean over seeds per shape, experiment and level) and DIR/plots/ (per shape and experiment\n"
+      "the correspondence-rate curves, per experiment the rate at 5% against the level; PNG, SVG and CSV).\n"
+      "The Markdown tables also go to stdout, one line per run to stderr.";
+  command.options = {
+      {"out", "DIR", "the folder to write (created; an existing non-empty one needs --force)", true},
+      {"force", "", "write into an existing non-empty --out folder, replacing the sweep's files there"},
+      {"shapes", "LIST",
+       "humanoid, quadruped, cat0, horse0, david0, michael0, another NAME in --tosca, synthetic, tosca, all "
+       "(default: all)"},
+      {"tosca", "DIR",
+       "the TOSCA folder: NAME.off and corres/NAME.vts + NAME.sym.vts (default: ../shared/data/tosca_sym)"},
+      {"experiments", "LIST", "comma-separated: noise, views, poses (default: all three)"},
+      {"noise", "LIST", "noise levels, × the mean point spacing (default: 0,0.2,0.5,1)"},
+      {"views", "LIST", "virtual view counts (default: 5,3,2,1)"},
+      {"seeds", "N", "seeds 1..N per level: sampling and pose of the synthetic shapes, noise, scanners (default: 3)"},
+      {"poses", "N", "asymmetric poses besides the rest pose, synthetic shapes only (default: 4)"},
+      {"points", "N", "points of a complete synthetic shape (default: 6000)"},
+      {"skeleton", "given|extract", "synthetic shapes: the generator's skeleton or an extracted one (default: given)"},
+      {"params", "FILE.json", "parameter file (\"name\": value, optional \"preset\")"},
+      {"preset", "default|paper", "base parameters (default: default)"},
+      {"set", "NAME=VALUE", "set one parameter, e.g. similarity.threshold=0.05", false, true},
+      {"quick", "", "a small configuration (1 seed, 1 pose, 3000 points) for tests; explicit options override it"},
+      {"quiet", "", "print neither progress nor tables (errors still go to stderr)"},
+  };
+  command.run = runSweep;
+  return command;
+}
+
+}  // namespace symskel::cli

@@ -1,0 +1,28 @@
+// Completed scans (§4.6 hole filling): the input points followed by the synthesized ones, with a per-point
+// `synthesized` flag, in the point formats SymSkel reads back.
+#pragma once
+
+#include "symskel/core/types.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace symskel::io {
+
+/// Writes `cloud` by the extension of `path` with one flag per point (1 = made by completion, 0 = input):
+/// .ply binary little-endian with `property uchar synthesized` (and normals, colours when present); .xyz ascii
+/// with a header line `x y z [nx ny nz] synthesized` and one point per line; .pcd ascii with FIELDS
+/// x y z [normal_x normal_y normal_z] synthesized (SIZE 1, TYPE U). readPointCloud reads all three back (the flag
+/// is an extra column it skips). Atomic (writeFileAtomically); throws OutputError for another extension, a flag
+/// count that differs from the point count, or `path` being one of `protectedInputs`.
+void writeFlaggedCloud(const std::filesystem::path& path, const core::PointCloud& cloud,
+                       const std::vector<std::uint8_t>& synthesized,
+                       const std::vector<std::filesystem::path>& protectedInputs = {});
+
+/// The `synthesized` flags of a file in one of the layouts above (PLY of any encoding with a vertex property
+/// `synthesized`; .xyz whose header line names a `synthesized` column; ascii .pcd with a `synthesized` field), one
+/// per point; empty if the file has no such column. Throws InputError for unreadable or malformed files.
+[[nodiscard]] std::vector<std::uint8_t> readSynthesizedFlags(const std::filesystem::path& path);
+
+}  // namespace symskel::io

@@ -1,0 +1,353 @@
+#include "symskel/core/completion.h"
+
+#include "fixtures.h"
+#include "symskel/core/error.h"
+#include "symskel/core/pipeline.h"
+#include "symskel/core/point_index.h"
+#include "symskel/core/skeleton_refine.h"
+#include "symskel/core/surface_map.h"
+#include "symskel/testing/synthetic_shapes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+namespace symskel::core {
+namespace {
+
+using testing::makeHumanoid;
+using testing::makeQuadruped;
+using testing::SyntheticOptions;
+using testing::SyntheticShape;
+
+/// A synthetic shape with the points inside a ball cut away; the removed true points are kept.
+struct CutShape {
+  SyntheticShape full;
+  PointCloud holed;
+  std::vector<int> surfaceMap;  ///< the holed points' input nodes
+  std::vector<Vec3> removed;
+  Vec3 centre = Vec3::Zero();
+  double radius = 0;
+  int foot = -1;  ///< the terminal node of the cut limb
+};
+
+/// Cuts the ball of `radius` about the middle of the bone ending in the lowest terminal node (a foot; a hind foot
+/// for the quadruped when `hind`): a limb segment.
+CutShape cutLowerLimb(SyntheticShape shape, double radius, bool hind) {
+  const Skeleton& skeleton = shape.skeleton;
+  std::vector<int> degree(skeleton.nodes.size(), 0);
+  for (const auto& [a, b] : skeleton.edges) ++degree[a], ++degree[b];
+  int foot = -1;
+  for (int v = 0; v < skeleton.nodeCount(); ++v) {
+    const Vec3& p = skeleton.nodes[v];
+    if (degree[v] != 1 || (hind && p.z() > 0)) continue;
+    if (foot < 0 || p.y() < skeleton.nodes[foot].y()) foot = v;
+  }
+  int bone = -1;
+  for (std::size_t e = 0; e < skeleton.edges.size(); ++e) {
+    if (skeleton.edges[e].second == foot) bone = static_cast<int>(e);
+  }
+  EXPECT_GE(bone, 0);
+  CutShape cut;
+  cut.foot = foot;
+  cut.centre = 0.5 * (skeleton.nodes[skeleton.edges[bone].first] + skeleton.nodes[foot]);
+  cut.radius = radius;
+  for (std::size_t i = 0; i < shape.cloud.size(); ++i) {
+    const Vec3& p = shape.cloud.points[i];
+    if ((p - cut.centre).norm() <= radius) {
+      cut.removed.push_back(p);
+      EXPECT_EQ(shape.pointBone[i], bone) << "the cut must remove one limb segment only";
+      continue;
+    }
+    cut.holed.points.push_back(p);
+    cut.holed.normals.push_back(shape.cloud.normals[i]);
+    cut.surfaceMap.push_back(shape.surfaceMap[i]);
+  }
+  cut.full = std::move(shape);
+  return cut;
+}
+
+struct Figures {
+  double meanToRemoved = 0;  ///< mean distance from the new points to the removed true points, / diagonal
+  double covered = 0;        ///< share of removed points with a new point within 2 × mean spacing
+  double worst = 0;          ///< largest distance from a new point to the true surface, / diagonal
+  double densityRatio = 0;   ///< new points / removed points
+};
+
+Figures measure(const CutShape& cut, const CompletionResult& completion) {
+  Figures f;
+  const double diagonal = boundingBox(cut.full.cloud.points).diagonal();
+  const double spacing = testing::meanSpacing(cut.holed.points);
+  if (completion.points.empty()) return f;
+  const PointIndex removed(cut.removed);
+  const PointIndex truth(cut.full.cloud.points);
+  const PointIndex added(completion.points);
+  double sum = 0;
+  for (const Vec3& p : completion.points) {
+    sum += (cut.removed[removed.nearest(p)] - p).norm();
+    f.worst = std::max(f.worst, (cut.full.cloud.points[truth.nearest(p)] - p).norm());
+  }
+  f.meanToRemoved = sum / static_cast<double>(completion.points.size()) / diagonal;
+  f.worst /= diagonal;
+  int covered = 0;
+  for (const Vec3& p : cut.removed) covered += (completion.points[added.nearest(p)] - p).norm() <= 2 * spacing;
+  f.covered = static_cast<double>(covered) / static_cast<double>(cut.removed.size());
+  f.densityRatio = static_cast<double>(completion.points.size()) / static_cast<double>(cut.removed.size());
+  return f;
+}
+
+DetectionResult detectOn(const CutShape& cut) {
+  Pipeline pipeline;
+  auto inputs = std::make_shared<PipelineInputs>();
+  inputs->cloud = cut.holed;
+  inputs->skeleton = cut.full.skeleton;
+  inputs->surfaceMap = cut.surfaceMap;
+  pipeline.setInputs(inputs);
+  Params params;
+  params.sampling.sampleCount = 800;
+  pipeline.setParams(params);
+  return pipeline.run(nullptr, Stage::Vote);  // completion needs the node pairs only
+}
+
+void expectPaperFigures(const Figures& f, const char* what) {
+  std::cout << what << ": mean distance " << f.meanToRemoved * 100 << "% of the diagonal, covered " << f.covered * 100
+            << "%, worst " << f.worst * 100 << "%, new/removed " << f.densityRatio << '\n';
+  EXPECT_LE(f.meanToRemoved, 0.01) << what;
+  EXPECT_GE(f.covered, 0.90) << what;
+  EXPECT_LE(f.worst, 0.03) << what;
+  EXPECT_GT(f.densityRatio, 0.5) << what;  // at the cloud's density, neither a sprinkle ...
+  EXPECT_LT(f.densityRatio, 1.6) << what;  // ... nor doubled
+}
+
+TEST(Completion, OnAMirrorSymmetricYTheTransportIsExactlyTheReflection) {
+  // The arms of the Y are mirror images (x → −x) and straight, so only the axis nodes (the stem) fix the mirror
+  // plane; mirror, rotation-minimising transport and the plane fit must then compose to the reflection itself.
+  const Skeleton y = testfix::ySkeleton();
+  const RefinedSkeleton refined = refineSkeleton(y, {.spacingFraction = 0.02});
+  const auto mirror = [](const Vec3& p) { return Vec3(-p.x(), p.y(), p.z()); };
+  PointCloud cloud;
+  const Vec3 centre(0.5, 0.5, 0);
+  for (const Vec3& p : testfix::tubeCloud(y, 0.1, 3000, 3)) {
+    if (p.x() >= 0) continue;
+    for (const Vec3& q : {p, mirror(p)}) {
+      if ((q - centre).norm() > 0.15) cloud.points.push_back(q);
+    }
+  }
+  const std::vector<Vec3>& nodes = refined.skeleton.nodes;
+  const PointIndex nodeIndex(nodes);
+  std::vector<VotedPair> pairs;
+  std::vector<int> axis;
+  for (int i = 0; i < static_cast<int>(nodes.size()); ++i) {
+    if (std::abs(nodes[i].x()) < 1e-12) axis.push_back(i);
+    if (nodes[i].x() >= -1e-12) continue;
+    const int j = nodeIndex.nearest(mirror(nodes[i]));
+    ASSERT_LT((nodes[j] - mirror(nodes[i])).norm(), 1e-9);
+    pairs.push_back({makePair(i, j), 1.0});
+  }
+  const std::vector<int> pointToNode = nearestNodeMap(cloud.points, nodes);
+  CompletionInputs in;
+  in.cloud = &cloud;
+  in.skeleton = &refined.skeleton;
+  in.pointToNode = &pointToNode;
+  in.symmetricPairs = &pairs;
+  in.axisNodes = &axis;
+  in.spacing = refined.spacing;
+  CompletionOptions options;
+  options.icp = false;
+  const CompletionResult completion = completeHoles(in, {Hole::sphere(centre, 0.15)}, options);
+  ASSERT_GT(completion.points.size(), 50u);
+  const HoleCompletion& hole = completion.holes[0];
+  EXPECT_EQ(std::count(hole.notes.begin(), hole.notes.end(), CompletionNote::PlaneUndetermined), 0);
+  for (std::size_t i = 0; i < completion.points.size(); ++i) {
+    const Vec3& source = cloud.points[completion.sourcePoint[i]];
+    ASSERT_LT((completion.points[i] - mirror(source)).norm(), 1e-9) << "new point " << i;
+  }
+  // Without the axis nodes the plane is undetermined (every pair lies on the arms' lines) and says so.
+  in.axisNodes = nullptr;
+  const CompletionResult free = completeHoles(in, {Hole::sphere(centre, 0.15)}, options);
+  EXPECT_EQ(std::count(free.holes[0].notes.begin(), free.holes[0].notes.end(), CompletionNote::PlaneUndetermined), 1);
+}
+
+TEST(Completion, FillsACutShinOfTheHumanoidFromTheOtherLeg) {
+  SyntheticOptions options;
+  options.points = 6000;
+  options.seed = 3;
+  options.noise = 0.3;  // independent noise, so that the other leg's points are not exact mirror twins
+  const CutShape cut = cutLowerLimb(makeHumanoid(options), 0.1, false);
+  ASSERT_GT(cut.removed.size(), 80u);
+  const DetectionResult detection = detectOn(cut);
+  const CompletionResult completion =
+      completeHoles(completionInputs(cut.holed, detection), {Hole::sphere(cut.centre, cut.radius)});
+  ASSERT_EQ(completion.status, Status::Ok);
+  ASSERT_EQ(completion.holes.size(), 1u);
+  const HoleCompletion& hole = completion.holes[0];
+  EXPECT_FALSE(hole.pairs.empty());
+  EXPECT_EQ(hole.pointsAdded, completion.points.size());
+  EXPECT_EQ(completion.normals.size(), completion.points.size());
+  // The sources are on the other (right, x > 0) leg.
+  // The sources lie on the other leg: nearer the foot's true partner than the foot itself (a wrong node pair
+  // would carry a piece of the same leg or of the torso).
+  const auto& nodes = detection.skeleton->refined.skeleton.nodes;
+  const Vec3 foot = cut.full.skeleton.nodes[cut.foot];
+  const Vec3 otherFoot = cut.full.skeleton.nodes[cut.full.trueSkeletonPartner[cut.foot]];
+  int onOtherLeg = 0;
+  for (const SourceTarget& pair : hole.pairs) {
+    onOtherLeg += (nodes[pair.source] - otherFoot).norm() < (nodes[pair.source] - foot).norm() ? 1 : 0;
+  }
+  EXPECT_GE(onOtherLeg, 0.8 * static_cast<double>(hole.pairs.size()));
+  EXPECT_LE(hole.icpResidual, hole.initialResidual);
+  expectPaperFigures(measure(cut, completion), "humanoid shin");
+}
+
+TEST(Completion, FillsACutHindLegOfTheQuadrupedGivenAsPaintedIndices) {
+  SyntheticOptions options;
+  options.points = 6000;
+  options.seed = 5;
+  options.noise = 0.3;
+  const CutShape cut = cutLowerLimb(makeQuadruped(options), 0.09, true);
+  ASSERT_GT(cut.removed.size(), 60u);
+  // A painted rim: the input points within 1.4 radii of the cut's centre.
+  std::vector<int> painted;
+  for (std::size_t i = 0; i < cut.holed.size(); ++i) {
+    if ((cut.holed.points[i] - cut.centre).norm() <= 1.15 * cut.radius) painted.push_back(static_cast<int>(i));
+  }
+  ASSERT_GT(painted.size(), 10u);
+  const DetectionResult detection = detectOn(cut);
+  const CompletionResult completion =
+      completeHoles(completionInputs(cut.holed, detection), {Hole::fromIndices(painted)});
+  ASSERT_EQ(completion.status, Status::Ok);
+  EXPECT_FALSE(completion.holes[0].pairs.empty());
+  expectPaperFigures(measure(cut, completion), "quadruped hind leg (indices)");
+}
+
+TEST(Completion, NeverMovesOrDropsInputPointsAndFlagsTheNewOnes) {
+  SyntheticOptions options;
+  options.points = 4000;
+  options.seed = 2;
+  const CutShape cut = cutLowerLimb(makeHumanoid(options), 0.1, false);
+  const DetectionResult detection = detectOn(cut);
+  const CompletionResult completion =
+      completeHoles(completionInputs(cut.holed, detection), {Hole::sphere(cut.centre, cut.radius)});
+  ASSERT_FALSE(completion.points.empty());
+  std::vector<std::uint8_t> synthesized;
+  const PointCloud completed = completedCloud(cut.holed, completion, &synthesized);
+  ASSERT_EQ(completed.size(), cut.holed.size() + completion.points.size());
+  ASSERT_EQ(synthesized.size(), completed.size());
+  for (std::size_t i = 0; i < cut.holed.size(); ++i) {
+    ASSERT_EQ(completed.points[i], cut.holed.points[i]);
+    ASSERT_EQ(synthesized[i], 0);
+  }
+  for (std::size_t i = cut.holed.size(); i < completed.size(); ++i) {
+    EXPECT_EQ(synthesized[i], 1);
+    EXPECT_LE((completed.points[i] - cut.centre).norm(), cut.radius);  // inside the hole only
+  }
+}
+
+TEST(Completion, WithoutIcpTheSkeletonTransportAloneIsClose) {
+  // The mirror plane and the rotation-minimising transport put the fill near the truth before any ICP.
+  SyntheticOptions options;
+  options.points = 6000;
+  options.seed = 3;
+  const CutShape cut = cutLowerLimb(makeHumanoid(options), 0.1, false);
+  const DetectionResult detection = detectOn(cut);
+  CompletionOptions noIcp;
+  noIcp.icp = false;
+  const CompletionResult completion =
+      completeHoles(completionInputs(cut.holed, detection), {Hole::sphere(cut.centre, cut.radius)}, noIcp);
+  const Figures f = measure(cut, completion);
+  std::cout << "without ICP: mean " << f.meanToRemoved * 100 << "%, covered " << f.covered * 100 << "%\n";
+  EXPECT_LE(f.meanToRemoved, 0.02);
+  EXPECT_EQ(completion.holes[0].icpIterations, 0);
+}
+
+TEST(Completion, AHoleOnExistingSurfaceAddsAlmostNothing) {
+  SyntheticOptions options;
+  options.points = 4000;
+  options.seed = 4;
+  const SyntheticShape shape = makeHumanoid(options);
+  CutShape whole;
+  whole.holed = shape.cloud;
+  whole.surfaceMap = shape.surfaceMap;
+  whole.full = shape;
+  const DetectionResult detection = detectOn(whole);
+  // A ball around the left knee, where nothing is missing.
+  int knee = 0;
+  for (int v = 0; v < shape.skeleton.nodeCount(); ++v) {
+    const Vec3& p = shape.skeleton.nodes[v];
+    if (p.x() < 0 && std::abs(p.y() - 0.5) < std::abs(shape.skeleton.nodes[knee].y() - 0.5)) knee = v;
+  }
+  const Vec3 centre = shape.skeleton.nodes[knee];
+  const CompletionResult completion =
+      completeHoles(completionInputs(whole.holed, detection), {Hole::sphere(centre, 0.1)});
+  std::size_t inBall = 0;
+  for (const Vec3& p : shape.cloud.points) inBall += (p - centre).norm() <= 0.1 ? 1 : 0;
+  ASSERT_GT(inBall, 100u);
+  ASSERT_GT(completion.holes[0].transported, inBall / 2);  // there was something to add ...
+  // ... but only the gaps of the random sampling wider than keepDistance spacings get a point (a uniform random
+  // sample has 17% of its nearest-neighbour distances above 1.5 × the mean; scans and meshes far fewer).
+  EXPECT_LE(static_cast<double>(completion.points.size()), 0.12 * static_cast<double>(inBall));
+}
+
+TEST(Completion, RejectsMalformedHoles) {
+  SyntheticOptions options;
+  options.points = 2000;
+  const SyntheticShape shape = makeHumanoid(options);
+  CutShape whole;
+  whole.holed = shape.cloud;
+  whole.surfaceMap = shape.surfaceMap;
+  whole.full = shape;
+  const DetectionResult detection = detectOn(whole);
+  const CompletionInputs in = completionInputs(whole.holed, detection);
+  EXPECT_THROW((void)completeHoles(in, {Hole::sphere(Vec3::Zero(), 0)}), InputError);
+  EXPECT_THROW((void)completeHoles(in, {Hole::sphere(Vec3(NAN, 0, 0), 1)}), InputError);
+  EXPECT_THROW((void)completeHoles(in, {Hole::fromIndices({})}), InputError);
+  EXPECT_THROW((void)completeHoles(in, {Hole::fromIndices({0, 2000})}), InputError);
+  try {
+    (void)completeHoles(in, {Hole::sphere(Vec3::Zero(), 0.1), Hole::fromIndices({-1})});
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("hole 2"), std::string::npos) << error.what();
+  }
+}
+
+TEST(Completion, AHoleAwayFromTheSkeletonSaysSo) {
+  SyntheticOptions options;
+  options.points = 2000;
+  const SyntheticShape shape = makeHumanoid(options);
+  CutShape whole;
+  whole.holed = shape.cloud;
+  whole.surfaceMap = shape.surfaceMap;
+  whole.full = shape;
+  const DetectionResult detection = detectOn(whole);
+  const CompletionResult completion =
+      completeHoles(completionInputs(whole.holed, detection), {Hole::sphere(Vec3(10, 10, 10), 0.1)});
+  ASSERT_EQ(completion.holes.size(), 1u);
+  EXPECT_TRUE(completion.points.empty());
+  EXPECT_TRUE(completion.holes[0].pairs.empty());
+  EXPECT_EQ(completion.holes[0].notes, std::vector<CompletionNote>{CompletionNote::NoTargetNodes});
+}
+
+TEST(Completion, StopsWhenCancelled) {
+  class Cancelled : public ProgressSink {
+   public:
+    void report(double, std::string_view) override {}
+    [[nodiscard]] bool cancelled() const override { return true; }
+  } sink;
+  SyntheticOptions options;
+  options.points = 2000;
+  const SyntheticShape shape = makeHumanoid(options);
+  CutShape whole;
+  whole.holed = shape.cloud;
+  whole.surfaceMap = shape.surfaceMap;
+  whole.full = shape;
+  const DetectionResult detection = detectOn(whole);
+  const CompletionResult completion =
+      completeHoles(completionInputs(whole.holed, detection), {Hole::sphere(Vec3::Zero(), 0.1)}, {}, &sink);
+  EXPECT_EQ(completion.status, Status::Cancelled);
+  EXPECT_TRUE(completion.points.empty());
+}
+
+}  // namespace
+}  // namespace symskel::core
