@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace symskel::cli::test {
@@ -188,6 +189,25 @@ TEST(CliSweepOptions, ToscaRunsWithAnExtractedSkeleton) {
   // Measured 0.829 with the extraction of this commit; the aim of issue 5 is 0.8.
   EXPECT_GE(std::stod(rows[0].at("rate_at_5pct")), 0.6);
   EXPECT_GT(std::stod(rows[0].at("extract_ms")), 0.0);
+}
+
+// One-view and three-view scans of TOSCA shapes are open surfaces: above them the distance to the cloud grows
+// without bound, and the junction repair's ascent once ran away there (horse0 one view seed 2 and michael0 three
+// views seed 3 stalled for minutes). They finish now, with a skeleton (no failed run).
+TEST(CliSweepOptions, OpenToscaScansFinish) {
+  const fs::path tosca = sharedData() / "tosca_sym";
+  if (!fs::exists(tosca / "horse0.off") || !fs::exists(tosca / "michael0.off")) GTEST_SKIP() << "no " << tosca;
+  for (const auto& [shape, views, seeds] : {std::tuple{"horse0", "1", "2"}, std::tuple{"michael0", "3", "3"}}) {
+    const ScratchDir scratch;
+    const fs::path out = scratch / "out";
+    const RunResult run = runSymskel({"sweep", "--out", out.string(), "--shapes", shape, "--tosca", tosca.string(),
+                                      "--experiments", "views", "--views", views, "--seeds", seeds, "--quiet"},
+                                     scratch);
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const auto rows = readCsv(out / "runs.csv");
+    ASSERT_EQ(rows.size(), static_cast<std::size_t>(std::stoi(seeds))) << shape;
+    for (const auto& row : rows) EXPECT_EQ(row.at("error"), "") << shape << " seed " << row.at("seed");
+  }
 }
 
 }  // namespace
