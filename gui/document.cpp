@@ -8,6 +8,7 @@
 #include "symskel/core/skeleton_extraction.h"
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/io/cloud_io.h"
+#include "symskel/io/completed_cloud.h"
 #include "symskel/io/output.h"
 #include "symskel/io/skeleton_io.h"
 
@@ -42,6 +43,7 @@ std::filesystem::path toPath(const QString& path) { return std::filesystem::path
 // What a background load produced: the parts read (null/empty when not asked for), or the reader's message.
 struct LoadOutcome {
   std::optional<core::PointCloud> cloud;
+  std::vector<std::uint8_t> synthesized;  ///< the cloud file's `synthesized` column (a completed scan), or empty
   std::optional<core::Skeleton> skeleton;
   std::optional<std::vector<int>> map;
   std::shared_ptr<const GroundTruth> truth;
@@ -259,6 +261,7 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
       next.cloudPath = cloudPath;
       next.meshSampled = sampleMesh;
       next.truth.reset();  // a ground truth belongs to the cloud it was read for
+      next.synthesized = outcome.synthesized;
       ++next.cloudVersion;
     }
     if (outcome.truth) next.truth = outcome.truth;
@@ -294,6 +297,17 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
         io::CloudReadOptions options;
         options.meshMode = sampleMesh ? io::MeshMode::Sample : io::MeshMode::Vertices;
         outcome.cloud = io::readPointCloud(toPath(cloudPath), options);
+        const QString suffix = QFileInfo(cloudPath).suffix().toLower();
+        if (!sampleMesh && (suffix == "ply" || suffix == "xyz" || suffix == "pcd")) {
+          try {  // a completed scan written by the studio or `symskel complete` keeps its flags
+            outcome.synthesized = io::readSynthesizedFlags(toPath(cloudPath));
+          } catch (const std::exception&) {
+            outcome.synthesized.clear();  // a format without the column: every point is scanned
+          }
+          if (outcome.synthesized.size() != outcome.cloud->size() ||
+              std::find(outcome.synthesized.begin(), outcome.synthesized.end(), 1) == outcome.synthesized.end())
+            outcome.synthesized.clear();
+        }
       }
       if (!skeletonPath.isEmpty()) outcome.skeleton = io::readSkeleton(toPath(skeletonPath));
       if (!mapPath.isEmpty()) {
@@ -491,6 +505,7 @@ std::vector<Document::Sample> Document::bundledSamples() {
 }
 
 void Document::applyInputs(const Inputs& inputs) {
+  m_maxCloudVersion = std::max(m_maxCloudVersion, inputs.cloudVersion);
   const bool truthChangedNow = inputs.truth != m_inputs.truth;
   if (truthChangedNow && (!inputs.truth || inputs.truth->triangles.empty()) &&
       m_evaluationDistance == core::EvaluationDistance::MeshGeodesic) {
@@ -752,6 +767,67 @@ bool Document::waitUntilIdle(int timeoutMs) {
   return true;
 }
 
+// ---- completion -------------------------------------------------------------------------------------------
+
+std::size_t Inputs::synthesizedCount() const {
+  return static_cast<std::size_t>(std::count(synthesized.begin(), synthesized.end(), std::uint8_t{1}));
+}
+
+void Document::acceptCompletion(const core::CompletionResult& completion, int cloudVersion) {
+  if (!m_inputs.hasCloud()) throw ParameterError("there is no cloud to complete");
+  if (cloudVersion != m_inputs.cloudVersion)
+    throw ParameterError("the cloud changed since the completion was computed; preview it again");
+  if (completion.points.empty()) throw ParameterError("the completion adds no points");
+  Inputs next = m_inputs;
+  auto data = std::make_shared<core::PipelineInputs>(*next.data);
+  std::vector<std::uint8_t> flags;
+  data->cloud = core::completedCloud(m_inputs.data->cloud, completion, &flags);
+  if (!m_inputs.synthesized.empty())  // points synthesized before stay flagged
+    std::copy(m_inputs.synthesized.begin(), m_inputs.synthesized.end(), flags.begin());
+  if (!data->surfaceMap.empty()) {
+    data->surfaceMap.resize(data->cloud.size(), -1);  // -1: the nearest refined node (core::transferSurfaceMap)
+    ++next.mapVersion;
+  }
+  next.synthesized = std::move(flags);
+  next.data = std::move(data);
+  // A version never applied before: the worker's pipeline must not take this cloud for one it has cached.
+  next.cloudVersion = m_maxCloudVersion + 1;
+  if (next.truth) {
+    next.truth.reset();
+    log(LogLevel::Warning, tr("The ground truth names the scanned points only: it is set aside with the completed "
+                              "cloud (Undo brings it back)"));
+  }
+  const auto added = static_cast<int>(completion.points.size());
+  const auto holes = static_cast<int>(completion.holes.size());
+  m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, m_params,
+                                 tr("Complete %n hole(s)", "", holes) + tr(" (+%n point(s))", "", added)));
+  log(LogLevel::Info, tr("Completion accepted: %n point(s) added", "", added));
+}
+
+void Document::exportCompletedScan(const QString& path, bool onlyNew) const {
+  if (!m_inputs.hasCloud()) throw InputError("there is no cloud to export");
+  const core::PointCloud& cloud = m_inputs.data->cloud;
+  std::vector<std::uint8_t> flags = m_inputs.synthesized;
+  flags.resize(cloud.size(), 0);
+  std::vector<std::filesystem::path> inputs;
+  for (const QString& input : {m_inputs.cloudPath, m_inputs.skeletonPath, m_inputs.mapPath}) {
+    if (!input.isEmpty()) inputs.push_back(toPath(input));
+  }
+  if (!onlyNew) {
+    io::writeFlaggedCloud(toPath(path), cloud, flags, inputs);
+    return;
+  }
+  core::PointCloud added;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    if (flags[i] == 0) continue;
+    added.points.push_back(cloud.points[i]);
+    if (cloud.hasNormals()) added.normals.push_back(cloud.normals[i]);
+    if (cloud.hasColors()) added.colors.push_back(cloud.colors[i]);
+  }
+  if (added.empty()) throw InputError("no point was synthesized: accept a completion first (Completion panel)");
+  io::writeFlaggedCloud(toPath(path), added, std::vector<std::uint8_t>(added.size(), 1), inputs);
+}
+
 // ---- selection ------------------------------------------------------------------------------------------
 
 void Document::selectNode(int node) {
@@ -843,6 +919,12 @@ void Document::saveSession(const QString& path, const QJsonObject& view) {
     for (const std::string& file : m_inputs.truth->map.files) inputs.emplace_back(file);
   io::writeFileAtomically(
       toPath(path), [&](std::ostream& out) { out.write(bytes.constData(), bytes.size()); }, inputs);
+  if (const std::size_t added = m_inputs.synthesizedCount(); added > 0) {
+    log(LogLevel::Warning,
+        tr("The session names the input files: the %n point(s) added by completion are not in it. Export the "
+           "completed scan (File ▸ Export ▸ Completed scan…) and open that instead to keep them",
+           "", static_cast<int>(added)));
+  }
   m_sessionPath = path;
   m_undo->setClean();
   log(LogLevel::Info, tr("Session saved: %1").arg(path));

@@ -4,6 +4,7 @@
 // Detection runs on a worker thread (DetectionWorker); a newer request cancels an older one in flight.
 #pragma once
 
+#include "symskel/core/completion.h"
 #include "symskel/core/evaluation.h"
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
@@ -18,6 +19,7 @@
 
 #include <array>
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -65,12 +67,16 @@ struct Inputs {
   bool skeletonEdited = false;  ///< edited by hand since it was loaded: sessions store it inline
   /// The cloud's ground truth, null for none; another cloud clears it. Changing only the truth keeps the result.
   std::shared_ptr<const GroundTruth> truth;
+  /// #points: 1 for a point made by completion (§4.6: accepted in the Completion panel, or read back from a
+  /// completed scan's `synthesized` column), 0 for a scanned one; empty when the cloud has none.
+  std::vector<std::uint8_t> synthesized;
   /// Bumped when the part changes, so that the worker's pipeline invalidates only the stages depending on it.
   int cloudVersion = 0;
   int skeletonVersion = 0;
   int mapVersion = 0;
   [[nodiscard]] bool hasCloud() const { return data != nullptr && !data->cloud.empty(); }
   [[nodiscard]] bool hasSkeleton() const { return data != nullptr && data->skeleton.nodeCount() > 0; }
+  [[nodiscard]] std::size_t synthesizedCount() const;
 };
 
 class Document : public QObject {
@@ -170,6 +176,19 @@ class Document : public QObject {
   /// The normalised error at which the 3D view's error colouring saturates (default 0.1 of the diagonal).
   [[nodiscard]] double errorColourLimit() const { return m_errorColourLimit; }
   void setErrorColourLimit(double limit);
+
+  // ---- completion of the scan (§4.6) -------------------------------------------------------------------------
+  /// Appends the new points of `completion` (computed on the cloud of version `cloudVersion`) to the cloud as one
+  /// undoable step: core::completedCloud keeps every input point as it is and puts the new ones after them,
+  /// flagged in inputs().synthesized. The surface map gives the new points no node (their nearest is used); the
+  /// ground truth, which names the points it was read for, is set aside (undo restores both). The detection
+  /// re-runs on the completed cloud. Throws ParameterError (nothing changes) if there is nothing to add or the
+  /// cloud changed since the completion was computed.
+  void acceptCompletion(const core::CompletionResult& completion, int cloudVersion);
+  /// Writes the cloud with one `synthesized` flag per point (io::writeFlaggedCloud; by the extension: .ply, .xyz,
+  /// .pcd), or only the synthesized points (all flagged 1). Atomic, never over an input file; throws symskel::Error
+  /// (nothing written) on failure, or when `onlyNew` and no point was synthesized.
+  void exportCompletedScan(const QString& path, bool onlyNew) const;
 
   // ---- selection, shared by the 3D view and the panels ---------------------------------------------------
   [[nodiscard]] int selectedNode() const { return m_selectedNode; }  ///< refined skeleton node, -1 for none
@@ -272,6 +291,7 @@ class Document : public QObject {
   core::EvaluationDistance m_evaluationDistance = core::EvaluationDistance::Euclidean;
   double m_errorColourLimit = 0.1;
   QString m_sessionPath;
+  int m_maxCloudVersion = 0;      ///< the largest cloud version applied: a completion takes the next (never reused)
   QElapsedTimer m_progressClock;  ///< since the run started or the last progress update passed on
 };
 

@@ -1,10 +1,13 @@
 // symskel-studio: the interactive workstation, and its scripted mode for documentation, tests and reproducible
 // figures: `symskel-studio --cloud A [--skeleton B] [--truth T] [--params P.json] [--session S] [--run]
-// [--screenshot OUT.png] [--size WxH] [--quit]` opens, runs, saves a screenshot of the whole window and quits,
-// non-zero if anything failed. With --truth the screenshot shows the Evaluation panel and the error colouring.
+// [--hole sphere:X,Y,Z,R ... --complete] [--screenshot OUT.png] [--size WxH] [--quit]` opens, runs, saves a
+// screenshot of the whole window and quits, non-zero if anything failed. With --truth the screenshot shows the
+// Evaluation panel and the error colouring; with --complete the holes are previewed and accepted in the
+// Completion panel (§4.6) and the screenshot shows the synthesized points.
 #include "document.h"
 #include "image_files.h"
 #include "main_window.h"
+#include "panels/completion_panel.h"
 #include "scene_view.h"
 #include "vtk_view.h"
 
@@ -12,6 +15,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDeadlineTimer>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -22,9 +26,11 @@
 #include <QTimer>
 #include <QTranslator>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +42,21 @@ using symskel::gui::MainWindow;
 constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
 constexpr int kRunTimeoutMs = 30 * 60 * 1000;
+
+/// `sphere:X,Y,Z,R` (as `symskel complete --hole`), or nothing.
+std::optional<std::pair<symskel::core::Vec3, double>> parseSphere(const QString& text) {
+  if (!text.startsWith(QLatin1String("sphere:"))) return std::nullopt;
+  const QStringList parts = text.mid(7).split(',');
+  if (parts.size() != 4) return std::nullopt;
+  double values[4];
+  for (int i = 0; i < 4; ++i) {
+    bool ok = false;
+    values[i] = parts[i].trimmed().toDouble(&ok);
+    if (!ok || !std::isfinite(values[i])) return std::nullopt;
+  }
+  if (!(values[3] > 0)) return std::nullopt;
+  return std::make_pair(symskel::core::Vec3(values[0], values[1], values[2]), values[3]);
+}
 
 int fail(int code, const QString& message) {
   std::fprintf(stderr, "symskel-studio: %s\n", message.toLocal8Bit().constData());
@@ -102,16 +123,39 @@ int main(int argc, char** argv) {
       "panel-screenshots",
       QApplication::translate("main", "Also save each panel alone as DIR/<panel>.png when done (documentation)."),
       "dir");
+  const QCommandLineOption hole(
+      "hole",
+      QApplication::translate("main",
+                              "A hole of the scan for --complete, sphere:X,Y,Z,R in the cloud's units "
+                              "(repeatable)."),
+      "sphere:X,Y,Z,R");
+  const QCommandLineOption complete(
+      "complete", QApplication::translate("main",
+                                          "Fill the --hole regions from their symmetric counterparts "
+                                          "(Completion panel: preview, then accept), after the detection."));
   const QCommandLineOption noRecovery("no-recovery",
                                       QApplication::translate("main", "Do not offer to recover an autosaved session."));
-  parser.addOptions(
-      {cloud, skeleton, truth, params, session, run, screenshot, panelShots, size, quit, lang, noRecovery});
+  parser.addOptions({cloud, skeleton, truth, params, session, run, hole, complete, screenshot, panelShots, size, quit,
+                     lang, noRecovery});
   parser.addPositionalArgument("files", QApplication::translate("main", "Files to open (clouds, skeletons, sessions)."),
                                "[files...]");
   parser.process(app);
   installTranslations(app, parser.value(lang));
 
-  const bool scripted = parser.isSet(quit) || parser.isSet(screenshot) || parser.isSet(run) || parser.isSet(panelShots);
+  const bool scripted = parser.isSet(quit) || parser.isSet(screenshot) || parser.isSet(run) ||
+                        parser.isSet(panelShots) || parser.isSet(complete);
+  std::vector<std::pair<symskel::core::Vec3, double>> spheres;
+  for (const QString& text : parser.values(hole)) {
+    const auto sphere = parseSphere(text);
+    if (!sphere) {
+      return fail(kExitUsage, QApplication::translate("main", "--hole %1: expected sphere:X,Y,Z,R (R > 0)").arg(text));
+    }
+    spheres.push_back(*sphere);
+  }
+  if (parser.isSet(complete) && spheres.empty())
+    return fail(kExitUsage, QApplication::translate("main", "--complete needs at least one --hole sphere:X,Y,Z,R"));
+  if (!spheres.empty() && !parser.isSet(complete))
+    return fail(kExitUsage, QApplication::translate("main", "--hole is used by --complete"));
   for (const QCommandLineOption* option : {&cloud, &skeleton, &truth, &params, &session}) {
     const QString path = parser.value(*option);
     if (!path.isEmpty() && !QFileInfo(path).isFile()) {
@@ -203,6 +247,33 @@ int main(int argc, char** argv) {
       if (failure.isEmpty() && !(doc.resultIsCurrent() && doc.result().complete)) failure = doc.lastError();
       if (failure.isEmpty() && !doc.resultIsCurrent())
         failure = QApplication::translate("main", "the detection did not finish");
+    }
+  }
+  if (failure.isEmpty() && parser.isSet(complete)) {
+    symskel::gui::CompletionPanel* panel = window.completionPanel();
+    window.showCompletionPanel();
+    for (const auto& [centre, radius] : spheres) panel->addSphereHole(centre, radius);
+    panel->preview();  // runs the detection first when there is no current result
+    QDeadlineTimer deadline(kRunTimeoutMs);
+    while ((panel->isRunning() || panel->isWaitingForDetection()) && !deadline.hasExpired())
+      QApplication::processEvents(QEventLoop::WaitForMoreEvents, 20);
+    if (panel->isRunning() || panel->isWaitingForDetection()) {
+      failure = QApplication::translate("main", "timed out");
+    } else if (!panel->previewResult()) {
+      failure = panel->statusText();
+    } else {
+      const symskel::core::CompletionResult& result = *panel->previewResult();
+      for (std::size_t h = 0; h < result.holes.size(); ++h) {
+        std::fprintf(stdout, "hole %zu: %zu points added, %zu node pairs, ICP residual %g\n", h + 1,
+                     result.holes[h].pointsAdded, result.holes[h].pairs.size(), result.holes[h].icpResidual);
+        for (const symskel::core::CompletionNote note : result.holes[h].notes) {
+          std::fprintf(stdout, "  note: %s\n", symskel::gui::CompletionPanel::noteText(note).toLocal8Bit().constData());
+        }
+      }
+      // Nothing to add is an outcome, not a failure: the notes say why.
+      if (!result.points.empty() && !panel->accept()) failure = panel->statusText();
+      if (failure.isEmpty() && !doc.waitUntilIdle(kRunTimeoutMs))
+        failure = QApplication::translate("main", "timed out");
     }
   }
   if (parser.isSet(screenshot)) {

@@ -3,6 +3,7 @@
 #include "document.h"
 #include "image_files.h"
 #include "panels/clusters_panel.h"
+#include "panels/completion_panel.h"
 #include "panels/data_panel.h"
 #include "panels/evaluation_panel.h"
 #include "panels/filters_panel.h"
@@ -170,16 +171,19 @@ void MainWindow::createDocks() {
   m_clusters = new ClustersPanel(m_doc);
   m_log = new LogPanel(m_doc);
   m_evaluation = new EvaluationPanel(m_doc);
+  m_completion = new CompletionPanel(m_doc);
   QDockWidget* data = dock(m_data, tr("Data"), "dock.data", Qt::LeftDockWidgetArea);
   QDockWidget* filters = dock(m_filters, tr("Filters"), "dock.filters", Qt::LeftDockWidgetArea);
   QDockWidget* votes = dock(m_votes, tr("Vote matrix"), "dock.votes", Qt::RightDockWidgetArea);
   QDockWidget* clusters = dock(m_clusters, tr("Clusters"), "dock.clusters", Qt::RightDockWidgetArea);
   QDockWidget* log = dock(m_log, tr("Log"), "dock.log", Qt::BottomDockWidgetArea);
   QDockWidget* evaluation = dock(m_evaluation, tr("Evaluation"), "dock.evaluation", Qt::RightDockWidgetArea);
+  QDockWidget* completion = dock(m_completion, tr("Completion"), "dock.completion", Qt::RightDockWidgetArea);
   tabifyDockWidget(data, filters);
   filters->raise();
   tabifyDockWidget(votes, clusters);
   tabifyDockWidget(clusters, evaluation);
+  tabifyDockWidget(evaluation, completion);
   votes->raise();
   resizeDocks({filters, votes}, {380, 460}, Qt::Horizontal);
   resizeDocks({log}, {170}, Qt::Vertical);
@@ -208,6 +212,19 @@ void MainWindow::createDocks() {
   // A new ground truth is what the Evaluation panel shows: bring it forward.
   connect(m_doc, &Document::truthChanged, this, [this] {
     if (m_doc->hasTruth()) showEvaluationPanel();
+  });
+  m_completion->setPaintAction(m_scene->paintHoleAction());
+  m_scene->setBrushRadius(m_completion->brushRadius());
+  connect(m_completion, &CompletionPanel::brushRadiusChanged, m_scene, &SceneView::setBrushRadius);
+  connect(m_completion, &CompletionPanel::overlayChanged, m_scene, &SceneView::setCompletionOverlay);
+  connect(m_scene, &SceneView::holePainted, m_completion, &CompletionPanel::paintPoints);
+  connect(m_completion, &CompletionPanel::completionAccepted, this, [this] {
+    m_scene->setPaintingHoles(false);
+    m_scene->setColourMode(ColourMode::Synthesized);
+  });
+  // Painting holes is the Completion panel's job: bring it forward.
+  connect(m_scene->paintHoleAction(), &QAction::toggled, this, [this](bool on) {
+    if (on) showCompletionPanel();
   });
   connect(m_data, &DataPanel::openSurfaceMapRequested, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open a surface map"), {}, tr("All files (*)"));
@@ -272,6 +289,16 @@ void MainWindow::createMenus() {
                                         tr("PNG images (*.png);;SVG drawings (*.svg)"), "png");
     if (!path.isEmpty() && !m_evaluation->curve()->exportTo(path, QSize(640, 420)))
       showError(tr("Export failed"), tr("%1: cannot write").arg(path));
+  });
+  exportMenu->addAction(tr("Co&mpleted scan (PLY/XYZ/PCD)…"), this, [this] {
+    const QString path = chooseSaveFile(tr("Export the completed scan, with a synthesized flag per point"),
+                                        tr("PLY clouds (*.ply);;XYZ text (*.xyz);;PCD clouds (*.pcd)"), "ply");
+    if (!path.isEmpty()) exportCompletedScan(path, false);
+  });
+  exportMenu->addAction(tr("Completed scan, &new points only…"), this, [this] {
+    const QString path = chooseSaveFile(tr("Export only the points made by completion"),
+                                        tr("PLY clouds (*.ply);;XYZ text (*.xyz);;PCD clouds (*.pcd)"), "ply");
+    if (!path.isEmpty()) exportCompletedScan(path, true);
   });
   exportMenu->addSeparator();
   exportMenu->addAction(tr("3D view &screenshot (PNG)…"), QKeySequence(tr("Ctrl+P")), this,
@@ -382,6 +409,7 @@ void MainWindow::createMenus() {
   viewTools->addActions(m_scene->viewActions());
   viewTools->addSeparator();
   viewTools->addAction(m_scene->moveJointsAction());
+  viewTools->addAction(m_scene->paintHoleAction());
 }
 
 int MainWindow::selectedInputNode() {
@@ -737,6 +765,34 @@ void MainWindow::showEvaluationPanel() {
   if (auto* dock = m_evaluation->parentWidget(); dock != nullptr) {
     dock->show();
     dock->raise();
+  }
+}
+
+void MainWindow::showCompletionPanel() {
+  if (auto* dock = m_completion->parentWidget(); dock != nullptr) {
+    dock->show();
+    dock->raise();
+  }
+}
+
+bool MainWindow::exportCompletedScan(const QString& path, bool onlyNew) {
+  if (!m_doc->inputs().hasCloud()) {
+    showError(tr("Nothing to export"), tr("Open a cloud and complete it first (Completion panel)."));
+    return false;
+  }
+  try {
+    m_doc->exportCompletedScan(path, onlyNew);
+    const Inputs& in = m_doc->inputs();
+    const std::size_t added = in.synthesizedCount();
+    m_doc->log(LogLevel::Info, onlyNew ? tr("New points written: %1 (%2 points)").arg(path).arg(added)
+                                       : tr("Completed scan written: %1 (%2 points, %3 synthesized)")
+                                             .arg(path)
+                                             .arg(in.data->cloud.size())
+                                             .arg(added));
+    return true;
+  } catch (const std::exception& error) {
+    showError(tr("Export failed"), QString::fromStdString(error.what()));
+    return false;
   }
 }
 

@@ -15,6 +15,7 @@ namespace symskel::gui {
 class ProgressIndicator;
 
 class ClustersPanel;
+class CompletionPanel;
 class DataPanel;
 class Document;
 class EvaluationPanel;
@@ -38,6 +39,12 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] ClustersPanel* clustersPanel() const { return m_clusters; }
   [[nodiscard]] LogPanel* logPanel() const { return m_log; }
   [[nodiscard]] EvaluationPanel* evaluationPanel() const { return m_evaluation; }
+  [[nodiscard]] CompletionPanel* completionPanel() const { return m_completion; }
+  /// Brings the Completion panel to the front of its dock tabs.
+  void showCompletionPanel();
+  /// File ▸ Export ▸ Completed scan…: writes the cloud with its `synthesized` flags (PLY / XYZ / PCD by the
+  /// extension), or only the synthesized points; false (and the user is told) on failure, nothing written.
+  bool exportCompletedScan(const QString& path, bool onlyNew);
   /// File ▸ Load Ground Truth… (asks for the file, then Document::openTruth).
   [[nodiscard]] QAction* loadTruthAction() const { return m_loadTruthAction; }
   /// Brings the Evaluation panel to the front of its dock tabs (scripted screenshots).
@@ -91,6 +98,7 @@ class MainWindow : public QMainWindow {
   ClustersPanel* m_clusters = nullptr;
   LogPanel* m_log = nullptr;
   EvaluationPanel* m_evaluation = nullptr;
+  CompletionPanel* m_completion = nullptr;
   QAction* m_loadTruthAction = nullptr;
   QMenu* m_recentMenu = nullptr;
   QMenu* m_viewMenu = nullptr;

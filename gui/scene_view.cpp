@@ -20,6 +20,7 @@
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkInteractorObserver.h>
+#include <vtkMatrix4x4.h>
 #include <vtkOrientationMarkerWidget.h>
 #include <vtkPointData.h>
 #include <vtkPointPicker.h>
@@ -38,12 +39,15 @@
 #include <QKeyEvent>
 #include <QLocale>
 #include <QMouseEvent>
+#include <QRubberBand>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentMap>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <numeric>
 #include <random>
@@ -56,13 +60,18 @@ constexpr Rgb kPairColour{245, 245, 245};
 constexpr Rgb kMapColour{110, 220, 255};
 constexpr Rgb kHighlightColour{255, 40, 150};
 constexpr Rgb kDimTarget{64, 70, 82};
-constexpr Rgb kUnmappedColour{40, 190, 255};  ///< Error colouring: an evaluated sample without a detected partner
+constexpr Rgb kUnmappedColour{40, 190, 255};     ///< Error colouring: an evaluated sample without a detected partner
+constexpr Rgb kSynthesizedColour{255, 150, 30};  ///< points added by completion (Synthesized colouring)
+constexpr Rgb kPaintedColour{255, 40, 150};      ///< the painted hole regions
+constexpr Rgb kPreviewColour{60, 235, 110};      ///< the completion's preview points
+constexpr Rgb kSourceColour{255, 90, 255};       ///< n_s of the completion's node pairs (and the lines)
+constexpr Rgb kTargetColour{255, 220, 60};       ///< n_t
 
-constexpr std::array<ColourMode, 7> kColourModes{
+constexpr std::array<ColourMode, 8> kColourModes{
     ColourMode::Plain, ColourMode::InputColour,     ColourMode::Region, ColourMode::Cluster,
-    ColourMode::Sdf,   ColourMode::PartnerDistance, ColourMode::Error};
-constexpr std::array<const char*, 7> kColourModeKeys{"plain", "input", "region", "cluster", "sdf", "partner-distance",
-                                                     "error"};
+    ColourMode::Sdf,   ColourMode::PartnerDistance, ColourMode::Error,  ColourMode::Synthesized};
+constexpr std::array<const char*, 8> kColourModeKeys{
+    "plain", "input", "region", "cluster", "sdf", "partner-distance", "error", "synthesized"};
 constexpr std::array<SceneLayer, 6> kLayers{SceneLayer::Cloud,    SceneLayer::Skeleton, SceneLayer::NodePairs,
                                             SceneLayer::PointMap, SceneLayer::Legend,   SceneLayer::Axes};
 constexpr std::array<const char*, 6> kLayerKeys{"cloud", "skeleton", "nodePairs", "pointMap", "legend", "axes"};
@@ -82,6 +91,20 @@ void colourByArray(vtkMapper* mapper, bool cellData) {
     mapper->SetScalarModeToUseCellData();
   else
     mapper->SetScalarModeToUsePointData();
+}
+
+/// Points drawn as shaded spheres of `size` pixels, coloured by their own array (markerPolyData).
+vtkSmartPointer<vtkActor> markerActor(vtkRenderer* renderer, double size) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  colourByArray(mapper, false);
+  mapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetRenderPointsAsSpheres(true);
+  actor->GetProperty()->SetPointSize(static_cast<float>(size));
+  actor->PickableOff();
+  renderer->AddActor(actor);
+  return actor;
 }
 
 vtkSmartPointer<vtkActor> lineActor(vtkRenderer* renderer, double width) {
@@ -113,6 +136,16 @@ bool sameCloud(const std::shared_ptr<const core::PipelineInputs>& a,
   if (&a->cloud == &b->cloud) return true;
   return a->cloud.size() == b->cloud.size() && a->cloud.hasColors() == b->cloud.hasColors() &&
          stableHash(a->cloud.points) == stableHash(b->cloud.points);
+}
+
+/// True if one cloud's points are the first points of the other: a completion accepted (or undone) on the same
+/// scan, which keeps the camera where the user put it.
+bool sameScan(const std::shared_ptr<const core::PipelineInputs>& a,
+              const std::shared_ptr<const core::PipelineInputs>& b) {
+  if (a == nullptr || b == nullptr || a->cloud.empty() || b->cloud.empty()) return false;
+  const auto& shorter = a->cloud.size() <= b->cloud.size() ? a->cloud.points : b->cloud.points;
+  const auto& longer = a->cloud.size() <= b->cloud.size() ? b->cloud.points : a->cloud.points;
+  return std::equal(shorter.begin(), shorter.end(), longer.begin());
 }
 
 double autoPointSize(std::size_t count, QSize view) {
@@ -243,6 +276,13 @@ void SceneView::setUpScene() {
   m_selectedSamplesActor->PickableOff();
   m_overlay->AddActor(m_selectedSamplesActor);
 
+  // Completion: painted points and the preview are depth-tested against the cloud (base layer), drawn a little
+  // larger than its points so that they cover them; the node pairs used go over everything, like the others.
+  m_paintedActor = markerActor(base, 5);
+  m_previewActor = markerActor(base, 5);
+  m_completionPairsActor = lineActor(m_overlay, 2.5);
+  m_completionNodesActor = markerActor(m_overlay, 9);
+
   m_axes = vtkSmartPointer<vtkAxesActor>::New();
   for (vtkCaptionActor2D* caption :
        {m_axes->GetXAxisCaptionActor2D(), m_axes->GetYAxisCaptionActor2D(), m_axes->GetZAxisCaptionActor2D()}) {
@@ -347,9 +387,9 @@ void SceneView::createActions() {
 
   m_colourModeGroup = new QActionGroup(this);
   m_colourModeGroup->setExclusive(true);
-  const std::array<QString, 7> modeNames{tr("Plain"), tr("Input Colour"),        tr("Region"), tr("Cluster"),
-                                         tr("SDF"),   tr("Distance to Partner"), tr("Error")};
-  const std::array<QString, 7> modeTips{
+  const std::array<QString, 8> modeNames{tr("Plain"), tr("Input Colour"),        tr("Region"), tr("Cluster"),
+                                         tr("SDF"),   tr("Distance to Partner"), tr("Error"),  tr("Synthesized")};
+  const std::array<QString, 8> modeTips{
       tr("One colour for every point"),
       tr("The colours stored in the cloud file"),
       tr("The symmetry region of each point's nearest sample"),
@@ -357,7 +397,8 @@ void SceneView::createActions() {
       tr("The approximate shape diameter (SDF) of each point's skeleton node"),
       tr("Distance between the nearest sample and its symmetric partner, relative to the bounding-box diagonal"),
       tr("Error of the nearest sample's detected partner against the ground truth (File ▸ Load Ground Truth…), "
-         "relative to the bounding-box diagonal")};
+         "relative to the bounding-box diagonal"),
+      tr("The points added by completion (Completion panel) in orange, the scanned ones plain")};
   for (std::size_t i = 0; i < kColourModes.size(); ++i) {
     const ColourMode mode = kColourModes[i];
     QAction* action = addAction(m_colourModeActions, modeNames[i], modeTips[i], [this, mode] { setColourMode(mode); });
@@ -376,6 +417,17 @@ void SceneView::createActions() {
   m_moveJointsAction->setToolTip(moveTip);
   m_moveJointsAction->setStatusTip(moveTip);
   connect(m_moveJointsAction, &QAction::toggled, this, &SceneView::setMovingJoints);
+
+  m_paintHoleAction = new QAction(tr("Paint &Hole"), this);
+  m_paintHoleAction->setIconText(tr("Paint Hole"));
+  m_paintHoleAction->setShortcut(QKeySequence(tr("B")));
+  m_paintHoleAction->setCheckable(true);
+  const QString paintTip =
+      tr("Paint the region of a hole on the cloud: drag with the brush, Shift+drag erases, Ctrl+drag selects a "
+         "rectangle");
+  m_paintHoleAction->setToolTip(paintTip);
+  m_paintHoleAction->setStatusTip(paintTip);
+  connect(m_paintHoleAction, &QAction::toggled, this, &SceneView::setPaintingHoles);
 }
 
 // ---- document signals -------------------------------------------------------------------------------------
@@ -384,15 +436,18 @@ void SceneView::onInputsChanged() {
   if (m_drag) finishNodeDrag(false);  // the dragged node belongs to the skeleton that was replaced
   const auto data = m_doc->inputs().data;
   const bool cloudChanged = !sameCloud(m_inputs, data);
+  const bool completedOnly = cloudChanged && sameScan(m_inputs, data);
   m_inputs = data;
   if (cloudChanged) {
+    m_pointIndex.reset();
     rebuildCloudGeometry();
     m_sampling.reset();
     m_pointToSample.clear();
   }
   rebuildFromResult();
+  rebuildCompletionOverlay();
   applyPointSize();
-  if (cloudChanged || !m_cameraFitted) {
+  if ((cloudChanged && !completedOnly) || !m_cameraFitted) {
     if (m_pendingCamera && m_inputs != nullptr) {
       setViewState(QJsonObject{{"camera", *m_pendingCamera}});
       m_pendingCamera.reset();
@@ -536,6 +591,11 @@ bool SceneView::isColourModeAvailable(ColourMode mode) const {
              result.surface->features.sdf.size() == result.skeleton->refined.skeleton.nodes.size();
     case ColourMode::PartnerDistance:
       return fits && result.pointMap && result.pointMap->partnerPoint.size() == m_sampling->samples.size();
+    case ColourMode::Synthesized: {
+      const Inputs& in = m_doc->inputs();
+      return m_inputs != nullptr && in.data == m_inputs && in.synthesized.size() == m_inputs->cloud.size() &&
+             in.synthesizedCount() > 0;
+    }
     case ColourMode::Error: {
       // The scoring of these very samples: a partial result of a new run keeps the previous scoring meanwhile.
       const auto evaluation = m_doc->evaluation();
@@ -563,6 +623,12 @@ void SceneView::recolourCloud() {
     case ColourMode::InputColour:
       std::copy(cloud.colors.begin(), cloud.colors.end(), colours.begin());
       break;
+    case ColourMode::Synthesized: {
+      const auto& synthesized = m_doc->inputs().synthesized;
+      for (std::size_t i = 0; i < count; ++i)
+        if (synthesized[i] != 0) colours[i] = kSynthesizedColour;
+      break;
+    }
     case ColourMode::Region:
       for (const int region : result.regions->regionOfSample) sampleColours.push_back(rgbOf(labelColour(region)));
       break;
@@ -775,9 +841,13 @@ void SceneView::updateLegend() {
   if (hasCloud && m_layerVisible[0]) {
     content.title = colourModeName();
     if (!available) {
-      content.notes << (m_colourMode == ColourMode::InputColour
-                            ? tr("The cloud has no colours: plain")
-                            : tr("%1 not computed yet: plain").arg(colourModeName()));
+      if (m_colourMode == ColourMode::InputColour) {
+        content.notes << tr("The cloud has no colours: plain");
+      } else if (m_colourMode == ColourMode::Synthesized) {
+        content.notes << tr("No point was synthesized (Completion panel): plain");
+      } else {
+        content.notes << tr("%1 not computed yet: plain").arg(colourModeName());
+      }
     } else if (m_colourMode == ColourMode::Region) {
       const auto& regions = result.regions->regions;
       content.title = tr("Symmetry regions (%n), samples", "", static_cast<int>(regions.size()));
@@ -848,6 +918,14 @@ void SceneView::updateLegend() {
       content.notes << tr("rate at 5%: %1 of %2 samples")
                            .arg(locale.toString(100.0 * e.diagonal.atReport, 'f', 1) + QStringLiteral(" %"),
                                 locale.toString(static_cast<qulonglong>(e.evaluatedCount)));
+    } else if (m_colourMode == ColourMode::Synthesized) {
+      const std::size_t added = m_doc->inputs().synthesizedCount();
+      content.title = tr("Synthesized points");
+      content.entries.push_back({qColour(kSynthesizedColour),
+                                 tr("made by completion · %1").arg(locale.toString(static_cast<qulonglong>(added)))});
+      content.entries.push_back(
+          {qColour(kPlainColour),
+           tr("scanned · %1").arg(locale.toString(static_cast<qulonglong>(m_inputs->cloud.size() - added)))});
     } else if (m_colourMode == ColourMode::Plain) {
       content.title.clear();
     }
@@ -885,6 +963,22 @@ void SceneView::updateLegend() {
                                         locale.toString(static_cast<qulonglong>(m_mapLinesTotal))),
                                LegendEntry::Shape::Line});
   }
+  if (!m_completion.paintedPoints.empty())
+    content.symbols.push_back({qColour(kPaintedColour),
+                               tr("painted hole region: %1 points")
+                                   .arg(locale.toString(static_cast<qulonglong>(m_completion.paintedPoints.size()))),
+                               LegendEntry::Shape::Disc});
+  if (!m_completion.preview.empty())
+    content.symbols.push_back({qColour(kPreviewColour),
+                               tr("completion preview: %1 new points")
+                                   .arg(locale.toString(static_cast<qulonglong>(m_completion.preview.size()))),
+                               LegendEntry::Shape::Disc});
+  if (!m_completion.sources.empty())
+    content.symbols.push_back(
+        {qColour(kSourceColour),
+         tr("completion: %n node pair(s) used, source → target", "", static_cast<int>(m_completion.sources.size())),
+         LegendEntry::Shape::Line});
+  if (m_paintingHoles) content.notes << tr("paint: drag · Shift erases · Ctrl selects a rectangle");
   if (hasCloud && !m_doc->inputs().hasSkeleton())
     content.warnings << tr("No skeleton: open the cloud's skeleton")
                      << tr("(File ▸ Open skeleton…) to detect symmetry.");
@@ -979,6 +1073,8 @@ void SceneView::applyPointSize() {
   const double size = pointSize();
   m_cloudActor->GetProperty()->SetPointSize(static_cast<float>(size));
   m_cloudActor->GetProperty()->SetRenderPointsAsSpheres(size >= 3);
+  m_paintedActor->GetProperty()->SetPointSize(static_cast<float>(size + 2));
+  m_previewActor->GetProperty()->SetPointSize(static_cast<float>(size + 1.5));
 }
 
 void SceneView::setBackgroundColour(const QColor& colour) {
@@ -1305,6 +1401,7 @@ void SceneView::onStartRender() {
 
 void SceneView::setMovingJoints(bool on) {
   if (on == m_movingJoints) return;
+  if (on) setPaintingHoles(false);
   m_movingJoints = on;
   m_moveJointsAction->setChecked(on);
   if (m_drag) finishNodeDrag(false);
@@ -1322,6 +1419,7 @@ std::optional<core::Vec3> SceneView::draggedPosition() const {
 }
 
 bool SceneView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == m_view && m_paintingHoles) return handlePaintModeEvent(event);
   if (watched != m_view || !m_movingJoints) return QWidget::eventFilter(watched, event);
   switch (event->type()) {
     case QEvent::MouseButtonPress: {
@@ -1453,6 +1551,178 @@ void SceneView::updateHoverCursor(const QPointF& widgetPosition) {
   } else {
     m_view->unsetCursor();
   }
+}
+
+}  // namespace symskel::gui
+
+// ---- painting holes -----------------------------------------------------------------------------------------
+
+namespace symskel::gui {
+
+void SceneView::setPaintingHoles(bool on) {
+  if (on == m_paintingHoles) return;
+  if (on) setMovingJoints(false);
+  m_paintingHoles = on;
+  m_paintHoleAction->setChecked(on);
+  m_stroking = false;
+  if (m_rubberBand != nullptr) m_rubberBand->hide();
+  if (on) {
+    m_view->setCursor(Qt::CrossCursor);
+  } else {
+    m_view->unsetCursor();
+  }
+  updateLegend();
+  sceneChanged();
+  emit statusMessage(on ? tr("Paint hole: drag over the points around the hole (Shift erases, Ctrl+drag selects a "
+                             "rectangle); the camera still turns with the other buttons")
+                        : QString());
+}
+
+void SceneView::setBrushRadius(double fractionOfDiagonal) {
+  m_brushRadius = std::clamp(fractionOfDiagonal, 0.001, 0.5);
+}
+
+std::vector<int> SceneView::pointsUnderBrush(const QPointF& widgetPosition) const {
+  if (m_inputs == nullptr || m_inputs->cloud.empty() || !m_layerVisible[0]) return {};
+  // The front-most point under the cursor (as a click picks), then every point within the radius of it: a ball
+  // on the surface, not a cylinder through the shape.
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->SetTolerance(0.004);
+  picker->PickFromListOn();
+  picker->AddPickList(m_cloudActor);
+  const QPointF display = m_view->toDisplay(widgetPosition);
+  if (picker->Pick(display.x(), display.y(), 0, m_view->renderer()) == 0 || picker->GetPointId() < 0) return {};
+  const auto centre = static_cast<std::size_t>(picker->GetPointId());
+  const auto& points = m_inputs->cloud.points;
+  if (centre >= points.size()) return {};
+  if (!m_pointIndex) m_pointIndex = std::make_unique<core::PointIndex>(points);
+  std::vector<int> inside = m_pointIndex->withinRadius(points[centre], m_brushRadius * m_cloudDiagonal);
+  std::sort(inside.begin(), inside.end());
+  return inside;
+}
+
+std::vector<int> SceneView::pointsInRectangle(const QRectF& widgetRectangle) const {
+  if (m_inputs == nullptr || m_inputs->cloud.empty()) return {};
+  vtkRenderer* renderer = m_view->renderer();
+  const QRectF rectangle = widgetRectangle.normalized();
+  std::vector<int> inside;
+  const auto& points = m_inputs->cloud.points;
+  // One composite matrix instead of WorldToDisplay per point (clouds of a million points).
+  vtkMatrix4x4* matrix =
+      renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1);
+  const double ratio = m_view->devicePixelRatioF();
+  const int* size = renderer->GetSize();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const core::Vec3& p = points[i];
+    double view[4];
+    for (int r = 0; r < 4; ++r)
+      view[r] = matrix->GetElement(r, 0) * p.x() + matrix->GetElement(r, 1) * p.y() + matrix->GetElement(r, 2) * p.z() +
+                matrix->GetElement(r, 3);
+    if (view[3] <= 0) continue;
+    const double x = (view[0] / view[3] + 1) / 2 * size[0] / ratio;
+    const double y = m_view->height() - 1 - (view[1] / view[3] + 1) / 2 * size[1] / ratio;
+    if (rectangle.contains(x, y)) inside.push_back(static_cast<int>(i));
+  }
+  return inside;
+}
+
+bool SceneView::paintAt(const QPointF& widgetPosition, bool erase) {
+  std::vector<int> points = pointsUnderBrush(widgetPosition);
+  if (points.empty()) return false;
+  emit holePainted(points, erase);
+  return true;
+}
+
+void SceneView::paintRectangle(const QRectF& widgetRectangle, bool erase) {
+  std::vector<int> points = pointsInRectangle(widgetRectangle);
+  if (!points.empty()) emit holePainted(points, erase);
+}
+
+bool SceneView::handlePaintModeEvent(QEvent* event) {
+  switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (mouse->button() != Qt::LeftButton)
+        return m_stroking || (m_rubberBand != nullptr && m_rubberBand->isVisible());
+      m_strokeErases = (mouse->modifiers() & Qt::ShiftModifier) != 0;
+      if ((mouse->modifiers() & Qt::ControlModifier) != 0) {
+        if (m_rubberBand == nullptr) m_rubberBand = new QRubberBand(QRubberBand::Rectangle, m_view);
+        m_bandOrigin = mouse->position();
+        m_rubberBand->setGeometry(QRect(m_bandOrigin.toPoint(), QSize()));
+        m_rubberBand->show();
+        return true;
+      }
+      m_stroking = true;
+      m_lastStroke = mouse->position();
+      paintAt(mouse->position(), m_strokeErases);
+      return true;
+    }
+    case QEvent::MouseMove: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (m_rubberBand != nullptr && m_rubberBand->isVisible()) {
+        m_rubberBand->setGeometry(QRectF(m_bandOrigin, mouse->position()).normalized().toRect());
+        return true;
+      }
+      if (!m_stroking) return false;
+      // A dab every few pixels: each one picks and searches the cloud.
+      if ((mouse->position() - m_lastStroke).manhattanLength() >= 3) {
+        m_lastStroke = mouse->position();
+        paintAt(mouse->position(), m_strokeErases);
+      }
+      return true;
+    }
+    case QEvent::MouseButtonRelease: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (mouse->button() != Qt::LeftButton) return false;
+      if (m_rubberBand != nullptr && m_rubberBand->isVisible()) {
+        m_rubberBand->hide();
+        paintRectangle(QRectF(m_bandOrigin, mouse->position()), m_strokeErases);
+        return true;
+      }
+      const bool was = m_stroking;
+      m_stroking = false;
+      return was;
+    }
+    case QEvent::MouseButtonDblClick:
+      return static_cast<QMouseEvent*>(event)->button() == Qt::LeftButton;
+    default:
+      return false;
+  }
+}
+
+void SceneView::setCompletionOverlay(CompletionOverlay overlay) {
+  m_completion = std::move(overlay);
+  rebuildCompletionOverlay();
+  updateLegend();
+  sceneChanged();
+}
+
+void SceneView::rebuildCompletionOverlay() {
+  std::vector<core::Vec3> painted;
+  if (m_inputs != nullptr) {
+    const auto& points = m_inputs->cloud.points;
+    for (const int i : m_completion.paintedPoints)
+      if (i >= 0 && static_cast<std::size_t>(i) < points.size()) painted.push_back(points[static_cast<std::size_t>(i)]);
+  }
+  vtkMapper::SafeDownCast(m_paintedActor->GetMapper())->SetInputDataObject(markerPolyData(painted, kPaintedColour));
+  vtkMapper::SafeDownCast(m_previewActor->GetMapper())
+      ->SetInputDataObject(markerPolyData(m_completion.preview, kPreviewColour));
+  // The pairs as a little skeleton of their own: node 2k is the source, 2k + 1 the target of pair k.
+  core::Skeleton ends;
+  std::vector<core::NodePair> pairs;
+  const std::size_t n = std::min(m_completion.sources.size(), m_completion.targets.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    ends.nodes.push_back(m_completion.sources[k]);
+    ends.nodes.push_back(m_completion.targets[k]);
+    pairs.push_back({static_cast<int>(2 * k), static_cast<int>(2 * k + 1)});
+  }
+  vtkMapper::SafeDownCast(m_completionPairsActor->GetMapper())
+      ->SetInputDataObject(nodePairLines(ends, pairs, pairs.size(), kSourceColour));
+  auto nodes = markerPolyData(ends.nodes, kSourceColour);
+  auto* colours = vtkUnsignedCharArray::SafeDownCast(nodes->GetPointData()->GetScalars());
+  for (std::size_t k = 0; k < n; ++k)
+    std::memcpy(colours->GetPointer(static_cast<vtkIdType>(3 * (2 * k + 1))), kTargetColour.data(), 3);
+  vtkMapper::SafeDownCast(m_completionNodesActor->GetMapper())->SetInputDataObject(nodes);
 }
 
 }  // namespace symskel::gui

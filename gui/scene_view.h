@@ -3,7 +3,8 @@
 // pairs of the layer the Document chooses, the point-level symmetric map and the selection. Clicking a node or a point
 // selects it in the Document; every change signal of the Document rebuilds only the parts it touches. In the "Move
 // joints" mode the view shows the input skeleton and a left drag on one of its nodes moves it (one undoable Document
-// edit).
+// edit). In the "Paint hole" mode (the Completion panel) a left drag paints the cloud's points under a brush, Shift
+// erases, Ctrl drags a rubber band; the painted points, the completion's preview and its node pairs are overlays.
 #pragma once
 
 #include "document.h"
@@ -25,6 +26,7 @@
 
 class QAction;
 class QActionGroup;
+class QRubberBand;
 class vtkActor;
 class vtkAxesActor;
 class vtkCamera;
@@ -34,13 +36,26 @@ class vtkPolyData;
 class vtkPolyDataMapper;
 class vtkRenderer;
 
+namespace symskel::core {
+class PointIndex;
+}
+
 namespace symskel::gui {
 
 class VtkView;
 
+/// What the Completion panel shows over the cloud (all empty: nothing).
+struct CompletionOverlay {
+  std::vector<int> paintedPoints;   ///< cloud point indices of the painted holes (highlighted)
+  std::vector<core::Vec3> preview;  ///< the new points of the preview (a distinct colour)
+  std::vector<core::Vec3> sources;  ///< the node pairs used, source n_s ...
+  std::vector<core::Vec3> targets;  ///< ... and target n_t (the same length)
+};
+
 /// What the cloud's colours show.
 /// Error: each sample's normalised error against the ground truth (Document::evaluation).
-enum class ColourMode { Plain, InputColour, Region, Cluster, Sdf, PartnerDistance, Error };
+/// Synthesized: the points added by completion (Inputs::synthesized) against the scanned ones.
+enum class ColourMode { Plain, InputColour, Region, Cluster, Sdf, PartnerDistance, Error, Synthesized };
 
 /// The toggleable layers of the view.
 enum class SceneLayer { Cloud, Skeleton, NodePairs, PointMap, Legend, Axes };
@@ -72,6 +87,30 @@ class SceneView : public QWidget {
   [[nodiscard]] QActionGroup* colourModeGroup() const { return m_colourModeGroup; }
   /// "Move joints" (checkable, G), for the Skeleton menu and the view's toolbar: see setMovingJoints.
   [[nodiscard]] QAction* moveJointsAction() const { return m_moveJointsAction; }
+  /// "Paint Hole" (checkable, B), for the Completion panel and the view's toolbar: see setPaintingHoles.
+  [[nodiscard]] QAction* paintHoleAction() const { return m_paintHoleAction; }
+
+  // ---- painting holes (completion, §4.6) ---------------------------------------------------------------
+  /// In this mode a left press or drag paints the cloud's points within the brush radius of the front-most point
+  /// under the cursor (Shift: erases them), and a left drag with Ctrl selects the points inside the dragged
+  /// rectangle (through the shape); each stroke emits holePainted. Other buttons still move the camera. Turns
+  /// the joints mode off, and the other way round.
+  [[nodiscard]] bool isPaintingHoles() const { return m_paintingHoles; }
+  void setPaintingHoles(bool on);
+  /// Brush radius as a fraction of the cloud's bounding-box diagonal (default 0.03).
+  [[nodiscard]] double brushRadius() const { return m_brushRadius; }
+  void setBrushRadius(double fractionOfDiagonal);
+  /// The brush's stroke at a widget position (logical pixels): the points within the brush radius of the
+  /// front-most cloud point under it, sorted; empty if no point is under it. What a press or drag paints.
+  [[nodiscard]] std::vector<int> pointsUnderBrush(const QPointF& widgetPosition) const;
+  /// Cloud points drawn inside a widget rectangle (logical pixels), sorted: what a rubber band selects.
+  [[nodiscard]] std::vector<int> pointsInRectangle(const QRectF& widgetRectangle) const;
+  /// Paints (or erases) as a brush stroke at the widget position would; false if no point was under it.
+  bool paintAt(const QPointF& widgetPosition, bool erase = false);
+  /// Selects as a rubber band over the rectangle would.
+  void paintRectangle(const QRectF& widgetRectangle, bool erase = false);
+  void setCompletionOverlay(CompletionOverlay overlay);
+  [[nodiscard]] const CompletionOverlay& completionOverlay() const { return m_completion; }
 
   // ---- moving joints -----------------------------------------------------------------------------------
   /// In this mode the view draws the input skeleton (the nodes an edit can move, not the refined ones) and a left
@@ -141,6 +180,9 @@ class SceneView : public QWidget {
   void colourModeChanged(ColourMode mode);
   /// A line for the status bar (translated): what the joints mode expects, why a move did not apply.
   void statusMessage(const QString& message);
+  /// A brush stroke or rubber band of the paint mode: these cloud points (sorted) are to be added to the hole
+  /// being painted, or removed from it when `erase`.
+  void holePainted(const std::vector<int>& points, bool erase);
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
@@ -203,6 +245,9 @@ class SceneView : public QWidget {
   [[nodiscard]] std::optional<core::Vec3> dragPlanePoint(const QPointF& widgetPosition) const;
   /// Open hand over a node in the joints mode, the default cursor elsewhere.
   void updateHoverCursor(const QPointF& widgetPosition);
+  /// The paint mode's mouse handling (eventFilter); true if the event was taken.
+  bool handlePaintModeEvent(QEvent* event);
+  void rebuildCompletionOverlay();
   void onStartInteraction();
   void onEndInteraction();
   void onStartRender();
@@ -222,6 +267,7 @@ class SceneView : public QWidget {
   QAction* m_parallelAction = nullptr;
   QAction* m_gradientAction = nullptr;
   QAction* m_moveJointsAction = nullptr;
+  QAction* m_paintHoleAction = nullptr;
 
   ColourMode m_colourMode = ColourMode::Region;
   std::array<bool, 6> m_layerVisible{true, true, true, false, true, true};
@@ -274,6 +320,20 @@ class SceneView : public QWidget {
   bool m_cameraFitted = false;
   bool m_movingJoints = false;
   std::optional<NodeDrag> m_drag;
+
+  bool m_paintingHoles = false;
+  double m_brushRadius = 0.03;
+  bool m_stroking = false;  ///< a brush stroke is under way (left button down)
+  bool m_strokeErases = false;
+  QPointF m_lastStroke;  ///< widget position of the stroke's last dab
+  QRubberBand* m_rubberBand = nullptr;
+  QPointF m_bandOrigin;
+  mutable std::unique_ptr<core::PointIndex> m_pointIndex;  ///< over m_inputs->cloud, built at the first stroke
+  CompletionOverlay m_completion;
+  vtkSmartPointer<vtkActor> m_paintedActor;          ///< base layer: depth-tested against the cloud
+  vtkSmartPointer<vtkActor> m_previewActor;          ///< base layer
+  vtkSmartPointer<vtkActor> m_completionPairsActor;  ///< overlay: source → target lines
+  vtkSmartPointer<vtkActor> m_completionNodesActor;  ///< overlay: their end nodes
 };
 
 }  // namespace symskel::gui

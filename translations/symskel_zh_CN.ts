@@ -114,6 +114,26 @@
         <source>Ground-truth symmetric map of the cloud (X.vts with X.sym.vts, or a partner list): the Evaluation panel scores the detection, points are coloured by their error.</source>
         <translation>点云的真值对称映射（X.vts 及 X.sym.vts，或对称点列表）：“评估”面板为检测结果评分，各点按误差着色。</translation>
     </message>
+    <message>
+        <source>A hole of the scan for --complete, sphere:X,Y,Z,R in the cloud&apos;s units (repeatable).</source>
+        <translation>供 --complete 使用的扫描孔洞，sphere:X,Y,Z,R，单位与点云相同（可重复）。</translation>
+    </message>
+    <message>
+        <source>Fill the --hole regions from their symmetric counterparts (Completion panel: preview, then accept), after the detection.</source>
+        <translation>检测完成后，用对称部位填补 --hole 指定的区域（“补全”面板：先预览，再接受）。</translation>
+    </message>
+    <message>
+        <source>--hole %1: expected sphere:X,Y,Z,R (R &gt; 0)</source>
+        <translation>--hole %1：应为 sphere:X,Y,Z,R（R &gt; 0）</translation>
+    </message>
+    <message>
+        <source>--complete needs at least one --hole sphere:X,Y,Z,R</source>
+        <translation>--complete 至少需要一个 --hole sphere:X,Y,Z,R</translation>
+    </message>
+    <message>
+        <source>--hole is used by --complete</source>
+        <translation>--hole 需与 --complete 一起使用</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::ClustersPanel</name>
@@ -352,6 +372,225 @@
     <message>
         <source>%1 of %2 samples have no SFE coordinates (not plotted)</source>
         <translation>%2 个样本中有 %1 个没有 SFE 坐标（未绘制）</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::CompletionPanel</name>
+    <message>
+        <source>Holes</source>
+        <translation>孔洞</translation>
+    </message>
+    <message>
+        <source>Brush radius</source>
+        <translation>画笔半径</translation>
+    </message>
+    <message>
+        <source> % of the diagonal</source>
+        <translation> % 对角线</translation>
+    </message>
+    <message>
+        <source>The brush paints the points within this distance of the point under the cursor</source>
+        <translation>画笔会涂选光标下的点周围此距离内的所有点</translation>
+    </message>
+    <message>
+        <source>Paint the points around a hole (or on it) in the 3D view: drag with the brush, Shift+drag erases, Ctrl+drag selects the points in a rectangle. Each hole is filled from its symmetric counterpart.</source>
+        <translation>在三维视图中涂选孔洞周围（或孔洞上）的点：用画笔拖动涂选，Shift+拖动擦除，Ctrl+拖动框选矩形内的点。每个孔洞都由其对称部位填补。</translation>
+    </message>
+    <message>
+        <source>New Hole</source>
+        <translation>新建孔洞</translation>
+    </message>
+    <message>
+        <source>The next stroke paints another hole</source>
+        <translation>下一笔涂选另一个孔洞</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>清除</translation>
+    </message>
+    <message>
+        <source>Unpaint the selected hole</source>
+        <translation>清除所选孔洞的涂选</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>移除</translation>
+    </message>
+    <message>
+        <source>Remove the selected hole from the list</source>
+        <translation>从列表中移除所选孔洞</translation>
+    </message>
+    <message>
+        <source>Completion</source>
+        <translation>补全</translation>
+    </message>
+    <message>
+        <source>Preview</source>
+        <translation>预览</translation>
+    </message>
+    <message>
+        <source>Fill the holes from their symmetric counterparts (§4.6) and show the new points</source>
+        <translation>用对称部位填补孔洞（§4.6）并显示新点</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Stop the preview being computed</source>
+        <translation>停止正在计算的预览</translation>
+    </message>
+    <message>
+        <source>Accept</source>
+        <translation>接受</translation>
+    </message>
+    <message>
+        <source>Add the new points to the cloud (undoable); the scanned points stay as they are</source>
+        <translation>将新点加入点云（可撤销）；扫描得到的点保持不变</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>放弃</translation>
+    </message>
+    <message>
+        <source>Drop the preview</source>
+        <translation>丢弃预览</translation>
+    </message>
+    <message>
+        <source>Open a cloud and its skeleton first.</source>
+        <translation>请先打开点云及其骨架。</translation>
+    </message>
+    <message>
+        <source>The completion needs the detection&apos;s symmetric node pairs of this cloud: run the detection first.</source>
+        <translation>补全需要此点云检测得到的对称节点对：请先运行检测。</translation>
+    </message>
+    <message>
+        <source>The detection found no symmetric node pairs: nothing to complete the holes from.</source>
+        <translation>检测未找到对称节点对：无法据此填补孔洞。</translation>
+    </message>
+    <message>
+        <source>Paint a hole first (Paint, then drag over the points around the hole).</source>
+        <translation>请先涂选孔洞（点击“涂选孔洞”，然后在孔洞周围的点上拖动）。</translation>
+    </message>
+    <message>
+        <source>Waiting for the detection to finish; the preview follows.</source>
+        <translation>正在等待检测完成，随后进行预览。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Filling %n hole(s)…</source>
+        <translation>
+            <numerusform>正在填补 %n 个孔洞…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <source>Cancelled; no points were added</source>
+        <translation>已取消；未添加任何点</translation>
+    </message>
+    <message>
+        <source>The completion failed: %1</source>
+        <translation>补全失败：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Preview: %n new point(s) in green. Accept adds them to the cloud.</source>
+        <translation>
+            <numerusform>预览：%n 个新点（绿色）。点击“接受”将其加入点云。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The completion found nothing to add (see the notes below).</source>
+        <translation>补全未找到可添加的点（见下方说明）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Completion preview: %n new point(s)</source>
+        <translation>
+            <numerusform>补全预览：%n 个新点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Nothing to accept: preview first.</source>
+        <translation>没有可接受的内容：请先预览。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The cloud holds %n synthesized point(s) now (Edit ▸ Undo takes them out again).</source>
+        <translation>
+            <numerusform>点云现含 %n 个合成点（编辑 ▸ 撤销可将其移除）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Preview discarded</source>
+        <translation>已丢弃预览</translation>
+    </message>
+    <message>
+        <source>No skeleton node lies in or near this hole: paint closer to the skeleton, or a larger region.</source>
+        <translation>此孔洞内或附近没有骨架节点：请在更靠近骨架处涂选，或涂选更大的区域。</translation>
+    </message>
+    <message>
+        <source>Some skeleton nodes near the hole have no symmetric partner with enough points: that part stays open.</source>
+        <translation>孔洞附近的部分骨架节点没有点数足够的对称节点：该部分仍保持缺失。</translation>
+    </message>
+    <message>
+        <source>The symmetric pairs did not fix the mirror plane; a default orientation was used: check the new points.</source>
+        <translation>对称节点对未能确定镜像平面，已使用默认方向：请检查新点。</translation>
+    </message>
+    <message>
+        <source>Too little surface around the hole overlaps the copied points: the alignment (ICP) was skipped.</source>
+        <translation>孔洞周围与复制点重叠的表面过少：已跳过对齐（ICP）。</translation>
+    </message>
+    <message>
+        <source>The alignment (ICP) did not improve the fit; the skeleton&apos;s transport was kept.</source>
+        <translation>对齐（ICP）未能改善拟合，保留了沿骨架的传输结果。</translation>
+    </message>
+    <message>
+        <source>Every copied point lies on existing surface: nothing seems to be missing here.</source>
+        <translation>所有复制点都落在已有表面上：此处似乎没有缺失。</translation>
+    </message>
+    <message>
+        <source>Hole %1 · sphere at (%2, %3, %4), radius %5</source>
+        <translation>孔洞 %1 · 球心 (%2, %3, %4)，半径 %5</translation>
+    </message>
+    <message numerus="yes">
+        <source>Hole %1 · %n painted point(s)</source>
+        <translation>
+            <numerusform>孔洞 %1 · 已涂选 %n 个点</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Paint a hole: Paint, then drag over the points around it.</source>
+        <translation>涂选孔洞：点击“涂选孔洞”，然后在其周围的点上拖动。</translation>
+    </message>
+    <message>
+        <source>Preview fills the holes from their symmetric counterparts.</source>
+        <translation>“预览”会用对称部位填补孔洞。</translation>
+    </message>
+    <message>
+        <source>Hole %1</source>
+        <translation>孔洞 %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n point(s) added</source>
+        <translation>
+            <numerusform>添加了 %n 个点</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n node pair(s) used</source>
+        <translation>
+            <numerusform>使用了 %n 个节点对</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>ICP residual %1 → %2 (%3 × the point spacing), %n iteration(s)</source>
+        <translation>
+            <numerusform>ICP 残差 %1 → %2（点间距的 %3 倍），迭代 %n 次</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Residual %1 (no ICP)</source>
+        <translation>残差 %1（未进行 ICP）</translation>
     </message>
 </context>
 <context>
@@ -626,6 +865,34 @@
     <message>
         <source>The mesh-geodesic error needs the faces of a mesh; the cloud has none</source>
         <translation>网格测地误差需要网格的面；该点云没有面</translation>
+    </message>
+    <message>
+        <source>The ground truth names the scanned points only: it is set aside with the completed cloud (Undo brings it back)</source>
+        <translation>真值只对应扫描得到的点：补全后的点云暂不使用真值（撤销可恢复）</translation>
+    </message>
+    <message numerus="yes">
+        <source>Complete %n hole(s)</source>
+        <translation>
+            <numerusform>补全 %n 个孔洞</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source> (+%n point(s))</source>
+        <translation>
+            <numerusform>（+%n 个点）</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Completion accepted: %n point(s) added</source>
+        <translation>
+            <numerusform>已接受补全：添加了 %n 个点</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The session names the input files: the %n point(s) added by completion are not in it. Export the completed scan (File ▸ Export ▸ Completed scan…) and open that instead to keep them</source>
+        <translation>
+            <numerusform>会话只记录输入文件：补全添加的 %n 个点不在其中。要保留这些点，请导出补全后的扫描（文件 ▸ 导出 ▸ 补全后的扫描…）并改为打开该文件</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1646,6 +1913,42 @@
         <source>Load a ground-truth symmetric map</source>
         <translation>加载真值对称映射</translation>
     </message>
+    <message>
+        <source>Completion</source>
+        <translation>补全</translation>
+    </message>
+    <message>
+        <source>Co&amp;mpleted scan (PLY/XYZ/PCD)…</source>
+        <translation>补全后的扫描(&amp;M)（PLY/XYZ/PCD）…</translation>
+    </message>
+    <message>
+        <source>Export the completed scan, with a synthesized flag per point</source>
+        <translation>导出补全后的扫描，每个点带有合成标志</translation>
+    </message>
+    <message>
+        <source>PLY clouds (*.ply);;XYZ text (*.xyz);;PCD clouds (*.pcd)</source>
+        <translation>PLY 点云 (*.ply);;XYZ 文本 (*.xyz);;PCD 点云 (*.pcd)</translation>
+    </message>
+    <message>
+        <source>Completed scan, &amp;new points only…</source>
+        <translation>补全后的扫描，仅新点(&amp;N)…</translation>
+    </message>
+    <message>
+        <source>Export only the points made by completion</source>
+        <translation>仅导出补全生成的点</translation>
+    </message>
+    <message>
+        <source>Open a cloud and complete it first (Completion panel).</source>
+        <translation>请先打开点云并进行补全（“补全”面板）。</translation>
+    </message>
+    <message>
+        <source>New points written: %1 (%2 points)</source>
+        <translation>已写入新点：%1（%2 个点）</translation>
+    </message>
+    <message>
+        <source>Completed scan written: %1 (%2 points, %3 synthesized)</source>
+        <translation>已写入补全后的扫描：%1（%2 个点，其中 %3 个为合成点）</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::ParameterEditor</name>
@@ -2203,6 +2506,68 @@
     <message>
         <source>Sample %1 (point %2): detected partner %3, true partner %4, error %5 of the diagonal</source>
         <translation>样本 %1（点 %2）：检测到的对称点 %3，真实对称点 %4，误差为对角线的 %5</translation>
+    </message>
+    <message>
+        <source>Synthesized</source>
+        <translation>合成点</translation>
+    </message>
+    <message>
+        <source>The points added by completion (Completion panel) in orange, the scanned ones plain</source>
+        <translation>补全（“补全”面板）添加的点显示为橙色，扫描得到的点为单色</translation>
+    </message>
+    <message>
+        <source>Paint &amp;Hole</source>
+        <translation>涂选孔洞(&amp;H)</translation>
+    </message>
+    <message>
+        <source>Paint Hole</source>
+        <translation>涂选孔洞</translation>
+    </message>
+    <message>
+        <source>B</source>
+        <translation>B</translation>
+    </message>
+    <message>
+        <source>Paint the region of a hole on the cloud: drag with the brush, Shift+drag erases, Ctrl+drag selects a rectangle</source>
+        <translation>在点云上涂选孔洞区域：用画笔拖动，Shift+拖动擦除，Ctrl+拖动框选矩形</translation>
+    </message>
+    <message>
+        <source>Synthesized points</source>
+        <translation>合成点</translation>
+    </message>
+    <message>
+        <source>made by completion · %1</source>
+        <translation>补全生成 · %1</translation>
+    </message>
+    <message>
+        <source>scanned · %1</source>
+        <translation>扫描得到 · %1</translation>
+    </message>
+    <message>
+        <source>painted hole region: %1 points</source>
+        <translation>涂选的孔洞区域：%1 个点</translation>
+    </message>
+    <message>
+        <source>completion preview: %1 new points</source>
+        <translation>补全预览：%1 个新点</translation>
+    </message>
+    <message numerus="yes">
+        <source>completion: %n node pair(s) used, source → target</source>
+        <translation>
+            <numerusform>补全：使用了 %n 个节点对，源 → 目标</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>paint: drag · Shift erases · Ctrl selects a rectangle</source>
+        <translation>涂选：拖动 · Shift 擦除 · Ctrl 框选矩形</translation>
+    </message>
+    <message>
+        <source>Paint hole: drag over the points around the hole (Shift erases, Ctrl+drag selects a rectangle); the camera still turns with the other buttons</source>
+        <translation>涂选孔洞：在孔洞周围的点上拖动（Shift 擦除，Ctrl+拖动框选矩形）；用其他鼠标键仍可旋转视角</translation>
+    </message>
+    <message>
+        <source>No point was synthesized (Completion panel): plain</source>
+        <translation>没有合成点（“补全”面板）：使用单色</translation>
     </message>
 </context>
 <context>

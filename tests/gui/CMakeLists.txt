@@ -4,6 +4,7 @@ find_package(Qt6 REQUIRED COMPONENTS Test)
 symskel_add_test(gui_tests gui
   gui_main.cpp
   studio_fixture.cpp
+  completion_panel_test.cpp
   document_test.cpp
   evaluation_panel_test.cpp
   main_window_test.cpp
