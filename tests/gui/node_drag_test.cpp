@@ -46,8 +46,10 @@ class NodeDrag : public ::testing::Test {
     window->resize(1500, 950);
     window->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    // Activation is best effort: GUI tests run in parallel on one X display, where another test's window may
+    // hold the focus. The drags and key presses below go to the view directly and do not need it.
     window->activateWindow();
-    ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
+    (void)QTest::qWaitForWindowActive(window.get(), 2000);
     ASSERT_TRUE(openSampleAndRun(doc)) << doc.lastError().toStdString();
     settle();
   }
