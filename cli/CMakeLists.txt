@@ -12,6 +12,7 @@ add_executable(symskel
   commands/skeletonize.cpp
   commands/complete.cpp
   commands/sweep.cpp
+  commands/bench.cpp
 )
 target_include_directories(symskel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(symskel PRIVATE symskel::io symskel::core nlohmann_json::nlohmann_json)

@@ -26,5 +26,6 @@ struct Command {
 [[nodiscard]] Command skeletonizeCommand();
 [[nodiscard]] Command completeCommand();
 [[nodiscard]] Command sweepCommand();
+[[nodiscard]] Command benchCommand();
 
 }  // namespace symskel::cli

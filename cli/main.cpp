@@ -18,7 +18,8 @@ namespace {
 
 /// Every command, in the order `symskel --help` lists them.
 std::vector<Command> commandTable() {
-  return {detectCommand(), evalCommand(), sweepCommand(), skeletonizeCommand(), completeCommand(), paramsCommand()};
+  return {detectCommand(),   evalCommand(),  sweepCommand(), skeletonizeCommand(),
+          completeCommand(), benchCommand(), paramsCommand()};
 }
 
 std::string versionText() {

@@ -228,6 +228,8 @@ std::vector<ParamInfo> parameterTable() {
                           [](Params& p) -> double& { return p.scm.sigma; }));
   t.push_back(boolParam("scm.axis_pairs", "beyond §3.5", "add {n,n} for axis nodes to the SCM", "off",
                         [](Params& p) -> bool& { return p.scm.axisPairs; }));
+  t.push_back(boolParam("scm.dense", "§3.5 (reference)", "build the SCM densely over all M² point pairs (slow)",
+                        "on (dense)", [](Params& p) -> bool& { return p.scm.dense; }));
   t.push_back(choiceParam("point_map.method", "beyond §3.5", "how each sample's counterpart is found",
                           "scm (argmax of the SCM row)", {"reflective", "scm"},
                           [](Params& p) -> PointMapMethod& { return p.pointMap.method; }));
@@ -249,6 +251,9 @@ std::vector<ParamInfo> parameterTable() {
                           [](Params& p) -> double& { return p.spectral.diffusionTime; }));
   t.push_back(intParam("spectral.eigenpairs", "", "§3.6", "leading SCM eigenpairs in the SFE", "silent", 1, 500,
                        [](Params& p) -> int& { return p.spectral.eigenpairs; }));
+  t.push_back(boolParam("spectral.dense", "§3.6 (reference)",
+                        "dense symmetric eigensolver instead of sparse Lanczos (slow)", "on (dense)",
+                        [](Params& p) -> bool& { return p.spectral.dense; }));
   t.push_back(boolParam("spectral.normalise", "beyond §3.6", "embed D^-1/2 C D^-1/2 instead of the raw SCM", "off",
                         [](Params& p) -> bool& { return p.spectral.normalise; }));
   t.push_back(boolParam("spectral.row_normalise", "beyond §3.6", "k-means on SFE rows scaled to unit length", "off",

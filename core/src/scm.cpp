@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace symskel::core {
@@ -41,6 +42,122 @@ std::vector<std::vector<int>> neighbourhoods(const std::vector<Vec3>& samples, c
     }
   }
   return eta;
+}
+
+// Eq. 3 on the relevant node pairs [begin, end) of one point pair: the blended dissimilarity D_ij.
+template <class Iterator>
+double blend(Iterator begin, Iterator end, Blending blending) {
+  double maxDistance = 0;
+  for (Iterator r = begin; r != end; ++r) maxDistance = std::max(maxDistance, static_cast<double>(r->distance));
+  double weighted = 0;
+  double weights = 0;
+  for (Iterator r = begin; r != end; ++r) {
+    double w = 1.0;
+    if (blending == Blending::Paper) {
+      if (maxDistance > 0) w = std::pow(1.0 - r->distance / maxDistance, 2);
+    } else if (maxDistance > 0) {
+      // The printed weight gives the farthest relevant pair weight 0, so a point pair with a single relevant
+      // pair would get D = 0 (66% of all entries, paper-calibration.md); halving the ratio keeps every
+      // relevant pair in the blend, and the weighted mean keeps D on the scale of the node dissimilarities.
+      w = std::pow(1.0 - 0.5 * r->distance / maxDistance, 2);
+    }
+    weighted += w * r->dissimilarity;
+    weights += w;
+  }
+  return blending == Blending::Paper ? weighted : (weights > 0 ? weighted / weights : 0.0);
+}
+
+// The reference path: D_ij for every point pair i < j, evaluated pair by pair into a dense #M by #M matrix
+// (NaN: no relevant node pair). Row i gathers, per partner node q, the node pairs {n_p, q} with i ∈ η_p and
+// |x_i − n_p|; column j then looks up the nodes whose η holds j. This visits exactly the (node pair, i, j)
+// triples the sparse assembly enumerates, with the same float rounding of d̃ and D, so the entries agree.
+Eigen::MatrixXd denseDissimilarities(const std::vector<Vec3>& samples, const Skeleton& skeleton,
+                                     const std::vector<std::vector<int>>& eta,
+                                     const std::vector<std::pair<NodePair, double>>& pairs, Blending blending,
+                                     ProgressSink* sink, bool& cancelled) {
+  const auto m = static_cast<Eigen::Index>(samples.size());
+  const int n = skeleton.nodeCount();
+  // Nodes whose neighbourhood holds each sample (with multiplicity, as η may list a sample twice).
+  std::vector<std::vector<int>> nodesOf(static_cast<std::size_t>(m));
+  for (int p = 0; p < n; ++p)
+    for (int i : eta[p]) nodesOf[i].push_back(p);
+  // Pairs touching each node: (partner node, dissimilarity), both orientations of every pair.
+  std::vector<std::vector<std::pair<int, double>>> partners(static_cast<std::size_t>(n));
+  for (const auto& [pair, deviation] : pairs) {
+    partners[pair.a].emplace_back(pair.b, deviation);
+    partners[pair.b].emplace_back(pair.a, deviation);
+  }
+  Eigen::MatrixXd d = Eigen::MatrixXd::Constant(m, m, std::numeric_limits<double>::quiet_NaN());
+  struct Half {
+    float distance;  // |x_i − n_p|
+    float dissimilarity;
+  };
+  std::vector<std::vector<Half>> byPartner(static_cast<std::size_t>(n));
+  std::vector<int> touched;
+  std::vector<RelevantPair> gamma;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (int q : touched) byPartner[q].clear();
+    touched.clear();
+    for (int p : nodesOf[i]) {
+      const auto di = static_cast<float>((samples[i] - skeleton.nodes[p]).norm());
+      for (const auto& [q, deviation] : partners[p]) {
+        if (byPartner[q].empty()) touched.push_back(q);
+        byPartner[q].push_back({di, static_cast<float>(deviation)});
+      }
+    }
+    for (Eigen::Index j = i + 1; j < m; ++j) {
+      gamma.clear();
+      for (int q : nodesOf[j]) {
+        if (byPartner[q].empty()) continue;
+        const auto dj = static_cast<float>((samples[j] - skeleton.nodes[q]).norm());
+        for (const Half& h : byPartner[q]) gamma.push_back({0, std::max(h.distance, dj), h.dissimilarity});
+      }
+      if (!gamma.empty()) d(i, j) = d(j, i) = blend(gamma.begin(), gamma.end(), blending);
+    }
+    if (i % 256 == 0) {
+      report(sink, 0.2 + 0.6 * static_cast<double>(i) / static_cast<double>(m), "scm");
+      if (isCancelled(sink)) {
+        cancelled = true;
+        return {};
+      }
+    }
+  }
+  return d;
+}
+
+// Gaussian kernel C_ij = exp(−(D / (σ·D_max))²); identical dissimilarities everywhere (an exactly symmetric
+// skeleton gives D = 0) make every relevant pair fully symmetric.
+double kernel(double d, double scale) { return scale > 0 ? std::exp(-std::pow(d / scale, 2)) : 1.0; }
+
+// The reference path's SCM into `result`; `pairs` may be result.nodePairDissimilarity itself.
+void denseScm(const std::vector<Vec3>& samples, const Skeleton& skeleton, const std::vector<std::vector<int>>& eta,
+              const std::vector<std::pair<NodePair, double>>& pairs, const ScmOptions& options, ProgressSink* sink,
+              ScmResult& result) {
+  bool cancelled = false;
+  Eigen::MatrixXd c = denseDissimilarities(samples, skeleton, eta, pairs, options.blending, sink, cancelled);
+  if (cancelled) {
+    result.status = Status::Cancelled;
+    return;
+  }
+  const Eigen::Index m = c.rows();
+  double maxDissimilarity = 0;
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index i = 0; i < m; ++i)
+      if (!std::isnan(c(i, j))) maxDissimilarity = std::max(maxDissimilarity, std::abs(c(i, j)));
+  result.maxDissimilarity = maxDissimilarity;
+  const double scale = options.sigma * maxDissimilarity;
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index i = 0; i < m; ++i) c(i, j) = i == j ? 1.0 : std::isnan(c(i, j)) ? 0.0 : kernel(c(i, j), scale);
+  report(sink, 0.9, "scm");
+  // Downstream stages take the sparse form; dropping the exact zeros loses nothing.
+  result.matrix = c.sparseView(1.0, 0.0);
+  result.matrix.makeCompressed();
+  std::vector<char> covered(static_cast<std::size_t>(m), 0);
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(result.matrix, j); it; ++it)
+      if (it.row() != j) covered[it.row()] = 1, ++result.nonZeros;
+  result.coveredSamples = static_cast<int>(std::count(covered.begin(), covered.end(), 1));
+  report(sink, 1.0, "scm");
 }
 
 }  // namespace
@@ -90,6 +207,11 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     return result;
   }
 
+  if (options.dense) {
+    denseScm(samples, skeleton, eta, pairs, options, sink, result);
+    return result;
+  }
+
   // Relevant node pairs Γ_ij of every point pair, with d̃ (max of the two point-to-node distances).
   std::vector<RelevantPair> relevant;
   auto add = [&](int i, int j, double distance, double dissimilarity) {
@@ -119,29 +241,10 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
   std::vector<std::pair<std::uint64_t, double>> blended;
   for (std::size_t begin = 0; begin < relevant.size();) {
     std::size_t end = begin;
-    double maxDistance = 0;
-    while (end < relevant.size() && relevant[end].key == relevant[begin].key) {
-      maxDistance = std::max(maxDistance, static_cast<double>(relevant[end].distance));
-      ++end;
-    }
-    double weighted = 0;
-    double weights = 0;
-    for (std::size_t r = begin; r < end; ++r) {
-      double w = 1.0;
-      if (options.blending == Blending::Paper) {
-        if (maxDistance > 0) w = std::pow(1.0 - relevant[r].distance / maxDistance, 2);
-      } else if (maxDistance > 0) {
-        // The printed weight gives the farthest relevant pair weight 0, so a point pair with a single relevant
-        // pair would get D = 0 (66% of all entries, paper-calibration.md); halving the ratio keeps every
-        // relevant pair in the blend, and the weighted mean keeps D on the scale of the node dissimilarities.
-        w = std::pow(1.0 - 0.5 * relevant[r].distance / maxDistance, 2);
-      }
-      weighted += w * relevant[r].dissimilarity;
-      weights += w;
-    }
-    const double dissimilarity =
-        options.blending == Blending::Paper ? weighted : (weights > 0 ? weighted / weights : 0.0);
-    blended.emplace_back(relevant[begin].key, dissimilarity);
+    while (end < relevant.size() && relevant[end].key == relevant[begin].key) ++end;
+    blended.emplace_back(relevant[begin].key,
+                         blend(relevant.begin() + static_cast<std::ptrdiff_t>(begin),
+                               relevant.begin() + static_cast<std::ptrdiff_t>(end), options.blending));
     begin = end;
   }
   relevant.clear();
@@ -158,9 +261,7 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
   for (const auto& [key, d] : blended) {
     const int i = static_cast<int>(key / m);
     const int j = static_cast<int>(key % m);
-    // Gaussian kernel C_ij = exp(−(D / (σ·D_max))²); identical dissimilarities everywhere (an exactly symmetric
-    // skeleton gives D = 0) make every relevant pair fully symmetric.
-    const double c = scale > 0 ? std::exp(-std::pow(d / scale, 2)) : 1.0;
+    const double c = kernel(d, scale);
     if (c <= 0) continue;  // underflow: as dissimilar as a pair with no relevant node pair
     triplets.emplace_back(i, j, c);
     triplets.emplace_back(j, i, c);

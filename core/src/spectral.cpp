@@ -118,13 +118,16 @@ void fixSigns(Eigen::MatrixXd& vectors) {
 }
 
 // The `count` leading eigenpairs of the symmetric `a`, computed per connected component and merged (ties in
-// order of the components' smallest vertex).
-Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count) {
+// order of the components' smallest vertex). `dense`: each component by the dense solver (the reference path).
+Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense) {
+  const auto solve = [dense](const SparseMatrix& sub, Index wanted) {
+    return dense ? denseLeading(Eigen::MatrixXd(sub), wanted) : sparseLeading(sub, wanted);
+  };
   int components = 0;
   const std::vector<int> component = connectedComponents(a, components);
   Eigenpairs out;
   if (components == 1) {
-    out = sparseLeading(a, count);
+    out = solve(a, count);
     fixSigns(out.vectors);
     return out;
   }
@@ -156,7 +159,7 @@ Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count) {
     SparseMatrix sub(size, size);
     sub.setFromTriplets(triplets[c].begin(), triplets[c].end());
     std::vector<Eigen::Triplet<double>>().swap(triplets[c]);
-    parts[c] = sparseLeading(sub, std::min(count, size));
+    parts[c] = solve(sub, std::min(count, size));
     for (Index k = 0; k < parts[c].values.size(); ++k) candidates.push_back({parts[c].values[k], c, k});
   }
   std::stable_sort(candidates.begin(), candidates.end(),
@@ -532,7 +535,7 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
 
   // 3–4. SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i)) (§3.6; the printed SFE has a stray "b" and the SFD
   // sum lacks the square on |ψ_k(x_i) − ψ_k(x_j)|: SFD is the Euclidean distance in SFE space).
-  const Eigenpairs sfe = leadingEigenpairs(a, std::min<Index>(options.eigenpairs, mc - 1));
+  const Eigenpairs sfe = leadingEigenpairs(a, std::min<Index>(options.eigenpairs, mc - 1), options.dense);
   const Index n = sfe.values.size();
   result.eigenvalues.assign(sfe.values.data(), sfe.values.data() + n);
   result.embedding = Eigen::MatrixXd::Zero(m, n);
@@ -562,7 +565,8 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
         selfTuningAffinity(a, points, options.affinityNeighbours, options.localScaleNeighbour);
     report(sink, 0.6, kStage);
     if (isCancelled(sink)) return cancelled();
-    const Eigenpairs spectrum = leadingEigenpairs(affinity, std::min<Index>(options.maxClusters + 1, mc));
+    const Eigenpairs spectrum =
+        leadingEigenpairs(affinity, std::min<Index>(options.maxClusters + 1, mc), options.dense);
     result.affinityEigenvalues.assign(spectrum.values.data(), spectrum.values.data() + spectrum.values.size());
     report(sink, 0.75, kStage);
     if (isCancelled(sink)) return cancelled();

@@ -6,9 +6,10 @@ symskel_add_test(cli_tests cli
   detect_test.cpp
   detect_shapes_test.cpp
   skeletonize_test.cpp
-  eval_test.cpp
   complete_test.cpp
+  eval_test.cpp
   sweep_test.cpp
+  bench_test.cpp
   LIBS symskel::io symskel::core nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests symskel)
 target_compile_definitions(cli_tests PRIVATE SYMSKEL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/samples")

@@ -15,9 +15,10 @@ symskel_add_test(core_tests core
   regions_test.cpp
   params_test.cpp
   pipeline_test.cpp
-  spectral_test.cpp
-  evaluation_test.cpp
   completion_test.cpp
+  spectral_test.cpp
+  dense_reference_test.cpp
+  evaluation_test.cpp
   virtual_scan_test.cpp
   LIBS symskel::core symskel::test_support)
 target_compile_definitions(core_tests PRIVATE SYMSKEL_CORE_DIR="${CMAKE_SOURCE_DIR}/core")

@@ -6,8 +6,8 @@ symskel_add_test(io_tests io
   skeleton_io_test.cpp
   joint_skeleton_test.cpp
   output_test.cpp
+  completed_cloud_test.cpp
   result_io_test.cpp
   symmetry_truth_test.cpp
-  completed_cloud_test.cpp
   curve_plot_test.cpp
   LIBS symskel::io nlohmann_json::nlohmann_json ZLIB::ZLIB)

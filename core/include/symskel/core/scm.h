@@ -43,6 +43,10 @@ struct ScmOptions {
   double sigma = 0.3;
   /// Beyond the paper: add {n, n} for the axis nodes found by voting, so self-symmetric regions can form.
   bool axisPairs = true;
+  /// The reference path (what the paper did): evaluate Eq. 3 for every one of the M² point pairs into a dense
+  /// #M by #M matrix, then keep its non-zeros. Same entries as the sparse assembly (tests/core/
+  /// dense_reference_test.cpp), O(M²) time and 8·M² bytes; for `symskel bench`'s side-by-side comparison.
+  bool dense = false;
   friend bool operator==(const ScmOptions&, const ScmOptions&) = default;
 };
 

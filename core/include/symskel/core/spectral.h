@@ -42,6 +42,10 @@ struct SpectralOptions {
   int affinityNeighbours = 20;  ///< the self-tuning affinity is kept for this many SFE neighbours per sample
   int kmeansRestarts = 10;      ///< k-means++ restarts; the lowest inertia wins
   std::uint64_t seed = 1;
+  /// The reference path (what the paper did): every eigen-decomposition by the dense symmetric solver
+  /// (Eigen::SelfAdjointEigenSolver, O(M³)) on a dense copy of the matrix, instead of Lanczos (Spectra) on the
+  /// sparse one. Per connected component like the sparse path, so both give the same embedding up to rounding.
+  bool dense = false;
   friend bool operator==(const SpectralOptions&, const SpectralOptions&) = default;
 };
 
