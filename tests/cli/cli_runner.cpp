@@ -2,6 +2,9 @@
 
 #include <sys/wait.h>
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -68,5 +71,20 @@ void writeText(const std::filesystem::path& path, const std::string& text) {
 std::filesystem::path samplesDir() { return SYMSKEL_SAMPLES_DIR; }
 
 std::filesystem::path sharedData() { return SYMSKEL_SHARED_DATA; }
+
+std::vector<std::string> errorLines(const RunResult& run) {
+  std::vector<std::string> result;
+  for (const std::string& line : lines(run.err)) {
+    if (line.rfind("symskel: error: ", 0) == 0) result.push_back(line);
+  }
+  return result;
+}
+
+void expectOneLineError(const RunResult& run, int code, const std::string& mention) {
+  EXPECT_EQ(run.exitCode, code) << run.err;
+  const std::vector<std::string> errors = errorLines(run);
+  ASSERT_EQ(errors.size(), 1U) << run.err;
+  EXPECT_THAT(errors.front(), ::testing::HasSubstr(mention));
+}
 
 }  // namespace symskel::cli::test

@@ -41,4 +41,10 @@ void writeText(const std::filesystem::path& path, const std::string& text);
 /// ../shared/data (real shapes); may be missing outside the project's machines.
 [[nodiscard]] std::filesystem::path sharedData();
 
+/// The lines of stderr that are errors ("symskel: error: ..."), progress lines left out.
+[[nodiscard]] std::vector<std::string> errorLines(const RunResult& run);
+
+/// Expects exit code `code` and exactly one error line, which mentions `mention`.
+void expectOneLineError(const RunResult& run, int code, const std::string& mention);
+
 }  // namespace symskel::cli::test

@@ -30,23 +30,6 @@ const fs::path kCloud = samplesDir() / "test_animation.off";
 const fs::path kSkeleton = samplesDir() / "test_animation.skeleton";
 constexpr std::size_t kCloudPoints = 919;
 
-/// The lines of stderr that are errors ("symskel: error: ..."), progress lines left out.
-std::vector<std::string> errorLines(const RunResult& run) {
-  std::vector<std::string> result;
-  for (const std::string& line : lines(run.err)) {
-    if (line.rfind("symskel: error: ", 0) == 0) result.push_back(line);
-  }
-  return result;
-}
-
-/// Exit code `code`, exactly one error line and it mentions `mention`.
-void expectOneLineError(const RunResult& run, int code, const std::string& mention) {
-  EXPECT_EQ(run.exitCode, code) << run.err;
-  const std::vector<std::string> errors = errorLines(run);
-  ASSERT_EQ(errors.size(), 1U) << run.err;
-  EXPECT_THAT(errors.front(), HasSubstr(mention));
-}
-
 /// A parameter of the result's "params" by its dotted name (flat, or nested by section).
 nlohmann::json paramValue(const nlohmann::json& params, const std::string& name) {
   if (params.contains(name)) return params.at(name);

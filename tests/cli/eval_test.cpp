@@ -23,21 +23,6 @@ using ::testing::StartsWith;
 
 const fs::path kElephant = samplesDir() / "elephant.obj";
 
-std::vector<std::string> errorLines(const RunResult& run) {
-  std::vector<std::string> result;
-  for (const std::string& line : lines(run.err)) {
-    if (line.rfind("symskel: error: ", 0) == 0) result.push_back(line);
-  }
-  return result;
-}
-
-void expectOneLineError(const RunResult& run, int code, const std::string& mention) {
-  EXPECT_EQ(run.exitCode, code) << run.err;
-  const std::vector<std::string> errors = errorLines(run);
-  ASSERT_EQ(errors.size(), 1U) << run.err;
-  EXPECT_THAT(errors.front(), HasSubstr(mention));
-}
-
 /// One detection of the elephant (with its bundled skeleton, so that the test measures the evaluation, not the
 /// extraction) shared by the tests, and its mirror truth: the elephant is mirror-symmetric in x (shared data
 /// README), so each vertex's true partner is the vertex nearest to its mirror image (-x, y, z). The mirror

@@ -18,21 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::vector<std::string> errorLines(const RunResult& run) {
-  std::vector<std::string> result;
-  for (const std::string& line : lines(run.err)) {
-    if (line.rfind("symskel: error: ", 0) == 0) result.push_back(line);
-  }
-  return result;
-}
-
-void expectOneLineError(const RunResult& run, int code, const std::string& mention) {
-  EXPECT_EQ(run.exitCode, code) << run.err;
-  const std::vector<std::string> errors = errorLines(run);
-  ASSERT_EQ(errors.size(), 1U) << run.err;
-  EXPECT_THAT(errors.front(), HasSubstr(mention));
-}
-
 /// A CSV file as rows of named fields (the header gives the names).
 std::vector<std::map<std::string, std::string>> readCsv(const fs::path& path) {
   const std::vector<std::string> rows = lines(readText(path));
