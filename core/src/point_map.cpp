@@ -100,6 +100,9 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
   // cannot fix the mirror plane).
   const double startRadius = options.windowRadius * in.maxPathLength;
   const double largest = geodesics.array().isFinite().select(geodesics.array(), 0.0).maxCoeff();
+  // One byte per node: the threads write neighbouring flags, and std::vector<bool> packs them into shared words
+  // (writing them concurrently lost fits under load and made the point map differ from run to run).
+  std::vector<char> hasFit(static_cast<std::size_t>(n), 0);
 #pragma omp parallel for schedule(dynamic, 4)
   for (int v = 0; v < n; ++v) {
     std::vector<Vec3> from;
@@ -125,12 +128,13 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
       if (fitted && (ratio >= options.planarity || radius > largest)) {
         result.nodeRotation[v] = rotation;
         result.nodeTranslation[v] = translation;
-        result.nodeHasFit[v] = true;
+        hasFit[v] = 1;
         break;
       }
       if (radius > largest) break;
     }
   }
+  for (int v = 0; v < n; ++v) result.nodeHasFit[v] = hasFit[v] != 0;
   report(sink, 0.3, "point map");
   if (isCancelled(sink)) {
     result.status = Status::Cancelled;

@@ -111,14 +111,12 @@ TEST_F(BenchQuick, DenseReferenceAgreesWithTheSparsePath) {
   EXPECT_EQ(row.at("run"), "measured");
   EXPECT_EQ(row.at("samples"), "300");
   EXPECT_EQ(row.at("same_pairs"), "yes");
-  // Usually 100%; once 96.67% (10 of 300 samples) under parallel load: the point map flips between nearly tied
-  // partners from run to run (parallel stages' summation order, under investigation for issue 7). The 99% target
-  // at 2K is the benchmark's printed figure.
-  EXPECT_GE(std::stod(row.at("point_map_agree_pct")), 95.0);
+  // The symmetric node pairs and the point map come before the dense/sparse choice: they must agree exactly
+  // (they once did not, at 96.67%: a data race in the point map, fixed). The spectral stages agree to rounding,
+  // so k-means, seeded alike, ends in the same partition.
+  EXPECT_GE(std::stod(row.at("point_map_agree_pct")), 99.0);
   EXPECT_LT(std::stod(row.at("sfe_dist_err")), 1e-6);
-  const double ari = std::stod(row.at("cluster_ari"));  // k-means may end in another nearly tied optimum
-  EXPECT_GE(ari, -1.0);
-  EXPECT_LE(ari, 1.0);
+  EXPECT_GE(std::stod(row.at("cluster_ari")), 0.99);
   EXPECT_GT(std::stod(row.at("speedup")), 0.0);
 }
 

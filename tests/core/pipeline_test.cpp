@@ -7,6 +7,10 @@
 
 #include <atomic>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace symskel::core {
 namespace {
 
@@ -53,6 +57,35 @@ TEST(Pipeline, RunsEndToEndOnAStickFigure) {
   EXPECT_GE(r.stats.clusterCount, 2);
   EXPECT_GT(r.timings.total, 0.0);
   EXPECT_EQ(r.recomputedStages, kStageCount + 1);  // + the farthest point sampling
+}
+
+// Every stage gives the same result with one thread and with many, run after run: parallel loops must not
+// depend on the order in which threads finish (reductions, first-come writes). A data race shows only now and
+// then (the point map's threads once wrote neighbouring bits of one std::vector<bool>, and one run in six of
+// the elephant differed; this test did not catch it on the stick figure): that is ThreadSanitizer's job.
+TEST(Pipeline, ResultsDoNotDependOnTheThreads) {
+#ifdef _OPENMP
+  const auto inputs = stickFigureInputs();
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const DetectionResult serial = detectSymmetry(*inputs, smallParams());
+  omp_set_num_threads(8);  // more threads than cores: they interleave
+  for (int run = 0; run < 4; ++run) {
+    const DetectionResult parallel = detectSymmetry(*inputs, smallParams());
+    ASSERT_EQ(parallel.status, Status::Ok);
+    EXPECT_EQ(parallel.sampling->samples, serial.sampling->samples);
+    EXPECT_EQ(parallel.electors->survivors, serial.electors->survivors);
+    EXPECT_EQ(parallel.votes->votes, serial.votes->votes);
+    EXPECT_EQ((parallel.scm->matrix - serial.scm->matrix).norm(), 0.0);
+    EXPECT_EQ(parallel.pointMap->nodeHasFit, serial.pointMap->nodeHasFit);
+    EXPECT_EQ(parallel.pointMap->partnerPoint, serial.pointMap->partnerPoint);
+    EXPECT_EQ(parallel.spectral->eigenvalues, serial.spectral->eigenvalues);
+    EXPECT_EQ(parallel.spectral->labels, serial.spectral->labels);
+  }
+  omp_set_num_threads(threads);
+#else
+  GTEST_SKIP() << "built without OpenMP";
+#endif
 }
 
 TEST(Pipeline, AThresholdChangeRecomputesOnlyTheStagesAfterIt) {
