@@ -21,8 +21,10 @@
 #include "symskel/core/error.h"
 
 #include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymEigsShiftSolver.h>
 #include <Spectra/SymEigsSolver.h>
 #include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <cmath>
@@ -44,7 +46,13 @@ constexpr Index kDenseBelow = 60;          // components smaller than this use t
 constexpr Index kDenseFallbackMax = 3000;  // largest component the dense solver may take when Lanczos fails
 constexpr double kCountTolerance = 1e-3;   // ZP: the largest count whose quality is within this of the best
 constexpr int kKMeansIterations = 300;
+constexpr double kInertiaTieTolerance = 1e-9;  // k-means distances and inertias closer than this (relative) tie
 constexpr double kTolerance = 1e-6;
+constexpr double kShiftGap = 1e-3;         // σ − (upper bound of the eigenvalues) for shift-invert Lanczos
+constexpr double kShiftTolerance = 1e-10;  // on the shifted-inverted eigenvalues (cheap there: few restarts)
+constexpr double kMaxFillRatio = 40;       // Cholesky fill beyond this many times A's non-zeros: plain Lanczos
+constexpr Eigen::Index kTieLookahead = 4;  // extra eigenpairs computed to move the SFE's cut off a degenerate one
+constexpr double kTieTolerance = 1e-8;     // eigenvalues closer than this (relative) count as one eigenvalue
 
 struct Eigenpairs {
   Eigen::VectorXd values;   // descending
@@ -83,12 +91,38 @@ Eigenpairs denseLeading(const Eigen::MatrixXd& a, Index count) {
   return {solver.eigenvalues().reverse().head(count), solver.eigenvectors().rowwise().reverse().leftCols(count)};
 }
 
-// The `count` largest (algebraic) eigenpairs of the symmetric `a`: Lanczos with growing subspaces, then the
-// dense solver, and for huge matrices a looser tolerance keeping only the converged pairs.
-Eigenpairs sparseLeading(const SparseMatrix& a, Index count) {
+// y = (A − σI)^-1 x for a σ above A's largest eigenvalue, by a sparse Cholesky factorisation of the positive
+// definite σI − A (Spectra's SparseSymShiftSolve uses a general LU). The interface Spectra's shift-invert
+// solver expects: rows, cols, set_shift, perform_op.
+class ShiftInvertAbove {
+ public:
+  using Scalar = double;
+  explicit ShiftInvertAbove(const SparseMatrix& a) : m_a(a) {}
+  [[nodiscard]] Index rows() const { return m_a.rows(); }
+  [[nodiscard]] Index cols() const { return m_a.cols(); }
+  void set_shift(double sigma) {
+    SparseMatrix shifted = -m_a;
+    for (Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += sigma;
+    m_factor.compute(shifted);
+    m_ok = m_factor.info() == Eigen::Success;
+  }
+  void perform_op(const double* in, double* out) const {
+    Eigen::Map<Eigen::VectorXd>(out, rows()) = -m_factor.solve(Eigen::Map<const Eigen::VectorXd>(in, rows()));
+  }
+  [[nodiscard]] bool ok() const { return m_ok; }
+  [[nodiscard]] Index factorNonZeros() const { return m_factor.matrixL().nestedExpression().nonZeros(); }
+
+ private:
+  const SparseMatrix& m_a;
+  Eigen::SimplicialLDLT<SparseMatrix> m_factor;
+  bool m_ok = false;
+};
+
+// The `count` largest (algebraic) eigenpairs of the symmetric `a`, for huge or unbounded matrices: restarted
+// Lanczos with growing subspaces, then the dense solver, and at last a looser tolerance keeping only the
+// converged pairs.
+Eigenpairs lanczosLeading(const SparseMatrix& a, Index count) {
   const Index n = a.rows();
-  if (n < kDenseBelow || (count >= n - 1 && n <= kDenseFallbackMax)) return denseLeading(Eigen::MatrixXd(a), count);
-  count = std::min(count, n - 2);
   using Solver = Spectra::SymEigsSolver<Spectra::SparseSymMatProd<double>>;
   Spectra::SparseSymMatProd<double> op(a);
   Index ncv = std::min(n, std::max<Index>(2 * count + 1, 40));
@@ -107,6 +141,35 @@ Eigenpairs sparseLeading(const SparseMatrix& a, Index count) {
   return {solver.eigenvalues(), solver.eigenvectors()};
 }
 
+// The `count` largest (algebraic) eigenpairs of the symmetric `a`. `bound`: an upper bound of its eigenvalues
+// (1 for a normalised matrix D^-1/2 W D^-1/2, NaN when unknown).
+// Why shift-invert: the leading eigenvalues of a normalised SCM sit within 1e-3 of 1 (one per nearly separate
+// orbit), and plain Lanczos on A converges at the rate of those relative gaps: ~200 restarts at 2K samples,
+// and at its 1e-6 residual tolerance the eigenvectors of that packed cluster were still mixed (SFE distances off
+// by 65–140% against the dense solver, clusters ARI 0.57–0.99). Lanczos on (A − σI)^-1 with σ = bound + δ maps
+// λ to 1/(λ − σ): the cluster near 1 spreads over [−1/δ, −1/(δ + gap)] and converges in a few restarts to
+// vectors that agree with the dense solver's (tests/core/dense_reference_test.cpp). The factorisation of
+// σI − A (sparse Cholesky, AMD ordering) is kept only while its fill stays within kMaxFillRatio of A's
+// non-zeros; beyond that the plain Lanczos above.
+Eigenpairs sparseLeading(const SparseMatrix& a, Index count, double bound) {
+  const Index n = a.rows();
+  if (n < kDenseBelow || (count >= n - 1 && n <= kDenseFallbackMax)) return denseLeading(Eigen::MatrixXd(a), count);
+  count = std::min(count, n - 2);
+  if (std::isfinite(bound)) {
+    ShiftInvertAbove op(a);
+    const double sigma = bound + kShiftGap;
+    using Solver = Spectra::SymEigsShiftSolver<ShiftInvertAbove>;
+    Solver solver(op, count, std::min(n, std::max<Index>(2 * count + 1, 40)), sigma);
+    if (op.ok() && op.factorNonZeros() <= kMaxFillRatio * a.nonZeros()) {
+      solver.init();
+      // Largest magnitude of 1/(λ − σ) = the λ nearest σ = the largest λ; then sorted by λ, descending.
+      solver.compute(Spectra::SortRule::LargestMagn, 1000, kShiftTolerance, Spectra::SortRule::LargestAlge);
+      if (solver.info() == Spectra::CompInfo::Successful) return {solver.eigenvalues(), solver.eigenvectors()};
+    }
+  }
+  return lanczosLeading(a, count);
+}
+
 // Eigenvector signs are arbitrary; make the largest-magnitude entry of each column positive for reproducible
 // embeddings.
 void fixSigns(Eigen::MatrixXd& vectors) {
@@ -119,9 +182,10 @@ void fixSigns(Eigen::MatrixXd& vectors) {
 
 // The `count` leading eigenpairs of the symmetric `a`, computed per connected component and merged (ties in
 // order of the components' smallest vertex). `dense`: each component by the dense solver (the reference path).
-Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense) {
-  const auto solve = [dense](const SparseMatrix& sub, Index wanted) {
-    return dense ? denseLeading(Eigen::MatrixXd(sub), wanted) : sparseLeading(sub, wanted);
+// `bound`: an upper bound of the eigenvalues, NaN when unknown (see sparseLeading).
+Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense, double bound) {
+  const auto solve = [dense, bound](const SparseMatrix& sub, Index wanted) {
+    return dense ? denseLeading(Eigen::MatrixXd(sub), wanted) : sparseLeading(sub, wanted, bound);
   };
   int components = 0;
   const std::vector<int> component = connectedComponents(a, components);
@@ -176,6 +240,23 @@ Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense) {
   }
   fixSigns(out.vectors);
   return out;
+}
+
+// The number of leading eigenvalues to keep: `wanted`, or the nearest count that does not split a group of
+// eigenvalues equal to within kTieTolerance (`values` descending): the last gap before `wanted`, else the first
+// one after it.
+Index degeneracyFreeCut(const Eigen::VectorXd& values, Index wanted) {
+  const Index available = values.size();
+  if (wanted >= available) return available;
+  const auto gapAfter = [&](Index k) {
+    return values[k - 1] - values[k] > kTieTolerance * std::max(1.0, std::abs(values[k - 1]));
+  };
+  if (gapAfter(wanted)) return wanted;
+  for (Index k = wanted - 1; k >= 1; --k)
+    if (gapAfter(k)) return k;
+  for (Index k = wanted + 1; k < available; ++k)
+    if (gapAfter(k)) return k;
+  return wanted;
 }
 
 double signedPower(double value, double exponent) {
@@ -383,12 +464,14 @@ Clustering lloyd(const RowMatrix& x, Index k, std::mt19937_64& rng) {
     Index changed = 0;
 #pragma omp parallel for schedule(static) reduction(+ : changed) if (parallel)
     for (Index i = 0; i < n; ++i) {
-      // Ties keep the current cluster, so that Lloyd's inertia strictly falls and the loop ends.
+      // Ties keep the current cluster, so that Lloyd's inertia strictly falls and the loop ends; distances equal
+      // up to rounding are ties (a sample on the mirror plane of a symmetric embedding is equidistant from two
+      // mirror centres, and the last digit must not choose).
       Index best = out.labels[i] >= 0 ? out.labels[i] : 0;
       double bestDistance = squaredDistance(x, i, centres, best);
       for (Index c = 0; c < k; ++c) {
         const double d = squaredDistance(x, i, centres, c);
-        if (d < bestDistance) bestDistance = d, best = c;
+        if (d < bestDistance * (1 - kInertiaTieTolerance)) bestDistance = d, best = c;
       }
       distance[i] = bestDistance;
       if (out.labels[i] != best) out.labels[i] = static_cast<int>(best), ++changed;
@@ -453,7 +536,10 @@ bool kMeansRows(const RowMatrix& x, int clusters, int restarts, std::uint64_t se
   for (int r = 0; r < restarts; ++r) {
     if (isCancelled(sink)) return false;
     Clustering run = lloyd(x, k, rng);
-    if (run.inertia < best.inertia) best = std::move(run);
+    // A restart must be lower by more than rounding: a mirror-symmetric embedding has optima in symmetric
+    // pairs of equal inertia, and a last-digit difference would pick between them (the dense and the sparse
+    // spectral paths, isometric to 1e-11, then disagreed on 28 of 300 samples).
+    if (run.inertia < best.inertia * (1 - kInertiaTieTolerance)) best = std::move(run);
   }
   labels = std::move(best.labels);
   relabelByFirstSample(labels);
@@ -535,8 +621,15 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
 
   // 3–4. SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i)) (§3.6; the printed SFE has a stray "b" and the SFD
   // sum lacks the square on |ψ_k(x_i) − ψ_k(x_j)|: SFD is the Euclidean distance in SFE space).
-  const Eigenpairs sfe = leadingEigenpairs(a, std::min<Index>(options.eigenpairs, mc - 1), options.dense);
-  const Index n = sfe.values.size();
+  // n is moved off a degenerate eigenvalue: an eigenspace cut in two leaves the SFE depending on which basis the
+  // solver returned (the humanoid at 2K: λ_20 = λ_21 = λ_22 to 1e-10, and the dense and sparse solvers' SFE
+  // distances differed by 83%). The cut moves before the group of eigenvalues tied with the n-th, not after
+  // it: Lanczos from one start vector finds an exactly repeated eigenvalue's copies only through rounding and
+  // returned one of the three there. kTieLookahead more eigenpairs tell whether the n-th is tied with the next.
+  const Index wanted = std::min<Index>(options.eigenpairs, mc - 1);
+  const Eigenpairs sfe = leadingEigenpairs(a, std::min<Index>(wanted + kTieLookahead, mc - 1), options.dense,
+                                           options.normalise ? 1.0 : std::numeric_limits<double>::quiet_NaN());
+  const Index n = degeneracyFreeCut(sfe.values, wanted);
   result.eigenvalues.assign(sfe.values.data(), sfe.values.data() + n);
   result.embedding = Eigen::MatrixXd::Zero(m, n);
   RowMatrix points(mc, n);
@@ -566,7 +659,7 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
     report(sink, 0.6, kStage);
     if (isCancelled(sink)) return cancelled();
     const Eigenpairs spectrum =
-        leadingEigenpairs(affinity, std::min<Index>(options.maxClusters + 1, mc), options.dense);
+        leadingEigenpairs(affinity, std::min<Index>(options.maxClusters + 1, mc), options.dense, 1.0);
     result.affinityEigenvalues.assign(spectrum.values.data(), spectrum.values.data() + spectrum.values.size());
     report(sink, 0.75, kStage);
     if (isCancelled(sink)) return cancelled();
