@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -43,6 +45,68 @@ TEST(FarthestPointSampling, IsSeededAndClamped) {
   EXPECT_EQ(farthestPointSampling(points, {50, 5}).indices, farthestPointSampling(points, {50, 5}).indices);
   EXPECT_NE(farthestPointSampling(points, {50, 5}).indices, farthestPointSampling(points, {50, 6}).indices);
   EXPECT_EQ(farthestPointSampling(points, {1000, 5}).indices.size(), 300u);
+}
+
+// The textbook farthest point loop (every distance updated after every pick; lowest index on ties), as the
+// reference the kd-tree and heap implementation must reproduce pick for pick.
+std::vector<int> textbookFarthestPoints(const std::vector<Vec3>& points, int count, double stopRadius,
+                                        std::uint64_t seed, std::vector<int>* nearestPick) {
+  const int n = static_cast<int>(points.size());
+  std::mt19937_64 rng(seed);
+  int current = static_cast<int>(std::uniform_int_distribution<long long>(0, n - 1)(rng));
+  std::vector<double> nearest(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  if (nearestPick != nullptr) nearestPick->assign(static_cast<std::size_t>(n), -1);
+  std::vector<int> picks;
+  while (static_cast<int>(picks.size()) < count) {
+    const int pick = static_cast<int>(picks.size());
+    picks.push_back(current);
+    double best = -1;
+    int bestIndex = current;
+    for (int i = 0; i < n; ++i) {
+      const double d = (points[i] - points[current]).squaredNorm();
+      if (d < nearest[i]) {
+        nearest[i] = d;
+        if (nearestPick != nullptr) (*nearestPick)[i] = pick;
+      }
+      if (nearest[i] > best) best = nearest[i], bestIndex = i;
+    }
+    if (stopRadius >= 0 && best <= stopRadius * stopRadius) break;
+    current = bestIndex;
+  }
+  return picks;
+}
+
+// A grid (many exactly tied distances), its points repeated (zero distances) and shuffled, plus noise points.
+std::vector<Vec3> tiedCloud(unsigned seed) {
+  std::vector<Vec3> points;
+  for (int x = 0; x < 12; ++x)
+    for (int y = 0; y < 12; ++y)
+      for (int z = 0; z < 3; ++z) points.emplace_back(x, y, 0.5 * z);
+  const std::size_t grid = points.size();
+  for (std::size_t i = 0; i < grid; i += 7) points.push_back(points[i]);
+  std::mt19937 rng(seed);
+  std::shuffle(points.begin(), points.end(), rng);
+  for (const Vec3& p : randomCube(300, seed)) points.push_back(12.0 * p);
+  return points;
+}
+
+TEST(FarthestPointSampling, ReproducesTheTextbookLoopPickForPick) {
+  for (const unsigned seed : {1u, 2u, 3u}) {
+    for (const auto& points : {randomCube(3000, seed), tiedCloud(seed)}) {
+      const int n = static_cast<int>(points.size());
+      for (const int count : {1, 2, 50, 400, n}) {
+        EXPECT_EQ(farthestPointSampling(points, {count, seed}).indices,
+                  textbookFarthestPoints(points, count, -1, seed, nullptr))
+            << "seed " << seed << ", " << n << " points, " << count << " picks";
+      }
+      for (const double radius : {0.0, 0.05, 0.3, 2.0}) {
+        const BallCover cover = farthestPointBalls(points, radius, seed);
+        std::vector<int> ball;
+        EXPECT_EQ(cover.centres, textbookFarthestPoints(points, n, radius, seed, &ball)) << "radius " << radius;
+        EXPECT_EQ(cover.ball, ball) << "radius " << radius;
+      }
+    }
+  }
 }
 
 class CancelAfter : public ProgressSink {
