@@ -19,12 +19,7 @@ find_package(nanoflann REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SYMSKEL_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SYMSKEL_GIT_REVISION)
-  set(SYMSKEL_GIT_REVISION "unknown")
-endif()
-
+add_subdirectory(version)
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(cli)

@@ -1,5 +1,5 @@
-# symskel — the command-line executable. Links io and core (cli -> io -> core), and nlohmann_json for the report of
-# `symskel eval`.
+# symskel — the command-line executable. Links io and core (cli -> io -> core), symskel::version for
+# `symskel version`, and nlohmann_json for the report of `symskel eval`.
 add_executable(symskel
   main.cpp
   arguments.cpp
@@ -13,9 +13,9 @@ add_executable(symskel
   commands/complete.cpp
   commands/sweep.cpp
   commands/bench.cpp
+  commands/version.cpp
 )
 target_include_directories(symskel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(symskel PRIVATE symskel::io symskel::core nlohmann_json::nlohmann_json)
-target_compile_definitions(symskel PRIVATE SYMSKEL_VERSION="${PROJECT_VERSION}" SYMSKEL_GIT_REVISION="${SYMSKEL_GIT_REVISION}")
+target_link_libraries(symskel PRIVATE symskel::io symskel::core symskel::version nlohmann_json::nlohmann_json)
 target_compile_options(symskel PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS symskel RUNTIME DESTINATION bin)

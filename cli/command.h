@@ -27,5 +27,6 @@ struct Command {
 [[nodiscard]] Command completeCommand();
 [[nodiscard]] Command sweepCommand();
 [[nodiscard]] Command benchCommand();
+[[nodiscard]] Command versionCommand();
 
 }  // namespace symskel::cli

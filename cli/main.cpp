@@ -18,12 +18,8 @@ namespace {
 
 /// Every command, in the order `symskel --help` lists them.
 std::vector<Command> commandTable() {
-  return {detectCommand(),   evalCommand(),  sweepCommand(), skeletonizeCommand(),
-          completeCommand(), benchCommand(), paramsCommand()};
-}
-
-std::string versionText() {
-  return std::string("symskel ") + SYMSKEL_VERSION + " (git " + SYMSKEL_GIT_REVISION + ")\n";
+  return {detectCommand(),   evalCommand(),  sweepCommand(),  skeletonizeCommand(),
+          completeCommand(), benchCommand(), paramsCommand(), versionCommand()};
 }
 
 std::string mainHelp(const std::vector<Command>& commands) {
@@ -78,12 +74,8 @@ int run(const std::vector<std::string>& arguments) {
     std::cout << mainHelp(commands);
     return kExitOk;
   }
-  if (first == "--version") {
-    std::cout << versionText();
-    return kExitOk;
-  }
-  const auto command =
-      std::find_if(commands.begin(), commands.end(), [&](const Command& c) { return c.name == first; });
+  const std::string name = first == "--version" ? "version" : first;  // the version command's other spelling
+  const auto command = std::find_if(commands.begin(), commands.end(), [&](const Command& c) { return c.name == name; });
   if (command == commands.end()) {
     throw UsageError("unknown command '" + first + "' (see 'symskel --help')");
   }

@@ -18,11 +18,9 @@ file(GLOB SYMSKEL_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 list(REMOVE_ITEM SYMSKEL_STUDIO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(symskel_studio STATIC ${SYMSKEL_STUDIO_SOURCES} ${CMAKE_SOURCE_DIR}/resources/studio.qrc)
 target_include_directories(symskel_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(symskel_studio PUBLIC symskel::io symskel::core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
-                      Qt6::Concurrent Qt6::Svg ${VTK_LIBRARIES})
-target_compile_definitions(symskel_studio PUBLIC
-  SYMSKEL_VERSION="${PROJECT_VERSION}" SYMSKEL_GIT_REVISION="${SYMSKEL_GIT_REVISION}"
-  SYMSKEL_SOURCE_SAMPLES="${CMAKE_SOURCE_DIR}/resources/samples")
+target_link_libraries(symskel_studio PUBLIC symskel::io symskel::core symskel::version Qt6::Widgets Qt6::OpenGL
+                      Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Svg ${VTK_LIBRARIES})
+target_compile_definitions(symskel_studio PUBLIC SYMSKEL_SOURCE_SAMPLES="${CMAKE_SOURCE_DIR}/resources/samples")
 target_compile_options(symskel_studio PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS symskel_studio MODULES ${VTK_LIBRARIES})
 

@@ -12,6 +12,7 @@
 #include "vtk_view.h"
 
 #include "symskel/io/result_io.h"
+#include "symskel/version.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -90,7 +91,9 @@ int main(int argc, char** argv) {
   QApplication app(argumentCount, arguments.data());
   QApplication::setOrganizationName("SymSkel");
   QApplication::setApplicationName("SymSkel Studio");
-  QApplication::setApplicationVersion(QStringLiteral(SYMSKEL_VERSION " (" SYMSKEL_GIT_REVISION ")"));
+  QApplication::setApplicationVersion(
+      QStringLiteral("%1 (git %2)")
+          .arg(QString::fromUtf8(symskel::version()), QString::fromUtf8(symskel::gitRevision())));
   QApplication::setWindowIcon(QIcon(":/icons/symskel.svg"));
   QApplication::setDesktopFileName("symskel-studio");
 

@@ -16,6 +16,7 @@
 #include "symskel/io/labelled_cloud.h"
 #include "symskel/io/output.h"
 #include "symskel/io/result_io.h"
+#include "symskel/version.h"
 
 #include <QAction>
 #include <QApplication>
@@ -391,7 +392,7 @@ void MainWindow::createMenus() {
 
   // Help
   QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About SymSkel Studio"), this, &MainWindow::about);
+  help->addAction(tr("&About SymSkel Studio"), this, &MainWindow::about)->setObjectName("action.about");
   help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 
   QToolBar* tools = addToolBar(tr("Main"));
@@ -823,14 +824,20 @@ void MainWindow::saveParameters() {
   }
 }
 
-void MainWindow::about() {
-  QMessageBox::about(
-      this, tr("About SymSkel Studio"),
-      tr("<h3>SymSkel Studio %1</h3><p>Revision %2</p>"
-         "<p>Intrinsic symmetry of imperfect point clouds through their curve skeletons.</p>"
-         "<p>Implements W. Jiang, K. Xu, Z.-Q. Cheng, H. Zhang, <i>Skeleton-based intrinsic symmetry detection "
-         "on point clouds</i>, Graphical Models 75(4), 2013.</p>")
-          .arg(QStringLiteral(SYMSKEL_VERSION), QStringLiteral(SYMSKEL_GIT_REVISION)));
+QString MainWindow::aboutText() {
+  return tr("<h3>SymSkel Studio %1</h3><p>Git revision %2</p>"
+            "<p>Intrinsic symmetry of imperfect point clouds through their curve skeletons.</p>"
+            "<p>Implements %3.</p>"
+            "<p>Bundled sample shapes (File ▸ Samples), for research and academic use with attribution: the elephant "
+            "from libigl-tutorial-data and alecjacobson/common-3d-test-models; the test animation humanoid from "
+            "taiya/cloudcontr (Cao, Tagliasacchi, Olson, Zhang, Cohen-Or, <i>Point Cloud Skeletons via "
+            "Laplacian-Based Contraction</i>, SMI 2010). Cite these sources in any publication that uses the "
+            "shapes.</p>")
+      .arg(QString::fromUtf8(symskel::version()).toHtmlEscaped(),
+           QString::fromUtf8(symskel::gitRevision()).toHtmlEscaped(),
+           QString::fromUtf8(symskel::paperReference()).toHtmlEscaped());
 }
+
+void MainWindow::about() { QMessageBox::about(this, tr("About SymSkel Studio"), aboutText()); }
 
 }  // namespace symskel::gui

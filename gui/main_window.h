@@ -60,6 +60,9 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] QImage grabWindow();
   /// Offers to recover an autosaved session left by a crash; returns true if one was restored.
   bool offerRecovery(bool ask = true);
+  /// What Help ▸ About SymSkel Studio shows (rich text): the version, the git revision, the paper and the terms
+  /// of the bundled samples (resources/samples/README.md).
+  [[nodiscard]] static QString aboutText();
   /// Whether to ask before discarding unsaved changes on close (off in scripted mode).
   void setInteractive(bool interactive) { m_interactive = interactive; }
 

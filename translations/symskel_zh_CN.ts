@@ -1778,10 +1778,6 @@
         <translation>关于 SymSkel Studio</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;Revision %2&lt;/p&gt;&lt;p&gt;Intrinsic symmetry of imperfect point clouds through their curve skeletons.&lt;/p&gt;&lt;p&gt;Implements W. Jiang, K. Xu, Z.-Q. Cheng, H. Zhang, &lt;i&gt;Skeleton-based intrinsic symmetry detection on point clouds&lt;/i&gt;, Graphical Models 75(4), 2013.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;修订版本 %2&lt;/p&gt;&lt;p&gt;借助曲线骨架检测不完美点云的内蕴对称性。&lt;/p&gt;&lt;p&gt;实现了 W. Jiang、K. Xu、Z.-Q. Cheng、H. Zhang 的论文 &lt;i&gt;Skeleton-based intrinsic symmetry detection on point clouds&lt;/i&gt;（基于骨架的点云内蕴对称检测），Graphical Models 75(4)，2013。&lt;/p&gt;</translation>
-    </message>
-    <message>
         <source>Open the cloud&apos;s skeleton (File ▸ Open skeleton…, Ctrl+K) to detect its symmetry.</source>
         <translation>打开该点云的骨架（文件 ▸ 打开骨架…，Ctrl+K）以检测其对称性。</translation>
     </message>
@@ -1948,6 +1944,10 @@
     <message>
         <source>Completed scan written: %1 (%2 points, %3 synthesized)</source>
         <translation>已写入补全后的扫描：%1（%2 个点，其中 %3 个为合成点）</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;Git revision %2&lt;/p&gt;&lt;p&gt;Intrinsic symmetry of imperfect point clouds through their curve skeletons.&lt;/p&gt;&lt;p&gt;Implements %3.&lt;/p&gt;&lt;p&gt;Bundled sample shapes (File ▸ Samples), for research and academic use with attribution: the elephant from libigl-tutorial-data and alecjacobson/common-3d-test-models; the test animation humanoid from taiya/cloudcontr (Cao, Tagliasacchi, Olson, Zhang, Cohen-Or, &lt;i&gt;Point Cloud Skeletons via Laplacian-Based Contraction&lt;/i&gt;, SMI 2010). Cite these sources in any publication that uses the shapes.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;Git 修订版本 %2&lt;/p&gt;&lt;p&gt;借助曲线骨架检测不完美点云的内蕴对称性。&lt;/p&gt;&lt;p&gt;实现了论文 %3（基于骨架的点云内蕴对称检测）。&lt;/p&gt;&lt;p&gt;随附的示例形状（文件 ▸ 示例）仅供署名的科研与学术使用：大象来自 libigl-tutorial-data 与 alecjacobson/common-3d-test-models；测试动画人形来自 taiya/cloudcontr（Cao、Tagliasacchi、Olson、Zhang、Cohen-Or，&lt;i&gt;Point Cloud Skeletons via Laplacian-Based Contraction&lt;/i&gt;，SMI 2010）。在任何使用这些形状的出版物中请引用上述来源。&lt;/p&gt;</translation>
     </message>
 </context>
 <context>

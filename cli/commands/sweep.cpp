@@ -19,6 +19,7 @@
 #include "symskel/io/curve_plot.h"
 #include "symskel/io/output.h"
 #include "symskel/io/symmetry_truth.h"
+#include "symskel/version.h"
 
 #include <algorithm>
 #include <array>
@@ -644,7 +645,7 @@ void writeMarkdown(std::ostream& out, const SweepConfig& config, const std::vect
   bool anySynthetic = false;
   bool anyTosca = false;
   for (const ShapeSpec& shape : config.shapes) (shape.synthetic ? anySynthetic : anyTosca) = true;
-  out << "## Robustness sweep (`symskel sweep`, " << SYMSKEL_VERSION << ", git " << SYMSKEL_GIT_REVISION << ")\n\n";
+  out << "## Robustness sweep (`symskel sweep`, " << version() << ", git " << gitRevision() << ")\n\n";
   out << "Parameters: " << config.paramsLabel << ". ";
   if (anySynthetic) {
     out << "Synthetic shapes: " << config.points << " points, "

@@ -8,14 +8,22 @@ namespace symskel::cli::test {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
 using ::testing::StartsWith;
 
-TEST(CliMain, VersionPrintsNameAndVersion) {
+TEST(CliMain, VersionPrintsTheVersionTheRevisionAndThePaper) {
   const ScratchDir scratch;
   const RunResult run = runSymskel({"--version"}, scratch);
   EXPECT_EQ(run.exitCode, 0);
-  EXPECT_THAT(run.out, StartsWith("symskel "));
-  EXPECT_THAT(run.out, HasSubstr("git "));
+  // CMake's project VERSION, then the short hash of the commit built (or "unknown" outside git).
+  EXPECT_THAT(run.out, MatchesRegex("symskel " SYMSKEL_PROJECT_VERSION " \\(git ([0-9a-f]{7,}(-dirty)?|unknown)\\)\n"
+                                    "Implements .*Jiang.*Skeleton-based intrinsic symmetry detection on point "
+                                    "clouds.*Graphical Models 75\\(4\\), 2013\\.\n"));
+  EXPECT_TRUE(run.err.empty()) << run.err;
+  // `symskel version` is the same command.
+  const RunResult command = runSymskel({"version"}, scratch);
+  EXPECT_EQ(command.exitCode, 0);
+  EXPECT_EQ(command.out, run.out);
 }
 
 TEST(CliMain, HelpListsEveryCommand) {

@@ -8,7 +8,10 @@
 #include "scene_view.h"
 #include "studio_fixture.h"
 
+#include "symskel/version.h"
+
 #include <QAbstractItemModel>
+#include <QAction>
 #include <QApplication>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -19,11 +22,14 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSvgRenderer>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
@@ -335,6 +341,47 @@ TEST(StudioWindowOpen, DroppedFilesOpenAsCloudAndSkeleton) {
   EXPECT_EQ(doc.undoStack()->count(), 1);
   doc.undoStack()->undo();
   EXPECT_FALSE(doc.inputs().hasCloud());
+}
+
+// Help ▸ About SymSkel Studio shows the version (CMake's project VERSION), the git revision the studio was built from
+// and the paper.
+TEST(StudioAbout, TheAboutBoxShowsTheVersionTheRevisionAndThePaper) {
+  const QString revision = QString::fromUtf8(symskel::gitRevision());
+  EXPECT_TRUE(QRegularExpression("^([0-9a-f]{7,}(-dirty)?|unknown)$").match(revision).hasMatch())
+      << revision.toStdString();
+
+  Document doc;
+  MainWindow window(&doc);
+  window.setInteractive(false);
+  auto* about = window.findChild<QAction*>("action.about");
+  ASSERT_NE(about, nullptr);
+  // The box is modal: read and close it from inside its event loop; give up (closing it) after 10 s.
+  QString title;
+  QString shown;
+  QElapsedTimer clock;
+  clock.start();
+  QTimer poll;
+  QObject::connect(&poll, &QTimer::timeout, [&] {
+    for (QWidget* widget : QApplication::topLevelWidgets()) {
+      auto* box = qobject_cast<QMessageBox*>(widget);
+      if (box == nullptr || !box->isVisible()) continue;
+      if (!clock.hasExpired(10'000) && box->text().isEmpty()) return;
+      title = box->windowTitle();
+      shown = box->text();
+      box->accept();
+    }
+  });
+  poll.start(50);
+  about->trigger();
+  poll.stop();
+
+  EXPECT_EQ(title, "About SymSkel Studio");
+  EXPECT_EQ(shown, MainWindow::aboutText());
+  EXPECT_TRUE(shown.contains("SymSkel Studio " SYMSKEL_PROJECT_VERSION)) << shown.toStdString();
+  EXPECT_TRUE(shown.contains("Git revision " + revision)) << shown.toStdString();
+  EXPECT_TRUE(shown.contains("Skeleton-based intrinsic symmetry detection on point clouds")) << shown.toStdString();
+  EXPECT_TRUE(shown.contains("Graphical Models 75(4), 2013")) << shown.toStdString();
+  EXPECT_TRUE(shown.contains("taiya/cloudcontr")) << shown.toStdString();  // the bundled samples' source
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
-// The Simplified Chinese translation is embedded and complete: with it installed every menu and every action of
-// the main window reads in Chinese.
+// The Simplified Chinese translation is embedded and complete: with it every menu and every action of the main
+// window, and the About box, read in Chinese.
 #include "document.h"
 #include "main_window.h"
+
+#include "symskel/version.h"
 
 #include <QAction>
 #include <QApplication>
@@ -41,6 +43,11 @@ TEST(Translation, TheMainWindowReadsInChinese) {
     }
     EXPECT_GT(actions, 20);
     EXPECT_TRUE(untranslated.isEmpty()) << untranslated.join(" | ").toStdString();
+    // The About box too, with the version and the revision filled in.
+    const QString about = MainWindow::aboutText();
+    EXPECT_TRUE(hasChinese(about)) << about.toStdString();
+    EXPECT_TRUE(about.contains(QString::fromUtf8(symskel::version()))) << about.toStdString();
+    EXPECT_TRUE(about.contains(QString::fromUtf8(symskel::gitRevision()))) << about.toStdString();
   }
   QApplication::removeTranslator(&translator);
 }
