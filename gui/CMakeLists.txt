@@ -20,20 +20,32 @@ add_library(symskel_studio STATIC ${SYMSKEL_STUDIO_SOURCES} ${CMAKE_SOURCE_DIR}/
 target_include_directories(symskel_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(symskel_studio PUBLIC symskel::io symskel::core symskel::version Qt6::Widgets Qt6::OpenGL
                       Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Svg ${VTK_LIBRARIES})
-target_compile_definitions(symskel_studio PUBLIC SYMSKEL_SOURCE_SAMPLES="${CMAKE_SOURCE_DIR}/resources/samples")
 target_compile_options(symskel_studio PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS symskel_studio MODULES ${VTK_LIBRARIES})
 
-# Icons (resources/studio.qrc) and translations (:/i18n/symskel_zh_CN.qm) are compiled into the library, so the
-# tests see them too (MainWindow calls Q_INIT_RESOURCE for the .qrc, which a static library needs).
+# Icons (resources/studio.qrc) are compiled into the library, so the tests see them too (MainWindow calls
+# Q_INIT_RESOURCE for the .qrc, which a static library needs).
 add_executable(symskel-studio main.cpp)
 target_link_libraries(symskel-studio PRIVATE symskel_studio)
-qt_add_translations(symskel_studio TS_FILES ${CMAKE_SOURCE_DIR}/translations/symskel_zh_CN.ts)
 target_compile_options(symskel-studio PRIVATE -Wall -Wextra)
+
+# The studio reads its translations and samples from <its folder>/../share/symskel (gui/data_folders.h). The build
+# tree has the installed layout: the .qm files are made in build/share/symskel/translations and
+# build/share/symskel/samples links to resources/samples, so build/gui/symskel-studio finds them as
+# <prefix>/bin/symskel-studio does.
+set(SYMSKEL_BUILD_SHARE ${CMAKE_BINARY_DIR}/share/symskel)
+set(SYMSKEL_BUILD_SHARE ${SYMSKEL_BUILD_SHARE} PARENT_SCOPE)  # for tests/gui
+set(SYMSKEL_TS_FILES ${CMAKE_SOURCE_DIR}/translations/symskel_zh_CN.ts)
+set_source_files_properties(${SYMSKEL_TS_FILES} PROPERTIES OUTPUT_LOCATION ${SYMSKEL_BUILD_SHARE}/translations)
+qt_add_translations(symskel_studio TS_FILES ${SYMSKEL_TS_FILES} QM_FILES_OUTPUT_VARIABLE SYMSKEL_QM_FILES)
+file(MAKE_DIRECTORY ${SYMSKEL_BUILD_SHARE})
+file(CREATE_LINK ${CMAKE_SOURCE_DIR}/resources/samples ${SYMSKEL_BUILD_SHARE}/samples SYMBOLIC)
+
 install(TARGETS symskel-studio RUNTIME DESTINATION bin)
-# Desktop integration and the bundled samples (Document::bundledSamples finds them in <prefix>/share/symskel).
+install(FILES ${SYMSKEL_QM_FILES} DESTINATION share/symskel/translations)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/resources/samples/ DESTINATION share/symskel/samples)
+# Desktop integration: the menu entry, its icon (named as the entry's Icon=) and the session file type.
 install(FILES ${CMAKE_SOURCE_DIR}/resources/symskel-studio.desktop DESTINATION share/applications)
 install(FILES ${CMAKE_SOURCE_DIR}/resources/icons/symskel.svg DESTINATION share/icons/hicolor/scalable/apps
         RENAME symskel-studio.svg)
 install(FILES ${CMAKE_SOURCE_DIR}/resources/symskel-mime.xml DESTINATION share/mime/packages RENAME symskel.xml)
-install(DIRECTORY ${CMAKE_SOURCE_DIR}/resources/samples/ DESTINATION share/symskel/samples)

@@ -1,5 +1,6 @@
 #include "document.h"
 
+#include "data_folders.h"
 #include "detection_worker.h"
 #include "undo_commands.h"
 
@@ -489,10 +490,10 @@ void Document::saveSkeleton(const QString& path) const {
 }
 
 std::vector<Document::Sample> Document::bundledSamples() {
-  // Installed: <prefix>/share/symskel/samples; in the build tree: the source's resources/samples.
+  // <prefix>/share/symskel/samples, in the build tree a link to resources/samples; SYMSKEL_SAMPLES_DIR overrides.
   QStringList folders;
   if (const QByteArray env = qgetenv("SYMSKEL_SAMPLES_DIR"); !env.isEmpty()) folders << QString::fromLocal8Bit(env);
-  folders << QCoreApplication::applicationDirPath() + "/../share/symskel/samples" << SYMSKEL_SOURCE_SAMPLES;
+  folders << sharedDataFolder(QStringLiteral("samples"));
   for (const QString& folder : folders) {
     const QDir dir(folder);
     if (!dir.exists("elephant.obj")) continue;

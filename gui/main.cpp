@@ -4,6 +4,7 @@
 // screenshot of the whole window and quits, non-zero if anything failed. With --truth the screenshot shows the
 // Evaluation panel and the error colouring; with --complete the holes are previewed and accepted in the
 // Completion panel (§4.6) and the screenshot shows the synthesized points.
+#include "data_folders.h"
 #include "document.h"
 #include "image_files.h"
 #include "main_window.h"
@@ -68,7 +69,8 @@ void installTranslations(QApplication& app, const QString& language) {
   const QLocale locale = language.isEmpty() ? QLocale::system() : QLocale(language);
   QLocale::setDefault(locale);
   auto* own = new QTranslator(&app);
-  if (own->load(locale, "symskel", "_", ":/i18n")) app.installTranslator(own);
+  if (own->load(locale, "symskel", "_", symskel::gui::sharedDataFolder(QStringLiteral("translations"))))
+    app.installTranslator(own);
   auto* qt = new QTranslator(&app);
   if (qt->load(locale, "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath))) app.installTranslator(qt);
 }

@@ -16,4 +16,5 @@ symskel_add_test(gui_tests gui
 add_dependencies(gui_tests symskel-studio)
 target_compile_definitions(gui_tests PRIVATE SYMSKEL_STUDIO_PATH="$<TARGET_FILE:symskel-studio>"
                            SYMSKEL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/samples"
+                           SYMSKEL_TRANSLATIONS_DIR="${SYMSKEL_BUILD_SHARE}/translations"
                            SYMSKEL_PROJECT_VERSION="${PROJECT_VERSION}")

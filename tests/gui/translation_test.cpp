@@ -1,5 +1,5 @@
-// The Simplified Chinese translation is embedded and complete: with it every menu and every action of the main
-// window, and the About box, read in Chinese.
+// The Simplified Chinese translation (build/share/symskel/translations, as installed) is complete: with it every
+// menu and every action of the main window, and the About box, read in Chinese.
 #include "document.h"
 #include "main_window.h"
 
@@ -25,7 +25,7 @@ bool hasChinese(const QString& text) {
 
 TEST(Translation, TheMainWindowReadsInChinese) {
   QTranslator translator;
-  ASSERT_TRUE(translator.load(QLocale(QLocale::Chinese, QLocale::China), "symskel", "_", ":/i18n"));
+  ASSERT_TRUE(translator.load(QLocale(QLocale::Chinese, QLocale::China), "symskel", "_", SYMSKEL_TRANSLATIONS_DIR));
   QApplication::installTranslator(&translator);
   {
     Document doc;
