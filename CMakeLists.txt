@@ -32,3 +32,5 @@ if(SYMSKEL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(installer/packaging.cmake)
