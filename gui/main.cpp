@@ -4,6 +4,7 @@
 // screenshot of the whole window and quits, non-zero if anything failed. With --truth the screenshot shows the
 // Evaluation panel and the error colouring; with --complete the holes are previewed and accepted in the
 // Completion panel (§4.6) and the screenshot shows the synthesized points.
+#include "data_folders.h"
 #include "document.h"
 #include "image_files.h"
 #include "main_window.h"
@@ -12,6 +13,7 @@
 #include "vtk_view.h"
 
 #include "symskel/io/result_io.h"
+#include "symskel/version.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -67,7 +69,8 @@ void installTranslations(QApplication& app, const QString& language) {
   const QLocale locale = language.isEmpty() ? QLocale::system() : QLocale(language);
   QLocale::setDefault(locale);
   auto* own = new QTranslator(&app);
-  if (own->load(locale, "symskel", "_", ":/i18n")) app.installTranslator(own);
+  if (own->load(locale, "symskel", "_", symskel::gui::sharedDataFolder(QStringLiteral("translations"))))
+    app.installTranslator(own);
   auto* qt = new QTranslator(&app);
   if (qt->load(locale, "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath))) app.installTranslator(qt);
 }
@@ -90,7 +93,9 @@ int main(int argc, char** argv) {
   QApplication app(argumentCount, arguments.data());
   QApplication::setOrganizationName("SymSkel");
   QApplication::setApplicationName("SymSkel Studio");
-  QApplication::setApplicationVersion(QStringLiteral(SYMSKEL_VERSION " (" SYMSKEL_GIT_REVISION ")"));
+  QApplication::setApplicationVersion(
+      QStringLiteral("%1 (git %2)")
+          .arg(QString::fromUtf8(symskel::version()), QString::fromUtf8(symskel::gitRevision())));
   QApplication::setWindowIcon(QIcon(":/icons/symskel.svg"));
   QApplication::setDesktopFileName("symskel-studio");
 
