@@ -4,6 +4,7 @@
 #include "symskel/core/sampling.h"
 #include "symskel/core/surface_map.h"
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 
@@ -28,6 +29,34 @@ struct Cached {
     return value != nullptr && deps == currentDeps && options == currentOptions;
   }
 };
+
+// Early cut-off: a stage that was recomputed but whose result is the same as far as the later stages read it
+// keeps its serial, so that the stages after it stay fresh. A filter threshold nudged without changing which
+// pairs pass then costs the filters and the electors, not the SCM and the spectral analysis (the studio's sliders
+// move in such steps most of the time). Only the stages before the SCM are compared: later results are large
+// and nothing expensive follows them.
+template <class T>
+bool sameForLaterStages(const T& /*a*/, const T& /*b*/) {
+  return false;
+}
+
+bool sameForLaterStages(const FilterStage& a, const FilterStage& b) { return a.pairs == b.pairs; }
+
+// The later stages read the electors (seed, pairs, D_E), not ε or the support threshold they were found with.
+bool sameForLaterStages(const ElectorResult& a, const ElectorResult& b) {
+  return a.status == b.status && std::equal(a.electors.begin(), a.electors.end(), b.electors.begin(), b.electors.end(),
+                                            [](const Elector& x, const Elector& y) {
+                                              return x.seed == y.seed && x.pairs == y.pairs &&
+                                                     x.deviation == y.deviation;
+                                            });
+}
+
+bool sameForLaterStages(const VoteResult& a, const VoteResult& b) {
+  return a.votes.rows() == b.votes.rows() && a.votes.cols() == b.votes.cols() && a.votes == b.votes &&
+         a.maxVotes == b.maxVotes && a.axisNodes == b.axisNodes &&
+         std::equal(a.symmetricPairs.begin(), a.symmetricPairs.end(), b.symmetricPairs.begin(), b.symmetricPairs.end(),
+                    [](const VotedPair& x, const VotedPair& y) { return x.pair == y.pair && x.votes == y.votes; });
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -214,10 +243,11 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     const auto start = Clock::now();
     auto value = compute(stageSink);
     if (value == nullptr) return false;
+    const bool unchanged = entry.value != nullptr && sameForLaterStages(*value, *entry.value);
     entry.value = std::move(value);
     entry.deps = deps;
     entry.options = options;
-    entry.serial = s.nextSerial++;
+    if (!unchanged) entry.serial = s.nextSerial++;
     entry.ms = elapsedMs(start);
     ++out.recomputedStages;
     return true;

@@ -531,15 +531,24 @@ bool kMeansRows(const RowMatrix& x, int clusters, int restarts, std::uint64_t se
   labels.clear();
   if (n == 0) return true;
   const Index k = std::min<Index>(clusters, n);
-  std::mt19937_64 rng(seed);
+  // The restarts run in parallel, each from its own engine (seeded by the seed and the restart's number), so
+  // that the result does not depend on the threads; the winner is chosen in restart order afterwards.
+  std::vector<Clustering> runs(static_cast<std::size_t>(restarts));
+  std::vector<char> done(static_cast<std::size_t>(restarts), 0);
+#pragma omp parallel for schedule(dynamic, 1) if (n * k * x.cols() > 20000)
+  for (int r = 0; r < restarts; ++r) {
+    if (isCancelled(sink)) continue;
+    std::mt19937_64 rng(seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(r));
+    runs[r] = lloyd(x, k, rng);
+    done[r] = 1;
+  }
   Clustering best;
   for (int r = 0; r < restarts; ++r) {
-    if (isCancelled(sink)) return false;
-    Clustering run = lloyd(x, k, rng);
+    if (done[r] == 0) return false;
     // A restart must be lower by more than rounding: a mirror-symmetric embedding has optima in symmetric
     // pairs of equal inertia, and a last-digit difference would pick between them (the dense and the sparse
     // spectral paths, isometric to 1e-11, then disagreed on 28 of 300 samples).
-    if (run.inertia < best.inertia * (1 - kInertiaTieTolerance)) best = std::move(run);
+    if (runs[r].inertia < best.inertia * (1 - kInertiaTieTolerance)) best = std::move(runs[r]);
   }
   labels = std::move(best.labels);
   relabelByFirstSample(labels);

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <limits>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -119,6 +122,44 @@ TEST(Pipeline, AThresholdChangeRecomputesOnlyTheStagesAfterIt) {
 
   const DetectionResult again = pipeline.run();
   EXPECT_EQ(again.recomputedStages, 0);
+}
+
+TEST(Pipeline, AThresholdChangeThatPassesTheSamePairsStopsAtTheFilter) {
+  Pipeline pipeline;
+  pipeline.setInputs(stickFigureInputs());
+  pipeline.setParams(smallParams());
+  const DetectionResult first = pipeline.run();
+
+  // A threshold just below the smallest SDF difference that passes keeps the same pairs: the similarity stage
+  // is recomputed, the rest is reused.
+  const NodeFeatures& features = pipeline.run().surface->features;
+  double largestPassing = 0;
+  for (const NodePair& pair : first.similarity->pairs)
+    largestPassing = std::max(largestPassing, std::abs(features.sdf[pair.a] - features.sdf[pair.b]));
+  Params p = smallParams();
+  double smallestFailing = std::numeric_limits<double>::infinity();
+  for (const NodePair& pair : allNodePairs(first.skeleton->refined.skeleton.nodeCount())) {
+    const double d = std::abs(features.sdf[pair.a] - features.sdf[pair.b]);
+    if (d > largestPassing) smallestFailing = std::min(smallestFailing, d);
+  }
+  ASSERT_LT(largestPassing, smallestFailing);
+  p.similarity.threshold = 0.5 * (largestPassing + std::min(smallestFailing, 2 * largestPassing)) / features.sdfMax;
+  ASSERT_NE(p.similarity.threshold, smallParams().similarity.threshold);
+  pipeline.setParams(p);
+  EXPECT_TRUE(pipeline.staleStages()[static_cast<int>(Stage::Spectral)]);  // an upper bound
+  const DetectionResult second = pipeline.run();
+  EXPECT_EQ(second.recomputedStages, 1);
+  EXPECT_EQ(second.similarity->pairs, first.similarity->pairs);
+  EXPECT_EQ(second.electors, first.electors);
+  EXPECT_EQ(second.spectral, first.spectral);
+  EXPECT_EQ(second.regions, first.regions);
+
+  // The vote threshold moved within the gap between two vote counts: the vote is recomputed, nothing after it.
+  p.vote.threshold = smallParams().vote.threshold * (1 + 1e-9);
+  pipeline.setParams(p);
+  const DetectionResult third = pipeline.run();
+  EXPECT_EQ(third.recomputedStages, 1);
+  EXPECT_EQ(third.scm, first.scm);
 }
 
 TEST(Pipeline, ARunUpToVotingGivesTheCountsAndTheFullRunReusesThem) {

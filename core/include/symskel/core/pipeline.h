@@ -161,7 +161,8 @@ class Pipeline {
   /// DetectionResult::complete) or Stage::Regions (everything).
   [[nodiscard]] DetectionResult run(ProgressSink* sink = nullptr, Stage last = Stage::Regions);
 
-  /// Which stages the next run() would recompute (true = stale).
+  /// Which stages the next run() would recompute (true = stale), at most: a recomputed stage whose result the
+  /// later stages would read unchanged (the filters, the electors, the vote) leaves them fresh.
   [[nodiscard]] std::vector<bool> staleStages() const;
 
  private:
