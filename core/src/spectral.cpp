@@ -51,6 +51,7 @@ constexpr double kTolerance = 1e-6;
 constexpr double kShiftGap = 1e-3;         // σ − (upper bound of the eigenvalues) for shift-invert Lanczos
 constexpr double kShiftTolerance = 1e-10;  // on the shifted-inverted eigenvalues (cheap there: few restarts)
 constexpr double kMaxFillRatio = 40;       // Cholesky fill beyond this many times A's non-zeros: plain Lanczos
+constexpr double kMaxFactorWork = 4e9;     // Σ c_k² of the factor beyond this (some seconds): plain Lanczos
 constexpr Eigen::Index kTieLookahead = 4;  // extra eigenpairs computed to move the SFE's cut off a degenerate one
 constexpr double kTieTolerance = 1e-8;     // eigenvalues closer than this (relative) count as one eigenvalue
 
@@ -91,9 +92,28 @@ Eigenpairs denseLeading(const Eigen::MatrixXd& a, Index count) {
   return {solver.eigenvalues().reverse().head(count), solver.eigenvectors().rowwise().reverse().leftCols(count)};
 }
 
+// Eigen's sparse LDLᵀ, with what its symbolic analysis tells about the numeric factorisation to come.
+class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix> {
+ public:
+  /// After analyzePattern: Σ_k c_k² over the column counts c_k of L, the factorisation's work up to a constant.
+  [[nodiscard]] double work() const {
+    const auto* start = m_matrix.outerIndexPtr();
+    double sum = 0;
+    for (Index k = 0; k < m_matrix.outerSize(); ++k) {
+      const auto count = static_cast<double>(start[k + 1] - start[k]);
+      sum += count * count;
+    }
+    return sum;
+  }
+  /// After analyzePattern: the non-zeros L will have.
+  [[nodiscard]] Index factorNonZeros() const { return m_matrix.nonZeros(); }
+};
+
 // y = (A − σI)^-1 x for a σ above A's largest eigenvalue, by a sparse Cholesky factorisation of the positive
 // definite σI − A (Spectra's SparseSymShiftSolve uses a general LU). The interface Spectra's shift-invert
-// solver expects: rows, cols, set_shift, perform_op.
+// solver expects: rows, cols, set_shift, perform_op. The factorisation is only done when its symbolic analysis
+// promises at most kMaxFillRatio × A's non-zeros and kMaxFactorWork: the 50K-sample SCM of a 1M-point elephant
+// (78M non-zeros) ran for over 4 minutes in the factorisation at 7 GB before this guard.
 class ShiftInvertAbove {
  public:
   using Scalar = double;
@@ -103,18 +123,22 @@ class ShiftInvertAbove {
   void set_shift(double sigma) {
     SparseMatrix shifted = -m_a;
     for (Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += sigma;
-    m_factor.compute(shifted);
+    m_factor.analyzePattern(shifted);
+    m_ok = m_factor.info() == Eigen::Success &&
+           static_cast<double>(m_factor.factorNonZeros()) <= kMaxFillRatio * static_cast<double>(m_a.nonZeros()) &&
+           m_factor.work() <= kMaxFactorWork;
+    if (!m_ok) return;
+    m_factor.factorize(shifted);
     m_ok = m_factor.info() == Eigen::Success;
   }
   void perform_op(const double* in, double* out) const {
     Eigen::Map<Eigen::VectorXd>(out, rows()) = -m_factor.solve(Eigen::Map<const Eigen::VectorXd>(in, rows()));
   }
   [[nodiscard]] bool ok() const { return m_ok; }
-  [[nodiscard]] Index factorNonZeros() const { return m_factor.matrixL().nestedExpression().nonZeros(); }
 
  private:
   const SparseMatrix& m_a;
-  Eigen::SimplicialLDLT<SparseMatrix> m_factor;
+  CostedLdlt m_factor;
   bool m_ok = false;
 };
 
@@ -149,8 +173,8 @@ Eigenpairs lanczosLeading(const SparseMatrix& a, Index count) {
 // by 65–140% against the dense solver, clusters ARI 0.57–0.99). Lanczos on (A − σI)^-1 with σ = bound + δ maps
 // λ to 1/(λ − σ): the cluster near 1 spreads over [−1/δ, −1/(δ + gap)] and converges in a few restarts to
 // vectors that agree with the dense solver's (tests/core/dense_reference_test.cpp). The factorisation of
-// σI − A (sparse Cholesky, AMD ordering) is kept only while its fill stays within kMaxFillRatio of A's
-// non-zeros; beyond that the plain Lanczos above.
+// σI − A (sparse Cholesky, AMD ordering) is done only when it is affordable (ShiftInvertAbove); beyond that the
+// plain Lanczos above.
 Eigenpairs sparseLeading(const SparseMatrix& a, Index count, double bound) {
   const Index n = a.rows();
   if (n < kDenseBelow || (count >= n - 1 && n <= kDenseFallbackMax)) return denseLeading(Eigen::MatrixXd(a), count);
@@ -160,7 +184,7 @@ Eigenpairs sparseLeading(const SparseMatrix& a, Index count, double bound) {
     const double sigma = bound + kShiftGap;
     using Solver = Spectra::SymEigsShiftSolver<ShiftInvertAbove>;
     Solver solver(op, count, std::min(n, std::max<Index>(2 * count + 1, 40)), sigma);
-    if (op.ok() && op.factorNonZeros() <= kMaxFillRatio * a.nonZeros()) {
+    if (op.ok()) {
       solver.init();
       // Largest magnitude of 1/(λ − σ) = the λ nearest σ = the largest λ; then sorted by λ, descending.
       solver.compute(Spectra::SortRule::LargestMagn, 1000, kShiftTolerance, Spectra::SortRule::LargestAlge);
