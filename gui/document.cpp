@@ -1,6 +1,7 @@
 #include "document.h"
 
 #include "detection_worker.h"
+#include "session_file.h"
 #include "undo_commands.h"
 
 #include "symskel/core/error.h"
@@ -35,8 +36,6 @@
 
 namespace symskel::gui {
 namespace {
-
-constexpr int kSessionVersion = 1;
 
 std::filesystem::path toPath(const QString& path) { return std::filesystem::path(path.toStdString()); }
 
@@ -107,30 +106,11 @@ struct EvaluationOutcome {
   QString error;
 };
 
-constexpr const char* kDistanceKeys[] = {"euclidean", "geodesic"};
-
 QJsonValue toJson(const core::ParamValue& value) {
   if (const auto* b = std::get_if<bool>(&value)) return *b;
   if (const auto* i = std::get_if<long long>(&value)) return static_cast<qint64>(*i);
   if (const auto* d = std::get_if<double>(&value)) return *d;
   return QString::fromStdString(std::get<std::string>(value));
-}
-
-core::ParamValue fromJson(const core::ParamInfo& info, const QJsonValue& value, const QString& file) {
-  auto fail = [&](const char* expected) -> core::ParamValue {
-    throw InputError(file.toStdString() + ": params." + info.name + ": expected " + expected);
-  };
-  switch (info.type) {
-    case core::ParamType::Bool:
-      return value.isBool() ? core::ParamValue(value.toBool()) : fail("true or false");
-    case core::ParamType::Int:
-      return value.isDouble() ? core::ParamValue(static_cast<long long>(value.toDouble())) : fail("an integer");
-    case core::ParamType::Double:
-      return value.isDouble() ? core::ParamValue(value.toDouble()) : fail("a number");
-    case core::ParamType::Choice:
-      return value.isString() ? core::ParamValue(value.toString().toStdString()) : fail("a choice name");
-  }
-  return fail("a value");
 }
 
 }  // namespace
@@ -902,9 +882,8 @@ QJsonObject Document::sessionJson(const QJsonObject& view) const {
   session.insert("version", kSessionVersion);
   session.insert("inputs", inputs);
   session.insert("params", params);
-  session.insert("evaluation",
-                 QJsonObject{{"distance", QString::fromLatin1(kDistanceKeys[static_cast<int>(m_evaluationDistance)])},
-                             {"error_colour_limit", m_errorColourLimit}});
+  session.insert("evaluation", QJsonObject{{"distance", QString::fromLatin1(sessionDistanceKey(m_evaluationDistance))},
+                                           {"error_colour_limit", m_errorColourLimit}});
   session.insert("view", view);
   return session;
 }
@@ -934,117 +913,43 @@ QJsonObject Document::openSession(const QString& path) {
   const std::string file = path.toStdString();
   QFile in(path);
   if (!in.open(QIODevice::ReadOnly)) throw InputError(file + ": cannot open the session file");
-  QJsonParseError parseError{};
-  const QJsonDocument json = QJsonDocument::fromJson(in.readAll(), &parseError);
-  if (parseError.error != QJsonParseError::NoError) {
-    throw InputError(file + ": byte " + std::to_string(parseError.offset) +
-                     ": not JSON: " + parseError.errorString().toStdString());
-  }
-  const QJsonObject session = json.object();
-  if (session.value("format").toString() != "symskel-session") {
-    throw InputError(file + ": not a SymSkel session (expected \"format\": \"symskel-session\")");
-  }
-  if (session.value("version").toInt() != kSessionVersion) {
-    throw InputError(file + ": session version " + std::to_string(session.value("version").toInt()) +
-                     " (this SymSkel reads version " + std::to_string(kSessionVersion) + ")");
-  }
-  core::Params params;
-  const QJsonObject storedParams = session.value("params").toObject();
-  for (auto it = storedParams.begin(); it != storedParams.end(); ++it) {
-    core::ParamInfo info;
-    try {
-      info = core::findParameter(it.key().toStdString());
-    } catch (const ParameterError& error) {
-      throw InputError(file + ": " + error.what());
-    }
-    core::setParameter(params, info, fromJson(info, it.value(), path));
-  }
-  // Input paths are stored as given; a relative path is relative to the session file.
-  const QDir base = QFileInfo(path).absoluteDir();
-  const QJsonObject inputs = session.value("inputs").toObject();
-  auto resolve = [&](const char* key) {
-    const QString stored = inputs.value(key).toString();
-    return stored.isEmpty() ? stored : QDir::cleanPath(base.absoluteFilePath(stored));
-  };
-  const QString cloud = resolve("cloud");
-  const QString skeleton = resolve("skeleton");
-  const QString map = resolve("surface_map");
-  const QString truth = resolve("ground_truth");
-  for (const QString& input : {cloud, skeleton, map, truth}) {
+  const SessionFile session = parseSessionFile(in.readAll(), path);
+  for (const QString& input : {session.cloud, session.skeleton, session.surfaceMap, session.groundTruth}) {
     if (!input.isEmpty() && !QFileInfo::exists(input)) {
       throw InputError(file + ": the session's input " + input.toStdString() + " does not exist");
     }
   }
-  const bool extracted = inputs.value("extracted_skeleton").toBool();
-  std::optional<core::Skeleton> inlineSkeleton;
-  std::vector<int> inlineMap;
-  if (inputs.contains("skeleton_inline")) {
-    const QJsonObject stored = inputs.value("skeleton_inline").toObject();
-    core::Skeleton parsed;
-    for (const QJsonValue& node : stored.value("nodes").toArray()) {
-      const QJsonArray xyz = node.toArray();
-      if (xyz.size() != 3) throw InputError(file + ": inputs.skeleton_inline.nodes: expected [x, y, z] entries");
-      parsed.nodes.emplace_back(xyz[0].toDouble(), xyz[1].toDouble(), xyz[2].toDouble());
-    }
-    for (const QJsonValue& edge : stored.value("edges").toArray()) {
-      const QJsonArray ab = edge.toArray();
-      if (ab.size() != 2) throw InputError(file + ": inputs.skeleton_inline.edges: expected [a, b] entries");
-      parsed.edges.emplace_back(ab[0].toInt(), ab[1].toInt());
-    }
-    core::validateSkeleton(parsed, file + ": inputs.skeleton_inline");
-    for (const QJsonValue& node : stored.value("surface_map").toArray()) inlineMap.push_back(node.toInt(-1));
-    inlineSkeleton = std::move(parsed);
-  }
-  if (cloud.isEmpty() != (skeleton.isEmpty() && !extracted && !inlineSkeleton)) {
-    throw InputError(file + ": a session names both a cloud and a skeleton (or an extracted one), or neither");
-  }
-  if (!truth.isEmpty() && cloud.isEmpty())
-    throw InputError(file + ": inputs.ground_truth: a ground truth needs the session's cloud");
-  const QJsonObject evaluation = session.value("evaluation").toObject();
-  std::optional<core::EvaluationDistance> distance;
-  if (evaluation.contains("distance")) {
-    const QString key = evaluation.value("distance").toString();
-    if (key == QLatin1String(kDistanceKeys[0])) {
-      distance = core::EvaluationDistance::Euclidean;
-    } else if (key == QLatin1String(kDistanceKeys[1])) {
-      distance = core::EvaluationDistance::MeshGeodesic;
-    } else {
-      throw InputError(file + ": evaluation.distance: expected \"euclidean\" or \"geodesic\"");
-    }
-  }
-  const double colourLimit = evaluation.value("error_colour_limit").toDouble(m_errorColourLimit);
-  if (!(colourLimit > 0) || !std::isfinite(colourLimit))
-    throw InputError(file + ": evaluation.error_colour_limit: expected a positive number");
   m_sessionPath = path;
-  setErrorColourLimit(colourLimit);
-  if (distance && !truth.isEmpty()) {
+  setErrorColourLimit(session.errorColourLimit.value_or(m_errorColourLimit));
+  if (session.distance && !session.groundTruth.isEmpty()) {
     // Applied once the truth (with its faces) is in; Euclidean needs nothing.
     connect(
-        this, &Document::truthChanged, this, [this, d = *distance] { setEvaluationDistance(d); },
+        this, &Document::truthChanged, this, [this, d = *session.distance] { setEvaluationDistance(d); },
         Qt::SingleShotConnection);
   }
-  if (cloud.isEmpty()) {
-    setParams(params, tr("Open session %1").arg(QFileInfo(path).fileName()));
-  } else {
-    if (inlineSkeleton) {
-      connect(
-          this, &Document::inputsChanged, this,
-          [this, stored = *inlineSkeleton, inlineMap] {
-            if (!inlineMap.empty() && inlineMap.size() != m_inputs.data->cloud.size()) {
-              log(LogLevel::Warning, tr("The session's skeleton map does not fit the cloud; nearest nodes are used"));
-              applySkeletonEdit(tr("Edited skeleton of the session"), stored, {});
-            } else {
-              applySkeletonEdit(tr("Edited skeleton of the session"), stored, inlineMap);
-            }
-          },
-          Qt::SingleShotConnection);
-    } else if (extracted && skeleton.isEmpty()) {
-      connect(this, &Document::inputsChanged, this, &Document::extractSkeleton, Qt::SingleShotConnection);
-    }
-    loadInBackground(cloud, skeleton, map, inputs.value("sample_mesh").toBool(),
-                     tr("Open session %1").arg(QFileInfo(path).fileName()), params, truth);
+  const QString title = tr("Open session %1").arg(QFileInfo(path).fileName());
+  if (session.cloud.isEmpty()) {
+    setParams(session.params, title);
+    return session.view;
   }
-  return session.value("view").toObject();
+  if (session.inlineSkeleton) {
+    connect(
+        this, &Document::inputsChanged, this,
+        [this, stored = *session.inlineSkeleton, inlineMap = session.inlineMap] {
+          if (!inlineMap.empty() && inlineMap.size() != m_inputs.data->cloud.size()) {
+            log(LogLevel::Warning, tr("The session's skeleton map does not fit the cloud; nearest nodes are used"));
+            applySkeletonEdit(tr("Edited skeleton of the session"), stored, {});
+          } else {
+            applySkeletonEdit(tr("Edited skeleton of the session"), stored, inlineMap);
+          }
+        },
+        Qt::SingleShotConnection);
+  } else if (session.extractedSkeleton && session.skeleton.isEmpty()) {
+    connect(this, &Document::inputsChanged, this, &Document::extractSkeleton, Qt::SingleShotConnection);
+  }
+  loadInBackground(session.cloud, session.skeleton, session.surfaceMap, session.sampleMesh, title, session.params,
+                   session.groundTruth);
+  return session.view;
 }
 
 bool Document::isModified() const { return !m_undo->isClean(); }

@@ -10,6 +10,21 @@
 
 namespace symskel::core {
 
+namespace {
+
+/// User text (a name, a value) for a message: quoted, at most a few dozen characters, control characters shown
+/// as '?', so that the message stays one line.
+std::string quoted(std::string_view text) {
+  constexpr std::size_t kMax = 40;
+  std::string shown(text.substr(0, kMax));
+  for (char& c : shown) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  }
+  return "'" + shown + (text.size() > kMax ? "...'" : "'");
+}
+
+}  // namespace
+
 Params paperParams() {
   Params p;
   p.support.domain = SupportDomain::AllPairs;
@@ -33,7 +48,7 @@ Params paperParams() {
 Params presetParams(std::string_view name) {
   if (name == "default") return Params{};
   if (name == "paper") return paperParams();
-  throw ParameterError("unknown preset '" + std::string(name) + "'; expected 'default' or 'paper'");
+  throw ParameterError("unknown preset " + quoted(name) + "; expected 'default' or 'paper'");
 }
 
 namespace {
@@ -293,23 +308,27 @@ ParamInfo findParameter(std::string_view name) {
   for (auto& info : table) {
     if (info.name == name) return info;
   }
-  // Suggest names sharing the part before the dot, or containing the given text.
+  // Suggest names sharing the part before the dot, or containing the given text (a few at most).
+  constexpr int kMaxSuggestions = 8;
   std::string suggestions;
+  int suggested = 0;
   const std::string prefix(name.substr(0, name.find('.')));
   for (const auto& info : table) {
+    if (name.empty() || suggested == kMaxSuggestions) break;
     if (info.name.rfind(prefix + ".", 0) == 0 || info.name.find(name) != std::string::npos) {
       suggestions += (suggestions.empty() ? "" : ", ") + info.name;
+      ++suggested;
     }
   }
   throw ParameterError(
-      "unknown parameter '" + std::string(name) + "'" +
+      "unknown parameter " + quoted(name) +
       (suggestions.empty() ? std::string("; `symskel params` lists them all") : "; did you mean: " + suggestions));
 }
 
 ParamValue parseParameterValue(const ParamInfo& info, std::string_view text) {
   const std::string value(text);
   auto fail = [&](const std::string& expected) -> ParameterError {
-    return ParameterError("parameter " + info.name + ": '" + value + "' is not " + expected);
+    return ParameterError("parameter " + info.name + ": " + quoted(value) + " is not " + expected);
   };
   switch (info.type) {
     case ParamType::Bool: {

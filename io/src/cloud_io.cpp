@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -480,7 +481,6 @@ core::PointCloud readPcd(std::string_view bytes, const std::string& file) {
   if (data != "ascii" && data != "binary") {
     parsing::failAtLine(file, dataLine, "expected DATA ascii or binary, found " + excerpt(data));
   }
-  const long long count = points ? *points : width * height;
   std::size_t recordSize = 0;
   std::size_t columns = 0;
   for (PcdField& f : fields) {
@@ -502,6 +502,13 @@ core::PointCloud readPcd(std::string_view bytes, const std::string& file) {
   const std::array<const PcdField*, 3> nxyz{find("normal_x"), find("normal_y"), find("normal_z")};
   const PcdField* rgb = find("rgb") != nullptr ? find("rgb") : find("rgba");
   if (!xyz[0] || !xyz[1] || !xyz[2]) parsing::failAtLine(file, dataLine, "expected FIELDS x y z in the header");
+  if (!points && width < 0) parsing::failAtLine(file, dataLine, "expected POINTS or WIDTH in the header");
+  if (!points && height > 0 && width > std::numeric_limits<long long>::max() / height) {
+    parsing::failAtLine(
+        file, dataLine,
+        "WIDTH " + std::to_string(width) + " × HEIGHT " + std::to_string(height) + " points is too many");
+  }
+  const long long count = points ? *points : width * height;
   const bool hasNormals = nxyz[0] && nxyz[1] && nxyz[2];
 
   core::PointCloud cloud;
@@ -570,17 +577,23 @@ std::string lowerExtension(const std::filesystem::path& path) {
   return ext;
 }
 
-/// Every supported file as a mesh (clouds without triangles).
-Mesh readMesh(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  const std::string ext = lowerExtension(path);
-  const bool known = ext == ".ply" || ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".pcd" ||
-                     ext == ".xyz" || ext == ".pts" || ext == ".txt" || ext == ".csv";
-  if (!known) {
+bool isKnownExtension(const std::string& ext) {
+  return ext == ".ply" || ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".pcd" || ext == ".xyz" ||
+         ext == ".pts" || ext == ".txt" || ext == ".csv";
+}
+
+void checkExtension(const std::string& file, const std::string& ext) {
+  if (!isKnownExtension(ext)) {
     fail(file, "unknown point cloud extension " + excerpt(ext) +
                    " (supported: .ply, .xyz, .pts, .txt, .csv, .pcd, .off, .obj, .stl)");
   }
-  const std::string bytes = parsing::readWholeFile(path);
+}
+
+/// Every supported format as a mesh (clouds without triangles), by the extension of `file`.
+Mesh parseMesh(std::string_view bytes, const std::string& file) {
+  const std::string ext = lowerExtension(file);
+  checkExtension(file, ext);
+  if (bytes.empty()) fail(file, "the file is empty");
   Mesh mesh;
   if (ext == ".ply") {
     mesh = readPly(bytes, file);
@@ -599,6 +612,12 @@ Mesh readMesh(const std::filesystem::path& path) {
   return mesh;
 }
 
+Mesh readMesh(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  checkExtension(file, lowerExtension(path));  // before reading: an unknown format is not read at all
+  return parseMesh(parsing::readWholeFile(path), file);
+}
+
 }  // namespace
 
 core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options) {
@@ -607,6 +626,15 @@ core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudRe
 
 TriangleMesh readTriangleMesh(const std::filesystem::path& path) {
   Mesh mesh = readMesh(path);
+  return {std::move(mesh.vertices), std::move(mesh.triangles)};
+}
+
+core::PointCloud parsePointCloud(std::string_view bytes, const std::string& name, const CloudReadOptions& options) {
+  return toCloud(parseMesh(bytes, name), options, name);
+}
+
+TriangleMesh parseTriangleMesh(std::string_view bytes, const std::string& name) {
+  Mesh mesh = parseMesh(bytes, name);
   return {std::move(mesh.vertices), std::move(mesh.triangles)};
 }
 

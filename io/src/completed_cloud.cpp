@@ -85,9 +85,12 @@ void writeFlaggedCloud(const fs::path& path, const core::PointCloud& cloud,
 }
 
 std::vector<std::uint8_t> readSynthesizedFlags(const fs::path& path) {
-  const std::string file = path.string();
-  const std::string ext = lowerExtension(path);
-  const std::string bytes = parsing::readWholeFile(path);
+  return parseSynthesizedFlags(parsing::readWholeFile(path), path.string());
+}
+
+std::vector<std::uint8_t> parseSynthesizedFlags(std::string_view bytes, const std::string& file) {
+  const std::string ext = lowerExtension(file);
+  if (bytes.empty()) parsing::fail(file, "the file is empty");
   std::vector<std::uint8_t> flags;
   if (ext == ".ply") {
     const parsing::PlyData ply = parsing::parsePly(bytes, file);

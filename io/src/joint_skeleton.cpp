@@ -388,17 +388,6 @@ JointSkeleton readCsv(std::string_view text, const std::string& file) {
 
 // ---- JSON --------------------------------------------------------------------------------------------------
 
-/// nlohmann's message without its "[json.exception.xxx.nnn] parse error at line L, column C: " prefix (the
-/// line is given in front).
-std::string jsonMessage(const nlohmann::json::exception& e) {
-  std::string what = e.what();
-  if (const std::size_t end = what.find("] "); end != std::string::npos) what.erase(0, end + 2);
-  if (what.starts_with("parse error")) {
-    if (const std::size_t end = what.find(": "); end != std::string::npos) what.erase(0, end + 2);
-  }
-  return what;
-}
-
 using JsonStep = std::variant<std::string, std::size_t>;
 using JsonPath = std::vector<JsonStep>;
 
@@ -521,7 +510,9 @@ class JsonJointReader {
     try {
       m_doc = Json::parse(m_text);
     } catch (const Json::parse_error& e) {
-      failAtLine(m_file, m_locator.lineAt(e.byte == 0 ? 0 : e.byte - 1), jsonMessage(e));
+      failAtLine(m_file, m_locator.lineAt(e.byte == 0 ? 0 : e.byte - 1), parsing::jsonErrorText(e.what()));
+    } catch (const Json::exception& e) {  // e.g. a number beyond the range of a double
+      fail(m_file, parsing::jsonErrorText(e.what()));
     }
     if (!m_doc.is_object()) failAt({}, "expected a JSON object with \"joints\" or \"frames\", found " + kind(m_doc));
     std::optional<JointSdk> declared;
@@ -782,13 +773,16 @@ JointSkeleton buildJointSkeleton(JointSdk sdk, const std::vector<std::optional<c
 }
 
 JointSkeleton readJointSkeleton(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  const std::string text = parsing::readWholeFile(path);
+  return parseJointSkeleton(parsing::readWholeFile(path), path.string());
+}
+
+JointSkeleton parseJointSkeleton(std::string_view text, const std::string& name) {
+  if (text.empty()) parsing::fail(name, "the file is empty");
   const std::size_t first = text.find_first_not_of(" \t\r\n");
-  const bool json =
-      lowercase(path.filename().string()).ends_with(".json") || (first != std::string::npos && text[first] == '{');
-  if (json) return JsonJointReader(text, file).read();
-  return readCsv(text, file);
+  const bool json = lowercase(std::filesystem::path(name).filename().string()).ends_with(".json") ||
+                    (first != std::string_view::npos && text[first] == '{');
+  if (json) return JsonJointReader(text, name).read();
+  return readCsv(text, name);
 }
 
 }  // namespace symskel::io

@@ -87,6 +87,27 @@ std::string excerpt(std::string_view text) {
   return "'" + shown + (text.size() > kMax ? "...'" : "'");
 }
 
+std::string jsonErrorText(std::string_view what) {
+  std::string text(what);
+  if (const std::size_t end = text.find("] "); end != std::string::npos) text.erase(0, end + 2);
+  if (text.starts_with("parse error")) {
+    if (const std::size_t end = text.find(": "); end != std::string::npos) text.erase(0, end + 2);
+  }
+  // "...; last read: 'TOKEN'[; expected ...]": the token is as long as the input after the error.
+  constexpr std::string_view kLastRead = "; last read: '";
+  const std::size_t start = text.find(kLastRead);
+  if (start != std::string::npos) {
+    const std::size_t tokenStart = start + kLastRead.size();
+    std::size_t tokenEnd = text.rfind("'; expected ");
+    if (tokenEnd == std::string::npos || tokenEnd < tokenStart) tokenEnd = text.rfind('\'');
+    if (tokenEnd != std::string::npos && tokenEnd >= tokenStart) {
+      const std::string token = excerpt(std::string_view(text).substr(tokenStart, tokenEnd - tokenStart));
+      text = text.substr(0, start) + "; last read: " + token + text.substr(tokenEnd + 1);
+    }
+  }
+  return text;
+}
+
 // ---- LineReader -----------------------------------------------------------------------------------------
 
 LineReader::LineReader(std::string_view text, std::string file, Options options)
@@ -449,17 +470,17 @@ PlyData parsePly(std::string_view bytes, const std::string& file) {
     }
   }
   ply.binary = format != Format::Ascii;
-  if (!ply.binary) {
-    for (PlyElement& element : ply.elements) {
-      if (element.count > 0) readAsciiElement(element, reader);
-    }
-    return ply;
-  }
   const bool fileIsLittle = format == Format::Little;
   const bool swap = fileIsLittle != (std::endian::native == std::endian::little);
   std::size_t pos = reader.endOffset();
   for (PlyElement& element : ply.elements) {
-    if (element.count > 0) readBinaryElement(element, bytes, pos, swap, file);
+    if (element.count == 0) {
+      prepareStorage(element, 0);  // an empty column per property, as for any other count
+    } else if (ply.binary) {
+      readBinaryElement(element, bytes, pos, swap, file);
+    } else {
+      readAsciiElement(element, reader);
+    }
   }
   return ply;
 }

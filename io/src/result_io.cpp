@@ -18,19 +18,14 @@ namespace {
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;  // keeps the documented key order in written files
 
-/// nlohmann's message without its "[json.exception.xxx.nnn] " prefix.
-std::string jsonMessage(const nlohmann::json::exception& e) {
-  const std::string what = e.what();
-  const std::size_t end = what.find("] ");
-  return end == std::string::npos ? what : what.substr(end + 2);
-}
-
-Json parseJsonFile(const std::filesystem::path& path) {
-  const std::string text = parsing::readWholeFile(path);
+Json parseJson(std::string_view text, const std::string& file) {
+  if (text.empty()) parsing::fail(file, "the file is empty");
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {
-    parsing::failAtByte(path.string(), e.byte, jsonMessage(e));
+    parsing::failAtByte(file, e.byte, parsing::jsonErrorText(e.what()));
+  } catch (const Json::exception& e) {  // e.g. a number beyond the range of a double
+    parsing::fail(file, parsing::jsonErrorText(e.what()));
   }
 }
 
@@ -59,9 +54,26 @@ OrderedJson paramsJson(const core::Params& params) {
   return object;
 }
 
+/// `value` for a message: as JSON (dump() escapes control characters), cut after a few dozen characters.
+std::string shown(const Json& value) {
+  constexpr std::size_t kMax = 40;
+  const std::string text = value.dump();
+  return text.size() > kMax ? text.substr(0, kMax) + "..." : text;
+}
+
 [[noreturn]] void wrongType(const core::ParamInfo& info, const Json& value, const std::string& file,
                             const char* expected) {
-  throw ParameterError(file + ": parameter '" + info.name + "': expected " + expected + ", found " + value.dump());
+  throw ParameterError(file + ": parameter '" + info.name + "': expected " + expected + ", found " + shown(value));
+}
+
+/// `act()`, with the file put before the message of a ParameterError from core (which knows no files).
+template <class Act>
+auto withFile(const std::string& file, Act act) {
+  try {
+    return act();
+  } catch (const ParameterError& error) {
+    throw ParameterError(file + ": " + error.what());
+  }
 }
 
 /// `value` as the type `info` declares; ParameterError naming the file and parameter otherwise.
@@ -102,8 +114,9 @@ void applyParams(const Json& object, const std::string& prefix, core::Params& pa
       applyParams(value, name + ".", params, file);
       continue;
     }
-    const core::ParamInfo info = core::findParameter(name);
-    core::setParameter(params, info, paramValue(info, value, file));
+    const core::ParamInfo info = withFile(file, [&] { return core::findParameter(name); });
+    const core::ParamValue parsed = paramValue(info, value, file);
+    withFile(file, [&] { core::setParameter(params, info, parsed); });
   }
 }
 
@@ -113,8 +126,8 @@ core::Params paramsFromJson(const Json& root, core::Params params, const std::st
   }
   if (const auto preset = root.find("preset"); preset != root.end()) {
     if (!preset->is_string())
-      parsing::fail(file, "expected \"preset\": \"default\" or \"paper\", found " + preset->dump());
-    params = core::presetParams(preset->get<std::string>());
+      parsing::fail(file, "expected \"preset\": \"default\" or \"paper\", found " + shown(*preset));
+    params = withFile(file, [&] { return core::presetParams(preset->get<std::string>()); });
   }
   applyParams(root, "", params, file);
   return params;
@@ -138,7 +151,7 @@ class ResultReader {
     try {
       return value.get<T>();
     } catch (const Json::exception& e) {
-      parsing::fail(m_file, "key '" + key + "': " + jsonMessage(e));
+      parsing::fail(m_file, "key '" + key + "': " + parsing::jsonErrorText(e.what()));
     }
   }
 
@@ -243,15 +256,19 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
 }
 
 StoredResult readResultJson(const std::filesystem::path& path) {
-  const ResultReader in(path.string());
-  const Json root = parseJsonFile(path);
+  return parseResultJson(parsing::readWholeFile(path), path.string());
+}
+
+StoredResult parseResultJson(std::string_view text, const std::string& name) {
+  const ResultReader in(name);
+  const Json root = parseJson(text, name);
   if (!root.is_object()) parsing::fail(in.file(), std::string("expected a JSON object, found ") + root.type_name());
   const Json& format = in.member(root, "format");
   if (format != "symskel-result") {
-    parsing::fail(in.file(), "expected \"format\": \"symskel-result\", found " + format.dump());
+    parsing::fail(in.file(), "expected \"format\": \"symskel-result\", found " + shown(format));
   }
   const Json& version = in.member(root, "version");
-  if (version != 1) parsing::fail(in.file(), "unsupported version " + version.dump() + " (this build reads version 1)");
+  if (version != 1) parsing::fail(in.file(), "unsupported version " + shown(version) + " (this build reads version 1)");
 
   StoredResult result;
   const Json& source = in.member(root, "source");
@@ -298,7 +315,11 @@ StoredResult readResultJson(const std::filesystem::path& path) {
 }
 
 core::Params readParamsJson(const std::filesystem::path& path, const core::Params& base) {
-  return paramsFromJson(parseJsonFile(path), base, path.string());
+  return parseParamsJson(parsing::readWholeFile(path), path.string(), base);
+}
+
+core::Params parseParamsJson(std::string_view text, const std::string& name, const core::Params& base) {
+  return paramsFromJson(parseJson(text, name), base, name);
 }
 
 void writeParamsJson(const std::filesystem::path& path, const core::Params& params,

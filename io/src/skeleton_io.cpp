@@ -202,10 +202,12 @@ core::Skeleton readPolylines(std::string_view text, const std::string& file) {
   while (reader.next()) {
     const long long n = reader.integer(0, "the number of points of the polyline");
     if (n < 1) reader.fail("expected a polyline of at least 1 point, found " + std::to_string(n));
-    if (reader.size() != 1 + 3 * static_cast<std::size_t>(n)) {
-      reader.fail("expected 1 + 3 * " + std::to_string(n) + " = " + std::to_string(1 + 3 * n) +
-                  " numbers for a polyline of " + std::to_string(n) + " points, found " +
-                  std::to_string(reader.size()));
+    // n is compared with (size - 1) / 3 first: 1 + 3 n overflows for counts that no line can hold.
+    if (static_cast<unsigned long long>(n) > (reader.size() - 1) / 3 ||
+        reader.size() != 1 + 3 * static_cast<std::size_t>(n)) {
+      const std::string total = n < 1'000'000'000'000 ? " = " + std::to_string(1 + 3 * n) : "";
+      reader.fail("expected 1 + 3 * " + std::to_string(n) + total + " numbers for a polyline of " + std::to_string(n) +
+                  " points, found " + std::to_string(reader.size()));
     }
     std::vector<int>& polyline = polylines.emplace_back();
     for (long long k = 0; k < n; ++k) {
@@ -335,38 +337,46 @@ void checkEdges(const std::filesystem::path& path, const core::Skeleton& skeleto
   }
 }
 
-}  // namespace
+using SkeletonParser = core::Skeleton (*)(std::string_view, const std::string&);
 
-core::Skeleton readSkeleton(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  const std::string name = lowerName(path);
-  using Reader = core::Skeleton (*)(std::string_view, const std::string&);
-  Reader reader = nullptr;
+/// The reader of a skeleton file by its name; nullptr for the joint formats (.csv, .json). Fails for an unknown
+/// extension.
+SkeletonParser skeletonParser(const std::string& file) {
+  const std::string name = lowerName(file);
   // No other skeleton format is CSV or JSON: both are joint sets (.joints.csv / .joints.json by convention).
-  if (endsWith(name, ".csv") || endsWith(name, ".json")) return readJointSkeleton(path).skeleton;
-  if (endsWith(name, ".polylines.txt")) {
-    reader = readPolylines;
-  } else if (endsWith(name, ".cg")) {
-    reader = readCg;
-  } else if (endsWith(name, ".obj")) {
-    reader = readObjSkeleton;
-  } else if (endsWith(name, ".ply")) {
-    reader = readPlySkeleton;
-  } else if (endsWith(name, ".swc")) {
-    reader = readSwc;
-  } else if (endsWith(name, ".tgf")) {
-    reader = readTgf;
-  } else if (endsWith(name, ".skeleton")) {
-    reader = readParentList;
-  } else {
-    fail(file, "unknown skeleton extension " + excerpt(path.extension().string()) +
-                   " (supported: .cg, .obj, .ply, .polylines.txt, .swc, .tgf, .skeleton, .csv and .json joints)");
-  }
-  core::Skeleton skeleton = reader(parsing::readWholeFile(path), file);
+  if (endsWith(name, ".csv") || endsWith(name, ".json")) return nullptr;
+  if (endsWith(name, ".polylines.txt")) return readPolylines;
+  if (endsWith(name, ".cg")) return readCg;
+  if (endsWith(name, ".obj")) return readObjSkeleton;
+  if (endsWith(name, ".ply")) return readPlySkeleton;
+  if (endsWith(name, ".swc")) return readSwc;
+  if (endsWith(name, ".tgf")) return readTgf;
+  if (endsWith(name, ".skeleton")) return readParentList;
+  fail(file, "unknown skeleton extension " + excerpt(std::filesystem::path(file).extension().string()) +
+                 " (supported: .cg, .obj, .ply, .polylines.txt, .swc, .tgf, .skeleton, .csv and .json joints)");
+}
+
+core::Skeleton checkedSkeleton(core::Skeleton skeleton, const std::string& file) {
   if (skeleton.nodeCount() < 2) {
     fail(file, "expected a skeleton of at least 2 nodes, found " + std::to_string(skeleton.nodeCount()));
   }
   return skeleton;
+}
+
+}  // namespace
+
+core::Skeleton readSkeleton(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const SkeletonParser parser = skeletonParser(file);
+  if (parser == nullptr) return readJointSkeleton(path).skeleton;
+  return checkedSkeleton(parser(parsing::readWholeFile(path), file), file);
+}
+
+core::Skeleton parseSkeleton(std::string_view bytes, const std::string& name) {
+  const SkeletonParser parser = skeletonParser(name);
+  if (parser == nullptr) return parseJointSkeleton(bytes, name).skeleton;
+  if (bytes.empty()) fail(name, "the file is empty");
+  return checkedSkeleton(parser(bytes, name), name);
 }
 
 void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skeleton,
@@ -405,8 +415,12 @@ void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skel
 }
 
 std::vector<int> readSurfaceMap(const std::filesystem::path& path, std::size_t pointCount, int nodeCount) {
-  const std::string file = path.string();
-  const std::string text = parsing::readWholeFile(path);
+  return parseSurfaceMap(parsing::readWholeFile(path), path.string(), pointCount, nodeCount);
+}
+
+std::vector<int> parseSurfaceMap(std::string_view text, const std::string& file, std::size_t pointCount,
+                                 int nodeCount) {
+  if (text.empty()) fail(file, "the file is empty");
   LineReader reader(text, file, {.commas = false, .comment = '#'});
   std::vector<int> map;
   map.reserve(pointCount);

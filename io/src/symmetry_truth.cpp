@@ -26,9 +26,9 @@ long long lineInteger(const parsing::LineReader& reader, std::string_view what) 
 }
 
 /// 0-based vertex indices of a 1-based .vts list, each checked against `pointCount`.
-std::vector<int> readVertexList(const fs::path& path, std::size_t pointCount) {
-  const std::string bytes = parsing::readWholeFile(path);
-  parsing::LineReader reader(bytes, path.string());
+std::vector<int> parseVertexList(std::string_view text, const std::string& file, std::size_t pointCount) {
+  if (text.empty()) parsing::fail(file, "the file is empty");
+  parsing::LineReader reader(text, file);
   std::vector<int> vertices;
   while (reader.next()) {
     const long long id = lineInteger(reader, "1-based vertex id");
@@ -51,12 +51,37 @@ SymmetryTruth readVertexPair(const fs::path& path, const fs::path& partnerPath, 
     parsing::fail(path.string(), "its partner list " + partnerPath.string() +
                                      " does not exist (line i of one names the partner of line i of the other)");
   }
-  const std::vector<int> first = readVertexList(path, pointCount);
-  const std::vector<int> second = readVertexList(partnerPath, pointCount);
+  const std::string vertices = parsing::readWholeFile(path);
+  return parseVertexListPair(vertices, path.string(), parsing::readWholeFile(partnerPath), partnerPath.string(),
+                             pointCount);
+}
+
+}  // namespace
+
+std::optional<fs::path> partnerVertexList(const fs::path& path) {
+  const std::string name = path.filename().string();
+  if (endsWith(name, ".sym.vts")) {
+    return path.parent_path() / (name.substr(0, name.size() - 8) + ".vts");
+  }
+  if (endsWith(name, ".vts")) return path.parent_path() / (name.substr(0, name.size() - 4) + ".sym.vts");
+  return std::nullopt;
+}
+
+SymmetryTruth readSymmetryTruth(const fs::path& path, std::size_t pointCount,
+                                const std::optional<fs::path>& partnerList) {
+  if (partnerList) return readVertexPair(path, *partnerList, pointCount);
+  if (const auto partner = partnerVertexList(path)) return readVertexPair(path, *partner, pointCount);
+  return parsePartnerList(parsing::readWholeFile(path), path.string(), pointCount);
+}
+
+SymmetryTruth parseVertexListPair(std::string_view vertices, const std::string& name, std::string_view partners,
+                                  const std::string& partnerName, std::size_t pointCount) {
+  const std::vector<int> first = parseVertexList(vertices, name, pointCount);
+  const std::vector<int> second = parseVertexList(partners, partnerName, pointCount);
   if (first.size() != second.size()) {
-    parsing::fail(partnerPath.string(), "has " + std::to_string(second.size()) + " vertex ids but " + path.string() +
-                                            " has " + std::to_string(first.size()) +
-                                            " (line i of one names the partner of line i of the other)");
+    parsing::fail(partnerName, "has " + std::to_string(second.size()) + " vertex ids but " + name + " has " +
+                                   std::to_string(first.size()) +
+                                   " (line i of one names the partner of line i of the other)");
   }
   SymmetryTruth truth;
   truth.partners.resize(pointCount);
@@ -65,13 +90,13 @@ SymmetryTruth readVertexPair(const fs::path& path, const fs::path& partnerPath, 
     addPartner(truth.partners[second[i]], first[i]);
   }
   truth.pairCount = first.size();
-  truth.files = {path.string(), partnerPath.string()};
+  truth.files = {name, partnerName};
   return truth;
 }
 
-SymmetryTruth readPartnerIndices(const fs::path& path, std::size_t pointCount) {
-  const std::string bytes = parsing::readWholeFile(path);
-  parsing::LineReader reader(bytes, path.string(), {.commas = false, .comment = '#'});
+SymmetryTruth parsePartnerList(std::string_view text, const std::string& name, std::size_t pointCount) {
+  if (text.empty()) parsing::fail(name, "the file is empty");
+  parsing::LineReader reader(text, name, {.commas = false, .comment = '#'});
   SymmetryTruth truth;
   truth.partners.resize(pointCount);
   std::size_t point = 0;
@@ -91,29 +116,11 @@ SymmetryTruth readPartnerIndices(const fs::path& path, std::size_t pointCount) {
     ++point;
   }
   if (point != pointCount) {
-    parsing::fail(path.string(), "has " + std::to_string(point) + " partner lines for " + std::to_string(pointCount) +
-                                     " points (one line per point, -1 for none)");
+    parsing::fail(name, "has " + std::to_string(point) + " partner lines for " + std::to_string(pointCount) +
+                            " points (one line per point, -1 for none)");
   }
-  truth.files = {path.string()};
+  truth.files = {name};
   return truth;
-}
-
-}  // namespace
-
-std::optional<fs::path> partnerVertexList(const fs::path& path) {
-  const std::string name = path.filename().string();
-  if (endsWith(name, ".sym.vts")) {
-    return path.parent_path() / (name.substr(0, name.size() - 8) + ".vts");
-  }
-  if (endsWith(name, ".vts")) return path.parent_path() / (name.substr(0, name.size() - 4) + ".sym.vts");
-  return std::nullopt;
-}
-
-SymmetryTruth readSymmetryTruth(const fs::path& path, std::size_t pointCount,
-                                const std::optional<fs::path>& partnerList) {
-  if (partnerList) return readVertexPair(path, *partnerList, pointCount);
-  if (const auto partner = partnerVertexList(path)) return readVertexPair(path, *partner, pointCount);
-  return readPartnerIndices(path, pointCount);
 }
 
 }  // namespace symskel::io

@@ -6,6 +6,8 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace symskel::io {
@@ -38,5 +40,11 @@ struct TriangleMesh {
   std::vector<std::array<int, 3>> triangles;
 };
 [[nodiscard]] TriangleMesh readTriangleMesh(const std::filesystem::path& path);
+
+/// readPointCloud and readTriangleMesh on the bytes of a file already in memory: the extension of `name` gives
+/// the format and messages name `name` as the file.
+[[nodiscard]] core::PointCloud parsePointCloud(std::string_view bytes, const std::string& name,
+                                               const CloudReadOptions& options = {});
+[[nodiscard]] TriangleMesh parseTriangleMesh(std::string_view bytes, const std::string& name);
 
 }  // namespace symskel::io

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace symskel::io {
@@ -24,5 +26,7 @@ void writeFlaggedCloud(const std::filesystem::path& path, const core::PointCloud
 /// `synthesized`; .xyz whose header line names a `synthesized` column; ascii .pcd with a `synthesized` field), one
 /// per point; empty if the file has no such column. Throws InputError for unreadable or malformed files.
 [[nodiscard]] std::vector<std::uint8_t> readSynthesizedFlags(const std::filesystem::path& path);
+/// readSynthesizedFlags on the bytes of a file already in memory, `name` standing for its path.
+[[nodiscard]] std::vector<std::uint8_t> parseSynthesizedFlags(std::string_view bytes, const std::string& name);
 
 }  // namespace symskel::io

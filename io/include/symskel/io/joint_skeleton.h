@@ -70,5 +70,7 @@ struct JointSkeleton {
 /// `{`, CSV otherwise. Throws InputError "FILE:LINE: what" for malformed content, unknown or duplicate joints,
 /// names of different SDKs, and a joint count that fits no SDK.
 [[nodiscard]] JointSkeleton readJointSkeleton(const std::filesystem::path& path);
+/// readJointSkeleton on the bytes of a file already in memory, `name` standing for its path.
+[[nodiscard]] JointSkeleton parseJointSkeleton(std::string_view text, const std::string& name);
 
 }  // namespace symskel::io

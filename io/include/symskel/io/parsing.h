@@ -33,6 +33,11 @@ namespace symskel::io::parsing {
 /// `text` shortened to a few dozen characters for an error message.
 [[nodiscard]] std::string excerpt(std::string_view text);
 
+/// The what() of an nlohmann::json exception for a message: without its "[json.exception.NAME.ID] " prefix and
+/// the "parse error at line L, column C: " that the caller replaces by its own place, the text last read (which
+/// can be the rest of the file) shortened.
+[[nodiscard]] std::string jsonErrorText(std::string_view what);
+
 /// Reads non-blank lines one by one and splits them into tokens (whitespace, and commas if asked). Lines end
 /// with \n or \r\n.
 class LineReader {

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace symskel::io {
@@ -40,11 +41,14 @@ struct StoredResult {
   std::vector<std::pair<int, int>> pointPairs;
 };
 [[nodiscard]] StoredResult readResultJson(const std::filesystem::path& path);
+/// readResultJson on the text of a file already in memory, `name` standing for its path.
+[[nodiscard]] StoredResult parseResultJson(std::string_view text, const std::string& name);
 
 /// Parameter file: a JSON object of "name": value (numbers, booleans, choice strings), names as in
 /// core::parameterTable(), or nested {"similarity": {"threshold": 0.05}}; an optional "preset" key
 /// ("default" or "paper") applies first. Throws InputError (file, what) / ParameterError (name, value).
 [[nodiscard]] core::Params readParamsJson(const std::filesystem::path& path, const core::Params& base);
+[[nodiscard]] core::Params parseParamsJson(std::string_view text, const std::string& name, const core::Params& base);
 void writeParamsJson(const std::filesystem::path& path, const core::Params& params,
                      const std::vector<std::filesystem::path>& protectedInputs = {});
 /// `symskel params`: every parameter with default, paper value, unit, section, description, type, choices,

@@ -3,7 +3,10 @@
 
 #include "symskel/core/types.h"
 
+#include <cstddef>
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace symskel::io {
@@ -16,6 +19,8 @@ namespace symskel::io {
 /// out-of-range or 0-based indices in a 1-based format, self-loops, NaN/inf. Connectivity is checked by the
 /// pipeline (core::validateSkeleton), not here.
 [[nodiscard]] core::Skeleton readSkeleton(const std::filesystem::path& path);
+/// readSkeleton on the bytes of a file already in memory: `name` gives the format and names the file in messages.
+[[nodiscard]] core::Skeleton parseSkeleton(std::string_view bytes, const std::string& name);
 
 /// Writes `.cg` (1-based) or `.ply` (vertex + edge elements) by extension, atomically.
 void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skeleton,
@@ -24,6 +29,8 @@ void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skel
 /// A skeleton-to-surface map: one integer per line, the 0-based input skeleton node of each point in order,
 /// -1 for an unmapped point. Throws InputError if the count differs from `pointCount` or a value is malformed.
 [[nodiscard]] std::vector<int> readSurfaceMap(const std::filesystem::path& path, std::size_t pointCount, int nodeCount);
+[[nodiscard]] std::vector<int> parseSurfaceMap(std::string_view text, const std::string& name, std::size_t pointCount,
+                                               int nodeCount);
 void writeSurfaceMap(const std::filesystem::path& path, const std::vector<int>& pointToNode,
                      const std::vector<std::filesystem::path>& protectedInputs = {});
 

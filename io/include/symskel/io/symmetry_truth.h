@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace symskel::io {
@@ -28,6 +29,13 @@ struct SymmetryTruth {
 /// count, and "FILE: ..." for a missing partner list.
 [[nodiscard]] SymmetryTruth readSymmetryTruth(const std::filesystem::path& path, std::size_t pointCount,
                                               const std::optional<std::filesystem::path>& partnerList = std::nullopt);
+
+/// The two formats of readSymmetryTruth on files already in memory, the names standing for their paths: a pair of
+/// vertex lists (`vertices` = X.vts, `partners` = X.sym.vts) and a plain partner list.
+[[nodiscard]] SymmetryTruth parseVertexListPair(std::string_view vertices, const std::string& name,
+                                                std::string_view partners, const std::string& partnerName,
+                                                std::size_t pointCount);
+[[nodiscard]] SymmetryTruth parsePartnerList(std::string_view text, const std::string& name, std::size_t pointCount);
 
 /// The partner list of a TOSCA vertex list: X.vts ↔ X.sym.vts, or nothing if `path` does not end in .vts.
 [[nodiscard]] std::optional<std::filesystem::path> partnerVertexList(const std::filesystem::path& path);
