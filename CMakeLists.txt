@@ -12,6 +12,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SYMSKEL_BUILD_TESTS "Build the test suite" ON)
+option(SYMSKEL_FUZZ "Build the libFuzzer targets of the readers, tests/fuzz (needs clang; scripts/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Spectra REQUIRED)
@@ -35,5 +36,7 @@ endif()
 
 if(SYMSKEL_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  add_subdirectory(tests)  # tests/fuzz among them
+elseif(SYMSKEL_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,15 +1,25 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages listed in installer/packages.txt that are not installed yet. Idempotent: when
 # everything is there it changes nothing and does not touch the network. Run as root from any folder.
+#   installer/setup.sh            what building, testing and the studio need
+#   installer/setup.sh --fuzz     also installer/packages-fuzz.txt: clang and libFuzzer for scripts/fuzz.sh
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-list="${here}/packages.txt"
+lists=("${here}/packages.txt")
 
 say() { printf 'setup: %s\n' "$*"; }
 die() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
 
-[[ -r "${list}" ]] || die "cannot read the package list ${list}"
+for argument in "$@"; do
+  case "${argument}" in
+    --fuzz) lists+=("${here}/packages-fuzz.txt") ;;
+    *) die "unknown option '${argument}' (usage: setup.sh [--fuzz])" ;;
+  esac
+done
+for list in "${lists[@]}"; do
+  [[ -r "${list}" ]] || die "cannot read the package list ${list}"
+done
 if [[ "$(id -u)" -ne 0 ]]; then
   die "must run as root to install packages (try: sudo ${BASH_SOURCE[0]})"
 fi
@@ -17,8 +27,8 @@ command -v dpkg-query >/dev/null && command -v apt-get >/dev/null ||
   die "dpkg-query and apt-get not found: this installer is for Debian 12 (bookworm)"
 
 # Package names: the first word of each line, comments and blank lines dropped.
-mapfile -t packages < <(sed -e 's/#.*//' -e 's/^[[:space:]]*//' -e 's/[[:space:]].*$//' "${list}" | grep -v '^$')
-[[ ${#packages[@]} -gt 0 ]] || die "no packages listed in ${list}"
+mapfile -t packages < <(sed -e 's/#.*//' -e 's/^[[:space:]]*//' -e 's/[[:space:]].*$//' "${lists[@]}" | grep -v '^$')
+[[ ${#packages[@]} -gt 0 ]] || die "no packages listed in ${lists[*]}"
 
 missing=()
 for package in "${packages[@]}"; do
@@ -27,7 +37,7 @@ for package in "${packages[@]}"; do
 done
 
 if [[ ${#missing[@]} -eq 0 ]]; then
-  say "all ${#packages[@]} packages of installer/packages.txt are installed; nothing to do"
+  say "all ${#packages[@]} packages of ${lists[*]/#"${here}"/installer} are installed; nothing to do"
   exit 0
 fi
 
