@@ -6,6 +6,8 @@
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/testing/synthetic_shapes.h"
 
+#include "medial_axis.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,6 +22,8 @@
 namespace symskel::core {
 namespace {
 
+using testfix::medialAxisSamples;
+using testfix::worstMedialDistance;
 using testing::SyntheticOptions;
 using testing::SyntheticShape;
 
@@ -162,48 +166,6 @@ TEST(SkeletonJunctions, RemovesABoneThatCrossesAGap) {
   }
   const SkeletonTopology topology = analyseTopology(repair.skeleton);
   EXPECT_EQ(topology.terminals.size(), 3U);  // the feet and the neck
-}
-
-// The medial-axis check of skeleton_extraction_test.cpp (shrinking balls of Ma, Bai, Shen 2012 on the clean,
-// densely sampled shape; see there for why the medial axis and not the bones).
-std::vector<Vec3> medialAxisSamples(const SyntheticShape& shape) {
-  const std::vector<Vec3>& points = shape.cloud.points;
-  const PointIndex index(points);
-  const double limit = boundingBox(points).diagonal();
-  std::vector<Vec3> centres;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Vec3& p = points[i];
-    const Vec3 inward = -shape.cloud.normals[i];
-    double radius = limit;
-    int contact = -1;
-    for (int step = 0; step < 100; ++step) {
-      const Vec3 c = p + radius * inward;
-      const std::vector<int> nearest = index.nearestK(c, 2);
-      const int q = nearest[0] == static_cast<int>(i) ? nearest[1] : nearest[0];
-      if (q == contact || (points[q] - c).norm() >= radius * (1 - 1e-9)) break;
-      const Vec3 pq = points[q] - p;
-      const double along = pq.dot(inward);
-      if (along <= 0) break;
-      radius = std::min(radius, pq.squaredNorm() / (2 * along));
-      contact = q;
-    }
-    if (contact < 0) continue;
-    const Vec3 c = p + radius * inward;
-    const double cosine = (p - c).normalized().dot((points[contact] - c).normalized());
-    if (cosine < std::cos(std::numbers::pi / 4)) centres.push_back(c);
-  }
-  return centres;
-}
-
-double worstMedialDistance(const Skeleton& skeleton, const std::vector<Vec3>& medial) {
-  const PointIndex index(medial);
-  double worst = 0;
-  for (const Vec3& node : skeleton.nodes) {
-    std::vector<double> squared;
-    (void)index.nearestK(node, 1, &squared);
-    worst = std::max(worst, std::sqrt(squared[0]));
-  }
-  return worst;
 }
 
 // Issue 4's targets hold after the repair as they do before it: the exact terminal count, one component, every
