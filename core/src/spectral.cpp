@@ -48,7 +48,7 @@ constexpr double kCountTolerance = 1e-3;   // ZP: the largest count whose qualit
 constexpr int kKMeansIterations = 300;
 constexpr double kInertiaTieTolerance = 1e-9;  // k-means distances and inertias closer than this (relative) tie
 constexpr double kTolerance = 1e-6;
-constexpr double kShiftGap = 1e-3;         // σ − (upper bound of the eigenvalues) for shift-invert Lanczos
+constexpr double kShiftGap = 1e-4;  // σ − (upper bound of the eigenvalues); 1e-3 / 1e-5: 12% / 10% more work at 2K
 constexpr double kShiftTolerance = 1e-10;  // on the shifted-inverted eigenvalues (cheap there: few restarts)
 constexpr double kMaxFillRatio = 40;       // Cholesky fill beyond this many times A's non-zeros: plain Lanczos
 constexpr double kMaxFactorWork = 4e9;     // Σ c_k² of the factor beyond this (some seconds): plain Lanczos
@@ -170,11 +170,10 @@ Eigenpairs lanczosLeading(const SparseMatrix& a, Index count) {
 // Why shift-invert: the leading eigenvalues of a normalised SCM sit within 1e-3 of 1 (one per nearly separate
 // orbit), and plain Lanczos on A converges at the rate of those relative gaps: ~200 restarts at 2K samples,
 // and at its 1e-6 residual tolerance the eigenvectors of that packed cluster were still mixed (SFE distances off
-// by 65–140% against the dense solver, clusters ARI 0.57–0.99). Lanczos on (A − σI)^-1 with σ = bound + δ maps
-// λ to 1/(λ − σ): the cluster near 1 spreads over [−1/δ, −1/(δ + gap)] and converges in a few restarts to
-// vectors that agree with the dense solver's (tests/core/dense_reference_test.cpp). The factorisation of
-// σI − A (sparse Cholesky, AMD ordering) is done only when it is affordable (ShiftInvertAbove); beyond that the
-// plain Lanczos above.
+// by 65–140% against the dense solver, clusters ARI 0.57–0.99). Lanczos on (A − σI)^-1 with σ = bound + δ (kShiftGap)
+// maps λ to 1/(λ − σ): the cluster near 1 spreads over [−1/δ, −1/(δ + gap)] and converges in a few restarts to vectors
+// that agree with the dense solver's (tests/core/dense_reference_test.cpp). The factorisation of σI − A (sparse
+// Cholesky, AMD ordering) is done only when it is affordable (ShiftInvertAbove); beyond that the plain Lanczos above.
 Eigenpairs sparseLeading(const SparseMatrix& a, Index count, double bound) {
   const Index n = a.rows();
   if (n < kDenseBelow || (count >= n - 1 && n <= kDenseFallbackMax)) return denseLeading(Eigen::MatrixXd(a), count);
