@@ -12,11 +12,29 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SYMSKEL_BUILD_TESTS "Build the test suite" ON)
+# OFF only for the ThreadSanitizer build: libgomp is not instrumented, so TSan cannot see its barriers and would
+# report every parallel loop as a race (scripts/sanitize.sh).
+option(SYMSKEL_OPENMP "Parallelise the core's loops with OpenMP" ON)
+# scripts/sanitize.sh: address = AddressSanitizer + UndefinedBehaviorSanitizer (any UB aborts), thread =
+# ThreadSanitizer. Applies to every target, the tests included.
+set(SYMSKEL_SANITIZE "" CACHE STRING "Sanitizer build: address (ASan + UBSan), thread (TSan) or empty")
+set_property(CACHE SYMSKEL_SANITIZE PROPERTY STRINGS "" address thread)
+if(SYMSKEL_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(SYMSKEL_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT SYMSKEL_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "SYMSKEL_SANITIZE is '${SYMSKEL_SANITIZE}'; expected address, thread or empty")
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Spectra REQUIRED)
 find_package(nanoflann REQUIRED)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(SYMSKEL_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(version)

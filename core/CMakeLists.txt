@@ -27,5 +27,10 @@ add_library(symskel_core
 )
 add_library(symskel::core ALIAS symskel_core)
 target_include_directories(symskel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(symskel_core PUBLIC Eigen3::Eigen nanoflann::nanoflann PRIVATE Spectra::Spectra OpenMP::OpenMP_CXX)
+target_link_libraries(symskel_core PUBLIC Eigen3::Eigen nanoflann::nanoflann PRIVATE Spectra::Spectra)
 target_compile_options(symskel_core PRIVATE -Wall -Wextra -Wpedantic)
+if(SYMSKEL_OPENMP)
+  target_link_libraries(symskel_core PRIVATE OpenMP::OpenMP_CXX)
+else()
+  target_compile_options(symskel_core PRIVATE -Wno-unknown-pragmas)  # the loops run serially
+endif()

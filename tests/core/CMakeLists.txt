@@ -22,4 +22,6 @@ symskel_add_test(core_tests core
   virtual_scan_test.cpp
   LIBS symskel::core symskel::test_support)
 target_compile_definitions(core_tests PRIVATE SYMSKEL_CORE_DIR="${CMAKE_SOURCE_DIR}/core")
-target_link_libraries(core_tests PRIVATE OpenMP::OpenMP_CXX)  # the thread-independence test sets the threads
+if(SYMSKEL_OPENMP)
+  target_link_libraries(core_tests PRIVATE OpenMP::OpenMP_CXX)  # the thread-independence test sets the threads
+endif()
