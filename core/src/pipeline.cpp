@@ -24,6 +24,8 @@ struct Cached {
   Options options{};
   std::uint64_t serial = 0;
   double ms = 0;
+  std::shared_ptr<const T> previous;  ///< the value before the last change, and its serial (see sameForLaterStages)
+  std::uint64_t previousSerial = 0;
 
   [[nodiscard]] bool fresh(const std::vector<std::uint64_t>& currentDeps, const Options& currentOptions) const {
     return value != nullptr && deps == currentDeps && options == currentOptions;
@@ -34,10 +36,19 @@ struct Cached {
 // keeps its serial, so that the stages after it stay fresh. A filter threshold nudged without changing which
 // pairs pass then costs the filters and the electors, not the SCM and the spectral analysis (the studio's sliders
 // move in such steps most of the time). Only the stages before the SCM are compared: later results are large
-// and nothing expensive follows them.
+// and nothing expensive follows them. The sampling is compared too: a sample count changed, its run cancelled
+// and the change undone gives the earlier samples again, whose SCM and spectral results are still cached.
 template <class T>
 bool sameForLaterStages(const T& /*a*/, const T& /*b*/) {
   return false;
+}
+
+bool sameForLaterStages(const SamplingResult& a, const SamplingResult& b) {
+  return a.status == b.status && a.indices == b.indices;
+}
+
+bool sameForLaterStages(const SamplingStage& a, const SamplingStage& b) {
+  return a.samples == b.samples && a.sampleNode == b.sampleNode;
 }
 
 bool sameForLaterStages(const FilterStage& a, const FilterStage& b) { return a.pairs == b.pairs; }
@@ -243,11 +254,23 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     const auto start = Clock::now();
     auto value = compute(stageSink);
     if (value == nullptr) return false;
+    // The same as the current value keeps the serial; the same as the one before it takes that one's serial back
+    // (a change undone after a cancelled run: the later stages may still hold results of the value before).
     const bool unchanged = entry.value != nullptr && sameForLaterStages(*value, *entry.value);
+    const bool asBefore = !unchanged && entry.previous != nullptr && sameForLaterStages(*value, *entry.previous);
+    const std::uint64_t before = entry.previousSerial;
+    if (!unchanged) {
+      entry.previous = entry.value;
+      entry.previousSerial = entry.serial;
+    }
     entry.value = std::move(value);
     entry.deps = deps;
     entry.options = options;
-    if (!unchanged) entry.serial = s.nextSerial++;
+    if (asBefore) {
+      entry.serial = before;
+    } else if (!unchanged) {
+      entry.serial = s.nextSerial++;
+    }
     entry.ms = elapsedMs(start);
     ++out.recomputedStages;
     return true;

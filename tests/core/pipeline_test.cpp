@@ -9,6 +9,8 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <string_view>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -122,6 +124,41 @@ TEST(Pipeline, AThresholdChangeRecomputesOnlyTheStagesAfterIt) {
 
   const DetectionResult again = pipeline.run();
   EXPECT_EQ(again.recomputedStages, 0);
+}
+
+// Cancels once a stage of the given name has reported progress.
+class CancelAtStage : public ProgressSink {
+ public:
+  explicit CancelAtStage(std::string stage) : m_stage(std::move(stage)) {}
+  void report(double /*fraction*/, std::string_view stage) override { m_reached = m_reached || stage == m_stage; }
+  [[nodiscard]] bool cancelled() const override { return m_reached; }
+
+ private:
+  std::string m_stage;
+  bool m_reached = false;
+};
+
+TEST(Pipeline, UndoingACancelledSampleCountChangeReusesTheCachedStages) {
+  Pipeline pipeline;
+  pipeline.setInputs(stickFigureInputs());
+  pipeline.setParams(smallParams());
+  const DetectionResult first = pipeline.run();
+
+  // The new count's samples are drawn, then the run is cancelled in the SCM stage.
+  Params p = smallParams();
+  p.sampling.sampleCount = 300;
+  pipeline.setParams(p);
+  CancelAtStage sink("scm");
+  ASSERT_EQ(pipeline.run(&sink).status, Status::Cancelled);
+
+  // Back to the old count: the samples are drawn again and are the same, so the SCM and everything after it
+  // come from the cache.
+  pipeline.setParams(smallParams());
+  const DetectionResult again = pipeline.run();
+  EXPECT_EQ(again.recomputedStages, 2);  // the farthest point sampling and the sampling stage
+  EXPECT_EQ(again.scm, first.scm);
+  EXPECT_EQ(again.spectral, first.spectral);
+  EXPECT_EQ(again.regions, first.regions);
 }
 
 TEST(Pipeline, AThresholdChangeThatPassesTheSamePairsStopsAtTheFilter) {
