@@ -121,8 +121,10 @@ class ShiftInvertAbove {
   [[nodiscard]] Index rows() const { return m_a.rows(); }
   [[nodiscard]] Index cols() const { return m_a.cols(); }
   void set_shift(double sigma) {
-    SparseMatrix shifted = -m_a;
-    for (Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += sigma;
+    SparseMatrix identity(m_a.rows(), m_a.cols());
+    identity.setIdentity();
+    // One sparse sum: the affinity matrices store no diagonal, and inserting it entry by entry moves the arrays.
+    const SparseMatrix shifted = sigma * identity - m_a;
     m_factor.analyzePattern(shifted);
     m_ok = m_factor.info() == Eigen::Success &&
            static_cast<double>(m_factor.factorNonZeros()) <= kMaxFillRatio * static_cast<double>(m_a.nonZeros()) &&
