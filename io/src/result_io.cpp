@@ -348,4 +348,62 @@ std::string parameterTableJson(const core::Params& defaults) {
   return OrderedJson{{"parameters", std::move(parameters)}}.dump(2);
 }
 
+namespace {
+
+/// A table cell: `|` escaped, so that a unit or description cannot split the row.
+std::string cell(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+std::string markdownValue(const core::ParamValue& value) {
+  if (const bool* flag = std::get_if<bool>(&value)) return *flag ? "on" : "off";
+  return "`" + core::formatParameterValue(value) + "`";
+}
+
+std::string markdownRange(const core::ParamInfo& info) {
+  switch (info.type) {
+    case core::ParamType::Bool:
+      return "on, off";
+    case core::ParamType::Choice: {
+      std::string out;
+      for (const std::string& choice : info.choices) out += (out.empty() ? "" : ", ") + choice;
+      return out;
+    }
+    case core::ParamType::Int:
+      return core::formatParameterValue(static_cast<long long>(info.min)) + " … " +
+             core::formatParameterValue(static_cast<long long>(info.max));
+    case core::ParamType::Double:
+      return core::formatParameterValue(info.min) + " … " + core::formatParameterValue(info.max);
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string parameterTableMarkdown(const core::Params& defaults, const core::Params& paper) {
+  std::string out;
+  std::string group;
+  for (const core::ParamInfo& info : core::parameterTable()) {
+    const std::string prefix = info.name.substr(0, info.name.find('.'));
+    if (prefix != group) {
+      group = prefix;
+      out += (out.empty() ? "" : "\n") + std::string("#### `") + group + ".*`\n\n";
+      out += "| name | default | `--preset paper` | the paper says | unit | range | section | meaning |\n";
+      out += "|---|---|---|---|---|---|---|---|\n";
+    }
+    const core::ParamValue ours = info.get(defaults);
+    const core::ParamValue printed = info.get(paper);
+    out += "| `" + cell(info.name) + "` | " + cell(markdownValue(ours)) + " | " +
+           cell(ours == printed ? std::string("same") : markdownValue(printed)) + " | " + cell(info.paperValue) +
+           " | " + cell(info.unit) + " | " + cell(markdownRange(info)) + " | " + cell(info.section) + " | " +
+           cell(info.description) + " |\n";
+  }
+  return out;
+}
+
 }  // namespace symskel::io

@@ -13,4 +13,5 @@ symskel_add_test(cli_tests cli
   LIBS symskel::io symskel::core nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests symskel)
 target_compile_definitions(cli_tests PRIVATE SYMSKEL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/samples"
-                           SYMSKEL_PROJECT_VERSION="${PROJECT_VERSION}")
+                           SYMSKEL_PROJECT_VERSION="${PROJECT_VERSION}"
+                           SYMSKEL_README="${PROJECT_SOURCE_DIR}/README.md")
