@@ -18,6 +18,7 @@ add_library(symskel_core
   src/spectral.cpp
   src/regions.cpp
   src/params.cpp
+  src/memory.cpp
   src/pipeline.cpp
   src/completion.cpp
   src/evaluation.cpp

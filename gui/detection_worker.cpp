@@ -1,6 +1,7 @@
 #include "detection_worker.h"
 
 #include "symskel/core/error.h"
+#include "symskel/io/memory_limit.h"
 
 #include <QMetaType>
 
@@ -106,6 +107,7 @@ void DetectionWorker::runOne(const DetectionRequest& request) {
     m_skeletonVersion = request.skeletonVersion;
     m_mapVersion = request.mapVersion;
     m_pipeline.setParams(request.params);
+    m_pipeline.setMemoryLimit(io::availableMemory());  // an input too large fails with a message, not a kill
 
     Sink sink(*this, request.serial);
     core::DetectionResult partial = m_pipeline.run(&sink, core::Stage::Vote);

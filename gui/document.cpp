@@ -11,6 +11,7 @@
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/completed_cloud.h"
+#include "symskel/io/memory_limit.h"
 #include "symskel/io/output.h"
 #include "symskel/io/skeleton_io.h"
 
@@ -277,6 +278,7 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
       if (!cloudPath.isEmpty()) {
         io::CloudReadOptions options;
         options.meshMode = sampleMesh ? io::MeshMode::Sample : io::MeshMode::Vertices;
+        options.memoryLimit = io::availableMemory();
         outcome.cloud = io::readPointCloud(toPath(cloudPath), options);
         const QString suffix = QFileInfo(cloudPath).suffix().toLower();
         if (!sampleMesh && (suffix == "ply" || suffix == "xyz" || suffix == "pcd")) {

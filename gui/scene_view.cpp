@@ -519,9 +519,17 @@ bool SceneView::resultFitsSkeleton() const {
   const core::DetectionResult& result = m_doc->result();
   if (!result.skeleton) return false;
   if (m_inputs == nullptr || m_inputs->skeleton.nodeCount() == 0) return true;
-  const auto& refined = result.skeleton->refined.skeleton.nodes;
+  // The refined skeleton starts with the input nodes the refinement kept (all of them unless it decimated).
+  const core::RefinedSkeleton& refined = result.skeleton->refined;
   const auto& input = m_inputs->skeleton.nodes;
-  return input.size() <= refined.size() && std::equal(input.begin(), input.end(), refined.begin());
+  if (refined.nodeOfInput.size() != input.size()) return false;
+  for (std::size_t r = 0; r < refined.inputNode.size() && refined.inputNode[r] >= 0; ++r) {
+    if (static_cast<std::size_t>(refined.inputNode[r]) >= input.size() ||
+        refined.skeleton.nodes[r] != input[refined.inputNode[r]]) {
+      return false;
+    }
+  }
+  return true;
 }
 
 // ---- the cloud ------------------------------------------------------------------------------------------------

@@ -13,6 +13,7 @@ add_library(symskel_io
   src/completed_cloud.cpp
   src/symmetry_truth.cpp
   src/curve_plot.cpp
+  src/memory_limit.cpp
 )
 add_library(symskel::io ALIAS symskel_io)
 target_include_directories(symskel_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -688,6 +688,10 @@
         <translation>细化后：%1 个节点，h = %2&lt;br&gt;%3 个端点，%4 个分支节点，%5 条分支</translation>
     </message>
     <message>
+        <source>&lt;br&gt;%1 input nodes closer than h dropped (over-dense skeleton)</source>
+        <translation>&lt;br&gt;已删除 %1 个间距小于 h 的输入节点（骨架过密）</translation>
+    </message>
+    <message>
         <source>Skeleton extraction (Cao et al. 2010)</source>
         <translation>骨架提取（Cao 等，2010）</translation>
     </message>

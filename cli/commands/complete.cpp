@@ -14,6 +14,7 @@
 #include "symskel/core/surface_map.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/completed_cloud.h"
+#include "symskel/io/memory_limit.h"
 #include "symskel/io/output.h"
 #include "symskel/io/parsing.h"
 #include "symskel/io/result_io.h"
@@ -294,6 +295,7 @@ int runComplete(const ParsedOptions& options) {
 
   io::CloudReadOptions readOptions;
   readOptions.meshMode = parseMeshMode(options.valueOr("mesh-mode", "vertices"));
+  readOptions.memoryLimit = io::availableMemory();
   const core::PointCloud cloud = io::readPointCloud(cloudPath, readOptions);
   std::vector<core::Hole> coreHoles;
   for (HoleArgument& hole : holes) {
@@ -369,6 +371,7 @@ int runComplete(const ParsedOptions& options) {
     core::Pipeline pipeline;
     pipeline.setInputs(pipelineInputs);
     pipeline.setParams(params);
+    pipeline.setMemoryLimit(io::availableMemory());
     detection = pipeline.run(&progress, core::Stage::Vote);
     if (detection.status == core::Status::Cancelled) {
       progress.finish();

@@ -12,6 +12,7 @@
 #include "symskel/core/skeleton_extraction.h"
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/io/cloud_io.h"
+#include "symskel/io/memory_limit.h"
 #include "symskel/io/output.h"
 #include "symskel/io/result_io.h"
 #include "symskel/io/skeleton_io.h"
@@ -105,7 +106,12 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
                                        : std::string("nearest refined node"))
       << '\n';
   out << "refined      " << s.nodes << " nodes";
-  if (result.skeleton) out << " (spacing " << std::setprecision(4) << result.skeleton->refined.spacing << ")";
+  if (result.skeleton) {
+    out << " (spacing " << std::setprecision(4) << result.skeleton->refined.spacing;
+    const int dropped = result.skeleton->refined.droppedNodes;
+    if (dropped > 0) out << "; " << dropped << " input nodes closer than that dropped";
+    out << ")";
+  }
   out << "; " << s.terminals << " terminals, " << s.junctions << " junctions, " << s.branches << " branches\n";
   out << "samples      " << s.samples << '\n';
   out << "filters      " << s.candidatePairs << " candidates -> " << s.afterSimilarity << " similarity -> "
@@ -149,6 +155,7 @@ int runDetect(const ParsedOptions& options) {
   const core::Params params = resolveParams(options);
   io::CloudReadOptions readOptions;
   readOptions.meshMode = parseMeshMode(options.valueOr("mesh-mode", "vertices"));
+  readOptions.memoryLimit = io::availableMemory();
 
   auto inputs = std::make_shared<core::PipelineInputs>();
   inputs->cloudName = files.cloudPath;
@@ -190,6 +197,7 @@ int runDetect(const ParsedOptions& options) {
   core::Pipeline pipeline;
   pipeline.setInputs(inputs);
   pipeline.setParams(params);
+  pipeline.setMemoryLimit(io::availableMemory());
   ProgressLine progress(std::cerr, !quiet, stderrIsTerminal());
   core::DetectionResult result;
   try {
@@ -211,16 +219,16 @@ int runDetect(const ParsedOptions& options) {
   }
 
   const io::ResultSource source{files.cloudPath, files.skeletonPath, files.mapPath.value_or(""), inputs->cloud.size()};
-  std::error_code error;
-  const bool outExisted = fs::exists(files.outPath, error);
+  // All outputs or none: a result JSON without the labels the user asked for is a partial run, and a result
+  // JSON that was there before comes back when the labels cannot be written.
+  io::PreviousFile previousResult(files.outPath);
   io::writeResultJson(files.outPath, result, source, protectedInputs);
   if (files.labelsPath) {
     try {
       io::writePointCloudPly(*files.labelsPath, inputs->cloud, io::labelledAttributes(inputs->cloud, result),
                              protectedInputs);
     } catch (...) {
-      // All outputs or none: a result JSON without the labels the user asked for is a partial run.
-      if (!outExisted) fs::remove(files.outPath, error);
+      previousResult.restore();
       throw;
     }
   }

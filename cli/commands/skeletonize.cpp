@@ -7,6 +7,7 @@
 #include "symskel/core/skeleton_extraction.h"
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/io/cloud_io.h"
+#include "symskel/io/memory_limit.h"
 #include "symskel/io/skeleton_io.h"
 
 #include <chrono>
@@ -34,6 +35,7 @@ int runSkeletonize(const ParsedOptions& options) {
   const core::Params params = resolveParams(options);
   io::CloudReadOptions readOptions;
   readOptions.meshMode = parseMeshMode(options.valueOr("mesh-mode", "vertices"));
+  readOptions.memoryLimit = io::availableMemory();
   const core::PointCloud cloud = io::readPointCloud(cloudPath, readOptions);
 
   const auto start = std::chrono::steady_clock::now();

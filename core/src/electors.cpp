@@ -1,7 +1,12 @@
 #include "symskel/core/electors.h"
 
+#include "symskel/core/error.h"
+#include "symskel/core/memory.h"
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -95,7 +100,7 @@ double intrinsicDeviation(const Eigen::MatrixXd& geodesics, const std::vector<No
 }  // namespace
 
 ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& geodesics, double spacing,
-                             const SupportOptions& options, ProgressSink* sink) {
+                             const SupportOptions& options, ProgressSink* sink, std::uint64_t memoryLimit) {
   ElectorResult result;
   const int n = static_cast<int>(geodesics.rows());
   const double allPairs = 0.5 * n * (n - 1.0);
@@ -106,6 +111,12 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
   const std::size_t count = candidates.size();
   std::vector<std::vector<NodePair>> supporters(count);
   std::vector<char> passes(count, 0);
+  // The supporter lists are the filter's only large arrays (up to C(N,2) entries per candidate); they are counted
+  // as they grow, so that the limit stops the filter before the memory runs out.
+  const std::uint64_t maxEntries = memoryLimit == 0 ? std::numeric_limits<std::uint64_t>::max()
+                                                    : memoryLimit / (2 * sizeof(NodePair));  // list + growth slack
+  std::atomic<std::uint64_t> entries{0};
+  std::atomic<bool> overLimit{false};
 
   // Candidates are processed in chunks so that progress and cancellation are checked from this thread.
   const std::size_t chunk = std::max<std::size_t>(64, count / 40);
@@ -113,6 +124,7 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     const std::size_t end = std::min(count, begin + chunk);
 #pragma omp parallel for schedule(dynamic, 4)
     for (long long c = static_cast<long long>(begin); c < static_cast<long long>(end); ++c) {
+      if (overLimit.load(std::memory_order_relaxed)) continue;
       const NodePair pq = candidates[c];
       auto& list = supporters[c];
       for (const NodePair& st : domain) {
@@ -120,6 +132,17 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
         if (supportsEachOther(geodesics, pq, st, result.epsilon)) list.push_back(st);
       }
       passes[c] = !options.enabled || static_cast<double>(list.size()) > result.supportThreshold;
+      if (!passes[c]) {
+        std::vector<NodePair>().swap(list);  // a failed candidate's list is not needed again
+      } else if (entries.fetch_add(list.size(), std::memory_order_relaxed) + list.size() > maxEntries) {
+        overLimit.store(true, std::memory_order_relaxed);
+      }
+    }
+    if (overLimit.load()) {
+      throw InputError("Symmetry-Support filter (§3.3.4): the supporting pairs of " + std::to_string(count) +
+                       " candidate pairs need more than " + formatBytes(memoryLimit) +
+                       " of memory (the memory available); the skeleton's nodes are denser than its spacing h "
+                       "(refine.spacing, refine.decimate) or the filters before it pass too many pairs");
     }
     report(sink, static_cast<double>(end) / std::max<std::size_t>(count, 1) * 0.7, "electors");
     if (isCancelled(sink)) {
@@ -136,6 +159,7 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     elector.pairs.reserve(supporters[c].size() + 1);
     elector.pairs.push_back(candidates[c]);
     elector.pairs.insert(elector.pairs.end(), supporters[c].begin(), supporters[c].end());
+    std::vector<NodePair>().swap(supporters[c]);
     result.electors.push_back(std::move(elector));
   }
   std::set<NodePair> distinct;

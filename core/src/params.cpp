@@ -177,8 +177,15 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("skeleton.junction_share", "× chain length", "—",
                           "a junction moves at most this share of the chain to its nearest junction", "—", 1e-3, 0.5,
                           [](Params& p) -> double& { return p.extraction.junctions.junctionShare; }));
-  t.push_back(intParam("skeleton.seed", "", "—", "seed choosing the first ball of the sampling", "—", 0, kBig,
-                       [](Params& p) -> std::uint64_t& { return p.extraction.seed; }));
+  t.push_back(intParam("skeleton.seed", "", "—", "seed choosing the first ball of the sampling (and the subset)", "—",
+                       0, kBig, [](Params& p) -> std::uint64_t& { return p.extraction.seed; }));
+  t.push_back(intParam("skeleton.max_points", "points", "—",
+                       "a larger cloud is skeletonised from this many random points (0: all, as Cao 2010)",
+                       "— (all points)", 0, kBig, [](Params& p) -> int& { return p.extraction.maxPoints; }));
+  t.push_back(boolParam("refine.decimate", "§3.1",
+                        "drop chain nodes closer than h of an over-dense skeleton before inserting nodes",
+                        "— (§3.1 asks adjacent nodes about h apart; its skeletons only needed insertion)",
+                        [](Params& p) -> bool& { return p.refine.decimate; }));
   t.push_back(doubleParam("refine.spacing", "× max path length", "§3.1", "node spacing h of the refined skeleton",
                           "0.01", 1e-4, 0.5, [](Params& p) -> double& { return p.refine.spacingFraction; }));
   t.push_back(intParam("sampling.count", "samples", "§3.1, §4.4", "M, farthest point samples of the cloud",

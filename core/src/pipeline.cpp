@@ -1,6 +1,7 @@
 #include "symskel/core/pipeline.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/memory.h"
 #include "symskel/core/sampling.h"
 #include "symskel/core/surface_map.h"
 
@@ -109,6 +110,7 @@ void validateCloud(const PointCloud& cloud, const std::string& name) {
 struct Pipeline::Impl {
   std::shared_ptr<const PipelineInputs> inputs = std::make_shared<PipelineInputs>();
   Params params;
+  std::uint64_t memoryLimit = 0;  // bytes, 0: none
   std::uint64_t nextSerial = 1;
   std::uint64_t cloudVersion = 0;
   std::uint64_t skeletonVersion = 0;
@@ -213,6 +215,7 @@ void Pipeline::setSurfaceMap(std::vector<int> pointToInputNode) {
 }
 
 void Pipeline::setParams(const Params& params) { m_impl->params = params; }
+void Pipeline::setMemoryLimit(std::uint64_t bytes) { m_impl->memoryLimit = bytes; }
 const Params& Pipeline::params() const { return m_impl->params; }
 std::shared_ptr<const PipelineInputs> Pipeline::inputs() const { return m_impl->inputs; }
 
@@ -291,9 +294,23 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   }
 
   // §3.1 preprocessing.
+  // The N×N and M×M arrays are checked against the memory limit before they are allocated: with the input's node
+  // count first (refinement only adds nodes, and computes the input's geodesics), then with the refined one.
+  const std::size_t sampleCount =
+      std::min(static_cast<std::size_t>(std::max(p.sampling.sampleCount, 0)), in.cloud.size());
+  auto checkMemory = [&](std::size_t nodes, bool refined, const Params& params) {
+    checkDetectionMemory(estimateDetectionMemory(nodes, sampleCount, params), s.memoryLimit, nodes, refined,
+                         sampleCount, in.skeletonName);
+  };
+  Params withoutDense = p;
+  withoutDense.scm.dense = false;
+  withoutDense.spectral.dense = false;
   stage(s.skeleton, s.deps(Stage::Skeleton), p.refine, 0.0, 0.05, [&](ProgressSink&) {
     auto result = std::make_shared<SkeletonStage>();
+    // Without decimation refinement keeps every input node (and computes their geodesics).
+    if (!p.refine.decimate) checkMemory(s.cleanSkeleton.nodes.size(), false, withoutDense);
     result->refined = refineSkeleton(s.cleanSkeleton, p.refine);
+    checkMemory(result->refined.skeleton.nodes.size(), true, withoutDense);
     result->geodesics = geodesicDistances(result->refined.skeleton);
     result->topology = analyseTopology(result->refined.skeleton);
     return std::shared_ptr<const SkeletonStage>(std::move(result));
@@ -349,8 +366,13 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     return std::shared_ptr<const FilterStage>(std::move(result));
   });
   if (!stage(s.electors, s.deps(Stage::Electors), p.support, 0.30, 0.45, [&](ProgressSink& stageSink) {
-        auto result = std::make_shared<ElectorResult>(
-            selectElectors(s.profile.value->pairs, skel.geodesics, skel.refined.spacing, p.support, &stageSink));
+        std::shared_ptr<ElectorResult> result;
+        try {
+          result = std::make_shared<ElectorResult>(selectElectors(
+              s.profile.value->pairs, skel.geodesics, skel.refined.spacing, p.support, &stageSink, s.memoryLimit));
+        } catch (const InputError& error) {
+          throw InputError(in.skeletonName + ": " + error.what());
+        }
         return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ElectorResult>(std::move(result));
       })) {
     return cancelled();
@@ -364,6 +386,7 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   if (complete) {
     // §3.5 the SCM.
     if (!stage(s.scm, s.deps(Stage::Scm), p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
+          checkMemory(skel.refined.skeleton.nodes.size(), true, p);
           auto result = std::make_shared<ScmResult>(buildScm(s.sampling.value->positions, s.sampling.value->sampleNode,
                                                              skel.refined.skeleton, *s.electors.value, *s.vote.value,
                                                              p.scm, &stageSink));
@@ -390,6 +413,7 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     }
     // §3.6 spectral analysis.
     if (!stage(s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
+          checkMemory(skel.refined.skeleton.nodes.size(), true, p);
           auto result = std::make_shared<SpectralResult>(spectralAnalysis(s.scm.value->matrix, p.spectral, &stageSink));
           if (p.spectral.fillUncovered && result->status == Status::Ok) {
             result->labels = fillUnlabelled(result->labels, s.sampling.value->sampleNode, s.sampling.value->positions,

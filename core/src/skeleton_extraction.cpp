@@ -17,6 +17,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <random>
 #include <set>
 #include <string>
 #include <tuple>
@@ -590,12 +591,69 @@ SkeletonExtraction cancelledResult() {
   return result;
 }
 
+SkeletonExtraction extractFromAll(const std::vector<Vec3>& points, const SkeletonExtractionOptions& options,
+                                  ProgressSink* sink);
+
+/// `count` of `total` indices, uniformly at random (seeded partial Fisher–Yates), in increasing order.
+std::vector<int> randomSubset(int total, int count, std::uint64_t seed) {
+  std::vector<int> indices(total);
+  std::iota(indices.begin(), indices.end(), 0);
+  std::mt19937_64 engine(seed);
+  for (int i = 0; i < count; ++i) {
+    std::uniform_int_distribution<int> pick(i, total - 1);
+    std::swap(indices[i], indices[pick(engine)]);
+  }
+  indices.resize(count);
+  std::sort(indices.begin(), indices.end());
+  return indices;
+}
+
 }  // namespace
 
 int minimumPoints(const ContractionOptions& options) { return 4 * (options.neighbours + 1); }
 
 SkeletonExtraction extractSkeleton(const std::vector<Vec3>& points, const SkeletonExtractionOptions& options,
                                    ProgressSink* sink) {
+  if (options.maxPoints < 0) throw ParameterError("skeleton.max_points: expected 0 (all points) or a positive count");
+  const int total = static_cast<int>(points.size());
+  if (options.maxPoints == 0 || total <= options.maxPoints) return extractFromAll(points, options, sink);
+  validate(points, options);
+  const std::vector<int> chosen = randomSubset(total, options.maxPoints, options.seed);
+  std::vector<Vec3> subset;
+  subset.reserve(chosen.size());
+  for (const int i : chosen) subset.push_back(points[i]);
+  SkeletonExtraction part = extractFromAll(subset, options, sink);
+  if (part.status == Status::Cancelled) return part;
+
+  SkeletonExtraction result;
+  result.skeleton = std::move(part.skeleton);
+  result.iterations = part.iterations;
+  result.areaRatio = part.areaRatio;
+  result.notes = std::move(part.notes);
+  result.notes.insert(result.notes.begin(),
+                      "skeletonised from " + std::to_string(chosen.size()) + " of the " + std::to_string(total) +
+                          " points (skeleton.max_points); every other point takes its nearest chosen point's node");
+  // Every point takes the node and the contracted position of the nearest chosen point (the chosen ones their own).
+  const PointIndex index(subset);
+  result.pointToNode.resize(total);
+  result.contracted.resize(total);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < total; ++i) {
+    const int nearest = index.nearest(points[i]);
+    result.pointToNode[i] = part.pointToNode[nearest];
+    result.contracted[i] = part.contracted[nearest] + (points[i] - subset[nearest]);
+  }
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    result.pointToNode[chosen[k]] = part.pointToNode[k];
+    result.contracted[chosen[k]] = part.contracted[k];
+  }
+  return result;
+}
+
+namespace {
+
+SkeletonExtraction extractFromAll(const std::vector<Vec3>& points, const SkeletonExtractionOptions& options,
+                                  ProgressSink* sink) {
   validate(points, options);
   SkeletonExtraction result;
   const int total = static_cast<int>(points.size());
@@ -780,5 +838,7 @@ SkeletonExtraction extractSkeleton(const std::vector<Vec3>& points, const Skelet
   report(sink, 1.0, "thinning");
   return result;
 }
+
+}  // namespace
 
 }  // namespace symskel::core

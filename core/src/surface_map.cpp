@@ -23,11 +23,11 @@ std::vector<int> transferSurfaceMap(const std::vector<Vec3>& points, const Refin
     throw InputError("surface map: " + std::to_string(pointToInputNode.size()) + " entries for " +
                      std::to_string(points.size()) + " points; expected one node index per point");
   }
-  int inputNodes = 0;
-  for (int v : refined.inputNode) inputNodes += v >= 0 ? 1 : 0;
-  // Per input node: itself and the refined nodes inserted on its bones.
+  const int inputNodes = static_cast<int>(refined.nodeOfInput.size());
+  // Per input node: its refined node (itself, or for a node the decimation dropped the kept one it joined) and
+  // the refined nodes inserted on the bones of a kept node.
   std::vector<std::vector<int>> candidates(static_cast<std::size_t>(inputNodes));
-  for (int v = 0; v < inputNodes; ++v) candidates[v].push_back(v);
+  for (int v = 0; v < inputNodes; ++v) candidates[v].push_back(refined.nodeOfInput[v]);
   for (std::size_t r = 0; r < refined.inputEdge.size(); ++r) {
     const int e = refined.inputEdge[r];
     if (e < 0) continue;

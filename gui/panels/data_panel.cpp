@@ -162,6 +162,11 @@ void DataPanel::refresh() {
                            .arg(r.stats.terminals)
                            .arg(r.stats.junctions)
                            .arg(r.stats.branches));
+    if (r.skeleton->refined.droppedNodes > 0) {
+      m_refined->setText(
+          m_refined->text() +
+          tr("<br>%1 input nodes closer than h dropped (over-dense skeleton)").arg(r.skeleton->refined.droppedNodes));
+    }
   } else {
     m_refined->setText(QString());
   }

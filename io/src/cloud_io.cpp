@@ -1,6 +1,7 @@
 #include "symskel/io/cloud_io.h"
 
 #include "symskel/core/error.h"
+#include "symskel/io/memory_limit.h"
 #include "symskel/io/parsing.h"
 
 #include <Eigen/Geometry>
@@ -612,6 +613,10 @@ Mesh parseMesh(std::string_view bytes, const std::string& file) {
   return mesh;
 }
 
+/// Memory for loading, per byte of the file: the file itself, its points decoded (24 bytes per 12-byte binary
+/// point, 48 with normals) and the cloud made from them.
+constexpr double kLoadBytesPerFileByte = 3.0;
+
 Mesh readMesh(const std::filesystem::path& path) {
   const std::string file = path.string();
   checkExtension(file, lowerExtension(path));  // before reading: an unknown format is not read at all
@@ -621,6 +626,11 @@ Mesh readMesh(const std::filesystem::path& path) {
 }  // namespace
 
 core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options) {
+  if (options.memoryLimit != 0) {
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (!error) checkLoadMemory(path.string(), size, kLoadBytesPerFileByte, options.memoryLimit);
+  }
   return toCloud(readMesh(path), options, path.string());
 }
 

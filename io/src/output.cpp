@@ -114,6 +114,35 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
   }
 }
 
+PreviousFile::PreviousFile(fs::path path) : m_path(std::move(path)) {
+  std::error_code ec;
+  if (!fs::is_regular_file(m_path, ec)) return;
+  const fs::path folder = m_path.parent_path().empty() ? fs::path(".") : m_path.parent_path();
+  m_kept = createTemporaryNextTo(folder / m_path.filename());
+  fs::remove(m_kept, ec);
+  fs::create_hard_link(m_path, m_kept, ec);
+  if (ec) fs::copy_file(m_path, m_kept, fs::copy_options::overwrite_existing, ec);
+  if (ec) {
+    fs::remove(m_kept, ec);
+    failOutput(m_path, "cannot keep the existing file while writing: " + ec.message());
+  }
+}
+
+PreviousFile::~PreviousFile() {
+  std::error_code ec;
+  if (!m_kept.empty()) fs::remove(m_kept, ec);
+}
+
+void PreviousFile::restore() noexcept {
+  std::error_code ec;
+  if (m_kept.empty()) {
+    fs::remove(m_path, ec);
+    return;
+  }
+  fs::rename(m_kept, m_path, ec);
+  if (!ec) m_kept.clear();
+}
+
 void writePointCloudPly(const fs::path& path, const core::PointCloud& cloud, const PointAttributes& attributes,
                         const std::vector<fs::path>& protectedInputs) {
   const std::size_t n = cloud.size();

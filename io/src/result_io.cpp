@@ -362,7 +362,10 @@ std::string cell(std::string_view text) {
 
 std::string markdownValue(const core::ParamValue& value) {
   if (const bool* flag = std::get_if<bool>(&value)) return *flag ? "on" : "off";
-  return "`" + core::formatParameterValue(value) + "`";
+  std::string text = core::formatParameterValue(value);
+  text.insert(text.begin(), '`');  // built in place (GCC 12 warns falsely on "`" + std::string)
+  text += '`';
+  return text;
 }
 
 std::string markdownRange(const core::ParamInfo& info) {
@@ -392,7 +395,10 @@ std::string parameterTableMarkdown(const core::Params& defaults, const core::Par
     const std::string prefix = info.name.substr(0, info.name.find('.'));
     if (prefix != group) {
       group = prefix;
-      out += (out.empty() ? "" : "\n") + std::string("#### `") + group + ".*`\n\n";
+      if (!out.empty()) out += '\n';
+      out += "#### `";
+      out += group;
+      out += ".*`\n\n";
       out += "| name | default | `--preset paper` | the paper says | unit | range | section | meaning |\n";
       out += "|---|---|---|---|---|---|---|---|\n";
     }

@@ -33,9 +33,17 @@ ScratchDir::~ScratchDir() {
 }
 
 RunResult runSymskel(const std::vector<std::string>& arguments, const ScratchDir& scratch) {
+  return runSymskelWithFileSizeLimit(arguments, scratch, 0);
+}
+
+RunResult runSymskelWithFileSizeLimit(const std::vector<std::string>& arguments, const ScratchDir& scratch,
+                                      int kibibytes) {
   const std::filesystem::path outFile = scratch / ".stdout";
   const std::filesystem::path errFile = scratch / ".stderr";
-  std::string command = shellQuote(SYMSKEL_CLI_PATH);
+  // SIGXFSZ ignored (an ignored signal stays ignored across exec): the write fails with EFBIG, as on a full disk.
+  std::string command =
+      kibibytes > 0 ? "trap '' XFSZ; ulimit -f " + std::to_string(kibibytes) + "; exec " : std::string();
+  command += shellQuote(SYMSKEL_CLI_PATH);
   for (const std::string& argument : arguments) command += " " + shellQuote(argument);
   command += " </dev/null >" + shellQuote(outFile.string()) + " 2>" + shellQuote(errFile.string());
   const int status = std::system(command.c_str());

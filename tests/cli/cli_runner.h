@@ -29,6 +29,10 @@ class ScratchDir {
 
 /// Runs `symskel ARGUMENTS...` with stdin from /dev/null; stdout and stderr go to files in `scratch`.
 [[nodiscard]] RunResult runSymskel(const std::vector<std::string>& arguments, const ScratchDir& scratch);
+/// runSymskel with the size of every file the process writes limited to `kibibytes` (ulimit -f, SIGXFSZ
+/// ignored): a write beyond it fails as on a full disk. 0: no limit.
+[[nodiscard]] RunResult runSymskelWithFileSizeLimit(const std::vector<std::string>& arguments,
+                                                    const ScratchDir& scratch, int kibibytes);
 
 /// The lines of `text`, without the line breaks; a final empty line is dropped.
 [[nodiscard]] std::vector<std::string> lines(const std::string& text);

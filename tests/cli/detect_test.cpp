@@ -83,8 +83,98 @@ class CliDetect : public ::testing::Test {
     return path;
   }
 
+  /// The bundled skeleton with every bone split into `parts` pieces (as voxel thinning gives), written as .cg.
+  [[nodiscard]] fs::path denseSkeleton(int parts) const {
+    const core::Skeleton coarse = io::readSkeleton(kSkeleton);
+    core::Skeleton dense;
+    dense.nodes = coarse.nodes;
+    for (const auto& [a, b] : coarse.edges) {
+      int previous = a;
+      for (int k = 1; k < parts; ++k) {
+        const double t = static_cast<double>(k) / parts;
+        dense.nodes.push_back((1 - t) * coarse.nodes[a] + t * coarse.nodes[b]);
+        dense.edges.emplace_back(previous, dense.nodeCount() - 1);
+        previous = dense.nodeCount() - 1;
+      }
+      dense.edges.emplace_back(previous, b);
+    }
+    fs::path path = m_scratch / ("dense" + std::to_string(dense.nodeCount()) + ".cg");
+    io::writeSkeleton(path, dense);
+    return path;
+  }
+
   ScratchDir m_scratch;
 };
+
+/// Sets an environment variable for the runs of one test (the symskel processes inherit it).
+class ScopedEnvironment {
+ public:
+  ScopedEnvironment(const char* name, const char* value) : m_name(name) { ::setenv(name, value, 1); }
+  ~ScopedEnvironment() { ::unsetenv(m_name); }
+  ScopedEnvironment(const ScopedEnvironment&) = delete;
+  ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
+
+ private:
+  const char* m_name;
+};
+
+// A full disk while writing (simulated by a file size limit): a one-line message, no partial file, and a result
+// file that was there before is left as it was.
+TEST_F(CliDetect, AFullDiskLeavesNoPartialFileAndThePreviousResultIntact) {
+  writeText(out(), "{\"the previous result\": true}\n");
+  const std::vector<std::string> arguments = {"detect",       "--cloud",          kCloud.string(),
+                                              "--skeleton",   kSkeleton.string(), "--out",
+                                              out().string(), "--labels",         labels().string()};
+  const RunResult run = runSymskelWithFileSizeLimit(arguments, m_scratch, 16);  // the labelled PLY is larger
+  expectOneLineError(run, 1, "(disk full?)");
+  EXPECT_EQ(readText(out()), "{\"the previous result\": true}\n");
+  EXPECT_FALSE(fs::exists(labels()));
+  for (const auto& entry : fs::directory_iterator(m_scratch.path())) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_TRUE(name == "result.json" || name.rfind(".std", 0) == 0) << "left behind: " << name;
+  }
+}
+
+// Issue 8's limits: a 100,000-node skeleton (every bone of the bundled one in 5,882 pieces) is decimated to the
+// paper's spacing and detected like the coarse one, in well under a second.
+TEST_F(CliDetect, AHundredThousandNodeSkeletonIsDecimatedAndDetected) {
+  const RunResult coarse = detect(kCloud, kSkeleton);
+  ASSERT_EQ(coarse.exitCode, 0) << coarse.err;
+  const fs::path skeleton = denseSkeleton(5882);
+  const RunResult run = detect(kCloud, skeleton);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("input nodes closer than that dropped"));
+  EXPECT_THAT(coarse.out, Not(HasSubstr("dropped")));
+  const nlohmann::json result = readResult();
+  EXPECT_GT(result["stats"]["symmetric_pairs"].get<int>(), 5);
+  EXPECT_LT(result["stats"]["nodes"].get<int>(), 400);
+}
+
+// Beyond the memory: a one-line message naming the file and what to change, exit 3, nothing written. The limit
+// is lowered through SYMSKEL_MEMORY_LIMIT so that the test does not depend on this machine's memory.
+TEST_F(CliDetect, InputsBeyondTheMemoryLimitAreRefusedWithAMessage) {
+  const fs::path skeleton = denseSkeleton(300);  // about 5,000 nodes
+  {
+    const ScopedEnvironment limit("SYMSKEL_MEMORY_LIMIT", "64M");
+    const RunResult run = detect(kCloud, skeleton, {"--set", "refine.decimate=false"});
+    expectOneLineError(run, 3, skeleton.filename().string() + ": the skeleton has ");
+    EXPECT_THAT(run.err, HasSubstr("64 MB available"));
+    EXPECT_THAT(run.err, HasSubstr("refine.decimate=true"));
+    expectNoOutputs();
+  }
+  {
+    const ScopedEnvironment limit("SYMSKEL_MEMORY_LIMIT", "4k");
+    const RunResult run = detect(kCloud, kSkeleton);
+    expectOneLineError(run, 3, kCloud.string() + ": loading this ");
+    expectNoOutputs();
+  }
+  {
+    const ScopedEnvironment limit("SYMSKEL_MEMORY_LIMIT", "plenty");
+    const RunResult run = detect(kCloud, kSkeleton);
+    expectOneLineError(run, 2, "SYMSKEL_MEMORY_LIMIT: expected a memory size");
+    expectNoOutputs();
+  }
+}
 
 TEST_F(CliDetect, BundledSampleWritesResultLabelsAndSummary) {
   const RunResult run = detect(kCloud, kSkeleton);

@@ -1,6 +1,7 @@
 #include "symskel/core/electors.h"
 
 #include "fixtures.h"
+#include "symskel/core/error.h"
 #include "symskel/core/skeleton_refine.h"
 
 #include <gtest/gtest.h>
@@ -76,6 +77,25 @@ TEST_F(RefinedY, MirrorPairsSupportEachOtherAndBecomeElectors) {
     // Eq. 2: mean pair distance over all pairs of pairs, which is 0 for exact mirror pairs.
     EXPECT_NEAR(elector.deviation, 0.0, 1e-9);
   }
+}
+
+// The supporter lists are what a skeleton far denser than h fills the memory with: over the limit the filter
+// stops with a message instead (measured: a 5,000-node skeleton without decimation reached 23 GB and was killed).
+TEST_F(RefinedY, SupporterListsOverTheMemoryLimitStopTheFilterWithAMessage) {
+  const ElectorResult unlimited = selectElectors(mirrorPairs, geodesics, refined.spacing, SupportOptions{});
+  std::size_t entries = 0;
+  for (const Elector& elector : unlimited.electors) entries += elector.pairs.size() - 1;
+  ASSERT_GT(entries, 10u);
+  const std::uint64_t tooSmall = entries * sizeof(NodePair);  // the limit allows half of that (growth slack)
+  try {
+    (void)selectElectors(mirrorPairs, geodesics, refined.spacing, SupportOptions{}, nullptr, tooSmall);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("Symmetry-Support filter"), std::string::npos) << error.what();
+  }
+  const ElectorResult enough =
+      selectElectors(mirrorPairs, geodesics, refined.spacing, SupportOptions{}, nullptr, 4 * tooSmall);
+  EXPECT_EQ(enough.survivors, unlimited.survivors);
 }
 
 TEST_F(RefinedY, DeviationIsTheMeanPairDistance) {

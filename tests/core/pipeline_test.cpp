@@ -28,6 +28,18 @@ std::shared_ptr<PipelineInputs> stickFigureInputs() {
   return in;
 }
 
+/// Share of the symmetric node pairs that are mirror images in x (the stick figure's symmetry), within 3 h.
+double mirroredShare(const DetectionResult& r) {
+  const auto& nodes = r.skeleton->refined.skeleton.nodes;
+  int mirrored = 0;
+  for (const VotedPair& pair : r.votes->symmetricPairs) {
+    const Vec3 a = nodes[pair.pair.a];
+    const Vec3 b = nodes[pair.pair.b];
+    mirrored += (a - Vec3(-b.x(), b.y(), b.z())).norm() < 3 * r.skeleton->refined.spacing ? 1 : 0;
+  }
+  return r.votes->symmetricPairs.empty() ? 0.0 : mirrored / static_cast<double>(r.votes->symmetricPairs.size());
+}
+
 Params smallParams() {
   Params p;
   p.sampling.sampleCount = 600;
@@ -50,14 +62,7 @@ TEST(Pipeline, RunsEndToEndOnAStickFigure) {
   EXPECT_GE(r.stats.afterProfile, r.stats.afterSupport);
   EXPECT_GT(r.stats.symmetricPairs, 10u);
   // Symmetric node pairs of a figure symmetric in x are mirror images: x of one ≈ −x of the other.
-  const auto& nodes = r.skeleton->refined.skeleton.nodes;
-  int mirrored = 0;
-  for (const VotedPair& pair : r.votes->symmetricPairs) {
-    const Vec3 a = nodes[pair.pair.a];
-    const Vec3 b = nodes[pair.pair.b];
-    mirrored += (a - Vec3(-b.x(), b.y(), b.z())).norm() < 3 * r.skeleton->refined.spacing ? 1 : 0;
-  }
-  EXPECT_GE(mirrored, 0.9 * static_cast<double>(r.votes->symmetricPairs.size()));
+  EXPECT_GE(mirroredShare(r), 0.9);
   EXPECT_EQ(r.spectral->labels.size(), 600u);
   EXPECT_GE(r.stats.clusterCount, 2);
   EXPECT_GT(r.timings.total, 0.0);
@@ -262,6 +267,83 @@ TEST(Pipeline, CancellationKeepsFinishedStagesAndTheNextRunCompletes) {
   const DetectionResult done = pipeline.run();
   EXPECT_EQ(done.status, Status::Ok);
   EXPECT_EQ(done.recomputedStages, 4);  // scm, point map, spectral, regions
+}
+
+// Cancelling in any stage that reports progress leaves a pipeline whose next run completes with exactly the
+// result of an uninterrupted one (issue 8: "cancel at every stage").
+TEST(Pipeline, ACancelInAnyStageLeavesAPipelineThatFinishesTheSameResult) {
+  Pipeline reference;
+  reference.setInputs(stickFigureInputs());
+  reference.setParams(smallParams());
+  const DetectionResult expected = reference.run();
+  ASSERT_EQ(expected.status, Status::Ok);
+  for (const char* stage : {"sampling", "electors", "scm", "point map", "spectral"}) {
+    SCOPED_TRACE(stage);
+    Pipeline pipeline;
+    pipeline.setInputs(stickFigureInputs());
+    pipeline.setParams(smallParams());
+    CancelAtStage sink(stage);
+    const DetectionResult cancelled = pipeline.run(&sink);
+    EXPECT_EQ(cancelled.status, Status::Cancelled);
+    EXPECT_EQ(cancelled.regions, nullptr);
+    const DetectionResult done = pipeline.run();
+    ASSERT_EQ(done.status, Status::Ok);
+    EXPECT_EQ(done.sampling->samples, expected.sampling->samples);
+    EXPECT_EQ(done.stats.symmetricPairs, expected.stats.symmetricPairs);
+    EXPECT_EQ(done.scm->matrix.nonZeros(), expected.scm->matrix.nonZeros());
+    EXPECT_EQ(done.pointMap->partnerPoint, expected.pointMap->partnerPoint);
+    EXPECT_EQ(done.spectral->labels, expected.spectral->labels);
+  }
+}
+
+// An input too large for the memory is refused with a message naming it, before the arrays are allocated (the
+// stick figure's ~230 refined nodes need about 1.3 MB of N² arrays, 600 samples 14 MB of dense-reference arrays).
+TEST(Pipeline, AMemoryLimitRefusesWhatWouldNotFit) {
+  Pipeline pipeline;
+  pipeline.setInputs(stickFigureInputs());
+  pipeline.setParams(smallParams());
+  pipeline.setMemoryLimit(256 * 1024);
+  try {
+    (void)pipeline.run();
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("stick.cg: the skeleton has ", 0), 0u) << message;
+    EXPECT_NE(message.find("256 kB available"), std::string::npos) << message;
+  }
+  Params dense = smallParams();
+  dense.scm.dense = true;
+  dense.spectral.dense = true;
+  pipeline.setParams(dense);
+  pipeline.setMemoryLimit(8 * 1024 * 1024);
+  try {
+    (void)pipeline.run();
+    FAIL() << "no error";
+  } catch (const ParameterError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("sampling.count: 600 samples with the dense reference", 0), 0u)
+        << error.what();
+  }
+  // The limit raised, the same pipeline runs.
+  pipeline.setMemoryLimit(64 * 1024 * 1024);
+  EXPECT_EQ(pipeline.run().status, Status::Ok);
+}
+
+// A skeleton 300 times denser than the figure's (1,800 nodes, as voxel thinning gives) is decimated to the
+// spacing h and detects the same mirror symmetry as the coarse one.
+TEST(Pipeline, AnOverDenseSkeletonIsDecimatedAndDetectsTheSameSymmetry) {
+  auto in = stickFigureInputs();
+  in->skeleton = testfix::densified(in->skeleton, 300);
+  Pipeline pipeline;
+  pipeline.setInputs(in);
+  pipeline.setParams(smallParams());
+  pipeline.setMemoryLimit(64 * 1024 * 1024);
+  const DetectionResult r = pipeline.run();
+  ASSERT_EQ(r.status, Status::Ok);
+  EXPECT_GT(r.skeleton->refined.droppedNodes, 1500);
+  EXPECT_EQ(r.stats.terminals, 5u);
+  EXPECT_EQ(r.stats.junctions, 2u);
+  EXPECT_GT(r.stats.symmetricPairs, 10u);
+  EXPECT_GE(mirroredShare(r), 0.9);
 }
 
 TEST(Pipeline, BadInputsAreRejectedWithTheirNames) {

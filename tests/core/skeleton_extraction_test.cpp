@@ -52,7 +52,8 @@ double worstBoneDistance(const Skeleton& extracted, const Skeleton& truth) {
 /// discrete, so the distance to the nearest one overstates the distance to the axis. The bone distance is given
 /// in the failure message.
 void expectFaithfulSkeleton(SyntheticShape (*make)(const SyntheticOptions&), const SyntheticOptions& shapeOptions,
-                            std::size_t terminals, const std::string& what) {
+                            std::size_t terminals, const std::string& what,
+                            const SkeletonExtractionOptions& options = {}) {
   SCOPED_TRACE(what);
   const SyntheticShape shape = make(shapeOptions);
   SyntheticOptions cleanOptions = shapeOptions;
@@ -63,7 +64,7 @@ void expectFaithfulSkeleton(SyntheticShape (*make)(const SyntheticOptions&), con
   ASSERT_EQ(clean.skeleton.nodes, shape.skeleton.nodes);  // the same pose: the streams are independent
   const std::vector<Vec3> medial = medialAxisSamples(clean);
   const std::vector<Vec3>& points = shape.cloud.points;
-  const SkeletonExtraction result = extractSkeleton(points);
+  const SkeletonExtraction result = extractSkeleton(points, options);
   ASSERT_EQ(result.status, Status::Ok);
   ASSERT_GE(result.skeleton.nodeCount(), 2);
   std::vector<int> component;
@@ -103,6 +104,24 @@ TEST(SkeletonExtraction, QuadrupedHasSixTerminals) {
   for (const std::uint64_t seed : {1, 2}) {
     expectFaithfulSkeleton(testing::makeQuadruped, shapeOptions(seed), 6, "quadruped seed " + std::to_string(seed));
   }
+}
+
+// A cloud larger than skeleton.max_points is skeletonised from a random subset, and every point is mapped: the
+// 20,000-point quadruped from 4,000 of its points (the density of the tests above) keeps its six terminals and
+// stays within 2% of the medial axis. Measured on the same cloud: all 20,000 points give six terminals but a node
+// 4.1% off the axis, 5,000 of them 4.1%, 10,000 1.7%; the humanoid finds 4–6 terminals depending on the sample,
+// with or without a subset (6 from all 20,000). Both are issue 5's open extraction robustness, not the subset's.
+TEST(SkeletonExtraction, ALargeCloudIsSkeletonisedFromASubset) {
+  SyntheticOptions large = shapeOptions(1);
+  large.points = 20000;
+  SkeletonExtractionOptions options;
+  options.maxPoints = 4000;
+  expectFaithfulSkeleton(testing::makeQuadruped, large, 6, "quadruped, 4,000 of 20,000 points", options);
+  const SkeletonExtraction result = extractSkeleton(testing::makeQuadruped(large).cloud.points, options);
+  ASSERT_FALSE(result.notes.empty());
+  EXPECT_EQ(result.notes.front().rfind("skeletonised from 4000 of the 20000 points", 0), 0u) << result.notes.front();
+  options.maxPoints = -1;
+  EXPECT_THROW((void)extractSkeleton(testing::makeQuadruped(large).cloud.points, options), ParameterError);
 }
 
 TEST(SkeletonExtraction, KeepsTopologyUnderNoise) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 namespace symskel::core {
 namespace {
 
@@ -48,6 +50,114 @@ TEST(SkeletonRefine, InputNodesComeFirstAndInsertedNodesRememberTheirBone) {
   const SkeletonTopology topology = analyseTopology(refined.skeleton);
   EXPECT_EQ(topology.junctions, std::vector<int>({0}));
   EXPECT_EQ(topology.terminals, std::vector<int>({1, 2, 3}));
+}
+
+void expectValidSkeleton(const Skeleton& skeleton) {
+  std::set<std::pair<int, int>> seen;
+  for (const auto& [a, b] : skeleton.edges) {
+    EXPECT_NE(a, b) << "a bone from a node to itself";
+    EXPECT_TRUE(seen.insert({std::min(a, b), std::max(a, b)}).second) << "bone " << a << "-" << b << " twice";
+  }
+  std::vector<int> component;
+  EXPECT_EQ(connectedComponents(skeleton, component), 1);
+}
+
+// §3.1 asks adjacent nodes about h apart: an over-dense skeleton (every bone of the stick figure in 300 pieces,
+// 1,800 nodes) is decimated to what refining the coarse one gives.
+TEST(SkeletonRefine, AnOverDenseSkeletonIsDecimatedToTheSpacing) {
+  const Skeleton coarse = testfix::stickFigure();
+  const Skeleton dense = testfix::densified(coarse, 300);
+  const RefinedSkeleton fromCoarse = refineSkeleton(coarse, RefineOptions{});
+  const RefinedSkeleton fromDense = refineSkeleton(dense, RefineOptions{});
+  EXPECT_NEAR(fromDense.maxPathLength, fromCoarse.maxPathLength, 1e-9);  // straight bones: the chords are exact
+  const double h = fromDense.spacing;
+  EXPECT_GT(fromDense.droppedNodes, dense.nodeCount() - 2 * fromCoarse.skeleton.nodeCount());
+  EXPECT_NEAR(fromDense.skeleton.nodeCount(), fromCoarse.skeleton.nodeCount(), 0.1 * fromCoarse.skeleton.nodeCount());
+  for (const auto& [a, b] : fromDense.skeleton.edges) {
+    const double length = (fromDense.skeleton.nodes[a] - fromDense.skeleton.nodes[b]).norm();
+    EXPECT_GT(length, 0.5 * h);
+    EXPECT_LT(length, 1.5 * h);
+  }
+  expectValidSkeleton(fromDense.skeleton);
+  const SkeletonTopology topology = analyseTopology(fromDense.skeleton);
+  EXPECT_EQ(topology.terminals.size(), 5u);
+  EXPECT_EQ(topology.junctions.size(), 2u);
+  // The kept input nodes come first (every node of degree ≠ 2 among them); every input node has a refined node
+  // within about h/2 of it.
+  const int kept = dense.nodeCount() - fromDense.droppedNodes;
+  for (int r = 0; r < kept; ++r) {
+    ASSERT_GE(fromDense.inputNode[r], 0);
+    EXPECT_EQ(fromDense.skeleton.nodes[r], dense.nodes[fromDense.inputNode[r]]);
+    EXPECT_EQ(fromDense.nodeOfInput[fromDense.inputNode[r]], r);
+  }
+  for (int v = 0; v < coarse.nodeCount(); ++v)
+    EXPECT_EQ(fromDense.skeleton.nodes[fromDense.nodeOfInput[v]], dense.nodes[v]);
+  ASSERT_EQ(fromDense.nodeOfInput.size(), dense.nodes.size());
+  for (int v = 0; v < dense.nodeCount(); ++v) {
+    EXPECT_LT((fromDense.skeleton.nodes[fromDense.nodeOfInput[v]] - dense.nodes[v]).norm(), 0.6 * h) << v;
+  }
+  // Inserted nodes name a bone between two kept input nodes.
+  for (int r = kept; r < fromDense.skeleton.nodeCount(); ++r) {
+    EXPECT_EQ(fromDense.inputNode[r], -1);
+    ASSERT_GE(fromDense.inputEdge[r], 0);
+    const auto [a, b] = fromDense.inputEdges[fromDense.inputEdge[r]];
+    EXPECT_GE(fromDense.nodeOfInput[a], 0);
+    EXPECT_LT(fromDense.nodeOfInput[a], kept);
+    EXPECT_LT(fromDense.nodeOfInput[b], kept);
+  }
+  // Without decimation (the paper's literal step) every input node stays.
+  const RefinedSkeleton literal = refineSkeleton(dense, RefineOptions{.decimate = false});
+  EXPECT_EQ(literal.droppedNodes, 0);
+  EXPECT_EQ(literal.skeleton.nodeCount(), dense.nodeCount());
+}
+
+// A skeleton whose bones are all at least h/2 long (every skeleton the paper shows) is refined as before.
+TEST(SkeletonRefine, DecimationLeavesACoarseSkeletonAlone) {
+  for (const Skeleton& input : {testfix::stickFigure(), testfix::ySkeleton()}) {
+    const RefinedSkeleton decimated = refineSkeleton(input, RefineOptions{});
+    const RefinedSkeleton literal = refineSkeleton(input, RefineOptions{.decimate = false});
+    EXPECT_EQ(decimated.droppedNodes, 0);
+    EXPECT_EQ(decimated.skeleton.nodes, literal.skeleton.nodes);
+    EXPECT_EQ(decimated.skeleton.edges, literal.skeleton.edges);
+    EXPECT_EQ(decimated.inputEdges, input.edges);
+  }
+}
+
+// Cycles: a dense ring (no node of degree ≠ 2) and a "theta" (two junctions joined by three dense chains, two
+// of them the same length) keep a node on each loop, so that no bone is doubled or joins a node to itself.
+TEST(SkeletonRefine, DecimationKeepsEveryLoop) {
+  Skeleton ring;
+  const int count = 2000;
+  for (int k = 0; k < count; ++k) {
+    const double angle = 2 * M_PI * k / count;
+    ring.nodes.emplace_back(std::cos(angle), std::sin(angle), 0);
+    ring.edges.emplace_back(k, (k + 1) % count);
+  }
+  const RefinedSkeleton refinedRing = refineSkeleton(ring, RefineOptions{});
+  expectValidSkeleton(refinedRing.skeleton);
+  EXPECT_NEAR(refinedRing.maxPathLength, M_PI, 1e-3);
+  EXPECT_NEAR(refinedRing.skeleton.nodeCount(), 200, 10);  // circumference 2π, h = 0.01 π
+
+  Skeleton theta;
+  theta.nodes = {Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(-2, 0, 0)};
+  theta.edges = {{0, 2}, {2, 1}, {0, 3}, {3, 1}, {0, 1}, {4, 0}};
+  const Skeleton denseTheta = testfix::densified(theta, 400);
+  const RefinedSkeleton refinedTheta = refineSkeleton(denseTheta, RefineOptions{});
+  expectValidSkeleton(refinedTheta.skeleton);
+  EXPECT_GT(refinedTheta.droppedNodes, 0);
+  // The chords cut the corners of the bent chains (at (0, ±1)): shorter by less than h.
+  const double longest = geodesicDistances(denseTheta).maxCoeff();
+  EXPECT_LE(refinedTheta.maxPathLength, longest);
+  EXPECT_GT(refinedTheta.maxPathLength, 0.99 * longest);
+}
+
+TEST(SkeletonRefine, MaximalPathLengthIsTheLargestGeodesicDistance) {
+  Skeleton theta;
+  theta.nodes = {Vec3(-1, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1.5, 0), Vec3(-2, 0.3, 0)};
+  theta.edges = {{0, 2}, {2, 1}, {0, 3}, {3, 1}, {4, 0}};
+  for (const Skeleton& skeleton : {testfix::stickFigure(), testfix::densified(testfix::stickFigure(), 20), theta}) {
+    EXPECT_NEAR(maximalPathLength(skeleton), geodesicDistances(skeleton).maxCoeff(), 1e-9);
+  }
 }
 
 }  // namespace

@@ -193,6 +193,27 @@ TEST(Document, CancelStopsALongRunAndKeepsThePreviousResult) {
   EXPECT_EQ(doc.result().spectral, previous.spectral);
 }
 
+// Issue 8: opening other files while a long computation runs drops it; what arrives is the new files' result.
+TEST(Document, OpeningOtherFilesWhileAComputationRunsGivesTheirResult) {
+  Document doc;
+  ASSERT_TRUE(openSampleAndRun(doc));
+  doc.setParameter("sampling.count", 6000LL);
+  ASSERT_TRUE(waitFor([&] { return doc.isBusy(); }, 1000));
+  doc.openPair(QStringLiteral(SYMSKEL_SAMPLES_DIR "/test_animation.off"),
+               QStringLiteral(SYMSKEL_SAMPLES_DIR "/test_animation.skeleton"));
+  ASSERT_TRUE(doc.waitUntilIdle(120'000));
+  ASSERT_TRUE(doc.hasResult());
+  EXPECT_TRUE(doc.resultIsCurrent());
+  EXPECT_EQ(doc.inputs().data->cloud.size(), 919u);
+  EXPECT_EQ(doc.result().stats.samples, 919u);  // 6,000 asked, the new cloud's 919 points
+  EXPECT_EQ(doc.result().stats.nodes, doc.result().skeleton->refined.skeleton.nodes.size());
+  // Undo goes back to the elephant, whose 6,000-sample result is then computed in full.
+  doc.undoStack()->undo();
+  ASSERT_TRUE(doc.waitUntilIdle(120'000));
+  EXPECT_EQ(doc.inputs().data->cloud.size(), 6034u);
+  EXPECT_TRUE(doc.resultIsCurrent());
+}
+
 TEST(Document, SkeletonEditsAreUndoableAndAnEditedSkeletonTravelsInTheSession) {
   Document doc;
   ASSERT_TRUE(openSampleAndRun(doc));

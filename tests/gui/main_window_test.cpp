@@ -36,6 +36,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 namespace symskel::gui {
 namespace {
@@ -326,6 +327,30 @@ TEST(StudioRecovery, AnAutosavedSessionIsRestoredAfterACrash) {
   // A normal close removes it: there is nothing to recover next time.
   window.close();
   EXPECT_FALSE(QFileInfo::exists(autosave));
+}
+
+// Issue 8: closing the window while a computation runs stops it at once: the window closes without waiting for
+// it, and the document (whose worker thread the computation runs on) goes within a few seconds.
+TEST(StudioWindowClose, ClosingTheWindowMidComputationDoesNotWaitForIt) {
+  QTemporaryDir dir;
+  auto doc = std::make_unique<Document>();
+  {
+    MainWindow window(doc.get(), dir.filePath("autosave.symskel"));
+    window.setInteractive(false);
+    window.show();
+    ASSERT_TRUE(openSampleAndRun(*doc));
+    doc->setParameter("sampling.count", 6000LL);
+    ASSERT_TRUE(waitFor([&] { return doc->isBusy(); }, 1000));
+    QElapsedTimer closing;
+    closing.start();
+    EXPECT_TRUE(window.close());
+    EXPECT_LT(closing.elapsed(), 1000);
+    EXPECT_FALSE(doc->isBusy());
+  }
+  QElapsedTimer destroying;
+  destroying.start();
+  doc.reset();
+  EXPECT_LT(destroying.elapsed(), 5000);
 }
 
 TEST(StudioWindowOpen, DroppedFilesOpenAsCloudAndSkeleton) {

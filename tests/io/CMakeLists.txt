@@ -10,4 +10,5 @@ symskel_add_test(io_tests io
   result_io_test.cpp
   symmetry_truth_test.cpp
   curve_plot_test.cpp
+  memory_limit_test.cpp
   LIBS symskel::io nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -96,6 +96,34 @@ TEST(WriteFileAtomically, FailingWriterLeavesThePreviousFileAndNoTemporary) {
   EXPECT_EQ(dir.entries(), 1u);
 }
 
+// `symskel detect --out R --labels L`: when L fails after R was replaced, R comes back as it was.
+TEST(PreviousFile, PutsTheFileBackOrRemovesWhatWasWritten) {
+  TempDir dir;
+  const auto file = dir.write("result.json", "previous");
+  {
+    PreviousFile previous(file);
+    writeFileAtomically(file, [](std::ostream& out) { out << "new"; });
+    EXPECT_EQ(readText(file), "new");
+    previous.restore();
+  }
+  EXPECT_EQ(readText(file), "previous");
+  EXPECT_EQ(dir.entries(), 1u);  // nothing kept behind
+  {
+    PreviousFile previous(file);
+    writeFileAtomically(file, [](std::ostream& out) { out << "kept"; });
+  }
+  EXPECT_EQ(readText(file), "kept");  // no restore: the new file stays
+  EXPECT_EQ(dir.entries(), 1u);
+  const auto fresh = dir.path() / "fresh.json";
+  {
+    PreviousFile previous(fresh);
+    writeFileAtomically(fresh, [](std::ostream& out) { out << "new"; });
+    previous.restore();
+  }
+  EXPECT_FALSE(std::filesystem::exists(fresh));
+  EXPECT_EQ(dir.entries(), 1u);
+}
+
 TEST(WriteFileAtomically, ReplacesAndReportsMissingFolder) {
   TempDir dir;
   const auto file = dir.write("a.txt", "old");

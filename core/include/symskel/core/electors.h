@@ -88,8 +88,11 @@ struct ElectorResult {
   Status status = Status::Ok;
 };
 
-/// §3.3.4 and Eq. 2. `candidates` are the pairs that passed the first three filters; `spacing` is h.
+/// §3.3.4 and Eq. 2. `candidates` are the pairs that passed the first three filters; `spacing` is h. Throws
+/// InputError when the supporter lists would need more than `memoryLimit` bytes (0: no limit; a skeleton much
+/// denser than h gives each candidate thousands of supporters).
 [[nodiscard]] ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& geodesics, double spacing,
-                                           const SupportOptions& options, ProgressSink* sink = nullptr);
+                                           const SupportOptions& options, ProgressSink* sink = nullptr,
+                                           std::uint64_t memoryLimit = 0);
 
 }  // namespace symskel::core

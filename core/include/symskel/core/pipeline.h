@@ -153,6 +153,11 @@ class Pipeline {
   void setParams(const Params& params);
 
   [[nodiscard]] const Params& params() const;
+  /// The memory the detection may use, in bytes (0: no limit, the default). run() compares it with
+  /// estimateDetectionMemory (memory.h) before the skeleton stage and again once the refined node count is known,
+  /// and throws InputError (a skeleton with too many nodes) or ParameterError (too many samples for the dense
+  /// reference) instead of allocating more than there is.
+  void setMemoryLimit(std::uint64_t bytes);
   [[nodiscard]] std::shared_ptr<const PipelineInputs> inputs() const;
 
   /// Brings every stage up to `last` up to date and returns the snapshot. Throws InputError for unusable inputs

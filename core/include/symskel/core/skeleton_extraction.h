@@ -63,6 +63,12 @@ struct SkeletonExtractionOptions {
                                 ///< whose junctions sit where the first limb met the body)
   JunctionOptions junctions;
   std::uint64_t seed = 1;  ///< picks the first ball of the sampling (as SamplingOptions::seed picks the first sample)
+  /// A larger cloud is skeletonised from this many of its points (a seeded uniform random subset), and every other
+  /// point takes the node of its nearest chosen point; 0: all points, as Cao 2010. Not in Cao 2010. Measured: the
+  /// contraction's time and memory grow faster than the point count (the seeded synthetic quadruped: 10K points
+  /// 1 s, 100K 15–41 s and 344 MiB; 1M points > 3 GB and several minutes, 10M would not fit in 24 GB); 100,000
+  /// points give the quadruped the same 48 nodes as its full 100K cloud, at 100K the limit changes nothing.
+  int maxPoints = 100000;
   friend bool operator==(const SkeletonExtractionOptions&, const SkeletonExtractionOptions&) = default;
 };
 
@@ -77,7 +83,8 @@ struct SkeletonExtraction {
   std::vector<std::string> notes;  ///< fallbacks taken (kept component, merged duplicates, …), one line each
 };
 
-/// Extracts a curve skeleton of `points` (#P) and maps each point to a node.
+/// Extracts a curve skeleton of `points` (#P) and maps each point to a node (from at most `maxPoints` of them,
+/// see there; a note says so).
 /// Exact duplicates are contracted as one point. When the 1-ring graph falls apart into several pieces, the
 /// largest piece is skeletonised, the others' points get -1 in `pointToNode`, and a note says so.
 /// Throws InputError for fewer than `minimumPoints()` points, non-finite coordinates, a cloud without extent

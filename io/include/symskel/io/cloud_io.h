@@ -22,6 +22,10 @@ struct CloudReadOptions {
   MeshMode meshMode = MeshMode::Vertices;
   int meshSamples = 20000;  ///< number of samples in Sample mode
   std::uint64_t seed = 1;   ///< seed of the area-weighted sampling
+  /// Bytes the reader may use (0: no check), e.g. io::availableMemory(): a file whose contents and decoded points
+  /// (about 3 × its size: the file is read whole, and a point of 12 bytes in binary PLY takes 24 decoded, 48 with
+  /// normals) would not fit is refused with an InputError before it is read.
+  std::uint64_t memoryLimit = 0;
 };
 
 /// Reads a cloud by extension: .ply (ascii, binary little/big endian), .xyz/.pts/.txt/.csv, .pcd (ascii,

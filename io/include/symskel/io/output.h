@@ -19,6 +19,23 @@ namespace symskel::io {
 void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write,
                          const std::vector<std::filesystem::path>& protectedInputs = {});
 
+/// Keeps what `path` holds while a group of outputs is written, so that a failure of a later one can put it back
+/// (all outputs of a run or none, and a file the user had is never lost): a hard link next to the file (a copy
+/// where links fail), removed by the destructor. Without an existing `path` restore() removes what was written.
+class PreviousFile {
+ public:
+  explicit PreviousFile(std::filesystem::path path);
+  ~PreviousFile();
+  PreviousFile(const PreviousFile&) = delete;
+  PreviousFile& operator=(const PreviousFile&) = delete;
+  /// Puts the previous contents back (or removes `path` if it did not exist). Never throws.
+  void restore() noexcept;
+
+ private:
+  std::filesystem::path m_path;
+  std::filesystem::path m_kept;  ///< empty: `path` did not exist
+};
+
 /// Per-point attributes for a labelled PLY; each vector is empty or one entry per point.
 struct PointAttributes {
   std::vector<int> label;                           ///< cluster label (-1 none)

@@ -1,0 +1,39 @@
+// What the detection's largest arrays cost, so that an input too large for the machine is refused with a message
+// before the allocation (on Linux an allocation larger than the free memory usually succeeds and the process is
+// killed later, when the pages are touched, without a word).
+#pragma once
+
+#include "symskel/core/params.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace symskel::core {
+
+struct MemoryEstimate {
+  std::uint64_t skeletonBytes = 0;  ///< the arrays over node pairs (grow with N²)
+  std::uint64_t sampleBytes = 0;    ///< the arrays over sample pairs of the dense reference (grow with M²)
+  [[nodiscard]] std::uint64_t total() const { return skeletonBytes + sampleBytes; }
+};
+
+/// The detection's N×N and M×M arrays for a refined skeleton of `nodes` nodes and `samples` samples, in bytes:
+/// the geodesic distances between nodes (§3.1, 8 N²), the candidate node pairs and the Similarity filter's
+/// survivors (§3.3, up to 4 N² each: C(N, 2) pairs of two ints), the vote matrix (§3.4, 8 N²), and with the dense
+/// reference (`scm.dense`, `spectral.dense`) the M×M dissimilarities and SCM (16 M²) and the dense eigensolver's
+/// copy and eigenvectors (24 M²). Arrays that grow linearly (the cloud, the sparse SCM, kd-trees) are not
+/// counted: they are what the input's own size already says. Measured: the bundled elephant (191 nodes, 2,000
+/// samples) estimates 0.7 MB of N² arrays; a 20,000-node skeleton 8 GB.
+[[nodiscard]] MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, const Params& params);
+
+/// "1.5 GB", "820 MB", "12 kB" (powers of 1024, one decimal below 10), for messages.
+[[nodiscard]] std::string formatBytes(std::uint64_t bytes);
+
+/// Throws when `estimate` exceeds `limit` bytes (0: no limit). The message names what is too large and what
+/// to change: the skeleton's node count (InputError, prefixed with `skeletonName`) when the N² arrays are the
+/// larger part, otherwise the sample count or the dense reference (ParameterError). `refined`: `nodes` is the
+/// refined skeleton's count (false: the input's, a lower bound).
+void checkDetectionMemory(const MemoryEstimate& estimate, std::uint64_t limit, std::size_t nodes, bool refined,
+                          std::size_t samples, const std::string& skeletonName);
+
+}  // namespace symskel::core

@@ -1,0 +1,61 @@
+#include "symskel/core/memory.h"
+
+#include "symskel/core/error.h"
+
+#include <array>
+#include <cstdio>
+
+namespace symskel::core {
+
+namespace {
+
+std::uint64_t squared(std::size_t n) { return static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(n); }
+
+}  // namespace
+
+MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, const Params& params) {
+  MemoryEstimate estimate;
+  // Geodesics (double) and votes (double): 8 N² each; candidates and Similarity survivors: C(N, 2) NodePairs of
+  // 8 bytes, 4 N² each at most.
+  estimate.skeletonBytes = squared(nodes) * (8 + 8 + 4 + 4);
+  std::uint64_t perSamplePair = 0;
+  if (params.scm.dense) perSamplePair += 16;       // the dense dissimilarities and the dense SCM
+  if (params.spectral.dense) perSamplePair += 24;  // the solver's matrix, its workspace and the eigenvectors
+  estimate.sampleBytes = squared(samples) * perSamplePair;
+  return estimate;
+}
+
+std::string formatBytes(std::uint64_t bytes) {
+  static constexpr std::array<const char*, 5> kUnits = {"bytes", "kB", "MB", "GB", "TB"};
+  double value = static_cast<double>(bytes);
+  std::size_t unit = 0;
+  while (value >= 1024 && unit + 1 < kUnits.size()) {
+    value /= 1024;
+    ++unit;
+  }
+  std::array<char, 32> text{};
+  if (unit == 0) {
+    std::snprintf(text.data(), text.size(), "%llu bytes", static_cast<unsigned long long>(bytes));
+  } else {
+    std::snprintf(text.data(), text.size(), value < 10 ? "%.1f %s" : "%.0f %s", value, kUnits[unit]);
+  }
+  return text.data();
+}
+
+void checkDetectionMemory(const MemoryEstimate& estimate, std::uint64_t limit, std::size_t nodes, bool refined,
+                          std::size_t samples, const std::string& skeletonName) {
+  if (limit == 0 || estimate.total() <= limit) return;
+  const std::string need =
+      "the detection needs about " + formatBytes(estimate.total()) + " of memory, " + formatBytes(limit) + " available";
+  if (estimate.skeletonBytes >= estimate.sampleBytes) {
+    throw InputError(skeletonName + ": the skeleton has " + std::to_string(nodes) + " nodes" +
+                     (refined ? "" : " (refinement only adds more)") + ": " + need +
+                     " (N×N geodesic distances, candidate pairs and votes, §3.1–3.4); use a skeleton with fewer "
+                     "nodes, refine.decimate=true or a larger refine.spacing (the bundled elephant's has 191 after "
+                     "refinement)");
+  }
+  throw ParameterError("sampling.count: " + std::to_string(samples) + " samples with the dense reference (" +
+                       "scm.dense, spectral.dense): " + need + " (M×M matrices); use fewer samples or the sparse path");
+}
+
+}  // namespace symskel::core

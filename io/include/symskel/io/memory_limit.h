@@ -1,0 +1,25 @@
+// How much memory this process may use, for core::Pipeline::setMemoryLimit and the readers' size check: an input
+// too large is then refused with a message instead of the kernel killing the process without one.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+namespace symskel::io {
+
+/// The memory available to this process in bytes: MemAvailable of /proc/meminfo, lowered by the cgroup's limit
+/// (cgroup v2 memory.max − memory.current, or v1 memory.limit_in_bytes − memory.usage_in_bytes) and by
+/// $SYMSKEL_MEMORY_LIMIT (see parseMemorySize) when set; 0 when nothing is known (no limit is applied then).
+/// Throws ParameterError for a malformed $SYMSKEL_MEMORY_LIMIT.
+[[nodiscard]] std::uint64_t availableMemory();
+
+/// "4G", "512M", "64k", "1.5G" or plain bytes (K, M, G, T: powers of 1024; a trailing "B"/"iB" is allowed).
+/// Throws ParameterError naming `what` for anything else.
+[[nodiscard]] std::uint64_t parseMemorySize(std::string_view text, std::string_view what);
+
+/// Throws InputError "FILE: loading this N MB file needs about X of memory, Y available" when reading
+/// `fileBytes` bytes into points (`bytesPerFileByte` × the file, the text or binary data held once and the
+/// points decoded from it) would not fit in `limit` (0: no limit).
+void checkLoadMemory(std::string_view file, std::uint64_t fileBytes, double bytesPerFileByte, std::uint64_t limit);
+
+}  // namespace symskel::io

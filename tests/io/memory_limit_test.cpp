@@ -1,0 +1,91 @@
+// io/memory_limit.h: the memory available to the process and the readers' size check.
+#include "symskel/io/memory_limit.h"
+
+#include "io_test_support.h"
+#include "symskel/core/error.h"
+#include "symskel/io/cloud_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+namespace symskel::io {
+namespace {
+
+constexpr std::uint64_t kKiB = 1024;
+
+TEST(MemoryLimit, ParsesSizesWithUnits) {
+  EXPECT_EQ(parseMemorySize("1000", "x"), 1000u);
+  EXPECT_EQ(parseMemorySize("64k", "x"), 64 * kKiB);
+  EXPECT_EQ(parseMemorySize("512M", "x"), 512 * kKiB * kKiB);
+  EXPECT_EQ(parseMemorySize("4G", "x"), 4 * kKiB * kKiB * kKiB);
+  EXPECT_EQ(parseMemorySize("1.5G", "x"), 3 * kKiB * kKiB * kKiB / 2);
+  EXPECT_EQ(parseMemorySize(" 2GiB ", "x"), 2 * kKiB * kKiB * kKiB);
+  EXPECT_EQ(parseMemorySize("3gb", "x"), 3 * kKiB * kKiB * kKiB);
+  EXPECT_EQ(parseMemorySize("1T", "x"), kKiB * kKiB * kKiB * kKiB);
+  for (const char* bad : {"", "G", "x", "-1G", "1X", "0", "1e30", "nan", "1 G B"}) {
+    try {
+      (void)parseMemorySize(bad, "SYMSKEL_MEMORY_LIMIT");
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const ParameterError& error) {
+      EXPECT_EQ(std::string(error.what()).rfind("SYMSKEL_MEMORY_LIMIT: expected a memory size", 0), 0u) << error.what();
+    }
+  }
+}
+
+/// Sets an environment variable for the test's duration.
+class ScopedEnvironment {
+ public:
+  ScopedEnvironment(const char* name, const char* value) : m_name(name) {
+    if (const char* old = std::getenv(name)) m_old = old;
+    ::setenv(name, value, 1);
+  }
+  ~ScopedEnvironment() {
+    if (m_old.empty()) {
+      ::unsetenv(m_name);
+    } else {
+      ::setenv(m_name, m_old.c_str(), 1);
+    }
+  }
+  ScopedEnvironment(const ScopedEnvironment&) = delete;
+  ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
+
+ private:
+  const char* m_name;
+  std::string m_old;
+};
+
+TEST(MemoryLimit, AvailableMemoryIsKnownAndLoweredByTheEnvironment) {
+  const std::uint64_t available = availableMemory();
+  EXPECT_GT(available, 16 * kKiB * kKiB);  // Linux: MemAvailable
+  {
+    const ScopedEnvironment limit("SYMSKEL_MEMORY_LIMIT", "3M");
+    EXPECT_EQ(availableMemory(), 3 * kKiB * kKiB);
+  }
+  {
+    const ScopedEnvironment limit("SYMSKEL_MEMORY_LIMIT", "lots");
+    EXPECT_THROW((void)availableMemory(), ParameterError);
+  }
+}
+
+TEST(MemoryLimit, AFileTooLargeForTheLimitIsRefusedBeforeItIsRead) {
+  testing::TempDir dir;
+  std::string text;
+  for (int i = 0; i < 1000; ++i) text += std::to_string(i) + " 0.5 0.25\n";
+  const auto path = dir.write("line.xyz", text);
+  CloudReadOptions options;
+  options.memoryLimit = 4 * kKiB;  // the file is 12,890 bytes
+  try {
+    (void)readPointCloud(path, options);
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message, path.string() + ": loading this 13 kB file needs about 38 kB of memory, 4.0 kB available");
+  }
+  options.memoryLimit = 64 * kKiB;
+  EXPECT_EQ(readPointCloud(path, options).size(), 1000u);
+}
+
+}  // namespace
+}  // namespace symskel::io
