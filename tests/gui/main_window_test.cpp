@@ -3,6 +3,7 @@
 
 #include "document.h"
 #include "panels/clusters_panel.h"
+#include "panels/log_panel.h"
 #include "panels/vote_matrix_panel.h"
 #include "parameter_editor.h"
 #include "scene_view.h"
@@ -13,6 +14,7 @@
 #include <QAbstractItemModel>
 #include <QAction>
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -34,7 +36,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <memory>
 
@@ -351,6 +356,67 @@ TEST(StudioWindowClose, ClosingTheWindowMidComputationDoesNotWaitForIt) {
   destroying.start();
   doc.reset();
   EXPECT_LT(destroying.elapsed(), 5000);
+}
+
+/// Limits the size of the files this process writes while it lives (RLIMIT_FSIZE; SIGXFSZ ignored, so a write
+/// beyond it fails with EFBIG as on a full disk).
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    m_handler = std::signal(SIGXFSZ, SIG_IGN);
+    getrlimit(RLIMIT_FSIZE, &m_previous);
+    rlimit limit = m_previous;
+    limit.rlim_cur = bytes;
+    setrlimit(RLIMIT_FSIZE, &limit);
+  }
+  ~FileSizeLimit() {
+    setrlimit(RLIMIT_FSIZE, &m_previous);
+    std::signal(SIGXFSZ, m_handler);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+
+ private:
+  rlimit m_previous{};
+  void (*m_handler)(int) = nullptr;
+};
+
+// Issue 8: a full disk on export: the studio says so, writes no partial file and leaves the previous file as it
+// was (the completed scan and the session, both through the same atomic writer).
+TEST(StudioExport, AFullDiskLeavesThePreviousFileIntactAndSaysSo) {
+  QTemporaryDir dir;
+  Document doc;
+  MainWindow window(&doc, QString());
+  window.setInteractive(false);
+  window.show();
+  ASSERT_TRUE(openSampleAndRun(doc));
+  const QString scan = dir.filePath("scan.ply");
+  const QString session = dir.filePath("work.symskel");
+  for (const QString& path : {scan, session}) {
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write("the previous file\n");
+  }
+  {
+    const FileSizeLimit full(4096);  // the elephant's PLY is 79 kB
+    EXPECT_FALSE(window.exportCompletedScan(scan, false));
+  }
+  EXPECT_TRUE(window.logPanel()->logText().contains("writing failed (disk full?)"))
+      << window.logPanel()->logText().toStdString();
+  {
+    const FileSizeLimit full(16);  // a session file is a few hundred bytes
+    EXPECT_FALSE(window.saveSessionTo(session));
+  }
+  for (const QString& path : {scan, session}) {
+    QFile file(path);
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    EXPECT_EQ(file.readAll(), QByteArray("the previous file\n")) << path.toStdString();
+  }
+  EXPECT_EQ(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 2) << "a partial or temporary file";
+  // With room again both are written.
+  EXPECT_TRUE(window.exportCompletedScan(scan, false));
+  EXPECT_TRUE(window.saveSessionTo(session));
+  EXPECT_GT(QFileInfo(scan).size(), 60'000);
 }
 
 TEST(StudioWindowOpen, DroppedFilesOpenAsCloudAndSkeleton) {
