@@ -377,6 +377,30 @@
 <context>
     <name>symskel::gui::CompletionPanel</name>
     <message>
+        <source>Settings (§4.6)</source>
+        <translation>设置（§4.6）</translation>
+    </message>
+    <message>
+        <source>Blend σ</source>
+        <translation>混合 σ</translation>
+    </message>
+    <message>
+        <source>Plane window</source>
+        <translation>镜面拟合窗口</translation>
+    </message>
+    <message>
+        <source>ICP</source>
+        <translation>ICP</translation>
+    </message>
+    <message>
+        <source>Keep distance</source>
+        <translation>保留距离</translation>
+    </message>
+    <message>
+        <source>Thinning</source>
+        <translation>稀疏化</translation>
+    </message>
+    <message>
         <source>Holes</source>
         <translation>孔洞</translation>
     </message>

@@ -33,6 +33,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace symskel::cli {
@@ -97,84 +98,6 @@ std::vector<int> readIndexFile(const std::string& path) {
   return indices;
 }
 
-/// The completion's own settings, as `--set completion.NAME=VALUE` (not part of the detection's parameters).
-struct CompletionSetting {
-  std::string name;
-  std::function<void(core::CompletionOptions&, double)> set;
-  std::function<double(const core::CompletionOptions&)> get;
-  double min = 0;
-  double max = 0;
-};
-
-std::vector<CompletionSetting> completionSettings() {
-  using O = core::CompletionOptions;
-  return {
-      {"completion.band", [](O& o, double v) { o.bandFraction = v; }, [](const O& o) { return o.bandFraction; }, 0, 10},
-      {"completion.minBand", [](O& o, double v) { o.minBandSpacings = v; },
-       [](const O& o) { return o.minBandSpacings; }, 0, 100},
-      {"completion.minSourcePoints", [](O& o, double v) { o.minSourcePoints = static_cast<int>(v); },
-       [](const O& o) { return o.minSourcePoints; }, 1, 1e6},
-      {"completion.window", [](O& o, double v) { o.windowRadius = v; }, [](const O& o) { return o.windowRadius; }, 0,
-       1},
-      {"completion.windowGrowth", [](O& o, double v) { o.windowGrowth = v; }, [](const O& o) { return o.windowGrowth; },
-       1.01, 10},
-      {"completion.determinacy", [](O& o, double v) { o.planeDeterminacy = v; },
-       [](const O& o) { return o.planeDeterminacy; }, 0, 1},
-      {"completion.tangent", [](O& o, double v) { o.tangentSpacings = v; },
-       [](const O& o) { return o.tangentSpacings; }, 0, 100},
-      {"completion.blend", [](O& o, double v) { o.blendSigma = v; }, [](const O& o) { return o.blendSigma; }, 0.01,
-       100},
-      {"completion.icp", [](O& o, double v) { o.icp = v != 0; }, [](const O& o) { return o.icp ? 1.0 : 0.0; }, 0, 1},
-      {"completion.icpIterations", [](O& o, double v) { o.icpIterations = static_cast<int>(v); },
-       [](const O& o) { return o.icpIterations; }, 0, 1000},
-      {"completion.icpReject", [](O& o, double v) { o.icpRejectFactor = v; },
-       [](const O& o) { return o.icpRejectFactor; }, 1, 100},
-      {"completion.icpTolerance", [](O& o, double v) { o.icpTolerance = v; }, [](const O& o) { return o.icpTolerance; },
-       0, 1},
-      {"completion.keep", [](O& o, double v) { o.keepDistance = v; }, [](const O& o) { return o.keepDistance; }, 0,
-       100},
-      {"completion.smooth", [](O& o, double v) { o.smoothRadius = v; }, [](const O& o) { return o.smoothRadius; }, 0,
-       100},
-      {"completion.minGap", [](O& o, double v) { o.minGap = v; }, [](const O& o) { return o.minGap; }, 0, 100},
-      {"completion.thinning", [](O& o, double v) { o.thinning = v; }, [](const O& o) { return o.thinning; }, 0, 100},
-  };
-}
-
-/// Splits the --set assignments into the completion's (applied to `completion`) and the detection's (returned
-/// as options for resolveParams, with --preset and --params).
-ParsedOptions splitSettings(const ParsedOptions& options, core::CompletionOptions& completion) {
-  ParsedOptions detection;
-  if (const auto preset = options.optionalValue("preset")) detection.add("preset", *preset);
-  if (const auto params = options.optionalValue("params")) detection.add("params", *params);
-  const std::vector<CompletionSetting> settings = completionSettings();
-  for (const std::string& assignment : options.values("set")) {
-    if (assignment.rfind("completion.", 0) != 0) {
-      detection.add("set", assignment);
-      continue;
-    }
-    const std::size_t equals = assignment.find('=');
-    const std::string name = assignment.substr(0, equals);
-    const auto setting =
-        std::find_if(settings.begin(), settings.end(), [&](const CompletionSetting& s) { return s.name == name; });
-    if (setting == settings.end()) {
-      std::string known;
-      for (const CompletionSetting& s : settings) known += (known.empty() ? "" : ", ") + s.name;
-      throw ParameterError("unknown completion setting '" + name + "' (known: " + known + ")");
-    }
-    if (equals == std::string::npos) throw UsageError("--set expects NAME=VALUE, got '" + assignment + "'");
-    const std::string text = assignment.substr(equals + 1);
-    std::optional<double> value = io::parsing::toDouble(text);
-    if (text == "true" || text == "on") value = 1;
-    if (text == "false" || text == "off") value = 0;
-    if (!value || !(*value >= setting->min && *value <= setting->max)) {
-      throw ParameterError(name + ": expected a number in [" + io::parsing::formatNumber(setting->min) + ", " +
-                           io::parsing::formatNumber(setting->max) + "], found '" + text + "'");
-    }
-    setting->set(completion, *value);
-  }
-  return detection;
-}
-
 std::string noteText(core::CompletionNote note) {
   switch (note) {
     case core::CompletionNote::NoTargetNodes:
@@ -196,16 +119,20 @@ std::string noteText(core::CompletionNote note) {
 OrderedJson vectorJson(const core::Vec3& v) { return OrderedJson::array({v.x(), v.y(), v.z()}); }
 
 OrderedJson reportJson(const std::vector<HoleArgument>& holes, const core::CompletionResult& completion,
-                       const core::CompletionOptions& options, const std::string& cloudPath,
-                       const std::string& skeletonSource, const std::string& resultPath, std::size_t inputPoints,
-                       const std::string& outPath, bool onlyNew) {
+                       const core::Params& params, const std::string& cloudPath, const std::string& skeletonSource,
+                       const std::string& resultPath, std::size_t inputPoints, const std::string& outPath,
+                       bool onlyNew) {
   OrderedJson report;
   report["format"] = "symskel-completion";
   report["version"] = 1;
   report["source"] = {
       {"cloud", cloudPath}, {"skeleton", skeletonSource}, {"result", resultPath}, {"points", inputPoints}};
+  // The completion.* parameters as they were used, by their names in `symskel params`.
   OrderedJson settings = OrderedJson::object();
-  for (const CompletionSetting& s : completionSettings()) settings[s.name] = s.get(options);
+  for (const core::ParamInfo& info : core::parameterTable()) {
+    if (info.name.rfind("completion.", 0) != 0) continue;
+    std::visit([&](const auto& value) { settings[info.name] = value; }, info.get(params));
+  }
   report["options"] = settings;
   report["output"] = {
       {"file", outPath}, {"only_new", onlyNew}, {"points", (onlyNew ? 0 : inputPoints) + completion.points.size()}};
@@ -276,9 +203,7 @@ int runComplete(const ParsedOptions& options) {
   if (reportPath && lowerExtension(*reportPath) != ".json") {
     throw UsageError("--report " + *reportPath + ": expected a .json file name");
   }
-  core::CompletionOptions completionOptions;
-  const ParsedOptions detectionOptions = splitSettings(options, completionOptions);
-  const core::Params params = resolveParams(detectionOptions);
+  const core::Params params = resolveParams(options);  // the detection's parameters and completion.*
 
   std::vector<fs::path> inputs = {cloudPath};
   if (skeletonPath) inputs.emplace_back(*skeletonPath);
@@ -382,7 +307,7 @@ int runComplete(const ParsedOptions& options) {
   }
 
   const core::CompletionResult completion =
-      core::completeHoles(completionInputs, coreHoles, completionOptions, &progress);
+      core::completeHoles(completionInputs, coreHoles, params.completion, &progress);
   progress.finish();
   if (completion.status == core::Status::Cancelled) {
     std::cerr << "symskel: cancelled; nothing written\n";
@@ -403,8 +328,8 @@ int runComplete(const ParsedOptions& options) {
   }
   io::writeFlaggedCloud(outPath, output, synthesized, inputs);
   if (reportPath) {
-    const OrderedJson report = reportJson(holes, completion, completionOptions, cloudPath, skeletonSource,
-                                          resultPath.value_or(""), cloud.size(), outPath, onlyNew);
+    const OrderedJson report = reportJson(holes, completion, params, cloudPath, skeletonSource, resultPath.value_or(""),
+                                          cloud.size(), outPath, onlyNew);
     try {
       io::writeFileAtomically(
           *reportPath, [&](std::ostream& out) { out << report.dump(2) << '\n'; }, inputs);

@@ -307,6 +307,51 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("regions.far_distance", "× node spacing h", "§3, Fig. 1",
                           "a counterpart this far along the skeleton is on the other side", "silent", 0, 1000,
                           [](Params& p) -> double& { return p.regions.farDistance; }));
+  // §4.6 hole filling (the paper gives no values; the reasons are in completion_options.h).
+  t.push_back(doubleParam("completion.band", "× hole radius", "§4.6",
+                          "band around a hole whose nodes are filled and whose points are ICP's overlap", "silent", 0,
+                          10, [](Params& p) -> double& { return p.completion.bandFraction; }));
+  t.push_back(doubleParam("completion.min_band", "× cloud spacing", "§4.6", "the band is at least this wide", "silent",
+                          0, 100, [](Params& p) -> double& { return p.completion.minBandSpacings; }));
+  t.push_back(intParam("completion.min_source_points", "points", "§4.6",
+                       "a source node needs this many associated points to count as intact", "silent", 1, 1e6,
+                       [](Params& p) -> int& { return p.completion.minSourcePoints; }));
+  t.push_back(doubleParam("completion.window", "× max path length", "§4.6",
+                          "geodesic window of the mirror-plane fit around the source node", "silent", 0, 1,
+                          [](Params& p) -> double& { return p.completion.windowRadius; }));
+  t.push_back(doubleParam("completion.window_growth", "factor", "§4.6",
+                          "the window grows by this until the node pairs in it fix the plane", "silent", 1.01, 10,
+                          [](Params& p) -> double& { return p.completion.windowGrowth; }));
+  t.push_back(doubleParam("completion.determinacy", "ratio", "§4.6",
+                          "how firmly the node pairs must fix the mirror plane (1: pairs that agree exactly)", "silent",
+                          0, 1, [](Params& p) -> double& { return p.completion.planeDeterminacy; }));
+  t.push_back(doubleParam("completion.tangent", "× node spacing h", "§4.6",
+                          "skeleton tangents are taken over this length", "silent", 0, 100,
+                          [](Params& p) -> double& { return p.completion.tangentSpacings; }));
+  t.push_back(doubleParam("completion.blend", "× node spacing h", "§4.6",
+                          "σ of the Gaussian blend of the node transforms", "silent (a Gaussian kernel)", 0.01, 100,
+                          [](Params& p) -> double& { return p.completion.blendSigma; }));
+  t.push_back(boolParam("completion.icp", "§4.6", "refine the transported points with ICP on the overlap", "on",
+                        [](Params& p) -> bool& { return p.completion.icp; }));
+  t.push_back(intParam("completion.icp_iterations", "", "§4.6", "ICP iterations at most", "silent", 0, 1000,
+                       [](Params& p) -> int& { return p.completion.icpIterations; }));
+  t.push_back(doubleParam("completion.icp_reject", "× median distance", "§4.6",
+                          "ICP drops correspondences farther than this", "silent", 1, 100,
+                          [](Params& p) -> double& { return p.completion.icpRejectFactor; }));
+  t.push_back(doubleParam("completion.icp_tolerance", "× cloud spacing", "§4.6",
+                          "ICP stops when an iteration moves the points less than this", "silent", 0, 1,
+                          [](Params& p) -> double& { return p.completion.icpTolerance; }));
+  t.push_back(doubleParam("completion.keep", "× cloud spacing", "§4.6",
+                          "a transported point is kept where its mean distance to the input exceeds this", "silent", 0,
+                          100, [](Params& p) -> double& { return p.completion.keepDistance; }));
+  t.push_back(doubleParam("completion.smooth", "× cloud spacing", "§4.6", "radius of that mean", "silent", 0, 100,
+                          [](Params& p) -> double& { return p.completion.smoothRadius; }));
+  t.push_back(doubleParam("completion.min_gap", "× cloud spacing", "§4.6",
+                          "a kept point's own distance to the input must exceed this", "silent", 0, 100,
+                          [](Params& p) -> double& { return p.completion.minGap; }));
+  t.push_back(doubleParam("completion.thinning", "× cloud spacing", "§4.6",
+                          "Poisson-disk radius of the new points (about the cloud's density)", "silent", 0, 100,
+                          [](Params& p) -> double& { return p.completion.thinning; }));
   return t;
 }
 

@@ -2,6 +2,7 @@
 
 #include "document.h"
 #include "panels/scrolling_panel.h"
+#include "parameter_editor.h"
 
 #include "symskel/core/progress.h"
 
@@ -118,6 +119,16 @@ CompletionPanel::CompletionPanel(Document* doc, QWidget* parent) : QWidget(paren
   holeButtons->addStretch(1);
   holes->addLayout(holeButtons);
   layout->addWidget(holesBox);
+
+  // The main completion.* parameters (the rest: parameter files and sessions); a change applies at the next Preview.
+  auto* settingsBox = new QGroupBox(tr("Settings (§4.6)"));
+  auto* settings = new QFormLayout(settingsBox);
+  settings->addRow(tr("Blend σ"), new ParameterEditor(doc, QStringLiteral("completion.blend"), settingsBox));
+  settings->addRow(tr("Plane window"), new ParameterEditor(doc, QStringLiteral("completion.window"), settingsBox));
+  settings->addRow(tr("ICP"), new ParameterEditor(doc, QStringLiteral("completion.icp"), settingsBox));
+  settings->addRow(tr("Keep distance"), new ParameterEditor(doc, QStringLiteral("completion.keep"), settingsBox));
+  settings->addRow(tr("Thinning"), new ParameterEditor(doc, QStringLiteral("completion.thinning"), settingsBox));
+  layout->addWidget(settingsBox);
 
   auto* fillBox = new QGroupBox(tr("Completion"));
   auto* fill = new QVBoxLayout(fillBox);
@@ -302,11 +313,12 @@ void CompletionPanel::startPreview() {
   const auto data = m_doc->inputs().data;
   const core::DetectionResult detection = m_doc->result();  // shares the stages: cheap
   auto sink = std::make_shared<PreviewSink>(m_progress, m_cancelFlag);
-  m_watcher->setFuture(QtConcurrent::run([data, detection, holes = std::move(holes), sink]() {
+  const core::CompletionOptions options = m_doc->params().completion;  // completion.* (sessions, parameter files)
+  m_watcher->setFuture(QtConcurrent::run([data, detection, holes = std::move(holes), sink, options]() {
     Outcome outcome;
     try {
       const core::CompletionInputs inputs = core::completionInputs(data->cloud, detection);
-      outcome.result = core::completeHoles(inputs, holes, {}, sink.get());
+      outcome.result = core::completeHoles(inputs, holes, options, sink.get());
     } catch (const std::exception& error) {
       outcome.error = QString::fromStdString(error.what());
     }

@@ -171,9 +171,15 @@ TEST(CliComplete, RunsOnTheBundledSampleWithoutASkeleton) {
   const ScratchDir scratch;
   const RunResult run =
       runSymskel({"complete", "--cloud", (samplesDir() / "test_animation.off").string(), "--hole", "sphere:0,1,0,0.2",
-                  "--out", (scratch / "c.ply").string(), "--report", (scratch / "r.json").string(), "--quiet"},
+                  "--out", (scratch / "c.ply").string(), "--report", (scratch / "r.json").string(), "--quiet", "--set",
+                  "completion.blend=3", "--set", "completion.icp=off"},
                  scratch);
   ASSERT_EQ(run.exitCode, 0) << run.err;
+  // The completion.* parameters of `symskel params` reach the completion and its report.
+  const nlohmann::json report = nlohmann::json::parse(readText(scratch / "r.json"));
+  EXPECT_EQ(report["options"]["completion.blend"], 3.0);
+  EXPECT_EQ(report["options"]["completion.icp"], false);
+  EXPECT_EQ(report["options"]["completion.keep"], 1.5);
   const core::PointCloud input = io::readPointCloud(samplesDir() / "test_animation.off");
   const core::PointCloud completed = io::readPointCloud(scratch / "c.ply");
   ASSERT_GE(completed.size(), input.size());
@@ -271,7 +277,7 @@ TEST(CliComplete, BadHolesAreUsageErrorsOnOneLine) {
                   (scratch / "o.ply").string(), "--set", "completion.nonsense=1"},
                  scratch);
   EXPECT_EQ(badSetting.exitCode, 2);
-  EXPECT_THAT(badSetting.err, HasSubstr("completion.keep"));
+  EXPECT_THAT(badSetting.err, HasSubstr("unknown parameter 'completion.nonsense'; did you mean: completion."));
 }
 
 TEST(CliComplete, NeverOverwritesTheInputAndChecksTheExtension) {

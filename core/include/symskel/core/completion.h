@@ -20,6 +20,7 @@
 // layout across junctions and bends, where the tangent alone does not fix it.
 #pragma once
 
+#include "symskel/core/completion_options.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/progress.h"
 #include "symskel/core/types.h"
@@ -46,57 +47,6 @@ struct Hole {
   [[nodiscard]] static Hole fromIndices(std::vector<int> indices) {
     return {Kind::Indices, Vec3::Zero(), 0, std::move(indices)};
   }
-};
-
-/// Every default below is SymSkel's: §4.6 gives no values. "Checked" = chosen, then verified on the synthetic
-/// cuts of tests/core/completion_test and the real cuts of tests/cli/complete_test (not swept); "measured" =
-/// picked among the values tried on those cuts, with the figure that decided.
-struct CompletionOptions {
-  /// Width of the band around the hole, as a fraction of the hole's radius: target nodes whose surface reaches
-  /// into the hole or this band are filled, and the transported points in the band are the overlap for ICP.
-  /// Checked (both sides of a cut limb overlap).
-  double bandFraction = 0.5;
-  /// The band is at least this many cloud spacings wide (small holes still get an overlap). Checked.
-  double minBandSpacings = 6.0;
-  /// A source node needs at least this many associated points to count as intact. Checked.
-  int minSourcePoints = 5;
-  /// Geodesic window of the mirror-plane fit, as a fraction of the maximal skeleton path length. Measured: 0.3
-  /// (twice the point map's window; 0.15 covered 90% of TOSCA horse0's cut hind leg, 0.3 99%, the other shapes
-  /// within 1%).
-  double windowRadius = 0.3;
-  /// Factor by which the window grows until the node pairs in it fix the plane. Checked.
-  double windowGrowth = 1.5;
-  /// The plane counts as determined when |(A, B)| (the sums of the fit in the header comment) ≥ this × Σ |a⊥||b⊥|
-  /// over the pairs at least 2 h off the tangent line, and there is such a pair; else the window grows (1 for
-  /// pairs that agree exactly). Checked.
-  double planeDeterminacy = 0.2;
-  /// Skeleton tangents are taken over this many node spacings h (smooths the refined polyline). Checked.
-  double tangentSpacings = 3.0;
-  /// σ of the Gaussian blend of the node transforms (§4.6), in node spacings h; the points of every intact node
-  /// within 3σ of a source (along the skeleton) are carried, by the pairs whose source is within 3σ. Measured:
-  /// 2.5 (1.5 covered 86% of TOSCA david0's cut forearm, whose node pairs are sparse; 2.5 100%).
-  double blendSigma = 2.5;
-  bool icp = true;         ///< §4.6: refine with ICP on the overlap; false: the skeleton transport only
-  int icpIterations = 40;  ///< upper bound of point-to-point ICP iterations (converged in 5–40 on the test cuts)
-  /// Correspondences farther than this × their median distance are dropped (robust to overlap mismatch). Checked.
-  double icpRejectFactor = 2.5;
-  /// ICP stops when an iteration moves the points by less than this × the cloud spacing.
-  double icpTolerance = 1e-3;
-  /// A transported point in the hole is kept only if its distance to the nearest input point, averaged over the
-  /// transported points within smoothRadius, exceeds this × the cloud spacing: it fills missing surface instead
-  /// of doubling existing one. Measured: a single point's distance > 1.0 spacing put 70 new points into a ball
-  /// of 150 intact input points (a random sample has wide gaps); the average > 1.5 puts 5, and still covers
-  /// ≥ 94% of the synthetic cuts.
-  double keepDistance = 1.5;
-  /// Radius of that average, × the cloud spacing (about eight neighbours). Checked.
-  double smoothRadius = 2.5;
-  /// A kept point's own distance to the nearest input point must exceed this × the cloud spacing. Checked.
-  double minGap = 0.5;
-  /// Poisson-disk radius of the new points, × the cloud spacing (the mean nearest-neighbour distance of the
-  /// input points around the hole): new points closer than this to a kept one are dropped, so that the fill has
-  /// about the cloud's density where several sources overlap (new / removed points 0.8–0.9 on the test cuts).
-  /// Checked.
-  double thinning = 0.6;
 };
 
 /// What completion reads. Pointers to caller-owned data (they must outlive the call), as in PointMapInputs.

@@ -2,6 +2,7 @@
 // `symskel params`, `--set NAME=VALUE`, parameter files, the studio's panels and session files).
 #pragma once
 
+#include "symskel/core/completion_options.h"
 #include "symskel/core/electors.h"
 #include "symskel/core/point_map.h"
 #include "symskel/core/regions.h"
@@ -35,6 +36,8 @@ struct Params {
   PointMapOptions pointMap;
   SpectralOptions spectral;
   RegionOptions regions;
+  /// Only used by hole filling (§4.6: `symskel complete`, the studio's Completion panel), not by the detection.
+  CompletionOptions completion;
   friend bool operator==(const Params&, const Params&) = default;
 };
 
