@@ -59,6 +59,9 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
 
 VtkView::~VtkView() {
   releaseGraphics();
+  // ~QOpenGLWidget destroys the context after this destructor, and the context's aboutToBeDestroyed would then
+  // call releaseGraphics on an object that is no longer a VtkView (UBSan: downcast of a QOpenGLWidget).
+  if (context() != nullptr) disconnect(context(), nullptr, this, nullptr);
   m_window->RemoveAllObservers();
 }
 
