@@ -59,7 +59,11 @@ export ASAN_OPTIONS="log_path=${logs}/asan:detect_leaks=1:check_initialization_o
 LSAN_OPTIONS="$(suppressions lsan)"
 export LSAN_OPTIONS
 export UBSAN_OPTIONS="log_path=${logs}/ubsan:print_stacktrace=1:halt_on_error=1"
-TSAN_OPTIONS="log_path=${logs}/tsan:second_deadlock_stack=1:$(suppressions tsan)"
+# ignore_noninstrumented_modules: Debian's Qt is not built with TSan, and without it every allocation Qt makes in
+# one thread and frees in another (queued signals, QtConcurrent results) is reported (2,000+ reports in the studio
+# tests, measured 2026-12-17). What remains are the hand-offs through Qt's queued connections themselves, whose
+# mutex lives in libQt6Core where TSan cannot see it (README: Sanitizers).
+TSAN_OPTIONS="log_path=${logs}/tsan:second_deadlock_stack=1:ignore_noninstrumented_modules=1:$(suppressions tsan)"
 export TSAN_OPTIONS
 
 # 2700 s per test (scripts/test.sh allows 900 s): the instrumented code runs several times slower than Release.
