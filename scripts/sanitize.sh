@@ -56,6 +56,13 @@ suppressions() {
   if [[ -f "${sanitizers}/$1.supp" ]]; then echo "suppressions=${sanitizers}/$1.supp:print_suppressions=0"; fi
 }
 export ASAN_OPTIONS="log_path=${logs}/asan:detect_leaks=1:check_initialization_order=1:strict_init_order=1"
+if [[ "${mode}" == address ]]; then
+  # dlclose() as a no-op (scripts/sanitizers/no_dlclose.c): the GL driver's allocations stay attributable.
+  # verify_asan_link_order=0: the preloaded library comes before the ASan runtime in the load order.
+  cc -shared -fPIC -O1 -o "${build_dir}/libno_dlclose.so" "${sanitizers}/no_dlclose.c"
+  export LD_PRELOAD="${build_dir}/libno_dlclose.so"
+  export ASAN_OPTIONS="${ASAN_OPTIONS}:verify_asan_link_order=0"
+fi
 LSAN_OPTIONS="$(suppressions lsan)"
 export LSAN_OPTIONS
 export UBSAN_OPTIONS="log_path=${logs}/ubsan:print_stacktrace=1:halt_on_error=1"
