@@ -42,7 +42,9 @@ add_library(symskel_fuzz_readers STATIC
   ${CMAKE_SOURCE_DIR}/core/src/params.cpp
   ${CMAKE_SOURCE_DIR}/core/src/skeleton_graph.cpp
   ${CMAKE_SOURCE_DIR}/core/src/geometry.cpp
+  ${CMAKE_SOURCE_DIR}/core/src/memory.cpp
   ${CMAKE_SOURCE_DIR}/io/src/parsing.cpp
+  ${CMAKE_SOURCE_DIR}/io/src/memory_limit.cpp
   ${CMAKE_SOURCE_DIR}/io/src/cloud_io.cpp
   ${CMAKE_SOURCE_DIR}/io/src/skeleton_io.cpp
   ${CMAKE_SOURCE_DIR}/io/src/joint_skeleton.cpp
