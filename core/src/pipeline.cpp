@@ -294,8 +294,8 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   }
 
   // §3.1 preprocessing.
-  // The N×N and M×M arrays are checked against the memory limit before they are allocated: with the input's node
-  // count first (refinement only adds nodes, and computes the input's geodesics), then with the refined one.
+  // The N×N and M×M arrays are checked against the memory limit before they are allocated: without decimation with
+  // the input's node count first (refinement then only adds nodes), and always with the refined count.
   const std::size_t sampleCount =
       std::min(static_cast<std::size_t>(std::max(p.sampling.sampleCount, 0)), in.cloud.size());
   auto checkMemory = [&](std::size_t nodes, bool refined, const Params& params) {

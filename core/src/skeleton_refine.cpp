@@ -174,12 +174,14 @@ RefinedSkeleton refineSkeleton(const Skeleton& input, const RefineOptions& optio
   const int inputNodes = input.nodeCount();
   const Skeleton* skeleton = &input;
   Decimation decimation;
+  const double inputLength = maximalPathLength(input);
   if (options.decimate) {
-    decimation = decimate(input, options.spacingFraction * maximalPathLength(input));
+    decimation = decimate(input, options.spacingFraction * inputLength);
     if (decimation.skeleton.nodeCount() < inputNodes) skeleton = &decimation.skeleton;
   }
   const bool decimated = skeleton != &input;
-  result.maxPathLength = decimated ? maximalPathLength(*skeleton) : maximalPathLength(input);
+  // The chords of a decimated skeleton cut the corners of bent chains: its own maximal path is a little shorter.
+  result.maxPathLength = decimated ? maximalPathLength(*skeleton) : inputLength;
   result.spacing = options.spacingFraction * result.maxPathLength;
   result.droppedNodes = inputNodes - skeleton->nodeCount();
 
