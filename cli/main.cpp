@@ -36,7 +36,9 @@ std::string mainHelp(const std::vector<Command>& commands) {
   }
   text +=
       "\nExit codes: 0 success, 1 output or other failure, 2 usage or parameter error, 3 unusable input,\n"
-      "130 interrupted.\n";
+      "130 interrupted.\n"
+      "\nEnvironment: SYMSKEL_MEMORY_LIMIT (e.g. 4G, 512M) lowers the memory SymSkel may use below what the\n"
+      "system has available; an input that would need more is refused with a message (README: Large inputs).\n";
   return text;
 }
 
