@@ -6,16 +6,25 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <unordered_map>
 
 namespace symskel::core {
 
 namespace {
 
-struct RelevantPair {
-  std::uint64_t key;    // point pair i < j as i·M + j
+// One relevant node pair of the point pair {x_i, x_j}, stored in row i < j.
+struct Relevant {
+  int j;
   float distance;       // d̃({x_i, x_j}, {n_p, n_q})
   float dissimilarity;  // D_{n_p, n_q}
+};
+
+// The order in which a point pair's relevant node pairs are blended, so that the sums do not depend on the
+// order the assembly found them in (and the dense reference gives the same entries to the last bit).
+// A function object, so that std::sort inlines it (through a function pointer it was a third of the stage).
+constexpr auto blendOrder = [](const Relevant& x, const Relevant& y) {
+  return std::tie(x.j, x.distance, x.dissimilarity) < std::tie(y.j, y.distance, y.dissimilarity);
 };
 
 double median(std::vector<double> values) {
@@ -94,7 +103,7 @@ Eigen::MatrixXd denseDissimilarities(const std::vector<Vec3>& samples, const Ske
   };
   std::vector<std::vector<Half>> byPartner(static_cast<std::size_t>(n));
   std::vector<int> touched;
-  std::vector<RelevantPair> gamma;
+  std::vector<Relevant> gamma;
   for (Eigen::Index i = 0; i < m; ++i) {
     for (int q : touched) byPartner[q].clear();
     touched.clear();
@@ -112,7 +121,9 @@ Eigen::MatrixXd denseDissimilarities(const std::vector<Vec3>& samples, const Ske
         const auto dj = static_cast<float>((samples[j] - skeleton.nodes[q]).norm());
         for (const Half& h : byPartner[q]) gamma.push_back({0, std::max(h.distance, dj), h.dissimilarity});
       }
-      if (!gamma.empty()) d(i, j) = d(j, i) = blend(gamma.begin(), gamma.end(), blending);
+      if (gamma.empty()) continue;
+      std::sort(gamma.begin(), gamma.end(), blendOrder);
+      d(i, j) = d(j, i) = blend(gamma.begin(), gamma.end(), blending);
     }
     if (i % 256 == 0) {
       report(sink, 0.2 + 0.6 * static_cast<double>(i) / static_cast<double>(m), "scm");
@@ -212,21 +223,31 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     return result;
   }
 
-  // Relevant node pairs Γ_ij of every point pair, with d̃ (max of the two point-to-node distances).
-  std::vector<RelevantPair> relevant;
-  auto add = [&](int i, int j, double distance, double dissimilarity) {
-    if (i == j) return;
-    const std::uint64_t key = i < j ? i * m + j : j * m + i;
-    relevant.push_back({key, static_cast<float>(distance), static_cast<float>(dissimilarity)});
-  };
-  for (const auto& [pair, deviation] : pairs) {
-    const auto& etaP = eta[pair.a];
-    const auto& etaQ = eta[pair.b];
-    const Vec3& np = skeleton.nodes[pair.a];
-    const Vec3& nq = skeleton.nodes[pair.b];
-    for (int i : etaP) {
-      const double di = (samples[i] - np).norm();
-      for (int j : etaQ) add(i, j, std::max(di, (samples[j] - nq).norm()), deviation);
+  // Relevant node pairs Γ_ij of every point pair i < j, with d̃ (the larger of the two point-to-node distances),
+  // bucketed by i: a counting pass, then a filling pass over the same loops (12 bytes per relevant pair, no
+  // global sort; measured at 2,000 samples: 272,121 relevant pairs, the sort of them by key was 13 of the
+  // stage's 21 ms).
+  std::vector<std::size_t> rowStart(m + 1, 0);
+  for (const auto& [pair, deviation] : pairs)
+    for (int i : eta[pair.a])
+      for (int j : eta[pair.b])
+        if (i != j) ++rowStart[std::min(i, j) + 1];
+  for (std::uint64_t i = 0; i < m; ++i) rowStart[i + 1] += rowStart[i];
+  std::vector<Relevant> relevant(rowStart[m]);
+  {
+    std::vector<std::size_t> fill(rowStart.begin(), rowStart.end() - 1);
+    for (const auto& [pair, deviation] : pairs) {
+      const Vec3& np = skeleton.nodes[pair.a];
+      const Vec3& nq = skeleton.nodes[pair.b];
+      for (int i : eta[pair.a]) {
+        const double di = (samples[i] - np).norm();
+        for (int j : eta[pair.b]) {
+          if (i == j) continue;
+          const auto distance = static_cast<float>(std::max(di, (samples[j] - nq).norm()));
+          const auto [low, high] = std::minmax(i, j);
+          relevant[fill[low]++] = {high, distance, static_cast<float>(deviation)};
+        }
+      }
     }
   }
   report(sink, 0.5, "scm");
@@ -234,43 +255,76 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     result.status = Status::Cancelled;
     return result;
   }
-  std::sort(relevant.begin(), relevant.end(),
-            [](const RelevantPair& x, const RelevantPair& y) { return x.key < y.key; });
 
-  // Eq. 3 per point pair.
-  std::vector<std::pair<std::uint64_t, double>> blended;
-  for (std::size_t begin = 0; begin < relevant.size();) {
-    std::size_t end = begin;
-    while (end < relevant.size() && relevant[end].key == relevant[begin].key) ++end;
-    blended.emplace_back(relevant[begin].key,
-                         blend(relevant.begin() + static_cast<std::ptrdiff_t>(begin),
-                               relevant.begin() + static_cast<std::ptrdiff_t>(end), options.blending));
-    begin = end;
+  // Eq. 3 per point pair, row by row in parallel (the relevant node pairs sorted by blendOrder).
+  struct Entry {
+    int j;
+    double value;  // D_ij, then C_ij
+  };
+  std::vector<std::vector<Entry>> upper(m);
+  const auto rows = static_cast<std::int64_t>(m);
+#pragma omp parallel for schedule(dynamic, 64) if (relevant.size() > 50000)
+  for (std::int64_t i = 0; i < rows; ++i) {
+    const auto first = relevant.begin() + static_cast<std::ptrdiff_t>(rowStart[i]);
+    const auto last = relevant.begin() + static_cast<std::ptrdiff_t>(rowStart[i + 1]);
+    std::sort(first, last, blendOrder);
+    for (auto begin = first; begin != last;) {
+      auto end = begin;
+      while (end != last && end->j == begin->j) ++end;
+      upper[i].push_back({begin->j, blend(begin, end, options.blending)});
+      begin = end;
+    }
   }
-  relevant.clear();
-  relevant.shrink_to_fit();
+  std::vector<Relevant>().swap(relevant);
+  report(sink, 0.8, "scm");
+  if (isCancelled(sink)) {
+    result.status = Status::Cancelled;
+    return result;
+  }
 
   double maxDissimilarity = 0;
-  for (const auto& [key, d] : blended) maxDissimilarity = std::max(maxDissimilarity, std::abs(d));
+  for (const auto& row : upper)
+    for (const Entry& e : row) maxDissimilarity = std::max(maxDissimilarity, std::abs(e.value));
   result.maxDissimilarity = maxDissimilarity;
   const double scale = options.sigma * maxDissimilarity;
-
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(2 * blended.size() + m);
-  std::vector<char> covered(m, 0);
-  for (const auto& [key, d] : blended) {
-    const int i = static_cast<int>(key / m);
-    const int j = static_cast<int>(key % m);
-    const double c = kernel(d, scale);
-    if (c <= 0) continue;  // underflow: as dissimilar as a pair with no relevant node pair
-    triplets.emplace_back(i, j, c);
-    triplets.emplace_back(j, i, c);
-    covered[i] = covered[j] = 1;
+#pragma omp parallel for schedule(dynamic, 64) if (m > 4000)
+  for (std::int64_t i = 0; i < rows; ++i) {
+    auto& row = upper[i];
+    for (Entry& e : row) e.value = kernel(e.value, scale);
+    // Underflow: as dissimilar as a pair with no relevant node pair.
+    std::erase_if(row, [](const Entry& e) { return e.value <= 0; });
   }
-  for (std::uint64_t i = 0; i < m; ++i) triplets.emplace_back(static_cast<int>(i), static_cast<int>(i), 1.0);
-  result.matrix.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
-  result.matrix.setFromTriplets(triplets.begin(), triplets.end());
-  result.nonZeros = triplets.size() - m;
+
+  // The symmetric matrix in compressed columns, written directly: column i holds the rows k < i (from the rows
+  // before it, in ascending order as they are visited), then the diagonal, then its own row's entries j > i.
+  std::vector<Eigen::Index> columnSize(m, 1);
+  std::vector<char> covered(m, 0);
+  std::size_t offDiagonal = 0;
+  for (std::uint64_t i = 0; i < m; ++i) {
+    columnSize[i] += static_cast<Eigen::Index>(upper[i].size());
+    for (const Entry& e : upper[i]) ++columnSize[e.j], covered[e.j] = 1;
+    if (!upper[i].empty()) covered[i] = 1;
+    offDiagonal += 2 * upper[i].size();
+  }
+  auto& matrix = result.matrix;
+  matrix.resize(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(m));
+  matrix.resizeNonZeros(static_cast<Eigen::Index>(offDiagonal + m));
+  auto* outer = matrix.outerIndexPtr();
+  auto* inner = matrix.innerIndexPtr();
+  auto* values = matrix.valuePtr();
+  outer[0] = 0;
+  for (std::uint64_t i = 0; i < m; ++i) outer[i + 1] = outer[i] + static_cast<int>(columnSize[i]);
+  std::vector<int> next(outer, outer + m);
+  for (std::uint64_t i = 0; i < m; ++i) {
+    const int column = static_cast<int>(i);
+    inner[next[i]] = column, values[next[i]++] = 1.0;
+    for (const Entry& e : upper[i]) {
+      inner[next[i]] = e.j, values[next[i]++] = e.value;
+      inner[next[e.j]] = column, values[next[e.j]++] = e.value;
+    }
+    std::vector<Entry>().swap(upper[i]);
+  }
+  result.nonZeros = offDiagonal;
   result.coveredSamples = static_cast<int>(std::count(covered.begin(), covered.end(), 1));
   report(sink, 1.0, "scm");
   return result;
