@@ -27,7 +27,9 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -49,11 +51,12 @@ constexpr int kKMeansIterations = 300;
 constexpr double kInertiaTieTolerance = 1e-9;  // k-means distances and inertias closer than this (relative) tie
 constexpr double kTolerance = 1e-6;
 constexpr double kShiftGap = 1e-4;  // σ − (upper bound of the eigenvalues); 1e-3 / 1e-5: 12% / 10% more work at 2K
-constexpr double kShiftTolerance = 1e-10;  // on the shifted-inverted eigenvalues (cheap there: few restarts)
-constexpr double kMaxFillRatio = 40;       // Cholesky fill beyond this many times A's non-zeros: plain Lanczos
-constexpr double kMaxFactorWork = 4e9;     // Σ c_k² of the factor beyond this (some seconds): plain Lanczos
-constexpr Eigen::Index kTieLookahead = 4;  // extra eigenpairs computed to move the SFE's cut off a degenerate one
-constexpr double kTieTolerance = 1e-8;     // eigenvalues closer than this (relative) count as one eigenvalue
+constexpr double kShiftTolerance = 1e-10;       // on the shifted-inverted eigenvalues (cheap there: few restarts)
+constexpr double kMaxFillRatio = 40;            // Cholesky fill beyond this many times A's non-zeros: plain Lanczos
+constexpr double kMaxFactorWork = 4e9;          // Σ c_k² of the factor beyond this (some seconds): plain Lanczos
+constexpr Eigen::Index kTieLookahead = 4;       // extra eigenpairs computed to move the SFE's cut off a degenerate one
+constexpr double kTieTolerance = 1e-8;          // eigenvalues closer than this (relative) count as one eigenvalue
+constexpr Index kParallelComponentsFrom = 200;  // matrices smaller than this solve their components in one thread
 
 struct Eigenpairs {
   Eigen::VectorXd values;   // descending
@@ -241,16 +244,34 @@ Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense, dou
     int component;
     Index column;
   };
+  // The components are independent: solved in parallel, largest first (the solvers themselves are serial), each
+  // into its own slot, so that the result does not depend on the threads. Measured at 2,000 samples on 2 cores:
+  // the elephant's SCM (components of 932, 1,014 and 35 samples) 37 → 21 ms.
+  std::vector<int> order(static_cast<std::size_t>(components));
+  for (int c = 0; c < components; ++c) order[c] = c;
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return members[x].size() > members[y].size(); });
+  // An exception must not leave an OpenMP region (it would terminate the program): the first one is kept and
+  // rethrown after it.
   std::vector<Eigenpairs> parts(static_cast<std::size_t>(components));
-  std::vector<Candidate> candidates;
-  for (int c = 0; c < components; ++c) {
-    const auto size = static_cast<Index>(members[c].size());
-    SparseMatrix sub(size, size);
-    sub.setFromTriplets(triplets[c].begin(), triplets[c].end());
-    std::vector<Eigen::Triplet<double>>().swap(triplets[c]);
-    parts[c] = solve(sub, std::min(count, size));
-    for (Index k = 0; k < parts[c].values.size(); ++k) candidates.push_back({parts[c].values[k], c, k});
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(components));
+#pragma omp parallel for schedule(dynamic, 1) if (n >= kParallelComponentsFrom)
+  for (int position = 0; position < components; ++position) {
+    const int c = order[position];
+    try {
+      const auto size = static_cast<Index>(members[c].size());
+      SparseMatrix sub(size, size);
+      sub.setFromTriplets(triplets[c].begin(), triplets[c].end());
+      std::vector<Eigen::Triplet<double>>().swap(triplets[c]);
+      parts[c] = solve(sub, std::min(count, size));
+    } catch (...) {
+      failures[c] = std::current_exception();
+    }
   }
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
+  std::vector<Candidate> candidates;
+  for (int c = 0; c < components; ++c)
+    for (Index k = 0; k < parts[c].values.size(); ++k) candidates.push_back({parts[c].values[k], c, k});
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& x, const Candidate& y) { return x.value > y.value; });
   const Index kept = std::min(count, static_cast<Index>(candidates.size()));
@@ -300,7 +321,7 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
   const Index n = points.rows();
   std::vector<std::vector<std::pair<double, Index>>> near(static_cast<std::size_t>(n));
   Eigen::VectorXd sigma = Eigen::VectorXd::Zero(n);
-#pragma omp parallel for schedule(dynamic, 64) if (n > 2000)
+#pragma omp parallel for schedule(dynamic, 64) if (n > 500)
   for (Index i = 0; i < n; ++i) {
     auto& list = near[i];
     for (SparseMatrix::InnerIterator it(scm, i); it; ++it)
@@ -381,6 +402,35 @@ Alignment alignRotation(RowMatrix z) {
   const double quarter = std::numbers::pi / 4;  // the cost has period π/2 in the angle
   const double spacing = 2 * quarter / kGrid;
 
+  // Per row its three largest squared entries (and their columns): the largest outside columns a and b is
+  // then read off in O(1) instead of a scan of the row per pair (measured: the scans were most of the cost).
+  // Kept exact: after a rotation of (a, b), a row whose top three held a or b is rescanned.
+  struct Top {
+    std::array<double, 3> value{};
+    std::array<Index, 3> column{-1, -1, -1};
+    void offer(double v, Index j) {
+      if (v > value[0]) {
+        value = {v, value[0], value[1]}, column = {j, column[0], column[1]};
+      } else if (v > value[1]) {
+        value[2] = value[1], column[2] = column[1], value[1] = v, column[1] = j;
+      } else if (v > value[2]) {
+        value[2] = v, column[2] = j;
+      }
+    }
+    [[nodiscard]] double without(Index a, Index b) const {
+      for (int k = 0; k < 3; ++k)
+        if (column[k] != a && column[k] != b) return value[k];
+      return 0;
+    }
+    [[nodiscard]] bool holds(Index j) const { return column[0] == j || column[1] == j || column[2] == j; }
+  };
+  std::vector<Top> top(static_cast<std::size_t>(n));
+  const auto rescan = [&](Index i) {
+    top[i] = Top{};
+    for (Index j = 0; j < c; ++j) top[i].offer(z(i, j) * z(i, j), j);
+  };
+  for (const Index i : rows) rescan(i);
+
   double total = cost();
   for (int sweep = 0; sweep < 100; ++sweep) {
     const double before = total;
@@ -388,9 +438,7 @@ Alignment alignRotation(RowMatrix z) {
       for (Index b = a + 1; b < c; ++b) {
         active.clear();
         for (const Index i : rows) {
-          double others = 0;
-          for (Index j = 0; j < c; ++j)
-            if (j != a && j != b) others = std::max(others, z(i, j) * z(i, j));
+          const double others = top[i].without(a, b);
           const double za = z(i, a), zb = z(i, b);
           if (za * za + zb * zb > others) active.push_back({za, zb, others, norm[i]});
         }
@@ -423,6 +471,14 @@ Alignment alignRotation(RowMatrix z) {
           const double za = z(i, a), zb = z(i, b);
           z(i, a) = cs * za - sn * zb;
           z(i, b) = sn * za + cs * zb;
+        }
+        for (const Index i : rows) {
+          if (top[i].holds(a) || top[i].holds(b)) {
+            rescan(i);
+          } else {
+            top[i].offer(z(i, a) * z(i, a), a);
+            top[i].offer(z(i, b) * z(i, b), b);
+          }
         }
       }
     }
@@ -630,20 +686,31 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
     return result;
   }
 
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(static_cast<std::size_t>(scm.nonZeros()));
-  Eigen::VectorXd degree = Eigen::VectorXd::Zero(mc);
-  for (Index j = 0; j < m; ++j) {
-    if (local[j] < 0) continue;
-    for (SparseMatrix::InnerIterator it(scm, j); it; ++it) {
-      if (local[it.row()] < 0 || it.value() == 0) continue;
-      triplets.emplace_back(static_cast<int>(local[it.row()]), static_cast<int>(local[j]), it.value());
-      degree[local[it.row()]] += it.value();
-    }
-  }
+  // The covered sub-matrix, written column by column: `local` keeps the order of the rows, so each column stays
+  // sorted (through triplets this copy was 5 ms of the stage at 2,000 samples).
   SparseMatrix a(mc, mc);
-  a.setFromTriplets(triplets.begin(), triplets.end());
-  std::vector<Eigen::Triplet<double>>().swap(triplets);
+  Eigen::VectorXd degree = Eigen::VectorXd::Zero(mc);
+  {
+    const auto kept = [&](const SparseMatrix::InnerIterator& it) { return local[it.row()] >= 0 && it.value() != 0; };
+    Index entries = 0;
+    for (const Index j : samples)
+      for (SparseMatrix::InnerIterator it(scm, j); it; ++it) entries += kept(it) ? 1 : 0;
+    a.resizeNonZeros(entries);
+    auto* outer = a.outerIndexPtr();
+    auto* inner = a.innerIndexPtr();
+    auto* values = a.valuePtr();
+    Index next = 0;
+    for (Index column = 0; column < mc; ++column) {
+      outer[column] = static_cast<int>(next);
+      for (SparseMatrix::InnerIterator it(scm, samples[column]); it; ++it) {
+        if (!kept(it)) continue;
+        inner[next] = static_cast<int>(local[it.row()]);
+        values[next++] = it.value();
+        degree[local[it.row()]] += it.value();
+      }
+    }
+    outer[mc] = static_cast<int>(next);
+  }
 
   // 2. A = D^-1/2 C D^-1/2 (degrees are > 0: every covered row has a positive off-diagonal entry).
   const Eigen::VectorXd invSqrtDegree = degree.cwiseSqrt().cwiseInverse();
