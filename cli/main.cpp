@@ -5,6 +5,7 @@
 #include "console.h"
 
 #include "symskel/core/error.h"
+#include "symskel/io/memory_limit.h"
 
 #include <algorithm>
 #include <exception>
@@ -96,6 +97,7 @@ int run(const std::vector<std::string>& arguments) {
 
 int main(int argc, char** argv) {
   using namespace symskel;
+  io::reuseFreedMemory();
   try {
     const std::vector<std::string> arguments(argv + 1, argv + argc);
     return cli::run(arguments);

@@ -12,6 +12,7 @@
 #include "scene_view.h"
 #include "vtk_view.h"
 
+#include "symskel/io/memory_limit.h"
 #include "symskel/io/result_io.h"
 #include "symskel/version.h"
 
@@ -78,6 +79,7 @@ void installTranslations(QApplication& app, const QString& language) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  symskel::io::reuseFreedMemory();
   symskel::gui::VtkView::setDefaultSurfaceFormat();  // before the QApplication exists (vtk-qt6.md)
   // Qt takes `-session NAME` / `--session NAME` for X11 session management and removes it before the parser sees
   // it; the studio's own --session is handed over under a second name.

@@ -9,6 +9,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <optional>
 #include <string>
 
@@ -99,6 +102,14 @@ void checkLoadMemory(std::string_view file, std::uint64_t fileBytes, double byte
   throw InputError(std::string(file) + ": loading this " + core::formatBytes(fileBytes) + " file needs about " +
                    core::formatBytes(static_cast<std::uint64_t>(need)) + " of memory, " + core::formatBytes(limit) +
                    " available");
+}
+
+void reuseFreedMemory() {
+#if defined(__GLIBC__)
+  constexpr int kKeep = 64 << 20;
+  mallopt(M_MMAP_THRESHOLD, kKeep);      // blocks below this come from the heap (this also fixes the threshold)
+  mallopt(M_TRIM_THRESHOLD, 4 * kKeep);  // free memory at the heap's top is returned beyond this
+#endif
 }
 
 }  // namespace symskel::io
