@@ -20,11 +20,14 @@ option(SYMSKEL_OPENMP "Parallelise the core's loops with OpenMP" ON)
 # ThreadSanitizer. Applies to every target, the tests included.
 set(SYMSKEL_SANITIZE "" CACHE STRING "Sanitizer build: address (ASan + UBSan), thread (TSan) or empty")
 set_property(CACHE SYMSKEL_SANITIZE PROPERTY STRINGS "" address thread)
+# Sanitizer builds compile at -O1 with line tables only (-g1, all a report's stack needs), after the build type's
+# flags so that these win: the whole ASan build took 47 min at RelWithDebInfo's -O2 -g and 21 min at -O1 -g1 on the
+# shared 2-core machine, and the whole suite then ran in 6 min (2026-12-17).
 if(SYMSKEL_SANITIZE STREQUAL "address")
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=address,undefined)
 elseif(SYMSKEL_SANITIZE STREQUAL "thread")
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -O1 -g1)
   add_link_options(-fsanitize=thread)
 elseif(NOT SYMSKEL_SANITIZE STREQUAL "")
   message(FATAL_ERROR "SYMSKEL_SANITIZE is '${SYMSKEL_SANITIZE}'; expected address, thread or empty")

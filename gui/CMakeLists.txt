@@ -21,6 +21,10 @@ target_include_directories(symskel_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(symskel_studio PUBLIC symskel::io symskel::core symskel::version Qt6::Widgets Qt6::OpenGL
                       Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Svg ${VTK_LIBRARIES})
 target_compile_options(symskel_studio PRIVATE -Wall -Wextra)
+if(SYMSKEL_SANITIZE STREQUAL "thread")
+  # The thread pool's copies of a job's pointers stay uninstrumented (gui/background.h).
+  set_source_files_properties(background.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=thread")
+endif()
 vtk_module_autoinit(TARGETS symskel_studio MODULES ${VTK_LIBRARIES})
 
 # Icons (resources/studio.qrc) are compiled into the library, so the tests see them too (MainWindow calls

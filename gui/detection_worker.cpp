@@ -3,8 +3,6 @@
 #include "symskel/core/error.h"
 #include "symskel/io/memory_limit.h"
 
-#include <QMetaType>
-
 #include <algorithm>
 #include <chrono>
 #include <exception>
@@ -33,7 +31,6 @@ class DetectionWorker::Sink final : public core::ProgressSink {
 };
 
 DetectionWorker::DetectionWorker(QObject* parent) : QObject(parent) {
-  qRegisterMetaType<symskel::core::DetectionResult>("symskel::core::DetectionResult");
   m_thread = std::thread([this] { loop(); });
 }
 
@@ -68,6 +65,22 @@ void DetectionWorker::cancel() {
 bool DetectionWorker::waitForPartial(int serial, int timeoutMs) {
   std::unique_lock lock(m_mutex);
   return m_partialDone.wait_for(lock, std::chrono::milliseconds(timeoutMs), [&] { return m_partialSerial >= serial; });
+}
+
+core::DetectionResult DetectionWorker::takeResult() {
+  std::lock_guard lock(m_mutex);
+  if (m_results.empty()) return {};
+  core::DetectionResult result = std::move(m_results.front());
+  m_results.pop_front();
+  return result;
+}
+
+void DetectionWorker::deliver(core::DetectionResult result, int serial) {
+  {
+    std::lock_guard lock(m_mutex);
+    m_results.push_back(std::move(result));
+  }
+  emit resultReady(serial);
 }
 
 void DetectionWorker::loop() {
@@ -115,7 +128,7 @@ void DetectionWorker::runOne(const DetectionRequest& request) {
       emit cancelled(request.serial);
       return;
     }
-    emit resultReady(partial, request.serial);
+    deliver(partial, request.serial);
     partialDone(request.serial);
     core::DetectionResult full = m_pipeline.run(&sink);
     if (full.status == core::Status::Cancelled) {
@@ -123,7 +136,7 @@ void DetectionWorker::runOne(const DetectionRequest& request) {
       return;
     }
     full.recomputedStages += partial.recomputedStages;  // what this request computed, over both runs
-    emit resultReady(full, request.serial);
+    deliver(std::move(full), request.serial);
   } catch (const std::exception& error) {
     // The pipeline may hold inputs that failed validation; make the next request set them again.
     m_cloudVersion = -1;

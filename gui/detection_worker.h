@@ -2,7 +2,9 @@
 // stage cache persists between runs. Requests are "latest wins": submitting cancels the run in flight (through the
 // pipeline's progress sink) and only the newest pending request is started. Each run first stops after voting
 // and delivers that partial result (the filter counts and the vote matrix, within milliseconds), then completes.
-// Results, progress and errors cross to the GUI thread by queued signals.
+// Progress and errors cross to the GUI thread by queued signals; a result waits in the worker's mailbox under its
+// mutex and the queued resultReady only says that it is there (a DetectionResult copied through Qt's event queue
+// would be a hand-off ThreadSanitizer cannot see, background.h).
 #pragma once
 
 #include "symskel/core/params.h"
@@ -13,6 +15,7 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -43,9 +46,11 @@ class DetectionWorker : public QObject {
   /// Waits at most `timeoutMs` for the partial result of request `serial` to be emitted (it is then queued for
   /// the GUI thread); true if it was. See Document::run.
   bool waitForPartial(int serial, int timeoutMs);
+  /// The oldest result not yet taken: one per resultReady, in the order of the signals (GUI thread).
+  [[nodiscard]] core::DetectionResult takeResult();
 
  signals:
-  void resultReady(const symskel::core::DetectionResult& result, int serial);
+  void resultReady(int serial);
   void failed(const QString& message, int serial);
   void cancelled(int serial);
   void progress(double fraction, const QString& stage, int serial);
@@ -55,10 +60,12 @@ class DetectionWorker : public QObject {
   void loop();
   void runOne(const DetectionRequest& request);
   void partialDone(int serial);
+  void deliver(core::DetectionResult result, int serial);
 
   std::mutex m_mutex;
   std::condition_variable m_wake;
   std::optional<DetectionRequest> m_pending;
+  std::deque<core::DetectionResult> m_results;  ///< delivered, not yet taken
   bool m_stop = false;
   std::atomic<bool> m_cancel{false};
   int m_partialSerial = 0;  ///< serial of the latest request whose partial result (or failure) was emitted

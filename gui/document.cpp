@@ -1,5 +1,6 @@
 #include "document.h"
 
+#include "background.h"
 #include "data_folders.h"
 #include "detection_worker.h"
 #include "session_file.h"
@@ -21,12 +22,10 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLocale>
 #include <QUndoStack>
-#include <QtConcurrent>
 
 #include <algorithm>
 #include <chrono>
@@ -202,111 +201,112 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
   emit loadingChanged(true);
   log(LogLevel::Info, tr("Loading: %1").arg(description));
 
-  auto* watcher = new QFutureWatcher<LoadOutcome>(this);
-  connect(watcher, &QFutureWatcher<LoadOutcome>::finished, this, [=, this]() {
-    const LoadOutcome outcome = watcher->result();
-    watcher->deleteLater();
-    --m_loading;
-    if (!outcome.error.isEmpty()) {
-      m_lastError = outcome.error;
-      log(LogLevel::Error, outcome.error);
-      emit loadFailed(outcome.error);
-      emit loadingChanged(isLoading());
-      return;
-    }
-    if (outcome.truth && !outcome.cloud &&
-        (m_inputs.cloudPath != truthCloud || m_inputs.cloudVersion != truthCloudVersion)) {
-      const QString message = tr("%1: another cloud was opened while it was read; load it again").arg(truthPath);
-      m_lastError = message;
-      log(LogLevel::Error, message);
-      emit loadFailed(message);
-      emit loadingChanged(isLoading());
-      return;
-    }
-    Inputs next = m_inputs;
-    if (outcome.truth && !outcome.cloud && !outcome.skeleton && !outcome.map) {  // the truth alone
-      next.truth = outcome.truth;
-      m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, m_params, description));
-      QStringList files;
-      for (const std::string& file : outcome.truth->map.files)
-        files << QFileInfo(QString::fromStdString(file)).fileName();
-      log(LogLevel::Info,
-          tr("Ground truth %1: %2 pairs").arg(files.join(QStringLiteral(" + "))).arg(outcome.truth->map.pairCount));
-      emit loadingChanged(isLoading());
-      return;
-    }
-    auto data =
-        next.data ? std::make_shared<core::PipelineInputs>(*next.data) : std::make_shared<core::PipelineInputs>();
-    if (outcome.cloud) {
-      data->cloud = *outcome.cloud;
-      data->cloudName = cloudPath.toStdString();
-      next.cloudPath = cloudPath;
-      next.meshSampled = sampleMesh;
-      next.truth.reset();  // a ground truth belongs to the cloud it was read for
-      next.synthesized = outcome.synthesized;
-      ++next.cloudVersion;
-    }
-    if (outcome.truth) next.truth = outcome.truth;
-    if (outcome.skeleton) {
-      data->skeleton = *outcome.skeleton;
-      data->skeletonName = skeletonPath.toStdString();
-      next.skeletonPath = skeletonPath;
-      ++next.skeletonVersion;
-    }
-    if (outcome.map) {
-      data->surfaceMap = *outcome.map;
-      next.mapPath = mapPath;
-      ++next.mapVersion;
-    } else if ((outcome.cloud || outcome.skeleton) && !data->surfaceMap.empty()) {
-      data->surfaceMap.clear();  // a map belongs to the cloud and skeleton it was made for
-      next.mapPath.clear();
-      ++next.mapVersion;
-    }
-    if (!data->cloud.empty() && data->skeleton.nodeCount() > 0 && (outcome.cloud || outcome.skeleton) &&
-        !core::skeletonFitsCloud(data->skeleton, data->cloud.points)) {
-      log(LogLevel::Warning, tr("%1 does not fit %2: its position or size differs from the cloud's (another shape, "
-                                "or other units?); the detection runs, but its result means nothing")
-                                 .arg(QFileInfo(next.skeletonPath).fileName(), QFileInfo(next.cloudPath).fileName()));
-    }
-    next.data = std::move(data);
-    m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, params.value_or(m_params), description));
-    emit loadingChanged(isLoading());
-  });
-  watcher->setFuture(QtConcurrent::run([=]() {
-    LoadOutcome outcome;
-    try {
-      if (!cloudPath.isEmpty()) {
-        io::CloudReadOptions options;
-        options.meshMode = sampleMesh ? io::MeshMode::Sample : io::MeshMode::Vertices;
-        options.memoryLimit = io::availableMemory();
-        outcome.cloud = io::readPointCloud(toPath(cloudPath), options);
-        const QString suffix = QFileInfo(cloudPath).suffix().toLower();
-        if (!sampleMesh && (suffix == "ply" || suffix == "xyz" || suffix == "pcd")) {
-          try {  // a completed scan written by the studio or `symskel complete` keeps its flags
-            outcome.synthesized = io::readSynthesizedFlags(toPath(cloudPath));
-          } catch (const std::exception&) {
-            outcome.synthesized.clear();  // a format without the column: every point is scanned
+  runInBackground(
+      this,
+      [=]() {
+        LoadOutcome outcome;
+        try {
+          if (!cloudPath.isEmpty()) {
+            io::CloudReadOptions options;
+            options.meshMode = sampleMesh ? io::MeshMode::Sample : io::MeshMode::Vertices;
+            options.memoryLimit = io::availableMemory();
+            outcome.cloud = io::readPointCloud(toPath(cloudPath), options);
+            const QString suffix = QFileInfo(cloudPath).suffix().toLower();
+            if (!sampleMesh && (suffix == "ply" || suffix == "xyz" || suffix == "pcd")) {
+              try {  // a completed scan written by the studio or `symskel complete` keeps its flags
+                outcome.synthesized = io::readSynthesizedFlags(toPath(cloudPath));
+              } catch (const std::exception&) {
+                outcome.synthesized.clear();  // a format without the column: every point is scanned
+              }
+              if (outcome.synthesized.size() != outcome.cloud->size() ||
+                  std::find(outcome.synthesized.begin(), outcome.synthesized.end(), 1) == outcome.synthesized.end())
+                outcome.synthesized.clear();
+            }
           }
-          if (outcome.synthesized.size() != outcome.cloud->size() ||
-              std::find(outcome.synthesized.begin(), outcome.synthesized.end(), 1) == outcome.synthesized.end())
-            outcome.synthesized.clear();
+          if (!skeletonPath.isEmpty()) outcome.skeleton = io::readSkeleton(toPath(skeletonPath));
+          if (!mapPath.isEmpty()) {
+            const std::size_t points = outcome.cloud ? outcome.cloud->size() : pointCount;
+            const int nodes = outcome.skeleton ? outcome.skeleton->nodeCount() : nodeCount;
+            outcome.map = io::readSurfaceMap(toPath(mapPath), points, nodes);
+          }
+          if (!truthPath.isEmpty()) {
+            const std::size_t points = outcome.cloud ? outcome.cloud->size() : pointCount;
+            outcome.truth = readGroundTruth(truthPath, points, truthCloud, truthCloudSampled);
+          }
+        } catch (const std::exception& error) {
+          outcome.error = QString::fromStdString(error.what());
         }
-      }
-      if (!skeletonPath.isEmpty()) outcome.skeleton = io::readSkeleton(toPath(skeletonPath));
-      if (!mapPath.isEmpty()) {
-        const std::size_t points = outcome.cloud ? outcome.cloud->size() : pointCount;
-        const int nodes = outcome.skeleton ? outcome.skeleton->nodeCount() : nodeCount;
-        outcome.map = io::readSurfaceMap(toPath(mapPath), points, nodes);
-      }
-      if (!truthPath.isEmpty()) {
-        const std::size_t points = outcome.cloud ? outcome.cloud->size() : pointCount;
-        outcome.truth = readGroundTruth(truthPath, points, truthCloud, truthCloudSampled);
-      }
-    } catch (const std::exception& error) {
-      outcome.error = QString::fromStdString(error.what());
-    }
-    return outcome;
-  }));
+        return outcome;
+      },
+      [=, this](LoadOutcome outcome) {
+        --m_loading;
+        if (!outcome.error.isEmpty()) {
+          m_lastError = outcome.error;
+          log(LogLevel::Error, outcome.error);
+          emit loadFailed(outcome.error);
+          emit loadingChanged(isLoading());
+          return;
+        }
+        if (outcome.truth && !outcome.cloud &&
+            (m_inputs.cloudPath != truthCloud || m_inputs.cloudVersion != truthCloudVersion)) {
+          const QString message = tr("%1: another cloud was opened while it was read; load it again").arg(truthPath);
+          m_lastError = message;
+          log(LogLevel::Error, message);
+          emit loadFailed(message);
+          emit loadingChanged(isLoading());
+          return;
+        }
+        Inputs next = m_inputs;
+        if (outcome.truth && !outcome.cloud && !outcome.skeleton && !outcome.map) {  // the truth alone
+          next.truth = outcome.truth;
+          m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, m_params, description));
+          QStringList files;
+          for (const std::string& file : outcome.truth->map.files)
+            files << QFileInfo(QString::fromStdString(file)).fileName();
+          log(LogLevel::Info,
+              tr("Ground truth %1: %2 pairs").arg(files.join(QStringLiteral(" + "))).arg(outcome.truth->map.pairCount));
+          emit loadingChanged(isLoading());
+          return;
+        }
+        auto data =
+            next.data ? std::make_shared<core::PipelineInputs>(*next.data) : std::make_shared<core::PipelineInputs>();
+        if (outcome.cloud) {
+          data->cloud = *outcome.cloud;
+          data->cloudName = cloudPath.toStdString();
+          next.cloudPath = cloudPath;
+          next.meshSampled = sampleMesh;
+          next.truth.reset();  // a ground truth belongs to the cloud it was read for
+          next.synthesized = outcome.synthesized;
+          ++next.cloudVersion;
+        }
+        if (outcome.truth) next.truth = outcome.truth;
+        if (outcome.skeleton) {
+          data->skeleton = *outcome.skeleton;
+          data->skeletonName = skeletonPath.toStdString();
+          next.skeletonPath = skeletonPath;
+          ++next.skeletonVersion;
+        }
+        if (outcome.map) {
+          data->surfaceMap = *outcome.map;
+          next.mapPath = mapPath;
+          ++next.mapVersion;
+        } else if ((outcome.cloud || outcome.skeleton) && !data->surfaceMap.empty()) {
+          data->surfaceMap.clear();  // a map belongs to the cloud and skeleton it was made for
+          next.mapPath.clear();
+          ++next.mapVersion;
+        }
+        if (!data->cloud.empty() && data->skeleton.nodeCount() > 0 && (outcome.cloud || outcome.skeleton) &&
+            !core::skeletonFitsCloud(data->skeleton, data->cloud.points)) {
+          log(LogLevel::Warning,
+              tr("%1 does not fit %2: its position or size differs from the cloud's (another shape, "
+                 "or other units?); the detection runs, but its result means nothing")
+                  .arg(QFileInfo(next.skeletonPath).fileName(), QFileInfo(next.cloudPath).fileName()));
+        }
+        next.data = std::move(data);
+        m_undo->push(
+            new InputsCommand(this, m_inputs, std::move(next), m_params, params.value_or(m_params), description));
+        emit loadingChanged(isLoading());
+      });
 }
 
 namespace {
@@ -319,10 +319,9 @@ class ExtractionSink final : public core::ProgressSink {
     const auto now = std::chrono::steady_clock::now();
     if (now - m_last < std::chrono::milliseconds(150)) return;
     m_last = now;
-    QMetaObject::invokeMethod(
-        m_doc, [doc = m_doc, fraction, text = QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()))] {
-          emit doc->progress(fraction, text);
-        });
+    // By name, so that Qt alone copies the arguments (no functor built here and run there, background.h).
+    QMetaObject::invokeMethod(m_doc, "progress", Qt::QueuedConnection, Q_ARG(double, fraction),
+                              Q_ARG(QString, QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()))));
   }
   [[nodiscard]] bool cancelled() const override { return m_cancel->load(); }
 
@@ -349,13 +348,20 @@ void Document::extractSkeleton() {
   }
   log(LogLevel::Info, tr("Extracting a skeleton from %1 (Laplacian-based contraction, Cao et al. 2010)")
                           .arg(QFileInfo(m_inputs.cloudPath).fileName()));
-  auto* watcher = new QFutureWatcher<ExtractionOutcome>(this);
   const auto inputs = m_inputs.data;
   const core::SkeletonExtractionOptions options = m_params.extraction;
   const auto cancel = m_extractionCancel;
-  connect(watcher, &QFutureWatcher<ExtractionOutcome>::finished, this, [this, watcher, cancel] {
-    ExtractionOutcome outcome = watcher->result();
-    watcher->deleteLater();
+  const auto extract = [this, inputs, options, cancel]() {
+    ExtractionOutcome outcome;
+    try {
+      ExtractionSink sink(this, cancel);
+      outcome.extraction = core::extractSkeleton(inputs->cloud.points, options, &sink);
+    } catch (const std::exception& error) {
+      outcome.error = QString::fromStdString(inputs->cloudName + ": " + error.what());
+    }
+    return outcome;
+  };
+  runInBackground(this, extract, [this, cancel](ExtractionOutcome outcome) {
     m_extracting = false;
     m_busy = false;
     emit busyChanged(false);
@@ -388,16 +394,6 @@ void Document::extractSkeleton() {
     next.data = std::move(data);
     m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, m_params, tr("Extract skeleton")));
   });
-  watcher->setFuture(QtConcurrent::run([this, inputs, options, cancel]() {
-    ExtractionOutcome outcome;
-    try {
-      ExtractionSink sink(this, cancel);
-      outcome.extraction = core::extractSkeleton(inputs->cloud.points, options, &sink);
-    } catch (const std::exception& error) {
-      outcome.error = QString::fromStdString(inputs->cloudName + ": " + error.what());
-    }
-    return outcome;
-  }));
 }
 
 void Document::applySkeletonEdit(const QString& description, core::Skeleton skeleton, std::vector<int> surfaceMap) {
@@ -596,8 +592,9 @@ void Document::cancel() {
   emit runFinished(false, message);
 }
 
-void Document::onWorkerResult(const core::DetectionResult& result, int request) {
-  if (request != m_request) return;  // superseded
+void Document::onWorkerResult(int request) {
+  const core::DetectionResult result = m_worker->takeResult();  // one per signal, superseded or not
+  if (request != m_request) return;                             // superseded
   m_result = result;
   ++m_resultSerial;
   if (result.complete) m_lastComplete = result;
@@ -693,19 +690,8 @@ void Document::scheduleEvaluation() {
   m_evaluating = true;
   if (!wasEvaluating) emit evaluationChanged();
 
-  auto* watcher = new QFutureWatcher<EvaluationOutcome>(this);
-  connect(watcher, &QFutureWatcher<EvaluationOutcome>::finished, this, [this, watcher, serial] {
-    const EvaluationOutcome outcome = watcher->result();
-    watcher->deleteLater();
-    if (serial != m_evaluationRequest) return;  // superseded
-    m_evaluating = false;
-    m_evaluation = outcome.evaluation;
-    m_evaluationError = outcome.error;
-    if (!outcome.error.isEmpty()) log(LogLevel::Warning, outcome.error);
-    emit evaluationChanged();
-  });
   const auto inputs = m_inputs.data;
-  watcher->setFuture(QtConcurrent::run([request, inputs]() {
+  const auto evaluate = [request, inputs]() {
     EvaluationOutcome outcome;
     try {
       auto done = std::make_shared<Evaluation>(*request);
@@ -718,7 +704,15 @@ void Document::scheduleEvaluation() {
       outcome.error = QString::fromStdString(request->truth->path.toStdString() + ": " + error.what());
     }
     return outcome;
-  }));
+  };
+  runInBackground(this, evaluate, [this, serial](const EvaluationOutcome& outcome) {
+    if (serial != m_evaluationRequest) return;  // superseded
+    m_evaluating = false;
+    m_evaluation = outcome.evaluation;
+    m_evaluationError = outcome.error;
+    if (!outcome.error.isEmpty()) log(LogLevel::Warning, outcome.error);
+    emit evaluationChanged();
+  });
 }
 
 void Document::setEvaluationDistance(core::EvaluationDistance distance) {

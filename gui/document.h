@@ -253,7 +253,7 @@ class Document : public QObject {
   void applyParams(const core::Params& params, bool run);
   void scheduleRun();
   void applySkeletonEdit(const QString& description, core::Skeleton skeleton, std::vector<int> surfaceMap);
-  void onWorkerResult(const core::DetectionResult& result, int request);
+  void onWorkerResult(int request);
   void onWorkerFailed(const QString& message, int request);
   void onWorkerCancelled(int request);
   /// Reads the named files (empty: keep the current part) off the GUI thread, then pushes one InputsCommand

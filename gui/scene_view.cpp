@@ -41,7 +41,6 @@
 #include <QMouseEvent>
 #include <QRubberBand>
 #include <QVBoxLayout>
-#include <QtConcurrent/QtConcurrentMap>
 
 #include <algorithm>
 #include <cmath>
@@ -51,6 +50,7 @@
 #include <numbers>
 #include <numeric>
 #include <random>
+#include <thread>
 
 namespace symskel::gui {
 namespace {
@@ -572,14 +572,22 @@ void SceneView::updatePointToSample() {
   const auto& points = m_inputs->cloud.points;
   const core::PointIndex index(m_sampling->positions);
   m_pointToSample.assign(points.size(), 0);
-  // Each point takes its nearest FPS sample's labels; chunks of the kNN queries run on the thread pool.
-  constexpr std::size_t kChunk = 32768;
-  std::vector<std::size_t> chunks;
-  for (std::size_t begin = 0; begin < points.size(); begin += kChunk) chunks.push_back(begin);
-  QtConcurrent::blockingMap(chunks, [&](std::size_t begin) {
-    const std::size_t end = std::min(points.size(), begin + kChunk);
-    for (std::size_t i = begin; i < end; ++i) m_pointToSample[i] = index.nearest(points[i]);
-  });
+  // Each point takes its nearest FPS sample's labels; the kNN queries are split over one thread per core (plain
+  // threads: their start and join order the work for ThreadSanitizer too, background.h).
+  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
+  const std::size_t share = (points.size() + threads - 1) / threads;
+  const auto work = [&](std::size_t part) {
+    const std::size_t end = std::min(points.size(), (part + 1) * share);
+    for (std::size_t i = part * share; i < end; ++i) m_pointToSample[i] = index.nearest(points[i]);
+  };
+  if (points.size() < 65536) {  // not worth a thread
+    for (std::size_t part = 0; part < threads; ++part) work(part);
+  } else {
+    std::vector<std::thread> helpers;
+    for (std::size_t part = 1; part < threads; ++part) helpers.emplace_back(work, part);
+    work(0);
+    for (std::thread& helper : helpers) helper.join();
+  }
 }
 
 bool SceneView::isColourModeAvailable(ColourMode mode) const {

@@ -246,7 +246,7 @@ Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense, dou
   };
   // The components are independent: solved in parallel, largest first (the solvers themselves are serial), each
   // into its own slot, so that the result does not depend on the threads. Measured at 2,000 samples on 2 cores:
-  // the elephant's SCM (components of 932, 1,014 and 35 samples) 37 → 21 ms.
+  // the elephant's SCM (components of 932, 1,014 and 35 samples) 41 → 27 ms (medians of 15 runs).
   std::vector<int> order(static_cast<std::size_t>(components));
   for (int c = 0; c < components; ++c) order[c] = c;
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return members[x].size() > members[y].size(); });

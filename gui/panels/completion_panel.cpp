@@ -18,7 +18,6 @@
 #include <QPushButton>
 #include <QToolButton>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
 #include <algorithm>
 #include <chrono>
@@ -38,7 +37,8 @@ class PreviewSink final : public core::ProgressSink {
     const auto now = std::chrono::steady_clock::now();
     if (now - m_last < std::chrono::milliseconds(150)) return;
     m_last = now;
-    QMetaObject::invokeMethod(m_bar, [bar = m_bar, fraction] { bar->setValue(static_cast<int>(fraction * 1000)); });
+    // By name, so that Qt alone copies the argument (background.h).
+    QMetaObject::invokeMethod(m_bar, "setValue", Qt::QueuedConnection, Q_ARG(int, static_cast<int>(fraction * 1000)));
   }
   [[nodiscard]] bool cancelled() const override { return m_cancel->load(); }
 
@@ -169,8 +169,8 @@ CompletionPanel::CompletionPanel(Document* doc, QWidget* parent) : QWidget(paren
   layout->addWidget(fillBox);
   layout->addStretch(1);
 
-  m_watcher = new QFutureWatcher<Outcome>(this);
-  connect(m_watcher, &QFutureWatcher<Outcome>::finished, this, &CompletionPanel::onFinished);
+  m_watcher = new QFutureWatcher<void>(this);
+  connect(m_watcher, &QFutureWatcher<void>::finished, this, &CompletionPanel::onFinished);
   connect(doc, &Document::inputsChanged, this, &CompletionPanel::onInputsChanged);
   connect(doc, &Document::resultChanged, this, &CompletionPanel::onResultChanged);
   connect(doc, &Document::busyChanged, this, &CompletionPanel::onResultChanged);
@@ -314,7 +314,7 @@ void CompletionPanel::startPreview() {
   const core::DetectionResult detection = m_doc->result();  // shares the stages: cheap
   auto sink = std::make_shared<PreviewSink>(m_progress, m_cancelFlag);
   const core::CompletionOptions options = m_doc->params().completion;  // completion.* (sessions, parameter files)
-  m_watcher->setFuture(QtConcurrent::run([data, detection, holes = std::move(holes), sink, options]() {
+  m_job = BackgroundJob<Outcome>([data, detection, holes = std::move(holes), sink, options]() {
     Outcome outcome;
     try {
       const core::CompletionInputs inputs = core::completionInputs(data->cloud, detection);
@@ -323,7 +323,8 @@ void CompletionPanel::startPreview() {
       outcome.error = QString::fromStdString(error.what());
     }
     return outcome;
-  }));
+  });
+  m_watcher->setFuture(m_job.future());
 }
 
 void CompletionPanel::cancel() {
@@ -342,7 +343,8 @@ void CompletionPanel::cancel() {
 }
 
 void CompletionPanel::onFinished() {
-  const Outcome outcome = m_watcher->result();
+  if (!m_job.valid()) return;
+  const Outcome outcome = m_job.take();
   const bool cancelled = m_cancelFlag && m_cancelFlag->load();
   m_running = false;
   if (cancelled || m_previewCloudVersion != m_doc->inputs().cloudVersion) {

@@ -6,6 +6,7 @@
 // the region the ball about them that contains them all.
 #pragma once
 
+#include "background.h"
 #include "scene_view.h"
 
 #include "symskel/core/completion.h"
@@ -117,7 +118,8 @@ class CompletionPanel : public QWidget {
   bool m_running = false;
   bool m_waitingForDetection = false;
   std::shared_ptr<std::atomic<bool>> m_cancelFlag;
-  QFutureWatcher<Outcome>* m_watcher = nullptr;
+  BackgroundJob<Outcome> m_job;               ///< the preview in flight (or finished, not yet taken)
+  QFutureWatcher<void>* m_watcher = nullptr;  ///< watches m_job
   QString m_status;
   QString m_acceptedFigures;  ///< the figures of the completion accepted last, shown until the next change
 

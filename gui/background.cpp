@@ -1,0 +1,29 @@
+// Compiled without ThreadSanitizer's instrumentation in a TSan build (gui/CMakeLists.txt): the pool's copies of
+// the two pointers below are then not taken for races with the GUI thread (see background.h).
+#include "background.h"
+
+#include <QtConcurrent>
+
+#if defined(__SANITIZE_THREAD__)
+#include <sanitizer/tsan_interface.h>
+#define SYMSKEL_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#include <sanitizer/tsan_interface.h>
+#define SYMSKEL_TSAN 1
+#endif
+#endif
+
+namespace symskel::gui::detail {
+
+QFuture<void> startInPool(void (*run)(void*), void* state) { return QtConcurrent::run(run, state); }
+
+#if defined(SYMSKEL_TSAN)
+void handOff(const void* key) { __tsan_release(const_cast<void*>(key)); }
+void takeOver(const void* key) { __tsan_acquire(const_cast<void*>(key)); }
+#else
+void handOff(const void*) {}
+void takeOver(const void*) {}
+#endif
+
+}  // namespace symskel::gui::detail
