@@ -140,17 +140,20 @@ int main(int argc, char** argv) {
       "complete", QApplication::translate("main",
                                           "Fill the --hole regions from their symmetric counterparts "
                                           "(Completion panel: preview, then accept), after the detection."));
+  const QCommandLineOption frameTimes(
+      "frame-times",
+      QApplication::translate("main", "Print the 3D view's frame times: N frames turning once around, N still."), "N");
   const QCommandLineOption noRecovery("no-recovery",
                                       QApplication::translate("main", "Do not offer to recover an autosaved session."));
-  parser.addOptions({cloud, skeleton, truth, params, session, run, hole, complete, screenshot, panelShots, size, quit,
-                     lang, noRecovery});
+  parser.addOptions({cloud, skeleton, truth, params, session, run, hole, complete, screenshot, panelShots, frameTimes,
+                     size, quit, lang, noRecovery});
   parser.addPositionalArgument("files", QApplication::translate("main", "Files to open (clouds, skeletons, sessions)."),
                                "[files...]");
   parser.process(app);
   installTranslations(app, parser.value(lang));
 
   const bool scripted = parser.isSet(quit) || parser.isSet(screenshot) || parser.isSet(run) ||
-                        parser.isSet(panelShots) || parser.isSet(complete);
+                        parser.isSet(panelShots) || parser.isSet(complete) || parser.isSet(frameTimes);
   std::vector<std::pair<symskel::core::Vec3, double>> spheres;
   for (const QString& text : parser.values(hole)) {
     const auto sphere = parseSphere(text);
@@ -181,6 +184,17 @@ int main(int argc, char** argv) {
       return fail(kExitUsage, QApplication::translate(
                                   "main", "--size %1: expected WIDTHxHEIGHT, e.g. 1600x1000 (320x240 to 8192x8192)")
                                   .arg(parser.value(size)));
+    }
+  }
+
+  int frames = 0;
+  if (parser.isSet(frameTimes)) {
+    bool ok = false;
+    frames = parser.value(frameTimes).toInt(&ok);
+    if (!ok || frames < 1 || frames > 10000) {
+      return fail(kExitUsage,
+                  QApplication::translate("main", "--frame-times %1: expected a frame count from 1 to 10000")
+                      .arg(parser.value(frameTimes)));
     }
   }
 
@@ -282,6 +296,15 @@ int main(int argc, char** argv) {
       if (failure.isEmpty() && !doc.waitUntilIdle(kRunTimeoutMs))
         failure = QApplication::translate("main", "timed out");
     }
+  }
+  if (failure.isEmpty() && frames > 0) {
+    for (int i = 0; i < 5; ++i) QApplication::processEvents();  // the last result drawn
+    const auto t = window.scene()->measureFrameTimes(frames);
+    std::fprintf(stdout,
+                 "frames: %d turning (%zu of %zu points drawn): mean %.1f ms, slowest %.1f ms; %d still: mean %.1f ms, "
+                 "slowest %.1f ms\n",
+                 t.frames, t.pointsWhileRotating, t.points, t.rotatingMeanMs, t.rotatingMaxMs, t.frames, t.stillMeanMs,
+                 t.stillMaxMs);
   }
   if (parser.isSet(screenshot)) {
     // Let the views take the last result and render before grabbing.

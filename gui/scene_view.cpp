@@ -35,6 +35,7 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QColorDialog>
+#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QKeyEvent>
 #include <QLocale>
@@ -1398,6 +1399,34 @@ void SceneView::onStartInteraction() {
   m_cloudMapper->SetInputData(m_cloudSubset);
   m_cloudActor->GetProperty()->SetRenderPointsAsSpheres(false);
   m_cloudActor->GetProperty()->SetPointSize(static_cast<float>(pointSize() * 1.6));
+}
+
+SceneView::FrameTimes SceneView::measureFrameTimes(int frames) {
+  FrameTimes out;
+  out.frames = std::max(frames, 1);
+  out.points = m_inputs != nullptr ? m_inputs->cloud.size() : 0;
+  out.pointsWhileRotating = m_cloudSubset ? kInteractionPoints : out.points;
+  const auto frame = [this] {
+    QElapsedTimer timer;
+    timer.start();
+    (void)m_view->grabImage();
+    return static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+  };
+  vtkCamera* camera = m_view->renderer()->GetActiveCamera();
+  onStartInteraction();
+  for (int i = 0; i < out.frames; ++i) {
+    camera->Azimuth(360.0 / out.frames);
+    const double ms = frame();
+    out.rotatingMeanMs += ms / out.frames;
+    out.rotatingMaxMs = std::max(out.rotatingMaxMs, ms);
+  }
+  onEndInteraction();
+  for (int i = 0; i < out.frames; ++i) {
+    const double ms = frame();
+    out.stillMeanMs += ms / out.frames;
+    out.stillMaxMs = std::max(out.stillMaxMs, ms);
+  }
+  return out;
 }
 
 void SceneView::onEndInteraction() {

@@ -160,6 +160,17 @@ class SceneView : public QWidget {
   [[nodiscard]] QJsonObject viewState() const;
   void setViewState(const QJsonObject& state);
 
+  /// Frame times of the view (the scripted mode's --frame-times): `frames` frames while the camera turns once
+  /// around its view-up axis, drawn as during a mouse rotation (clouds above kInteractionPoints from the subset),
+  /// then `frames` still frames. Each frame is rendered and read back (grabImage), so these are upper bounds.
+  struct FrameTimes {
+    int frames = 0;
+    double rotatingMeanMs = 0, rotatingMaxMs = 0;
+    double stillMeanMs = 0, stillMaxMs = 0;
+    std::size_t points = 0, pointsWhileRotating = 0;
+  };
+  [[nodiscard]] FrameTimes measureFrameTimes(int frames);
+
   /// Increases with every rebuild of the scene's content (tests wait for it; `rendered` follows).
   [[nodiscard]] int sceneSerial() const { return m_sceneSerial; }
   [[nodiscard]] const LegendContent& legend() const { return m_legend->content(); }

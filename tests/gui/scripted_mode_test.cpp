@@ -5,6 +5,7 @@
 #include <QFile>
 #include <QImage>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QSet>
 #include <QTemporaryDir>
 
@@ -16,6 +17,7 @@ namespace {
 struct Outcome {
   int exitCode = -1;
   QString errors;
+  QString output;
 };
 
 Outcome runStudio(const QStringList& arguments) {
@@ -24,6 +26,7 @@ Outcome runStudio(const QStringList& arguments) {
   EXPECT_TRUE(studio.waitForFinished(180'000)) << "symskel-studio did not finish";
   Outcome outcome;
   outcome.exitCode = studio.exitStatus() == QProcess::NormalExit ? studio.exitCode() : -1;
+  outcome.output = QString::fromLocal8Bit(studio.readAllStandardOutput());
   // Qt's own notes on stderr (e.g. about XDG_RUNTIME_DIR) are not ours.
   for (const QString& line : QString::fromLocal8Bit(studio.readAllStandardError()).split('\n', Qt::SkipEmptyParts)) {
     if (line.startsWith("symskel-studio:")) outcome.errors += line + '\n';
@@ -98,6 +101,23 @@ TEST(ScriptedMode, RunWithoutACloudSaysWhatIsMissing) {
   const Outcome outcome = runStudio({"--skeleton", testing::sampleSkeleton(), "--run", "--quit"});
   EXPECT_EQ(outcome.exitCode, 1);
   EXPECT_TRUE(outcome.errors.contains("--cloud")) << outcome.errors.toStdString();
+}
+
+TEST(ScriptedMode, FrameTimesArePrintedForTheTurningAndTheStillView) {
+  const Outcome outcome = runStudio({"--cloud", testing::sampleCloud(), "--skeleton", testing::sampleSkeleton(),
+                                     "--run", "--frame-times", "4", "--size", "800x600", "--quit"});
+  ASSERT_EQ(outcome.exitCode, 0) << outcome.errors.toStdString();
+  const QRegularExpression line(
+      R"(frames: 4 turning \(6034 of 6034 points drawn\): mean ([0-9.]+) ms, slowest ([0-9.]+) ms; 4 still: mean ([0-9.]+) ms, slowest ([0-9.]+) ms)");
+  const QRegularExpressionMatch match = line.match(outcome.output);
+  ASSERT_TRUE(match.hasMatch()) << outcome.output.toStdString();
+  for (int k = 1; k <= 4; ++k) EXPECT_GT(match.captured(k).toDouble(), 0.0);
+  EXPECT_LE(match.captured(1).toDouble(), match.captured(2).toDouble());  // the mean is at most the slowest
+  EXPECT_LE(match.captured(3).toDouble(), match.captured(4).toDouble());
+
+  const Outcome bad = runStudio({"--frame-times", "zero", "--quit"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_TRUE(bad.errors.contains("--frame-times zero")) << bad.errors.toStdString();
 }
 
 }  // namespace
