@@ -22,8 +22,10 @@ target_link_libraries(symskel_studio PUBLIC symskel::io symskel::core symskel::v
                       Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Svg ${VTK_LIBRARIES})
 target_compile_options(symskel_studio PRIVATE -Wall -Wextra)
 if(SYMSKEL_SANITIZE STREQUAL "thread")
-  # The thread pool's copies of a job's pointers stay uninstrumented (gui/background.h).
-  set_source_files_properties(background.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=thread")
+  # The thread pool's copies of a job's pointers stay uninstrumented (gui/background.h); -fno-sanitize=thread
+  # also drops __SANITIZE_THREAD__, hence the definition that turns the happens-before marks on.
+  set_source_files_properties(background.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=thread"
+                                                        COMPILE_DEFINITIONS SYMSKEL_TSAN_MARKS)
 endif()
 vtk_module_autoinit(TARGETS symskel_studio MODULES ${VTK_LIBRARIES})
 

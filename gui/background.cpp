@@ -4,21 +4,16 @@
 
 #include <QtConcurrent>
 
-#if defined(__SANITIZE_THREAD__)
+// SYMSKEL_TSAN_MARKS: set by gui/CMakeLists.txt in a TSan build (this file itself is compiled without TSan).
+#if defined(SYMSKEL_TSAN_MARKS)
 #include <sanitizer/tsan_interface.h>
-#define SYMSKEL_TSAN 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#include <sanitizer/tsan_interface.h>
-#define SYMSKEL_TSAN 1
-#endif
 #endif
 
 namespace symskel::gui::detail {
 
 QFuture<void> startInPool(void (*run)(void*), void* state) { return QtConcurrent::run(run, state); }
 
-#if defined(SYMSKEL_TSAN)
+#if defined(SYMSKEL_TSAN_MARKS)
 void handOff(const void* key) { __tsan_release(const_cast<void*>(key)); }
 void takeOver(const void* key) { __tsan_acquire(const_cast<void*>(key)); }
 #else

@@ -44,9 +44,10 @@ else
   export SYMSKEL_CMAKE_ARGS="${SYMSKEL_CMAKE_ARGS} -DSYMSKEL_OPENMP=OFF"
   "${root}/scripts/build.sh" core_tests gui_tests
   # The pipeline (stage cache, cancellation), the Document's worker (partial then complete result, cancel,
-  # a newer request superseding the one in flight) and the window's background runs: extraction, completion
-  # preview, rescoring, cancel mid-computation.
-  tests=(-R '^(Pipeline|Document)\.|^StudioWindow\.(AThresholdChange|CtrlZ|CancelStops)|^StudioSkeleton\.|^CompletionPanelTest\.(CancelDrops|WithoutACurrentResult)|^EvaluationPanel\.ShowsTheCoresFigures')
+  # a newer request superseding the one in flight, files opened mid-computation) and the window's background runs:
+  # extraction, completion preview, rescoring, cancel mid-computation, closing the window mid-computation, the
+  # autosave's recovery.
+  tests=(-R '^(Pipeline|Document)\.|^StudioWindow\.(AThresholdChange|CtrlZ|CancelStops)|^StudioSkeleton\.|^CompletionPanelTest\.(CancelDrops|WithoutACurrentResult)|^EvaluationPanel\.ShowsTheCoresFigures|^StudioWindowClose\.|^StudioRecovery\.')
 fi
 
 rm -rf "${logs}"
