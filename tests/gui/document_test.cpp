@@ -21,6 +21,7 @@ namespace symskel::gui {
 namespace {
 
 using testing::countsOf;
+using testing::kIdleTimeoutMs;
 using testing::openSampleAndRun;
 using testing::sampleCloud;
 using testing::sampleSkeleton;
@@ -45,7 +46,7 @@ TEST(Document, DeliversThePartialResultBeforeTheCompleteOne) {
   std::vector<bool> complete;
   QObject::connect(&doc, &Document::resultChanged, [&] { complete.push_back(doc.result().complete); });
   doc.setParameter("profile.threshold", 0.2);
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   // The filter stages changed, so the run first delivers the counts, then the SCM and the clusters.
   ASSERT_EQ(complete.size(), 2u);
   EXPECT_FALSE(complete[0]);
@@ -59,19 +60,19 @@ TEST(Document, AParameterChangeIsUndoneAndRedone) {
   const double threshold = doc.params().similarity.threshold;
 
   doc.setParameter("similarity.threshold", 0.15);
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   EXPECT_DOUBLE_EQ(doc.params().similarity.threshold, 0.15);
   const auto changed = countsOf(doc.result());
   EXPECT_NE(changed, before);
   EXPECT_GT(changed.similarity, before.similarity);  // a looser threshold keeps more pairs
 
   doc.undoStack()->undo();
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   EXPECT_DOUBLE_EQ(doc.params().similarity.threshold, threshold);
   EXPECT_EQ(countsOf(doc.result()), before);
 
   doc.undoStack()->redo();
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   EXPECT_EQ(countsOf(doc.result()), changed);
 }
 
@@ -121,7 +122,7 @@ TEST(Document, ASessionSavesAndReopensToTheSameResult) {
     Document doc;
     ASSERT_TRUE(openSampleAndRun(doc));
     doc.setParameter("vote.threshold", 0.4);
-    ASSERT_TRUE(doc.waitUntilIdle(60'000));
+    ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
     doc.saveSession(path, view);
     EXPECT_FALSE(doc.isModified());
     saved = doc.result();
@@ -187,7 +188,7 @@ TEST(Document, CancelStopsALongRunAndKeepsThePreviousResult) {
   EXPECT_FALSE(doc.resultIsCurrent());
   // Undoing the change brings back the parameters of the kept result, all from the stage cache.
   doc.undoStack()->undo();
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   EXPECT_TRUE(doc.resultIsCurrent());
   EXPECT_EQ(doc.result().stats.samples, previous.stats.samples);
   EXPECT_EQ(doc.result().spectral, previous.spectral);
@@ -223,7 +224,7 @@ TEST(Document, SkeletonEditsAreUndoableAndAnEditedSkeletonTravelsInTheSession) {
   ASSERT_GE(node, 0);  // the terminals of the refined skeleton are input nodes
 
   doc.deleteSkeletonNode(node);
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   EXPECT_EQ(doc.inputs().data->skeleton.nodeCount(), original.nodeCount() - 1);
   EXPECT_TRUE(doc.resultIsCurrent());
   // A terminal has one bone: the detection ran on the skeleton without it.
@@ -240,7 +241,7 @@ TEST(Document, SkeletonEditsAreUndoableAndAnEditedSkeletonTravelsInTheSession) {
   EXPECT_EQ(countsOf(reopened.result()), countsOf(doc.result()));
 
   doc.undoStack()->undo();
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   EXPECT_EQ(doc.inputs().data->skeleton.nodes, original.nodes);
 }
 
@@ -248,7 +249,7 @@ TEST(Document, ANewRequestSupersedesTheOneInFlight) {
   Document doc;
   ASSERT_TRUE(openSampleAndRun(doc));
   for (int step = 1; step <= 4; ++step) doc.setParameter("similarity.threshold", 0.05 + 0.02 * step);
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   EXPECT_TRUE(doc.resultIsCurrent());
   EXPECT_NEAR(doc.result().params.similarity.threshold, 0.13, 1e-12);
 }

@@ -35,6 +35,7 @@
 namespace symskel::gui {
 namespace {
 
+using testing::kIdleTimeoutMs;
 using testing::openSampleAndRun;
 using testing::sampleCloud;
 using testing::sampleSkeleton;
@@ -120,7 +121,7 @@ struct Studio {
 bool openWithTruth(Studio& studio, const QString& truth) {
   if (!openSampleAndRun(studio.doc)) return false;
   studio.doc.openTruth(truth);
-  return studio.doc.waitUntilIdle(60'000) && studio.doc.evaluation() != nullptr;
+  return studio.doc.waitUntilIdle(kIdleTimeoutMs) && studio.doc.evaluation() != nullptr;
 }
 
 void expectPanelShows(const EvaluationPanel& panel, const core::CorrespondenceEvaluation& expected) {
@@ -162,7 +163,7 @@ TEST(EvaluationPanel, ShowsTheCoresFiguresAndFollowsTheDetection) {
   // A threshold change re-runs the detection; the scoring follows the new result.
   const auto pointMap = studio.doc.result().pointMap;
   studio.doc.setParameter("profile.threshold", 0.2);
-  ASSERT_TRUE(studio.doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(studio.doc.waitUntilIdle(kIdleTimeoutMs));
   ASSERT_NE(studio.doc.evaluation(), nullptr);
   EXPECT_EQ(studio.doc.evaluation()->pointMap, studio.doc.result().pointMap);
   EXPECT_NE(studio.doc.result().pointMap, pointMap);
@@ -172,7 +173,7 @@ TEST(EvaluationPanel, ShowsTheCoresFiguresAndFollowsTheDetection) {
 
   // Along the mesh: other errors, the same figures as the core's geodesic scoring.
   studio.doc.setEvaluationDistance(core::EvaluationDistance::MeshGeodesic);
-  ASSERT_TRUE(studio.doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(studio.doc.waitUntilIdle(kIdleTimeoutMs));
   ASSERT_NE(studio.doc.evaluation(), nullptr);
   EXPECT_EQ(studio.doc.evaluation()->distance, core::EvaluationDistance::MeshGeodesic);
   expectPanelShows(*studio.window.evaluationPanel(),
@@ -191,7 +192,7 @@ TEST(EvaluationPanel, ATruthThatDoesNotFitIsRefusedAndNothingChanges) {
 
   const QString shortList = writeMirrorTruth(dir, "short.txt", 100);
   studio.doc.openTruth(shortList);
-  ASSERT_TRUE(studio.doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(studio.doc.waitUntilIdle(kIdleTimeoutMs));
   ASSERT_EQ(failed.count(), 1);
   const QString message = failed.front().front().toString();
   EXPECT_TRUE(message.contains("short.txt")) << message.toStdString();
@@ -220,7 +221,7 @@ TEST(EvaluationPanel, TheErrorColouringShowsEachSamplesError) {
   EXPECT_FALSE(scene->isColourModeAvailable(ColourMode::Error));
   EXPECT_FALSE(scene->colourModeActions()[errorMode]->isEnabled());
   studio.doc.openTruth(truth);
-  ASSERT_TRUE(studio.doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(studio.doc.waitUntilIdle(kIdleTimeoutMs));
   ASSERT_NE(studio.doc.evaluation(), nullptr);
   EXPECT_TRUE(scene->isColourModeAvailable(ColourMode::Error));
   scene->colourModeActions()[errorMode]->trigger();

@@ -48,6 +48,7 @@ namespace {
 
 using testing::CascadeCounts;
 using testing::countsOf;
+using testing::kIdleTimeoutMs;
 using testing::openSampleAndRun;
 using testing::waitFor;
 
@@ -121,7 +122,7 @@ TEST_F(StudioWindow, AThresholdChangeUpdatesTheCountsAndThePicture) {
   std::printf(
       "[ figures  ] similarity threshold change: new counts in the panel after %lld ms, painted after %lld ms\n",
       static_cast<long long>(countsAt), static_cast<long long>(clock.elapsed()));
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   settle();
 
   EXPECT_DOUBLE_EQ(doc.params().similarity.threshold, 0.12);
@@ -156,7 +157,7 @@ TEST_F(StudioWindow, CtrlZRestoresThePreviousParameterAndResult) {
   QDoubleSpinBox* threshold = spinBoxOf("profile.threshold");
   ASSERT_NE(threshold, nullptr);
   threshold->setValue(0.3);
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   settle();
   ASSERT_NE(shownCounts(), before);
 
@@ -165,14 +166,14 @@ TEST_F(StudioWindow, CtrlZRestoresThePreviousParameterAndResult) {
   ASSERT_TRUE(QTest::qWaitForWindowActive(window.get()));
   threshold->setFocus();
   QTest::keyClick(threshold, Qt::Key_Z, Qt::ControlModifier);
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   settle();
   EXPECT_DOUBLE_EQ(doc.params().profile.threshold, 0.1);
   EXPECT_DOUBLE_EQ(threshold->value(), 0.1);
   EXPECT_EQ(shownCounts(), before);
 
   QTest::keyClick(threshold, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   EXPECT_DOUBLE_EQ(doc.params().profile.threshold, 0.3);
 }
 
@@ -180,7 +181,7 @@ TEST_F(StudioWindow, ASessionSavesAndReloadsToTheSameResultAndView) {
   doc.setParameter("vote.threshold", 0.4);
   window->scene()->setStandardView(StandardView::PlusX);
   window->scene()->setColourMode(ColourMode::Cluster);
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   QTemporaryDir dir;
   const QString path = dir.filePath("s.symskel");
   ASSERT_TRUE(window->saveSessionTo(path));
@@ -274,7 +275,7 @@ TEST(StudioSkeleton, ExtractingASkeletonFromTheDataPanelRunsTheDetectionAndIsUnd
   window.setInteractive(false);
   window.show();
   doc.openCloud(testing::sampleCloud());
-  ASSERT_TRUE(doc.waitUntilIdle(60'000));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   ASSERT_FALSE(doc.inputs().hasSkeleton());
   auto* extract = window.findChild<QPushButton*>("data.extract");
   ASSERT_NE(extract, nullptr);

@@ -14,7 +14,10 @@ QString sampleCloud();     ///< resources/samples/elephant.obj
 QString sampleSkeleton();  ///< resources/samples/elephant.tgf
 
 /// Runs the event loop until `done()` or `timeoutMs`; returns done().
-bool waitFor(const std::function<bool()>& done, int timeoutMs = 60'000);
+/// How long a test waits for the Document to go idle before calling it a hang: generous, because the sanitizer
+/// builds run the same tests 5–20 times slower (a skeleton edit's re-run took over 60 s under TSan).
+inline constexpr int kIdleTimeoutMs = 180'000;
+bool waitFor(const std::function<bool()>& done, int timeoutMs = kIdleTimeoutMs);
 
 /// Opens the bundled sample in `doc` and waits for the complete result; false on failure or timeout.
 bool openSampleAndRun(Document& doc);
