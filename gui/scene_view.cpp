@@ -575,20 +575,18 @@ void SceneView::updatePointToSample() {
   m_pointToSample.assign(points.size(), 0);
   // Each point takes its nearest FPS sample's labels; the kNN queries are split over one thread per core (plain
   // threads: their start and join order the work for ThreadSanitizer too, background.h).
-  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
+  // Below 65,536 points a thread is not worth starting.
+  const std::size_t threads =
+      points.size() < 65536 ? 1 : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
   const std::size_t share = (points.size() + threads - 1) / threads;
   const auto work = [&](std::size_t part) {
     const std::size_t end = std::min(points.size(), (part + 1) * share);
     for (std::size_t i = part * share; i < end; ++i) m_pointToSample[i] = index.nearest(points[i]);
   };
-  if (points.size() < 65536) {  // not worth a thread
-    for (std::size_t part = 0; part < threads; ++part) work(part);
-  } else {
-    std::vector<std::thread> helpers;
-    for (std::size_t part = 1; part < threads; ++part) helpers.emplace_back(work, part);
-    work(0);
-    for (std::thread& helper : helpers) helper.join();
-  }
+  std::vector<std::thread> helpers;
+  for (std::size_t part = 1; part < threads; ++part) helpers.emplace_back(work, part);
+  work(0);
+  for (std::thread& helper : helpers) helper.join();
 }
 
 bool SceneView::isColourModeAvailable(ColourMode mode) const {
