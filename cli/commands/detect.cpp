@@ -118,8 +118,10 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
       << s.afterBranch << " branch -> " << s.afterProfile << " profile -> " << s.afterSupport << " support\n";
   out << "electors     " << s.afterSupport << " (" << s.electorPairs << " distinct node pairs)\n";
   out << "voting       " << s.symmetricPairs << " symmetric node pairs, " << s.axisNodes << " axis nodes\n";
-  out << "SCM          " << s.scmNonZeros << " non-zeros, " << s.scmCoveredSamples << " of " << s.samples
-      << " samples covered\n";
+  out << "SCM          " << s.scmNonZeros << " non-zeros, " << s.scmCoveredSamples << " of " << s.scmSamples
+      << " samples covered";
+  if (s.scmSamples < s.samples) out << " (the first " << s.scmSamples << " of " << s.samples << ", scm.max_samples)";
+  out << '\n';
   out << "clusters     " << s.clusterCount << '\n';
   out << "regions      " << s.regions << " (" << selfRegions << " self-symmetric, " << pairRegions / 2 << " pairs of "
       << "mutually symmetric regions)\n";

@@ -2,6 +2,7 @@
 
 #include "symskel/core/error.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 
@@ -21,7 +22,10 @@ MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, c
   std::uint64_t perSamplePair = 0;
   if (params.scm.dense) perSamplePair += 16;       // the dense dissimilarities and the dense SCM
   if (params.spectral.dense) perSamplePair += 24;  // the solver's matrix, its workspace and the eigenvectors
-  estimate.sampleBytes = squared(samples) * perSamplePair;
+  // The SCM and the spectral analysis cover at most scm.max_samples of them.
+  const std::size_t covered =
+      params.scm.maxSamples > 0 ? std::min<std::size_t>(samples, params.scm.maxSamples) : samples;
+  estimate.sampleBytes = squared(covered) * perSamplePair;
   return estimate;
 }
 

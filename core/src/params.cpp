@@ -38,6 +38,7 @@ Params paperParams() {
   p.scm.blending = Blending::Paper;
   p.scm.sigma = 0.01;
   p.scm.axisPairs = false;
+  p.scm.maxSamples = 0;
   p.pointMap.method = PointMapMethod::ScmArgmax;
   p.spectral.normalise = false;
   p.spectral.rowNormalise = false;
@@ -252,6 +253,10 @@ std::vector<ParamInfo> parameterTable() {
                         [](Params& p) -> bool& { return p.scm.axisPairs; }));
   t.push_back(boolParam("scm.dense", "§3.5 (reference)", "build the SCM densely over all M² point pairs (slow)",
                         "on (dense)", [](Params& p) -> bool& { return p.scm.dense; }));
+  t.push_back(intParam("scm.max_samples", "samples", "beyond §3.5",
+                       "the SCM and the spectral analysis cover the first this many samples; each later sample takes "
+                       "the cluster of its nearest one (0: all)",
+                       "0 (all)", 0, 100000000, [](Params& p) -> int& { return p.scm.maxSamples; }));
   t.push_back(choiceParam("point_map.method", "beyond §3.5", "how each sample's counterpart is found",
                           "scm (argmax of the SCM row)", {"reflective", "scm"},
                           [](Params& p) -> PointMapMethod& { return p.pointMap.method; }));

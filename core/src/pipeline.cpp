@@ -105,6 +105,22 @@ void validateCloud(const PointCloud& cloud, const std::string& name) {
   if (boundingBox(cloud.points).diagonal() <= 0) throw InputError(name + ": all points are identical");
 }
 
+// Beyond the paper (scale, ScmOptions::maxSamples): the samples after the SCM's take the cluster and the SFE row
+// of their nearest core sample (nearestCoreSamples, regions.h).
+void extendToAllSamples(SpectralResult& result, const SamplingStage& sampling, const Skeleton& skeleton) {
+  const std::vector<int> core =
+      nearestCoreSamples(static_cast<int>(result.labels.size()), sampling.positions, sampling.sampleNode, skeleton);
+  std::vector<int> labels(core.size());
+  for (std::size_t s = 0; s < core.size(); ++s) labels[s] = result.labels[core[s]];
+  if (static_cast<std::size_t>(result.embedding.rows()) == result.labels.size()) {
+    Eigen::MatrixXd embedding(static_cast<Eigen::Index>(core.size()), result.embedding.cols());
+    for (std::size_t s = 0; s < core.size(); ++s)
+      embedding.row(static_cast<Eigen::Index>(s)) = result.embedding.row(core[s]);
+    result.embedding = std::move(embedding);
+  }
+  result.labels = std::move(labels);
+}
+
 }  // namespace
 
 struct Pipeline::Impl {
@@ -405,6 +421,13 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
           mapInputs.maxPathLength = skel.refined.maxPathLength;
           mapInputs.votes = s.vote.value.get();
           mapInputs.scm = &s.scm.value->matrix;
+          if (p.pointMap.method == PointMapMethod::ScmArgmax &&
+              static_cast<std::size_t>(s.scm.value->matrix.rows()) < s.sampling.value->samples.size()) {
+            throw ParameterError("point_map.method: 'scm' reads each sample's SCM row, but the SCM covers the first " +
+                                 std::to_string(s.scm.value->matrix.rows()) + " of " +
+                                 std::to_string(s.sampling.value->samples.size()) +
+                                 " samples (scm.max_samples); set scm.max_samples=0 or use 'reflective'");
+          }
           auto result = std::make_shared<PointMapResult>(computePointMap(mapInputs, p.pointMap, &stageSink));
           return result->status == Status::Cancelled ? nullptr
                                                      : std::shared_ptr<const PointMapResult>(std::move(result));
@@ -415,9 +438,12 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     if (!stage(s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
           checkMemory(skel.refined.skeleton.nodes.size(), true, p);
           auto result = std::make_shared<SpectralResult>(spectralAnalysis(s.scm.value->matrix, p.spectral, &stageSink));
+          const SamplingStage& sampling = *s.sampling.value;
           if (p.spectral.fillUncovered && result->status == Status::Ok) {
-            result->labels = fillUnlabelled(result->labels, s.sampling.value->sampleNode, s.sampling.value->positions,
-                                            skel.geodesics);
+            result->labels = fillUnlabelled(result->labels, sampling.sampleNode, sampling.positions, skel.geodesics);
+          }
+          if (result->status == Status::Ok && result->labels.size() < sampling.samples.size()) {
+            extendToAllSamples(*result, sampling, skel.refined.skeleton);
           }
           return result->status == Status::Cancelled ? nullptr
                                                      : std::shared_ptr<const SpectralResult>(std::move(result));
@@ -483,6 +509,7 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   if (!complete) return out;
   st.scmNonZeros = out.scm->nonZeros;
   st.scmCoveredSamples = out.scm->coveredSamples;
+  st.scmSamples = static_cast<std::size_t>(out.scm->matrix.rows());
   st.clusterCount = out.spectral->clusterCount;
   st.regions = out.regions->regions.size();
   for (int partner : out.pointMap->partnerPoint) st.mappedSamples += partner >= 0 ? 1 : 0;

@@ -1,5 +1,7 @@
 #include "symskel/core/regions.h"
 
+#include "symskel/core/point_index.h"
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -85,6 +87,36 @@ std::vector<int> fillUnlabelled(const std::vector<int>& labels, const std::vecto
     }
   }
   return filled;
+}
+
+std::vector<int> nearestCoreSamples(int coreCount, const std::vector<Vec3>& samples, const std::vector<int>& sampleNode,
+                                    const Skeleton& skeleton, int candidates) {
+  const int m = static_cast<int>(samples.size());
+  std::vector<int> core(static_cast<std::size_t>(m));
+  for (int s = 0; s < std::min(coreCount, m); ++s) core[s] = s;
+  if (coreCount <= 0 || coreCount >= m) return core;
+  std::vector<std::vector<int>> neighbours(skeleton.nodes.size());
+  for (const auto& [a, b] : skeleton.edges) {
+    neighbours[a].push_back(b);
+    neighbours[b].push_back(a);
+  }
+  const std::vector<Vec3> corePositions(samples.begin(), samples.begin() + coreCount);
+  const PointIndex index(corePositions);
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int s = coreCount; s < m; ++s) {
+    const std::vector<int> nearest = index.nearestK(samples[s], candidates);
+    const int node = sampleNode[s];
+    const auto& adjacent = neighbours[node];
+    core[s] = nearest.front();
+    for (int c : nearest) {
+      const int other = sampleNode[c];
+      if (other == node || std::find(adjacent.begin(), adjacent.end(), other) != adjacent.end()) {
+        core[s] = c;
+        break;
+      }
+    }
+  }
+  return core;
 }
 
 RegionResult extractRegions(const RegionInputs& in, const RegionOptions& options) {

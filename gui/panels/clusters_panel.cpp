@@ -217,6 +217,7 @@ ClustersPanel::ClustersPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   form->addRow(tr("Diffusion time t"), new ParameterEditor(doc, QStringLiteral("spectral.t"), paramsBox));
   form->addRow(tr("Kernel width σ"), new ParameterEditor(doc, QStringLiteral("scm.sigma"), paramsBox));
   form->addRow(tr("Neighbours k"), new ParameterEditor(doc, QStringLiteral("scm.k"), paramsBox));
+  form->addRow(tr("SCM samples (0: all)"), new ParameterEditor(doc, QStringLiteral("scm.max_samples"), paramsBox));
   form->addRow(tr("Eigenpairs n"), new ParameterEditor(doc, QStringLiteral("spectral.eigenpairs"), paramsBox));
   // The count couples two parameters (method and manual count): switching to manual seeds the count with the
   // current K in the same undo step, so it has its own editor.

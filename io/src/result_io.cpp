@@ -239,6 +239,7 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
       {"axis_nodes", st.axisNodes},
       {"scm_non_zeros", st.scmNonZeros},
       {"scm_covered_samples", st.scmCoveredSamples},
+      {"scm_samples", st.scmSamples},
       {"cluster_count", st.clusterCount},
       {"regions", st.regions},
       {"mapped_samples", st.mappedSamples},

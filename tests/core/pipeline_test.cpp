@@ -166,6 +166,57 @@ TEST(Pipeline, UndoingACancelledSampleCountChangeReusesTheCachedStages) {
   EXPECT_EQ(again.regions, first.regions);
 }
 
+// Beyond the paper (scale, scm.max_samples): the SCM and the spectral analysis of the first K samples are those of
+// a K-sample run (farthest point samples come in pick order), and every later sample takes its nearest core
+// sample's cluster and SFE row.
+TEST(Pipeline, ACappedScmClustersTheFirstSamplesAsAloneAndExtendsToTheRest) {
+  const auto inputs = stickFigureInputs();
+  Params p = smallParams();
+  p.scm.maxSamples = 0;
+  const DetectionResult alone = detectSymmetry(*inputs, p);
+  ASSERT_EQ(alone.status, Status::Ok);
+  p.sampling.sampleCount = 1200;
+  p.scm.maxSamples = 600;
+  const DetectionResult capped = detectSymmetry(*inputs, p);
+  ASSERT_EQ(capped.status, Status::Ok);
+  EXPECT_EQ(capped.stats.samples, 1200u);
+  EXPECT_EQ(capped.stats.scmSamples, 600u);
+  EXPECT_EQ(alone.stats.scmSamples, 600u);
+  const auto& samples = capped.sampling->samples;
+  ASSERT_EQ(std::vector<int>(samples.begin(), samples.begin() + 600), alone.sampling->samples);
+  EXPECT_EQ((capped.scm->matrix - alone.scm->matrix).norm(), 0.0);
+  EXPECT_EQ(capped.spectral->eigenvalues, alone.spectral->eigenvalues);
+  const auto& labels = capped.spectral->labels;
+  ASSERT_EQ(labels.size(), 1200u);
+  ASSERT_EQ(capped.spectral->embedding.rows(), 1200);
+  EXPECT_EQ(std::vector<int>(labels.begin(), labels.begin() + 600), alone.spectral->labels);
+  const std::vector<int> core = nearestCoreSamples(600, capped.sampling->positions, capped.sampling->sampleNode,
+                                                   capped.skeleton->refined.skeleton);
+  for (int s = 600; s < 1200; ++s) {
+    ASSERT_LT(core[s], 600);
+    EXPECT_EQ(labels[s], labels[core[s]]) << "sample " << s;
+    EXPECT_EQ(capped.spectral->embedding.row(s), capped.spectral->embedding.row(core[s])) << "sample " << s;
+  }
+  EXPECT_EQ(capped.regions->regionOfSample.size(), 1200u);
+  EXPECT_EQ(std::count(capped.regions->regionOfSample.begin(), capped.regions->regionOfSample.end(), -1),
+            std::count(labels.begin(), labels.end(), -1));
+}
+
+TEST(Pipeline, TheScmArgmaxPointMapRefusesACappedScm) {
+  Params p = smallParams();
+  p.sampling.sampleCount = 1200;
+  p.scm.maxSamples = 600;
+  p.pointMap.method = PointMapMethod::ScmArgmax;
+  try {
+    (void)detectSymmetry(*stickFigureInputs(), p);
+    FAIL() << "no error";
+  } catch (const ParameterError& error) {
+    EXPECT_NE(std::string_view(error.what()).find("scm.max_samples"), std::string_view::npos) << error.what();
+  }
+  p.scm.maxSamples = 0;
+  EXPECT_EQ(detectSymmetry(*stickFigureInputs(), p).status, Status::Ok);
+}
+
 TEST(Pipeline, AThresholdChangeThatPassesTheSamePairsStopsAtTheFilter) {
   Pipeline pipeline;
   pipeline.setInputs(stickFigureInputs());

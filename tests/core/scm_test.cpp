@@ -83,5 +83,23 @@ TEST_F(ScmOnAY, MappedNeighbourhoodsUseTheSkeletonMap) {
   EXPECT_EQ(scm.matrix.coeff(0, 6), 0.0);
 }
 
+// Beyond the paper (scale): with maxSamples the SCM is the one of the first samples alone.
+TEST_F(ScmOnAY, MaxSamplesSpansTheFirstSamplesOnly) {
+  options.neighbourhood = Neighbourhood::Mapped;
+  options.maxSamples = 5;
+  const ScmResult capped = buildScm(samples, sampleNode, skeleton, electors, votes, options);
+  ASSERT_EQ(capped.matrix.rows(), 5);
+  ASSERT_EQ(capped.matrix.cols(), 5);
+  // Arm 1's three samples with the two of arm 2 among the first five, both ways.
+  EXPECT_EQ(capped.nonZeros, 12u);
+  EXPECT_EQ(capped.coveredSamples, 5);
+  options.maxSamples = 0;
+  const ScmResult first = buildScm({samples.begin(), samples.begin() + 5}, {sampleNode.begin(), sampleNode.begin() + 5},
+                                   skeleton, electors, votes, options);
+  EXPECT_EQ(Eigen::MatrixXd(capped.matrix), Eigen::MatrixXd(first.matrix));
+  const ScmResult all = buildScm(samples, sampleNode, skeleton, electors, votes, options);
+  EXPECT_EQ(all.matrix.rows(), 8);
+}
+
 }  // namespace
 }  // namespace symskel::core

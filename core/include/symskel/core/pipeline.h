@@ -89,6 +89,7 @@ struct DetectionStats {
   std::size_t axisNodes = 0;
   std::size_t scmNonZeros = 0;
   int scmCoveredSamples = 0;
+  std::size_t scmSamples = 0;  ///< samples the SCM spans: all, or the first scm.max_samples
   int clusterCount = 0;
   std::size_t regions = 0;
   std::size_t mappedSamples = 0;  ///< samples with a counterpart

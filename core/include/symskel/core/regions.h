@@ -48,6 +48,14 @@ struct RegionResult {
 [[nodiscard]] std::vector<int> fillUnlabelled(const std::vector<int>& labels, const std::vector<int>& sampleNode,
                                               const std::vector<Vec3>& samples, const Eigen::MatrixXd& geodesics);
 
+/// Beyond the paper (scale, ScmOptions::maxSamples): for each of the #M samples, the core sample (index below
+/// `coreCount`) whose cluster it takes. A core sample is its own; any other takes the nearest core sample
+/// (Euclidean) whose node is its own node or a skeleton neighbour of it, among its `candidates` nearest core
+/// samples, and the nearest one if none of them is (a sample on a limb touching another takes its own limb's).
+[[nodiscard]] std::vector<int> nearestCoreSamples(int coreCount, const std::vector<Vec3>& samples,
+                                                  const std::vector<int>& sampleNode, const Skeleton& skeleton,
+                                                  int candidates = 8);
+
 /// A pair cluster is split in two sides by the sign of the smallest eigenvector of a signed node graph:
 /// skeleton edges between the cluster's nodes pull nodes to the same side, counterpart links (node of a
 /// sample, node of its counterpart) push them to opposite sides. Samples take their node's side.

@@ -47,11 +47,19 @@ struct ScmOptions {
   /// #M by #M matrix, then keep its non-zeros. Same entries as the sparse assembly (tests/core/
   /// dense_reference_test.cpp), O(M²) time and 8·M² bytes; for `symskel bench`'s side-by-side comparison.
   bool dense = false;
+  /// Beyond the paper (scale): the SCM, and so the spectral analysis, covers only the first `maxSamples` samples
+  /// (farthest point samples are kept in pick order, so these are themselves a farthest point sampling of that
+  /// many); every later sample takes the cluster of its nearest core sample (extendToAllSamples, regions.h).
+  /// 0: all samples, as the paper. 10,000: the SCM has O(M²/N) non-zeros and its eigenproblem grows faster
+  /// still; at 50,000 samples of a 1M-point elephant they were 78M non-zeros and a factorisation that ran for
+  /// more than 4 minutes at 7 GB, at 10,000 samples the stage takes about 3 s, and below it nothing changes.
+  int maxSamples = 10000;
   friend bool operator==(const ScmOptions&, const ScmOptions&) = default;
 };
 
 struct ScmResult {
-  Eigen::SparseMatrix<double> matrix;  ///< #M by #M symmetric, C_ij in (0, 1]; diagonal stored as 1
+  /// #K by #K symmetric, C_ij in (0, 1]; diagonal stored as 1. K = min(M, maxSamples), or M if maxSamples is 0.
+  Eigen::SparseMatrix<double> matrix;
   /// Node-pair dissimilarity D_{n_p,n_q} = min over electors containing the pair of D_E, for every node pair
   /// used (axis pairs: the median over the symmetric pairs).
   std::vector<std::pair<NodePair, double>> nodePairDissimilarity;
