@@ -4,9 +4,12 @@
 #include "progress_line.h"
 
 #include "symskel/core/error.h"
+#include "symskel/io/memory_limit.h"
 #include "symskel/io/result_io.h"
 
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <system_error>
 
 namespace symskel::cli {
@@ -56,17 +59,43 @@ io::MeshMode parseMeshMode(const std::string& text) {
   throw UsageError("--mesh-mode expects 'vertices' or 'sample', got '" + text + "'");
 }
 
-core::SkeletonExtraction extractWithProgress(const std::vector<core::Vec3>& points, const std::string& cloudPath,
-                                             const core::SkeletonExtractionOptions& options, bool quiet) {
+core::SkeletonChoice extractWithProgress(const core::PointCloud& cloud, const std::string& cloudPath,
+                                         const core::Params& params, bool quiet) {
   ProgressLine progress(std::cerr, !quiet, stderrIsTerminal());
   try {
-    core::SkeletonExtraction extraction = core::extractSkeleton(points, options, &progress);
+    core::SkeletonChoice choice = core::chooseSkeleton(cloud, params, &progress, io::availableMemory());
     progress.finish();
-    return extraction;
+    return choice;
   } catch (const InputError& error) {
     progress.finish();
     throw InputError(cloudPath + ": " + error.what());
   }
+}
+
+std::string describeChoice(const core::SkeletonChoice& choice) {
+  // Below this the candidates' point maps disagree on most samples (measured: the TOSCA shapes' kept candidates
+  // 0.6–0.95 under noise, the bundled elephant's, whose contraction stalls on its ear sheets, 0.16).
+  constexpr double kWeakAgreement = 0.4;
+  if (choice.candidates.size() < 2) return {};
+  std::ostringstream line;
+  line << choice.candidates.size() << " candidates (seeds " << choice.candidates.front().seed << "-"
+       << choice.candidates.back().seed << "), agreement";
+  line << std::fixed << std::setprecision(2);
+  for (const core::SkeletonCandidate& candidate : choice.candidates) {
+    if (candidate.error.empty()) {
+      line << ' ' << candidate.agreement;
+    } else {
+      line << " failed";
+    }
+  }
+  const core::SkeletonCandidate& kept = choice.candidates[static_cast<std::size_t>(choice.chosen)];
+  line << "; kept seed " << kept.seed << " (" << kept.nodes << " nodes, " << kept.terminals << " terminals, "
+       << kept.junctions << " junctions)";
+  if (kept.agreement < kWeakAgreement) {
+    line << "; no two detections agree well (best " << kept.agreement
+         << "): the extracted skeleton is likely wrong, give one with --skeleton";
+  }
+  return line.str();
 }
 
 }  // namespace symskel::cli

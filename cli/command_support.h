@@ -5,6 +5,7 @@
 #include "arguments.h"
 
 #include "symskel/core/params.h"
+#include "symskel/core/skeleton_choice.h"
 #include "symskel/core/skeleton_extraction.h"
 #include "symskel/io/cloud_io.h"
 
@@ -26,10 +27,13 @@ void checkOutputPath(const std::string& output, const std::vector<std::filesyste
 
 [[nodiscard]] io::MeshMode parseMeshMode(const std::string& text);
 
-/// core::extractSkeleton with progress on stderr (unless `quiet`); an InputError names `cloudPath`. The status is
-/// Cancelled after Ctrl-C.
-[[nodiscard]] core::SkeletonExtraction extractWithProgress(const std::vector<core::Vec3>& points,
-                                                           const std::string& cloudPath,
-                                                           const core::SkeletonExtractionOptions& options, bool quiet);
+/// core::chooseSkeleton (extraction of skeleton.candidates skeletons, the most agreeing one kept) with progress on
+/// stderr (unless `quiet`); an InputError names `cloudPath`. The status is Cancelled after Ctrl-C.
+[[nodiscard]] core::SkeletonChoice extractWithProgress(const core::PointCloud& cloud, const std::string& cloudPath,
+                                                       const core::Params& params, bool quiet);
+
+/// One line on the candidates of a choice ("5 candidates (seeds 1–5), agreement 0.61 0.78 …; kept seed 2"), empty
+/// for a single extraction.
+[[nodiscard]] std::string describeChoice(const core::SkeletonChoice& choice);
 
 }  // namespace symskel::cli

@@ -7,6 +7,7 @@ add_library(symskel_core
   src/skeleton_graph.cpp
   src/sampling.cpp
   src/skeleton_extraction.cpp
+  src/skeleton_choice.cpp
   src/skeleton_junctions.cpp
   src/skeleton_edit.cpp
   src/surface_map.cpp

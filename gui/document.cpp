@@ -7,6 +7,7 @@
 #include "undo_commands.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/skeleton_choice.h"
 #include "symskel/core/skeleton_edit.h"
 #include "symskel/core/skeleton_extraction.h"
 #include "symskel/core/skeleton_graph.h"
@@ -333,6 +334,8 @@ class ExtractionSink final : public core::ProgressSink {
 
 struct ExtractionOutcome {
   std::optional<core::SkeletonExtraction> extraction;
+  std::vector<core::SkeletonCandidate> candidates;
+  int chosen = 0;
   QString error;
 };
 
@@ -349,13 +352,18 @@ void Document::extractSkeleton() {
   log(LogLevel::Info, tr("Extracting a skeleton from %1 (Laplacian-based contraction, Cao et al. 2010)")
                           .arg(QFileInfo(m_inputs.cloudPath).fileName()));
   const auto inputs = m_inputs.data;
-  const core::SkeletonExtractionOptions options = m_params.extraction;
+  const core::Params params = m_params;
   const auto cancel = m_extractionCancel;
-  const auto extract = [this, inputs, options, cancel]() {
+  const auto extract = [this, inputs, params, cancel]() {
     ExtractionOutcome outcome;
     try {
+      // With skeleton.candidates > 1: the most agreeing of several extractions (skeleton_choice.h).
       ExtractionSink sink(this, cancel);
-      outcome.extraction = core::extractSkeleton(inputs->cloud.points, options, &sink);
+      core::SkeletonChoice choice = core::chooseSkeleton(inputs->cloud, params, &sink, io::availableMemory());
+      if (choice.status == core::Status::Cancelled) choice.extraction.status = core::Status::Cancelled;
+      outcome.candidates = std::move(choice.candidates);
+      outcome.chosen = choice.chosen;
+      outcome.extraction = std::move(choice.extraction);
     } catch (const std::exception& error) {
       outcome.error = QString::fromStdString(inputs->cloudName + ": " + error.what());
     }
@@ -379,6 +387,25 @@ void Document::extractSkeleton() {
     }
     core::SkeletonExtraction& extraction = *outcome.extraction;
     for (const std::string& note : extraction.notes) log(LogLevel::Info, QString::fromStdString(note));
+    if (outcome.candidates.size() > 1) {
+      QStringList agreements;
+      for (const core::SkeletonCandidate& candidate : outcome.candidates)
+        agreements << (candidate.error.empty() ? QString::number(candidate.agreement, 'f', 2) : tr("failed"));
+      const core::SkeletonCandidate& kept = outcome.candidates[static_cast<std::size_t>(outcome.chosen)];
+      log(LogLevel::Info, tr("Extracted %1 candidate skeletons (seeds %2–%3); agreement of their detections %4; "
+                             "kept seed %5")
+                              .arg(outcome.candidates.size())
+                              .arg(outcome.candidates.front().seed)
+                              .arg(outcome.candidates.back().seed)
+                              .arg(agreements.join(QLatin1Char(' ')))
+                              .arg(kept.seed));
+      // As `symskel detect` (cli/command_support.cpp): below 0.4 the candidates disagree on most samples.
+      if (kept.agreement < 0.4) {
+        log(LogLevel::Warning, tr("No two candidate skeletons give agreeing detections (best %1): the extracted "
+                                  "skeleton is likely wrong; open a skeleton file instead")
+                                   .arg(kept.agreement, 0, 'f', 2));
+      }
+    }
     Inputs next = m_inputs;
     auto data = std::make_shared<core::PipelineInputs>(*next.data);
     data->skeleton = std::move(extraction.skeleton);

@@ -16,6 +16,9 @@ QString ProgressIndicator::stageTitle(const QString& code) {
   if (code == QLatin1String("point map")) return tr("Point-level symmetric map");
   if (code == QLatin1String("spectral")) return tr("Spectral analysis and clustering (§3.6)");
   if (code == QLatin1String("done")) return tr("Finishing");
+  if (code == QLatin1String("contraction")) return tr("Skeleton extraction: contraction (Cao et al. 2010)");
+  if (code == QLatin1String("thinning")) return tr("Skeleton extraction: thinning (Cao et al. 2010)");
+  if (code == QLatin1String("skeleton choice")) return tr("Skeleton extraction: detecting with each candidate");
   return code;
 }
 

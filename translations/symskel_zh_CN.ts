@@ -134,6 +134,14 @@
         <source>--hole is used by --complete</source>
         <translation>--hole 需与 --complete 一起使用</translation>
     </message>
+    <message>
+        <source>Print the 3D view&apos;s frame times: N frames turning once around, N still.</source>
+        <translation>打印三维视图的帧时间：旋转一周的 N 帧，以及静止的 N 帧。</translation>
+    </message>
+    <message>
+        <source>--frame-times %1: expected a frame count from 1 to 10000</source>
+        <translation>--frame-times %1：应为 1 到 10000 之间的帧数</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::ClustersPanel</name>
@@ -372,6 +380,10 @@
     <message>
         <source>%1 of %2 samples have no SFE coordinates (not plotted)</source>
         <translation>%2 个样本中有 %1 个没有 SFE 坐标（未绘制）</translation>
+    </message>
+    <message>
+        <source>SCM samples (0: all)</source>
+        <translation>SCM 样本数（0：全部）</translation>
     </message>
 </context>
 <context>
@@ -921,6 +933,18 @@
         <translation>
             <numerusform>会话只记录输入文件：补全添加的 %n 个点不在其中。要保留这些点，请导出补全后的扫描（文件 ▸ 导出 ▸ 补全后的扫描…）并改为打开该文件</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <source>Extracted %1 candidate skeletons (seeds %2–%3); agreement of their detections %4; kept seed %5</source>
+        <translation>提取了 %1 个候选骨架（种子 %2–%3）；其检测结果的一致度 %4；保留种子 %5</translation>
+    </message>
+    <message>
+        <source>No two candidate skeletons give agreeing detections (best %1): the extracted skeleton is likely wrong; open a skeleton file instead</source>
+        <translation>没有两个候选骨架给出一致的检测结果（最佳 %1）：提取的骨架很可能有误；请改为打开骨架文件</translation>
     </message>
 </context>
 <context>
@@ -2022,6 +2046,18 @@
     <message>
         <source>Finishing</source>
         <translation>收尾</translation>
+    </message>
+    <message>
+        <source>Skeleton extraction: contraction (Cao et al. 2010)</source>
+        <translation>骨架提取：收缩（Cao 等，2010）</translation>
+    </message>
+    <message>
+        <source>Skeleton extraction: thinning (Cao et al. 2010)</source>
+        <translation>骨架提取：细化（Cao 等，2010）</translation>
+    </message>
+    <message>
+        <source>Skeleton extraction: detecting with each candidate</source>
+        <translation>骨架提取：用每个候选骨架进行检测</translation>
     </message>
 </context>
 <context>

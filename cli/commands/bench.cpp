@@ -292,7 +292,7 @@ class ShapeSource {
     auto it = m_skeletons.find(path.string());
     if (it == m_skeletons.end()) {
       core::SkeletonExtraction extraction =
-          extractWithProgress(mesh.vertices.points, path.string(), m_config.params.extraction, true);
+          std::move(extractWithProgress(mesh.vertices, path.string(), m_config.params, true).extraction);
       it = m_skeletons.emplace(path.string(), std::move(extraction)).first;
     }
     return it->second;

@@ -283,8 +283,9 @@ int runComplete(const ParsedOptions& options) {
       pipelineInputs->skeletonName = *skeletonPath;
       skeletonSource = *skeletonPath;
     } else {
-      core::SkeletonExtraction extraction = extractWithProgress(cloud.points, cloudPath, params.extraction, quiet);
-      if (extraction.status == core::Status::Cancelled) {
+      core::SkeletonChoice choice = extractWithProgress(cloud, cloudPath, params, quiet);
+      core::SkeletonExtraction& extraction = choice.extraction;
+      if (choice.status == core::Status::Cancelled) {
         std::cerr << "symskel: cancelled; nothing written\n";
         return kExitCancelled;
       }

@@ -81,6 +81,7 @@ struct InputSummary {
   int skeletonNodes = 0;
   std::size_t skeletonEdges = 0;
   int keptNodes = -1;  ///< nodes of the largest component, -1 without --largest-component
+  std::string choice;  ///< the extraction's candidates (describeChoice), empty for a given skeleton
 };
 
 void printSummary(std::ostream& out, const DetectInputs& files, const InputSummary& input,
@@ -100,6 +101,7 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
       << input.skeletonNodes << " nodes, " << input.skeletonEdges << " edges";
   if (input.keptNodes >= 0) out << " (largest component: " << input.keptNodes << " nodes)";
   out << '\n';
+  if (!input.choice.empty()) out << "candidates   " << input.choice << '\n';
   out << "surface map  "
       << (files.mapPath                ? *files.mapPath
           : files.skeletonPath.empty() ? std::string("the extraction's point -> node map")
@@ -160,19 +162,21 @@ int runDetect(const ParsedOptions& options) {
   readOptions.memoryLimit = io::availableMemory();
 
   auto inputs = std::make_shared<core::PipelineInputs>();
+  std::string skeletonChoice;
   inputs->cloudName = files.cloudPath;
   inputs->skeletonName = files.skeletonPath;
   inputs->cloud = io::readPointCloud(files.cloudPath, readOptions);
   if (files.skeletonPath.empty()) {
     // No skeleton given: extract one (Cao et al. 2010) and use its point -> node map for the SDF and the SCM.
-    core::SkeletonExtraction extraction =
-        extractWithProgress(inputs->cloud.points, files.cloudPath, params.extraction, quiet);
-    if (extraction.status == core::Status::Cancelled) {
+    // With skeleton.candidates > 1, the most agreeing of several extractions (skeleton_choice.h).
+    core::SkeletonChoice choice = extractWithProgress(inputs->cloud, files.cloudPath, params, quiet);
+    if (choice.status == core::Status::Cancelled) {
       std::cerr << "symskel: cancelled; nothing written\n";
       return kExitCancelled;
     }
-    inputs->skeleton = std::move(extraction.skeleton);
-    inputs->surfaceMap = std::move(extraction.pointToNode);
+    skeletonChoice = describeChoice(choice);
+    inputs->skeleton = std::move(choice.extraction.skeleton);
+    inputs->surfaceMap = std::move(choice.extraction.pointToNode);
     inputs->skeletonName = files.cloudPath + " (extracted skeleton)";
   } else {
     inputs->skeleton = io::readSkeleton(files.skeletonPath);
@@ -183,6 +187,7 @@ int runDetect(const ParsedOptions& options) {
   summary.normals = inputs->cloud.hasNormals();
   summary.skeletonNodes = inputs->skeleton.nodeCount();
   summary.skeletonEdges = inputs->skeleton.edges.size();
+  summary.choice = skeletonChoice;
   if (files.mapPath) {
     inputs->surfaceMap = io::readSurfaceMap(*files.mapPath, inputs->cloud.size(), inputs->skeleton.nodeCount());
   }

@@ -39,8 +39,9 @@ int runSkeletonize(const ParsedOptions& options) {
   const core::PointCloud cloud = io::readPointCloud(cloudPath, readOptions);
 
   const auto start = std::chrono::steady_clock::now();
-  const core::SkeletonExtraction extraction = extractWithProgress(cloud.points, cloudPath, params.extraction, quiet);
-  if (extraction.status == core::Status::Cancelled) {
+  const core::SkeletonChoice choice = extractWithProgress(cloud, cloudPath, params, quiet);
+  const core::SkeletonExtraction& extraction = choice.extraction;
+  if (choice.status == core::Status::Cancelled) {
     std::cerr << "symskel: cancelled; nothing written\n";
     return kExitCancelled;
   }
@@ -56,6 +57,7 @@ int runSkeletonize(const ParsedOptions& options) {
     std::cout << "skeleton     " << extraction.skeleton.nodeCount() << " nodes, " << extraction.skeleton.edges.size()
               << " edges, " << topology.terminals.size() << " terminal nodes, " << topology.junctions.size()
               << " junctions\n";
+    if (const std::string line = describeChoice(choice); !line.empty()) std::cout << "candidates   " << line << '\n';
     for (const std::string& note : extraction.notes) std::cout << "note         " << note << '\n';
     std::cout << "time         " << seconds << " s\n";
     std::cout << "wrote        " << outPath;

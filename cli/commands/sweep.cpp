@@ -12,6 +12,7 @@
 #include "symskel/core/evaluation.h"
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
+#include "symskel/core/skeleton_choice.h"
 #include "symskel/core/skeleton_extraction.h"
 #include "symskel/core/synthetic_shapes.h"
 #include "symskel/core/virtual_scan.h"
@@ -458,9 +459,12 @@ bool executeRun(const SweepConfig& config, const RunInput& input, const std::str
     inputs->cloudName = label;
     if (record.extracted) {
       const auto start = std::chrono::steady_clock::now();
-      core::SkeletonExtraction extraction = core::extractSkeleton(input.points, config.params.extraction, sink);
+      core::PointCloud cloud;
+      cloud.points = input.points;
+      core::SkeletonChoice choice = core::chooseSkeleton(cloud, config.params, sink);
       record.extractMs = millisecondsSince(start);
-      if (extraction.status == core::Status::Cancelled) return false;
+      if (choice.status == core::Status::Cancelled) return false;
+      core::SkeletonExtraction& extraction = choice.extraction;
       inputs->skeleton = std::move(extraction.skeleton);
       inputs->surfaceMap = std::move(extraction.pointToNode);
       inputs->skeletonName = label + " (extracted skeleton)";

@@ -183,6 +183,13 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(intParam("skeleton.max_points", "points", "—",
                        "a larger cloud is skeletonised from this many random points (0: all, as Cao 2010)",
                        "— (all points)", 0, kBig, [](Params& p) -> int& { return p.extraction.maxPoints; }));
+  t.push_back(intParam("skeleton.candidates", "skeletons", "—",
+                       "skeletons extracted with consecutive seeds; the one whose detection agrees most with the "
+                       "others' is kept (1: a single extraction)",
+                       "— (one)", 1, 50, [](Params& p) -> int& { return p.extraction.candidates; }));
+  t.push_back(doubleParam("skeleton.agreement_radius", "× bbox diagonal", "—",
+                          "two detections agree on a sample whose partners lie within this", "—", 1e-4, 1,
+                          [](Params& p) -> double& { return p.extraction.agreementRadius; }));
   t.push_back(boolParam("refine.decimate", "§3.1",
                         "drop chain nodes closer than h of an over-dense skeleton before inserting nodes",
                         "— (§3.1 asks adjacent nodes about h apart; its skeletons only needed insertion)",

@@ -591,8 +591,11 @@ SkeletonExtraction cancelledResult() {
   return result;
 }
 
-SkeletonExtraction extractFromAll(const std::vector<Vec3>& points, const SkeletonExtractionOptions& options,
-                                  ProgressSink* sink);
+/// One extraction per seed of `seeds` (the first ball of the sampling), sharing the contraction; a single cancelled
+/// extraction if cancelled.
+std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
+                                               const SkeletonExtractionOptions& options,
+                                               const std::vector<std::uint64_t>& seeds, ProgressSink* sink);
 
 /// `count` of `total` indices, uniformly at random (seeded partial Fisher–Yates), in increasing order.
 std::vector<int> randomSubset(int total, int count, std::uint64_t seed) {
@@ -614,46 +617,72 @@ int minimumPoints(const ContractionOptions& options) { return 4 * (options.neigh
 
 SkeletonExtraction extractSkeleton(const std::vector<Vec3>& points, const SkeletonExtractionOptions& options,
                                    ProgressSink* sink) {
+  return std::move(extractSkeletons(points, options, 1, sink).front());
+}
+
+std::vector<int> extractionSubset(const std::vector<Vec3>& points, const SkeletonExtractionOptions& options) {
   if (options.maxPoints < 0) throw ParameterError("skeleton.max_points: expected 0 (all points) or a positive count");
   const int total = static_cast<int>(points.size());
-  if (options.maxPoints == 0 || total <= options.maxPoints) return extractFromAll(points, options, sink);
+  if (options.maxPoints == 0 || total <= options.maxPoints) return {};
   validate(points, options);
-  const std::vector<int> chosen = randomSubset(total, options.maxPoints, options.seed);
-  std::vector<Vec3> subset;
-  subset.reserve(chosen.size());
-  for (const int i : chosen) subset.push_back(points[i]);
-  SkeletonExtraction part = extractFromAll(subset, options, sink);
-  if (part.status == Status::Cancelled) return part;
+  return randomSubset(total, options.maxPoints, options.seed);
+}
 
+SkeletonExtraction extendToAllPoints(SkeletonExtraction part, const std::vector<Vec3>& points,
+                                     const std::vector<int>& subset) {
+  if (part.status == Status::Cancelled) return part;
+  const int total = static_cast<int>(points.size());
+  std::vector<Vec3> chosen;
+  chosen.reserve(subset.size());
+  for (const int i : subset) chosen.push_back(points[i]);
   SkeletonExtraction result;
   result.skeleton = std::move(part.skeleton);
   result.iterations = part.iterations;
   result.areaRatio = part.areaRatio;
   result.notes = std::move(part.notes);
   result.notes.insert(result.notes.begin(),
-                      "skeletonised from " + std::to_string(chosen.size()) + " of the " + std::to_string(total) +
+                      "skeletonised from " + std::to_string(subset.size()) + " of the " + std::to_string(total) +
                           " points (skeleton.max_points); every other point takes its nearest chosen point's node");
   // Every point takes the node and the contracted position of the nearest chosen point (the chosen ones their own).
-  const PointIndex index(subset);
+  const PointIndex index(chosen);
   result.pointToNode.resize(total);
   result.contracted.resize(total);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < total; ++i) {
     const int nearest = index.nearest(points[i]);
     result.pointToNode[i] = part.pointToNode[nearest];
-    result.contracted[i] = part.contracted[nearest] + (points[i] - subset[nearest]);
+    result.contracted[i] = part.contracted[nearest] + (points[i] - chosen[nearest]);
   }
-  for (std::size_t k = 0; k < chosen.size(); ++k) {
-    result.pointToNode[chosen[k]] = part.pointToNode[k];
-    result.contracted[chosen[k]] = part.contracted[k];
+  for (std::size_t k = 0; k < subset.size(); ++k) {
+    result.pointToNode[subset[k]] = part.pointToNode[k];
+    result.contracted[subset[k]] = part.contracted[k];
   }
   return result;
 }
 
+std::vector<SkeletonExtraction> extractSkeletons(const std::vector<Vec3>& points,
+                                                 const SkeletonExtractionOptions& options, int count,
+                                                 ProgressSink* sink) {
+  if (count < 1) throw ParameterError("skeleton.candidates: expected at least 1");
+  std::vector<std::uint64_t> seeds;
+  for (int k = 0; k < count; ++k) seeds.push_back(options.seed + static_cast<std::uint64_t>(k));
+  const std::vector<int> subset = extractionSubset(points, options);
+  if (subset.empty()) return extractFromAll(points, options, seeds, sink);
+  std::vector<Vec3> chosen;
+  chosen.reserve(subset.size());
+  for (const int i : subset) chosen.push_back(points[i]);
+  std::vector<SkeletonExtraction> parts = extractFromAll(chosen, options, seeds, sink);
+  if (parts.front().status == Status::Cancelled) return parts;
+  std::vector<SkeletonExtraction> results;
+  for (SkeletonExtraction& part : parts) results.push_back(extendToAllPoints(std::move(part), points, subset));
+  return results;
+}
+
 namespace {
 
-SkeletonExtraction extractFromAll(const std::vector<Vec3>& points, const SkeletonExtractionOptions& options,
-                                  ProgressSink* sink) {
+std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
+                                               const SkeletonExtractionOptions& options,
+                                               const std::vector<std::uint64_t>& seeds, ProgressSink* sink) {
   validate(points, options);
   SkeletonExtraction result;
   const int total = static_cast<int>(points.size());
@@ -691,7 +720,7 @@ SkeletonExtraction extractFromAll(const std::vector<Vec3>& points, const Skeleto
 
   bool cancelled = false;
   const Rings allRings = buildRings(unique, options.contraction.neighbours, sink, cancelled);
-  if (cancelled) return cancelledResult();
+  if (cancelled) return {cancelledResult()};
 
   // Several pieces: the largest is skeletonised (a skeleton must be one connected graph).
   int components = 0;
@@ -708,135 +737,149 @@ SkeletonExtraction extractFromAll(const std::vector<Vec3>& points, const Skeleto
   for (std::size_t i = 0; i < kept.size(); ++i) start[i] = unique[kept[i]];
 
   ContractionOutcome contraction = contract(start, rings, options.contraction, sink);
-  if (contraction.cancelled) return cancelledResult();
+  if (contraction.cancelled) return {cancelledResult()};
   result.iterations = contraction.iterations;
   result.areaRatio = contraction.areaRatio;
   const std::vector<Vec3>& contracted = contraction.positions;
   const int m = static_cast<int>(contracted.size());
+  const SkeletonExtraction base = std::move(result);  // the notes and the contraction's figures
 
-  // §4 farthest-point ball sampling of the contracted points: the next centre is the point farthest from all
-  // centres so far, until every point lies within r of one; each point joins its nearest centre's ball.
-  report(sink, 0.9, "thinning");
-  const double radius = options.thinning.sampleRadius * diagonal;
-  const BallCover cover = farthestPointBalls(contracted, radius, options.seed, sink);
-  if (cover.status == Status::Cancelled) return cancelledResult();
-  const std::vector<int>& ball = cover.ball;
+  // What follows depends on the seed: one skeleton per seed from the same contracted points.
+  const auto thin = [&](std::size_t candidate) -> SkeletonExtraction {
+    const std::uint64_t seed = seeds[candidate];
+    const double share = 0.1 / static_cast<double>(seeds.size());
+    SkeletonExtraction result = base;
 
-  // Connectivity (§4): balls are adjacent when a ring edge joins their points.
-  const int balls = static_cast<int>(cover.centres.size());
-  NodeGraph graph;
-  graph.position.assign(balls, Vec3::Zero());
-  graph.adjacent.resize(balls);
-  graph.mergedInto.resize(balls);
-  std::iota(graph.mergedInto.begin(), graph.mergedInto.end(), 0);
-  std::vector<int> ballSize(balls, 0);
-  for (int i = 0; i < m; ++i) {
-    graph.position[ball[i]] += contracted[i];
-    ++ballSize[ball[i]];
-    for (int e = rings.neighbourStart[i]; e < rings.neighbourStart[i + 1]; ++e) {
-      const int other = ball[rings.neighbours[e]];
-      if (other != ball[i]) {
-        graph.adjacent[ball[i]].insert(other);
-        graph.adjacent[other].insert(ball[i]);
+    // §4 farthest-point ball sampling of the contracted points: the next centre is the point farthest from all
+    // centres so far, until every point lies within r of one; each point joins its nearest centre's ball.
+    report(sink, 0.9 + share * static_cast<double>(candidate), "thinning");
+    const double radius = options.thinning.sampleRadius * diagonal;
+    const BallCover cover = farthestPointBalls(contracted, radius, seed, sink);
+    if (cover.status == Status::Cancelled) return cancelledResult();
+    const std::vector<int>& ball = cover.ball;
+
+    // Connectivity (§4): balls are adjacent when a ring edge joins their points.
+    const int balls = static_cast<int>(cover.centres.size());
+    NodeGraph graph;
+    graph.position.assign(balls, Vec3::Zero());
+    graph.adjacent.resize(balls);
+    graph.mergedInto.resize(balls);
+    std::iota(graph.mergedInto.begin(), graph.mergedInto.end(), 0);
+    std::vector<int> ballSize(balls, 0);
+    for (int i = 0; i < m; ++i) {
+      graph.position[ball[i]] += contracted[i];
+      ++ballSize[ball[i]];
+      for (int e = rings.neighbourStart[i]; e < rings.neighbourStart[i + 1]; ++e) {
+        const int other = ball[rings.neighbours[e]];
+        if (other != ball[i]) {
+          graph.adjacent[ball[i]].insert(other);
+          graph.adjacent[other].insert(ball[i]);
+        }
       }
     }
-  }
-  for (int b = 0; b < balls; ++b) graph.position[b] /= static_cast<double>(ballSize[b]);
-  if (isCancelled(sink)) return cancelledResult();
-  report(sink, 0.95, "thinning");
-  collapseTriangles(graph);
-  // A node's neighbourhood holds at least as many contracted points as a ball holds on average.
-  const int minimumAround = std::max(1, m / balls);
-  const PointIndex contractedIndex(contracted);
-  pruneBranches(graph, ball, start, contractedIndex, radius, minimumAround, options.thinning.pruneLength * diagonal,
-                options.thinning.twigReach);
+    for (int b = 0; b < balls; ++b) graph.position[b] /= static_cast<double>(ballSize[b]);
+    if (isCancelled(sink)) return cancelledResult();
+    report(sink, 0.9 + share * (static_cast<double>(candidate) + 0.5), "thinning");
+    collapseTriangles(graph);
+    // A node's neighbourhood holds at least as many contracted points as a ball holds on average.
+    const int minimumAround = std::max(1, m / balls);
+    const PointIndex contractedIndex(contracted);
+    pruneBranches(graph, ball, start, contractedIndex, radius, minimumAround, options.thinning.pruneLength * diagonal,
+                  options.thinning.twigReach);
 
-  // Compact the surviving nodes.
-  std::vector<int> nodeOfBall(balls, -1);
-  int nodeCount = 0;
-  for (int b = 0; b < balls; ++b) {
-    if (graph.mergedInto[b] == b) nodeOfBall[b] = nodeCount++;
-  }
-  for (int b = 0; b < balls; ++b) nodeOfBall[b] = nodeOfBall[finalNode(graph.mergedInto, b)];
-  result.skeleton.nodes.resize(nodeCount);
-  for (int b = 0; b < balls; ++b) {
-    if (graph.mergedInto[b] != b) continue;
-    result.skeleton.nodes[nodeOfBall[b]] = graph.position[b] / scale + centre;
-    for (const int w : graph.adjacent[b]) {
-      if (b < w) result.skeleton.edges.emplace_back(nodeOfBall[b], nodeOfBall[w]);
+    // Compact the surviving nodes.
+    std::vector<int> nodeOfBall(balls, -1);
+    int nodeCount = 0;
+    for (int b = 0; b < balls; ++b) {
+      if (graph.mergedInto[b] == b) nodeOfBall[b] = nodeCount++;
     }
-  }
-
-  // The point → node map and the contracted positions, for every input point.
-  std::vector<int> keptOfUnique(unique.size(), -1);
-  for (int i = 0; i < m; ++i) keptOfUnique[kept[i]] = i;
-  std::vector<std::vector<int>> originalsOf(m);
-  result.pointToNode.assign(total, -1);
-  result.contracted.resize(total);
-  for (int i = 0; i < total; ++i) {
-    const int k = keptOfUnique[uniqueOf[i]];
-    if (k >= 0) {
-      result.pointToNode[i] = nodeOfBall[ball[k]];
-      originalsOf[k].push_back(i);
-      result.contracted[i] = contracted[k] / scale + centre;
-    } else {
-      result.contracted[i] = points[i];
-    }
-  }
-
-  // §4 end, re-centring: each node moves to the mean of the original points whose contracted positions lie
-  // within r of the node's (contracted) position. Not the whole merged ball: after the collapses a ball can
-  // span a bend, whose mean lies off the axis.
-  if (options.recentre) {
-    const PointIndex surface(points);
+    for (int b = 0; b < balls; ++b) nodeOfBall[b] = nodeOfBall[finalNode(graph.mergedInto, b)];
+    result.skeleton.nodes.resize(nodeCount);
     for (int b = 0; b < balls; ++b) {
       if (graph.mergedInto[b] != b) continue;
-      Vec3 sum = Vec3::Zero();
-      int count = 0;
-      for (const int i : pointsAround(graph.position[b], contractedIndex, radius,
-                                      graph.adjacent[b].size() >= 3 ? minimumAround : 1)) {
-        for (const int original : originalsOf[i]) {
-          sum += points[original];
-          ++count;
-        }
+      result.skeleton.nodes[nodeOfBall[b]] = graph.position[b] / scale + centre;
+      for (const int w : graph.adjacent[b]) {
+        if (b < w) result.skeleton.edges.emplace_back(nodeOfBall[b], nodeOfBall[w]);
       }
-      if (count == 0) continue;
-      Vec3 centroid = sum / count;
-      // On a limb (two neighbours) the mean above leans into a bend; the centroid of the original points in a
-      // thin slab across the local skeleton direction is the centre of the cross-section.
-      if (graph.adjacent[b].size() == 2) {
-        const Vec3 along =
-            (graph.position[*graph.adjacent[b].rbegin()] - graph.position[*graph.adjacent[b].begin()]).normalized();
-        const double halfWidth = 0.5 * radius / scale;
-        Vec3 slabSum = Vec3::Zero();
-        int slabCount = 0;
-        for (const int i : contractedIndex.withinRadius(graph.position[b], 2 * radius)) {
+    }
+
+    // The point → node map and the contracted positions, for every input point.
+    std::vector<int> keptOfUnique(unique.size(), -1);
+    for (int i = 0; i < m; ++i) keptOfUnique[kept[i]] = i;
+    std::vector<std::vector<int>> originalsOf(m);
+    result.pointToNode.assign(total, -1);
+    result.contracted.resize(total);
+    for (int i = 0; i < total; ++i) {
+      const int k = keptOfUnique[uniqueOf[i]];
+      if (k >= 0) {
+        result.pointToNode[i] = nodeOfBall[ball[k]];
+        originalsOf[k].push_back(i);
+        result.contracted[i] = contracted[k] / scale + centre;
+      } else {
+        result.contracted[i] = points[i];
+      }
+    }
+
+    // §4 end, re-centring: each node moves to the mean of the original points whose contracted positions lie
+    // within r of the node's (contracted) position. Not the whole merged ball: after the collapses a ball can
+    // span a bend, whose mean lies off the axis.
+    if (options.recentre) {
+      const PointIndex surface(points);
+      for (int b = 0; b < balls; ++b) {
+        if (graph.mergedInto[b] != b) continue;
+        Vec3 sum = Vec3::Zero();
+        int count = 0;
+        for (const int i : pointsAround(graph.position[b], contractedIndex, radius,
+                                        graph.adjacent[b].size() >= 3 ? minimumAround : 1)) {
           for (const int original : originalsOf[i]) {
-            if (std::abs((points[original] - centroid).dot(along)) > halfWidth) continue;
-            slabSum += points[original];
-            ++slabCount;
+            sum += points[original];
+            ++count;
           }
         }
-        if (slabCount > 0) centroid = slabSum / slabCount;
-      } else if (graph.adjacent[b].size() >= 3) {
-        centroid = climbDistance(centroid, surface, points, 2 * radius / scale);
+        if (count == 0) continue;
+        Vec3 centroid = sum / count;
+        // On a limb (two neighbours) the mean above leans into a bend; the centroid of the original points in a
+        // thin slab across the local skeleton direction is the centre of the cross-section.
+        if (graph.adjacent[b].size() == 2) {
+          const Vec3 along =
+              (graph.position[*graph.adjacent[b].rbegin()] - graph.position[*graph.adjacent[b].begin()]).normalized();
+          const double halfWidth = 0.5 * radius / scale;
+          Vec3 slabSum = Vec3::Zero();
+          int slabCount = 0;
+          for (const int i : contractedIndex.withinRadius(graph.position[b], 2 * radius)) {
+            for (const int original : originalsOf[i]) {
+              if (std::abs((points[original] - centroid).dot(along)) > halfWidth) continue;
+              slabSum += points[original];
+              ++slabCount;
+            }
+          }
+          if (slabCount > 0) centroid = slabSum / slabCount;
+        } else if (graph.adjacent[b].size() >= 3) {
+          centroid = climbDistance(centroid, surface, points, 2 * radius / scale);
+        }
+        result.skeleton.nodes[nodeOfBall[b]] = centroid;
       }
-      result.skeleton.nodes[nodeOfBall[b]] = centroid;
     }
-  }
-  if (options.repairJunctions && result.skeleton.nodes.size() >= 3) {
-    JunctionRepair repair = repairJunctions(points, result.skeleton, result.pointToNode, options.junctions);
-    result.skeleton = std::move(repair.skeleton);
-    result.pointToNode = std::move(repair.pointToNode);
-    if (repair.movedJunctions + repair.cutBones + repair.mergedJunctions + repair.removedBranches > 0) {
-      result.notes.push_back("junction repair: " + std::to_string(repair.movedJunctions) + " junction(s) moved, " +
-                             std::to_string(repair.cutBones) + " bone(s) leaving the shape cut, " +
-                             std::to_string(repair.mergedJunctions) + " junction pair(s) merged, " +
-                             std::to_string(repair.removedBranches) + " inner branch(es) removed");
+    if (options.repairJunctions && result.skeleton.nodes.size() >= 3) {
+      JunctionRepair repair = repairJunctions(points, result.skeleton, result.pointToNode, options.junctions);
+      result.skeleton = std::move(repair.skeleton);
+      result.pointToNode = std::move(repair.pointToNode);
+      if (repair.movedJunctions + repair.cutBones + repair.mergedJunctions + repair.removedBranches > 0) {
+        result.notes.push_back("junction repair: " + std::to_string(repair.movedJunctions) + " junction(s) moved, " +
+                               std::to_string(repair.cutBones) + " bone(s) leaving the shape cut, " +
+                               std::to_string(repair.mergedJunctions) + " junction pair(s) merged, " +
+                               std::to_string(repair.removedBranches) + " inner branch(es) removed");
+      }
     }
+    return result;
+  };
+  std::vector<SkeletonExtraction> extractions;
+  for (std::size_t candidate = 0; candidate < seeds.size(); ++candidate) {
+    extractions.push_back(thin(candidate));
+    if (extractions.back().status == Status::Cancelled) return {cancelledResult()};
   }
   report(sink, 1.0, "thinning");
-  return result;
+  return extractions;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@ symskel_add_test(core_tests core
   skeleton_refine_test.cpp
   sampling_test.cpp
   skeleton_extraction_test.cpp
+  skeleton_choice_test.cpp
   skeleton_junctions_test.cpp
   skeleton_edit_test.cpp
   node_features_test.cpp

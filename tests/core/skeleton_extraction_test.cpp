@@ -143,6 +143,36 @@ TEST(SkeletonExtraction, IsDeterministicForASeed) {
   EXPECT_EQ(first.pointToNode, second.pointToNode);
 }
 
+// The candidates of chooseSkeleton share the contraction: the k-th is the extraction with seed + k, also above
+// max_points (each from the subset of the first seed; here the subset of seed 1 is checked for seed 1 only).
+TEST(SkeletonExtraction, CandidatesAreTheExtractionsOfConsecutiveSeeds) {
+  const SyntheticShape shape = testing::makeHumanoid(shapeOptions(3));
+  SkeletonExtractionOptions options;
+  options.seed = 4;
+  const std::vector<SkeletonExtraction> candidates = extractSkeletons(shape.cloud.points, options, 3);
+  ASSERT_EQ(candidates.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    SkeletonExtractionOptions single = options;
+    single.seed = options.seed + static_cast<std::uint64_t>(k);
+    const SkeletonExtraction alone = extractSkeleton(shape.cloud.points, single);
+    ASSERT_EQ(candidates[k].status, Status::Ok);
+    EXPECT_EQ(candidates[k].skeleton.nodes, alone.skeleton.nodes);
+    EXPECT_EQ(candidates[k].skeleton.edges, alone.skeleton.edges);
+    EXPECT_EQ(candidates[k].pointToNode, alone.pointToNode);
+    EXPECT_EQ(candidates[k].iterations, alone.iterations);
+  }
+  // Another seed of the ball sampling gives another skeleton (else there would be nothing to choose from).
+  EXPECT_NE(candidates[0].skeleton.nodes, candidates[1].skeleton.nodes);
+  options.maxPoints = 2000;
+  const std::vector<SkeletonExtraction> subset = extractSkeletons(shape.cloud.points, options, 2);
+  const SkeletonExtraction first = extractSkeleton(shape.cloud.points, options);
+  EXPECT_EQ(subset[0].skeleton.nodes, first.skeleton.nodes);
+  EXPECT_EQ(subset[0].pointToNode, first.pointToNode);
+  EXPECT_EQ(subset[1].pointToNode.size(), shape.cloud.points.size());
+  EXPECT_THROW((void)extractSkeletons(shape.cloud.points, options, 0), ParameterError);
+}
+
 TEST(SkeletonExtraction, DoesNotDependOnUnits) {
   const SyntheticShape shape = testing::makeHumanoid(shapeOptions(1));
   std::vector<Vec3> scaled = shape.cloud.points;

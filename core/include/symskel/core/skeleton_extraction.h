@@ -69,6 +69,15 @@ struct SkeletonExtractionOptions {
   /// 1 s, 100K 15–41 s and 344 MiB; 1M points > 3 GB and several minutes, 10M would not fit in 24 GB); 100,000
   /// points give the quadruped the same 48 nodes as its full 100K cloud, at 100K the limit changes nothing.
   int maxPoints = 100000;
+  /// Used by chooseSkeleton (skeleton_choice.h), not by extractSkeleton; not in Cao 2010, whose single extraction
+  /// is candidates = 1. Skeletons extracted with the seeds seed … seed + candidates − 1, each detected, and the one
+  /// whose point map agrees most with the others' kept. 5: on the TOSCA shapes with noise 0.5 × the point spacing
+  /// (3 noise seeds each) the rate at 5% was 0.72 with the first seed alone, 0.77 on average over seeds, 0.87 with
+  /// 3 candidates and 0.90 with 5 (the best of 5: 0.94).
+  int candidates = 9;
+  /// Two detections agree on a sample when its partners lie within this × the cloud's bounding-box diagonal
+  /// (the 5% at which `symskel eval` reports).
+  double agreementRadius = 0.05;
   friend bool operator==(const SkeletonExtractionOptions&, const SkeletonExtractionOptions&) = default;
 };
 
@@ -93,6 +102,26 @@ struct SkeletonExtraction {
 [[nodiscard]] SkeletonExtraction extractSkeleton(const std::vector<Vec3>& points,
                                                  const SkeletonExtractionOptions& options = {},
                                                  ProgressSink* sink = nullptr);
+
+/// `count` extractions with the seeds seed, seed + 1, …, seed + count − 1, sharing the contraction (only the ball
+/// sampling and what follows it depend on the seed): the k-th equals extractSkeleton with seed + k, except above
+/// `maxPoints`, where every one is skeletonised from the subset chosen by `seed`. Throws as extractSkeleton, and
+/// ParameterError for count < 1. Cancelled: a single extraction with status Cancelled.
+[[nodiscard]] std::vector<SkeletonExtraction> extractSkeletons(const std::vector<Vec3>& points,
+                                                               const SkeletonExtractionOptions& options, int count,
+                                                               ProgressSink* sink = nullptr);
+
+/// The points a cloud is skeletonised from: empty for all of them (at most `maxPoints`), else the seeded subset of
+/// `maxPoints` (ascending indices) that extractSkeleton uses. Throws ParameterError for maxPoints < 0 and, for a
+/// subset, InputError / ParameterError as extractSkeleton does for the whole cloud.
+[[nodiscard]] std::vector<int> extractionSubset(const std::vector<Vec3>& points,
+                                                const SkeletonExtractionOptions& options);
+
+/// `part`, an extraction of points[subset[0]], points[subset[1]], …, for all of `points`: every other point takes the
+/// node and the contracted offset of its nearest subset point; a note says so (what extractSkeleton does above
+/// `maxPoints`).
+[[nodiscard]] SkeletonExtraction extendToAllPoints(SkeletonExtraction part, const std::vector<Vec3>& points,
+                                                   const std::vector<int>& subset);
 
 /// The fewest points `extractSkeleton` accepts with these options: 4·(k + 1).
 [[nodiscard]] int minimumPoints(const ContractionOptions& options);

@@ -1,0 +1,52 @@
+// Beyond the paper and Cao et al. 2010: choosing among several extracted skeletons by the agreement of their
+// detections. On a noisy or partial scan the extraction is unstable from one seed of its ball sampling to the next
+// (a limb is lost, a junction lands off the mirror plane), and a bad skeleton misleads the whole detection. So
+// several skeletons are extracted (sharing the contraction), each is detected, and the one whose point map agrees
+// most with the others' is kept: a medoid, where the majority decides and no ground truth is needed.
+#pragma once
+
+#include "symskel/core/params.h"
+#include "symskel/core/pipeline.h"
+#include "symskel/core/progress.h"
+#include "symskel/core/skeleton_extraction.h"
+#include "symskel/core/types.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace symskel::core {
+
+struct SkeletonCandidate {
+  std::uint64_t seed = 0;  ///< the extraction's seed (skeleton.seed + k)
+  int nodes = 0;
+  int terminals = 0;
+  int junctions = 0;
+  std::size_t symmetricPairs = 0;
+  double agreement = 0;  ///< mean over the other candidates of pointMapAgreement (1 with one candidate)
+  std::string error;     ///< why its detection failed (then agreement is -1), empty otherwise
+};
+
+struct SkeletonChoice {
+  SkeletonExtraction extraction;  ///< the chosen candidate's
+  std::vector<SkeletonCandidate> candidates;
+  int chosen = 0;
+  Status status = Status::Ok;
+};
+
+/// Extracts skeleton.candidates skeletons of `cloud` (extractSkeletons), detects with each (`params`, on one
+/// pipeline: the sampling is shared) and keeps the one of highest agreement, the first on ties; with one
+/// candidate only extracts. Throws as extractSkeleton, and the first candidate's InputError if every detection
+/// fails. `memoryLimit` as Pipeline::setMemoryLimit.
+[[nodiscard]] SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, ProgressSink* sink = nullptr,
+                                            std::uint64_t memoryLimit = 0);
+
+/// Entry (a, b): the share of detection a's mapped samples whose partner point lies within `radius` of the partner
+/// that detection b gives the same sample (a sample b leaves unmapped counts as disagreeing); the diagonal is 1.
+/// `points`: the cloud both detections ran on.
+[[nodiscard]] Eigen::MatrixXd pointMapAgreement(const std::vector<Vec3>& points,
+                                                const std::vector<const DetectionResult*>& detections, double radius);
+
+}  // namespace symskel::core

@@ -1,0 +1,163 @@
+#include "symskel/core/skeleton_choice.h"
+
+#include "symskel/core/error.h"
+#include "symskel/core/skeleton_graph.h"
+
+#include <optional>
+#include <string_view>
+
+namespace symskel::core {
+
+namespace {
+
+constexpr std::string_view kStage = "skeleton choice";
+
+// Scales the progress of one part of the choice into its slot; `stage`, when given, replaces the part's stage
+// names (the candidates' detections report as one stage).
+class PartSink : public ProgressSink {
+ public:
+  PartSink(ProgressSink* outer, double begin, double end, std::string_view stage = {})
+      : m_outer(outer), m_begin(begin), m_end(end), m_stage(stage) {}
+  void report(double fraction, std::string_view stage) override {
+    if (m_outer != nullptr) m_outer->report(m_begin + fraction * (m_end - m_begin), m_stage.empty() ? stage : m_stage);
+  }
+  [[nodiscard]] bool cancelled() const override { return isCancelled(m_outer); }
+
+ private:
+  ProgressSink* m_outer;
+  double m_begin;
+  double m_end;
+  std::string_view m_stage;
+};
+
+// Each cloud point's partner under a detection's point map (-1: the point is no sample or has no partner).
+std::vector<int> partnerOfPoint(std::size_t points, const DetectionResult& detection) {
+  std::vector<int> partner(points, -1);
+  const auto& samples = detection.sampling->samples;
+  const auto& partners = detection.pointMap->partnerPoint;
+  for (std::size_t s = 0; s < samples.size(); ++s) partner[samples[s]] = partners[s];
+  return partner;
+}
+
+SkeletonCandidate candidateOf(const Skeleton& skeleton, std::uint64_t seed) {
+  const SkeletonTopology topology = analyseTopology(skeleton);
+  SkeletonCandidate candidate;
+  candidate.seed = seed;
+  candidate.nodes = skeleton.nodeCount();
+  candidate.terminals = static_cast<int>(topology.terminals.size());
+  candidate.junctions = static_cast<int>(topology.junctions.size());
+  candidate.agreement = 1.0;
+  return candidate;
+}
+
+}  // namespace
+
+Eigen::MatrixXd pointMapAgreement(const std::vector<Vec3>& points,
+                                  const std::vector<const DetectionResult*>& detections, double radius) {
+  const auto count = static_cast<Eigen::Index>(detections.size());
+  Eigen::MatrixXd agreement = Eigen::MatrixXd::Identity(count, count);
+  std::vector<std::vector<int>> partners;
+  for (const DetectionResult* detection : detections) partners.push_back(partnerOfPoint(points.size(), *detection));
+  const double radiusSquared = radius * radius;
+  for (Eigen::Index a = 0; a < count; ++a) {
+    const auto& samples = detections[a]->sampling->samples;
+    for (Eigen::Index b = 0; b < count; ++b) {
+      if (a == b) continue;
+      std::size_t mapped = 0;
+      std::size_t agreeing = 0;
+      for (const int sample : samples) {
+        const int mine = partners[a][sample];
+        if (mine < 0) continue;
+        ++mapped;
+        const int theirs = partners[b][sample];
+        if (theirs >= 0 && (points[mine] - points[theirs]).squaredNorm() <= radiusSquared) ++agreeing;
+      }
+      agreement(a, b) = mapped == 0 ? 0.0 : static_cast<double>(agreeing) / static_cast<double>(mapped);
+    }
+  }
+  return agreement;
+}
+
+SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, ProgressSink* sink,
+                              std::uint64_t memoryLimit) {
+  const SkeletonExtractionOptions& options = params.extraction;
+  if (options.agreementRadius <= 0) throw ParameterError("skeleton.agreement_radius: expected a positive value");
+  const bool choosing = options.candidates > 1;
+  PartSink extractionSink(sink, 0.0, choosing ? 0.4 : 1.0);
+  if (!choosing) {
+    SkeletonChoice single;
+    single.extraction = extractSkeleton(cloud.points, options, &extractionSink);
+    single.status = single.extraction.status;
+    single.candidates.push_back(candidateOf(single.extraction.skeleton, options.seed));
+    return single;
+  }
+  // Above skeleton.max_points the candidates are extracted from, and detected on, the subset extractSkeleton would
+  // use (its first candidate is extractSkeleton's result): nine detections of the whole of a 10M-point cloud would
+  // cost minutes and each candidate's full point map gigabytes. Only the kept one is extended to every point.
+  const std::vector<int> subset = extractionSubset(cloud.points, options);
+  PointCloud chosenPoints;
+  for (const int i : subset) chosenPoints.points.push_back(cloud.points[i]);
+  const PointCloud& working = subset.empty() ? cloud : chosenPoints;
+  SkeletonExtractionOptions all = options;
+  all.maxPoints = 0;
+  std::vector<SkeletonExtraction> extractions =
+      extractSkeletons(working.points, all, options.candidates, &extractionSink);
+  SkeletonChoice choice;
+  if (extractions.front().status == Status::Cancelled) {
+    choice.status = Status::Cancelled;
+    return choice;
+  }
+  for (std::size_t k = 0; k < extractions.size(); ++k)
+    choice.candidates.push_back(candidateOf(extractions[k].skeleton, options.seed + k));
+
+  // Detect with each candidate on one pipeline: the cloud and so the farthest point samples stay the same.
+  Pipeline pipeline;
+  pipeline.setCloud(working);
+  pipeline.setParams(params);
+  pipeline.setMemoryLimit(memoryLimit);
+  std::vector<DetectionResult> detections(extractions.size());
+  std::vector<const DetectionResult*> detected;
+  std::vector<std::size_t> detectedIndex;
+  std::optional<InputError> firstError;
+  for (std::size_t k = 0; k < extractions.size(); ++k) {
+    const double share = 0.6 / static_cast<double>(extractions.size());
+    PartSink detectionSink(sink, 0.4 + share * static_cast<double>(k), 0.4 + share * static_cast<double>(k + 1),
+                           kStage);
+    pipeline.setSkeleton(extractions[k].skeleton);
+    pipeline.setSurfaceMap(extractions[k].pointToNode);
+    try {
+      detections[k] = pipeline.run(&detectionSink);
+    } catch (const InputError& error) {
+      choice.candidates[k].error = error.what();
+      choice.candidates[k].agreement = -1;
+      if (!firstError) firstError = error;
+      continue;
+    }
+    if (detections[k].status == Status::Cancelled) {
+      choice.status = Status::Cancelled;
+      return choice;
+    }
+    choice.candidates[k].symmetricPairs = detections[k].stats.symmetricPairs;
+    detected.push_back(&detections[k]);
+    detectedIndex.push_back(k);
+  }
+  if (detected.empty()) throw *firstError;
+
+  const double radius = options.agreementRadius * boundingBox(working.points).diagonal();
+  const Eigen::MatrixXd agreement = pointMapAgreement(working.points, detected, radius);
+  const auto count = static_cast<Eigen::Index>(detected.size());
+  std::size_t best = detectedIndex.front();
+  double bestAgreement = -1;
+  for (Eigen::Index a = 0; a < count; ++a) {
+    const double mean = count == 1 ? 1.0 : (agreement.row(a).sum() - 1.0) / static_cast<double>(count - 1);
+    choice.candidates[detectedIndex[a]].agreement = mean;
+    if (mean > bestAgreement) bestAgreement = mean, best = detectedIndex[a];
+  }
+  choice.chosen = static_cast<int>(best);
+  choice.extraction = subset.empty() ? std::move(extractions[best])
+                                     : extendToAllPoints(std::move(extractions[best]), cloud.points, subset);
+  report(sink, 1.0, kStage);
+  return choice;
+}
+
+}  // namespace symskel::core
