@@ -91,7 +91,9 @@ std::string describeChoice(const core::SkeletonChoice& choice) {
   const core::SkeletonCandidate& kept = choice.candidates[static_cast<std::size_t>(choice.chosen)];
   line << "; kept seed " << kept.seed << " (" << kept.nodes << " nodes, " << kept.terminals << " terminals, "
        << kept.junctions << " junctions)";
-  if (kept.agreement < kWeakAgreement) {
+  if (!kept.error.empty()) {
+    line << "; no candidate could be detected with";
+  } else if (kept.agreement < kWeakAgreement) {
     line << "; no two detections agree well (best " << kept.agreement
          << "): the extracted skeleton is likely wrong, give one with --skeleton";
   }

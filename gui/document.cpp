@@ -360,7 +360,6 @@ void Document::extractSkeleton() {
       // With skeleton.candidates > 1: the most agreeing of several extractions (skeleton_choice.h).
       ExtractionSink sink(this, cancel);
       core::SkeletonChoice choice = core::chooseSkeleton(inputs->cloud, params, &sink, io::availableMemory());
-      if (choice.status == core::Status::Cancelled) choice.extraction.status = core::Status::Cancelled;
       outcome.candidates = std::move(choice.candidates);
       outcome.chosen = choice.chosen;
       outcome.extraction = std::move(choice.extraction);
@@ -400,7 +399,7 @@ void Document::extractSkeleton() {
                               .arg(agreements.join(QLatin1Char(' ')))
                               .arg(kept.seed));
       // As `symskel detect` (cli/command_support.cpp): below 0.4 the candidates disagree on most samples.
-      if (kept.agreement < 0.4) {
+      if (kept.error.empty() && kept.agreement < 0.4) {
         log(LogLevel::Warning, tr("No two candidate skeletons give agreeing detections (best %1): the extracted "
                                   "skeleton is likely wrong; open a skeleton file instead")
                                    .arg(kept.agreement, 0, 'f', 2));

@@ -262,7 +262,7 @@ std::vector<ParamInfo> parameterTable() {
                         "on (dense)", [](Params& p) -> bool& { return p.scm.dense; }));
   t.push_back(intParam("scm.max_samples", "samples", "beyond §3.5",
                        "the SCM and the spectral analysis cover the first this many samples; each later sample takes "
-                       "the cluster of its nearest one (0: all)",
+                       "the cluster of its nearest one on its own or an adjacent node (0: all)",
                        "0 (all)", 0, 100000000, [](Params& p) -> int& { return p.scm.maxSamples; }));
   t.push_back(choiceParam("point_map.method", "beyond §3.5", "how each sample's counterpart is found",
                           "scm (argmax of the SCM row)", {"reflective", "scm"},

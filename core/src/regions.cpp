@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <limits>
 #include <map>
+#include <numeric>
 
 namespace symskel::core {
 
@@ -93,7 +94,7 @@ std::vector<int> nearestCoreSamples(int coreCount, const std::vector<Vec3>& samp
                                     const Skeleton& skeleton, int candidates) {
   const int m = static_cast<int>(samples.size());
   std::vector<int> core(static_cast<std::size_t>(m));
-  for (int s = 0; s < std::min(coreCount, m); ++s) core[s] = s;
+  std::iota(core.begin(), core.end(), 0);
   if (coreCount <= 0 || coreCount >= m) return core;
   std::vector<std::vector<int>> neighbours(skeleton.nodes.size());
   for (const auto& [a, b] : skeleton.edges) {

@@ -3,7 +3,6 @@
 #include "symskel/core/error.h"
 #include "symskel/core/skeleton_graph.h"
 
-#include <optional>
 #include <string_view>
 
 namespace symskel::core {
@@ -103,57 +102,72 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
   std::vector<SkeletonExtraction> extractions =
       extractSkeletons(working.points, all, options.candidates, &extractionSink);
   SkeletonChoice choice;
-  if (extractions.front().status == Status::Cancelled) {
+  const auto cancelled = [&choice] {
     choice.status = Status::Cancelled;
+    choice.extraction = SkeletonExtraction{};
+    choice.extraction.status = Status::Cancelled;
     return choice;
-  }
+  };
+  if (extractions.front().status == Status::Cancelled) return cancelled();
   for (std::size_t k = 0; k < extractions.size(); ++k)
     choice.candidates.push_back(candidateOf(extractions[k].skeleton, options.seed + k));
 
-  // Detect with each candidate on one pipeline: the cloud and so the farthest point samples stay the same.
+  // Detect with each candidate on one pipeline: the cloud and so the farthest point samples stay the same. Only
+  // what the agreement reads is kept of each detection (the samples, shared, and the point map).
   Pipeline pipeline;
   pipeline.setCloud(working);
   pipeline.setParams(params);
   pipeline.setMemoryLimit(memoryLimit);
-  std::vector<DetectionResult> detections(extractions.size());
-  std::vector<const DetectionResult*> detected;
-  std::vector<std::size_t> detectedIndex;
-  std::optional<InputError> firstError;
+  std::vector<DetectionResult> maps;
+  std::vector<std::size_t> mapped;  // the candidate of each entry of `maps`
   for (std::size_t k = 0; k < extractions.size(); ++k) {
     const double share = 0.6 / static_cast<double>(extractions.size());
     PartSink detectionSink(sink, 0.4 + share * static_cast<double>(k), 0.4 + share * static_cast<double>(k + 1),
                            kStage);
     pipeline.setSkeleton(extractions[k].skeleton);
     pipeline.setSurfaceMap(extractions[k].pointToNode);
+    DetectionResult detection;
     try {
-      detections[k] = pipeline.run(&detectionSink);
-    } catch (const InputError& error) {
+      detection = pipeline.run(&detectionSink);
+    } catch (const Error& error) {
+      // A skeleton the detection refuses (no junction for the Branch filter, too few nodes, a parameter it
+      // cannot run with) is no candidate; the others still are.
       choice.candidates[k].error = error.what();
       choice.candidates[k].agreement = -1;
-      if (!firstError) firstError = error;
       continue;
     }
-    if (detections[k].status == Status::Cancelled) {
-      choice.status = Status::Cancelled;
-      return choice;
-    }
-    choice.candidates[k].symmetricPairs = detections[k].stats.symmetricPairs;
-    detected.push_back(&detections[k]);
-    detectedIndex.push_back(k);
+    if (detection.status == Status::Cancelled) return cancelled();
+    choice.candidates[k].symmetricPairs = detection.stats.symmetricPairs;
+    DetectionResult map;
+    map.sampling = detection.sampling;
+    map.pointMap = detection.pointMap;
+    maps.push_back(std::move(map));
+    mapped.push_back(k);
   }
-  if (detected.empty()) throw *firstError;
 
-  const double radius = options.agreementRadius * boundingBox(working.points).diagonal();
-  const Eigen::MatrixXd agreement = pointMapAgreement(working.points, detected, radius);
-  const auto count = static_cast<Eigen::Index>(detected.size());
-  std::size_t best = detectedIndex.front();
-  double bestAgreement = -1;
-  for (Eigen::Index a = 0; a < count; ++a) {
-    const double mean = count == 1 ? 1.0 : (agreement.row(a).sum() - 1.0) / static_cast<double>(count - 1);
-    choice.candidates[detectedIndex[a]].agreement = mean;
-    if (mean > bestAgreement) bestAgreement = mean, best = detectedIndex[a];
+  // The extraction does not depend on the detection: if no candidate could be detected, the first is kept (and a
+  // detection with it reports why).
+  std::size_t best = 0;
+  if (!maps.empty()) {
+    std::vector<const DetectionResult*> detected;
+    for (const DetectionResult& map : maps) detected.push_back(&map);
+    const double radius = options.agreementRadius * boundingBox(working.points).diagonal();
+    const Eigen::MatrixXd agreement = pointMapAgreement(working.points, detected, radius);
+    const auto count = static_cast<Eigen::Index>(detected.size());
+    double bestAgreement = -1;
+    for (Eigen::Index a = 0; a < count; ++a) {
+      // A lone detected candidate agrees with nobody: 0, so that the caller's warning about disagreeing
+      // candidates applies.
+      const double mean = count == 1 ? 0.0 : (agreement.row(a).sum() - 1.0) / static_cast<double>(count - 1);
+      choice.candidates[mapped[a]].agreement = mean;
+      if (mean > bestAgreement) bestAgreement = mean, best = mapped[a];
+    }
   }
   choice.chosen = static_cast<int>(best);
+  if (maps.empty()) {
+    extractions[best].notes.push_back("no candidate skeleton could be detected with (" +
+                                      choice.candidates.front().error + "); kept the first");
+  }
   choice.extraction = subset.empty() ? std::move(extractions[best])
                                      : extendToAllPoints(std::move(extractions[best]), cloud.points, subset);
   report(sink, 1.0, kStage);

@@ -62,6 +62,7 @@ TEST(Regions, LaterSamplesTakeTheNearestCoreSampleOfTheirOwnLimb) {
   EXPECT_EQ(core[5], 2);  // no core sample on node 4 or a neighbour of it: the nearest
   // Without a core, or with every sample in it: each sample is its own.
   EXPECT_EQ(nearestCoreSamples(6, samples, sampleNode, skeleton), (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(nearestCoreSamples(0, samples, sampleNode, skeleton), (std::vector<int>{0, 1, 2, 3, 4, 5}));
 }
 
 }  // namespace

@@ -97,21 +97,59 @@ TEST(SkeletonChoice, ALargeCloudIsChosenOnTheExtractionsSubset) {
   ASSERT_FALSE(choice.extraction.notes.empty());
   EXPECT_EQ(choice.extraction.notes.front().rfind("skeletonised from 2500 of the 5000 points", 0), 0u);
   for (const int node : choice.extraction.pointToNode) ASSERT_LT(node, choice.extraction.skeleton.nodeCount());
-  // The first candidate is extractSkeleton's result.
-  if (choice.chosen == 0) {
-    EXPECT_EQ(choice.extraction.pointToNode, extractSkeleton(shape.cloud.points, params.extraction).pointToNode);
-  }
+  // The kept candidate is that extraction of the subset, extended; the first candidate is extractSkeleton's result.
+  const std::vector<int> subset = extractionSubset(shape.cloud.points, params.extraction);
+  ASSERT_EQ(subset.size(), 2500u);
+  std::vector<Vec3> subsetPoints;
+  for (const int i : subset) subsetPoints.push_back(shape.cloud.points[i]);
+  SkeletonExtractionOptions all = params.extraction;
+  all.maxPoints = 0;
+  std::vector<SkeletonExtraction> candidates = extractSkeletons(subsetPoints, all, 2);
+  const SkeletonExtraction first = extendToAllPoints(candidates[0], shape.cloud.points, subset);
+  EXPECT_EQ(first.pointToNode, extractSkeleton(shape.cloud.points, params.extraction).pointToNode);
+  const SkeletonExtraction kept =
+      extendToAllPoints(std::move(candidates[static_cast<std::size_t>(choice.chosen)]), shape.cloud.points, subset);
+  EXPECT_EQ(choice.extraction.skeleton.nodes, kept.skeleton.nodes);
+  EXPECT_EQ(choice.extraction.pointToNode, kept.pointToNode);
   EXPECT_EQ(choice.candidates[static_cast<std::size_t>(choice.chosen)].nodes, choice.extraction.skeleton.nodeCount());
 }
 
-class CancelAfter : public ProgressSink {
+// The extraction does not depend on the detection: when no candidate can be detected with (here the SCM-argmax
+// point map refuses the capped SCM), the first is kept, with a note, and every candidate says why.
+TEST(SkeletonChoice, KeepsTheFirstCandidateWhenNoneCanBeDetected) {
+  testing::SyntheticOptions shapeOptions;
+  shapeOptions.points = 3000;
+  const testing::SyntheticShape shape = testing::makeHumanoid(shapeOptions);
+  Params params;
+  params.sampling.sampleCount = 800;
+  params.scm.maxSamples = 400;
+  params.pointMap.method = PointMapMethod::ScmArgmax;
+  params.extraction.candidates = 3;
+  const SkeletonChoice choice = chooseSkeleton(shape.cloud, params);
+  ASSERT_EQ(choice.status, Status::Ok);
+  EXPECT_EQ(choice.chosen, 0);
+  ASSERT_EQ(choice.candidates.size(), 3u);
+  for (const SkeletonCandidate& candidate : choice.candidates) {
+    EXPECT_EQ(candidate.agreement, -1);
+    EXPECT_NE(candidate.error.find("scm.max_samples"), std::string::npos) << candidate.error;
+  }
+  EXPECT_EQ(choice.extraction.skeleton.nodes, extractSkeleton(shape.cloud.points, params.extraction).skeleton.nodes);
+  ASSERT_FALSE(choice.extraction.notes.empty());
+  EXPECT_EQ(choice.extraction.notes.back().rfind("no candidate skeleton could be detected with", 0), 0u);
+}
+
+// Cancels at the first report of the candidates' detections.
+class CancelInTheChoice : public ProgressSink {
  public:
-  explicit CancelAfter(int reports) : m_left(reports) {}
-  void report(double /*fraction*/, std::string_view /*stage*/) override { --m_left; }
-  [[nodiscard]] bool cancelled() const override { return m_left <= 0; }
+  void report(double /*fraction*/, std::string_view stage) override {
+    if (stage == "skeleton choice") m_cancelled = true;
+    if (m_cancelled) ++reportsAfter;
+  }
+  [[nodiscard]] bool cancelled() const override { return m_cancelled; }
+  int reportsAfter = 0;
 
  private:
-  int m_left;
+  bool m_cancelled = false;
 };
 
 TEST(SkeletonChoice, StopsWhenCancelledDuringTheDetections) {
@@ -121,16 +159,12 @@ TEST(SkeletonChoice, StopsWhenCancelledDuringTheDetections) {
   Params params;
   params.sampling.sampleCount = 500;
   params.extraction.candidates = 3;
-  // Count the reports of a full choice, then cancel at about two thirds of them (in the detections).
-  class Counter : public ProgressSink {
-   public:
-    void report(double /*fraction*/, std::string_view /*stage*/) override { ++count; }
-    [[nodiscard]] bool cancelled() const override { return false; }
-    int count = 0;
-  } counter;
-  ASSERT_EQ(chooseSkeleton(shape.cloud, params, &counter).status, Status::Ok);
-  CancelAfter cancel(counter.count * 2 / 3);
-  EXPECT_EQ(chooseSkeleton(shape.cloud, params, &cancel).status, Status::Cancelled);
+  CancelInTheChoice sink;
+  const SkeletonChoice choice = chooseSkeleton(shape.cloud, params, &sink);
+  ASSERT_GT(sink.reportsAfter, 0);  // it did reach the detections
+  EXPECT_EQ(choice.status, Status::Cancelled);
+  EXPECT_EQ(choice.extraction.status, Status::Cancelled);
+  EXPECT_TRUE(choice.extraction.skeleton.nodes.empty());
 }
 
 }  // namespace

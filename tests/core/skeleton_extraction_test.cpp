@@ -143,8 +143,8 @@ TEST(SkeletonExtraction, IsDeterministicForASeed) {
   EXPECT_EQ(first.pointToNode, second.pointToNode);
 }
 
-// The candidates of chooseSkeleton share the contraction: the k-th is the extraction with seed + k, also above
-// max_points (each from the subset of the first seed; here the subset of seed 1 is checked for seed 1 only).
+// The candidates of chooseSkeleton share the contraction: the k-th is the extraction with seed + k. Above max_points
+// every candidate comes from the subset of the first seed, so only the first equals extractSkeleton there.
 TEST(SkeletonExtraction, CandidatesAreTheExtractionsOfConsecutiveSeeds) {
   const SyntheticShape shape = testing::makeHumanoid(shapeOptions(3));
   SkeletonExtractionOptions options;

@@ -96,7 +96,8 @@ TEST(ScriptedMode, RunWithoutASkeletonExtractsOne) {
   // No error; a warning may say that the candidate skeletons disagree (the bundled elephant's contraction stalls on
   // its ear sheets, README: Real shapes).
   for (const QString& line : outcome.errors.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
-    EXPECT_TRUE(line.startsWith(QLatin1String("symskel-studio: warning: "))) << line.toStdString();
+    EXPECT_TRUE(line.startsWith(QLatin1String("symskel-studio: warning: No two candidate skeletons")))
+        << line.toStdString();
   EXPECT_FALSE(QImage(dir.filePath("clusters.png")).isNull());
 }
 

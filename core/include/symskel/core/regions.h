@@ -49,7 +49,8 @@ struct RegionResult {
                                               const std::vector<Vec3>& samples, const Eigen::MatrixXd& geodesics);
 
 /// Beyond the paper (scale, ScmOptions::maxSamples): for each of the #M samples, the core sample (index below
-/// `coreCount`) whose cluster it takes. A core sample is its own; any other takes the nearest core sample
+/// `coreCount`) whose cluster it takes. A core sample is its own (every sample, if coreCount ≤ 0 or ≥ #M); any
+/// other takes the nearest core sample
 /// (Euclidean) whose node is its own node or a skeleton neighbour of it, among its `candidates` nearest core
 /// samples, and the nearest one if none of them is (a sample on a limb touching another takes its own limb's).
 [[nodiscard]] std::vector<int> nearestCoreSamples(int coreCount, const std::vector<Vec3>& samples,

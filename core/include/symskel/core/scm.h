@@ -49,7 +49,8 @@ struct ScmOptions {
   bool dense = false;
   /// Beyond the paper (scale): the SCM, and so the spectral analysis, covers only the first `maxSamples` samples
   /// (farthest point samples are kept in pick order, so these are themselves a farthest point sampling of that
-  /// many); every later sample takes the cluster of its nearest core sample (extendToAllSamples, regions.h).
+  /// many); every later sample takes the cluster and SFE row of its nearest core sample on its own or an adjacent
+  /// node (nearestCoreSamples, regions.h; applied by the pipeline's spectral stage).
   /// 0: all samples, as the paper. 10,000: the SCM has O(M²/N) non-zeros and its eigenproblem grows faster
   /// still; at 50,000 samples of a 1M-point elephant they were 78M non-zeros and a factorisation that ran for
   /// more than 4 minutes at 7 GB, at 10,000 samples the stage takes about 3 s, and below it nothing changes.

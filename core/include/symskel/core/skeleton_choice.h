@@ -25,7 +25,7 @@ struct SkeletonCandidate {
   int terminals = 0;
   int junctions = 0;
   std::size_t symmetricPairs = 0;
-  double agreement = 0;  ///< mean over the other candidates of pointMapAgreement (1 with one candidate)
+  double agreement = 0;  ///< mean over the other detected candidates of pointMapAgreement (1 with one candidate)
   std::string error;     ///< why its detection failed (then agreement is -1), empty otherwise
 };
 
@@ -33,13 +33,15 @@ struct SkeletonChoice {
   SkeletonExtraction extraction;  ///< the chosen candidate's
   std::vector<SkeletonCandidate> candidates;
   int chosen = 0;
-  Status status = Status::Ok;
+  Status status = Status::Ok;  ///< Cancelled: so is `extraction`'s, and the other fields are incomplete
 };
 
 /// Extracts skeleton.candidates skeletons of `cloud` (extractSkeletons), detects with each (`params`, on one
 /// pipeline: the sampling is shared) and keeps the one of highest agreement, the first on ties; with one
-/// candidate only extracts. Throws as extractSkeleton, and the first candidate's InputError if every detection
-/// fails. `memoryLimit` as Pipeline::setMemoryLimit.
+/// candidate only extracts. A candidate whose detection throws gets agreement -1 and its error; a lone detected
+/// candidate agreement 0; if none can be detected the first is kept, with a note. Throws as extractSkeleton.
+/// Above skeleton.max_points the candidates come from extractSkeleton's subset and are detected on it; the kept one
+/// is then extended to every point. `memoryLimit` as Pipeline::setMemoryLimit.
 [[nodiscard]] SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, ProgressSink* sink = nullptr,
                                             std::uint64_t memoryLimit = 0);
 

@@ -71,9 +71,10 @@ struct SkeletonExtractionOptions {
   int maxPoints = 100000;
   /// Used by chooseSkeleton (skeleton_choice.h), not by extractSkeleton; not in Cao 2010, whose single extraction
   /// is candidates = 1. Skeletons extracted with the seeds seed … seed + candidates − 1, each detected, and the one
-  /// whose point map agrees most with the others' kept. 5: on the TOSCA shapes with noise 0.5 × the point spacing
-  /// (3 noise seeds each) the rate at 5% was 0.72 with the first seed alone, 0.77 on average over seeds, 0.87 with
-  /// 3 candidates and 0.90 with 5 (the best of 5: 0.94).
+  /// whose point map agrees most with the others' kept. 9, measured: on the TOSCA shapes with noise 0.5 × the point
+  /// spacing (3 noise seeds each) the rate at 5% was 0.72 with the first seed alone, 0.77 on average over seeds,
+  /// 0.87 with 3 candidates and 0.90 with 5 (the best of 5: 0.94); in `symskel sweep` (noise 0.5, the four TOSCA
+  /// shapes) 0.54–0.78 with one, 0.58–0.97 with 3, 0.77–1.00 with 5 and 0.86–1.00 with 9 candidates.
   int candidates = 9;
   /// Two detections agree on a sample when its partners lie within this × the cloud's bounding-box diagonal
   /// (the 5% at which `symskel eval` reports).
