@@ -73,9 +73,6 @@ core::SkeletonChoice extractWithProgress(const core::PointCloud& cloud, const st
 }
 
 std::string describeChoice(const core::SkeletonChoice& choice) {
-  // Below this the candidates' point maps disagree on most samples (measured: the TOSCA shapes' kept candidates
-  // 0.6–0.95 under noise, the bundled elephant's, whose contraction stalls on its ear sheets, 0.16).
-  constexpr double kWeakAgreement = 0.4;
   if (choice.candidates.size() < 2) return {};
   std::ostringstream line;
   line << choice.candidates.size() << " candidates (seeds " << choice.candidates.front().seed << "-"
@@ -93,7 +90,7 @@ std::string describeChoice(const core::SkeletonChoice& choice) {
        << kept.junctions << " junctions)";
   if (!kept.error.empty()) {
     line << "; no candidate could be detected with";
-  } else if (kept.agreement < kWeakAgreement) {
+  } else if (choice.candidatesDisagree()) {
     line << "; no two detections agree well (best " << kept.agreement
          << "): the extracted skeleton is likely wrong, give one with --skeleton";
   }

@@ -333,9 +333,7 @@ class ExtractionSink final : public core::ProgressSink {
 };
 
 struct ExtractionOutcome {
-  std::optional<core::SkeletonExtraction> extraction;
-  std::vector<core::SkeletonCandidate> candidates;
-  int chosen = 0;
+  std::optional<core::SkeletonChoice> choice;
   QString error;
 };
 
@@ -359,10 +357,7 @@ void Document::extractSkeleton() {
     try {
       // With skeleton.candidates > 1: the most agreeing of several extractions (skeleton_choice.h).
       ExtractionSink sink(this, cancel);
-      core::SkeletonChoice choice = core::chooseSkeleton(inputs->cloud, params, &sink, io::availableMemory());
-      outcome.candidates = std::move(choice.candidates);
-      outcome.chosen = choice.chosen;
-      outcome.extraction = std::move(choice.extraction);
+      outcome.choice = core::chooseSkeleton(inputs->cloud, params, &sink, io::availableMemory());
     } catch (const std::exception& error) {
       outcome.error = QString::fromStdString(inputs->cloudName + ": " + error.what());
     }
@@ -379,27 +374,27 @@ void Document::extractSkeleton() {
       emit runFinished(false, outcome.error);
       return;
     }
-    if (cancel->load() || outcome.extraction->status == core::Status::Cancelled) {
+    if (cancel->load() || outcome.choice->status == core::Status::Cancelled) {
       log(LogLevel::Warning, tr("Skeleton extraction cancelled"));
       emit runFinished(false, tr("Skeleton extraction cancelled"));
       return;
     }
-    core::SkeletonExtraction& extraction = *outcome.extraction;
+    core::SkeletonChoice& choice = *outcome.choice;
+    core::SkeletonExtraction& extraction = choice.extraction;
     for (const std::string& note : extraction.notes) log(LogLevel::Info, QString::fromStdString(note));
-    if (outcome.candidates.size() > 1) {
+    if (choice.candidates.size() > 1) {
       QStringList agreements;
-      for (const core::SkeletonCandidate& candidate : outcome.candidates)
+      for (const core::SkeletonCandidate& candidate : choice.candidates)
         agreements << (candidate.error.empty() ? QString::number(candidate.agreement, 'f', 2) : tr("failed"));
-      const core::SkeletonCandidate& kept = outcome.candidates[static_cast<std::size_t>(outcome.chosen)];
+      const core::SkeletonCandidate& kept = choice.candidates[static_cast<std::size_t>(choice.chosen)];
       log(LogLevel::Info, tr("Extracted %1 candidate skeletons (seeds %2–%3); agreement of their detections %4; "
                              "kept seed %5")
-                              .arg(outcome.candidates.size())
-                              .arg(outcome.candidates.front().seed)
-                              .arg(outcome.candidates.back().seed)
+                              .arg(choice.candidates.size())
+                              .arg(choice.candidates.front().seed)
+                              .arg(choice.candidates.back().seed)
                               .arg(agreements.join(QLatin1Char(' ')))
                               .arg(kept.seed));
-      // As `symskel detect` (cli/command_support.cpp): below 0.4 the candidates disagree on most samples.
-      if (kept.error.empty() && kept.agreement < 0.4) {
+      if (choice.candidatesDisagree()) {
         log(LogLevel::Warning, tr("No two candidate skeletons give agreeing detections (best %1): the extracted "
                                   "skeleton is likely wrong; open a skeleton file instead")
                                    .arg(kept.agreement, 0, 'f', 2));

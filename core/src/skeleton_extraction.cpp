@@ -17,6 +17,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <set>
 #include <string>
@@ -742,7 +743,29 @@ std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
   result.areaRatio = contraction.areaRatio;
   const std::vector<Vec3>& contracted = contraction.positions;
   const int m = static_cast<int>(contracted.size());
-  const SkeletonExtraction base = std::move(result);  // the notes and the contraction's figures
+  const double radius = options.thinning.sampleRadius * diagonal;
+  const PointIndex contractedIndex(contracted);
+  std::optional<PointIndex> surface;  // for the re-centring of junctions
+  if (options.recentre) surface.emplace(points);
+
+  // Each input point's kept (contracted) point, -1 for points left out, the original points of each kept point,
+  // and the contracted positions in the cloud's frame: the same for every seed.
+  std::vector<int> keptOfUnique(unique.size(), -1);
+  for (int i = 0; i < m; ++i) keptOfUnique[kept[i]] = i;
+  std::vector<int> keptOf(total, -1);
+  std::vector<std::vector<int>> originalsOf(m);
+  result.contracted.resize(total);
+  for (int i = 0; i < total; ++i) {
+    const int k = keptOfUnique[uniqueOf[i]];
+    keptOf[i] = k;
+    if (k >= 0) {
+      originalsOf[k].push_back(i);
+      result.contracted[i] = contracted[k] / scale + centre;
+    } else {
+      result.contracted[i] = points[i];
+    }
+  }
+  const SkeletonExtraction base = std::move(result);  // the notes, the contraction's figures and positions
 
   // What follows depends on the seed: one skeleton per seed from the same contracted points.
   const auto thin = [&](std::size_t candidate) -> SkeletonExtraction {
@@ -753,7 +776,6 @@ std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
     // §4 farthest-point ball sampling of the contracted points: the next centre is the point farthest from all
     // centres so far, until every point lies within r of one; each point joins its nearest centre's ball.
     report(sink, 0.9 + share * static_cast<double>(candidate), "thinning");
-    const double radius = options.thinning.sampleRadius * diagonal;
     const BallCover cover = farthestPointBalls(contracted, radius, seed, sink);
     if (cover.status == Status::Cancelled) return cancelledResult();
     const std::vector<int>& ball = cover.ball;
@@ -783,7 +805,6 @@ std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
     collapseTriangles(graph);
     // A node's neighbourhood holds at least as many contracted points as a ball holds on average.
     const int minimumAround = std::max(1, m / balls);
-    const PointIndex contractedIndex(contracted);
     pruneBranches(graph, ball, start, contractedIndex, radius, minimumAround, options.thinning.pruneLength * diagonal,
                   options.thinning.twigReach);
 
@@ -803,28 +824,16 @@ std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
       }
     }
 
-    // The point → node map and the contracted positions, for every input point.
-    std::vector<int> keptOfUnique(unique.size(), -1);
-    for (int i = 0; i < m; ++i) keptOfUnique[kept[i]] = i;
-    std::vector<std::vector<int>> originalsOf(m);
+    // The point → node map, for every input point.
     result.pointToNode.assign(total, -1);
-    result.contracted.resize(total);
     for (int i = 0; i < total; ++i) {
-      const int k = keptOfUnique[uniqueOf[i]];
-      if (k >= 0) {
-        result.pointToNode[i] = nodeOfBall[ball[k]];
-        originalsOf[k].push_back(i);
-        result.contracted[i] = contracted[k] / scale + centre;
-      } else {
-        result.contracted[i] = points[i];
-      }
+      if (keptOf[i] >= 0) result.pointToNode[i] = nodeOfBall[ball[keptOf[i]]];
     }
 
     // §4 end, re-centring: each node moves to the mean of the original points whose contracted positions lie
     // within r of the node's (contracted) position. Not the whole merged ball: after the collapses a ball can
     // span a bend, whose mean lies off the axis.
     if (options.recentre) {
-      const PointIndex surface(points);
       for (int b = 0; b < balls; ++b) {
         if (graph.mergedInto[b] != b) continue;
         Vec3 sum = Vec3::Zero();
@@ -855,7 +864,7 @@ std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
           }
           if (slabCount > 0) centroid = slabSum / slabCount;
         } else if (graph.adjacent[b].size() >= 3) {
-          centroid = climbDistance(centroid, surface, points, 2 * radius / scale);
+          centroid = climbDistance(centroid, *surface, points, 2 * radius / scale);
         }
         result.skeleton.nodes[nodeOfBall[b]] = centroid;
       }

@@ -29,11 +29,23 @@ struct SkeletonCandidate {
   std::string error;     ///< why its detection failed (then agreement is -1), empty otherwise
 };
 
+/// Below this agreement of the kept candidate the candidates' point maps disagree on most samples, and the
+/// extracted skeleton is likely wrong (measured: the TOSCA shapes' kept candidates 0.6–0.95 under noise, the bundled
+/// elephant's, whose contraction stalls on its ear sheets, 0.16–0.19).
+inline constexpr double kWeakAgreement = 0.4;
+
 struct SkeletonChoice {
   SkeletonExtraction extraction;  ///< the chosen candidate's
   std::vector<SkeletonCandidate> candidates;
   int chosen = 0;
   Status status = Status::Ok;  ///< Cancelled: so is `extraction`'s, and the other fields are incomplete
+
+  /// Several candidates, the kept one detected, and its agreement below kWeakAgreement.
+  [[nodiscard]] bool candidatesDisagree() const {
+    if (candidates.size() < 2) return false;
+    const SkeletonCandidate& kept = candidates[static_cast<std::size_t>(chosen)];
+    return kept.error.empty() && kept.agreement < kWeakAgreement;
+  }
 };
 
 /// Extracts skeleton.candidates skeletons of `cloud` (extractSkeletons), detects with each (`params`, on one
