@@ -147,6 +147,9 @@ struct Pipeline::Impl {
   Cached<ScmResult, ScmOptions> scm;
   Cached<PointMapResult, PointMapOptions> pointMap;
   Cached<SpectralResult, SpectralOptions> spectral;
+  // The SFE basis inside the Spectral stage (depends on the SCM and on three of its options): a change of the
+  // diffusion time or of the clustering options re-uses it.
+  Cached<SfeBasis, SfeBasisOptions> basis;
   Cached<RegionResult, RegionOptions> regions;
 
   void touchInputs(bool cloud, bool skeletonChanged, bool map) {
@@ -437,7 +440,16 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     // §3.6 spectral analysis.
     if (!stage(s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
           checkMemory(skel.refined.skeleton.nodes.size(), true, p);
-          auto result = std::make_shared<SpectralResult>(spectralAnalysis(s.scm.value->matrix, p.spectral, &stageSink));
+          const std::vector<std::uint64_t> basisDeps{s.scm.serial};
+          if (!s.basis.fresh(basisDeps, basisOptions(p.spectral))) {
+            auto basis = std::make_shared<SfeBasis>(sfeBasis(s.scm.value->matrix, p.spectral, &stageSink));
+            if (basis->status == Status::Cancelled) return std::shared_ptr<const SpectralResult>();
+            s.basis.value = std::move(basis);
+            s.basis.deps = basisDeps;
+            s.basis.options = basisOptions(p.spectral);
+          }
+          auto result = std::make_shared<SpectralResult>(
+              spectralAnalysis(s.scm.value->matrix, *s.basis.value, p.spectral, &stageSink));
           const SamplingStage& sampling = *s.sampling.value;
           if (p.spectral.fillUncovered && result->status == Status::Ok) {
             result->labels = fillUnlabelled(result->labels, sampling.sampleNode, sampling.positions, skel.geodesics);

@@ -647,21 +647,9 @@ void validate(const SpectralOptions& o) {
   if (o.kmeansRestarts < 1) fail("k-means needs at least one restart");
 }
 
-}  // namespace
-
-SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions& options,
-                                ProgressSink* sink) {
-  validate(options);
-  if (scm.rows() != scm.cols()) throw InputError("spectral analysis: the SCM must be square");
-  const auto cancelled = [] {
-    SpectralResult out;
-    out.status = Status::Cancelled;
-    return out;
-  };
-  report(sink, 0.0, kStage);
-  if (isCancelled(sink)) return cancelled();
-
-  // 1. Covered samples (a non-zero off-diagonal SCM entry in their row) and the covered sub-matrix.
+// 1. The covered samples (a non-zero off-diagonal SCM entry in their row), ascending; `local` receives each
+// sample's position among them (-1: not covered). Throws InputError for a negative or non-finite entry.
+std::vector<Index> coveredSamples(const SparseMatrix& scm, std::vector<Index>& local) {
   const Index m = scm.rows();
   std::vector<char> covered(static_cast<std::size_t>(m), 0);
   for (Index j = 0; j < m; ++j) {
@@ -672,56 +660,85 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
     }
   }
   std::vector<Index> samples;
-  std::vector<Index> local(static_cast<std::size_t>(m), -1);
+  local.assign(static_cast<std::size_t>(m), -1);
   for (Index i = 0; i < m; ++i)
     if (covered[i]) local[i] = static_cast<Index>(samples.size()), samples.push_back(i);
+  return samples;
+}
+
+// The covered sub-matrix, written column by column: `local` keeps the order of the rows, so each column stays
+// sorted (through triplets this copy was 5 ms of the stage at 2,000 samples). `degree` receives its row sums.
+SparseMatrix coveredSubMatrix(const SparseMatrix& scm, const std::vector<Index>& samples,
+                              const std::vector<Index>& local, Eigen::VectorXd& degree) {
   const auto mc = static_cast<Index>(samples.size());
-
-  SpectralResult result;
-  result.labels.assign(static_cast<std::size_t>(m), -1);
-  result.embedding = Eigen::MatrixXd::Zero(m, 0);
-  if (mc < 2) {
-    if (mc == 1) result.labels[samples[0]] = 0, result.clusterCount = 1;
-    report(sink, 1.0, kStage);
-    return result;
-  }
-
-  // The covered sub-matrix, written column by column: `local` keeps the order of the rows, so each column stays
-  // sorted (through triplets this copy was 5 ms of the stage at 2,000 samples).
   SparseMatrix a(mc, mc);
-  Eigen::VectorXd degree = Eigen::VectorXd::Zero(mc);
-  {
-    const auto kept = [&](const SparseMatrix::InnerIterator& it) { return local[it.row()] >= 0 && it.value() != 0; };
-    Index entries = 0;
-    for (const Index j : samples)
-      for (SparseMatrix::InnerIterator it(scm, j); it; ++it) entries += kept(it) ? 1 : 0;
-    a.resizeNonZeros(entries);
-    auto* outer = a.outerIndexPtr();
-    auto* inner = a.innerIndexPtr();
-    auto* values = a.valuePtr();
-    Index next = 0;
-    for (Index column = 0; column < mc; ++column) {
-      outer[column] = static_cast<int>(next);
-      for (SparseMatrix::InnerIterator it(scm, samples[column]); it; ++it) {
-        if (!kept(it)) continue;
-        inner[next] = static_cast<int>(local[it.row()]);
-        values[next++] = it.value();
-        degree[local[it.row()]] += it.value();
-      }
+  degree = Eigen::VectorXd::Zero(mc);
+  const auto kept = [&](const SparseMatrix::InnerIterator& it) { return local[it.row()] >= 0 && it.value() != 0; };
+  Index entries = 0;
+  for (const Index j : samples)
+    for (SparseMatrix::InnerIterator it(scm, j); it; ++it) entries += kept(it) ? 1 : 0;
+  a.resizeNonZeros(entries);
+  auto* outer = a.outerIndexPtr();
+  auto* inner = a.innerIndexPtr();
+  auto* values = a.valuePtr();
+  Index next = 0;
+  for (Index column = 0; column < mc; ++column) {
+    outer[column] = static_cast<int>(next);
+    for (SparseMatrix::InnerIterator it(scm, samples[column]); it; ++it) {
+      if (!kept(it)) continue;
+      inner[next] = static_cast<int>(local[it.row()]);
+      values[next++] = it.value();
+      degree[local[it.row()]] += it.value();
     }
-    outer[mc] = static_cast<int>(next);
+  }
+  outer[mc] = static_cast<int>(next);
+  return a;
+}
+
+// 2. A = D^-1/2 C D^-1/2 (degrees are > 0: every covered row has a positive off-diagonal entry).
+void normaliseInPlace(SparseMatrix& a, const Eigen::VectorXd& invSqrtDegree) {
+  for (Index j = 0; j < a.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(a, j); it; ++it) it.valueRef() *= invSqrtDegree[it.row()] * invSqrtDegree[j];
+}
+
+SpectralResult cancelledResult() {
+  SpectralResult out;
+  out.status = Status::Cancelled;
+  return out;
+}
+
+}  // namespace
+
+SfeBasisOptions basisOptions(const SpectralOptions& options) {
+  return {options.eigenpairs, options.normalise, options.dense};
+}
+
+SfeBasis sfeBasis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions& options, ProgressSink* sink) {
+  validate(options);
+  if (scm.rows() != scm.cols()) throw InputError("spectral analysis: the SCM must be square");
+  SfeBasis basis;
+  basis.sampleCount = scm.rows();
+  basis.options = basisOptions(options);
+  report(sink, 0.0, kStage);
+  if (isCancelled(sink)) {
+    basis.status = Status::Cancelled;
+    return basis;
+  }
+  std::vector<Index> local;
+  basis.covered = coveredSamples(scm, local);
+  const auto mc = static_cast<Index>(basis.covered.size());
+  if (mc < 2) return basis;
+  Eigen::VectorXd degree;
+  SparseMatrix a = coveredSubMatrix(scm, basis.covered, local, degree);
+  basis.invSqrtDegree = degree.cwiseSqrt().cwiseInverse();
+  if (options.normalise) normaliseInPlace(a, basis.invSqrtDegree);
+  report(sink, 0.1, kStage);
+  if (isCancelled(sink)) {
+    basis.status = Status::Cancelled;
+    return basis;
   }
 
-  // 2. A = D^-1/2 C D^-1/2 (degrees are > 0: every covered row has a positive off-diagonal entry).
-  const Eigen::VectorXd invSqrtDegree = degree.cwiseSqrt().cwiseInverse();
-  if (options.normalise)
-    for (Index j = 0; j < mc; ++j)
-      for (SparseMatrix::InnerIterator it(a, j); it; ++it) it.valueRef() *= invSqrtDegree[it.row()] * invSqrtDegree[j];
-  report(sink, 0.1, kStage);
-  if (isCancelled(sink)) return cancelled();
-
-  // 3–4. SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i)) (§3.6; the printed SFE has a stray "b" and the SFD
-  // sum lacks the square on |ψ_k(x_i) − ψ_k(x_j)|: SFD is the Euclidean distance in SFE space).
+  // 3. The leading eigenpairs of the (normalised) SCM.
   // n is moved off a degenerate eigenvalue: an eigenspace cut in two leaves the SFE depending on which basis the
   // solver returned (the humanoid at 2K: λ_20 = λ_21 = λ_22 to 1e-10, and the dense and sparse solvers' SFE
   // distances differed by 83%). The cut moves before the group of eigenvalues tied with the n-th, not after
@@ -731,18 +748,64 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
   const Eigenpairs sfe = leadingEigenpairs(a, std::min<Index>(wanted + kTieLookahead, mc - 1), options.dense,
                                            options.normalise ? 1.0 : std::numeric_limits<double>::quiet_NaN());
   const Index n = degeneracyFreeCut(sfe.values, wanted);
-  result.eigenvalues.assign(sfe.values.data(), sfe.values.data() + n);
+  basis.eigenvalues = sfe.values.head(n);
+  basis.eigenvectors = sfe.vectors.leftCols(n);
+  report(sink, 0.5, kStage);
+  return basis;
+}
+
+SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions& options,
+                                ProgressSink* sink) {
+  const SfeBasis basis = sfeBasis(scm, options, sink);
+  return spectralAnalysis(scm, basis, options, sink);
+}
+
+SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const SfeBasis& basis,
+                                const SpectralOptions& options, ProgressSink* sink) {
+  validate(options);
+  if (basis.status == Status::Cancelled) return cancelledResult();
+  if (scm.rows() != scm.cols() || basis.sampleCount != scm.rows() || !(basis.options == basisOptions(options)))
+    throw InputError("spectral analysis: the SFE basis was computed from another SCM or with other options");
+  const auto cancelled = [] { return cancelledResult(); };
+  if (isCancelled(sink)) return cancelled();
+
+  const Index m = scm.rows();
+  const std::vector<Index>& samples = basis.covered;
+  const auto mc = static_cast<Index>(samples.size());
+  SpectralResult result;
+  result.labels.assign(static_cast<std::size_t>(m), -1);
+  result.embedding = Eigen::MatrixXd::Zero(m, 0);
+  if (mc < 2) {
+    if (mc == 1) result.labels[samples[0]] = 0, result.clusterCount = 1;
+    report(sink, 1.0, kStage);
+    return result;
+  }
+  // The covered sub-matrix again (the basis does not keep it: at 10,000 samples it is 50 MB; rebuilding it is
+  // about 1 ms at 2,000): the self-tuning affinity's candidate neighbours are its non-zeros.
+  std::vector<Index> local(static_cast<std::size_t>(m), -1);
+  for (Index i = 0; i < mc; ++i) local[samples[i]] = i;
+  Eigen::VectorXd degree;
+  SparseMatrix a = coveredSubMatrix(scm, samples, local, degree);
+  if (options.normalise) normaliseInPlace(a, basis.invSqrtDegree);
+
+  // 4. SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i)) (§3.6; the printed SFE has a stray "b" and the SFD
+  // sum lacks the square on |ψ_k(x_i) − ψ_k(x_j)|: SFD is the Euclidean distance in SFE space).
+  const Eigen::VectorXd& eigenvalues = basis.eigenvalues;
+  const Eigen::MatrixXd& eigenvectors = basis.eigenvectors;
+  const Eigen::VectorXd& invSqrtDegree = basis.invSqrtDegree;
+  const Index n = eigenvalues.size();
+  result.eigenvalues.assign(eigenvalues.data(), eigenvalues.data() + n);
   result.embedding = Eigen::MatrixXd::Zero(m, n);
   RowMatrix points(mc, n);
   for (Index k = 0; k < n; ++k) {
-    const double weight = signedPower(sfe.values[k], options.diffusionTime);
+    const double weight = signedPower(eigenvalues[k], options.diffusionTime);
     for (Index i = 0; i < mc; ++i) {
-      const double psi = sfe.vectors(i, k) * (options.normalise ? invSqrtDegree[i] : 1.0);
+      const double psi = eigenvectors(i, k) * (options.normalise ? invSqrtDegree[i] : 1.0);
       points(i, k) = weight * psi;
       result.embedding(samples[i], k) = points(i, k);
     }
   }
-  report(sink, 0.5, kStage);
+  report(sink, 0.55, kStage);
   if (isCancelled(sink)) return cancelled();
 
   // λ^20 leaves coordinates of order 1e-10 and below; one global factor (no effect on kNN ranks, on the
@@ -789,13 +852,13 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
       // humanoid in one cluster otherwise).
       Index components = 0;
       if (options.normalise) {
-        while (components < n && sfe.values[components] >= 1.0 - 1e-9) ++components;
+        while (components < n && eigenvalues[components] >= 1.0 - 1e-9) ++components;
       }
       // Only when one component holds most of the samples (the connected body; its eigenvector of eigenvalue 1
       // is non-zero exactly on it) is it split further; separate blocks of similar size are the clusters.
       Index largestComponent = 0;
       for (Index k = 0; k < components; ++k) {
-        largestComponent = std::max<Index>(largestComponent, (sfe.vectors.col(k).array().abs() > 1e-12).count());
+        largestComponent = std::max<Index>(largestComponent, (eigenvectors.col(k).array().abs() > 1e-12).count());
       }
       constexpr double kDominantShare = 0.75;
       const bool dominant = static_cast<double>(largestComponent) >= kDominantShare * static_cast<double>(mc);

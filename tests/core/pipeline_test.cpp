@@ -131,6 +131,37 @@ TEST(Pipeline, AThresholdChangeRecomputesOnlyTheStagesAfterIt) {
   EXPECT_EQ(again.recomputedStages, 0);
 }
 
+// The Spectral stage keeps the SFE basis while only the diffusion time or the clustering options change: the
+// results equal those of a pipeline that computed everything for the new options.
+TEST(Pipeline, ASpectralOptionChangeGivesWhatAFreshPipelineGives) {
+  Pipeline pipeline;
+  pipeline.setInputs(stickFigureInputs());
+  pipeline.setParams(smallParams());
+  ASSERT_EQ(pipeline.run().status, Status::Ok);
+  const auto fresh = [](const Params& p) {
+    Pipeline other;
+    other.setInputs(stickFigureInputs());
+    other.setParams(p);
+    return other.run();
+  };
+  Params p = smallParams();
+  p.spectral.diffusionTime = 5;
+  p.spectral.countMethod = ClusterCount::Manual;
+  p.spectral.clusterCount = 3;
+  Params q = p;
+  q.spectral.eigenpairs = 8;  // a basis option: the basis is computed again
+  for (const Params& params : {p, q, smallParams()}) {
+    pipeline.setParams(params);
+    const DetectionResult cached = pipeline.run();
+    EXPECT_EQ(cached.recomputedStages, 2);
+    const DetectionResult expected = fresh(params);
+    EXPECT_EQ(cached.spectral->eigenvalues, expected.spectral->eigenvalues);
+    EXPECT_EQ(cached.spectral->embedding, expected.spectral->embedding);
+    EXPECT_EQ(cached.spectral->labels, expected.spectral->labels);
+    EXPECT_EQ(cached.stats.regions, expected.stats.regions);
+  }
+}
+
 // Cancels once a stage of the given name has reported progress.
 class CancelAtStage : public ProgressSink {
  public:

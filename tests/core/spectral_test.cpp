@@ -182,6 +182,42 @@ TEST(Spectral, DegenerateInputs) {
   EXPECT_THROW((void)spectralAnalysis(Eigen::SparseMatrix<double>(3, 4), SpectralOptions{}), InputError);
 }
 
+// The basis computed once serves every diffusion time and clustering option: the same result, bit for bit, as
+// the whole analysis with those options; a basis of other basis options or another SCM is refused.
+TEST(Spectral, ABasisServesEveryLaterOptionLikeTheWholeAnalysis) {
+  const BlockScm input = makeBlockScm({150, 200, 120}, 30, 21, 2, 11);
+  const SpectralOptions base;
+  const SfeBasis basis = sfeBasis(input.scm, base);
+  ASSERT_EQ(basis.status, Status::Ok);
+  EXPECT_EQ(basis.covered.size(), static_cast<std::size_t>(input.scm.rows()) - 11);
+  SpectralOptions manual = withMethod(ClusterCount::Manual);
+  manual.clusterCount = 4;
+  SpectralOptions later = base;
+  later.diffusionTime = 7;
+  later.kmeansRestarts = 3;
+  later.rowNormalise = false;
+  for (const SpectralOptions& options : {base, later, withMethod(ClusterCount::Eigengap), manual}) {
+    const SpectralResult whole = spectralAnalysis(input.scm, options);
+    const SpectralResult fromBasis = spectralAnalysis(input.scm, basis, options);
+    EXPECT_EQ(fromBasis.eigenvalues, whole.eigenvalues);
+    EXPECT_EQ(fromBasis.embedding, whole.embedding);
+    EXPECT_EQ(fromBasis.affinityEigenvalues, whole.affinityEigenvalues);
+    EXPECT_EQ(fromBasis.countScores, whole.countScores);
+    EXPECT_EQ(fromBasis.labels, whole.labels);
+    EXPECT_EQ(fromBasis.clusterCount, whole.clusterCount);
+  }
+  EXPECT_NE(spectralAnalysis(input.scm, basis, later).embedding, spectralAnalysis(input.scm, basis, base).embedding);
+
+  SpectralOptions fewer = base;
+  fewer.eigenpairs = 5;
+  EXPECT_THROW((void)spectralAnalysis(input.scm, basis, fewer), InputError);
+  SpectralOptions raw = base;
+  raw.normalise = false;
+  EXPECT_THROW((void)spectralAnalysis(input.scm, basis, raw), InputError);
+  const BlockScm other = makeBlockScm({100, 100}, 30, 22);
+  EXPECT_THROW((void)spectralAnalysis(other.scm, basis, base), InputError);
+}
+
 TEST(Spectral, ManualCountIsHonoured) {
   const BlockScm input = makeBlockScm({200, 200, 200}, 30, 16);
   SpectralOptions options = withMethod(ClusterCount::Manual);

@@ -63,8 +63,41 @@ struct SpectralResult {
   Status status = Status::Ok;
 };
 
+/// The options the SFE basis depends on; the others (the diffusion time and everything after the embedding)
+/// only change what is done with it.
+struct SfeBasisOptions {
+  int eigenpairs = 20;
+  bool normalise = true;
+  bool dense = false;
+  friend bool operator==(const SfeBasisOptions&, const SfeBasisOptions&) = default;
+};
+
+[[nodiscard]] SfeBasisOptions basisOptions(const SpectralOptions& options);
+
+/// §3.6 up to the diffusion time: the covered samples and the leading eigenpairs of the (normalised) SCM, the
+/// expensive part of the analysis (at 2,000 samples about half of it). Kept apart so that changing the diffusion
+/// time, the cluster count or k-means re-uses it (the pipeline caches it).
+struct SfeBasis {
+  Eigen::Index sampleCount = 0;         ///< rows of the SCM it was computed from
+  SfeBasisOptions options;              ///< what it was computed with
+  std::vector<Eigen::Index> covered;    ///< samples with a non-zero off-diagonal SCM entry, ascending
+  Eigen::VectorXd invSqrtDegree;        ///< per covered sample: 1 / sqrt(its SCM row sum)
+  Eigen::VectorXd eigenvalues;          ///< the n leading eigenvalues, descending (n moved off a degenerate one)
+  Eigen::MatrixXd eigenvectors;         ///< #covered by n, orthonormal columns, of the covered (normalised) SCM
+  Status status = Status::Ok;
+};
+
+[[nodiscard]] SfeBasis sfeBasis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions& options,
+                                ProgressSink* sink = nullptr);
+
+/// The whole analysis: sfeBasis, then the embedding, the cluster count and k-means.
 [[nodiscard]] SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions& options,
                                               ProgressSink* sink = nullptr);
+
+/// The analysis from a basis of `scm` computed with the same basis options (InputError otherwise); gives the same
+/// result as spectralAnalysis(scm, options).
+[[nodiscard]] SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const SfeBasis& basis,
+                                              const SpectralOptions& options, ProgressSink* sink = nullptr);
 
 /// Seeded k-means++ with restarts on the rows of `data`; returns a label per row. Exposed for tests.
 [[nodiscard]] std::vector<int> kMeans(const Eigen::MatrixXd& data, int clusters, int restarts, std::uint64_t seed);
