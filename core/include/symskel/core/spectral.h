@@ -78,12 +78,12 @@ struct SfeBasisOptions {
 /// expensive part of the analysis (at 2,000 samples about half of it). Kept apart so that changing the diffusion
 /// time, the cluster count or k-means re-uses it (the pipeline caches it).
 struct SfeBasis {
-  Eigen::Index sampleCount = 0;         ///< rows of the SCM it was computed from
-  SfeBasisOptions options;              ///< what it was computed with
-  std::vector<Eigen::Index> covered;    ///< samples with a non-zero off-diagonal SCM entry, ascending
-  Eigen::VectorXd invSqrtDegree;        ///< per covered sample: 1 / sqrt(its SCM row sum)
-  Eigen::VectorXd eigenvalues;          ///< the n leading eigenvalues, descending (n moved off a degenerate one)
-  Eigen::MatrixXd eigenvectors;         ///< #covered by n, orthonormal columns, of the covered (normalised) SCM
+  Eigen::Index sampleCount = 0;       ///< rows of the SCM it was computed from
+  SfeBasisOptions options;            ///< what it was computed with
+  std::vector<Eigen::Index> covered;  ///< samples with a non-zero off-diagonal SCM entry, ascending
+  Eigen::VectorXd invSqrtDegree;      ///< per covered sample: 1 / sqrt(its SCM row sum)
+  Eigen::VectorXd eigenvalues;        ///< the n leading eigenvalues, descending (n moved off a degenerate one)
+  Eigen::MatrixXd eigenvectors;       ///< #covered by n, orthonormal columns, of the covered (normalised) SCM
   Status status = Status::Ok;
 };
 
