@@ -305,6 +305,11 @@ class ShapeSource {
 
 // --- measurements -------------------------------------------------------------------------------------------
 
+// The samples the SCM and the spectral analysis span at M samples: min(M, scm.max_samples), all for 0.
+int scmSpan(int samples, const core::Params& params) {
+  return params.scm.maxSamples > 0 ? std::min(samples, params.scm.maxSamples) : samples;
+}
+
 double median(std::vector<double> values) {
   if (values.empty()) return 0;
   std::sort(values.begin(), values.end());
@@ -680,7 +685,8 @@ Table detectTable(const std::vector<DetectRun>& runs) {
       "preprocess: skeleton refinement, geodesics, farthest point sampling, surface map, node features; "
       "peak_rss_mib: the process's peak resident memory during the run; growth_mib: that peak minus the "
       "resident memory before it (the run's own memory; the inputs are allocated before); skipped: the time or "
-      "the memory growth predicted from the previous size (∝ M²) is above --time-limit or --memory-limit"};
+      "the memory growth predicted from the previous size (SCM and spectral ∝ K², K = min(M, scm.max_samples); the "
+      "rest ∝ M²) is above --time-limit or --memory-limit"};
   return table;
 }
 
@@ -803,13 +809,19 @@ int runBench(const ParsedOptions& options) {
       std::sort(sizes.begin(), sizes.end());
       std::optional<std::size_t> previousRun;  // index into `runs`, which moves as it grows
       for (int samples : sizes) {
-        // The SCM has O(M²/N) entries (N skeleton nodes): predict the growth from the previous size and skip a
-        // run that would take more than --memory-limit from a machine others share.
+        // The SCM has O(K²/N) entries (N skeleton nodes, K = min(M, scm.max_samples) the samples it spans) and
+        // dominates the memory and, with the spectral analysis, the time; the other stages grow with M, at most
+        // as M² (the sampling of a cloud of 2M points). Predicted from the previous size, a run that would take
+        // more than --time-limit or --memory-limit from a machine others share is skipped.
         if (previousRun) {
           const DetectRun& previous = runs[*previousRun];
           const double ratio = static_cast<double>(samples) / static_cast<double>(previous.last.stats.samples);
-          const double predicted = std::max(0.0, previous.growthMiB) * ratio * ratio;
-          const double seconds = previous.timings.total / 1000 * ratio * ratio;
+          const double spanRatio = static_cast<double>(scmSpan(samples, config.params)) /
+                                   static_cast<double>(scmSpan(static_cast<int>(previous.last.stats.samples), config.params));
+          const double predicted = std::max(0.0, previous.growthMiB) * std::max(spanRatio * spanRatio, ratio);
+          const core::StageTimings& t = previous.timings;
+          const double spanned = t.scm + t.spectral;
+          const double seconds = (spanned * spanRatio * spanRatio + (t.total - spanned) * ratio * ratio) / 1000;
           if (predicted > config.memoryLimitMiB || seconds > config.timeLimitSeconds) {
             DetectRun skipped;
             skipped.shape = shape;
@@ -930,9 +942,9 @@ Command benchCommand() {
       {"dense-samples", "LIST", "sample counts of --run dense (default: 2000,10000)"},
       {"dense-limit", "SECONDS", "estimate instead of running a dense detection predicted to take longer (300)"},
       {"time-limit", "SECONDS",
-       "skip a detection whose time, predicted from the previous size (∝ M²), exceeds this (900)"},
+       "skip a detection whose time, predicted from the previous size, exceeds this (900)"},
       {"memory-limit", "MIB",
-       "skip a detection whose memory growth, predicted from the previous size (∝ M²), exceeds this (8192)"},
+       "skip a detection whose memory growth, predicted from the previous size, exceeds this (8192)"},
       {"extract-points", "LIST", "cloud sizes of --run extract (default: 10000,50000,100000)"},
       {"points-per-sample", "F", "a cloud has at least F × samples points (default: 2)"},
       {"repeat", "N", "measure each run N times and report the median (default: 1)"},

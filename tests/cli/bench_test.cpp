@@ -145,6 +145,34 @@ TEST_F(BenchQuick, ExtractionAndCacheTables) {
   EXPECT_THAT(markdown, HasSubstr("### Stage cache"));
 }
 
+// A size predicted above --time-limit is skipped with its prediction: from the previous size, the SCM and spectral
+// stages ∝ K² (K = the samples the SCM spans, capped by scm.max_samples), the others ∝ M².
+TEST(Bench, ASkippedSizeIsPredictedFromTheSamplesTheScmSpans) {
+  const ScratchDir scratch;
+  const auto predicted = [&](const std::string& cap) {
+    const fs::path csv = scratch / ("detect-" + cap + ".csv");
+    const RunResult run =
+        runSymskel({"bench", "--run", "detect", "--shapes", "humanoid", "--samples", "300,600", "--time-limit",
+                    "0.00001", "--set", "scm.max_samples=" + cap, "--csv", csv.string(), "--quiet"},
+                   scratch);
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    const auto rows = readCsv(csv);
+    EXPECT_EQ(rows.size(), 2U);
+    if (rows.size() != 2U) return std::pair(0.0, 0.0);
+    EXPECT_EQ(rows[1].at("samples"), "600");
+    EXPECT_THAT(rows[1].at("total"), HasSubstr("(skipped)"));
+    const auto& m = rows[0];
+    const double spanned = std::stod(m.at("scm")) + std::stod(m.at("spectral"));
+    const double expected = cap == "300" ? spanned + 4 * (std::stod(m.at("total")) - spanned) : 4 * std::stod(m.at("total"));
+    return std::pair(std::stod(rows[1].at("total").substr(1)), expected);
+  };
+  for (const std::string cap : {"0", "300"}) {
+    SCOPED_TRACE(cap);
+    const auto [printed, expected] = predicted(cap);
+    EXPECT_NEAR(printed, expected, 0.6 + 0.01 * expected);  // the table rounds to 1 ms, its inputs to 3 digits
+  }
+}
+
 TEST(Bench, RejectsBadOptionsWithOneLine) {
   const ScratchDir scratch;
   for (const std::vector<std::string>& arguments :
