@@ -816,8 +816,9 @@ int runBench(const ParsedOptions& options) {
         if (previousRun) {
           const DetectRun& previous = runs[*previousRun];
           const double ratio = static_cast<double>(samples) / static_cast<double>(previous.last.stats.samples);
-          const double spanRatio = static_cast<double>(scmSpan(samples, config.params)) /
-                                   static_cast<double>(scmSpan(static_cast<int>(previous.last.stats.samples), config.params));
+          const double spanRatio =
+              static_cast<double>(scmSpan(samples, config.params)) /
+              static_cast<double>(scmSpan(static_cast<int>(previous.last.stats.samples), config.params));
           const double predicted = std::max(0.0, previous.growthMiB) * std::max(spanRatio * spanRatio, ratio);
           const core::StageTimings& t = previous.timings;
           const double spanned = t.scm + t.spectral;
@@ -941,8 +942,7 @@ Command benchCommand() {
       {"samples", "LIST", "sample counts of --run detect (default: 2000,10000,50000,100000; 10K = 10000)"},
       {"dense-samples", "LIST", "sample counts of --run dense (default: 2000,10000)"},
       {"dense-limit", "SECONDS", "estimate instead of running a dense detection predicted to take longer (300)"},
-      {"time-limit", "SECONDS",
-       "skip a detection whose time, predicted from the previous size, exceeds this (900)"},
+      {"time-limit", "SECONDS", "skip a detection whose time, predicted from the previous size, exceeds this (900)"},
       {"memory-limit", "MIB",
        "skip a detection whose memory growth, predicted from the previous size, exceeds this (8192)"},
       {"extract-points", "LIST", "cloud sizes of --run extract (default: 10000,50000,100000)"},

@@ -163,7 +163,8 @@ TEST(Bench, ASkippedSizeIsPredictedFromTheSamplesTheScmSpans) {
     EXPECT_THAT(rows[1].at("total"), HasSubstr("(skipped)"));
     const auto& m = rows[0];
     const double spanned = std::stod(m.at("scm")) + std::stod(m.at("spectral"));
-    const double expected = cap == "300" ? spanned + 4 * (std::stod(m.at("total")) - spanned) : 4 * std::stod(m.at("total"));
+    const double expected =
+        cap == "300" ? spanned + 4 * (std::stod(m.at("total")) - spanned) : 4 * std::stod(m.at("total"));
     return std::pair(std::stod(rows[1].at("total").substr(1)), expected);
   };
   for (const std::string cap : {"0", "300"}) {
