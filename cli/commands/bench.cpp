@@ -685,8 +685,8 @@ Table detectTable(const std::vector<DetectRun>& runs) {
       "preprocess: skeleton refinement, geodesics, farthest point sampling, surface map, node features; "
       "peak_rss_mib: the process's peak resident memory during the run; growth_mib: that peak minus the "
       "resident memory before it (the run's own memory; the inputs are allocated before); skipped: the time or "
-      "the memory growth predicted from the previous size (SCM and spectral ∝ K², K = min(M, scm.max_samples); the "
-      "rest ∝ M²) is above --time-limit or --memory-limit"};
+      "the memory growth predicted from the previous size (time: SCM and spectral ∝ K², K = min(M, "
+      "scm.max_samples), the other stages ∝ M²; memory ∝ max(K², M)) is above --time-limit or --memory-limit"};
   return table;
 }
 
@@ -811,8 +811,9 @@ int runBench(const ParsedOptions& options) {
       for (int samples : sizes) {
         // The SCM has O(K²/N) entries (N skeleton nodes, K = min(M, scm.max_samples) the samples it spans) and
         // dominates the memory and, with the spectral analysis, the time; the other stages grow with M, at most
-        // as M² (the sampling of a cloud of 2M points). Predicted from the previous size, a run that would take
-        // more than --time-limit or --memory-limit from a machine others share is skipped.
+        // as M² (the sampling of a cloud of 2M points), and so does what the spectral stage does for the samples
+        // beyond K (their labels and embedding rows). Predicted from the previous size, a run that would take more
+        // than --time-limit or --memory-limit from a machine others share is skipped.
         if (previousRun) {
           const DetectRun& previous = runs[*previousRun];
           const double ratio = static_cast<double>(samples) / static_cast<double>(previous.last.stats.samples);
@@ -820,9 +821,12 @@ int runBench(const ParsedOptions& options) {
               static_cast<double>(scmSpan(samples, config.params)) /
               static_cast<double>(scmSpan(static_cast<int>(previous.last.stats.samples), config.params));
           const double predicted = std::max(0.0, previous.growthMiB) * std::max(spanRatio * spanRatio, ratio);
+          // Per stage: with --repeat the stage times are medians of their own, and their sum is not the total's.
           const core::StageTimings& t = previous.timings;
-          const double spanned = t.scm + t.spectral;
-          const double seconds = (spanned * spanRatio * spanRatio + (t.total - spanned) * ratio * ratio) / 1000;
+          const double others = t.preprocess + t.electors + t.vote + t.pointMap + t.regions;
+          const double seconds = (t.scm * spanRatio * spanRatio + t.spectral * std::max(spanRatio * spanRatio, ratio) +
+                                  others * ratio * ratio) /
+                                 1000;
           if (predicted > config.memoryLimitMiB || seconds > config.timeLimitSeconds) {
             DetectRun skipped;
             skipped.shape = shape;

@@ -709,6 +709,7 @@ SpectralResult cancelledResult() {
 
 }  // namespace
 
+// Every option sfeBasis reads, and only those: what it reads and this list must change together.
 SfeBasisOptions basisOptions(const SpectralOptions& options) {
   return {options.eigenpairs, options.normalise, options.dense};
 }
@@ -763,11 +764,14 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sp
 SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const SfeBasis& basis,
                                 const SpectralOptions& options, ProgressSink* sink) {
   validate(options);
-  if (basis.status == Status::Cancelled) return cancelledResult();
-  if (scm.rows() != scm.cols() || basis.sampleCount != scm.rows() || !(basis.options == basisOptions(options)))
-    throw InputError("spectral analysis: the SFE basis was computed from another SCM or with other options");
+  const auto mismatch = [] {
+    return InputError("spectral analysis: the SFE basis was computed from another SCM or with other options");
+  };
+  if (scm.rows() != scm.cols() || basis.sampleCount != scm.rows() || !(basis.options == basisOptions(options)) ||
+      (!basis.covered.empty() && basis.covered.back() >= scm.rows()))
+    throw mismatch();
   const auto cancelled = [] { return cancelledResult(); };
-  if (isCancelled(sink)) return cancelled();
+  if (basis.status == Status::Cancelled || isCancelled(sink)) return cancelled();
 
   const Index m = scm.rows();
   const std::vector<Index>& samples = basis.covered;
@@ -786,6 +790,8 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
   for (Index i = 0; i < mc; ++i) local[samples[i]] = i;
   Eigen::VectorXd degree;
   SparseMatrix a = coveredSubMatrix(scm, samples, local, degree);
+  // The same arithmetic as in sfeBasis: a basis of another SCM with the same covered samples differs here.
+  if (degree.cwiseSqrt().cwiseInverse() != basis.invSqrtDegree) throw mismatch();
   if (options.normalise) normaliseInPlace(a, basis.invSqrtDegree);
 
   // 4. SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i)) (§3.6; the printed SFE has a stray "b" and the SFD

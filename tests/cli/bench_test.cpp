@@ -145,32 +145,33 @@ TEST_F(BenchQuick, ExtractionAndCacheTables) {
   EXPECT_THAT(markdown, HasSubstr("### Stage cache"));
 }
 
-// A size predicted above --time-limit is skipped with its prediction: from the previous size, the SCM and spectral
-// stages ∝ K² (K = the samples the SCM spans, capped by scm.max_samples), the others ∝ M².
+// A size predicted above --time-limit is skipped with its prediction: from the previous size, the SCM stage ∝ K²
+// (K = min(M, scm.max_samples), the samples the SCM spans), the spectral stage ∝ max(K², M), the others ∝ M²;
+// the memory growth ∝ max(K², M). 300 → 600 samples with the cap at 0 (all: K ratio 2) and 450 (K ratio 1.5).
 TEST(Bench, ASkippedSizeIsPredictedFromTheSamplesTheScmSpans) {
   const ScratchDir scratch;
-  const auto predicted = [&](const std::string& cap) {
+  for (const auto& [cap, span] : {std::pair<std::string, double>{"0", 2.0}, {"450", 1.5}}) {
+    SCOPED_TRACE(cap);
     const fs::path csv = scratch / ("detect-" + cap + ".csv");
     const RunResult run =
         runSymskel({"bench", "--run", "detect", "--shapes", "humanoid", "--samples", "300,600", "--time-limit",
                     "0.00001", "--set", "scm.max_samples=" + cap, "--csv", csv.string(), "--quiet"},
                    scratch);
-    EXPECT_EQ(run.exitCode, 0) << run.err;
+    ASSERT_EQ(run.exitCode, 0) << run.err;
     const auto rows = readCsv(csv);
-    EXPECT_EQ(rows.size(), 2U);
-    if (rows.size() != 2U) return std::pair(0.0, 0.0);
+    ASSERT_EQ(rows.size(), 2U);
     EXPECT_EQ(rows[1].at("samples"), "600");
-    EXPECT_THAT(rows[1].at("total"), HasSubstr("(skipped)"));
+    ASSERT_THAT(rows[1].at("total"), HasSubstr("(skipped)"));
+    ASSERT_THAT(rows[1].at("growth_mib"), HasSubstr("(skipped)"));
     const auto& m = rows[0];
-    const double spanned = std::stod(m.at("scm")) + std::stod(m.at("spectral"));
-    const double expected =
-        cap == "300" ? spanned + 4 * (std::stod(m.at("total")) - spanned) : 4 * std::stod(m.at("total"));
-    return std::pair(std::stod(rows[1].at("total").substr(1)), expected);
-  };
-  for (const std::string cap : {"0", "300"}) {
-    SCOPED_TRACE(cap);
-    const auto [printed, expected] = predicted(cap);
-    EXPECT_NEAR(printed, expected, 0.6 + 0.01 * expected);  // the table rounds to 1 ms, its inputs to 3 digits
+    const auto at = [&](const char* column) { return std::stod(m.at(column)); };
+    const double others = at("preprocess") + at("electors_ms") + at("vote") + at("point_map") + at("regions");
+    const double expected = at("scm") * span * span + at("spectral") * std::max(span * span, 2.0) + others * 4;
+    // The table rounds the prediction to 1 ms and its inputs to 3 digits.
+    EXPECT_NEAR(std::stod(rows[1].at("total").substr(1)), expected, 0.6 + 0.01 * expected);
+    // The growth is printed in whole MiB, the prediction too.
+    const double growth = at("growth_mib") * std::max(span * span, 2.0);
+    EXPECT_NEAR(std::stod(rows[1].at("growth_mib").substr(1)), growth, 0.6 + 0.5 * std::max(span * span, 2.0));
   }
 }
 

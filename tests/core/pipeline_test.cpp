@@ -131,9 +131,28 @@ TEST(Pipeline, AThresholdChangeRecomputesOnlyTheStagesAfterIt) {
   EXPECT_EQ(again.recomputedStages, 0);
 }
 
-// The Spectral stage keeps the SFE basis while only the diffusion time or the clustering options change: the
-// results equal those of a pipeline that computed everything for the new options.
-TEST(Pipeline, ASpectralOptionChangeGivesWhatAFreshPipelineGives) {
+// Records the first progress the Spectral stage reports in each run (the pipeline maps the stage to 0.72–0.97 of
+// the run): a run that re-uses the SFE basis starts past the basis, i.e. past half of the stage. Cancels, when
+// asked, once the stage has passed `cancelFrom`.
+class SpectralProgress : public ProgressSink {
+ public:
+  void report(double fraction, std::string_view stage) override {
+    if (stage == "spectral" && first < 0) first = fraction;
+    if (stage == "spectral" && fraction >= cancelFrom) m_cancel = true;
+  }
+  [[nodiscard]] bool cancelled() const override { return m_cancel; }
+  [[nodiscard]] bool reusedTheBasis() const { return first > 0.72 + 0.5 * (0.97 - 0.72); }
+  double first = -1;
+  double cancelFrom = 2;
+
+ private:
+  bool m_cancel = false;
+};
+
+// The Spectral stage keeps the SFE basis while only the diffusion time or the clustering options change, and
+// computes it again for a new SCM or a basis option: either way the results equal those of a pipeline that computed
+// everything for the new parameters.
+TEST(Pipeline, ASpectralOptionChangeReusesTheBasisAndGivesWhatAFreshPipelineGives) {
   Pipeline pipeline;
   pipeline.setInputs(stickFigureInputs());
   pipeline.setParams(smallParams());
@@ -144,22 +163,43 @@ TEST(Pipeline, ASpectralOptionChangeGivesWhatAFreshPipelineGives) {
     other.setParams(p);
     return other.run();
   };
-  Params p = smallParams();
-  p.spectral.diffusionTime = 5;
-  p.spectral.countMethod = ClusterCount::Manual;
-  p.spectral.clusterCount = 3;
-  Params q = p;
-  q.spectral.eigenpairs = 8;  // a basis option: the basis is computed again
-  for (const Params& params : {p, q, smallParams()}) {
-    pipeline.setParams(params);
-    const DetectionResult cached = pipeline.run();
-    EXPECT_EQ(cached.recomputedStages, 2);
-    const DetectionResult expected = fresh(params);
+  Params t = smallParams();
+  t.spectral.diffusionTime = 5;
+  t.spectral.countMethod = ClusterCount::Manual;
+  t.spectral.clusterCount = 3;
+  Params pairs = t;
+  pairs.similarity.threshold = 0.1;  // other electors, another SCM
+  Params eigenpairs = pairs;
+  eigenpairs.spectral.eigenpairs = 8;  // a basis option
+  const struct {
+    Params params;
+    int stages;
+    bool reused;
+  } changes[] = {{t, 2, true}, {pairs, 9, false}, {eigenpairs, 2, false}, {smallParams(), 9, false}};
+  for (const auto& change : changes) {
+    pipeline.setParams(change.params);
+    SpectralProgress progress;
+    const DetectionResult cached = pipeline.run(&progress);
+    EXPECT_EQ(cached.recomputedStages, change.stages);
+    EXPECT_EQ(progress.reusedTheBasis(), change.reused) << progress.first;
+    const DetectionResult expected = fresh(change.params);
+    EXPECT_EQ(cached.scm->matrix.nonZeros(), expected.scm->matrix.nonZeros());
     EXPECT_EQ(cached.spectral->eigenvalues, expected.spectral->eigenvalues);
     EXPECT_EQ(cached.spectral->embedding, expected.spectral->embedding);
     EXPECT_EQ(cached.spectral->labels, expected.spectral->labels);
     EXPECT_EQ(cached.stats.regions, expected.stats.regions);
   }
+
+  // Cancelled after the basis: the next run re-uses it and finishes as a fresh pipeline does.
+  pipeline.setParams(t);
+  SpectralProgress cancelling;
+  cancelling.cancelFrom = 0.72 + 0.5 * (0.97 - 0.72);
+  EXPECT_EQ(pipeline.run(&cancelling).status, Status::Cancelled);
+  SpectralProgress resumed;
+  const DetectionResult done = pipeline.run(&resumed);
+  ASSERT_EQ(done.status, Status::Ok);
+  EXPECT_TRUE(resumed.reusedTheBasis()) << resumed.first;
+  EXPECT_EQ(done.spectral->labels, fresh(t).spectral->labels);
 }
 
 // Cancels once a stage of the given name has reported progress.

@@ -216,6 +216,9 @@ TEST(Spectral, ABasisServesEveryLaterOptionLikeTheWholeAnalysis) {
   EXPECT_THROW((void)spectralAnalysis(input.scm, basis, raw), InputError);
   const BlockScm other = makeBlockScm({100, 100}, 30, 22);
   EXPECT_THROW((void)spectralAnalysis(other.scm, basis, base), InputError);
+  const BlockScm sameSize = makeBlockScm({150, 200, 120}, 30, 23, 2, 11);  // other entries, same size
+  ASSERT_EQ(sameSize.scm.rows(), input.scm.rows());
+  EXPECT_THROW((void)spectralAnalysis(sameSize.scm, basis, base), InputError);
 }
 
 TEST(Spectral, ManualCountIsHonoured) {
