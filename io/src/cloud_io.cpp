@@ -11,9 +11,11 @@
 #include <bit>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <string_view>
@@ -513,9 +515,15 @@ core::PointCloud readPcd(std::string_view bytes, const std::string& file) {
   const bool hasNormals = nxyz[0] && nxyz[1] && nxyz[2];
 
   core::PointCloud cloud;
-  const auto rgbFromValue = [](double value, const PcdField& f) {
-    if (f.type == 'F' && f.size == 4) return unpackRgb(std::bit_cast<std::uint32_t>(static_cast<float>(value)));
-    return unpackRgb(static_cast<std::uint32_t>(value));
+  // A packed colour: the bits of a float (0x00RRGGBB), or an integer of 32 bits (signed ones as their two's
+  // complement). A value no float or 32-bit integer can hold is refused (converting it would be undefined).
+  const auto rgbFromValue = [](double value, const PcdField& f) -> std::optional<std::array<std::uint8_t, 3>> {
+    if (f.type == 'F' && f.size == 4) {
+      if (std::isfinite(value) && std::abs(value) > std::numeric_limits<float>::max()) return std::nullopt;
+      return unpackRgb(std::bit_cast<std::uint32_t>(static_cast<float>(value)));
+    }
+    if (!(value >= -2147483648.0 && value <= 4294967295.0)) return std::nullopt;
+    return unpackRgb(static_cast<std::uint32_t>(static_cast<std::int64_t>(value)));
   };
   if (data == "ascii") {
     parsing::checkCountFits(reader, static_cast<std::size_t>(count), 2 * columns, "points");
@@ -533,8 +541,12 @@ core::PointCloud readPcd(std::string_view bytes, const std::string& file) {
         const std::string_view token = reader.token(rgb->column);
         // Packed colours are written as floats (bits of 0x00RRGGBB) or as integers.
         const std::optional<double> value = parsing::toDouble(token);
-        if (!value) reader.fail("expected a packed colour for field '" + rgb->name + "', found " + excerpt(token));
-        cloud.colors.push_back(rgbFromValue(*value, *rgb));
+        const auto colour = value ? rgbFromValue(*value, *rgb) : std::nullopt;
+        if (!colour) {
+          reader.fail("expected a packed colour for field '" + rgb->name +
+                      "' (a float, or an integer from -2147483648 to 4294967295), found " + excerpt(token));
+        }
+        cloud.colors.push_back(*colour);
       }
     }
     return cloud;

@@ -125,6 +125,21 @@ TEST(ReadPointCloud, PcdAsciiAndBinary) {
   EXPECT_EQ(bin.points[1], core::Vec3(2, 2, 3));
   EXPECT_EQ(bin.colors[1], (std::array<std::uint8_t, 3>{0, 0, 255}));
 
+  // A packed colour no 32-bit integer holds (found by fuzzing: its conversion was undefined) is refused at its line.
+  const std::string tooLarge = inputErrorOf(
+      [&] { (void)readPointCloud(dir.write("e.pcd", header + "DATA ascii\n1 2 3 0 0 1 16711711680 9 9 9\n4 5 6 0 1 0 65280 9 9 9\n")); });
+  EXPECT_THAT(tooLarge, HasSubstr("e.pcd:12:"));
+  EXPECT_THAT(tooLarge, HasSubstr("expected a packed colour for field 'rgb'"));
+  EXPECT_THAT(tooLarge, HasSubstr("16711711680"));
+  const std::string floatHuge = inputErrorOf([&] {
+    (void)readPointCloud(dir.write(
+        "f.pcd", "FIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nPOINTS 1\nDATA ascii\n1 2 3 1e300\n"));
+  });
+  EXPECT_THAT(floatHuge, HasSubstr("f.pcd:7: expected a packed colour"));
+  const core::PointCloud negative = readPointCloud(dir.write(
+      "g.pcd", "FIELDS x y z rgb\nSIZE 4 4 4 4\nTYPE F F F I\nCOUNT 1 1 1 1\nPOINTS 1\nDATA ascii\n1 2 3 -1\n"));
+  EXPECT_EQ(negative.colors[0], (std::array<std::uint8_t, 3>{255, 255, 255}));
+
   const std::string message =
       inputErrorOf([&] { (void)readPointCloud(dir.write("c.pcd", header + "DATA binary_compressed\n")); });
   EXPECT_THAT(message, HasSubstr("c.pcd:11:"));
