@@ -126,8 +126,10 @@ TEST(ReadPointCloud, PcdAsciiAndBinary) {
   EXPECT_EQ(bin.colors[1], (std::array<std::uint8_t, 3>{0, 0, 255}));
 
   // A packed colour no 32-bit integer holds (found by fuzzing: its conversion was undefined) is refused at its line.
-  const std::string tooLarge = inputErrorOf(
-      [&] { (void)readPointCloud(dir.write("e.pcd", header + "DATA ascii\n1 2 3 0 0 1 16711711680 9 9 9\n4 5 6 0 1 0 65280 9 9 9\n")); });
+  const std::string tooLarge = inputErrorOf([&] {
+    (void)readPointCloud(
+        dir.write("e.pcd", header + "DATA ascii\n1 2 3 0 0 1 16711711680 9 9 9\n4 5 6 0 1 0 65280 9 9 9\n"));
+  });
   EXPECT_THAT(tooLarge, HasSubstr("e.pcd:12:"));
   EXPECT_THAT(tooLarge, HasSubstr("expected a packed colour for field 'rgb'"));
   EXPECT_THAT(tooLarge, HasSubstr("16711711680"));
