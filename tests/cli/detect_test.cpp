@@ -5,6 +5,7 @@
 #include "symskel/core/types.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/skeleton_io.h"
+#include "symskel/testing/scoped_environment.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -106,17 +107,7 @@ class CliDetect : public ::testing::Test {
   ScratchDir m_scratch;
 };
 
-/// Sets an environment variable for the runs of one test (the symskel processes inherit it).
-class ScopedEnvironment {
- public:
-  ScopedEnvironment(const char* name, const char* value) : m_name(name) { ::setenv(name, value, 1); }
-  ~ScopedEnvironment() { ::unsetenv(m_name); }
-  ScopedEnvironment(const ScopedEnvironment&) = delete;
-  ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
-
- private:
-  const char* m_name;
-};
+using symskel::testing::ScopedEnvironment;
 
 // A full disk while writing (simulated by a file size limit): a one-line message, no partial file, and a result
 // file that was there before is left as it was.

@@ -11,4 +11,4 @@ symskel_add_test(io_tests io
   symmetry_truth_test.cpp
   curve_plot_test.cpp
   memory_limit_test.cpp
-  LIBS symskel::io nlohmann_json::nlohmann_json ZLIB::ZLIB)
+  LIBS symskel::io symskel::test_support nlohmann_json::nlohmann_json ZLIB::ZLIB)

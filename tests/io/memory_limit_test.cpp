@@ -4,6 +4,7 @@
 #include "io_test_support.h"
 #include "symskel/core/error.h"
 #include "symskel/io/cloud_io.h"
+#include "symskel/testing/scoped_environment.h"
 
 #include <gtest/gtest.h>
 
@@ -34,27 +35,7 @@ TEST(MemoryLimit, ParsesSizesWithUnits) {
   }
 }
 
-/// Sets an environment variable for the test's duration.
-class ScopedEnvironment {
- public:
-  ScopedEnvironment(const char* name, const char* value) : m_name(name) {
-    if (const char* old = std::getenv(name)) m_old = old;
-    ::setenv(name, value, 1);
-  }
-  ~ScopedEnvironment() {
-    if (m_old.empty()) {
-      ::unsetenv(m_name);
-    } else {
-      ::setenv(m_name, m_old.c_str(), 1);
-    }
-  }
-  ScopedEnvironment(const ScopedEnvironment&) = delete;
-  ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
-
- private:
-  const char* m_name;
-  std::string m_old;
-};
+using symskel::testing::ScopedEnvironment;
 
 TEST(MemoryLimit, AvailableMemoryIsKnownAndLoweredByTheEnvironment) {
   const std::uint64_t available = availableMemory();
