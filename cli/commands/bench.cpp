@@ -305,11 +305,6 @@ class ShapeSource {
 
 // --- measurements -------------------------------------------------------------------------------------------
 
-// The samples the SCM and the spectral analysis span at M samples: min(M, scm.max_samples), all for 0.
-int scmSpan(int samples, const core::Params& params) {
-  return params.scm.maxSamples > 0 ? std::min(samples, params.scm.maxSamples) : samples;
-}
-
 double median(std::vector<double> values) {
   if (values.empty()) return 0;
   std::sort(values.begin(), values.end());
@@ -818,8 +813,8 @@ int runBench(const ParsedOptions& options) {
           const DetectRun& previous = runs[*previousRun];
           const double ratio = static_cast<double>(samples) / static_cast<double>(previous.last.stats.samples);
           const double spanRatio =
-              static_cast<double>(scmSpan(samples, config.params)) /
-              static_cast<double>(scmSpan(static_cast<int>(previous.last.stats.samples), config.params));
+              static_cast<double>(core::scmSpan(static_cast<std::size_t>(samples), config.params.scm)) /
+              static_cast<double>(core::scmSpan(previous.last.stats.samples, config.params.scm));
           const double predicted = std::max(0.0, previous.growthMiB) * std::max(spanRatio * spanRatio, ratio);
           // Per stage: with --repeat the stage times are medians of their own, and their sum is not the total's.
           const core::StageTimings& t = previous.timings;

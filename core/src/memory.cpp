@@ -23,8 +23,7 @@ MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, c
   if (params.scm.dense) perSamplePair += 16;       // the dense dissimilarities and the dense SCM
   if (params.spectral.dense) perSamplePair += 24;  // the solver's matrix, its workspace and the eigenvectors
   // The SCM and the spectral analysis cover at most scm.max_samples of them.
-  const std::size_t covered =
-      params.scm.maxSamples > 0 ? std::min<std::size_t>(samples, params.scm.maxSamples) : samples;
+  const std::size_t covered = scmSpan(samples, params.scm);
   estimate.sampleBytes = squared(covered) * perSamplePair;
   return estimate;
 }

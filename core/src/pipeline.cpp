@@ -441,12 +441,13 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     if (!stage(s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
           checkMemory(skel.refined.skeleton.nodes.size(), true, p);
           const std::vector<std::uint64_t> basisDeps{s.scm.serial};
-          if (!s.basis.fresh(basisDeps, basisOptions(p.spectral))) {
+          const SfeBasisOptions basisKey = basisOptions(p.spectral);
+          if (!s.basis.fresh(basisDeps, basisKey)) {
             auto basis = std::make_shared<SfeBasis>(sfeBasis(s.scm.value->matrix, p.spectral, &stageSink));
             if (basis->status == Status::Cancelled) return std::shared_ptr<const SpectralResult>();
             s.basis.value = std::move(basis);
             s.basis.deps = basisDeps;
-            s.basis.options = basisOptions(p.spectral);
+            s.basis.options = basisKey;
           }
           auto result = std::make_shared<SpectralResult>(
               spectralAnalysis(s.scm.value->matrix, *s.basis.value, p.spectral, &stageSink));

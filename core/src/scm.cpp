@@ -176,9 +176,9 @@ void denseScm(const std::vector<Vec3>& samples, const Skeleton& skeleton, const 
 ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sampleNode, const Skeleton& skeleton,
                    const ElectorResult& electors, const VoteResult& votes, const ScmOptions& options,
                    ProgressSink* sink) {
-  if (options.maxSamples > 0 && samples.size() > static_cast<std::size_t>(options.maxSamples)) {
+  if (const std::size_t span = scmSpan(samples.size(), options); span < samples.size()) {
     // Beyond the paper (scale, ScmOptions::maxSamples): the SCM of the first maxSamples samples only.
-    const auto core = static_cast<std::ptrdiff_t>(options.maxSamples);
+    const auto core = static_cast<std::ptrdiff_t>(span);
     return buildScm(std::vector<Vec3>(samples.begin(), samples.begin() + core),
                     std::vector<int>(sampleNode.begin(), sampleNode.begin() + core), skeleton, electors, votes, options,
                     sink);

@@ -770,8 +770,7 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
   if (scm.rows() != scm.cols() || basis.sampleCount != scm.rows() || !(basis.options == basisOptions(options)) ||
       (!basis.covered.empty() && basis.covered.back() >= scm.rows()))
     throw mismatch();
-  const auto cancelled = [] { return cancelledResult(); };
-  if (basis.status == Status::Cancelled || isCancelled(sink)) return cancelled();
+  if (basis.status == Status::Cancelled || isCancelled(sink)) return cancelledResult();
 
   const Index m = scm.rows();
   const std::vector<Index>& samples = basis.covered;
@@ -812,7 +811,7 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
     }
   }
   report(sink, 0.55, kStage);
-  if (isCancelled(sink)) return cancelled();
+  if (isCancelled(sink)) return cancelledResult();
 
   // λ^20 leaves coordinates of order 1e-10 and below; one global factor (no effect on kNN ranks, on the
   // self-tuning affinity or on k-means) keeps the arithmetic away from subnormals.
@@ -827,12 +826,12 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
     const SparseMatrix affinity =
         selfTuningAffinity(a, points, options.affinityNeighbours, options.localScaleNeighbour);
     report(sink, 0.6, kStage);
-    if (isCancelled(sink)) return cancelled();
+    if (isCancelled(sink)) return cancelledResult();
     const Eigenpairs spectrum =
         leadingEigenpairs(affinity, std::min<Index>(options.maxClusters + 1, mc), options.dense, 1.0);
     result.affinityEigenvalues.assign(spectrum.values.data(), spectrum.values.data() + spectrum.values.size());
     report(sink, 0.75, kStage);
-    if (isCancelled(sink)) return cancelled();
+    if (isCancelled(sink)) return cancelledResult();
 
     if (options.countMethod == ClusterCount::SelfTuning) {
       const Index candidates = std::min<Index>(maxCount, spectrum.vectors.cols());
@@ -849,7 +848,7 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
         result.countScores[c - 1] = alignment.quality;
         best = std::max(best, alignment.quality);
         report(sink, 0.75 + 0.15 * static_cast<double>(c) / static_cast<double>(candidates), kStage);
-        if (isCancelled(sink)) return cancelled();
+        if (isCancelled(sink)) return cancelledResult();
       }
       // Each exactly separate component of the SCM graph (eigenvalue 1 of the normalised SCM) aligns
       // perfectly on its own, so up to their number every count scores 1 and the alignment says nothing about
@@ -890,7 +889,7 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
     }
   }
   report(sink, 0.9, kStage);
-  if (isCancelled(sink)) return cancelled();
+  if (isCancelled(sink)) return cancelledResult();
 
   // 6. "Standard K-means clustering in the space of SFE" (§3.6), optionally on unit rows.
   if (options.rowNormalise) {
@@ -900,7 +899,7 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
     }
   }
   std::vector<int> labels;
-  if (!kMeansRows(points, count, options.kmeansRestarts, options.seed, sink, labels)) return cancelled();
+  if (!kMeansRows(points, count, options.kmeansRestarts, options.seed, sink, labels)) return cancelledResult();
   for (Index i = 0; i < mc; ++i) result.labels[samples[i]] = labels[i];
   result.clusterCount = relabelByFirstSample(result.labels);
   report(sink, 1.0, kStage);

@@ -10,6 +10,8 @@
 
 #include <Eigen/Sparse>
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 namespace symskel::core {
@@ -57,6 +59,11 @@ struct ScmOptions {
   int maxSamples = 10000;
   friend bool operator==(const ScmOptions&, const ScmOptions&) = default;
 };
+
+/// The samples the SCM spans among `samples`: min(samples, maxSamples), or all of them if maxSamples is 0.
+[[nodiscard]] inline std::size_t scmSpan(std::size_t samples, const ScmOptions& options) {
+  return options.maxSamples > 0 ? std::min(samples, static_cast<std::size_t>(options.maxSamples)) : samples;
+}
 
 struct ScmResult {
   /// #K by #K symmetric, C_ij in (0, 1]; diagonal stored as 1. K = min(M, maxSamples), or M if maxSamples is 0.
