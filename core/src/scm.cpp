@@ -275,6 +275,11 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     const auto first = relevant.begin() + static_cast<std::ptrdiff_t>(rowStart[i]);
     const auto last = relevant.begin() + static_cast<std::ptrdiff_t>(rowStart[i + 1]);
     std::sort(first, last, blendOrder);
+    // Reserved exactly: rows grown entry by entry moved and first-touched about twice the memory (the bundled
+    // elephant at 2,000 samples: 24–28 → 20–23 ms in a fresh process, 8.3 → 7.8 ms once its memory is paged in).
+    std::size_t distinct = 0;
+    for (auto r = first; r != last; ++r) distinct += (r == first || r->j != (r - 1)->j) ? 1 : 0;
+    upper[i].reserve(distinct);
     for (auto begin = first; begin != last;) {
       auto end = begin;
       while (end != last && end->j == begin->j) ++end;

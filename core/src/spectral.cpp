@@ -324,6 +324,7 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
 #pragma omp parallel for schedule(dynamic, 64) if (n > 500)
   for (Index i = 0; i < n; ++i) {
     auto& list = near[i];
+    list.reserve(static_cast<std::size_t>(scm.outerIndexPtr()[i + 1] - scm.outerIndexPtr()[i]));
     for (SparseMatrix::InnerIterator it(scm, i); it; ++it)
       if (it.row() != i && it.value() != 0)
         list.emplace_back((points.row(i) - points.row(it.row())).squaredNorm(), it.row());
@@ -340,6 +341,9 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
   sigma = sigma.cwiseMax(extent > 0 ? 1e-3 * extent : 1.0);
 
   std::vector<Eigen::Triplet<double>> triplets;
+  std::size_t kept = 0;
+  for (const auto& list : near) kept += list.size();
+  triplets.reserve(2 * kept);
   for (Index i = 0; i < n; ++i) {
     for (const auto& [squared, j] : near[i]) {
       const double w = std::exp(-squared / (sigma[i] * sigma[j]));
