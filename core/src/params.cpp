@@ -286,8 +286,8 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(intParam("spectral.eigenpairs", "", "§3.6", "leading SCM eigenpairs in the SFE", "silent", 1, 500,
                        [](Params& p) -> int& { return p.spectral.eigenpairs; }));
   t.push_back(boolParam("spectral.dense", "§3.6 (reference)",
-                        "dense symmetric eigensolver instead of sparse Lanczos (slow)", "on (dense)",
-                        [](Params& p) -> bool& { return p.spectral.dense; }));
+                        "dense symmetric eigensolver on the whole SCM instead of sparse Lanczos per component (slow)",
+                        "on (dense)", [](Params& p) -> bool& { return p.spectral.dense; }));
   t.push_back(boolParam("spectral.normalise", "beyond §3.6", "embed D^-1/2 C D^-1/2 instead of the raw SCM", "off",
                         [](Params& p) -> bool& { return p.spectral.normalise; }));
   t.push_back(boolParam("spectral.row_normalise", "beyond §3.6", "k-means on SFE rows scaled to unit length", "off",

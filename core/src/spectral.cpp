@@ -5,7 +5,8 @@
 // - Eigenpairs are computed per connected component of the matrix's graph and merged. A graph with K
 //   components has the eigenvalue 1 K times; Lanczos from one start vector can silently miss copies of a
 //   repeated eigenvalue, while per component every leading eigenvalue is simple, the eigenvectors are exact
-//   component indicators (which is what the ZP rotation wants to find) and each solve is smaller.
+//   component indicators (which is what the ZP rotation wants to find) and each solve is smaller. The reference
+//   path (`dense`) decomposes the SCM whole, as the paper did, and so checks that this split changes no result.
 // - Normalised SCM: ψ_k = D^-1/2 v_k, the right eigenvectors of the random walk D^-1 C (as in diffusion maps),
 //   constant on a connected component rather than proportional to √degree. The constant ψ_1 of a connected
 //   SCM is kept: it adds 0 to every SFD, so dropping it would change no distance, only free one slot of n.
@@ -209,7 +210,8 @@ void fixSigns(Eigen::MatrixXd& vectors) {
 }
 
 // The `count` leading eigenpairs of the symmetric `a`, computed per connected component and merged (ties in
-// order of the components' smallest vertex). `dense`: each component by the dense solver (the reference path).
+// order of the components' smallest vertex). `dense`: each component by the dense solver (the reference path's
+// affinity).
 // `bound`: an upper bound of the eigenvalues, NaN when unknown (see sparseLeading).
 Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense, double bound) {
   const auto solve = [dense, bound](const SparseMatrix& sub, Index wanted) {
@@ -286,6 +288,24 @@ Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense, dou
   }
   fixSigns(out.vectors);
   return out;
+}
+
+// The reference path's decomposition of the SCM (§3.6 as the paper did it): the dense solver on the whole
+// matrix at once, its components not separated. Within an eigenvalue repeated across components the basis is
+// the solver's, not the components' indicators; no SFE distance depends on that basis.
+Eigenpairs wholeDenseLeading(const SparseMatrix& a, Index count) {
+  Eigenpairs out = denseLeading(Eigen::MatrixXd(a), count);
+  fixSigns(out.vectors);
+  return out;
+}
+
+// The size of the largest connected component of the graph of `a`'s off-diagonal non-zeros.
+Index largestComponentSize(const SparseMatrix& a) {
+  int count = 0;
+  const std::vector<int> component = connectedComponents(a, count);
+  std::vector<Index> size(static_cast<std::size_t>(count), 0);
+  for (const int c : component) ++size[c];
+  return size.empty() ? 0 : *std::max_element(size.begin(), size.end());
 }
 
 // The number of leading eigenvalues to keep: `wanted`, or the nearest count that does not split a group of
@@ -750,8 +770,11 @@ SfeBasis sfeBasis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions&
   // it: Lanczos from one start vector finds an exactly repeated eigenvalue's copies only through rounding and
   // returned one of the three there. kTieLookahead more eigenpairs tell whether the n-th is tied with the next.
   const Index wanted = std::min<Index>(options.eigenpairs, mc - 1);
-  const Eigenpairs sfe = leadingEigenpairs(a, std::min<Index>(wanted + kTieLookahead, mc - 1), options.dense,
-                                           options.normalise ? 1.0 : std::numeric_limits<double>::quiet_NaN());
+  const Index computed = std::min<Index>(wanted + kTieLookahead, mc - 1);
+  const Eigenpairs sfe =
+      options.dense
+          ? wholeDenseLeading(a, computed)
+          : leadingEigenpairs(a, computed, false, options.normalise ? 1.0 : std::numeric_limits<double>::quiet_NaN());
   const Index n = degeneracyFreeCut(sfe.values, wanted);
   basis.eigenvalues = sfe.values.head(n);
   basis.eigenvectors = sfe.vectors.leftCols(n);
@@ -863,12 +886,11 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
       if (options.normalise) {
         while (components < n && eigenvalues[components] >= 1.0 - 1e-9) ++components;
       }
-      // Only when one component holds most of the samples (the connected body; its eigenvector of eigenvalue 1
-      // is non-zero exactly on it) is it split further; separate blocks of similar size are the clusters.
-      Index largestComponent = 0;
-      for (Index k = 0; k < components; ++k) {
-        largestComponent = std::max<Index>(largestComponent, (eigenvectors.col(k).array().abs() > 1e-12).count());
-      }
+      // Only when one component holds most of the samples (the connected body) is it split further; separate
+      // blocks of similar size are the clusters. The component sizes come from the SCM's graph, not from the
+      // supports of the eigenvectors of eigenvalue 1: the reference path's whole-matrix solver returns any basis
+      // of that eigenspace, not the components' indicators.
+      const Index largestComponent = components > 0 ? largestComponentSize(a) : 0;
       constexpr double kDominantShare = 0.75;
       const bool dominant = static_cast<double>(largestComponent) >= kDominantShare * static_cast<double>(mc);
       const Index smallest = dominant && components >= 2 && components < candidates ? components + 1 : 2;

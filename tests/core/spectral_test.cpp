@@ -142,6 +142,47 @@ TEST(Spectral, CountScoresPeakAtTheTrueCount) {
   EXPECT_TRUE(std::is_sorted(gap.affinityEigenvalues.rbegin(), gap.affinityEigenvalues.rend()));
 }
 
+// The reference path decomposes the SCM whole (as the paper did), the sparse path per component. With
+// disconnected blocks the eigenvalue 1 is repeated, so the two bases of that eigenspace differ; the SFE distances,
+// the count scores and the clusters must not. The second case has one dominant block (the connected body), where
+// the count search starts above the number of components, which is read off the SCM's graph in both paths.
+TEST(Spectral, TheWholeDenseDecompositionGivesTheClustersOfThePerComponentOne) {
+  for (const std::vector<int>& sizes : {std::vector<int>{40, 130, 350, 800}, std::vector<int>{900, 50, 40}}) {
+    const BlockScm input = makeBlockScm(sizes, 30, 21);
+    SpectralOptions options = withMethod(ClusterCount::SelfTuning);
+    const SpectralResult sparse = spectralAnalysis(input.scm, options);
+    options.dense = true;
+    const SpectralResult dense = spectralAnalysis(input.scm, options);
+    ASSERT_EQ(sparse.eigenvalues.size(), dense.eigenvalues.size());
+    for (std::size_t k = 0; k < sizes.size(); ++k) {
+      EXPECT_NEAR(sparse.eigenvalues[k], 1.0, 1e-9);
+      EXPECT_NEAR(dense.eigenvalues[k], 1.0, 1e-9);
+    }
+    for (std::size_t k = 0; k < sparse.eigenvalues.size(); ++k)
+      EXPECT_NEAR(sparse.eigenvalues[k], dense.eigenvalues[k], 1e-9) << "eigenvalue " << k;
+    double largest = 0;
+    double error = 0;
+    for (Eigen::Index i = 0; i < sparse.embedding.rows(); ++i)
+      for (Eigen::Index j = i + 1; j < sparse.embedding.rows(); ++j) {
+        const double ds = (sparse.embedding.row(i) - sparse.embedding.row(j)).norm();
+        largest = std::max(largest, ds);
+        error = std::max(error, std::abs(ds - (dense.embedding.row(i) - dense.embedding.row(j)).norm()));
+      }
+    EXPECT_GT(largest, 0.0);
+    EXPECT_LT(error, 1e-8 * largest);
+    ASSERT_EQ(sparse.countScores.size(), dense.countScores.size());
+    for (std::size_t c = 0; c < sparse.countScores.size(); ++c)
+      EXPECT_NEAR(sparse.countScores[c], dense.countScores[c], 1e-6) << "count " << c + 1;
+    EXPECT_EQ(sparse.clusterCount, dense.clusterCount);
+    if (sizes.size() == 4) {
+      EXPECT_TRUE(matchesBlocks(sparse.labels, input.block));
+      EXPECT_TRUE(matchesBlocks(dense.labels, input.block));
+    } else {
+      EXPECT_GT(sparse.clusterCount, 3);  // the dominant block is split further
+    }
+  }
+}
+
 TEST(Spectral, UncoveredSamplesGetMinusOne) {
   const BlockScm input = makeBlockScm({150, 200}, 30, 15, 0, 37);
   const SpectralResult result = spectralAnalysis(input.scm, SpectralOptions{});

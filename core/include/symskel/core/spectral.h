@@ -42,9 +42,13 @@ struct SpectralOptions {
   int affinityNeighbours = 20;  ///< the self-tuning affinity is kept for this many SFE neighbours per sample
   int kmeansRestarts = 10;      ///< k-means++ restarts; the lowest inertia wins
   std::uint64_t seed = 1;
-  /// The reference path (what the paper did): every eigen-decomposition by the dense symmetric solver
-  /// (Eigen::SelfAdjointEigenSolver, O(M³)) on a dense copy of the matrix, instead of Lanczos (Spectra) on the
-  /// sparse one. Per connected component like the sparse path, so both give the same embedding up to rounding.
+  /// The reference path (what the paper did): the SCM's eigen-decomposition by the dense symmetric solver
+  /// (Eigen::SelfAdjointEigenSolver, O(M³)) on a dense copy of the whole covered SCM (§3.6: "eigendecomposition
+  /// over the SCM"), instead of Lanczos (Spectra) per connected component. The two bases differ only by
+  /// rotations within repeated eigenvalues (e.g. the eigenvalue 1 of each component), which change no SFE
+  /// distance, so both paths give the same clusters. The self-tuning affinity (ARPACK in the paper) is solved
+  /// densely per connected component, as its sparse solve is, because ZP's rotation search starts from its
+  /// eigenvectors.
   bool dense = false;
   friend bool operator==(const SpectralOptions&, const SpectralOptions&) = default;
 };
