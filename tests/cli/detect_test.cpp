@@ -6,6 +6,7 @@
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/skeleton_io.h"
 #include "symskel/testing/scoped_environment.h"
+#include "symskel/testing/skeletons.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -86,19 +87,7 @@ class CliDetect : public ::testing::Test {
 
   /// The bundled skeleton with every bone split into `parts` pieces (as voxel thinning gives), written as .cg.
   [[nodiscard]] fs::path denseSkeleton(int parts) const {
-    const core::Skeleton coarse = io::readSkeleton(kSkeleton);
-    core::Skeleton dense;
-    dense.nodes = coarse.nodes;
-    for (const auto& [a, b] : coarse.edges) {
-      int previous = a;
-      for (int k = 1; k < parts; ++k) {
-        const double t = static_cast<double>(k) / parts;
-        dense.nodes.push_back((1 - t) * coarse.nodes[a] + t * coarse.nodes[b]);
-        dense.edges.emplace_back(previous, dense.nodeCount() - 1);
-        previous = dense.nodeCount() - 1;
-      }
-      dense.edges.emplace_back(previous, b);
-    }
+    const core::Skeleton dense = symskel::testing::densified(io::readSkeleton(kSkeleton), parts);
     fs::path path = m_scratch / ("dense" + std::to_string(dense.nodeCount()) + ".cg");
     io::writeSkeleton(path, dense);
     return path;

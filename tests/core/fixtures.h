@@ -2,6 +2,7 @@
 #pragma once
 
 #include "symskel/core/types.h"
+#include "symskel/testing/skeletons.h"
 
 #include <Eigen/Dense>
 
@@ -31,24 +32,7 @@ inline Skeleton stickFigure() {
   return s;
 }
 
-/// `skeleton` with every bone split into `parts` equal pieces: an over-dense skeleton, as voxel thinning gives one
-/// node per voxel. The input nodes keep their indices; the new ones follow, bone by bone.
-inline Skeleton densified(const Skeleton& skeleton, int parts) {
-  Skeleton dense;
-  dense.nodes = skeleton.nodes;
-  for (const auto& [a, b] : skeleton.edges) {
-    int previous = a;
-    for (int k = 1; k < parts; ++k) {
-      const double t = static_cast<double>(k) / parts;
-      dense.nodes.push_back((1 - t) * skeleton.nodes[a] + t * skeleton.nodes[b]);
-      const int id = static_cast<int>(dense.nodes.size()) - 1;
-      dense.edges.emplace_back(previous, id);
-      previous = id;
-    }
-    dense.edges.emplace_back(previous, b);
-  }
-  return dense;
-}
+using symskel::testing::densified;
 
 /// Points on tubes of `radius` around every bone of `skeleton` (about `perUnit` points per unit length),
 /// seeded; the head bone (the edge to node `headNode`) gets twice the radius.
