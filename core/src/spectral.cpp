@@ -232,14 +232,34 @@ Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense, dou
     local[i] = static_cast<Index>(members[component[i]].size());
     members[component[i]].push_back(i);
   }
-  std::vector<std::vector<Eigen::Triplet<double>>> triplets(static_cast<std::size_t>(components));
+  // Each component's sub-matrix written directly in compressed columns (a column's rows stay ascending: `local`
+  // numbers a component's vertices in ascending order). Through triplets the copy touched three times the memory.
+  // Stored zeros do not connect components (connectedComponents skips them), so they must not be copied into a
+  // component's sub-matrix either: their row may belong to another component.
+  const auto keep = [&](const SparseMatrix::InnerIterator& it, Index j) {
+    return it.value() != 0 && component[it.row()] == component[j];
+  };
+  std::vector<Index> entries(static_cast<std::size_t>(components), 0);
   for (Index j = 0; j < n; ++j)
+    for (SparseMatrix::InnerIterator it(a, j); it; ++it) entries[component[j]] += keep(it, j) ? 1 : 0;
+  std::vector<SparseMatrix> subs(static_cast<std::size_t>(components));
+  for (int c = 0; c < components; ++c) {
+    const auto size = static_cast<Index>(members[c].size());
+    subs[c].resize(size, size);
+    subs[c].resizeNonZeros(entries[c]);
+    entries[c] = 0;  // from here: the next free slot
+  }
+  for (Index j = 0; j < n; ++j) {
+    SparseMatrix& sub = subs[component[j]];
+    Index& next = entries[component[j]];
+    sub.outerIndexPtr()[local[j]] = static_cast<int>(next);
     for (SparseMatrix::InnerIterator it(a, j); it; ++it) {
-      // Stored zeros do not connect components (connectedComponents skips them), so they must not be copied
-      // into a component's sub-matrix either: their row may belong to another component.
-      if (it.value() == 0 || component[it.row()] != component[j]) continue;
-      triplets[component[j]].emplace_back(static_cast<int>(local[it.row()]), static_cast<int>(local[j]), it.value());
+      if (!keep(it, j)) continue;
+      sub.innerIndexPtr()[next] = static_cast<int>(local[it.row()]);
+      sub.valuePtr()[next++] = it.value();
     }
+  }
+  for (int c = 0; c < components; ++c) subs[c].outerIndexPtr()[subs[c].cols()] = static_cast<int>(entries[c]);
 
   struct Candidate {
     double value;
@@ -260,11 +280,8 @@ Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense, dou
   for (int position = 0; position < components; ++position) {
     const int c = order[position];
     try {
-      const auto size = static_cast<Index>(members[c].size());
-      SparseMatrix sub(size, size);
-      sub.setFromTriplets(triplets[c].begin(), triplets[c].end());
-      std::vector<Eigen::Triplet<double>>().swap(triplets[c]);
-      parts[c] = solve(sub, std::min(count, size));
+      parts[c] = solve(subs[c], std::min(count, subs[c].rows()));
+      SparseMatrix().swap(subs[c]);
     } catch (...) {
       failures[c] = std::current_exception();
     }
