@@ -76,6 +76,26 @@ double blend(Iterator begin, Iterator end, Blending blending) {
   return blending == Blending::Paper ? weighted : (weights > 0 ? weighted / weights : 0.0);
 }
 
+// The nodes whose neighbourhood holds each sample, with multiplicity (η may list a sample twice).
+std::vector<std::vector<int>> nodesOfSamples(const std::vector<std::vector<int>>& eta, std::size_t samples) {
+  std::vector<std::vector<int>> nodesOf(samples);
+  for (int p = 0; p < static_cast<int>(eta.size()); ++p)
+    for (int i : eta[p]) nodesOf[i].push_back(p);
+  return nodesOf;
+}
+
+// The node pairs touching each node as (partner node, dissimilarity), both orientations of every pair: a pair
+// {n, n} is listed twice at n, as the enumeration of η_a × η_b over its point pairs visits (i, j) and (j, i).
+std::vector<std::vector<std::pair<int, double>>> pairsByNode(const std::vector<std::pair<NodePair, double>>& pairs,
+                                                             int nodes) {
+  std::vector<std::vector<std::pair<int, double>>> partners(static_cast<std::size_t>(nodes));
+  for (const auto& [pair, deviation] : pairs) {
+    partners[pair.a].emplace_back(pair.b, deviation);
+    partners[pair.b].emplace_back(pair.a, deviation);
+  }
+  return partners;
+}
+
 // The reference path: D_ij for every point pair i < j, evaluated pair by pair into a dense #M by #M matrix
 // (NaN: no relevant node pair). Row i gathers, per partner node q, the node pairs {n_p, q} with i ∈ η_p and
 // |x_i − n_p|; column j then looks up the nodes whose η holds j. This visits exactly the (node pair, i, j)
@@ -86,16 +106,8 @@ Eigen::MatrixXd denseDissimilarities(const std::vector<Vec3>& samples, const Ske
                                      ProgressSink* sink, bool& cancelled) {
   const auto m = static_cast<Eigen::Index>(samples.size());
   const int n = skeleton.nodeCount();
-  // Nodes whose neighbourhood holds each sample (with multiplicity, as η may list a sample twice).
-  std::vector<std::vector<int>> nodesOf(static_cast<std::size_t>(m));
-  for (int p = 0; p < n; ++p)
-    for (int i : eta[p]) nodesOf[i].push_back(p);
-  // Pairs touching each node: (partner node, dissimilarity), both orientations of every pair.
-  std::vector<std::vector<std::pair<int, double>>> partners(static_cast<std::size_t>(n));
-  for (const auto& [pair, deviation] : pairs) {
-    partners[pair.a].emplace_back(pair.b, deviation);
-    partners[pair.b].emplace_back(pair.a, deviation);
-  }
+  const std::vector<std::vector<int>> nodesOf = nodesOfSamples(eta, static_cast<std::size_t>(m));
+  const std::vector<std::vector<std::pair<int, double>>> partners = pairsByNode(pairs, n);
   Eigen::MatrixXd d = Eigen::MatrixXd::Constant(m, m, std::numeric_limits<double>::quiet_NaN());
   struct Half {
     float distance;  // |x_i − n_p|
@@ -230,64 +242,50 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     return result;
   }
 
-  // Relevant node pairs Γ_ij of every point pair i < j, with d̃ (the larger of the two point-to-node distances),
-  // bucketed by i: a counting pass, then a filling pass over the same loops (12 bytes per relevant pair, no
-  // global sort; measured at 2,000 samples: 272,121 relevant pairs, the sort of them by key was 13 of the
-  // stage's 21 ms).
-  std::vector<std::size_t> rowStart(m + 1, 0);
-  for (const auto& [pair, deviation] : pairs)
-    for (int i : eta[pair.a])
-      for (int j : eta[pair.b])
-        if (i != j) ++rowStart[std::min(i, j) + 1];
-  for (std::uint64_t i = 0; i < m; ++i) rowStart[i + 1] += rowStart[i];
-  std::vector<Relevant> relevant(rowStart[m]);
-  {
-    std::vector<std::size_t> fill(rowStart.begin(), rowStart.end() - 1);
-    for (const auto& [pair, deviation] : pairs) {
-      const Vec3& np = skeleton.nodes[pair.a];
-      const Vec3& nq = skeleton.nodes[pair.b];
-      for (int i : eta[pair.a]) {
-        const double di = (samples[i] - np).norm();
-        for (int j : eta[pair.b]) {
-          if (i == j) continue;
-          const auto distance = static_cast<float>(std::max(di, (samples[j] - nq).norm()));
-          const auto [low, high] = std::minmax(i, j);
-          relevant[fill[low]++] = {high, distance, static_cast<float>(deviation)};
-        }
-      }
-    }
-  }
-  report(sink, 0.5, "scm");
-  if (isCancelled(sink)) {
-    result.status = Status::Cancelled;
-    return result;
-  }
-
-  // Eq. 3 per point pair, row by row in parallel (the relevant node pairs sorted by blendOrder).
+  // Relevant node pairs Γ_ij of every point pair i < j (§3.5), with d̃ (the larger of the two point-to-node
+  // distances), gathered row by row in parallel: row i visits the nodes p whose η holds x_i, the pairs {n_p, n_q}
+  // touching them and the samples j > i of η_q, so each (node pair, i, j) of η_a × η_b is visited once, in row
+  // min(i, j). Then Eq. 3 per point pair on the row's relevant pairs sorted by blendOrder. (Until 2026-12-20 all
+  // relevant pairs were bucketed into one array first, by a counting and a filling pass in one thread: at 2,000
+  // samples of the bundled elephant 272K pairs, 3.3 MB, and the stage took 8 ms, 20–23 in a fresh process.)
+  const std::vector<std::vector<int>> nodesOf = nodesOfSamples(eta, m);
+  const std::vector<std::vector<std::pair<int, double>>> partners = pairsByNode(pairs, n);
   struct Entry {
     int j;
     double value;  // D_ij, then C_ij
   };
   std::vector<std::vector<Entry>> upper(m);
   const auto rows = static_cast<std::int64_t>(m);
-#pragma omp parallel for schedule(dynamic, 64) if (relevant.size() > 50000)
-  for (std::int64_t i = 0; i < rows; ++i) {
-    const auto first = relevant.begin() + static_cast<std::ptrdiff_t>(rowStart[i]);
-    const auto last = relevant.begin() + static_cast<std::ptrdiff_t>(rowStart[i + 1]);
-    std::sort(first, last, blendOrder);
-    // Reserved exactly: rows grown entry by entry moved and first-touched about twice the memory (the bundled
-    // elephant at 2,000 samples: 24–28 → 20–23 ms in a fresh process, 8.3 → 7.8 ms once its memory is paged in).
-    std::size_t distinct = 0;
-    for (auto r = first; r != last; ++r) distinct += (r == first || r->j != (r - 1)->j) ? 1 : 0;
-    upper[i].reserve(distinct);
-    for (auto begin = first; begin != last;) {
-      auto end = begin;
-      while (end != last && end->j == begin->j) ++end;
-      upper[i].push_back({begin->j, blend(begin, end, options.blending)});
-      begin = end;
+#pragma omp parallel if (m > 500)
+  {
+    std::vector<Relevant> gamma;
+#pragma omp for schedule(dynamic, 32)
+    for (std::int64_t i = 0; i < rows; ++i) {
+      gamma.clear();
+      for (const int p : nodesOf[i]) {
+        const double di = (samples[i] - skeleton.nodes[p]).norm();
+        for (const auto& [q, deviation] : partners[p]) {
+          const Vec3& nq = skeleton.nodes[q];
+          for (const int j : eta[q]) {
+            if (j <= i) continue;
+            gamma.push_back(
+                {j, static_cast<float>(std::max(di, (samples[j] - nq).norm())), static_cast<float>(deviation)});
+          }
+        }
+      }
+      std::sort(gamma.begin(), gamma.end(), blendOrder);
+      std::size_t distinct = 0;
+      for (auto r = gamma.begin(); r != gamma.end(); ++r)
+        distinct += (r == gamma.begin() || r->j != (r - 1)->j) ? 1 : 0;
+      upper[i].reserve(distinct);
+      for (auto begin = gamma.begin(); begin != gamma.end();) {
+        auto end = begin;
+        while (end != gamma.end() && end->j == begin->j) ++end;
+        upper[i].push_back({begin->j, blend(begin, end, options.blending)});
+        begin = end;
+      }
     }
   }
-  std::vector<Relevant>().swap(relevant);
   report(sink, 0.8, "scm");
   if (isCancelled(sink)) {
     result.status = Status::Cancelled;
