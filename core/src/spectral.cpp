@@ -96,8 +96,21 @@ Eigenpairs denseLeading(const Eigen::MatrixXd& a, Index count) {
   return {solver.eigenvalues().reverse().head(count), solver.eigenvectors().rowwise().reverse().leftCols(count)};
 }
 
+// Eigen's approximate minimum degree ordering for a matrix whose pattern is already symmetric (the full
+// symmetric matrix the LDLᵀ forms from its triangle). Eigen's AMDOrdering first forms the pattern of Aᵀ + A, a
+// transpose and a sum: the same pattern, two more copies of the matrix (in a fresh process the ordering touched
+// a quarter of the spectral stage's new memory). The same pattern gives the same permutation.
+struct SymmetricAmdOrdering {
+  using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+  template <class MatrixType>
+  void operator()(const MatrixType& symmetric, PermutationType& perm) const {
+    Eigen::SparseMatrix<typename MatrixType::Scalar, Eigen::ColMajor, int> work = symmetric;  // overwritten
+    Eigen::internal::minimum_degree_ordering(work, perm);
+  }
+};
+
 // Eigen's sparse LDLᵀ, with what its symbolic analysis tells about the numeric factorisation to come.
-class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix> {
+class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, SymmetricAmdOrdering> {
  public:
   /// After analyzePattern: Σ_k c_k² over the column counts c_k of L, the factorisation's work up to a constant.
   [[nodiscard]] double work() const {
