@@ -310,10 +310,6 @@
         <translation>聚类数</translation>
     </message>
     <message>
-        <source>Constant on one connected part of the SCM</source>
-        <translation>在 SCM 的一个连通部分上为常数</translation>
-    </message>
-    <message>
         <source>pair</source>
         <translation>成对</translation>
     </message>
@@ -384,6 +380,10 @@
     <message>
         <source>SCM samples (0: all)</source>
         <translation>SCM 样本数（0：全部）</translation>
+    </message>
+    <message>
+        <source>Constant on each connected part of the SCM (eigenvalue 1)</source>
+        <translation>在 SCM 的每个连通部分上为常数（特征值 1）</translation>
     </message>
 </context>
 <context>

@@ -53,18 +53,14 @@ QTableWidgetItem* cell(const QString& text, Qt::Alignment alignment = Qt::AlignL
   return item;
 }
 
-/// True if column `k` of the embedding takes one value wherever it is non-zero: the eigenvector of eigenvalue 1
-/// of the normalised SCM on one connected component of the SCM graph (ψ ∝ D^1/2 there, embedded as D^-1/2 ψ).
-/// Such a column only says which component a sample is in and puts the samples on a line.
-bool isComponentIndicator(const Eigen::MatrixXd& embedding, Eigen::Index k) {
-  double lo = std::numeric_limits<double>::max();
-  double hi = -lo;
-  for (Eigen::Index i = 0; i < embedding.rows(); ++i) {
-    const double v = embedding(i, k);
-    if (v != 0) lo = std::min(lo, v), hi = std::max(hi, v);
-  }
-  if (hi < lo) return true;
-  return hi - lo <= 1e-6 * std::max(std::abs(lo), std::abs(hi));
+/// True if column `k` of the embedding is constant on each connected component of the SCM graph: an eigenvector of
+/// eigenvalue 1 of the normalised SCM (ψ ∝ D^1/2 on a component, embedded as D^-1/2 ψ). Such a column only says
+/// which component a sample is in. Read off the eigenvalue, not the column's values: the sparse path gives one
+/// component's indicator per such column, the dense reference (one solve of the whole SCM) any basis of that
+/// eigenspace, whose columns mix components and carry rounding outside them.
+bool isComponentConstant(const core::SpectralResult& spectral, bool normalised, int k) {
+  return normalised && k >= 0 && static_cast<std::size_t>(k) < spectral.eigenvalues.size() &&
+         spectral.eigenvalues[static_cast<std::size_t>(k)] >= 1.0 - 1e-9;
 }
 
 }  // namespace
@@ -139,6 +135,8 @@ ClustersPanel::ClustersPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   auto* axesRow = new QHBoxLayout;
   m_xComponent = new QComboBox(scatterBox);
   m_yComponent = new QComboBox(scatterBox);
+  m_xComponent->setObjectName(QStringLiteral("sfeX"));
+  m_yComponent->setObjectName(QStringLiteral("sfeY"));
   m_xComponent->setToolTip(tr("SFE component on the horizontal axis: λᵢᵗ ψᵢ (paper §3.6)"));
   m_yComponent->setToolTip(tr("SFE component on the vertical axis: λᵢᵗ ψᵢ (paper §3.6)"));
   m_colouring = new QComboBox(scatterBox);
@@ -295,12 +293,12 @@ void ClustersPanel::refreshComponents() {
   const bool principal = m_projection->currentIndex() == 0;
   m_scatter->setProjection(principal ? SfeScatter::Projection::Principal : SfeScatter::Projection::Components,
                            m_doc->result().params.spectral.rowNormalise);
-  const Eigen::MatrixXd& embedding = m_spectral->embedding;
+  const bool normalised = m_doc->result().params.spectral.normalise;
   const int columns = m_scatter->axisCount();
   for (int k = 0; k < columns; ++k) {
     QString tip = m_scatter->axisTitle(k);
-    if (!principal && isComponentIndicator(embedding, k))
-      tip += QLatin1Char('\n') + tr("Constant on one connected part of the SCM");
+    if (!principal && isComponentConstant(*m_spectral, normalised, k))
+      tip += QLatin1Char('\n') + tr("Constant on each connected part of the SCM (eigenvalue 1)");
     for (QComboBox* box : {m_xComponent, m_yComponent}) {
       box->addItem(m_scatter->axisName(k));
       box->setItemData(k, tip, Qt::ToolTipRole);
@@ -312,9 +310,9 @@ void ClustersPanel::refreshComponents() {
   if (m_componentsChosen && previousX >= 0 && previousY >= 0 && previousX < columns && previousY < columns) {
     x = previousX, y = previousY;
   } else if (!principal) {
-    // Skip the leading component indicators: they put each component's samples on one point.
+    // Skip the leading eigenvalue-1 columns: they put each component's samples on one point.
     int first = 0;
-    while (first < columns - 2 && isComponentIndicator(embedding, first)) ++first;
+    while (first < columns - 2 && isComponentConstant(*m_spectral, normalised, first)) ++first;
     x = first, y = std::min(first + 1, columns - 1);
   }
   m_xComponent->setCurrentIndex(x);

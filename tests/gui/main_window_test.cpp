@@ -14,6 +14,7 @@
 #include <QAbstractItemModel>
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -38,6 +39,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -245,6 +247,41 @@ TEST_F(StudioWindow, TheSfeScatterAndTheRegionListAreLinkedWithTheSelection) {
   doc.selectRegion(doc.result().regions->regions.front().id);
   settle();
   EXPECT_FALSE(regions->selectedItems().isEmpty());
+}
+
+// The SFE components view starts past the eigenvalue-1 columns (constant on each connected part of the SCM: the
+// bundled elephant's SCM has three parts), with the sparse path's component indicators and with the dense
+// reference's whole-matrix basis of that eigenspace alike.
+TEST_F(StudioWindow, TheSfeComponentsViewSkipsTheColumnsOfEigenvalueOne) {
+  window->findChild<QDockWidget*>("dock.clusters")->raise();
+  auto* projection = window->clustersPanel()->findChild<QComboBox*>("sfeProjection");
+  ASSERT_NE(projection, nullptr);
+  projection->setCurrentIndex(1);
+  settle();
+  const auto firstShown = [&] {
+    const std::vector<double>& values = doc.result().spectral->eigenvalues;
+    const auto ones = std::count_if(values.begin(), values.end(), [](double v) { return v >= 1.0 - 1e-9; });
+    auto* x = window->clustersPanel()->findChild<QComboBox*>("sfeX");
+    auto* y = window->clustersPanel()->findChild<QComboBox*>("sfeY");
+    EXPECT_TRUE(x != nullptr && y != nullptr);
+    if (x == nullptr || y == nullptr) return std::make_pair(-1, -1);
+    EXPECT_GE(ones, 2) << "the sample's SCM is expected in several parts";
+    EXPECT_GT(x->count(), ones + 1);
+    for (int k = 0; k < x->count(); ++k)
+      EXPECT_EQ(x->itemData(k, Qt::ToolTipRole).toString().contains(QStringLiteral("eigenvalue 1")), k < ones)
+          << "column " << k;
+    EXPECT_EQ(y->currentIndex(), x->currentIndex() + 1);
+    return std::make_pair(x->currentIndex(), static_cast<int>(ones));
+  };
+  const auto [sparseFirst, sparseOnes] = firstShown();
+  EXPECT_EQ(sparseFirst, sparseOnes);
+  doc.setParameter(QStringLiteral("spectral.dense"), core::ParamValue{true});
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  settle();
+  ASSERT_TRUE(doc.result().params.spectral.dense);
+  const auto [denseFirst, denseOnes] = firstShown();
+  EXPECT_EQ(denseOnes, sparseOnes);
+  EXPECT_EQ(denseFirst, denseOnes);
 }
 
 TEST_F(StudioWindow, ThePlotsAndTheVoteMatrixExportAsPngAndSvg) {
