@@ -230,7 +230,7 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     for (int v : votes.axisNodes) pairs.push_back({{v, v}, axisDeviation});
   }
 
-  const auto eta = neighbourhoods(samples, sampleNode, skeleton, options);
+  auto eta = neighbourhoods(samples, sampleNode, skeleton, options);
   report(sink, 0.2, "scm");
   if (isCancelled(sink)) {
     result.status = Status::Cancelled;
@@ -248,6 +248,9 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
   // min(i, j). Then Eq. 3 per point pair on the row's relevant pairs sorted by blendOrder. (Until 2026-12-20 all
   // relevant pairs were bucketed into one array first, by a counting and a filling pass in one thread: at 2,000
   // samples of the bundled elephant 272K pairs, 3.3 MB, and the stage took 8 ms, 20–23 in a fresh process.)
+  // η sorted (the kNN neighbourhoods come by distance), so that row i starts η_q past i; the order of a row's
+  // relevant pairs is blendOrder's anyway.
+  for (auto& members : eta) std::sort(members.begin(), members.end());
   const std::vector<std::vector<int>> nodesOf = nodesOfSamples(eta, m);
   const std::vector<std::vector<std::pair<int, double>>> partners = pairsByNode(pairs, n);
   struct Entry {
@@ -256,40 +259,44 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
   };
   std::vector<std::vector<Entry>> upper(m);
   const auto rows = static_cast<std::int64_t>(m);
+  // In blocks of rows, with progress and cancellation between them.
+  constexpr std::int64_t kRowBlock = 2048;
+  for (std::int64_t block = 0; block < rows; block += kRowBlock) {
+    const std::int64_t blockEnd = std::min(rows, block + kRowBlock);
 #pragma omp parallel if (m > 500)
-  {
-    std::vector<Relevant> gamma;
+    {
+      std::vector<Relevant> gamma;
 #pragma omp for schedule(dynamic, 32)
-    for (std::int64_t i = 0; i < rows; ++i) {
-      gamma.clear();
-      for (const int p : nodesOf[i]) {
-        const double di = (samples[i] - skeleton.nodes[p]).norm();
-        for (const auto& [q, deviation] : partners[p]) {
-          const Vec3& nq = skeleton.nodes[q];
-          for (const int j : eta[q]) {
-            if (j <= i) continue;
-            gamma.push_back(
-                {j, static_cast<float>(std::max(di, (samples[j] - nq).norm())), static_cast<float>(deviation)});
+      for (std::int64_t i = block; i < blockEnd; ++i) {
+        gamma.clear();
+        for (const int p : nodesOf[i]) {
+          const double di = (samples[i] - skeleton.nodes[p]).norm();
+          for (const auto& [q, deviation] : partners[p]) {
+            const Vec3& nq = skeleton.nodes[q];
+            const std::vector<int>& members = eta[q];
+            for (auto j = std::upper_bound(members.begin(), members.end(), i); j != members.end(); ++j)
+              gamma.push_back(
+                  {*j, static_cast<float>(std::max(di, (samples[*j] - nq).norm())), static_cast<float>(deviation)});
           }
         }
-      }
-      std::sort(gamma.begin(), gamma.end(), blendOrder);
-      std::size_t distinct = 0;
-      for (auto r = gamma.begin(); r != gamma.end(); ++r)
-        distinct += (r == gamma.begin() || r->j != (r - 1)->j) ? 1 : 0;
-      upper[i].reserve(distinct);
-      for (auto begin = gamma.begin(); begin != gamma.end();) {
-        auto end = begin;
-        while (end != gamma.end() && end->j == begin->j) ++end;
-        upper[i].push_back({begin->j, blend(begin, end, options.blending)});
-        begin = end;
+        std::sort(gamma.begin(), gamma.end(), blendOrder);
+        std::size_t distinct = 0;
+        for (auto r = gamma.begin(); r != gamma.end(); ++r)
+          distinct += (r == gamma.begin() || r->j != (r - 1)->j) ? 1 : 0;
+        upper[i].reserve(distinct);
+        for (auto begin = gamma.begin(); begin != gamma.end();) {
+          auto end = begin;
+          while (end != gamma.end() && end->j == begin->j) ++end;
+          upper[i].push_back({begin->j, blend(begin, end, options.blending)});
+          begin = end;
+        }
       }
     }
-  }
-  report(sink, 0.8, "scm");
-  if (isCancelled(sink)) {
-    result.status = Status::Cancelled;
-    return result;
+    report(sink, 0.2 + 0.6 * static_cast<double>(blockEnd) / static_cast<double>(rows), "scm");
+    if (isCancelled(sink)) {
+      result.status = Status::Cancelled;
+      return result;
+    }
   }
 
   double maxDissimilarity = 0;

@@ -97,9 +97,10 @@ Eigenpairs denseLeading(const Eigen::MatrixXd& a, Index count) {
 }
 
 // Eigen's approximate minimum degree ordering for a matrix whose pattern is already symmetric (the full
-// symmetric matrix the LDLᵀ forms from its triangle). Eigen's AMDOrdering first forms the pattern of Aᵀ + A, a
-// transpose and a sum: the same pattern, two more copies of the matrix (in a fresh process the ordering touched
-// a quarter of the spectral stage's new memory). The same pattern gives the same permutation.
+// symmetric matrix the LDLᵀ forms from its triangle). Eigen's AMDOrdering first forms the pattern of Aᵀ + A from a
+// transposed copy and a sum, two new matrices of the same pattern, where one copy does (the AMD routine overwrites
+// its input); in a fresh process the ordering touched a quarter of the spectral stage's new memory. The same
+// pattern, in the same order, gives the same permutation.
 struct SymmetricAmdOrdering {
   using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
   template <class MatrixType>

@@ -175,6 +175,15 @@ TEST(Spectral, TheWholeDenseDecompositionGivesTheClustersOfThePerComponentOne) {
       EXPECT_NEAR(sparse.countScores[c], dense.countScores[c], 1e-6) << "count " << c + 1;
     EXPECT_EQ(sparse.clusterCount, dense.clusterCount);
     if (sizes.size() == 4) {
+      // Only a test of the count search if the dense basis mixes the blocks: some eigenvalue-1 column then spans
+      // more than 3/4 of the samples, the share above which a component counts as dominant (no block here does).
+      Eigen::Index widest = 0;
+      for (Eigen::Index k = 0; k < 4; ++k) {
+        const auto column = dense.embedding.col(k).cwiseAbs();
+        widest = std::max<Eigen::Index>(widest, (column.array() > 1e-9 * column.maxCoeff()).count());
+      }
+      EXPECT_GT(static_cast<double>(widest), 0.75 * static_cast<double>(dense.embedding.rows()))
+          << "the dense solver returned the blocks' own indicators: choose another seed";
       EXPECT_TRUE(matchesBlocks(sparse.labels, input.block));
       EXPECT_TRUE(matchesBlocks(dense.labels, input.block));
     } else {

@@ -46,7 +46,8 @@ struct SpectralOptions {
   /// (Eigen::SelfAdjointEigenSolver, O(M³)) on a dense copy of the whole covered SCM (§3.6: "eigendecomposition
   /// over the SCM"), instead of Lanczos (Spectra) per connected component. The two bases differ only by
   /// rotations within repeated eigenvalues (e.g. the eigenvalue 1 of each component), which change no SFE
-  /// distance, so both paths give the same clusters. The self-tuning affinity (ARPACK in the paper) is solved
+  /// distance, so both paths give the same SFE distances to rounding and with them the same count scores and,
+  /// but for k-means' nearly tied optima, the same clusters. The self-tuning affinity (ARPACK in the paper) is solved
   /// densely per connected component, as its sparse solve is, because ZP's rotation search starts from its
   /// eigenvectors.
   bool dense = false;
