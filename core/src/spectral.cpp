@@ -913,10 +913,7 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
       // how to split a component that holds the connected body. Beyond the paper: then the components are
       // taken as given and the alignment chooses among the larger counts (measured: K = 2 with 84% of a
       // humanoid in one cluster otherwise).
-      Index components = 0;
-      if (options.normalise) {
-        while (components < n && eigenvalues[components] >= 1.0 - 1e-9) ++components;
-      }
+      const auto components = static_cast<Index>(componentColumns(result.eigenvalues, options.normalise));
       // Only when one component holds most of the samples (the connected body) is it split further; separate
       // blocks of similar size are the clusters. The component sizes come from the SCM's graph, not from the
       // supports of the eigenvectors of eigenvalue 1: the reference path's whole-matrix solver returns any basis
@@ -961,6 +958,13 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
   result.clusterCount = relabelByFirstSample(result.labels);
   report(sink, 1.0, kStage);
   return result;
+}
+
+std::size_t componentColumns(const std::vector<double>& eigenvalues, bool normalised) {
+  if (!normalised) return 0;
+  std::size_t count = 0;
+  while (count < eigenvalues.size() && eigenvalues[count] >= 1.0 - 1e-9) ++count;
+  return count;
 }
 
 std::vector<int> kMeans(const Eigen::MatrixXd& data, int clusters, int restarts, std::uint64_t seed) {

@@ -53,16 +53,6 @@ QTableWidgetItem* cell(const QString& text, Qt::Alignment alignment = Qt::AlignL
   return item;
 }
 
-/// True if column `k` of the embedding is constant on each connected component of the SCM graph: an eigenvector of
-/// eigenvalue 1 of the normalised SCM (ψ ∝ D^1/2 on a component, embedded as D^-1/2 ψ). Such a column only says
-/// which component a sample is in. Read off the eigenvalue, not the column's values: the sparse path gives one
-/// component's indicator per such column, the dense reference (one solve of the whole SCM) any basis of that
-/// eigenspace, whose columns mix components and carry rounding outside them.
-bool isComponentConstant(const core::SpectralResult& spectral, bool normalised, int k) {
-  return normalised && k >= 0 && static_cast<std::size_t>(k) < spectral.eigenvalues.size() &&
-         spectral.eigenvalues[static_cast<std::size_t>(k)] >= 1.0 - 1e-9;
-}
-
 }  // namespace
 
 ClustersPanel::ClustersPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
@@ -293,11 +283,14 @@ void ClustersPanel::refreshComponents() {
   const bool principal = m_projection->currentIndex() == 0;
   m_scatter->setProjection(principal ? SfeScatter::Projection::Principal : SfeScatter::Projection::Components,
                            m_doc->result().params.spectral.rowNormalise);
-  const bool normalised = m_doc->result().params.spectral.normalise;
+  // The leading eigenvalue-1 columns are constant on each connected part of the SCM, whichever basis of that
+  // eigenspace the solver gave (read off the eigenvalues, not the columns' values).
+  const auto constant =
+      static_cast<int>(core::componentColumns(m_spectral->eigenvalues, m_doc->result().params.spectral.normalise));
   const int columns = m_scatter->axisCount();
   for (int k = 0; k < columns; ++k) {
     QString tip = m_scatter->axisTitle(k);
-    if (!principal && isComponentConstant(*m_spectral, normalised, k))
+    if (!principal && k < constant)
       tip += QLatin1Char('\n') + tr("Constant on each connected part of the SCM (eigenvalue 1)");
     for (QComboBox* box : {m_xComponent, m_yComponent}) {
       box->addItem(m_scatter->axisName(k));
@@ -312,7 +305,7 @@ void ClustersPanel::refreshComponents() {
   } else if (!principal) {
     // Skip the leading eigenvalue-1 columns: they put each component's samples on one point.
     int first = 0;
-    while (first < columns - 2 && isComponentConstant(*m_spectral, normalised, first)) ++first;
+    while (first < columns - 2 && first < constant) ++first;
     x = first, y = std::min(first + 1, columns - 1);
   }
   m_xComponent->setCurrentIndex(x);

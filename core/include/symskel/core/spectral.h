@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Sparse>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -103,6 +104,11 @@ struct SfeBasis {
 /// result as spectralAnalysis(scm, options).
 [[nodiscard]] SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const SfeBasis& basis,
                                               const SpectralOptions& options, ProgressSink* sink = nullptr);
+
+/// How many leading SFE columns belong to the eigenvalue 1 of the normalised SCM (`eigenvalues` descending): one per
+/// connected component of the SCM's graph, each constant on every component (an indicator per component from the
+/// sparse path, any basis of that eigenspace from the dense reference). 0 for the raw SCM (`normalised` false).
+[[nodiscard]] std::size_t componentColumns(const std::vector<double>& eigenvalues, bool normalised);
 
 /// Seeded k-means++ with restarts on the rows of `data`; returns a label per row. Exposed for tests.
 [[nodiscard]] std::vector<int> kMeans(const Eigen::MatrixXd& data, int clusters, int restarts, std::uint64_t seed);
