@@ -196,6 +196,7 @@ TEST(ReadPointCloud, StlAsciiAndBinaryMergeCorners) {
 // ---- the shared real shapes --------------------------------------------------------------------------------
 
 TEST(ReadPointCloud, RealCamelNoffSk) {
+  SKIP_WITHOUT_SHARED_DATA();
   const core::PointCloud cloud = readPointCloud(sharedData("paper_models/camel3n.off"));
   EXPECT_EQ(cloud.size(), 17036u);
   ASSERT_TRUE(cloud.hasNormals());
@@ -204,16 +205,19 @@ TEST(ReadPointCloud, RealCamelNoffSk) {
 }
 
 TEST(ReadPointCloud, RealWomanNoff) {
+  SKIP_WITHOUT_SHARED_DATA();
   const core::PointCloud cloud = readPointCloud(sharedData("paper_models/woman_11690.off"));
   EXPECT_EQ(cloud.size(), 11690u);
   EXPECT_TRUE(cloud.hasNormals());
 }
 
 TEST(ReadPointCloud, RealToscaCatVertices) {
+  SKIP_WITHOUT_SHARED_DATA();
   EXPECT_EQ(readPointCloud(sharedData("tosca_sym/cat0.off")).size(), 5000u);
 }
 
 TEST(ReadPointCloud, RealArmadilloObj) {
+  SKIP_WITHOUT_SHARED_DATA();
   const core::PointCloud vertices = readPointCloud(sharedData("meshes/armadillo.obj"));
   EXPECT_EQ(vertices.size(), 43243u);
   EXPECT_EQ(
@@ -222,6 +226,7 @@ TEST(ReadPointCloud, RealArmadilloObj) {
 }
 
 TEST(ReadPointCloud, RealDinopetXyzWithCountLine) {
+  SKIP_WITHOUT_SHARED_DATA();
   const core::PointCloud cloud = readPointCloud(sharedData("paper_models/Dinopet_gaussian_0.001000.xyz"));
   EXPECT_EQ(cloud.size(), 3916u);
   EXPECT_TRUE(cloud.hasNormals());

@@ -17,6 +17,10 @@ inline std::filesystem::path sharedData(const std::string& relative) {
   return std::filesystem::path(SYMSKEL_SHARED_DATA) / relative;
 }
 
+/// Skips the test when the shared data folder (../shared/data beside the checkout) is absent, as the README says.
+#define SKIP_WITHOUT_SHARED_DATA() \
+  if (!std::filesystem::is_directory(SYMSKEL_SHARED_DATA)) GTEST_SKIP() << "no " << SYMSKEL_SHARED_DATA << " here"
+
 inline std::filesystem::path testData(const std::string& relative) {
   return std::filesystem::path(SYMSKEL_TEST_DATA) / "io" / relative;
 }

@@ -25,6 +25,7 @@ core::Skeleton ySkeleton() {
 }
 
 TEST(ReadSkeleton, RealSimplejointCg) {
+  SKIP_WITHOUT_SHARED_DATA();
   const core::Skeleton s = readSkeleton(sharedData("paper_models/simplejoint_v4770_skeleton.cg"));
   EXPECT_EQ(s.nodeCount(), 16);
   ASSERT_EQ(s.edges.size(), 15u);
@@ -33,6 +34,7 @@ TEST(ReadSkeleton, RealSimplejointCg) {
 }
 
 TEST(ReadSkeleton, RealTestAnimationParentList) {
+  SKIP_WITHOUT_SHARED_DATA();
   const core::Skeleton s = readSkeleton(sharedData("paper_models/test_animation.skeleton"));
   EXPECT_EQ(s.nodeCount(), 18);
   EXPECT_EQ(s.edges.size(), 17u);
@@ -40,6 +42,7 @@ TEST(ReadSkeleton, RealTestAnimationParentList) {
 }
 
 TEST(ReadSkeleton, RealElephantTgf) {
+  SKIP_WITHOUT_SHARED_DATA();
   const core::Skeleton s = readSkeleton(sharedData("meshes/elephant.tgf"));
   EXPECT_EQ(s.nodeCount(), 25);
   EXPECT_EQ(s.edges.size(), 24u);
