@@ -33,6 +33,7 @@
 #include <exception>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <string>
 #include <string_view>
@@ -98,21 +99,34 @@ Eigenpairs denseLeading(const Eigen::MatrixXd& a, Index count) {
 
 // Eigen's approximate minimum degree ordering for a matrix whose pattern is already symmetric (the full
 // symmetric matrix the LDLᵀ forms from its triangle). Eigen's AMDOrdering first forms the pattern of Aᵀ + A from a
-// transposed copy and a sum, two new matrices of the same pattern, where one copy does (the AMD routine overwrites
-// its input); in a fresh process the ordering touched a quarter of the spectral stage's new memory. The same
-// pattern, in the same order, gives the same permutation.
+// transposed copy and a sum, two new matrices of the same pattern; the AMD routine overwrites its input, and the
+// LDLᵀ hands it a temporary it discards afterwards (SimplicialCholeskyBase::ordering), so that temporary is
+// ordered in place (taken by non-const reference: a const matrix does not compile). In a fresh process the two
+// copies were a quarter of the spectral stage's new memory. The same pattern, in the same order, gives the same
+// permutation.
 struct SymmetricAmdOrdering {
   using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
-  template <class MatrixType>
-  void operator()(const MatrixType& symmetric, PermutationType& perm) const {
-    Eigen::SparseMatrix<typename MatrixType::Scalar, Eigen::ColMajor, int> work = symmetric;  // overwritten
-    Eigen::internal::minimum_degree_ordering(work, perm);
+  void operator()(SparseMatrix& symmetric, PermutationType& perm) const {
+    Eigen::internal::minimum_degree_ordering(symmetric, perm);
   }
 };
 
 // Eigen's sparse LDLᵀ, with what its symbolic analysis tells about the numeric factorisation to come.
 class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, SymmetricAmdOrdering> {
  public:
+  /// Orders and analyses `a` (its lower triangle is read) and factorises it when `affordable(*this)` accepts
+  /// the analysis: analyzePattern and factorize as one step (what compute does), which permutes `a` once where
+  /// the two calls permute it twice. False when not affordable or not positive definite.
+  template <class Affordable>
+  bool factorizeIf(const SparseMatrix& a, Affordable affordable) {
+    CholMatrixType permuted(a.rows(), a.cols());
+    ConstCholMatrixPtr ordered = nullptr;
+    ordering(a, ordered, permuted);
+    analyzePattern_preordered(*ordered, true);
+    if (info() != Eigen::Success || !affordable(*this)) return false;
+    factorize_preordered<true>(*ordered);
+    return info() == Eigen::Success;
+  }
   /// After analyzePattern: Σ_k c_k² over the column counts c_k of L, the factorisation's work up to a constant.
   [[nodiscard]] double work() const {
     const auto* start = m_matrix.outerIndexPtr();
@@ -139,17 +153,10 @@ class ShiftInvertAbove {
   [[nodiscard]] Index rows() const { return m_a.rows(); }
   [[nodiscard]] Index cols() const { return m_a.cols(); }
   void set_shift(double sigma) {
-    SparseMatrix identity(m_a.rows(), m_a.cols());
-    identity.setIdentity();
-    // One sparse sum: the affinity matrices store no diagonal, and inserting it entry by entry moves the arrays.
-    const SparseMatrix shifted = sigma * identity - m_a;
-    m_factor.analyzePattern(shifted);
-    m_ok = m_factor.info() == Eigen::Success &&
-           static_cast<double>(m_factor.factorNonZeros()) <= kMaxFillRatio * static_cast<double>(m_a.nonZeros()) &&
-           m_factor.work() <= kMaxFactorWork;
-    if (!m_ok) return;
-    m_factor.factorize(shifted);
-    m_ok = m_factor.info() == Eigen::Success;
+    const double limit = kMaxFillRatio * static_cast<double>(m_a.nonZeros());
+    m_ok = m_factor.factorizeIf(shiftedLowerTriangle(sigma), [limit](const CostedLdlt& factor) {
+      return static_cast<double>(factor.factorNonZeros()) <= limit && factor.work() <= kMaxFactorWork;
+    });
   }
   void perform_op(const double* in, double* out) const {
     Eigen::Map<Eigen::VectorXd>(out, rows()) = -m_factor.solve(Eigen::Map<const Eigen::VectorXd>(in, rows()));
@@ -157,6 +164,39 @@ class ShiftInvertAbove {
   [[nodiscard]] bool ok() const { return m_ok; }
 
  private:
+  // The lower triangle of σI − A, the part the LDLᵀ reads, written in compressed columns at its final size
+  // (A's rows ascend in each column, so the diagonal comes first). Eigen's sum σI − A held both triangles and
+  // grew by reallocation: in a fresh process 6 ms of the bundled elephant's 2,000-sample spectral stage. Every
+  // stored entry of A is kept, explicit zeros too (the pattern decides the ordering), and each value is what
+  // that sum computed: σ − a_jj on the diagonal (σ where A stores none) and 0 − a_ij below it.
+  [[nodiscard]] SparseMatrix shiftedLowerTriangle(double sigma) const {
+    const Index n = m_a.cols();
+    Index entries = n;
+    for (Index j = 0; j < n; ++j)
+      for (SparseMatrix::InnerIterator it(m_a, j); it; ++it) entries += it.row() > j ? 1 : 0;
+    SparseMatrix lower(n, n);
+    lower.resizeNonZeros(entries);
+    int* outer = lower.outerIndexPtr();
+    int* inner = lower.innerIndexPtr();
+    double* values = lower.valuePtr();
+    int next = 0;
+    for (Index j = 0; j < n; ++j) {
+      const int diagonal = next;
+      outer[j] = diagonal;
+      inner[diagonal] = static_cast<int>(j);
+      values[diagonal] = sigma;
+      for (SparseMatrix::InnerIterator it(m_a, j); it; ++it) {
+        if (it.row() == j) values[diagonal] = sigma - it.value();
+        if (it.row() <= j) continue;
+        inner[++next] = static_cast<int>(it.row());
+        values[next] = 0.0 - it.value();
+      }
+      ++next;
+    }
+    outer[n] = next;
+    return lower;
+  }
+
   const SparseMatrix& m_a;
   CostedLdlt m_factor;
   bool m_ok = false;
@@ -226,8 +266,10 @@ void fixSigns(Eigen::MatrixXd& vectors) {
 // The `count` leading eigenpairs of the symmetric `a`, computed per connected component and merged (ties in
 // order of the components' smallest vertex). `dense`: each component by the dense solver (the reference path's
 // affinity).
-// `bound`: an upper bound of the eigenvalues, NaN when unknown (see sparseLeading).
-Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense, double bound) {
+// `bound`: an upper bound of the eigenvalues, NaN when unknown (see sparseLeading). `a` is consumed: freed once
+// split into its components, so that the components' solves reuse its memory (Eigen 3.4's SparseMatrix has no
+// move constructor, hence the rvalue reference and not a parameter by value, which would copy it).
+Eigenpairs leadingEigenpairs(SparseMatrix&& a, Index count, bool dense, double bound) {
   const auto solve = [dense, bound](const SparseMatrix& sub, Index wanted) {
     return dense ? denseLeading(Eigen::MatrixXd(sub), wanted) : sparseLeading(sub, wanted, bound);
   };
@@ -274,6 +316,7 @@ Eigenpairs leadingEigenpairs(const SparseMatrix& a, Index count, bool dense, dou
     }
   }
   for (int c = 0; c < components; ++c) subs[c].outerIndexPtr()[subs[c].cols()] = static_cast<int>(entries[c]);
+  SparseMatrix().swap(a);
 
   struct Candidate {
     double value;
@@ -372,18 +415,22 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
   const Index n = points.rows();
   std::vector<std::vector<std::pair<double, Index>>> near(static_cast<std::size_t>(n));
   Eigen::VectorXd sigma = Eigen::VectorXd::Zero(n);
-#pragma omp parallel for schedule(dynamic, 64) if (n > 500)
-  for (Index i = 0; i < n; ++i) {
-    auto& list = near[i];
-    list.reserve(static_cast<std::size_t>(scm.outerIndexPtr()[i + 1] - scm.outerIndexPtr()[i]));
-    for (SparseMatrix::InnerIterator it(scm, i); it; ++it)
-      if (it.row() != i && it.value() != 0)
-        list.emplace_back((points.row(i) - points.row(it.row())).squaredNorm(), it.row());
-    const auto kept = std::min<std::size_t>(list.size(), static_cast<std::size_t>(neighbours));
-    std::partial_sort(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(kept), list.end());
-    list.resize(kept);
-    if (!list.empty())
-      sigma[i] = std::sqrt(list[std::min<std::size_t>(kept, static_cast<std::size_t>(localScale)) - 1].first);
+  // The candidates of a row in one scratch list per thread; a row keeps only its nearest (as lists reserved
+  // at the SCM row's length, the candidates were 2.8 MB of new memory at 2,000 samples of the bundled elephant).
+#pragma omp parallel if (n > 500)
+  {
+    std::vector<std::pair<double, Index>> candidates;
+#pragma omp for schedule(dynamic, 64)
+    for (Index i = 0; i < n; ++i) {
+      candidates.clear();
+      for (SparseMatrix::InnerIterator it(scm, i); it; ++it)
+        if (it.row() != i && it.value() != 0)
+          candidates.emplace_back((points.row(i) - points.row(it.row())).squaredNorm(), it.row());
+      const auto kept = static_cast<std::ptrdiff_t>(std::min<std::size_t>(candidates.size(), neighbours));
+      std::partial_sort(candidates.begin(), candidates.begin() + kept, candidates.end());
+      near[i].assign(candidates.begin(), candidates.begin() + kept);
+      if (kept > 0) sigma[i] = std::sqrt(near[i][std::min<std::ptrdiff_t>(kept, localScale) - 1].first);
+    }
   }
   // Resolution: SFE distances below 1e-3 of the embedding's RMS extent are not resolved. Without this floor a
   // cluster whose samples coincide to 1e-9 (λ^t of its inner eigenvalues) has σ ≈ 1e-9, and any sample slightly
@@ -391,20 +438,44 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
   const double extent = std::sqrt((points.rowwise() - points.colwise().mean()).squaredNorm() / static_cast<double>(n));
   sigma = sigma.cwiseMax(extent > 0 ? 1e-3 * extent : 1.0);
 
-  std::vector<Eigen::Triplet<double>> triplets;
-  std::size_t kept = 0;
-  for (const auto& list : near) kept += list.size();
-  triplets.reserve(2 * kept);
+  // The symmetrised graph (i, j where j is among i's kept neighbours or i among j's) in compressed columns,
+  // written in place: each column's candidate rows, sorted, repeats (mutual neighbours) and underflowed weights
+  // dropped. A_ij is the same from either side (d_ij and σ_i σ_j are), so it is computed once per entry. Through
+  // triplets and setFromTriplets the graph was copied three times.
+  std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
   for (Index i = 0; i < n; ++i) {
-    for (const auto& [squared, j] : near[i]) {
-      const double w = std::exp(-squared / (sigma[i] * sigma[j]));
-      if (w <= 0) continue;
-      triplets.emplace_back(static_cast<int>(i), static_cast<int>(j), w);
-      triplets.emplace_back(static_cast<int>(j), static_cast<int>(i), w);
+    start[i + 1] += static_cast<int>(near[i].size());
+    for (const auto& entry : near[i]) ++start[entry.second + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  SparseMatrix affinity(n, n);
+  affinity.resizeNonZeros(start[n]);
+  int* outer = affinity.outerIndexPtr();
+  int* inner = affinity.innerIndexPtr();
+  double* values = affinity.valuePtr();
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (Index i = 0; i < n; ++i) {
+    for (const auto& entry : near[i]) {
+      inner[fill[i]++] = static_cast<int>(entry.second);
+      inner[fill[entry.second]++] = static_cast<int>(i);
     }
   }
-  SparseMatrix affinity(n, n);
-  affinity.setFromTriplets(triplets.begin(), triplets.end(), [](double x, double y) { return std::max(x, y); });
+  int next = 0;  // never past the column being read: the columns before it kept at most their candidates
+  for (Index j = 0; j < n; ++j) {
+    outer[j] = next;
+    int* const first = inner + start[j];
+    std::sort(first, inner + start[j + 1]);
+    const int* const last = std::unique(first, inner + start[j + 1]);
+    for (const int* row = first; row != last; ++row) {
+      const double squared = (points.row(*row) - points.row(j)).squaredNorm();
+      const double w = std::exp(-squared / (sigma[*row] * sigma[j]));
+      if (w <= 0) continue;
+      values[next] = w;
+      inner[next++] = *row;
+    }
+  }
+  outer[n] = next;
+  affinity.resizeNonZeros(next);
   Eigen::VectorXd scale = Eigen::VectorXd::Zero(n);
   for (Index j = 0; j < n; ++j)
     for (SparseMatrix::InnerIterator it(affinity, j); it; ++it) scale[it.row()] += it.value();
@@ -802,10 +873,10 @@ SfeBasis sfeBasis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions&
   // returned one of the three there. kTieLookahead more eigenpairs tell whether the n-th is tied with the next.
   const Index wanted = std::min<Index>(options.eigenpairs, mc - 1);
   const Index computed = std::min<Index>(wanted + kTieLookahead, mc - 1);
-  const Eigenpairs sfe =
-      options.dense
-          ? wholeDenseLeading(a, computed)
-          : leadingEigenpairs(a, computed, false, options.normalise ? 1.0 : std::numeric_limits<double>::quiet_NaN());
+  const Eigenpairs sfe = options.dense
+                             ? wholeDenseLeading(a, computed)
+                             : leadingEigenpairs(std::move(a), computed, false,
+                                                 options.normalise ? 1.0 : std::numeric_limits<double>::quiet_NaN());
   const Index n = degeneracyFreeCut(sfe.values, wanted);
   basis.eigenvalues = sfe.values.head(n);
   basis.eigenvectors = sfe.vectors.leftCols(n);
@@ -881,12 +952,11 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
   int count = 1;
   const Index maxCount = std::min<Index>(options.maxClusters, mc - 1);  // c = M' would trivially align
   if (n > 0) {
-    const SparseMatrix affinity =
-        selfTuningAffinity(a, points, options.affinityNeighbours, options.localScaleNeighbour);
+    SparseMatrix affinity = selfTuningAffinity(a, points, options.affinityNeighbours, options.localScaleNeighbour);
     report(sink, 0.6, kStage);
     if (isCancelled(sink)) return cancelledResult();
     const Eigenpairs spectrum =
-        leadingEigenpairs(affinity, std::min<Index>(options.maxClusters + 1, mc), options.dense, 1.0);
+        leadingEigenpairs(std::move(affinity), std::min<Index>(options.maxClusters + 1, mc), options.dense, 1.0);
     result.affinityEigenvalues.assign(spectrum.values.data(), spectrum.values.data() + spectrum.values.size());
     report(sink, 0.75, kStage);
     if (isCancelled(sink)) return cancelledResult();
