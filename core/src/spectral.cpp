@@ -439,9 +439,9 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
   sigma = sigma.cwiseMax(extent > 0 ? 1e-3 * extent : 1.0);
 
   // The symmetrised graph (i, j where j is among i's kept neighbours or i among j's) in compressed columns,
-  // written in place: each column's candidate rows, sorted, repeats (mutual neighbours) and underflowed weights
-  // dropped. A_ij is the same from either side (d_ij and σ_i σ_j are), so it is computed once per entry. Through
-  // triplets and setFromTriplets the graph was copied three times.
+  // written in place: each column's candidates (A_ij from i's list and from j's, the same value: d_ij and
+  // σ_i σ_j are symmetric), sorted by row in parallel, repeats and underflowed weights dropped, then the columns
+  // packed. Through triplets and setFromTriplets the graph was copied three times.
   std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
   for (Index i = 0; i < n; ++i) {
     start[i + 1] += static_cast<int>(near[i].size());
@@ -455,24 +455,36 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
   double* values = affinity.valuePtr();
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (Index i = 0; i < n; ++i) {
-    for (const auto& entry : near[i]) {
-      inner[fill[i]++] = static_cast<int>(entry.second);
-      inner[fill[entry.second]++] = static_cast<int>(i);
+    for (const auto& [squared, j] : near[i]) {
+      const double w = std::exp(-squared / (sigma[i] * sigma[j]));
+      inner[fill[i]] = static_cast<int>(j), values[fill[i]++] = w;
+      inner[fill[j]] = static_cast<int>(i), values[fill[j]++] = w;
     }
   }
-  int next = 0;  // never past the column being read: the columns before it kept at most their candidates
+  std::vector<int> kept(static_cast<std::size_t>(n), 0);
+#pragma omp parallel if (n > 500)
+  {
+    std::vector<std::pair<int, double>> column;
+#pragma omp for schedule(dynamic, 64)
+    for (Index j = 0; j < n; ++j) {
+      column.clear();
+      for (int k = start[j]; k < start[j + 1]; ++k)
+        if (values[k] > 0) column.emplace_back(inner[k], values[k]);
+      std::sort(column.begin(), column.end());  // a repeat is an equal pair
+      column.erase(std::unique(column.begin(), column.end()), column.end());
+      int k = start[j];
+      for (const auto& [row, w] : column) inner[k] = row, values[k++] = w;
+      kept[j] = k - start[j];
+    }
+  }
+  int next = 0;
   for (Index j = 0; j < n; ++j) {
     outer[j] = next;
-    int* const first = inner + start[j];
-    std::sort(first, inner + start[j + 1]);
-    const int* const last = std::unique(first, inner + start[j + 1]);
-    for (const int* row = first; row != last; ++row) {
-      const double squared = (points.row(*row) - points.row(j)).squaredNorm();
-      const double w = std::exp(-squared / (sigma[*row] * sigma[j]));
-      if (w <= 0) continue;
-      values[next] = w;
-      inner[next++] = *row;
+    if (next != start[j]) {  // columns only move towards the front
+      std::copy_n(inner + start[j], kept[j], inner + next);
+      std::copy_n(values + start[j], kept[j], values + next);
     }
+    next += kept[j];
   }
   outer[n] = next;
   affinity.resizeNonZeros(next);
