@@ -97,34 +97,29 @@ Eigenpairs denseLeading(const Eigen::MatrixXd& a, Index count) {
   return {solver.eigenvalues().reverse().head(count), solver.eigenvectors().rowwise().reverse().leftCols(count)};
 }
 
-// Eigen's approximate minimum degree ordering for a matrix whose pattern is already symmetric (the full
-// symmetric matrix the LDLᵀ forms from its triangle). Eigen's AMDOrdering first forms the pattern of Aᵀ + A from a
-// transposed copy and a sum, two new matrices of the same pattern; the AMD routine overwrites its input, and the
-// LDLᵀ hands it a temporary it discards afterwards (SimplicialCholeskyBase::ordering), so that temporary is
-// ordered in place (taken by non-const reference: a const matrix does not compile). In a fresh process the two
-// copies were a quarter of the spectral stage's new memory. The same pattern, in the same order, gives the same
-// permutation.
-struct SymmetricAmdOrdering {
-  using PermutationType = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
-  void operator()(SparseMatrix& symmetric, PermutationType& perm) const {
-    Eigen::internal::minimum_degree_ordering(symmetric, perm);
-  }
-};
-
-// Eigen's sparse LDLᵀ, with what its symbolic analysis tells about the numeric factorisation to come.
-class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, SymmetricAmdOrdering> {
+// Eigen's sparse LDLᵀ (AMD ordering), with what its symbolic analysis tells about the numeric factorisation to
+// come.
+class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> {
  public:
-  /// Orders and analyses `a` (its lower triangle is read) and factorises it when `affordable(*this)` accepts
-  /// the analysis: analyzePattern and factorize as one step (what compute does), which permutes `a` once where
-  /// the two calls permute it twice. False when not affordable or not positive definite.
+  using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
+
+  /// Orders and analyses `lower` (a lower triangle with its diagonal) and factorises it when `affordable(*this)`
+  /// accepts the analysis. False when not affordable or not positive definite. What compute() does, with less
+  /// new memory (in a fresh process each new page costs; on this project's build machine ~8 µs):
+  /// - the ordering: Eigen's forms the full symmetric matrix, then Aᵀ + A from a transposed copy and a sum, and
+  ///   the AMD routine first grows its input by a fifth (a copy); here the full symmetric pattern is formed once,
+  ///   one byte per value (AMD reads only the pattern), at the capacity AMD grows it to. The same pattern in the
+  ///   same order (SimplicialCholeskyBase::ordering's), so the same permutation;
+  /// - analyzePattern and factorize permute the matrix twice, this once.
   template <class Affordable>
-  bool factorizeIf(const SparseMatrix& a, Affordable affordable) {
-    CholMatrixType permuted(a.rows(), a.cols());
-    ConstCholMatrixPtr ordered = nullptr;
-    ordering(a, ordered, permuted);
-    analyzePattern_preordered(*ordered, true);
+  bool factorizeIf(const SparseMatrix& lower, Affordable affordable) {
+    m_Pinv = amdOrdering(lower);  // the ordering methods compute the inverse permutation
+    m_P = m_Pinv.inverse();
+    CholMatrixType permuted(lower.rows(), lower.cols());
+    permuted.selfadjointView<Eigen::Upper>() = lower.selfadjointView<Eigen::Lower>().twistedBy(m_P);
+    analyzePattern_preordered(permuted, true);
     if (info() != Eigen::Success || !affordable(*this)) return false;
-    factorize_preordered<true>(*ordered);
+    factorize_preordered<true>(permuted);
     return info() == Eigen::Success;
   }
   /// After analyzePattern: Σ_k c_k² over the column counts c_k of L, the factorisation's work up to a constant.
@@ -139,6 +134,39 @@ class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Symm
   }
   /// After analyzePattern: the non-zeros L will have.
   [[nodiscard]] Index factorNonZeros() const { return m_matrix.nonZeros(); }
+
+ private:
+  // AMD on the full symmetric pattern of `lower`, formed as Eigen's permute_symm_to_fullsymm forms it: scanning
+  // the columns j in order, a diagonal entry goes to column j, an entry (i, j) below it to column j as row i and
+  // to column i as row j.
+  static Permutation amdOrdering(const SparseMatrix& lower) {
+    const Index n = lower.cols();
+    Eigen::SparseMatrix<char, Eigen::ColMajor, int> pattern(n, n);
+    int* outer = pattern.outerIndexPtr();
+    for (Index j = 0; j < n; ++j) {
+      for (SparseMatrix::InnerIterator it(lower, j); it; ++it) {
+        if (it.row() < j) continue;
+        ++outer[j + 1];
+        if (it.row() > j) ++outer[it.row() + 1];
+      }
+    }
+    std::partial_sum(outer, outer + n + 1, outer);
+    const int entries = outer[n];
+    pattern.reserve(entries + entries / 5 + 2 * static_cast<int>(n));  // minimum_degree_ordering's elbow room
+    pattern.resizeNonZeros(entries);
+    int* inner = pattern.innerIndexPtr();
+    std::vector<int> next(outer, outer + n);
+    for (Index j = 0; j < n; ++j) {
+      for (SparseMatrix::InnerIterator it(lower, j); it; ++it) {
+        if (it.row() < j) continue;
+        inner[next[j]++] = static_cast<int>(it.row());
+        if (it.row() > j) inner[next[it.row()]++] = static_cast<int>(j);
+      }
+    }
+    Permutation inverse;
+    Eigen::internal::minimum_degree_ordering(pattern, inverse);
+    return inverse;
+  }
 };
 
 // y = (A − σI)^-1 x for a σ above A's largest eigenvalue, by a sparse Cholesky factorisation of the positive
