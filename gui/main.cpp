@@ -31,10 +31,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -76,6 +78,64 @@ void installTranslations(QApplication& app, const QString& language) {
   if (qt->load(locale, "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath))) app.installTranslator(qt);
 }
 
+// Qt's platform plugin ends the process with abort() when it cannot open a display (exit 134 and five lines of
+// plugin diagnostics). While the application object is made its messages are held back; a fatal one becomes
+// one line and exit 1, the others are passed on once it exists.
+struct HeldMessage {
+  QtMsgType type;
+  QString category;
+  QString text;
+};
+QtMessageHandler& previousHandler() {
+  static QtMessageHandler handler = nullptr;
+  return handler;
+}
+std::vector<HeldMessage>& heldMessages() {
+  static std::vector<HeldMessage> messages;
+  return messages;
+}
+void holdStartupMessage(QtMsgType type, const QMessageLogContext& context, const QString& text) {
+  if (type != QtFatalMsg) {
+    heldMessages().push_back({type, QString::fromLatin1(context.category), text});
+    return;
+  }
+  // The platform plugin's first message names the cause ("could not connect to display :1"); the fatal one
+  // suggests reinstalling.
+  QString cause = text.section('\n', 0, 0);
+  for (const HeldMessage& message : heldMessages()) {
+    if (message.category.startsWith(QLatin1String("qt.qpa"))) {
+      cause = message.text.trimmed();
+      break;
+    }
+  }
+  if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+    cause = QStringLiteral("no display (DISPLAY is not set)");
+  std::fprintf(stderr,
+               "symskel-studio: cannot open the window: %s (run it in a desktop session, or under xvfb-run for "
+               "the scripted mode)\n",
+               cause.toLocal8Bit().constData());
+  std::_Exit(kExitFailure);
+}
+void passOnStartupMessages() {
+  qInstallMessageHandler(previousHandler());
+  for (const HeldMessage& message : heldMessages()) {
+    const QMessageLogContext context;
+    if (previousHandler() != nullptr) previousHandler()(message.type, context, message.text);
+  }
+  heldMessages().clear();
+}
+
+// --help and --version print and exit: they need no display.
+bool onlyPrints(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view argument(argv[i]);
+    if (argument == "--help" || argument == "-h" || argument == "-?" || argument == "--help-all" ||
+        argument == "--version" || argument == "-v")
+      return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -92,7 +152,10 @@ int main(int argc, char** argv) {
   }
   arguments.push_back(nullptr);
   int argumentCount = argc;
+  if (onlyPrints(argc, argv) && !qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  previousHandler() = qInstallMessageHandler(holdStartupMessage);
   QApplication app(argumentCount, arguments.data());
+  passOnStartupMessages();
   QApplication::setOrganizationName("SymSkel");
   QApplication::setApplicationName("SymSkel Studio");
   QApplication::setApplicationVersion(

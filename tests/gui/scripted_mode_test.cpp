@@ -5,6 +5,7 @@
 #include <QFile>
 #include <QImage>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QRegularExpression>
 #include <QSet>
 #include <QTemporaryDir>
@@ -20,8 +21,9 @@ struct Outcome {
   QString output;
 };
 
-Outcome runStudio(const QStringList& arguments) {
+Outcome runStudio(const QStringList& arguments, const QProcessEnvironment& environment = {}) {
   QProcess studio;
+  if (!environment.isEmpty()) studio.setProcessEnvironment(environment);
   studio.start(QStringLiteral(SYMSKEL_STUDIO_PATH), arguments);
   EXPECT_TRUE(studio.waitForFinished(180'000)) << "symskel-studio did not finish";
   Outcome outcome;
@@ -50,6 +52,39 @@ TEST(ScriptedMode, RunsTheSampleAndSavesAScreenshotOfTheWholeWindow) {
     for (int x = 0; x < image.width(); x += 3) colours.insert(image.pixel(x, y));
   }
   EXPECT_GT(colours.size(), 500);
+}
+
+// Without a display Qt's platform plugin aborts the process (exit 134 and five lines about plugins).
+QProcessEnvironment withoutWindowSystem(const QString& display) {
+  QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+  environment.remove("QT_QPA_PLATFORM");
+  environment.remove("WAYLAND_DISPLAY");
+  if (display.isEmpty()) {
+    environment.remove("DISPLAY");
+  } else {
+    environment.insert("DISPLAY", display);
+  }
+  return environment;
+}
+
+TEST(ScriptedMode, WithoutADisplayItFailsWithOneLineAndExitCode1) {
+  for (const QString& display : {QString(), QStringLiteral(":4093")}) {
+    const Outcome outcome = runStudio({"--cloud", testing::sampleCloud(), "--quit"}, withoutWindowSystem(display));
+    EXPECT_EQ(outcome.exitCode, 1) << display.toStdString();
+    EXPECT_EQ(outcome.errors.count('\n'), 1) << outcome.errors.toStdString();
+    EXPECT_TRUE(outcome.errors.contains("cannot open the window")) << outcome.errors.toStdString();
+    EXPECT_TRUE(outcome.errors.contains(display.isEmpty() ? QStringLiteral("DISPLAY is not set") : display))
+        << outcome.errors.toStdString();
+  }
+}
+
+TEST(ScriptedMode, HelpAndVersionNeedNoDisplay) {
+  const Outcome version = runStudio({"--version"}, withoutWindowSystem({}));
+  EXPECT_EQ(version.exitCode, 0) << version.errors.toStdString();
+  EXPECT_TRUE(version.output.startsWith("SymSkel Studio " SYMSKEL_PROJECT_VERSION)) << version.output.toStdString();
+  const Outcome help = runStudio({"--help"}, withoutWindowSystem({}));
+  EXPECT_EQ(help.exitCode, 0) << help.errors.toStdString();
+  EXPECT_TRUE(help.output.contains("--cloud")) << help.output.toStdString();
 }
 
 TEST(ScriptedMode, AMissingInputIsOneLineAndExitCode2) {
