@@ -104,12 +104,13 @@ class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eige
   using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;
 
   /// Orders and analyses `lower` (a lower triangle with its diagonal) and factorises it when `affordable(*this)`
-  /// accepts the analysis. False when not affordable or not positive definite. What compute() does, with less
+  /// accepts the analysis. False when not affordable or not factorisable (a zero pivot: the LDLᵀ does not
+  /// check definiteness). `lower`'s rows must ascend in each column. What compute() does, with less
   /// new memory (in a fresh process each new page costs; on this project's build machine ~8 µs):
   /// - the ordering: Eigen's forms the full symmetric matrix, then Aᵀ + A from a transposed copy and a sum, and
   ///   the AMD routine first grows its input by a fifth (a copy); here the full symmetric pattern is formed once,
-  ///   one byte per value (AMD reads only the pattern), at the capacity AMD grows it to. The same pattern in the
-  ///   same order (SimplicialCholeskyBase::ordering's), so the same permutation;
+  ///   one byte per value (AMD reads only the pattern), at the capacity AMD grows it to. For ascending rows the
+  ///   same pattern in the same order as SimplicialCholeskyBase::ordering's, so the same permutation;
   /// - analyzePattern and factorize permute the matrix twice, this once.
   template <class Affordable>
   bool factorizeIf(const SparseMatrix& lower, Affordable affordable) {
@@ -294,9 +295,10 @@ void fixSigns(Eigen::MatrixXd& vectors) {
 // The `count` leading eigenpairs of the symmetric `a`, computed per connected component and merged (ties in
 // order of the components' smallest vertex). `dense`: each component by the dense solver (the reference path's
 // affinity).
-// `bound`: an upper bound of the eigenvalues, NaN when unknown (see sparseLeading). `a` is consumed: freed once
-// split into its components, so that the components' solves reuse its memory (Eigen 3.4's SparseMatrix has no
-// move constructor, hence the rvalue reference and not a parameter by value, which would copy it).
+// `bound`: an upper bound of the eigenvalues, NaN when unknown (see sparseLeading). `a` is consumed (callers must
+// not use it afterwards): with several components it is freed once split into them, so that their solves reuse
+// its memory; a single component is solved in place. Eigen 3.4's SparseMatrix has no move constructor, hence the
+// rvalue reference and not a parameter by value, which would copy it.
 Eigenpairs leadingEigenpairs(SparseMatrix&& a, Index count, bool dense, double bound) {
   const auto solve = [dense, bound](const SparseMatrix& sub, Index wanted) {
     return dense ? denseLeading(Eigen::MatrixXd(sub), wanted) : sparseLeading(sub, wanted, bound);
@@ -497,9 +499,14 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
     for (Index j = 0; j < n; ++j) {
       column.clear();
       for (int k = start[j]; k < start[j + 1]; ++k)
-        if (values[k] > 0) column.emplace_back(inner[k], values[k]);
-      std::sort(column.begin(), column.end());  // a repeat is an equal pair
-      column.erase(std::unique(column.begin(), column.end()), column.end());
+        if (!(values[k] <= 0)) column.emplace_back(inner[k], values[k]);
+      // A repeated row keeps its largest weight (setFromTriplets' max; both sides give the same one today).
+      std::sort(column.begin(), column.end(), [](const auto& x, const auto& y) {
+        return x.first != y.first ? x.first < y.first : x.second > y.second;
+      });
+      column.erase(
+          std::unique(column.begin(), column.end(), [](const auto& x, const auto& y) { return x.first == y.first; }),
+          column.end());
       int k = start[j];
       for (const auto& [row, w] : column) inner[k] = row, values[k++] = w;
       kept[j] = k - start[j];
@@ -515,7 +522,7 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
     next += kept[j];
   }
   outer[n] = next;
-  affinity.resizeNonZeros(next);
+  affinity.resizeNonZeros(next);  // keeps the capacity of the candidates: no copy
   Eigen::VectorXd scale = Eigen::VectorXd::Zero(n);
   for (Index j = 0; j < n; ++j)
     for (SparseMatrix::InnerIterator it(affinity, j); it; ++it) scale[it.row()] += it.value();
