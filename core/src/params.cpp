@@ -281,6 +281,14 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("point_map.snap_radius", "× node spacing h", "beyond §3.5",
                           "the counterpart's node must be this close to the partner node", "—", 0, 1000,
                           [](Params& p) -> double& { return p.pointMap.snapRadius; }));
+  t.push_back(boolParam("point_map.axis_plane", "beyond §3.5",
+                        "an axis node's mirror plane contains the axis, its normal from the pairs' directions "
+                        "(off: the least-squares reflection of the pairs)",
+                        "—", [](Params& p) -> bool& { return p.pointMap.axisPlane; }));
+  t.push_back(doubleParam("point_map.axis_root", "× max path length", "beyond §3.5",
+                          "with axis_plane, pairs weighted by a Gaussian of this width in their distance from the "
+                          "axis (0: unweighted)",
+                          "—", 0, 10, [](Params& p) -> double& { return p.pointMap.axisRootScale; }));
   t.push_back(doubleParam("spectral.t", "", "§3.6", "diffusion time t of the SFE", "20", 0, 1000,
                           [](Params& p) -> double& { return p.spectral.diffusionTime; }));
   t.push_back(intParam("spectral.eigenpairs", "", "§3.6", "leading SCM eigenpairs in the SFE", "silent", 1, 500,

@@ -3,6 +3,7 @@
 #include "symskel/core/point_index.h"
 
 #include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -50,6 +51,66 @@ std::vector<int> strongestPartner(const VoteResult& votes, int nodeCount) {
   }
   for (int v : votes.axisNodes) partner[v] = v;
   return partner;
+}
+
+// Geodesic distance of each node from the nearest axis node (0 for all without axis nodes).
+std::vector<double> distanceFromAxis(const Eigen::MatrixXd& geodesics, const std::vector<int>& axisNodes) {
+  const auto n = static_cast<int>(geodesics.rows());
+  std::vector<double> distance(static_cast<std::size_t>(n), 0.0);
+  if (axisNodes.empty()) return distance;
+  for (int u = 0; u < n; ++u) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const int a : axisNodes) nearest = std::min(nearest, geodesics(u, a));
+    distance[u] = std::isfinite(nearest) ? nearest : 0.0;
+  }
+  return distance;
+}
+
+// Beyond the paper (PointMapOptions::axisPlane): the mirror plane at the axis node v, for the window `radius`.
+// It passes through v and contains the axis's tangent there (the principal direction of the axis nodes in the
+// window); its normal is the direction the symmetric pairs' differences agree on best, the leading eigenvector of
+// Σ w_u d_u d_uᵀ over the pairs (u, partner u) in the window, d_u the unit difference p_u − p_partner(u) with its
+// tangent part removed and w_u the window's Gaussian times, with a root scale, a Gaussian of u's distance from the
+// axis. One vote per pair: the reflection the other nodes fit (Umeyama) weights a pair by its lever arm, so an
+// articulated limb's far nodes turn the plane about the axis (the synthetic quadruped's rear torso in its second
+// pose: normal 23° off, 65% of its samples mapped wrong). False when the window holds no pair.
+bool fitAxisPlane(int v, double radius, const PointMapInputs& in, const std::vector<int>& partner,
+                  const std::vector<double>& axisDistance, double rootScale, Eigen::Matrix3d& rotation,
+                  Vec3& translation) {
+  const auto& geodesics = *in.geodesics;
+  const auto& nodes = in.skeleton->nodes;
+  Vec3 mean = Vec3::Zero();
+  int count = 0;
+  for (const int a : in.votes->axisNodes) {
+    if (geodesics(v, a) <= radius) mean += nodes[a], ++count;
+  }
+  Vec3 tangent = Vec3::Zero();
+  if (count >= 2) {
+    mean /= count;
+    Eigen::Matrix3d spread = Eigen::Matrix3d::Zero();
+    for (const int a : in.votes->axisNodes) {
+      if (geodesics(v, a) <= radius) spread += (nodes[a] - mean) * (nodes[a] - mean).transpose();
+    }
+    tangent = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(spread).eigenvectors().col(2);
+  }
+  Eigen::Matrix3d votes = Eigen::Matrix3d::Zero();
+  bool any = false;
+  for (int u = 0; u < static_cast<int>(nodes.size()); ++u) {
+    if (partner[u] < 0 || partner[u] == u || geodesics(v, u) > radius) continue;
+    Vec3 d = nodes[u] - nodes[partner[u]];
+    d -= d.dot(tangent) * tangent;
+    if (!(d.norm() > 0)) continue;
+    d.normalize();
+    double w = std::exp(-std::pow(geodesics(v, u) / (0.5 * radius), 2));
+    if (rootScale > 0) w *= std::exp(-std::pow(axisDistance[u] / rootScale, 2));
+    votes += w * d * d.transpose();
+    any = any || w > 0;
+  }
+  if (!any) return false;
+  const Vec3 normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(votes).eigenvectors().col(2);
+  rotation = Eigen::Matrix3d::Identity() - 2 * normal * normal.transpose();
+  translation = 2 * normal.dot(nodes[v]) * normal;
+  return true;
 }
 
 PointMapResult scmArgmax(const PointMapInputs& in) {
@@ -103,8 +164,22 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
   // One byte per node: the threads write neighbouring flags, and std::vector<bool> packs them into shared words
   // (writing them concurrently lost fits under load and made the point map differ from run to run).
   std::vector<char> hasFit(static_cast<std::size_t>(n), 0);
+  const std::vector<double> axisDistance =
+      options.axisPlane ? distanceFromAxis(geodesics, in.votes->axisNodes) : std::vector<double>();
+  const double rootScale = options.axisRootScale * in.maxPathLength;
 #pragma omp parallel for schedule(dynamic, 4)
   for (int v = 0; v < n; ++v) {
+    if (options.axisPlane && partner[v] == v) {
+      for (double radius = startRadius; radius > 0; radius *= options.windowGrowth) {
+        if (fitAxisPlane(v, radius, in, partner, axisDistance, rootScale, result.nodeRotation[v],
+                         result.nodeTranslation[v])) {
+          hasFit[v] = 1;
+          break;
+        }
+        if (radius > largest) break;
+      }
+      continue;
+    }
     std::vector<Vec3> from;
     std::vector<Vec3> to;
     std::vector<double> weights;
