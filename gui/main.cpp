@@ -34,6 +34,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -83,32 +84,40 @@ void installTranslations(QApplication& app, const QString& language) {
 // one line and exit 1, the others are passed on once it exists.
 struct HeldMessage {
   QtMsgType type;
-  QString category;
+  QByteArray file;
+  int line;
+  QByteArray function;
+  QByteArray category;
   QString text;
 };
-QtMessageHandler& previousHandler() {
-  static QtMessageHandler handler = nullptr;
-  return handler;
-}
-std::vector<HeldMessage>& heldMessages() {
-  static std::vector<HeldMessage> messages;
+struct StartupMessages {
+  std::mutex mutex;  // Qt calls the handler from any thread (the xcb event thread starts in the constructor)
+  QtMessageHandler previous = nullptr;
+  std::vector<HeldMessage> held;
+};
+StartupMessages& startupMessages() {
+  static StartupMessages messages;
   return messages;
 }
 void holdStartupMessage(QtMsgType type, const QMessageLogContext& context, const QString& text) {
+  StartupMessages& messages = startupMessages();
+  const std::lock_guard<std::mutex> lock(messages.mutex);
   if (type != QtFatalMsg) {
-    heldMessages().push_back({type, QString::fromLatin1(context.category), text});
+    messages.held.push_back({type, QByteArray(context.file), context.line, QByteArray(context.function),
+                             QByteArray(context.category), text});
     return;
   }
-  // The platform plugin's first message names the cause ("could not connect to display :1"); the fatal one
+  // The platform plugin's first warning names the cause ("could not connect to display :1"); the fatal message
   // suggests reinstalling.
   QString cause = text.section('\n', 0, 0);
-  for (const HeldMessage& message : heldMessages()) {
-    if (message.category.startsWith(QLatin1String("qt.qpa"))) {
+  for (const HeldMessage& message : messages.held) {
+    if (message.type != QtDebugMsg && message.type != QtInfoMsg && message.category.startsWith("qt.qpa")) {
       cause = message.text.trimmed();
       break;
     }
   }
-  if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+      qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
     cause = QStringLiteral("no display (DISPLAY is not set)");
   std::fprintf(stderr,
                "symskel-studio: cannot open the window: %s (run it in a desktop session, or under xvfb-run for "
@@ -116,13 +125,24 @@ void holdStartupMessage(QtMsgType type, const QMessageLogContext& context, const
                cause.toLocal8Bit().constData());
   std::_Exit(kExitFailure);
 }
+// Holding is skipped where the user asked Qt to abort on warnings (the held warning would then abort silently).
+bool holdStartupMessages() {
+  if (!qEnvironmentVariableIsEmpty("QT_FATAL_WARNINGS") || !qEnvironmentVariableIsEmpty("QT_FATAL_CRITICALS"))
+    return false;
+  startupMessages().previous = qInstallMessageHandler(holdStartupMessage);
+  return true;
+}
 void passOnStartupMessages() {
-  qInstallMessageHandler(previousHandler());
-  for (const HeldMessage& message : heldMessages()) {
-    const QMessageLogContext context;
-    if (previousHandler() != nullptr) previousHandler()(message.type, context, message.text);
+  StartupMessages& messages = startupMessages();
+  qInstallMessageHandler(messages.previous);
+  const std::lock_guard<std::mutex> lock(messages.mutex);
+  for (const HeldMessage& message : messages.held) {
+    const QMessageLogContext context(message.file.isEmpty() ? nullptr : message.file.constData(), message.line,
+                                     message.function.isEmpty() ? nullptr : message.function.constData(),
+                                     message.category.isEmpty() ? nullptr : message.category.constData());
+    if (messages.previous != nullptr) messages.previous(message.type, context, message.text);
   }
-  heldMessages().clear();
+  messages.held.clear();
 }
 
 // --help and --version print and exit: they need no display.
@@ -152,10 +172,10 @@ int main(int argc, char** argv) {
   }
   arguments.push_back(nullptr);
   int argumentCount = argc;
-  if (onlyPrints(argc, argv) && !qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  previousHandler() = qInstallMessageHandler(holdStartupMessage);
+  if (onlyPrints(argc, argv) && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  const bool holding = holdStartupMessages();
   QApplication app(argumentCount, arguments.data());
-  passOnStartupMessages();
+  if (holding) passOnStartupMessages();
   QApplication::setOrganizationName("SymSkel");
   QApplication::setApplicationName("SymSkel Studio");
   QApplication::setApplicationVersion(

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace symskel::core {
 
@@ -67,13 +68,14 @@ std::vector<double> distanceFromAxis(const Eigen::MatrixXd& geodesics, const std
 }
 
 // Beyond the paper (PointMapOptions::axisPlane): the mirror plane at the axis node v, for the window `radius`.
-// It passes through v and contains the axis's tangent there (the principal direction of the axis nodes in the
-// window); its normal is the direction the symmetric pairs' differences agree on best, the leading eigenvector of
-// Σ w_u d_u d_uᵀ over the pairs (u, partner u) in the window, d_u the unit difference p_u − p_partner(u) with its
-// tangent part removed and w_u the window's Gaussian times, with a root scale, a Gaussian of u's distance from the
-// axis. One vote per pair: the reflection the other nodes fit (Umeyama) weights a pair by its lever arm, so an
-// articulated limb's far nodes turn the plane about the axis (the synthetic quadruped's rear torso in its second
-// pose: normal 23° off, 65% of its samples mapped wrong). False when the window holds no pair.
+// It passes through v and, where the window holds at least two axis nodes, contains the axis's tangent there
+// (their principal direction). Its normal is the direction the symmetric pairs' differences agree on best: the
+// leading eigenvector of Σ w_u d_u d_uᵀ over the nodes u in the window that have a partner, d_u = p_u −
+// p_partner(u) with its tangent part removed, normalised (a pair votes by direction), w_u the window's Gaussian
+// times, with a root scale, a Gaussian of u's distance from the axis relative to the nearest such u's (the same
+// relative weights, no underflow). One vote per node: the reflection the other nodes fit (Umeyama) weights a pair by
+// its lever arm, so an articulated limb's far nodes turn the plane about the axis (the synthetic quadruped's rear torso
+// in its second pose: normal 23° off, 65% of its samples mapped wrong). False when the window holds no pair.
 bool fitAxisPlane(int v, double radius, const PointMapInputs& in, const std::vector<int>& partner,
                   const std::vector<double>& axisDistance, double rootScale, Eigen::Matrix3d& rotation,
                   Vec3& translation) {
@@ -93,18 +95,24 @@ bool fitAxisPlane(int v, double radius, const PointMapInputs& in, const std::vec
     }
     tangent = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(spread).eigenvectors().col(2);
   }
-  Eigen::Matrix3d votes = Eigen::Matrix3d::Zero();
-  bool any = false;
+  std::vector<int> voters;
+  double nearest = std::numeric_limits<double>::infinity();
   for (int u = 0; u < static_cast<int>(nodes.size()); ++u) {
     if (partner[u] < 0 || partner[u] == u || geodesics(v, u) > radius) continue;
-    Vec3 d = nodes[u] - nodes[partner[u]];
-    d -= d.dot(tangent) * tangent;
+    voters.push_back(u);
+    nearest = std::min(nearest, axisDistance[u]);
+  }
+  Eigen::Matrix3d votes = Eigen::Matrix3d::Zero();
+  bool any = false;
+  for (const int u : voters) {
+    const Vec3 difference = nodes[u] - nodes[partner[u]];
+    Vec3 d = difference - difference.dot(tangent) * tangent;
     if (!(d.norm() > 0)) continue;
     d.normalize();
     double w = std::exp(-std::pow(geodesics(v, u) / (0.5 * radius), 2));
-    if (rootScale > 0) w *= std::exp(-std::pow(axisDistance[u] / rootScale, 2));
+    if (rootScale > 0) w *= std::exp(-(std::pow(axisDistance[u], 2) - std::pow(nearest, 2)) / (rootScale * rootScale));
     votes += w * d * d.transpose();
-    any = any || w > 0;
+    any = any || (w > 0 && d.squaredNorm() > 0);
   }
   if (!any) return false;
   const Vec3 normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(votes).eigenvectors().col(2);

@@ -63,8 +63,9 @@ struct Stride {
 
 Stride stride() {
   Stride s;
+  const Vec3 offset(0.3, 0.2, 0);  // off the origin, so that a wrong translation shows
   const auto add = [&](const Vec3& p) {
-    s.skeleton.nodes.push_back(p);
+    s.skeleton.nodes.push_back(p + offset);
     return static_cast<int>(s.skeleton.nodes.size()) - 1;
   };
   for (int k = 0; k <= 40; ++k) s.spine.push_back(add(Vec3(0, 0, 0.05 * k)));
@@ -115,12 +116,14 @@ TEST(PointMap, AnArticulatedLimbDoesNotTurnTheAxisNodesMirrorPlane) {
     double worst = 0;
     for (const int v : s.spine) {  // those whose window reaches the legs
       EXPECT_TRUE(map.nodeHasFit[v]);
-      if (std::abs(s.skeleton.nodes[v].z() - 0.5) > 0.2) continue;
+      const Vec3& p = s.skeleton.nodes[v];
+      if (options.axisPlane) EXPECT_LT((map.nodeRotation[v] * p + map.nodeTranslation[v] - p).norm(), 1e-9);
+      if (std::abs(p.z() - 0.5) > 0.2) continue;
       worst = std::max(worst, std::acos(std::min(1.0, std::abs(mirrorNormal(map.nodeRotation[v]).x()))));
     }
     return worst * 180.0 / 3.14159265358979;
   };
-  // Measured: under 1° by default, 4.3° with the pairs unweighted by their distance from the axis, 7.5° with the
+  // Measured: 0.5° by default, 3.6° with the pairs unweighted by their distance from the axis, 7.5° with the
   // least-squares reflection of the pairs (the other nodes' fit), which weights the feet by their lever arm.
   PointMapOptions options;
   ASSERT_TRUE(options.axisPlane);

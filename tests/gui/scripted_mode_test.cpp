@@ -57,8 +57,8 @@ TEST(ScriptedMode, RunsTheSampleAndSavesAScreenshotOfTheWholeWindow) {
 // Without a display Qt's platform plugin aborts the process (exit 134 and five lines about plugins).
 QProcessEnvironment withoutWindowSystem(const QString& display) {
   QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-  environment.remove("QT_QPA_PLATFORM");
-  environment.remove("WAYLAND_DISPLAY");
+  for (const char* name : {"QT_QPA_PLATFORM", "WAYLAND_DISPLAY", "XDG_SESSION_TYPE", "QT_FATAL_WARNINGS"})
+    environment.remove(name);
   if (display.isEmpty()) {
     environment.remove("DISPLAY");
   } else {

@@ -31,9 +31,9 @@ struct PointMapOptions {
   double snapRadius = 3.0;     ///< the partner point must map to a node within this many spacings of the
                                ///< partner node (along the skeleton)
   /// An axis node's reflection: the plane through it that contains the axis and whose normal the symmetric
-  /// pairs' directions agree on (one vote per pair); false: the least-squares reflection of the pairs like any
-  /// other node's, which a limb articulated near the axis turns (synthetic quadruped, second pose: rate at 5%
-  /// 0.89 → 0.93; see README, Robustness).
+  /// pairs' directions agree on (each pair votes by direction); false: the least-squares reflection of the pairs
+  /// like any other node's, which a limb articulated near the axis turns (synthetic quadruped, second pose: rate
+  /// at 5% 0.89 → 0.93; see README, Robustness).
   bool axisPlane = true;
   double axisRootScale = 0.05;  ///< with axisPlane, pairs weighted by a Gaussian of their distance from the axis
                                 ///< of this width (× max path length; 0: unweighted): articulation grows along a
