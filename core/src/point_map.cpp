@@ -54,6 +54,9 @@ std::vector<int> strongestPartner(const VoteResult& votes, int nodeCount) {
   return partner;
 }
 
+// The weight of a correspondence at geodesic distance `distance` in a fit window of `radius` (both fits).
+double windowWeight(double distance, double radius) { return std::exp(-std::pow(distance / (0.5 * radius), 2)); }
+
 // Geodesic distance of each node from the nearest axis node (0 for all without axis nodes).
 std::vector<double> distanceFromAxis(const Eigen::MatrixXd& geodesics, const std::vector<int>& axisNodes) {
   const auto n = static_cast<int>(geodesics.rows());
@@ -109,10 +112,10 @@ bool fitAxisPlane(int v, double radius, const PointMapInputs& in, const std::vec
     Vec3 d = difference - difference.dot(tangent) * tangent;
     if (!(d.norm() > 0)) continue;
     d.normalize();
-    double w = std::exp(-std::pow(geodesics(v, u) / (0.5 * radius), 2));
+    double w = windowWeight(geodesics(v, u), radius);
     if (rootScale > 0) w *= std::exp(-(std::pow(axisDistance[u], 2) - std::pow(nearest, 2)) / (rootScale * rootScale));
     votes += w * d * d.transpose();
-    any = any || (w > 0 && d.squaredNorm() > 0);
+    any = any || w > 0;
   }
   if (!any) return false;
   const Vec3 normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(votes).eigenvectors().col(2);
@@ -202,7 +205,7 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
         if (geodesics(v, u) > geodesics(v, partner[u]) + in.spacing) continue;
         from.push_back(nodes[u]);
         to.push_back(nodes[partner[u]]);
-        weights.push_back(std::exp(-std::pow(geodesics(v, u) / (0.5 * radius), 2)));
+        weights.push_back(windowWeight(geodesics(v, u), radius));
       }
       Eigen::Matrix3d rotation;
       Vec3 translation;
