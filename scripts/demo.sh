@@ -27,7 +27,7 @@ mkdir -p out
 studio=("${SYMSKEL_BUILD_DIR}/gui/symskel-studio" --cloud resources/samples/elephant.obj
         --skeleton resources/samples/elephant.tgf --run --screenshot out/elephant.studio.png --size 1600x1000 --quit)
 if [[ -z "${DISPLAY:-}" ]] && command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s "-screen 0 1600x1000x24" "${studio[@]}"
+  xvfb-run -a -s "-screen 0 1600x1000x24 -noreset" "${studio[@]}"
 else
   "${studio[@]}"
 fi

@@ -98,7 +98,7 @@ grep -q "文件不存在" "${work}/studio-zh.txt" || die "symskel-studio --lang 
 studio=("${prefix}/bin/symskel-studio" --cloud "${samples}/elephant.obj" --skeleton "${samples}/elephant.tgf" --run
         --screenshot "${work}/studio.png" --size 1280x800 --quit)
 if [[ -z "${DISPLAY:-}" ]] && command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s "-screen 0 1280x800x24" "${studio[@]}"
+  xvfb-run -a -s "-screen 0 1280x800x24 -noreset" "${studio[@]}"
 else
   "${studio[@]}"
 fi

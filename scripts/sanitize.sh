@@ -78,7 +78,7 @@ export TSAN_OPTIONS
 ctest_command=(ctest --test-dir "${build_dir}" --output-on-failure -j2 --no-tests=error --timeout 2700 "${tests[@]}")
 status=0
 if [[ -z "${DISPLAY:-}" ]] && command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s "-screen 0 1280x800x24" "${ctest_command[@]}" || status=$?
+  xvfb-run -a -s "-screen 0 1280x800x24 -noreset" "${ctest_command[@]}" || status=$?
 else
   "${ctest_command[@]}" || status=$?
 fi

@@ -16,8 +16,10 @@ build_dir="${SYMSKEL_BUILD_DIR:-${root}/build}"
 "${root}/scripts/build.sh"
 
 ctest_command=(ctest --test-dir "${build_dir}" --output-on-failure -j2 --no-tests=error --timeout 900 "$@")
+# -noreset: by default Xvfb resets when its last client disconnects, and a GUI test connecting during that reset
+# (two run at once) fails with "could not connect to display" (seen once in 2026-12-22's runs).
 if [[ -z "${DISPLAY:-}" ]] && command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s "-screen 0 1280x800x24" "${ctest_command[@]}"
+  xvfb-run -a -s "-screen 0 1280x800x24 -noreset" "${ctest_command[@]}"
 else
   "${ctest_command[@]}"
 fi
