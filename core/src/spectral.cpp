@@ -65,10 +65,68 @@ struct Eigenpairs {
   Eigen::MatrixXd vectors;  // rows by values.size(), orthonormal columns
 };
 
+// A symmetric matrix read in place from a square sparse one, without a copy: the rows and columns i of `matrix`
+// with group[i] == id, numbered position[i] (the members' ranks in ascending order), each entry scaled by
+// scale[i]·scale[j] when a scale is given (D^-1/2 C D^-1/2); entries that are zero, after scaling, are left out.
+// The spectral stage reads the SCM's covered samples, normalised, and each connected component of them this
+// way. As copies they were 2 MB each at 2,000 samples of the elephant, new memory in a fresh process, whose
+// first touch costs ~8 µs a page on this project's build machine: without them the run touches 555 pages
+// fewer and takes 57 instead of 61 ms.
+struct SubMatrix {
+  const SparseMatrix* matrix = nullptr;
+  std::vector<Index> members;  // the indices of `matrix` taken, ascending
+  const std::vector<int>* group = nullptr;
+  int id = 0;
+  const std::vector<Index>* position = nullptr;
+  const Eigen::VectorXd* scale = nullptr;  // indexed like `matrix`; nullptr: unscaled
+
+  /// All of `a`: `everything` holds a.rows() zeros (the group), `identity` 0, 1, … (the positions).
+  static SubMatrix whole(const SparseMatrix& a, const std::vector<int>& everything,
+                         const std::vector<Index>& identity) {
+    return {&a, identity, &everything, 0, &identity, nullptr};
+  }
+
+  [[nodiscard]] Index size() const { return static_cast<Index>(members.size()); }
+  /// visit(row, value) for the entries of `column`, rows ascending.
+  template <class Visit>
+  void forEachIn(Index column, Visit&& visit) const {
+    const Index j = members[column];
+    for (SparseMatrix::InnerIterator it(*matrix, j); it; ++it) {
+      if ((*group)[it.row()] != id) continue;
+      const double value = scale != nullptr ? it.value() * ((*scale)[it.row()] * (*scale)[j]) : it.value();
+      if (value != 0) visit((*position)[it.row()], value);
+    }
+  }
+  [[nodiscard]] Index nonZeros() const {
+    Index count = 0;
+    for (Index j = 0; j < size(); ++j) forEachIn(j, [&](Index, double) { ++count; });
+    return count;
+  }
+  [[nodiscard]] SparseMatrix toSparse() const {
+    SparseMatrix out(size(), size());
+    out.resizeNonZeros(nonZeros());
+    Index next = 0;
+    for (Index j = 0; j < size(); ++j) {
+      out.outerIndexPtr()[j] = static_cast<int>(next);
+      forEachIn(j, [&](Index row, double value) {
+        out.innerIndexPtr()[next] = static_cast<int>(row);
+        out.valuePtr()[next++] = value;
+      });
+    }
+    out.outerIndexPtr()[size()] = static_cast<int>(next);
+    return out;
+  }
+  [[nodiscard]] Eigen::MatrixXd toDense() const {
+    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(size(), size());
+    for (Index j = 0; j < size(); ++j) forEachIn(j, [&](Index row, double value) { out(row, j) = value; });
+    return out;
+  }
+};
+
 // Component of each vertex of the graph of the off-diagonal non-zeros of the symmetric `a`, numbered in the
 // order of their smallest vertex.
-std::vector<int> connectedComponents(const SparseMatrix& a, int& count) {
-  const Index n = a.rows();
+std::vector<int> connectedComponents(const SubMatrix& a, int& count) {
+  const Index n = a.size();
   std::vector<int> label(static_cast<std::size_t>(n), -1);
   std::vector<Index> stack;
   count = 0;
@@ -79,12 +137,12 @@ std::vector<int> connectedComponents(const SparseMatrix& a, int& count) {
     while (!stack.empty()) {
       const Index j = stack.back();
       stack.pop_back();
-      for (SparseMatrix::InnerIterator it(a, j); it; ++it) {
-        if (it.value() != 0 && label[it.row()] < 0) {
-          label[it.row()] = count;
-          stack.push_back(it.row());
+      a.forEachIn(j, [&](Index row, double) {
+        if (label[row] < 0) {
+          label[row] = count;
+          stack.push_back(row);
         }
-      }
+      });
     }
     ++count;
   }
@@ -178,9 +236,9 @@ class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eige
 class ShiftInvertAbove {
  public:
   using Scalar = double;
-  explicit ShiftInvertAbove(const SparseMatrix& a) : m_a(a) {}
-  [[nodiscard]] Index rows() const { return m_a.rows(); }
-  [[nodiscard]] Index cols() const { return m_a.cols(); }
+  explicit ShiftInvertAbove(const SubMatrix& a) : m_a(a) {}
+  [[nodiscard]] Index rows() const { return m_a.size(); }
+  [[nodiscard]] Index cols() const { return m_a.size(); }
   void set_shift(double sigma) {
     const double limit = kMaxFillRatio * static_cast<double>(m_a.nonZeros());
     m_ok = m_factor.factorizeIf(shiftedLowerTriangle(sigma), [limit](const CostedLdlt& factor) {
@@ -195,14 +253,12 @@ class ShiftInvertAbove {
  private:
   // The lower triangle of σI − A, the part the LDLᵀ reads, written in compressed columns at its final size
   // (A's rows ascend in each column, so the diagonal comes first). Eigen's sum σI − A held both triangles and
-  // grew by reallocation: in a fresh process 6 ms of the bundled elephant's 2,000-sample spectral stage. Every
-  // stored entry of A is kept, explicit zeros too (the pattern decides the ordering), and each value is what
-  // that sum computed: σ − a_jj on the diagonal (σ where A stores none) and 0 − a_ij below it.
+  // grew by reallocation: in a fresh process 6 ms of the bundled elephant's 2,000-sample spectral stage. Each
+  // value is what that sum computed: σ − a_jj on the diagonal (σ where A has none) and 0 − a_ij below it.
   [[nodiscard]] SparseMatrix shiftedLowerTriangle(double sigma) const {
-    const Index n = m_a.cols();
+    const Index n = m_a.size();
     Index entries = n;
-    for (Index j = 0; j < n; ++j)
-      for (SparseMatrix::InnerIterator it(m_a, j); it; ++it) entries += it.row() > j ? 1 : 0;
+    for (Index j = 0; j < n; ++j) m_a.forEachIn(j, [&](Index row, double) { entries += row > j ? 1 : 0; });
     SparseMatrix lower(n, n);
     lower.resizeNonZeros(entries);
     int* outer = lower.outerIndexPtr();
@@ -214,19 +270,19 @@ class ShiftInvertAbove {
       outer[j] = diagonal;
       inner[diagonal] = static_cast<int>(j);
       values[diagonal] = sigma;
-      for (SparseMatrix::InnerIterator it(m_a, j); it; ++it) {
-        if (it.row() == j) values[diagonal] = sigma - it.value();
-        if (it.row() <= j) continue;
-        inner[++next] = static_cast<int>(it.row());
-        values[next] = 0.0 - it.value();
-      }
+      m_a.forEachIn(j, [&](Index row, double value) {
+        if (row == j) values[diagonal] = sigma - value;
+        if (row <= j) return;
+        inner[++next] = static_cast<int>(row);
+        values[next] = 0.0 - value;
+      });
       ++next;
     }
     outer[n] = next;
     return lower;
   }
 
-  const SparseMatrix& m_a;
+  const SubMatrix& m_a;
   CostedLdlt m_factor;
   bool m_ok = false;
 };
@@ -263,9 +319,9 @@ Eigenpairs lanczosLeading(const SparseMatrix& a, Index count) {
 // maps λ to 1/(λ − σ): the cluster near 1 spreads over [−1/δ, −1/(δ + gap)] and converges in a few restarts to vectors
 // that agree with the dense solver's (tests/core/dense_reference_test.cpp). The factorisation of σI − A (sparse
 // Cholesky, AMD ordering) is done only when it is affordable (ShiftInvertAbove); beyond that the plain Lanczos above.
-Eigenpairs sparseLeading(const SparseMatrix& a, Index count, double bound) {
-  const Index n = a.rows();
-  if (n < kDenseBelow || (count >= n - 1 && n <= kDenseFallbackMax)) return denseLeading(Eigen::MatrixXd(a), count);
+Eigenpairs sparseLeading(const SubMatrix& a, Index count, double bound) {
+  const Index n = a.size();
+  if (n < kDenseBelow || (count >= n - 1 && n <= kDenseFallbackMax)) return denseLeading(a.toDense(), count);
   count = std::min(count, n - 2);
   if (std::isfinite(bound)) {
     ShiftInvertAbove op(a);
@@ -279,7 +335,7 @@ Eigenpairs sparseLeading(const SparseMatrix& a, Index count, double bound) {
       if (solver.info() == Spectra::CompInfo::Successful) return {solver.eigenvalues(), solver.eigenvectors()};
     }
   }
-  return lanczosLeading(a, count);
+  return lanczosLeading(a.toSparse(), count);
 }
 
 // Eigenvector signs are arbitrary; make the largest-magnitude entry of each column positive for reproducible
@@ -294,14 +350,11 @@ void fixSigns(Eigen::MatrixXd& vectors) {
 
 // The `count` leading eigenpairs of the symmetric `a`, computed per connected component and merged (ties in
 // order of the components' smallest vertex). `dense`: each component by the dense solver (the reference path's
-// affinity).
-// `bound`: an upper bound of the eigenvalues, NaN when unknown (see sparseLeading). `a` is consumed (callers must
-// not use it afterwards): with several components it is freed once split into them, so that their solves reuse
-// its memory; a single component is solved in place. Eigen 3.4's SparseMatrix has no move constructor, hence the
-// rvalue reference and not a parameter by value, which would copy it.
-Eigenpairs leadingEigenpairs(SparseMatrix&& a, Index count, bool dense, double bound) {
-  const auto solve = [dense, bound](const SparseMatrix& sub, Index wanted) {
-    return dense ? denseLeading(Eigen::MatrixXd(sub), wanted) : sparseLeading(sub, wanted, bound);
+// affinity). `bound`: an upper bound of the eigenvalues, NaN when unknown (see sparseLeading). The components
+// are read from `a`'s matrix in place (SubMatrix).
+Eigenpairs leadingEigenpairs(const SubMatrix& a, Index count, bool dense, double bound) {
+  const auto solve = [dense, bound](const SubMatrix& sub, Index wanted) {
+    return dense ? denseLeading(sub.toDense(), wanted) : sparseLeading(sub, wanted, bound);
   };
   int components = 0;
   const std::vector<int> component = connectedComponents(a, components);
@@ -311,42 +364,25 @@ Eigenpairs leadingEigenpairs(SparseMatrix&& a, Index count, bool dense, double b
     fixSigns(out.vectors);
     return out;
   }
-  const Index n = a.rows();
+  const Index n = a.size();
   std::vector<std::vector<Index>> members(static_cast<std::size_t>(components));
-  std::vector<Index> local(static_cast<std::size_t>(n));
-  for (Index i = 0; i < n; ++i) {
-    local[i] = static_cast<Index>(members[component[i]].size());
-    members[component[i]].push_back(i);
-  }
-  // Each component's sub-matrix written directly in compressed columns (a column's rows stay ascending: `local`
-  // numbers a component's vertices in ascending order). Through triplets the copy touched three times the memory.
-  // Stored zeros do not connect components (connectedComponents skips them), so they must not be copied into a
-  // component's sub-matrix either: their row may belong to another component.
-  const auto keep = [&](const SparseMatrix::InnerIterator& it, Index j) {
-    return it.value() != 0 && component[it.row()] == component[j];
-  };
-  std::vector<Index> entries(static_cast<std::size_t>(components), 0);
-  for (Index j = 0; j < n; ++j)
-    for (SparseMatrix::InnerIterator it(a, j); it; ++it) entries[component[j]] += keep(it, j) ? 1 : 0;
-  std::vector<SparseMatrix> subs(static_cast<std::size_t>(components));
+  for (Index i = 0; i < n; ++i) members[component[i]].push_back(i);
+  // Each component as a SubMatrix of a's matrix: its group and positions indexed like that matrix.
+  const auto outer = static_cast<std::size_t>(a.matrix->rows());
+  std::vector<int> group(outer, -1);
+  std::vector<Index> position(outer, -1);
+  std::vector<SubMatrix> subs(static_cast<std::size_t>(components));
   for (int c = 0; c < components; ++c) {
-    const auto size = static_cast<Index>(members[c].size());
-    subs[c].resize(size, size);
-    subs[c].resizeNonZeros(entries[c]);
-    entries[c] = 0;  // from here: the next free slot
-  }
-  for (Index j = 0; j < n; ++j) {
-    SparseMatrix& sub = subs[component[j]];
-    Index& next = entries[component[j]];
-    sub.outerIndexPtr()[local[j]] = static_cast<int>(next);
-    for (SparseMatrix::InnerIterator it(a, j); it; ++it) {
-      if (!keep(it, j)) continue;
-      sub.innerIndexPtr()[next] = static_cast<int>(local[it.row()]);
-      sub.valuePtr()[next++] = it.value();
+    SubMatrix& sub = subs[c];
+    sub = {a.matrix, {}, &group, c, &position, a.scale};
+    sub.members.reserve(members[c].size());
+    for (const Index i : members[c]) {
+      const Index original = a.members[i];
+      group[original] = c;
+      position[original] = static_cast<Index>(sub.members.size());
+      sub.members.push_back(original);
     }
   }
-  for (int c = 0; c < components; ++c) subs[c].outerIndexPtr()[subs[c].cols()] = static_cast<int>(entries[c]);
-  SparseMatrix().swap(a);
 
   struct Candidate {
     double value;
@@ -364,11 +400,10 @@ Eigenpairs leadingEigenpairs(SparseMatrix&& a, Index count, bool dense, double b
   std::vector<Eigenpairs> parts(static_cast<std::size_t>(components));
   std::vector<std::exception_ptr> failures(static_cast<std::size_t>(components));
 #pragma omp parallel for schedule(dynamic, 1) if (n >= kParallelComponentsFrom)
-  for (int position = 0; position < components; ++position) {
-    const int c = order[position];
+  for (int rank = 0; rank < components; ++rank) {
+    const int c = order[rank];
     try {
-      parts[c] = solve(subs[c], std::min(count, subs[c].rows()));
-      SparseMatrix().swap(subs[c]);
+      parts[c] = solve(subs[c], std::min(count, subs[c].size()));
     } catch (...) {
       failures[c] = std::current_exception();
     }
@@ -397,14 +432,14 @@ Eigenpairs leadingEigenpairs(SparseMatrix&& a, Index count, bool dense, double b
 // The reference path's decomposition of the SCM (§3.6 as the paper did it): the dense solver on the whole
 // matrix at once, its components not separated. Within an eigenvalue repeated across components the basis is
 // the solver's, not the components' indicators; no SFE distance depends on that basis.
-Eigenpairs wholeDenseLeading(const SparseMatrix& a, Index count) {
-  Eigenpairs out = denseLeading(Eigen::MatrixXd(a), count);
+Eigenpairs wholeDenseLeading(const SubMatrix& a, Index count) {
+  Eigenpairs out = denseLeading(a.toDense(), count);
   fixSigns(out.vectors);
   return out;
 }
 
 // The size of the largest connected component of the graph of `a`'s off-diagonal non-zeros.
-Index largestComponentSize(const SparseMatrix& a) {
+Index largestComponentSize(const SubMatrix& a) {
   int count = 0;
   const std::vector<int> component = connectedComponents(a, count);
   std::vector<Index> size(static_cast<std::size_t>(count), 0);
@@ -441,7 +476,7 @@ double signedPower(double value, double exponent) {
 // whose spectrum has many eigenvalues near 1, and both count criteria then over-count (block SCMs of the
 // tests: eigengap 8–12 instead of 3–5, self-tuning 6 instead of 3). The SCM says which samples can share an
 // orbit at all; its graph inside a cluster is as well connected as the SCM itself.
-SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points, int neighbours, int localScale) {
+SparseMatrix selfTuningAffinity(const SubMatrix& scm, const RowMatrix& points, int neighbours, int localScale) {
   const Index n = points.rows();
   std::vector<std::vector<std::pair<double, Index>>> near(static_cast<std::size_t>(n));
   Eigen::VectorXd sigma = Eigen::VectorXd::Zero(n);
@@ -453,9 +488,9 @@ SparseMatrix selfTuningAffinity(const SparseMatrix& scm, const RowMatrix& points
 #pragma omp for schedule(dynamic, 64)
     for (Index i = 0; i < n; ++i) {
       candidates.clear();
-      for (SparseMatrix::InnerIterator it(scm, i); it; ++it)
-        if (it.row() != i && it.value() != 0)
-          candidates.emplace_back((points.row(i) - points.row(it.row())).squaredNorm(), it.row());
+      scm.forEachIn(i, [&](Index row, double) {
+        if (row != i) candidates.emplace_back((points.row(i) - points.row(row)).squaredNorm(), row);
+      });
       const auto kept = static_cast<std::ptrdiff_t>(std::min<std::size_t>(candidates.size(), neighbours));
       std::partial_sort(candidates.begin(), candidates.begin() + kept, candidates.end());
       near[i].assign(candidates.begin(), candidates.begin() + kept);
@@ -839,39 +874,31 @@ std::vector<Index> coveredSamples(const SparseMatrix& scm, std::vector<Index>& l
   return samples;
 }
 
-// The covered sub-matrix, written column by column: `local` keeps the order of the rows, so each column stays
-// sorted (through triplets this copy was 5 ms of the stage at 2,000 samples). `degree` receives its row sums.
-SparseMatrix coveredSubMatrix(const SparseMatrix& scm, const std::vector<Index>& samples,
-                              const std::vector<Index>& local, Eigen::VectorXd& degree) {
-  const auto mc = static_cast<Index>(samples.size());
-  SparseMatrix a(mc, mc);
-  degree = Eigen::VectorXd::Zero(mc);
-  const auto kept = [&](const SparseMatrix::InnerIterator& it) { return local[it.row()] >= 0 && it.value() != 0; };
-  Index entries = 0;
+// The row sums of the covered sub-matrix of the SCM (`samples`, `local` from coveredSamples), in the order the
+// normalisation has always summed them: column by column, each column's rows ascending.
+Eigen::VectorXd coveredDegrees(const SparseMatrix& scm, const std::vector<Index>& samples,
+                               const std::vector<Index>& local) {
+  Eigen::VectorXd degree = Eigen::VectorXd::Zero(static_cast<Index>(samples.size()));
   for (const Index j : samples)
-    for (SparseMatrix::InnerIterator it(scm, j); it; ++it) entries += kept(it) ? 1 : 0;
-  a.resizeNonZeros(entries);
-  auto* outer = a.outerIndexPtr();
-  auto* inner = a.innerIndexPtr();
-  auto* values = a.valuePtr();
-  Index next = 0;
-  for (Index column = 0; column < mc; ++column) {
-    outer[column] = static_cast<int>(next);
-    for (SparseMatrix::InnerIterator it(scm, samples[column]); it; ++it) {
-      if (!kept(it)) continue;
-      inner[next] = static_cast<int>(local[it.row()]);
-      values[next++] = it.value();
-      degree[local[it.row()]] += it.value();
-    }
-  }
-  outer[mc] = static_cast<int>(next);
-  return a;
+    for (SparseMatrix::InnerIterator it(scm, j); it; ++it)
+      if (local[it.row()] >= 0 && it.value() != 0) degree[local[it.row()]] += it.value();
+  return degree;
 }
 
-// 2. A = D^-1/2 C D^-1/2 (degrees are > 0: every covered row has a positive off-diagonal entry).
-void normaliseInPlace(SparseMatrix& a, const Eigen::VectorXd& invSqrtDegree) {
-  for (Index j = 0; j < a.outerSize(); ++j)
-    for (SparseMatrix::InnerIterator it(a, j); it; ++it) it.valueRef() *= invSqrtDegree[it.row()] * invSqrtDegree[j];
+// The covered samples' sub-matrix of the SCM as a SubMatrix: `group` receives 0 for the covered samples, −1 for
+// the others; `scale` (when normalised) D^-1/2 indexed by SCM sample, so that the entries are
+// D^-1/2 C D^-1/2 (2.).
+SubMatrix coveredSubMatrix(const SparseMatrix& scm, const std::vector<Index>& samples, const std::vector<Index>& local,
+                           std::vector<int>& group) {
+  group.assign(static_cast<std::size_t>(scm.rows()), -1);
+  for (const Index i : samples) group[i] = 0;
+  return {&scm, samples, &group, 0, &local, nullptr};
+}
+
+Eigen::VectorXd scaleBySample(const Eigen::VectorXd& invSqrtDegree, const std::vector<Index>& samples, Index m) {
+  Eigen::VectorXd scale = Eigen::VectorXd::Zero(m);
+  for (std::size_t i = 0; i < samples.size(); ++i) scale[samples[i]] = invSqrtDegree[static_cast<Index>(i)];
+  return scale;
 }
 
 SpectralResult cancelledResult() {
@@ -902,10 +929,11 @@ SfeBasis sfeBasis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions&
   basis.covered = coveredSamples(scm, local);
   const auto mc = static_cast<Index>(basis.covered.size());
   if (mc < 2) return basis;
-  Eigen::VectorXd degree;
-  SparseMatrix a = coveredSubMatrix(scm, basis.covered, local, degree);
-  basis.invSqrtDegree = degree.cwiseSqrt().cwiseInverse();
-  if (options.normalise) normaliseInPlace(a, basis.invSqrtDegree);
+  basis.invSqrtDegree = coveredDegrees(scm, basis.covered, local).cwiseSqrt().cwiseInverse();
+  std::vector<int> group;
+  SubMatrix a = coveredSubMatrix(scm, basis.covered, local, group);
+  const Eigen::VectorXd scale = scaleBySample(basis.invSqrtDegree, basis.covered, scm.rows());
+  if (options.normalise) a.scale = &scale;
   report(sink, 0.1, kStage);
   if (isCancelled(sink)) {
     basis.status = Status::Cancelled;
@@ -920,10 +948,10 @@ SfeBasis sfeBasis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions&
   // returned one of the three there. kTieLookahead more eigenpairs tell whether the n-th is tied with the next.
   const Index wanted = std::min<Index>(options.eigenpairs, mc - 1);
   const Index computed = std::min<Index>(wanted + kTieLookahead, mc - 1);
-  const Eigenpairs sfe = options.dense
-                             ? wholeDenseLeading(a, computed)
-                             : leadingEigenpairs(std::move(a), computed, false,
-                                                 options.normalise ? 1.0 : std::numeric_limits<double>::quiet_NaN());
+  const Eigenpairs sfe =
+      options.dense
+          ? wholeDenseLeading(a, computed)
+          : leadingEigenpairs(a, computed, false, options.normalise ? 1.0 : std::numeric_limits<double>::quiet_NaN());
   const Index n = degeneracyFreeCut(sfe.values, wanted);
   basis.eigenvalues = sfe.values.head(n);
   basis.eigenvectors = sfe.vectors.leftCols(n);
@@ -959,15 +987,16 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
     report(sink, 1.0, kStage);
     return result;
   }
-  // The covered sub-matrix again (the basis does not keep it: at 10,000 samples it is 50 MB; rebuilding it is
-  // about 1 ms at 2,000): the self-tuning affinity's candidate neighbours are its non-zeros.
+  // The covered sub-matrix again, read in place: the self-tuning affinity's candidate neighbours are its
+  // non-zeros.
   std::vector<Index> local(static_cast<std::size_t>(m), -1);
   for (Index i = 0; i < mc; ++i) local[samples[i]] = i;
-  Eigen::VectorXd degree;
-  SparseMatrix a = coveredSubMatrix(scm, samples, local, degree);
   // The same arithmetic as in sfeBasis: a basis of another SCM with the same covered samples differs here.
-  if (degree.cwiseSqrt().cwiseInverse() != basis.invSqrtDegree) throw mismatch();
-  if (options.normalise) normaliseInPlace(a, basis.invSqrtDegree);
+  if (coveredDegrees(scm, samples, local).cwiseSqrt().cwiseInverse() != basis.invSqrtDegree) throw mismatch();
+  std::vector<int> group;
+  SubMatrix a = coveredSubMatrix(scm, samples, local, group);
+  const Eigen::VectorXd scale = scaleBySample(basis.invSqrtDegree, samples, m);
+  if (options.normalise) a.scale = &scale;
 
   // 4. SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i)) (§3.6; the printed SFE has a stray "b" and the SFD
   // sum lacks the square on |ψ_k(x_i) − ψ_k(x_j)|: SFD is the Euclidean distance in SFE space).
@@ -1002,8 +1031,11 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
     SparseMatrix affinity = selfTuningAffinity(a, points, options.affinityNeighbours, options.localScaleNeighbour);
     report(sink, 0.6, kStage);
     if (isCancelled(sink)) return cancelledResult();
-    const Eigenpairs spectrum =
-        leadingEigenpairs(std::move(affinity), std::min<Index>(options.maxClusters + 1, mc), options.dense, 1.0);
+    const std::vector<int> everything(static_cast<std::size_t>(mc), 0);
+    std::vector<Index> identity(static_cast<std::size_t>(mc));
+    std::iota(identity.begin(), identity.end(), Index{0});
+    const Eigenpairs spectrum = leadingEigenpairs(SubMatrix::whole(affinity, everything, identity),
+                                                  std::min<Index>(options.maxClusters + 1, mc), options.dense, 1.0);
     result.affinityEigenvalues.assign(spectrum.values.data(), spectrum.values.data() + spectrum.values.size());
     report(sink, 0.75, kStage);
     if (isCancelled(sink)) return cancelledResult();

@@ -65,9 +65,33 @@ struct ScmOptions {
   return options.maxSamples > 0 ? std::min(samples, static_cast<std::size_t>(options.maxSamples)) : samples;
 }
 
+/// An Eigen::SparseMatrix<double> that moves. Eigen 3.4's has neither a move constructor nor a move assignment,
+/// so moving one copies it: the pipeline's `make_shared<ScmResult>(buildScm(...))` copied the 2,000-sample SCM
+/// of the elephant (2 MB; the SCM stage 16 → 11.5 ms in a fresh process).
+class MovableSparseMatrix : public Eigen::SparseMatrix<double> {
+ public:
+  using Base = Eigen::SparseMatrix<double>;
+  using Base::Base;
+  MovableSparseMatrix() = default;
+  MovableSparseMatrix(const MovableSparseMatrix&) = default;
+  MovableSparseMatrix(MovableSparseMatrix&& other) noexcept { swap(other); }
+  ~MovableSparseMatrix() = default;
+  MovableSparseMatrix& operator=(const MovableSparseMatrix&) = default;
+  MovableSparseMatrix& operator=(MovableSparseMatrix&& other) noexcept {
+    swap(other);
+    return *this;
+  }
+  /// Any sparse expression, as Eigen::SparseMatrix's own assignment.
+  template <class Other>
+  MovableSparseMatrix& operator=(const Other& other) {
+    Base::operator=(other);
+    return *this;
+  }
+};
+
 struct ScmResult {
   /// #K by #K symmetric, C_ij in (0, 1]; diagonal stored as 1. K = min(M, maxSamples), or M if maxSamples is 0.
-  Eigen::SparseMatrix<double> matrix;
+  MovableSparseMatrix matrix;
   /// Node-pair dissimilarity D_{n_p,n_q} = min over electors containing the pair of D_E, for every node pair
   /// used (axis pairs: the median over the symmetric pairs).
   std::vector<std::pair<NodePair, double>> nodePairDissimilarity;
