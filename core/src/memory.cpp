@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstring>
 
 namespace symskel::core {
 
@@ -26,6 +27,17 @@ MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, c
   const std::size_t covered = scmSpan(samples, params.scm);
   estimate.sampleBytes = squared(covered) * perSamplePair;
   return estimate;
+}
+
+void zeroInParallel(void* data, std::size_t bytes) {
+  constexpr std::size_t kChunk = 64 * 1024;  // 16 pages: small enough to share, large enough to amortise the loop
+  auto* begin = static_cast<unsigned char*>(data);
+  const auto chunks = static_cast<std::int64_t>((bytes + kChunk - 1) / kChunk);
+#pragma omp parallel for schedule(static) if (chunks > 4)
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const std::size_t offset = static_cast<std::size_t>(c) * kChunk;
+    std::memset(begin + offset, 0, std::min(kChunk, bytes - offset));
+  }
 }
 
 std::string formatBytes(std::uint64_t bytes) {

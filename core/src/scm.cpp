@@ -1,5 +1,6 @@
 #include "symskel/core/scm.h"
 
+#include "symskel/core/memory.h"
 #include "symskel/core/point_index.h"
 #include "symskel/core/skeleton_graph.h"
 
@@ -329,6 +330,8 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
   auto* outer = matrix.outerIndexPtr();
   auto* inner = matrix.innerIndexPtr();
   auto* values = matrix.valuePtr();
+  zeroInParallel(inner, sizeof(*inner) * (offDiagonal + m));  // first touches in parallel: the fill below scatters
+  zeroInParallel(values, sizeof(*values) * (offDiagonal + m));
   outer[0] = 0;
   for (std::uint64_t i = 0; i < m; ++i) outer[i + 1] = outer[i] + static_cast<int>(columnSize[i]);
   std::vector<int> next(outer, outer + m);

@@ -181,6 +181,31 @@ class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eige
     factorize_preordered<true>(permuted);
     return info() == Eigen::Success;
   }
+  /// out = −M⁻¹ in for the factorised M = P⁻¹ L D Lᵀ P, `work` n values of scratch: the arithmetic of solve()
+  /// (the permutation, L's unit lower solve by columns, the reciprocals of D, Lᵀ's solve by rows, the inverse
+  /// permutation) in the same order, without its temporaries and generic iterators: the Lanczos steps of the
+  /// elephant's 2,000-sample spectral stage ~1 ms faster. L holds its strictly lower part, rows ascending.
+  void solveNegated(const double* in, double* out, double* work) const {
+    const Index n = m_matrix.cols();
+    const int* start = m_matrix.outerIndexPtr();
+    const int* row = m_matrix.innerIndexPtr();
+    const double* value = m_matrix.valuePtr();
+    const int* forward = m_P.indices().data();
+    for (Index i = 0; i < n; ++i) work[forward[i]] = in[i];
+    for (Index j = 0; j < n; ++j) {
+      const double x = work[j];
+      if (x == 0) continue;
+      for (int k = start[j]; k < start[j + 1]; ++k) work[row[k]] -= x * value[k];
+    }
+    for (Index i = 0; i < n; ++i) work[i] = (1.0 / m_diag[i]) * work[i];
+    for (Index j = n - 1; j >= 0; --j) {
+      double x = work[j];
+      for (int k = start[j]; k < start[j + 1]; ++k) x -= value[k] * work[row[k]];
+      work[j] = x;
+    }
+    const int* backward = m_Pinv.indices().data();
+    for (Index i = 0; i < n; ++i) out[backward[i]] = -work[i];
+  }
   /// After analyzePattern: Σ_k c_k² over the column counts c_k of L, the factorisation's work up to a constant.
   [[nodiscard]] double work() const {
     const auto* start = m_matrix.outerIndexPtr();
@@ -245,9 +270,7 @@ class ShiftInvertAbove {
       return static_cast<double>(factor.factorNonZeros()) <= limit && factor.work() <= kMaxFactorWork;
     });
   }
-  void perform_op(const double* in, double* out) const {
-    Eigen::Map<Eigen::VectorXd>(out, rows()) = -m_factor.solve(Eigen::Map<const Eigen::VectorXd>(in, rows()));
-  }
+  void perform_op(const double* in, double* out) const { m_factor.solveNegated(in, out, m_work.data()); }
   [[nodiscard]] bool ok() const { return m_ok; }
 
  private:
@@ -284,6 +307,7 @@ class ShiftInvertAbove {
 
   const SubMatrix& m_a;
   CostedLdlt m_factor;
+  mutable std::vector<double> m_work = std::vector<double>(static_cast<std::size_t>(m_a.size()));
   bool m_ok = false;
 };
 

@@ -21,6 +21,7 @@ symskel_add_test(core_tests core
   dense_reference_test.cpp
   evaluation_test.cpp
   virtual_scan_test.cpp
+  memory_test.cpp
   LIBS symskel::core symskel::test_support)
 target_compile_definitions(core_tests PRIVATE SYMSKEL_CORE_DIR="${CMAKE_SOURCE_DIR}/core")
 if(SYMSKEL_OPENMP)
