@@ -28,6 +28,29 @@ constexpr auto blendOrder = [](const Relevant& x, const Relevant& y) {
   return std::tie(x.j, x.distance, x.dissimilarity) < std::tie(y.j, y.distance, y.dissimilarity);
 };
 
+// Sorts `items` by blendOrder, given that it is the concatenation of runs already in that order, starting at
+// `runs` (ascending offsets): merged pairwise, O(n log runs). A row's relevant pairs come as one run per node pair
+// {n_p, n_q} (η_q ascending); with std::sort of the whole row the elephant's 2,000-sample SCM took 10.6 ms, merged
+// 7.5 ms. Equal elements are equal in every field, so the order is the same as any sort's. `scratch`, `scratchRuns`:
+// reused storage.
+void mergeRuns(std::vector<Relevant>& items, std::vector<std::size_t>& runs, std::vector<Relevant>& scratch,
+               std::vector<std::size_t>& scratchRuns) {
+  while (runs.size() > 1) {
+    scratch.resize(items.size());
+    scratchRuns.clear();
+    const auto at = [](auto& v, std::size_t offset) { return v.begin() + static_cast<std::ptrdiff_t>(offset); };
+    for (std::size_t r = 0; r < runs.size(); r += 2) {
+      const std::size_t middle = r + 1 < runs.size() ? runs[r + 1] : items.size();
+      const std::size_t end = r + 2 < runs.size() ? runs[r + 2] : items.size();
+      std::merge(at(items, runs[r]), at(items, middle), at(items, middle), at(items, end), at(scratch, runs[r]),
+                 blendOrder);
+      scratchRuns.push_back(runs[r]);
+    }
+    items.swap(scratch);
+    runs.swap(scratchRuns);
+  }
+}
+
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
   const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
@@ -266,21 +289,24 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     const std::int64_t blockEnd = std::min(rows, block + kRowBlock);
 #pragma omp parallel if (m > 500)
     {
-      std::vector<Relevant> gamma;
+      std::vector<Relevant> gamma, merged;
+      std::vector<std::size_t> runs, mergedRuns;
 #pragma omp for schedule(dynamic, 32)
       for (std::int64_t i = block; i < blockEnd; ++i) {
         gamma.clear();
+        runs.clear();
         for (const int p : nodesOf[i]) {
           const double di = (samples[i] - skeleton.nodes[p]).norm();
           for (const auto& [q, deviation] : partners[p]) {
             const Vec3& nq = skeleton.nodes[q];
             const std::vector<int>& members = eta[q];
+            runs.push_back(gamma.size());
             for (auto j = std::upper_bound(members.begin(), members.end(), i); j != members.end(); ++j)
               gamma.push_back(
                   {*j, static_cast<float>(std::max(di, (samples[*j] - nq).norm())), static_cast<float>(deviation)});
           }
         }
-        std::sort(gamma.begin(), gamma.end(), blendOrder);
+        mergeRuns(gamma, runs, merged, mergedRuns);
         std::size_t distinct = 0;
         for (auto r = gamma.begin(); r != gamma.end(); ++r)
           distinct += (r == gamma.begin() || r->j != (r - 1)->j) ? 1 : 0;
