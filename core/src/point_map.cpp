@@ -261,6 +261,7 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
   const PointIndex index(points);
   const PointIndex nodeIndex(nodes);
   constexpr int kSnapCandidates = 32;
+  constexpr int kFirstCandidates = 8;
 #pragma omp parallel for schedule(dynamic, 64)
   for (long long s = 0; s < static_cast<long long>(samples.size()); ++s) {
     const Vec3& x = points[samples[s]];
@@ -283,13 +284,21 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
     }
     // Snap to the nearest input point associated with (a node near) the partner node.
     const int expected = partner[v] >= 0 ? partner[v] : nodeIndex.nearest(mirrored);
-    const std::vector<int> candidates = index.nearestK(mirrored, kSnapCandidates);
-    int chosen = candidates.empty() ? -1 : candidates.front();
-    for (int c : candidates) {
-      if (geodesics(pointToNode[c], expected) <= snapRadius) {
-        chosen = c;
-        break;
+    // The nearest kFirstCandidates first: most samples find their point among them (the same point as among the
+    // kSnapCandidates nearest, which are searched only when none does): the stage 4.0 → 2.6 ms on the elephant.
+    int chosen = -1;
+    for (const int k : {kFirstCandidates, kSnapCandidates}) {
+      const std::vector<int> candidates = index.nearestK(mirrored, k);
+      chosen = candidates.empty() ? -1 : candidates.front();
+      bool found = false;
+      for (int c : candidates) {
+        if (geodesics(pointToNode[c], expected) <= snapRadius) {
+          chosen = c;
+          found = true;
+          break;
+        }
       }
+      if (found || static_cast<int>(candidates.size()) < k) break;
     }
     result.partnerPoint[s] = chosen;
     result.partnerNode[s] = chosen >= 0 ? pointToNode[chosen] : -1;
