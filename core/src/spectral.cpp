@@ -67,23 +67,30 @@ struct Eigenpairs {
 
 // A symmetric matrix read in place from a square sparse one, without a copy: the rows and columns i of `matrix`
 // with group[i] == id, numbered position[i] (the members' ranks in ascending order), each entry scaled by
-// scale[i]·scale[j] when a scale is given (D^-1/2 C D^-1/2); entries that are zero, after scaling, are left out.
+// scale[i]·scale[j] when a scale is given (D^-1/2 C D^-1/2). Which zeros it holds is what the copies it replaces
+// held, as the zeros are part of the pattern the factorisation's ordering reads: `zeros` says.
 // The spectral stage reads the SCM's covered samples, normalised, and each connected component of them this
 // way. As copies they were 2 MB each at 2,000 samples of the elephant, new memory in a fresh process, whose
 // first touch costs ~8 µs a page on this project's build machine: without them the run touches 555 pages
 // fewer and takes 57 instead of 61 ms.
 struct SubMatrix {
+  enum class Zeros {
+    Kept,           // every stored entry, zero or not (a whole matrix, as it is stored)
+    StoredDropped,  // not the stored zeros; an entry that scaling makes zero stays (the covered SCM, normalised)
+    Dropped,        // not the entries that are zero after scaling (a connected component)
+  };
   const SparseMatrix* matrix = nullptr;
   std::vector<Index> members;  // the indices of `matrix` taken, ascending
   const std::vector<int>* group = nullptr;
   int id = 0;
   const std::vector<Index>* position = nullptr;
   const Eigen::VectorXd* scale = nullptr;  // indexed like `matrix`; nullptr: unscaled
+  Zeros zeros = Zeros::Dropped;
 
   /// All of `a`: `everything` holds a.rows() zeros (the group), `identity` 0, 1, … (the positions).
   static SubMatrix whole(const SparseMatrix& a, const std::vector<int>& everything,
                          const std::vector<Index>& identity) {
-    return {&a, identity, &everything, 0, &identity, nullptr};
+    return {&a, identity, &everything, 0, &identity, nullptr, Zeros::Kept};
   }
 
   [[nodiscard]] Index size() const { return static_cast<Index>(members.size()); }
@@ -92,9 +99,9 @@ struct SubMatrix {
   void forEachIn(Index column, Visit&& visit) const {
     const Index j = members[column];
     for (SparseMatrix::InnerIterator it(*matrix, j); it; ++it) {
-      if ((*group)[it.row()] != id) continue;
+      if ((*group)[it.row()] != id || (zeros == Zeros::StoredDropped && it.value() == 0)) continue;
       const double value = scale != nullptr ? it.value() * ((*scale)[it.row()] * (*scale)[j]) : it.value();
-      if (value != 0) visit((*position)[it.row()], value);
+      if (zeros != Zeros::Dropped || value != 0) visit((*position)[it.row()], value);
     }
   }
   [[nodiscard]] Index nonZeros() const {
@@ -137,8 +144,8 @@ std::vector<int> connectedComponents(const SubMatrix& a, int& count) {
     while (!stack.empty()) {
       const Index j = stack.back();
       stack.pop_back();
-      a.forEachIn(j, [&](Index row, double) {
-        if (label[row] < 0) {
+      a.forEachIn(j, [&](Index row, double value) {
+        if (value != 0 && label[row] < 0) {
           label[row] = count;
           stack.push_back(row);
         }
@@ -276,8 +283,9 @@ class ShiftInvertAbove {
  private:
   // The lower triangle of σI − A, the part the LDLᵀ reads, written in compressed columns at its final size
   // (A's rows ascend in each column, so the diagonal comes first). Eigen's sum σI − A held both triangles and
-  // grew by reallocation: in a fresh process 6 ms of the bundled elephant's 2,000-sample spectral stage. Each
-  // value is what that sum computed: σ − a_jj on the diagonal (σ where A has none) and 0 − a_ij below it.
+  // grew by reallocation: in a fresh process 6 ms of the bundled elephant's 2,000-sample spectral stage. Every
+  // entry A holds is kept, zeros too (the pattern decides the ordering; which zeros A holds: SubMatrix::Zeros), and
+  // each value is what that sum computed: σ − a_jj on the diagonal (σ where A has none) and 0 − a_ij below it.
   [[nodiscard]] SparseMatrix shiftedLowerTriangle(double sigma) const {
     const Index n = m_a.size();
     Index entries = n;
@@ -398,7 +406,7 @@ Eigenpairs leadingEigenpairs(const SubMatrix& a, Index count, bool dense, double
   std::vector<SubMatrix> subs(static_cast<std::size_t>(components));
   for (int c = 0; c < components; ++c) {
     SubMatrix& sub = subs[c];
-    sub = {a.matrix, {}, &group, c, &position, a.scale};
+    sub = {a.matrix, {}, &group, c, &position, a.scale, SubMatrix::Zeros::Dropped};
     sub.members.reserve(members[c].size());
     for (const Index i : members[c]) {
       const Index original = a.members[i];
@@ -512,8 +520,8 @@ SparseMatrix selfTuningAffinity(const SubMatrix& scm, const RowMatrix& points, i
 #pragma omp for schedule(dynamic, 64)
     for (Index i = 0; i < n; ++i) {
       candidates.clear();
-      scm.forEachIn(i, [&](Index row, double) {
-        if (row != i) candidates.emplace_back((points.row(i) - points.row(row)).squaredNorm(), row);
+      scm.forEachIn(i, [&](Index row, double value) {
+        if (row != i && value != 0) candidates.emplace_back((points.row(i) - points.row(row)).squaredNorm(), row);
       });
       const auto kept = static_cast<std::ptrdiff_t>(std::min<std::size_t>(candidates.size(), neighbours));
       std::partial_sort(candidates.begin(), candidates.begin() + kept, candidates.end());
@@ -909,14 +917,14 @@ Eigen::VectorXd coveredDegrees(const SparseMatrix& scm, const std::vector<Index>
   return degree;
 }
 
-// The covered samples' sub-matrix of the SCM as a SubMatrix: `group` receives 0 for the covered samples, −1 for
-// the others; `scale` (when normalised) D^-1/2 indexed by SCM sample, so that the entries are
-// D^-1/2 C D^-1/2 (2.).
+// The covered samples' sub-matrix of the SCM as a SubMatrix, its stored zeros left out: `group` receives 0 for the
+// covered samples, −1 for the others. The callers set its scale to D^-1/2 by SCM sample (scaleBySample) when
+// normalised, so that its entries are D^-1/2 C D^-1/2 (2.).
 SubMatrix coveredSubMatrix(const SparseMatrix& scm, const std::vector<Index>& samples, const std::vector<Index>& local,
                            std::vector<int>& group) {
   group.assign(static_cast<std::size_t>(scm.rows()), -1);
   for (const Index i : samples) group[i] = 0;
-  return {&scm, samples, &group, 0, &local, nullptr};
+  return {&scm, samples, &group, 0, &local, nullptr, SubMatrix::Zeros::StoredDropped};
 }
 
 Eigen::VectorXd scaleBySample(const Eigen::VectorXd& invSqrtDegree, const std::vector<Index>& samples, Index m) {

@@ -74,7 +74,8 @@ class MovableSparseMatrix : public Eigen::SparseMatrix<double> {
   using Base::Base;
   MovableSparseMatrix() = default;
   MovableSparseMatrix(const MovableSparseMatrix&) = default;
-  MovableSparseMatrix(MovableSparseMatrix&& other) noexcept { swap(other); }
+  /// Not noexcept: the empty matrix it starts from allocates its one outer index (Eigen).
+  MovableSparseMatrix(MovableSparseMatrix&& other) { swap(other); }
   ~MovableSparseMatrix() = default;
   MovableSparseMatrix& operator=(const MovableSparseMatrix&) = default;
   MovableSparseMatrix& operator=(MovableSparseMatrix&& other) noexcept {
