@@ -66,9 +66,9 @@ struct Eigenpairs {
 };
 
 // A symmetric matrix read in place from a square sparse one, without a copy: the rows and columns i of `matrix`
-// with group[i] == id, numbered position[i] (the members' ranks in ascending order), each entry scaled by
-// scale[i]·scale[j] when a scale is given (D^-1/2 C D^-1/2). Which zeros it holds is what the copies it replaces
-// held, as the zeros are part of the pattern the factorisation's ordering reads: `zeros` says.
+// with group[i] == id (without a group: with position[i] ≥ 0), numbered position[i] (the members' ranks in ascending
+// order), each entry scaled by scale[i]·scale[j] when a scale is given (D^-1/2 C D^-1/2). Which zeros it holds is what
+// the copies it replaces held, as the zeros are part of the pattern the factorisation's ordering reads: `zeros` says.
 // The spectral stage reads the SCM's covered samples, normalised, and each connected component of them this
 // way. As copies they were 2 MB each at 2,000 samples of the elephant, new memory in a fresh process, whose
 // first touch costs ~8 µs a page on this project's build machine: without them the run touches 555 pages
@@ -80,17 +80,16 @@ struct SubMatrix {
     Dropped,        // not the entries that are zero after scaling (a connected component)
   };
   const SparseMatrix* matrix = nullptr;
-  std::vector<Index> members;  // the indices of `matrix` taken, ascending
-  const std::vector<int>* group = nullptr;
+  std::vector<Index> members;               // the indices of `matrix` taken, ascending
+  const std::vector<int>* group = nullptr;  // nullptr: the members are the rows with a position ≥ 0
   int id = 0;
   const std::vector<Index>* position = nullptr;
   const Eigen::VectorXd* scale = nullptr;  // indexed like `matrix`; nullptr: unscaled
   Zeros zeros = Zeros::Dropped;
 
-  /// All of `a`: `everything` holds a.rows() zeros (the group), `identity` 0, 1, … (the positions).
-  static SubMatrix whole(const SparseMatrix& a, const std::vector<int>& everything,
-                         const std::vector<Index>& identity) {
-    return {&a, identity, &everything, 0, &identity, nullptr, Zeros::Kept};
+  /// All of `a`: `identity` holds 0, 1, …, a.rows() − 1 (the members and their positions).
+  static SubMatrix whole(const SparseMatrix& a, const std::vector<Index>& identity) {
+    return {&a, identity, nullptr, 0, &identity, nullptr, Zeros::Kept};
   }
 
   [[nodiscard]] Index size() const { return static_cast<Index>(members.size()); }
@@ -99,9 +98,11 @@ struct SubMatrix {
   void forEachIn(Index column, Visit&& visit) const {
     const Index j = members[column];
     for (SparseMatrix::InnerIterator it(*matrix, j); it; ++it) {
-      if ((*group)[it.row()] != id || (zeros == Zeros::StoredDropped && it.value() == 0)) continue;
+      const Index at = (*position)[it.row()];
+      if ((group != nullptr ? (*group)[it.row()] != id : at < 0) || (zeros == Zeros::StoredDropped && it.value() == 0))
+        continue;
       const double value = scale != nullptr ? it.value() * ((*scale)[it.row()] * (*scale)[j]) : it.value();
-      if (zeros != Zeros::Dropped || value != 0) visit((*position)[it.row()], value);
+      if (zeros != Zeros::Dropped || value != 0) visit(at, value);
     }
   }
   [[nodiscard]] Index nonZeros() const {
@@ -917,20 +918,18 @@ Eigen::VectorXd coveredDegrees(const SparseMatrix& scm, const std::vector<Index>
   return degree;
 }
 
-// The covered samples' sub-matrix of the SCM as a SubMatrix, its stored zeros left out: `group` receives 0 for the
-// covered samples, −1 for the others. The callers set its scale to D^-1/2 by SCM sample (scaleBySample) when
-// normalised, so that its entries are D^-1/2 C D^-1/2 (2.).
-SubMatrix coveredSubMatrix(const SparseMatrix& scm, const std::vector<Index>& samples, const std::vector<Index>& local,
-                           std::vector<int>& group) {
-  group.assign(static_cast<std::size_t>(scm.rows()), -1);
-  for (const Index i : samples) group[i] = 0;
-  return {&scm, samples, &group, 0, &local, nullptr, SubMatrix::Zeros::StoredDropped};
-}
-
+// D^-1/2 by SCM sample (0 for the samples not covered), the scale of the normalised covered sub-matrix.
 Eigen::VectorXd scaleBySample(const Eigen::VectorXd& invSqrtDegree, const std::vector<Index>& samples, Index m) {
   Eigen::VectorXd scale = Eigen::VectorXd::Zero(m);
   for (std::size_t i = 0; i < samples.size(); ++i) scale[samples[i]] = invSqrtDegree[static_cast<Index>(i)];
   return scale;
+}
+
+// The covered samples' sub-matrix of the SCM as a SubMatrix, its stored zeros left out (`samples`, `local` from
+// coveredSamples); with `scale` (scaleBySample) normalised, its entries D^-1/2 C D^-1/2 (2.).
+SubMatrix coveredSubMatrix(const SparseMatrix& scm, const std::vector<Index>& samples, const std::vector<Index>& local,
+                           const Eigen::VectorXd* scale) {
+  return {&scm, samples, nullptr, 0, &local, scale, SubMatrix::Zeros::StoredDropped};
 }
 
 SpectralResult cancelledResult() {
@@ -962,10 +961,9 @@ SfeBasis sfeBasis(const Eigen::SparseMatrix<double>& scm, const SpectralOptions&
   const auto mc = static_cast<Index>(basis.covered.size());
   if (mc < 2) return basis;
   basis.invSqrtDegree = coveredDegrees(scm, basis.covered, local).cwiseSqrt().cwiseInverse();
-  std::vector<int> group;
-  SubMatrix a = coveredSubMatrix(scm, basis.covered, local, group);
-  const Eigen::VectorXd scale = scaleBySample(basis.invSqrtDegree, basis.covered, scm.rows());
-  if (options.normalise) a.scale = &scale;
+  const Eigen::VectorXd scale =
+      options.normalise ? scaleBySample(basis.invSqrtDegree, basis.covered, scm.rows()) : Eigen::VectorXd();
+  const SubMatrix a = coveredSubMatrix(scm, basis.covered, local, options.normalise ? &scale : nullptr);
   report(sink, 0.1, kStage);
   if (isCancelled(sink)) {
     basis.status = Status::Cancelled;
@@ -1025,10 +1023,8 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
   for (Index i = 0; i < mc; ++i) local[samples[i]] = i;
   // The same arithmetic as in sfeBasis: a basis of another SCM with the same covered samples differs here.
   if (coveredDegrees(scm, samples, local).cwiseSqrt().cwiseInverse() != basis.invSqrtDegree) throw mismatch();
-  std::vector<int> group;
-  SubMatrix a = coveredSubMatrix(scm, samples, local, group);
-  const Eigen::VectorXd scale = scaleBySample(basis.invSqrtDegree, samples, m);
-  if (options.normalise) a.scale = &scale;
+  const Eigen::VectorXd scale = options.normalise ? scaleBySample(basis.invSqrtDegree, samples, m) : Eigen::VectorXd();
+  const SubMatrix a = coveredSubMatrix(scm, samples, local, options.normalise ? &scale : nullptr);
 
   // 4. SFE^t(x_i) = (λ_1^t ψ_1(x_i), …, λ_n^t ψ_n(x_i)) (§3.6; the printed SFE has a stray "b" and the SFD
   // sum lacks the square on |ψ_k(x_i) − ψ_k(x_j)|: SFD is the Euclidean distance in SFE space).
@@ -1063,10 +1059,9 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
     SparseMatrix affinity = selfTuningAffinity(a, points, options.affinityNeighbours, options.localScaleNeighbour);
     report(sink, 0.6, kStage);
     if (isCancelled(sink)) return cancelledResult();
-    const std::vector<int> everything(static_cast<std::size_t>(mc), 0);
     std::vector<Index> identity(static_cast<std::size_t>(mc));
     std::iota(identity.begin(), identity.end(), Index{0});
-    const Eigenpairs spectrum = leadingEigenpairs(SubMatrix::whole(affinity, everything, identity),
+    const Eigenpairs spectrum = leadingEigenpairs(SubMatrix::whole(affinity, identity),
                                                   std::min<Index>(options.maxClusters + 1, mc), options.dense, 1.0);
     result.affinityEigenvalues.assign(spectrum.values.data(), spectrum.values.data() + spectrum.values.size());
     report(sink, 0.75, kStage);
