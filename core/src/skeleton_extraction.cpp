@@ -688,13 +688,15 @@ std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
   SkeletonExtraction result;
   const int total = static_cast<int>(points.size());
 
-  // The authors' frame: centred on the bounding box, largest side 1.6.
-  const BoundingBox box = boundingBox(points);
-  const Vec3 centre = 0.5 * (box.min + box.max);
-  const double scale = kFrameSide / (box.max - box.min).maxCoeff();
+  // The authors' frame: centred on the bounding box, largest side 1.6. The box is the principal one (types.h), not
+  // the axis-aligned box of the authors' code, whose sides and so the scale of every default change as the cloud
+  // turns (up to √3 for an elongated shape); the points are turned into the principal axes as well.
+  const PrincipalFrame frame = principalFrame(points);
+  const double scale = kFrameSide / frame.extent.maxCoeff();
   std::vector<Vec3> normalised(points.size());
-  for (int i = 0; i < total; ++i) normalised[i] = (points[i] - centre) * scale;
-  const double diagonal = box.diagonal() * scale;
+  for (int i = 0; i < total; ++i) normalised[i] = frame.toLocal(points[i]) * scale;
+  const double diagonal = frame.diagonal() * scale;
+  const auto toCloud = [&frame, scale](const Vec3& x) { return frame.fromLocal(x / scale); };
 
   // Exact duplicates become one point (the lowest index).
   std::vector<int> uniqueOf(total, -1);
@@ -760,7 +762,7 @@ std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
     keptOf[i] = k;
     if (k >= 0) {
       originalsOf[k].push_back(i);
-      result.contracted[i] = contracted[k] / scale + centre;
+      result.contracted[i] = toCloud(contracted[k]);
     } else {
       result.contracted[i] = points[i];
     }
@@ -818,7 +820,7 @@ std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
     result.skeleton.nodes.resize(nodeCount);
     for (int b = 0; b < balls; ++b) {
       if (graph.mergedInto[b] != b) continue;
-      result.skeleton.nodes[nodeOfBall[b]] = graph.position[b] / scale + centre;
+      result.skeleton.nodes[nodeOfBall[b]] = toCloud(graph.position[b]);
       for (const int w : graph.adjacent[b]) {
         if (b < w) result.skeleton.edges.emplace_back(nodeOfBall[b], nodeOfBall[w]);
       }
@@ -851,6 +853,7 @@ std::vector<SkeletonExtraction> extractFromAll(const std::vector<Vec3>& points,
         // thin slab across the local skeleton direction is the centre of the cross-section.
         if (graph.adjacent[b].size() == 2) {
           const Vec3 along =
+              frame.axes *
               (graph.position[*graph.adjacent[b].rbegin()] - graph.position[*graph.adjacent[b].begin()]).normalized();
           const double halfWidth = 0.5 * radius / scale;
           Vec3 slabSum = Vec3::Zero();

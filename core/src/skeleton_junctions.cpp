@@ -48,18 +48,41 @@ struct Graph {
 // medial axis (Blum); for a position inside the shape it approximates the inscribed-ball radius.
 class DepthField {
  public:
-  explicit DepthField(const std::vector<Vec3>& points) : m_points(points), m_index(points) {
-    m_low = m_high = points.empty() ? Vec3::Zero() : points.front();
-    for (const Vec3& p : points) {
-      m_low = m_low.cwiseMin(p);
-      m_high = m_high.cwiseMax(p);
-    }
-  }
+  explicit DepthField(const std::vector<Vec3>& points)
+      : m_points(points), m_index(points), m_frame(principalFrame(points)) {}
   [[nodiscard]] double depth(const Vec3& at) const { return (m_points[m_index.nearest(at)] - at).norm(); }
-  /// Whether `at` lies in the cloud's bounding box. Outside an open scan the distance to the cloud grows without
-  /// bound, so neither a centre nor a step of the ascent may leave the box (a medial ball's centre never does).
+  /// Whether `at` lies in the cloud's principal box (types.h; unlike the axis-aligned box, the same however the
+  /// cloud is turned). Outside an open scan the distance to the cloud grows without bound, so neither a centre nor
+  /// a step of the ascent may leave the box (a medial ball's centre never does).
   [[nodiscard]] bool inBox(const Vec3& at) const {
-    return (at.array() >= m_low.array()).all() && (at.array() <= m_high.array()).all();
+    return (m_frame.toLocal(at).cwiseAbs().array() <= 0.5 * m_frame.extent.array()).all();
+  }
+  /// Whether the cloud encloses `at`: of the rays from it along the 26 directions of a 3×3×3 stencil, at most
+  /// `escaping` leave the principal box without passing within `touch` of a cloud point. Deep places outside the
+  /// body (below a tail, between legs) have the distance of a medial ball but see out on one side; a place inside
+  /// a closed or a scanned surface sees the surface in all but a few directions (the scan's holes).
+  [[nodiscard]] bool encloses(const Vec3& at, double touch, int escaping) const {
+    int escaped = 0;
+    for (int x = -1; x <= 1; ++x) {
+      for (int y = -1; y <= 1; ++y) {
+        for (int z = -1; z <= 1; ++z) {
+          if (x == 0 && y == 0 && z == 0) continue;
+          const Vec3 direction = Vec3(x, y, z).normalized();
+          Vec3 ray = at;
+          bool hit = false;
+          for (int step = 0; step < 4096 && inBox(ray); ++step) {
+            const double clearance = depth(ray);
+            if (clearance <= touch) {
+              hit = true;
+              break;
+            }
+            ray += std::max(clearance - touch, 0.5 * touch) * direction;  // sphere tracing
+          }
+          if (!hit && ++escaped > escaping) return false;
+        }
+      }
+    }
+    return true;
   }
   // Steps away from the nearest cloud point while the depth grows: towards the centre of the largest ball.
   [[nodiscard]] Vec3 ascend(Vec3 at, int steps) const {
@@ -79,8 +102,7 @@ class DepthField {
  private:
   const std::vector<Vec3>& m_points;
   PointIndex m_index;
-  Vec3 m_low;
-  Vec3 m_high;
+  PrincipalFrame m_frame;
 };
 
 double meanSpacing(const std::vector<Vec3>& points, const PointIndex& index) {
@@ -213,7 +235,7 @@ class Repairer {
     }
     leash.origin = origin;
     Candidate best{m_field.ascend(origin, m_options.ascentSteps)};
-    if (!leash.allows(best.centre)) best.centre = origin;
+    if (!leash.allows(best.centre) || !enclosed(best.centre)) best.centre = origin;
     best.radius = m_field.depth(best.centre);
     const double step = std::max(m_spacing, 1e-12);
     for (int c = 0; c < static_cast<int>(chains.size()); ++c) {
@@ -243,7 +265,7 @@ class Repairer {
           const Vec3 centre = m_field.ascend(at, m_options.ascentSteps);
           const double radius = m_field.depth(centre);
           if (radius > best.radius && leash.allows(centre) && inside(m_graph.position[junction], at) &&
-              inside(at, centre))
+              inside(at, centre) && enclosed(centre))
             best = Candidate{centre, radius, c, i == samples ? k + 1 : k};
         }
       }
@@ -298,7 +320,9 @@ class Repairer {
       const Vec3 next =
           m_field.ascend(best.centre + shift / static_cast<double>(attached.size()), m_options.ascentSteps);
       const double radius = m_field.depth(next);
-      if (radius < m_options.balanceDepth * best.radius || !leash.allows(next) || !inside(best.centre, next)) return;
+      if (radius < m_options.balanceDepth * best.radius || !leash.allows(next) || !inside(best.centre, next) ||
+          !enclosed(next))
+        return;
       best.centre = next;
       best.radius = std::max(radius, best.radius * m_options.balanceDepth);
     }
@@ -362,6 +386,10 @@ class Repairer {
     return leavesShape(m_field, a, b, 0.5 * m_spacing, m_options.crossing * m_spacing,
                        m_options.crossingDepth * m_spacing);
   }
+
+  // A junction's new centre must be enclosed by the cloud (DepthField::encloses): 4 of the 26 rays may escape
+  // through a scan's holes or between touching parts.
+  [[nodiscard]] bool enclosed(const Vec3& at) const { return m_field.encloses(at, 2 * m_spacing, 4); }
 
   [[nodiscard]] bool inside(const Vec3& a, const Vec3& b) const {
     if (!m_field.inBox(a) || !m_field.inBox(b)) return false;

@@ -41,6 +41,23 @@ struct BoundingBox {
 
 [[nodiscard]] BoundingBox boundingBox(const std::vector<Vec3>& points);
 
+/// The box around points in their principal axes (the eigenvectors of their covariance): unlike the axis-aligned
+/// box, its extents are the same under any rigid motion of the points.
+struct PrincipalFrame {
+  Vec3 centre = Vec3::Zero();                          ///< the box's centre, in the points' coordinates
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();  ///< columns: the principal axes, a rotation (det +1)
+  Vec3 extent = Vec3::Zero();                          ///< the box's sides along the axes
+  [[nodiscard]] double diagonal() const { return extent.norm(); }
+  [[nodiscard]] Vec3 toLocal(const Vec3& p) const { return axes.transpose() * (p - centre); }
+  [[nodiscard]] Vec3 fromLocal(const Vec3& q) const { return axes * q + centre; }
+};
+
+/// The principal frame of `points` (identity axes and zero extent for fewer than two points).
+[[nodiscard]] PrincipalFrame principalFrame(const std::vector<Vec3>& points);
+
+/// principalFrame(points).diagonal(): the rigid-motion invariant counterpart of the bounding-box diagonal.
+[[nodiscard]] double principalDiagonal(const std::vector<Vec3>& points);
+
 /// An unordered node pair {a, b}, stored with a <= b.
 struct NodePair {
   int a = 0;
