@@ -7,6 +7,7 @@
 #include "symskel/io/memory_limit.h"
 #include "symskel/io/result_io.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -60,10 +61,11 @@ io::MeshMode parseMeshMode(const std::string& text) {
 }
 
 core::SkeletonChoice extractWithProgress(const core::PointCloud& cloud, const std::string& cloudPath,
-                                         const core::Params& params, bool quiet) {
+                                         const core::Params& params, bool quiet,
+                                         const std::vector<std::array<int, 3>>* triangles) {
   ProgressLine progress(std::cerr, !quiet, stderrIsTerminal());
   try {
-    core::SkeletonChoice choice = core::chooseSkeleton(cloud, params, &progress, io::availableMemory());
+    core::SkeletonChoice choice = core::chooseSkeleton(cloud, params, &progress, io::availableMemory(), triangles);
     progress.finish();
     return choice;
   } catch (const InputError& error) {
@@ -74,23 +76,31 @@ core::SkeletonChoice extractWithProgress(const core::PointCloud& cloud, const st
 
 std::string describeChoice(const core::SkeletonChoice& choice) {
   if (choice.candidates.size() < 2) return {};
+  const bool byConfidence = choice.rule == core::SkeletonChoiceRule::Confidence;
   std::ostringstream line;
-  line << choice.candidates.size() << " candidates (seeds " << choice.candidates.front().seed << "-"
-       << choice.candidates.back().seed << "), agreement";
+  line << choice.candidates.size() << " candidates (";
+  const auto contractions = static_cast<std::size_t>(
+      std::count_if(choice.candidates.begin(), choice.candidates.end(),
+                    [](const core::SkeletonCandidate& c) { return c.method == "contraction"; }));
+  if (contractions > 0) {
+    line << "contraction seeds " << choice.candidates.front().seed << "-" << choice.candidates[contractions - 1].seed;
+  }
+  if (contractions < choice.candidates.size()) line << (contractions > 0 ? ", " : "") << "level sets";
+  line << "), " << (byConfidence ? "confidence" : "agreement");
   line << std::fixed << std::setprecision(2);
   for (const core::SkeletonCandidate& candidate : choice.candidates) {
     if (candidate.error.empty()) {
-      line << ' ' << candidate.agreement;
+      line << ' ' << (byConfidence ? candidate.confidence : candidate.agreement);
     } else {
       line << " failed";
     }
   }
   const core::SkeletonCandidate& kept = choice.candidates[static_cast<std::size_t>(choice.chosen)];
-  line << "; kept seed " << kept.seed << " (" << kept.nodes << " nodes, " << kept.terminals << " terminals, "
-       << kept.junctions << " junctions)";
+  line << "; kept " << (kept.method == "contraction" ? "seed " + std::to_string(kept.seed) : kept.method) << " ("
+       << kept.nodes << " nodes, " << kept.terminals << " terminals, " << kept.junctions << " junctions)";
   if (!kept.error.empty()) {
     line << "; no candidate could be detected with";
-  } else if (choice.candidatesDisagree()) {
+  } else if (!byConfidence && choice.candidatesDisagree()) {
     line << "; no two detections agree well (best " << kept.agreement
          << "): the extracted skeleton is likely wrong, give one with --skeleton";
   }

@@ -9,6 +9,7 @@
 #include "symskel/core/skeleton_extraction.h"
 #include "symskel/io/cloud_io.h"
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,13 +28,15 @@ void checkOutputPath(const std::string& output, const std::vector<std::filesyste
 
 [[nodiscard]] io::MeshMode parseMeshMode(const std::string& text);
 
-/// core::chooseSkeleton (extraction of skeleton.candidates skeletons, the most agreeing one kept) with progress on
-/// stderr (unless `quiet`); an InputError names `cloudPath`. The status is Cancelled after Ctrl-C.
+/// core::chooseSkeleton (the candidate skeletons extracted and detected, the one whose map is most trusted kept)
+/// with progress on stderr (unless `quiet`); `triangles`, a mesh's faces, serve the level-set candidate. An
+/// InputError names `cloudPath`. The status is Cancelled after Ctrl-C.
 [[nodiscard]] core::SkeletonChoice extractWithProgress(const core::PointCloud& cloud, const std::string& cloudPath,
-                                                       const core::Params& params, bool quiet);
+                                                       const core::Params& params, bool quiet,
+                                                       const std::vector<std::array<int, 3>>* triangles = nullptr);
 
-/// One line on the candidates of a choice ("5 candidates (seeds 1–5), agreement 0.61 0.78 …; kept seed 2"), empty
-/// for a single extraction.
+/// One line on the candidates of a choice ("10 candidates (contraction seeds 1-9, level sets), confidence 0.61 0.78
+/// …; kept seed 2 (…)"), empty for a single extraction.
 [[nodiscard]] std::string describeChoice(const core::SkeletonChoice& choice);
 
 }  // namespace symskel::cli

@@ -27,6 +27,7 @@ std::string oneLine(std::string_view message) {
 void printError(std::string_view message) { std::cerr << "symskel: error: " << oneLine(message) << '\n'; }
 
 void printHint(std::string_view message) { std::cerr << "symskel: hint: " << oneLine(message) << '\n'; }
+void printWarning(std::string_view message) { std::cerr << "symskel: warning: " << oneLine(message) << '\n'; }
 
 bool stderrIsTerminal() { return isatty(STDERR_FILENO) == 1; }
 

@@ -20,6 +20,8 @@ inline constexpr int kExitCancelled = 130;  ///< interrupted (Ctrl-C), nothing w
 void printError(std::string_view message);
 /// "symskel: hint: MESSAGE" on stderr, one line.
 void printHint(std::string_view message);
+/// "symskel: warning: MESSAGE" on stderr, one line.
+void printWarning(std::string_view message);
 
 [[nodiscard]] bool stderrIsTerminal();
 

@@ -8,6 +8,7 @@ add_library(symskel_core
   src/sampling.cpp
   src/skeleton_extraction.cpp
   src/skeleton_choice.cpp
+  src/skeleton_levelset.cpp
   src/skeleton_junctions.cpp
   src/skeleton_edit.cpp
   src/surface_map.cpp
@@ -23,6 +24,7 @@ add_library(symskel_core
   src/pipeline.cpp
   src/completion.cpp
   src/evaluation.cpp
+  src/confidence.cpp
   src/evaluated_detection.cpp
   src/virtual_scan.cpp
   src/synthetic_shapes.cpp

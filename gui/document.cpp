@@ -347,7 +347,8 @@ void Document::extractSkeleton() {
     m_busy = true;
     emit busyChanged(true);
   }
-  log(LogLevel::Info, tr("Extracting a skeleton from %1 (Laplacian-based contraction, Cao et al. 2010)")
+  log(LogLevel::Info, tr("Extracting a skeleton from %1 (candidates: Laplacian-based contraction, Cao et al. 2010, "
+                         "and level sets of the average geodesic distance; the most trusted map is kept)")
                           .arg(QFileInfo(m_inputs.cloudPath).fileName()));
   const auto inputs = m_inputs.data;
   const core::Params params = m_params;
@@ -355,7 +356,7 @@ void Document::extractSkeleton() {
   const auto extract = [this, inputs, params, cancel]() {
     ExtractionOutcome outcome;
     try {
-      // With skeleton.candidates > 1: the most agreeing of several extractions (skeleton_choice.h).
+      // The candidate whose detection's map is most trusted (skeleton_choice.h).
       ExtractionSink sink(this, cancel);
       outcome.choice = core::chooseSkeleton(inputs->cloud, params, &sink, io::availableMemory());
     } catch (const std::exception& error) {
@@ -383,18 +384,21 @@ void Document::extractSkeleton() {
     core::SkeletonExtraction& extraction = choice.extraction;
     for (const std::string& note : extraction.notes) log(LogLevel::Info, QString::fromStdString(note));
     if (choice.candidates.size() > 1) {
-      QStringList agreements;
-      for (const core::SkeletonCandidate& candidate : choice.candidates)
-        agreements << (candidate.error.empty() ? QString::number(candidate.agreement, 'f', 2) : tr("failed"));
+      const bool byConfidence = choice.rule == core::SkeletonChoiceRule::Confidence;
+      QStringList scores;
+      for (const core::SkeletonCandidate& candidate : choice.candidates) {
+        scores << (candidate.error.empty()
+                       ? QString::number(byConfidence ? candidate.confidence : candidate.agreement, 'f', 2)
+                       : tr("failed"));
+      }
       const core::SkeletonCandidate& kept = choice.candidates[static_cast<std::size_t>(choice.chosen)];
-      log(LogLevel::Info, tr("Extracted %1 candidate skeletons (seeds %2–%3); agreement of their detections %4; "
-                             "kept seed %5")
-                              .arg(choice.candidates.size())
-                              .arg(choice.candidates.front().seed)
-                              .arg(choice.candidates.back().seed)
-                              .arg(agreements.join(QLatin1Char(' ')))
-                              .arg(kept.seed));
-      if (choice.candidatesDisagree()) {
+      log(LogLevel::Info,
+          tr("Extracted %1 candidate skeletons (contraction seeds and level sets); %2 of their detections %3; kept %4")
+              .arg(choice.candidates.size())
+              .arg(byConfidence ? tr("confidence") : tr("agreement"))
+              .arg(scores.join(QLatin1Char(' ')))
+              .arg(kept.method == "contraction" ? tr("seed %1").arg(kept.seed) : tr("the level-set skeleton")));
+      if (!byConfidence && choice.candidatesDisagree()) {
         log(LogLevel::Warning, tr("No two candidate skeletons give agreeing detections (best %1): the extracted "
                                   "skeleton is likely wrong; open a skeleton file instead")
                                    .arg(kept.agreement, 0, 'f', 2));
@@ -648,6 +652,10 @@ void Document::onWorkerResult(int request) {
           .arg(core::kStageCount + 1)
           .arg(QLocale().toString(result.timings.total, 'f', 0));
   log(LogLevel::Info, message);
+  if (result.confidence && result.confidence->poor) {
+    log(LogLevel::Warning,
+        QString::fromStdString(core::confidenceWarning(*result.confidence, m_inputs.skeletonPath.isEmpty())));
+  }
   emit runFinished(true, message);
 }
 

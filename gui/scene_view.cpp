@@ -993,6 +993,21 @@ void SceneView::updateLegend() {
         {qColour(kSourceColour),
          tr("completion: %n node pair(s) used, source → target", "", static_cast<int>(m_completion.sources.size())),
          LegendEntry::Shape::Line});
+  if (result.confidence && resultFitsCloud()) {
+    const core::MapConfidence& confidence = *result.confidence;
+    content.notes << tr("map confidence: estimated rate %1 (neighbour distortion %2)")
+                         .arg(locale.toString(confidence.score, 'f', 2),
+                              locale.toString(confidence.distortion, 'f', 2));
+    if (confidence.poor) {
+      content.warnings << tr("Unreliable map: estimated rate %1 < %2.")
+                              .arg(locale.toString(confidence.score, 'f', 2),
+                                   locale.toString(result.params.confidence.warnBelow, 'f', 2))
+                       << (m_doc->inputs().skeletonPath.isEmpty()
+                               ? tr("Open a skeleton file or the mesh with its faces;")
+                               : tr("Check the skeleton against the cloud;"))
+                       << tr("the Clusters panel lists each region's confidence.");
+    }
+  }
   if (m_paintingHoles) content.notes << tr("paint: drag · Shift erases · Ctrl selects a rectangle");
   if (hasCloud && !m_doc->inputs().hasSkeleton())
     content.warnings << tr("No skeleton: open the cloud's skeleton")

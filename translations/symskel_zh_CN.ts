@@ -385,6 +385,14 @@
         <source>Constant on each connected part of the SCM (eigenvalue 1)</source>
         <translation>在 SCM 的每个连通部分上为常数（特征值 1）</translation>
     </message>
+    <message>
+        <source>Confidence</source>
+        <translation>置信度</translation>
+    </message>
+    <message>
+        <source>The estimated rate of the region&apos;s samples, from how well the map keeps their neighbour distances (below the warning level in red)</source>
+        <translation>该区域样本的估计正确率，依据映射保持其邻域距离的程度（低于警告阈值时显示为红色）</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::CompletionPanel</name>
@@ -835,10 +843,6 @@
         <translation>%1 与 %2 不匹配：其位置或尺寸与点云不同（是另一个形状，或单位不同？）；检测仍会运行，但结果没有意义</translation>
     </message>
     <message>
-        <source>Extracting a skeleton from %1 (Laplacian-based contraction, Cao et al. 2010)</source>
-        <translation>正在从 %1 提取骨架（基于拉普拉斯的收缩，Cao 等，2010）</translation>
-    </message>
-    <message>
         <source>Skeleton extraction cancelled</source>
         <translation>骨架提取已取消</translation>
     </message>
@@ -939,12 +943,32 @@
         <translation>失败</translation>
     </message>
     <message>
-        <source>Extracted %1 candidate skeletons (seeds %2–%3); agreement of their detections %4; kept seed %5</source>
-        <translation>提取了 %1 个候选骨架（种子 %2–%3）；其检测结果的一致度 %4；保留种子 %5</translation>
-    </message>
-    <message>
         <source>No two candidate skeletons give agreeing detections (best %1): the extracted skeleton is likely wrong; open a skeleton file instead</source>
         <translation>没有两个候选骨架给出一致的检测结果（最佳 %1）：提取的骨架很可能有误；请改为打开骨架文件</translation>
+    </message>
+    <message>
+        <source>Extracted %1 candidate skeletons (contraction seeds and level sets); %2 of their detections %3; kept %4</source>
+        <translation>提取了 %1 个候选骨架（收缩种子与水平集）；其检测的%2为 %3；保留 %4</translation>
+    </message>
+    <message>
+        <source>confidence</source>
+        <translation>置信度</translation>
+    </message>
+    <message>
+        <source>agreement</source>
+        <translation>一致度</translation>
+    </message>
+    <message>
+        <source>seed %1</source>
+        <translation>种子 %1</translation>
+    </message>
+    <message>
+        <source>the level-set skeleton</source>
+        <translation>水平集骨架</translation>
+    </message>
+    <message>
+        <source>Extracting a skeleton from %1 (candidates: Laplacian-based contraction, Cao et al. 2010, and level sets of the average geodesic distance; the most trusted map is kept)</source>
+        <translation>正在从 %1 提取骨架（候选：拉普拉斯收缩，Cao 等 2010，以及平均测地距离的水平集；保留最可信的映射）</translation>
     </message>
 </context>
 <context>
@@ -2632,6 +2656,26 @@
     <message>
         <source>No point was synthesized (Completion panel): plain</source>
         <translation>没有合成点（“补全”面板）：使用单色</translation>
+    </message>
+    <message>
+        <source>map confidence: estimated rate %1 (neighbour distortion %2)</source>
+        <translation>映射置信度：估计正确率 %1（邻域畸变 %2）</translation>
+    </message>
+    <message>
+        <source>Unreliable map: estimated rate %1 &lt; %2.</source>
+        <translation>映射不可靠：估计正确率 %1 &lt; %2。</translation>
+    </message>
+    <message>
+        <source>Open a skeleton file or the mesh with its faces;</source>
+        <translation>请打开骨架文件或带面片的网格；</translation>
+    </message>
+    <message>
+        <source>Check the skeleton against the cloud;</source>
+        <translation>请对照点云检查骨架；</translation>
+    </message>
+    <message>
+        <source>the Clusters panel lists each region&apos;s confidence.</source>
+        <translation>“聚类”面板列出各区域的置信度。</translation>
     </message>
 </context>
 <context>

@@ -17,6 +17,7 @@
 #include "symskel/io/result_io.h"
 #include "symskel/io/skeleton_io.h"
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -97,7 +98,7 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
   }
   out << "cloud        " << files.cloudPath << ": " << input.points << " points"
       << (input.normals ? " with normals" : "") << '\n';
-  out << "skeleton     " << (files.skeletonPath.empty() ? "extracted (Cao et al. 2010)" : files.skeletonPath) << ": "
+  out << "skeleton     " << (files.skeletonPath.empty() ? "extracted" : files.skeletonPath) << ": "
       << input.skeletonNodes << " nodes, " << input.skeletonEdges << " edges";
   if (input.keptNodes >= 0) out << " (largest component: " << input.keptNodes << " nodes)";
   out << '\n';
@@ -128,6 +129,12 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
   out << "regions      " << s.regions << " (" << selfRegions << " self-symmetric, " << pairRegions / 2 << " pairs of "
       << "mutually symmetric regions)\n";
   out << "point map    " << s.mappedSamples << " of " << s.samples << " samples mapped\n";
+  if (result.confidence) {
+    const core::MapConfidence& c = *result.confidence;
+    out << "confidence   " << std::fixed << std::setprecision(2) << c.score << " estimated rate at 5%"
+        << (c.poor ? " (POOR)" : "") << "; neighbour distortion " << c.distortion << ", involution " << c.involution
+        << " x the sample spacing" << std::defaultfloat << '\n';
+  }
   out << "time (ms)    preprocess " << milliseconds(t.preprocess) << ", electors " << milliseconds(t.electors)
       << ", vote " << milliseconds(t.vote) << ", SCM " << milliseconds(t.scm) << ", point map "
       << milliseconds(t.pointMap) << ", spectral " << milliseconds(t.spectral) << ", regions "
@@ -165,11 +172,13 @@ int runDetect(const ParsedOptions& options) {
   std::string skeletonChoice;
   inputs->cloudName = files.cloudPath;
   inputs->skeletonName = files.skeletonPath;
-  inputs->cloud = io::readPointCloud(files.cloudPath, readOptions);
+  std::vector<std::array<int, 3>> triangles;  // a mesh's faces: the level-set skeleton's geodesics run on them
+  inputs->cloud = io::readPointCloud(files.cloudPath, readOptions, files.skeletonPath.empty() ? &triangles : nullptr);
   if (files.skeletonPath.empty()) {
-    // No skeleton given: extract one (Cao et al. 2010) and use its point -> node map for the SDF and the SCM.
-    // With skeleton.candidates > 1, the most agreeing of several extractions (skeleton_choice.h).
-    core::SkeletonChoice choice = extractWithProgress(inputs->cloud, files.cloudPath, params, quiet);
+    // No skeleton given: extract candidates (Cao et al. 2010's contraction with several seeds, and the level-set
+    // skeleton, on a mesh's edges where the file has faces) and keep the one whose map is most trusted
+    // (skeleton_choice.h); its point -> node map serves the SDF and the SCM.
+    core::SkeletonChoice choice = extractWithProgress(inputs->cloud, files.cloudPath, params, quiet, &triangles);
     if (choice.status == core::Status::Cancelled) {
       std::cerr << "symskel: cancelled; nothing written\n";
       return kExitCancelled;
@@ -241,6 +250,9 @@ int runDetect(const ParsedOptions& options) {
   }
 
   if (!quiet) printSummary(std::cout, files, summary, result);
+  if (!quiet && result.confidence && result.confidence->poor) {
+    printWarning(core::confidenceWarning(*result.confidence, files.skeletonPath.empty()));
+  }
   return kExitOk;
 }
 

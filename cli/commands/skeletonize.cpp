@@ -36,10 +36,11 @@ int runSkeletonize(const ParsedOptions& options) {
   io::CloudReadOptions readOptions;
   readOptions.meshMode = parseMeshMode(options.valueOr("mesh-mode", "vertices"));
   readOptions.memoryLimit = io::availableMemory();
-  const core::PointCloud cloud = io::readPointCloud(cloudPath, readOptions);
+  std::vector<std::array<int, 3>> triangles;  // a mesh's faces serve the level-set candidate
+  const core::PointCloud cloud = io::readPointCloud(cloudPath, readOptions, &triangles);
 
   const auto start = std::chrono::steady_clock::now();
-  const core::SkeletonChoice choice = extractWithProgress(cloud, cloudPath, params, quiet);
+  const core::SkeletonChoice choice = extractWithProgress(cloud, cloudPath, params, quiet, &triangles);
   const core::SkeletonExtraction& extraction = choice.extraction;
   if (choice.status == core::Status::Cancelled) {
     std::cerr << "symskel: cancelled; nothing written\n";

@@ -190,6 +190,24 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("skeleton.agreement_radius", "× bbox diagonal", "—",
                           "two detections agree on a sample whose partners lie within this", "—", 1e-4, 1,
                           [](Params& p) -> double& { return p.extraction.agreementRadius; }));
+  t.push_back(boolParam("skeleton.level_set", "—",
+                        "also a level-set skeleton (Reeb graph of the average geodesic distance) among the candidates",
+                        "— (the contraction only)", [](Params& p) -> bool& { return p.extraction.levelSet; }));
+  t.push_back(choiceParam("skeleton.choice", "—", "how the kept candidate is chosen: its map's confidence or agreement",
+                          "— (one skeleton)", {"confidence", "agreement"},
+                          [](Params& p) -> SkeletonChoiceRule& { return p.extraction.choice; }));
+  t.push_back(intParam("skeleton.level_neighbours", "points", "—",
+                       "k of the kNN graph of the level-set skeleton's geodesics", "—", 3, 64,
+                       [](Params& p) -> int& { return p.extraction.levelSetOptions.neighbours; }));
+  t.push_back(intParam("skeleton.level_sources", "points", "—",
+                       "farthest-point sources of the average geodesic distance", "—", 1, 1024,
+                       [](Params& p) -> int& { return p.extraction.levelSetOptions.sources; }));
+  t.push_back(doubleParam("skeleton.level_width", "× principal diagonal", "—",
+                          "width of one level of the average geodesic distance", "—", 1e-4, 0.5,
+                          [](Params& p) -> double& { return p.extraction.levelSetOptions.levelWidth; }));
+  t.push_back(doubleParam("skeleton.level_twig_reach", "× junction radius", "—",
+                          "level-set branches whose points stay within this of their junction are removed", "—", 0, 10,
+                          [](Params& p) -> double& { return p.extraction.levelSetOptions.twigReach; }));
   t.push_back(boolParam("refine.decimate", "§3.1",
                         "drop chain nodes closer than h of an over-dense skeleton before inserting nodes",
                         "— (§3.1 asks adjacent nodes about h apart; its skeletons only needed insertion)",
@@ -327,6 +345,19 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("regions.far_distance", "× node spacing h", "§3, Fig. 1",
                           "a counterpart this far along the skeleton is on the other side", "silent", 0, 1000,
                           [](Params& p) -> double& { return p.regions.farDistance; }));
+  // The map's confidence (confidence.h; beyond the paper, which reports no confidence).
+  t.push_back(intParam("confidence.neighbours", "samples", "—",
+                       "each sample's distances to this many nearest samples should survive the map", "—", 1, 64,
+                       [](Params& p) -> int& { return p.confidence.neighbours; }));
+  t.push_back(doubleParam("confidence.distortion_floor", "× sample spacing", "—",
+                          "a mean neighbour distortion up to this estimates a rate of 1", "—", 0, 10,
+                          [](Params& p) -> double& { return p.confidence.distortionFloor; }));
+  t.push_back(doubleParam("confidence.distortion_scale", "× sample spacing", "—",
+                          "this much more distortion than the floor estimates a rate of 0 (linear in between)", "—",
+                          0.01, 100, [](Params& p) -> double& { return p.confidence.distortionScale; }));
+  t.push_back(doubleParam("confidence.warn_below", "estimated rate", "—",
+                          "an estimated rate below this is reported as a poor map", "—", 0, 1,
+                          [](Params& p) -> double& { return p.confidence.warnBelow; }));
   // §4.6 hole filling (the paper gives no values; the reasons are in completion_options.h).
   t.push_back(doubleParam("completion.band", "× hole radius", "§4.6",
                           "band around a hole whose nodes are filled and whose points are ICP's overlap", "silent", 0,

@@ -151,6 +151,8 @@ struct Pipeline::Impl {
   // diffusion time or of the clustering options re-uses it.
   Cached<SfeBasis, SfeBasisOptions> basis;
   Cached<RegionResult, RegionOptions> regions;
+  // The point map's confidence (confidence.h): read off the map, recomputed with it (not a stage of its own).
+  Cached<MapConfidence, ConfidenceOptions> confidence;
 
   void touchInputs(bool cloud, bool skeletonChanged, bool map) {
     if (cloud) cloudVersion = nextSerial++;
@@ -437,6 +439,13 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
         })) {
       return cancelled();
     }
+    const std::vector<std::uint64_t> confidenceDeps{s.pointMap.serial};
+    if (!s.confidence.fresh(confidenceDeps, p.confidence)) {
+      s.confidence.value = std::make_shared<const MapConfidence>(
+          mapConfidence(in.cloud.points, s.sampling.value->samples, s.pointMap.value->partnerPoint, p.confidence));
+      s.confidence.deps = confidenceDeps;
+      s.confidence.options = p.confidence;
+    }
     // §3.6 spectral analysis.
     if (!stage(s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
           checkMemory(skel.refined.skeleton.nodes.size(), true, p);
@@ -488,6 +497,7 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   if (complete) {
     out.scm = s.scm.value;
     out.pointMap = s.pointMap.value;
+    out.confidence = s.confidence.value;
     out.spectral = s.spectral.value;
     out.regions = s.regions.value;
   }

@@ -2,6 +2,7 @@
 
 #include "symskel/core/error.h"
 #include "symskel/core/skeleton_graph.h"
+#include "symskel/core/skeleton_levelset.h"
 
 #include <string_view>
 
@@ -78,10 +79,10 @@ Eigen::MatrixXd pointMapAgreement(const std::vector<Vec3>& points,
 }
 
 SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, ProgressSink* sink,
-                              std::uint64_t memoryLimit) {
+                              std::uint64_t memoryLimit, const std::vector<std::array<int, 3>>* triangles) {
   const SkeletonExtractionOptions& options = params.extraction;
   if (options.agreementRadius <= 0) throw ParameterError("skeleton.agreement_radius: expected a positive value");
-  const bool choosing = options.candidates > 1;
+  const bool choosing = options.candidates + (options.levelSet ? 1 : 0) > 1;
   PartSink extractionSink(sink, 0.0, choosing ? 0.4 : 1.0);
   if (!choosing) {
     SkeletonChoice single;
@@ -101,7 +102,15 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
   all.maxPoints = 0;
   std::vector<SkeletonExtraction> extractions =
       extractSkeletons(working.points, all, options.candidates, &extractionSink);
+  if (options.levelSet && extractions.front().status != Status::Cancelled) {
+    // A mesh's edges serve the level sets only when the candidates are detected on every vertex.
+    const bool mesh = triangles != nullptr && !triangles->empty() && subset.empty();
+    extractions.push_back(
+        extractLevelSetSkeleton(working.points, options.levelSetOptions, &extractionSink, mesh ? triangles : nullptr));
+    if (extractions.back().status == Status::Cancelled) extractions.front().status = Status::Cancelled;
+  }
   SkeletonChoice choice;
+  choice.rule = options.choice;
   const auto cancelled = [&choice] {
     choice.status = Status::Cancelled;
     choice.extraction = SkeletonExtraction{};
@@ -109,8 +118,11 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
     return choice;
   };
   if (extractions.front().status == Status::Cancelled) return cancelled();
-  for (std::size_t k = 0; k < extractions.size(); ++k)
-    choice.candidates.push_back(candidateOf(extractions[k].skeleton, options.seed + k));
+  for (std::size_t k = 0; k < extractions.size(); ++k) {
+    const bool levelSets = static_cast<int>(k) >= options.candidates;
+    choice.candidates.push_back(candidateOf(extractions[k].skeleton, levelSets ? 0 : options.seed + k));
+    if (levelSets) choice.candidates.back().method = "level sets";
+  }
 
   // Detect with each candidate on one pipeline: the cloud and so the farthest point samples stay the same. Only
   // what the agreement reads is kept of each detection (the samples, shared, and the point map).
@@ -134,10 +146,12 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
       // cannot run with) is no candidate; the others still are.
       choice.candidates[k].error = error.what();
       choice.candidates[k].agreement = -1;
+      choice.candidates[k].confidence = -1;
       continue;
     }
     if (detection.status == Status::Cancelled) return cancelled();
     choice.candidates[k].symmetricPairs = detection.stats.symmetricPairs;
+    choice.candidates[k].confidence = detection.confidence ? detection.confidence->score : 0.0;
     DetectionResult map;
     map.sampling = detection.sampling;
     map.pointMap = detection.pointMap;
@@ -151,7 +165,7 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
   if (!maps.empty()) {
     std::vector<const DetectionResult*> detected;
     for (const DetectionResult& map : maps) detected.push_back(&map);
-    const double radius = options.agreementRadius * boundingBox(working.points).diagonal();
+    const double radius = options.agreementRadius * principalDiagonal(working.points);
     const Eigen::MatrixXd agreement = pointMapAgreement(working.points, detected, radius);
     const auto count = static_cast<Eigen::Index>(detected.size());
     double bestAgreement = -1;
@@ -161,6 +175,13 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
       const double mean = count == 1 ? 0.0 : (agreement.row(a).sum() - 1.0) / static_cast<double>(count - 1);
       choice.candidates[mapped[a]].agreement = mean;
       if (mean > bestAgreement) bestAgreement = mean, best = mapped[a];
+    }
+    if (options.choice == SkeletonChoiceRule::Confidence) {
+      double bestConfidence = -1;
+      for (const std::size_t k : mapped) {
+        if (choice.candidates[k].confidence > bestConfidence)
+          bestConfidence = choice.candidates[k].confidence, best = k;
+      }
     }
   }
   choice.chosen = static_cast<int>(best);

@@ -34,7 +34,16 @@
 namespace symskel::gui {
 namespace {
 
-enum Column { RegionColumn, KindColumn, PartnerColumn, ClusterColumn, SamplesColumn, ShareColumn, ColumnCount };
+enum Column {
+  RegionColumn,
+  KindColumn,
+  PartnerColumn,
+  ClusterColumn,
+  SamplesColumn,
+  ShareColumn,
+  ConfidenceColumn,
+  ColumnCount
+};
 
 QIcon swatch(const QColor& colour) {
   QPixmap pixmap(12, 12);
@@ -89,17 +98,20 @@ ClustersPanel::ClustersPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   m_table = new QTableWidget(0, ColumnCount, regionsBox);
   m_table->setObjectName(QStringLiteral("regionsTable"));
   m_table->setHorizontalHeaderLabels(
-      {tr("Region"), tr("Kind"), tr("Partner"), tr("Cluster"), tr("Samples"), tr("Share")});
+      {tr("Region"), tr("Kind"), tr("Partner"), tr("Cluster"), tr("Samples"), tr("Share"), tr("Confidence")});
   m_table->horizontalHeaderItem(KindColumn)
       ->setToolTip(tr("Self-symmetric, or one of a pair of mutually "
                       "symmetric regions"));
   m_table->horizontalHeaderItem(ClusterColumn)->setToolTip(tr("The SFE cluster (orbit) the region came from"));
   m_table->horizontalHeaderItem(ShareColumn)->setToolTip(tr("Share of all samples"));
+  m_table->horizontalHeaderItem(ConfidenceColumn)
+      ->setToolTip(tr("The estimated rate of the region's samples, from how well the map keeps their neighbour "
+                      "distances (below the warning level in red)"));
   m_table->verticalHeader()->setVisible(false);
   m_table->verticalHeader()->setDefaultSectionSize(m_table->fontMetrics().height() + 6);
   m_table->horizontalHeader()->setStretchLastSection(true);
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  m_table->horizontalHeader()->setSectionResizeMode(ShareColumn, QHeaderView::Stretch);
+  m_table->horizontalHeader()->setSectionResizeMode(ConfidenceColumn, QHeaderView::Stretch);
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_table->setSelectionMode(QAbstractItemView::SingleSelection);
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -250,18 +262,23 @@ void ClustersPanel::onResultChanged() {
   const core::DetectionResult& result = m_doc->result();
   std::shared_ptr<const core::SpectralResult> spectral = m_spectral;
   std::shared_ptr<const core::RegionResult> regions = m_regions;
+  std::shared_ptr<const core::MapConfidence> confidence = m_confidence;
   if (!m_doc->hasResult()) {
     // New inputs: the previous embedding belongs to another cloud.
     spectral.reset();
     regions.reset();
+    confidence.reset();
   } else if (result.spectral != nullptr) {
     spectral = result.spectral;
     regions = result.regions;
+    confidence = result.confidence;
+    m_confidenceOptions = result.params.confidence;
   }
   // A partial result (stopped after voting) keeps the previous plots until the new spectral stage arrives.
-  if (spectral != m_spectral || regions != m_regions) {
+  if (spectral != m_spectral || regions != m_regions || confidence != m_confidence) {
     m_spectral = std::move(spectral);
     m_regions = std::move(regions);
+    m_confidence = std::move(confidence);
     m_scatter->setData(m_spectral, m_regions);
     m_spectrum->setData(m_spectral, result.params.spectral.countMethod);
     refreshComponents();
@@ -351,6 +368,12 @@ void ClustersPanel::refreshTable() {
         r, ShareColumn,
         cell(QStringLiteral("%1 %").arg(100.0 * static_cast<double>(region.samples.size()) / total, 0, 'f', 1),
              Qt::AlignRight | Qt::AlignVCenter));
+    if (m_confidence != nullptr) {
+      const double score = core::groupScore(*m_confidence, region.samples, m_confidenceOptions);
+      auto* item = cell(QString::number(score, 'f', 2), Qt::AlignRight | Qt::AlignVCenter);
+      if (score < m_confidenceOptions.warnBelow) item->setForeground(QColor(200, 40, 40));
+      m_table->setItem(r, ConfidenceColumn, item);
+    }
   }
   const auto unassigned = m_regions->regionOfSample.size() - std::min(covered, m_regions->regionOfSample.size());
   QString summary = tr("%1 pairs, %2 self-symmetric").arg(pairs / 2).arg(selfSymmetric);

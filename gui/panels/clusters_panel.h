@@ -70,6 +70,8 @@ class ClustersPanel : public QWidget {
   /// The spectral and region stages shown: kept while a newer run is still computing them.
   std::shared_ptr<const core::SpectralResult> m_spectral;
   std::shared_ptr<const core::RegionResult> m_regions;
+  std::shared_ptr<const core::MapConfidence> m_confidence;  ///< of the map behind m_regions
+  core::ConfidenceOptions m_confidenceOptions;
   bool m_componentsChosen = false;  ///< the user picked the axes: keep them across results
 };
 

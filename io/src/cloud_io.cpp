@@ -637,13 +637,19 @@ Mesh readMesh(const std::filesystem::path& path) {
 
 }  // namespace
 
-core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options) {
+core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options,
+                                std::vector<std::array<int, 3>>* triangles) {
   if (options.memoryLimit != 0) {
     std::error_code error;
     const std::uintmax_t size = std::filesystem::file_size(path, error);
     if (!error) checkLoadMemory(path.string(), size, kLoadBytesPerFileByte, options.memoryLimit);
   }
-  return toCloud(readMesh(path), options, path.string());
+  Mesh mesh = readMesh(path);
+  if (triangles != nullptr) {
+    triangles->clear();
+    if (options.meshMode == MeshMode::Vertices) triangles->swap(mesh.triangles);
+  }
+  return toCloud(std::move(mesh), options, path.string());
 }
 
 TriangleMesh readTriangleMesh(const std::filesystem::path& path) {

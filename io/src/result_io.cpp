@@ -204,11 +204,15 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
     for (const core::Region& region : result.regions->regions) {
       OrderedJson members = array();
       for (const int s : region.samples) members.push_back(inputIndex(s));
-      regions.push_back({{"id", region.id},
-                         {"kind", region.kind == core::RegionKind::Self ? "self" : "pair"},
-                         {"partner", region.partner < 0 ? OrderedJson() : OrderedJson(region.partner)},
-                         {"cluster", region.cluster},
-                         {"samples", std::move(members)}});
+      regions.push_back(
+          {{"id", region.id},
+           {"kind", region.kind == core::RegionKind::Self ? "self" : "pair"},
+           {"partner", region.partner < 0 ? OrderedJson() : OrderedJson(region.partner)},
+           {"cluster", region.cluster},
+           {"confidence", result.confidence ? OrderedJson(core::groupScore(*result.confidence, region.samples,
+                                                                           result.params.confidence))
+                                            : OrderedJson()},
+           {"samples", std::move(members)}});
     }
   }
   root["regions"] = std::move(regions);
@@ -221,6 +225,18 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
     }
   }
   root["point_pairs"] = std::move(pointPairs);
+
+  if (result.confidence) {
+    const core::MapConfidence& c = *result.confidence;
+    root["confidence"] = {{"estimated_rate", c.score},
+                          {"poor", c.poor},
+                          {"warn_below", result.params.confidence.warnBelow},
+                          {"distortion", c.distortion},
+                          {"involution", c.involution},
+                          {"mapped_share", c.mappedShare}};
+  } else {
+    root["confidence"] = OrderedJson();
+  }
 
   const core::DetectionStats& st = result.stats;
   root["stats"] = {

@@ -169,6 +169,19 @@ TEST_F(CliDetect, BundledSampleWritesResultLabelsAndSummary) {
   }
   ASSERT_TRUE(result.contains("skeleton") && result["skeleton"].contains("nodes"));
   EXPECT_TRUE(result["skeleton"].contains("edges"));
+  // The map's confidence (core/confidence.h): the whole map's and each region's estimated rate.
+  ASSERT_TRUE(result.contains("confidence") && result["confidence"].is_object());
+  for (const char* key : {"estimated_rate", "poor", "warn_below", "distortion", "involution", "mapped_share"})
+    EXPECT_TRUE(result["confidence"].contains(key)) << "missing confidence." << key;
+  const double estimated = result["confidence"]["estimated_rate"].get<double>();
+  EXPECT_GE(estimated, 0.0);
+  EXPECT_LE(estimated, 1.0);
+  EXPECT_EQ(result["confidence"]["poor"].get<bool>(), estimated < result["confidence"]["warn_below"].get<double>());
+  for (const auto& region : result["regions"]) {
+    ASSERT_TRUE(region.contains("confidence"));
+    EXPECT_GE(region["confidence"].get<double>(), 0.0);
+    EXPECT_LE(region["confidence"].get<double>(), 1.0);
+  }
   ASSERT_TRUE(result["samples"].is_array());
   EXPECT_EQ(result["samples"].size(), result["sample_nodes"].size());
   EXPECT_FALSE(result["symmetric_node_pairs"].empty()) << "a humanoid has symmetric limbs";
@@ -189,7 +202,7 @@ TEST_F(CliDetect, BundledSampleWritesResultLabelsAndSummary) {
   EXPECT_LE(summary.size(), 24U) << "the summary fits one screen";
   for (const char* topic : {"points", "refined", "terminals", "junctions", "branches", "candidates", "similarity",
                             "branch", "profile", "support", "electors", "symmetric node pairs", "axis nodes",
-                            "non-zeros", "clusters", "regions", "mapped", "time (ms)"}) {
+                            "non-zeros", "clusters", "regions", "mapped", "confidence", "time (ms)"}) {
     EXPECT_THAT(run.out, HasSubstr(topic));
   }
 }

@@ -20,6 +20,8 @@ symskel_add_test(core_tests core
   spectral_test.cpp
   dense_reference_test.cpp
   evaluation_test.cpp
+  confidence_test.cpp
+  skeleton_levelset_test.cpp
   virtual_scan_test.cpp
   memory_test.cpp
   LIBS symskel::core symskel::test_support)

@@ -1,6 +1,7 @@
 #include "symskel/core/skeleton_choice.h"
 
 #include "symskel/core/skeleton_graph.h"
+#include "symskel/core/skeleton_levelset.h"
 #include "symskel/testing/synthetic_shapes.h"
 
 #include <gtest/gtest.h>
@@ -52,6 +53,8 @@ TEST(SkeletonChoice, KeepsTheCandidateWhoseDetectionAgreesMost) {
   params.sampling.sampleCount = 800;
   params.extraction.seed = 3;
   params.extraction.candidates = 1;
+  params.extraction.levelSet = false;
+  params.extraction.choice = SkeletonChoiceRule::Agreement;
   const SkeletonChoice single = chooseSkeleton(shape.cloud, params);
   ASSERT_EQ(single.status, Status::Ok);
   ASSERT_EQ(single.candidates.size(), 1u);
@@ -80,6 +83,47 @@ TEST(SkeletonChoice, KeepsTheCandidateWhoseDetectionAgreesMost) {
   EXPECT_EQ(kept.terminals, static_cast<int>(analyseTopology(alone.skeleton).terminals.size()));
 }
 
+// By default the level-set skeleton is a candidate too, and the kept candidate is the one whose map has the highest
+// confidence; it is that candidate's extraction.
+TEST(SkeletonChoice, KeepsTheCandidateOfHighestConfidence) {
+  testing::SyntheticOptions shapeOptions;
+  shapeOptions.points = 4000;
+  shapeOptions.seed = 2;
+  const testing::SyntheticShape shape = testing::makeQuadruped(shapeOptions);
+  Params params;
+  params.sampling.sampleCount = 800;
+  params.extraction.candidates = 3;
+  const SkeletonChoice choice = chooseSkeleton(shape.cloud, params);
+  ASSERT_EQ(choice.status, Status::Ok);
+  EXPECT_EQ(choice.rule, SkeletonChoiceRule::Confidence);
+  ASSERT_EQ(choice.candidates.size(), 4u);
+  EXPECT_EQ(choice.candidates[0].method, "contraction");
+  EXPECT_EQ(choice.candidates[3].method, "level sets");
+  const SkeletonCandidate& kept = choice.candidates[static_cast<std::size_t>(choice.chosen)];
+  for (const SkeletonCandidate& candidate : choice.candidates) {
+    ASSERT_TRUE(candidate.error.empty()) << candidate.error;
+    EXPECT_GE(candidate.confidence, 0.0);
+    EXPECT_LE(candidate.confidence, 1.0);
+    EXPECT_GE(kept.confidence, candidate.confidence);
+  }
+  // The kept skeleton is that candidate's extraction, and its detection has that confidence.
+  const SkeletonExtraction alone = kept.method == "level sets"
+                                       ? extractLevelSetSkeleton(shape.cloud.points, params.extraction.levelSetOptions)
+                                       : extractSkeleton(shape.cloud.points, [&] {
+                                           SkeletonExtractionOptions options = params.extraction;
+                                           options.seed = kept.seed;
+                                           return options;
+                                         }());
+  EXPECT_EQ(choice.extraction.skeleton.nodes, alone.skeleton.nodes);
+  PipelineInputs inputs;
+  inputs.cloud = shape.cloud;
+  inputs.skeleton = choice.extraction.skeleton;
+  inputs.surfaceMap = choice.extraction.pointToNode;
+  const DetectionResult detection = detectSymmetry(inputs, params);
+  ASSERT_NE(detection.confidence, nullptr);
+  EXPECT_DOUBLE_EQ(detection.confidence->score, kept.confidence);
+}
+
 // Above skeleton.max_points the candidates come from extractSkeleton's subset and only the kept one is extended to
 // every point.
 TEST(SkeletonChoice, ALargeCloudIsChosenOnTheExtractionsSubset) {
@@ -90,6 +134,7 @@ TEST(SkeletonChoice, ALargeCloudIsChosenOnTheExtractionsSubset) {
   params.sampling.sampleCount = 600;
   params.extraction.maxPoints = 2500;
   params.extraction.candidates = 2;
+  params.extraction.levelSet = false;
   const SkeletonChoice choice = chooseSkeleton(shape.cloud, params);
   ASSERT_EQ(choice.status, Status::Ok);
   ASSERT_EQ(choice.extraction.pointToNode.size(), 5000u);
@@ -128,9 +173,11 @@ TEST(SkeletonChoice, KeepsTheFirstCandidateWhenNoneCanBeDetected) {
   const SkeletonChoice choice = chooseSkeleton(shape.cloud, params);
   ASSERT_EQ(choice.status, Status::Ok);
   EXPECT_EQ(choice.chosen, 0);
-  ASSERT_EQ(choice.candidates.size(), 3u);
+  ASSERT_EQ(choice.candidates.size(), 4u);  // three contractions and the level sets
+  EXPECT_EQ(choice.candidates.back().method, "level sets");
   for (const SkeletonCandidate& candidate : choice.candidates) {
     EXPECT_EQ(candidate.agreement, -1);
+    EXPECT_EQ(candidate.confidence, -1);
     EXPECT_NE(candidate.error.find("scm.max_samples"), std::string::npos) << candidate.error;
   }
   EXPECT_EQ(choice.extraction.skeleton.nodes, extractSkeleton(shape.cloud.points, params.extraction).skeleton.nodes);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "symskel/core/completion_options.h"
+#include "symskel/core/confidence.h"
 #include "symskel/core/electors.h"
 #include "symskel/core/point_map.h"
 #include "symskel/core/regions.h"
@@ -36,6 +37,7 @@ struct Params {
   PointMapOptions pointMap;
   SpectralOptions spectral;
   RegionOptions regions;
+  ConfidenceOptions confidence;
   /// Only used by hole filling (§4.6: `symskel complete`, the studio's Completion panel), not by the detection.
   CompletionOptions completion;
   friend bool operator==(const Params&, const Params&) = default;

@@ -3,6 +3,7 @@
 // studio). The stage functions it calls are the free functions of the other headers.
 #pragma once
 
+#include "symskel/core/confidence.h"
 #include "symskel/core/electors.h"
 #include "symskel/core/node_features.h"
 #include "symskel/core/params.h"
@@ -109,6 +110,7 @@ struct DetectionResult {
   std::shared_ptr<const VoteResult> votes;
   std::shared_ptr<const ScmResult> scm;
   std::shared_ptr<const PointMapResult> pointMap;
+  std::shared_ptr<const MapConfidence> confidence;  ///< of pointMap (confidence.h); null where pointMap is
   std::shared_ptr<const SpectralResult> spectral;
   std::shared_ptr<const RegionResult> regions;
   StageTimings timings;

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,13 +21,15 @@
 namespace symskel::core {
 
 struct SkeletonCandidate {
-  std::uint64_t seed = 0;  ///< the extraction's seed (skeleton.seed + k)
+  std::string method = "contraction";  ///< "contraction" (Cao et al. 2010) or "level sets" (skeleton_levelset.h)
+  std::uint64_t seed = 0;              ///< a contraction's seed (skeleton.seed + k); 0 for the level sets
   int nodes = 0;
   int terminals = 0;
   int junctions = 0;
   std::size_t symmetricPairs = 0;
-  double agreement = 0;  ///< mean over the other detected candidates of pointMapAgreement (1 with one candidate)
-  std::string error;     ///< why its detection failed (then agreement is -1), empty otherwise
+  double agreement = 0;   ///< mean over the other detected candidates of pointMapAgreement (1 with one candidate)
+  double confidence = 0;  ///< the estimated rate of its map (MapConfidence::score); -1 where not detected
+  std::string error;      ///< why its detection failed (then agreement is -1), empty otherwise
 };
 
 /// Below this agreement of the kept candidate the candidates' point maps disagree on most samples, and the
@@ -38,6 +41,7 @@ struct SkeletonChoice {
   SkeletonExtraction extraction;  ///< the chosen candidate's
   std::vector<SkeletonCandidate> candidates;
   int chosen = 0;
+  SkeletonChoiceRule rule = SkeletonChoiceRule::Confidence;  ///< how `chosen` was chosen
   Status status = Status::Ok;  ///< Cancelled: so is `extraction`'s, and the other fields are incomplete
 
   /// Several candidates, the kept one detected, and its agreement below kWeakAgreement.
@@ -48,14 +52,16 @@ struct SkeletonChoice {
   }
 };
 
-/// Extracts skeleton.candidates skeletons of `cloud` (extractSkeletons), detects with each (`params`, on one
-/// pipeline: the sampling is shared) and keeps the one of highest agreement, the first on ties; with one
-/// candidate only extracts. A candidate whose detection throws gets agreement -1 and its error; a lone detected
-/// candidate agreement 0; if none can be detected the first is kept, with a note. Throws as extractSkeleton.
-/// Above skeleton.max_points the candidates come from extractSkeleton's subset and are detected on it; the kept one
-/// is then extended to every point. `memoryLimit` as Pipeline::setMemoryLimit.
+/// Extracts skeleton.candidates skeletons of `cloud` (extractSkeletons) and, with skeleton.level_set, a level-set
+/// skeleton (on the mesh's edges when `triangles` are given), detects with each (`params`, on one pipeline: the
+/// sampling is shared) and keeps the one of highest confidence (skeleton.choice confidence) or agreement, the first
+/// on ties; with a single candidate only extracts. A candidate whose detection throws gets agreement -1 and its error;
+/// a lone detected candidate agreement 0; if none can be detected the first is kept, with a note. Throws as
+/// extractSkeleton. Above skeleton.max_points the candidates come from extractSkeleton's subset and are detected on it;
+/// the kept one is then extended to every point. `memoryLimit` as Pipeline::setMemoryLimit.
 [[nodiscard]] SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, ProgressSink* sink = nullptr,
-                                            std::uint64_t memoryLimit = 0);
+                                            std::uint64_t memoryLimit = 0,
+                                            const std::vector<std::array<int, 3>>* triangles = nullptr);
 
 /// Entry (a, b): the share of detection a's mapped samples whose partner point lies within `radius` of the partner
 /// that detection b gives the same sample (a sample b leaves unmapped counts as disagreeing); the diagonal is 1.

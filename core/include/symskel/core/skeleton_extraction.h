@@ -50,6 +50,26 @@ struct ThinningOptions {
   friend bool operator==(const ThinningOptions&, const ThinningOptions&) = default;
 };
 
+/// The level-set extractor's options (skeleton_levelset.h). Lengths are multiples of the cloud's principal-box
+/// diagonal (principalDiagonal, types.h): unit-free and the same under any rigid motion.
+struct LevelSetOptions {
+  int neighbours = 10;       ///< k of the symmetrised kNN graph the geodesic distances run on (a mesh: its edges)
+  int sources = 48;          ///< f is averaged over the distances from this many farthest-point sources
+  double levelWidth = 0.02;  ///< the width of one level of f, × the diagonal (as the contraction's ball radius)
+  int minimumPoints = 4;     ///< a level's component with fewer points joins its best-connected neighbour
+  double twigReach = 1.5;    ///< a terminal branch whose points stay within this × its junction's cross-section
+                             ///< radius of the junction's centre (as ThinningOptions::twigReach) …
+  double twigLevels = 3;     ///< … and that rises or falls no more than this many levels of f from its junction is
+                             ///< a twig (the patches around f's minimum, fingers, ripples of the levels on noise; a
+                             ///< head is as short as a twig but rises many levels)
+  friend bool operator==(const LevelSetOptions&, const LevelSetOptions&) = default;
+};
+
+enum class SkeletonChoiceRule {
+  Confidence,  ///< the candidate whose map has the highest estimated rate (confidence.h)
+  Agreement,   ///< the candidate whose map agrees most with the others' (pointMapAgreement, skeleton_choice.h)
+};
+
 struct SkeletonExtractionOptions {
   ContractionOptions contraction;
   ThinningOptions thinning;
@@ -76,9 +96,15 @@ struct SkeletonExtractionOptions {
   /// 0.87 with 3 candidates and 0.90 with 5 (the best of 5: 0.94); in `symskel sweep` (noise 0.5, the four TOSCA
   /// shapes) 0.54–0.78 with one, 0.58–0.97 with 3, 0.77–1.00 with 5 and 0.86–1.00 with 9 candidates.
   int candidates = 9;
-  /// Two detections agree on a sample when its partners lie within this × the cloud's bounding-box diagonal
+  /// Two detections agree on a sample when its partners lie within this × the cloud's principal-box diagonal
   /// (the 5% at which `symskel eval` reports).
   double agreementRadius = 0.05;
+  /// Used by chooseSkeleton: also a level-set skeleton (skeleton_levelset.h) among the candidates. Not in Cao 2010.
+  bool levelSet = true;
+  LevelSetOptions levelSetOptions;
+  /// How chooseSkeleton picks among the candidates: by the confidence of each one's map (confidence.h; default) or,
+  /// as before it, by the agreement of the maps (the medoid).
+  SkeletonChoiceRule choice = SkeletonChoiceRule::Confidence;
   friend bool operator==(const SkeletonExtractionOptions&, const SkeletonExtractionOptions&) = default;
 };
 

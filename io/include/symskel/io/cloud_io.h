@@ -35,7 +35,10 @@ struct CloudReadOptions {
 /// may be a text header or a point count (which must match). Throws InputError "FILE:LINE: what was expected" (or
 /// "FILE: byte N: ...") for anything malformed, NaN/inf coordinates, empty files, lying counts, fewer than
 /// one point.
-[[nodiscard]] core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options = {});
+/// With `triangles`, a mesh's faces (fan-triangulated, 0-based indices of the returned points) go there in Vertices
+/// mode; it is emptied otherwise and for point formats.
+[[nodiscard]] core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options = {},
+                                              std::vector<std::array<int, 3>>* triangles = nullptr);
 
 /// The vertices exactly as readPointCloud reads them in Vertices mode (same indices) and the faces,
 /// fan-triangulated, as 0-based vertex indices; no triangles for point formats and meshes without faces.
