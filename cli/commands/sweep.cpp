@@ -7,6 +7,7 @@
 #include "console.h"
 #include "progress_line.h"
 
+#include "symskel/core/confidence.h"
 #include "symskel/core/error.h"
 #include "symskel/core/evaluated_detection.h"
 #include "symskel/core/evaluation.h"
@@ -21,6 +22,8 @@
 #include "symskel/io/output.h"
 #include "symskel/io/symmetry_truth.h"
 #include "symskel/version.h"
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
@@ -45,9 +48,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-enum class Experiment { Noise, Views, Poses };
+enum class Experiment { Noise, Views, Poses, Motions };
 
-constexpr std::array<Experiment, 3> kExperiments = {Experiment::Noise, Experiment::Views, Experiment::Poses};
+constexpr std::array<Experiment, 4> kExperiments = {Experiment::Noise, Experiment::Views, Experiment::Poses,
+                                                    Experiment::Motions};
 
 std::string experimentName(Experiment experiment) {
   switch (experiment) {
@@ -57,6 +61,8 @@ std::string experimentName(Experiment experiment) {
       return "views";
     case Experiment::Poses:
       return "poses";
+    case Experiment::Motions:
+      return "motions";
   }
   return "";
 }
@@ -66,9 +72,10 @@ constexpr std::array<std::string_view, 4> kToscaShapes = {"cat0", "horse0", "dav
 
 struct ShapeSpec {
   std::string name;
-  bool synthetic = true;
-  fs::path mesh;   ///< TOSCA: DIR/NAME.off
-  fs::path truth;  ///< TOSCA: DIR/corres/NAME.vts (with NAME.sym.vts next to it)
+  std::string source = "synthetic";  ///< "synthetic", "tosca" or "faust"
+  fs::path mesh;                     ///< TOSCA and FAUST: DIR/NAME.off
+  fs::path truth;                    ///< TOSCA and FAUST: DIR/corres/NAME.vts (with NAME.sym.vts next to it)
+  [[nodiscard]] bool synthetic() const { return source == "synthetic"; }
 };
 
 /// Everything the command line decides; the defaults are those of `symskel sweep --help`.
@@ -83,6 +90,8 @@ struct SweepConfig {
   std::vector<double> noiseLevels = {0, 0.2, 0.5, 1.0};  ///< σ as a multiple of the mean point spacing
   std::vector<int> viewCounts = {5, 3, 2, 1};
   bool extractSynthetic = false;  ///< synthetic shapes: extract a skeleton instead of using the generator's
+  bool faces = false;             ///< real shapes: the extraction is given the mesh's faces (complete inputs only)
+  double jitter = 0;              ///< motions: Gaussian jitter after the motion, σ × the principal-box diagonal
   core::Params params;
   std::string paramsLabel = "default";  ///< the preset, and whether a file or --set changed it
   bool quiet = false;
@@ -92,11 +101,12 @@ struct SweepConfig {
 struct RunSpec {
   std::size_t shape = 0;  ///< into SweepConfig::shapes
   Experiment experiment = Experiment::Noise;
-  double noise = 0;   ///< σ / mean spacing
-  int views = 0;      ///< 0: complete
-  int pose = -1;      ///< Poses: 0 the symmetric rest pose, k > 0 the asymmetric pose drawn from seed k; else -1
-  int seed = 1;       ///< sampling (synthetic), noise and scanner placement
-  std::string level;  ///< as printed: "0.5", "3", "rest", "2"
+  double noise = 0;    ///< σ / mean spacing
+  int views = 0;       ///< 0: complete
+  int pose = -1;       ///< Poses: 0 the symmetric rest pose, k > 0 the asymmetric pose drawn from seed k; else -1
+  bool moved = false;  ///< Motions: the input under the rigid motion drawn from `seed`
+  int seed = 1;        ///< sampling (synthetic), noise, scanner placement and the rigid motion
+  std::string level;   ///< as printed: "0.5", "3", "rest", "2"
 };
 
 struct RunRecord {
@@ -109,6 +119,9 @@ struct RunRecord {
   double rate10 = 0;
   double coverage = 0;
   double orbit = 0;
+  double distortion = 0;  ///< the map's confidence (core/confidence.h): mean neighbour distortion
+  double involution = 0;
+  double confidence = 0;  ///< the estimated rate
   double extractMs = 0;
   double detectMs = 0;
   std::vector<double> curve;  ///< rate against the bounding-box diagonal along the thresholds
@@ -119,6 +132,7 @@ struct RunRecord {
 /// generator gives one, and its true partners.
 struct BaseShape {
   core::PointCloud cloud;
+  std::vector<std::array<int, 3>> triangles;  ///< TOSCA and FAUST: the mesh's faces
   std::optional<core::Skeleton> skeleton;
   std::vector<std::vector<int>> truth;
   core::Vec3 up = core::Vec3::UnitY();  ///< the axis the virtual scanners circle
@@ -127,6 +141,9 @@ struct BaseShape {
 /// What one run detects on and is scored against.
 struct RunInput {
   std::vector<core::Vec3> points;
+  std::vector<std::array<int, 3>> triangles;  ///< with --faces, a complete real shape's faces (indices of `points`)
+  std::vector<core::Vec3> scored;  ///< the points the map is scored on: `points` before the rigid motion (a map of
+                                   ///< indices; so every motion of a shape is scored against the same diagonal)
   std::optional<core::Skeleton> skeleton;
   std::vector<std::vector<int>> truth;
 };
@@ -188,7 +205,8 @@ std::vector<Experiment> parseExperiments(const std::string& text) {
     const auto found =
         std::find_if(kExperiments.begin(), kExperiments.end(), [&](Experiment e) { return experimentName(e) == item; });
     if (found == kExperiments.end()) {
-      throw UsageError("--experiments expects a comma-separated list of noise, views, poses; got '" + item + "'");
+      throw UsageError("--experiments expects a comma-separated list of noise, views, poses, motions; got '" + item +
+                       "'");
     }
     if (std::find(experiments.begin(), experiments.end(), *found) == experiments.end()) experiments.push_back(*found);
   }
@@ -196,12 +214,26 @@ std::vector<Experiment> parseExperiments(const std::string& text) {
   return experiments;
 }
 
-ShapeSpec toscaShape(const std::string& name, const fs::path& folder) {
-  return {name, false, folder / (name + ".off"), folder / "corres" / (name + ".vts")};
+ShapeSpec realShape(const std::string& name, const fs::path& folder, const std::string& source) {
+  return {name, source, folder / (name + ".off"), folder / "corres" / (name + ".vts")};
 }
 
-/// "all", "synthetic", "tosca", the synthetic names, or NAME with DIR/NAME.off and DIR/corres/NAME.vts.
-std::vector<ShapeSpec> parseShapes(const std::string& text, const fs::path& toscaFolder) {
+/// Every NAME.off in `folder` with its truth corres/NAME.vts, by name; none where the folder is absent.
+std::vector<std::string> shapesIn(const fs::path& folder) {
+  std::vector<std::string> names;
+  std::error_code error;
+  for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error)) {
+    const fs::path& file = it->path();
+    if (file.extension() != ".off" || !fs::exists(folder / "corres" / (file.stem().string() + ".vts"), error)) continue;
+    names.push_back(file.stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// "all", "synthetic", "tosca", "faust", "real" (every TOSCA and FAUST shape with its truth), the synthetic names,
+/// or NAME with NAME.off and corres/NAME.vts in the TOSCA or the FAUST folder.
+std::vector<ShapeSpec> parseShapes(const std::string& text, const fs::path& toscaFolder, const fs::path& faustFolder) {
   std::vector<std::string> names;
   for (const std::string& item : splitList(text)) {
     std::vector<std::string> expanded = {item};
@@ -212,6 +244,15 @@ std::vector<ShapeSpec> parseShapes(const std::string& text, const fs::path& tosc
       expanded.assign(kSyntheticShapes.begin(), kSyntheticShapes.end());
     } else if (item == "tosca") {
       expanded.assign(kToscaShapes.begin(), kToscaShapes.end());
+    } else if (item == "faust" || item == "real") {
+      expanded = item == "real" ? shapesIn(toscaFolder) : std::vector<std::string>{};
+      const std::vector<std::string> faust = shapesIn(faustFolder);
+      expanded.insert(expanded.end(), faust.begin(), faust.end());
+      if (expanded.empty()) {
+        throw InputError("--shapes " + item + ": no NAME.off with corres/NAME.vts in " +
+                         (item == "real" ? toscaFolder.string() + " or " : std::string()) + faustFolder.string() +
+                         " (--tosca DIR and --faust DIR name the folders)");
+      }
     }
     for (const std::string& name : expanded) {
       if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
@@ -221,24 +262,28 @@ std::vector<ShapeSpec> parseShapes(const std::string& text, const fs::path& tosc
   std::vector<ShapeSpec> shapes;
   for (const std::string& name : names) {
     if (std::find(kSyntheticShapes.begin(), kSyntheticShapes.end(), name) != kSyntheticShapes.end()) {
-      shapes.push_back({name, true, {}, {}});
+      shapes.push_back({name, "synthetic", {}, {}});
       continue;
     }
-    const ShapeSpec tosca = toscaShape(name, toscaFolder);
-    const bool known = std::find(kToscaShapes.begin(), kToscaShapes.end(), name) != kToscaShapes.end();
     std::error_code error;
-    if (!known && !fs::exists(tosca.mesh, error)) {
-      throw UsageError("--shapes: unknown shape '" + name +
-                       "' (expected all, synthetic, tosca, humanoid, quadruped, or NAME with " + tosca.mesh.string() +
-                       ")");
+    ShapeSpec shape = realShape(name, toscaFolder, "tosca");
+    if (!fs::exists(shape.mesh, error) && fs::exists(faustFolder / (name + ".off"), error)) {
+      shape = realShape(name, faustFolder, "faust");
     }
-    for (const fs::path& file : {tosca.mesh, tosca.truth}) {
+    const bool known = std::find(kToscaShapes.begin(), kToscaShapes.end(), name) != kToscaShapes.end();
+    if (!known && !fs::exists(shape.mesh, error)) {
+      throw UsageError(
+          "--shapes: unknown shape '" + name +
+          "' (expected all, synthetic, tosca, faust, real, humanoid, quadruped, or NAME with NAME.off in " +
+          toscaFolder.string() + " or " + faustFolder.string() + ")");
+    }
+    for (const fs::path& file : {shape.mesh, shape.truth}) {
       if (!fs::exists(file, error)) {
-        throw InputError(file.string() + ": no such file (the TOSCA shape '" + name +
-                         "'; --tosca DIR names the folder, --shapes synthetic leaves TOSCA out)");
+        throw InputError(file.string() + ": no such file (the shape '" + name +
+                         "'; --tosca DIR and --faust DIR name the folders, --shapes synthetic leaves them out)");
       }
     }
-    shapes.push_back(tosca);
+    shapes.push_back(shape);
   }
   return shapes;
 }
@@ -292,12 +337,15 @@ SweepConfig parseConfig(const ParsedOptions& options) {
     throw UsageError("--skeleton expects 'given' or 'extract', got '" + skeleton + "'");
   }
   config.extractSynthetic = skeleton == "extract";
+  config.faces = options.has("faces");
+  if (const auto jitter = options.optionalValue("jitter")) config.jitter = parseLevel(*jitter, "jitter");
   config.experiments = parseExperiments(options.valueOr("experiments", "noise,views,poses"));
   config.params = resolveParams(options);
   config.paramsLabel = "preset " + options.valueOr("preset", "default");
   if (const auto file = options.optionalValue("params")) config.paramsLabel += " + " + *file;
   for (const std::string& assignment : options.values("set")) config.paramsLabel += ", " + assignment;
-  config.shapes = parseShapes(options.valueOr("shapes", "all"), options.valueOr("tosca", "../shared/data/tosca_sym"));
+  config.shapes = parseShapes(options.valueOr("shapes", "all"), options.valueOr("tosca", "../shared/data/tosca_sym"),
+                              options.valueOr("faust", "../shared/data/faust_sym"));
   checkOutputFolder(config.outDir, config.force);
   return config;
 }
@@ -307,7 +355,7 @@ SweepConfig parseConfig(const ParsedOptions& options) {
 std::vector<RunSpec> planRuns(const SweepConfig& config) {
   std::vector<RunSpec> runs;
   for (std::size_t s = 0; s < config.shapes.size(); ++s) {
-    const bool synthetic = config.shapes[s].synthetic;
+    const bool synthetic = config.shapes[s].synthetic();
     for (const Experiment experiment : config.experiments) {
       const auto add = [&](RunSpec spec, bool seedFree) {
         spec.shape = s;
@@ -331,13 +379,18 @@ std::vector<RunSpec> planRuns(const SweepConfig& config) {
           spec.level = std::to_string(views);
           add(spec, false);
         }
-      } else if (synthetic) {
-        for (int pose = 0; pose <= config.poses; ++pose) {
+      } else if (experiment == Experiment::Poses) {
+        for (int pose = 0; synthetic && pose <= config.poses; ++pose) {
           RunSpec spec;
           spec.pose = pose;
           spec.level = pose == 0 ? "rest" : std::to_string(pose);
           add(spec, false);
         }
+      } else {
+        RunSpec spec;
+        spec.moved = true;
+        spec.level = "rigid";
+        add(spec, false);
       }
     }
   }
@@ -378,17 +431,51 @@ BaseShape toscaBase(const ShapeSpec& spec) {
   BaseShape base;
   base.cloud.points = std::move(mesh.vertices.points);
   base.cloud.normals = core::vertexNormals(base.cloud.points, mesh.triangles);
+  base.triangles = std::move(mesh.triangles);
   base.truth = io::readSymmetryTruth(spec.truth, base.cloud.size()).partners;
   base.up = core::Vec3::UnitZ();  // the TOSCA shapes stand on z = 0
   return base;
 }
 
+/// The rigid motion drawn from `seed`: a rotation uniform over SO(3) (a normalised Gaussian quaternion, Shoemake
+/// 1992) about the centroid, then a shift by up to one bounding-box diagonal along each axis.
+Eigen::Affine3d rigidMotion(const std::vector<core::Vec3>& points, std::uint64_t seed) {
+  std::mt19937_64 rng(mixSeed(seed, 5));
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  Eigen::Quaterniond rotation(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+  rotation.normalize();
+  core::Vec3 centroid = core::Vec3::Zero();
+  for (const core::Vec3& p : points) centroid += p;
+  centroid /= static_cast<double>(std::max<std::size_t>(points.size(), 1));
+  const double diagonal = core::boundingBox(points).diagonal();
+  const core::Vec3 shift(uniform(rng) * diagonal, uniform(rng) * diagonal, uniform(rng) * diagonal);
+  return Eigen::Affine3d(Eigen::Translation3d(centroid + shift) * rotation * Eigen::Translation3d(-centroid));
+}
+
 /// Noise on the positions (σ = spec.noise × the clean mean spacing, normals kept clean as a scanner's surface
-/// model would be), then the virtual scan; the truth is restricted to the kept points and renumbered.
-RunInput perturb(const BaseShape& base, const RunSpec& spec) {
+/// model would be), then the virtual scan; the truth is restricted to the kept points and renumbered. A run of
+/// the motions experiment moves the points, the skeleton and the normals rigidly.
+RunInput perturb(BaseShape base, const RunSpec& spec, double jitter) {
+  std::vector<core::Vec3> unmoved;
+  if (spec.moved) {
+    unmoved = base.cloud.points;
+    const Eigen::Affine3d motion = rigidMotion(base.cloud.points, static_cast<std::uint64_t>(spec.seed));
+    for (core::Vec3& p : base.cloud.points) p = motion * p;
+    if (jitter > 0) {  // far below the point spacing: results that change with it flip on rounding
+      std::mt19937_64 rng(mixSeed(static_cast<std::uint64_t>(spec.seed), 6));
+      std::normal_distribution<double> gauss(0.0, jitter * core::principalDiagonal(unmoved));
+      for (core::Vec3& p : base.cloud.points) p += core::Vec3(gauss(rng), gauss(rng), gauss(rng));
+    }
+    for (core::Vec3& n : base.cloud.normals) n = motion.linear() * n;
+    if (base.skeleton) {
+      for (core::Vec3& node : base.skeleton->nodes) node = motion * node;
+    }
+  }
   RunInput input;
   input.points = base.cloud.points;
   input.skeleton = base.skeleton;
+  if (spec.moved) input.scored = std::move(unmoved);
   const double spacing = core::meanSpacing(base.cloud.points);
   const double sigma = spec.noise * spacing;
   if (sigma > 0) {
@@ -398,6 +485,7 @@ RunInput perturb(const BaseShape& base, const RunSpec& spec) {
   }
   if (spec.views == 0) {
     input.truth = base.truth;
+    input.triangles = base.triangles;
     return input;
   }
   core::VirtualScanOptions scan;
@@ -451,7 +539,7 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 bool executeRun(const SweepConfig& config, const RunInput& input, const std::string& label, RunRecord& record,
                 core::ProgressSink* sink) {
   const ShapeSpec& shape = config.shapes[record.spec.shape];
-  record.extracted = !shape.synthetic || config.extractSynthetic || !input.skeleton;
+  record.extracted = !shape.synthetic() || config.extractSynthetic || !input.skeleton;
   record.points = input.points.size();
   try {
     auto inputs = std::make_shared<core::PipelineInputs>();
@@ -461,7 +549,8 @@ bool executeRun(const SweepConfig& config, const RunInput& input, const std::str
       const auto start = std::chrono::steady_clock::now();
       core::PointCloud cloud;
       cloud.points = input.points;
-      core::SkeletonChoice choice = core::chooseSkeleton(cloud, config.params, sink);
+      core::SkeletonChoice choice =
+          core::chooseSkeleton(cloud, config.params, sink, 0, config.faces ? &input.triangles : nullptr);
       record.extractMs = millisecondsSince(start);
       if (choice.status == core::Status::Cancelled) return false;
       core::SkeletonExtraction& extraction = choice.extraction;
@@ -476,8 +565,8 @@ bool executeRun(const SweepConfig& config, const RunInput& input, const std::str
     const core::DetectionResult result = core::detectSymmetry(*inputs, config.params, sink);
     record.detectMs = millisecondsSince(start);
     if (result.status == core::Status::Cancelled) return false;
-    const core::CorrespondenceEvaluation evaluation =
-        core::evaluateCorrespondence(input.points, core::evaluatedDetection(result), input.truth, {});
+    const core::CorrespondenceEvaluation evaluation = core::evaluateCorrespondence(
+        input.scored.empty() ? input.points : input.scored, core::evaluatedDetection(result), input.truth, {});
     record.samples = evaluation.sampleCount;
     record.evaluated = evaluation.evaluatedCount;
     record.rate5 = evaluation.diagonal.atReport;
@@ -485,6 +574,11 @@ bool executeRun(const SweepConfig& config, const RunInput& input, const std::str
     record.coverage = evaluation.coverage;
     record.orbit = evaluation.hasRegions ? evaluation.orbitConsistency : 0.0;
     record.curve = evaluation.diagonal.rate;
+    const core::MapConfidence confidence =
+        core::mapConfidence(input.points, result.sampling->samples, result.pointMap->partnerPoint);
+    record.distortion = confidence.distortion;
+    record.involution = confidence.involution;
+    record.confidence = confidence.score;
   } catch (const InputError& error) {
     record.error = oneLine(error.what());
   }
@@ -547,7 +641,8 @@ std::vector<Group> groupRuns(const std::vector<RunRecord>& records) {
       group.level = spec.level;
       group.x = spec.experiment == Experiment::Noise   ? spec.noise
                 : spec.experiment == Experiment::Views ? spec.views
-                                                       : spec.pose;
+                : spec.experiment == Experiment::Poses ? spec.pose
+                                                       : 0;
       groups.push_back(group);
     }
     groups.back().runs.push_back(&record);
@@ -566,14 +661,15 @@ std::string csvField(const std::string& text) {
 
 void writeRunsCsv(std::ostream& out, const SweepConfig& config, const std::vector<RunRecord>& records) {
   out << "shape,source,skeleton,experiment,level,seed,points,samples,evaluated,rate_at_5pct,rate_at_10pct,coverage,"
-         "orbit_consistency,extract_ms,detect_ms,time_ms,error\n";
+         "orbit_consistency,distortion,involution,confidence,extract_ms,detect_ms,time_ms,error\n";
   for (const RunRecord& r : records) {
     const ShapeSpec& shape = config.shapes[r.spec.shape];
-    out << shape.name << ',' << (shape.synthetic ? "synthetic" : "tosca") << ',' << skeletonLabel(r) << ','
-        << experimentName(r.spec.experiment) << ',' << r.spec.level << ',' << r.spec.seed << ',' << r.points << ','
-        << r.samples << ',' << r.evaluated << ',' << fixed(r.rate5, 4) << ',' << fixed(r.rate10, 4) << ','
-        << fixed(r.coverage, 4) << ',' << fixed(r.orbit, 4) << ',' << fixed(r.extractMs, 1) << ','
-        << fixed(r.detectMs, 1) << ',' << fixed(r.extractMs + r.detectMs, 1) << ',' << csvField(r.error) << '\n';
+    out << shape.name << ',' << shape.source << ',' << skeletonLabel(r) << ',' << experimentName(r.spec.experiment)
+        << ',' << r.spec.level << ',' << r.spec.seed << ',' << r.points << ',' << r.samples << ',' << r.evaluated << ','
+        << fixed(r.rate5, 4) << ',' << fixed(r.rate10, 4) << ',' << fixed(r.coverage, 4) << ',' << fixed(r.orbit, 4)
+        << ',' << fixed(r.distortion, 4) << ',' << fixed(r.involution, 4) << ',' << fixed(r.confidence, 4) << ','
+        << fixed(r.extractMs, 1) << ',' << fixed(r.detectMs, 1) << ',' << fixed(r.extractMs + r.detectMs, 1) << ','
+        << csvField(r.error) << '\n';
   }
 }
 
@@ -582,8 +678,8 @@ void writeSummaryCsv(std::ostream& out, const SweepConfig& config, const std::ve
          "coverage,orbit_consistency,time_ms\n";
   for (const Group& g : groups) {
     const ShapeSpec& shape = config.shapes[g.shape];
-    out << shape.name << ',' << (shape.synthetic ? "synthetic" : "tosca") << ',' << skeletonLabel(*g.runs.front())
-        << ',' << experimentName(g.experiment) << ',' << g.level << ',' << g.runs.size() << ',' << g.failed() << ','
+    out << shape.name << ',' << shape.source << ',' << skeletonLabel(*g.runs.front()) << ','
+        << experimentName(g.experiment) << ',' << g.level << ',' << g.runs.size() << ',' << g.failed() << ','
         << fixed(g.mean([](const RunRecord& r) { return static_cast<double>(r.points); }), 0) << ','
         << fixed(g.mean([](const RunRecord& r) { return r.rate5; }), 4) << ',' << fixed(g.minRate5(), 4) << ','
         << fixed(g.mean([](const RunRecord& r) { return r.rate10; }), 4) << ','
@@ -595,6 +691,91 @@ void writeSummaryCsv(std::ostream& out, const SweepConfig& config, const std::ve
 /// Rate at 5% (mean over the seeds; a failed run counts as 0 and is marked "*").
 std::string rateCell(const Group& group) {
   return fixed(group.mean([](const RunRecord& r) { return r.rate5; })) + (group.failed() > 0 ? "*" : "");
+}
+
+/// Pearson's correlation of two equally long series (0 where either is constant).
+double pearson(const std::vector<double>& x, const std::vector<double>& y) {
+  const auto n = static_cast<double>(x.size());
+  double mx = 0;
+  double my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / n, my += y[i] / n;
+  double sxy = 0;
+  double sxx = 0;
+  double syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 0.0;
+}
+
+/// The motions experiment: a row per shape with the rate at 5% under each rigid motion, their mean, the worst and
+/// the spread (best − worst), then the set's mean, median and worst.
+void writeMotionTable(std::ostream& out, const SweepConfig& config, const std::vector<Group>& groups) {
+  out << "### Accuracy under rigid motions: rate at 5% of the unmoved shape's bounding-box diagonal, each shape "
+         "rotated (uniformly over SO(3)) and shifted by the motion drawn from each seed";
+  if (config.jitter > 0) out << ", then jittered (Gaussian, σ = " << shortNumber(config.jitter) << " × the diagonal)";
+  out << "\n\n";
+  out << "| shape | source | skeleton |";
+  for (int seed = 1; seed <= config.seeds; ++seed) out << " motion " << seed << " |";
+  out << " mean | worst | spread |\n|---|---|---|";
+  for (int seed = 1; seed <= config.seeds; ++seed) out << "---|";
+  out << "---|---|---|\n";
+  std::vector<double> means;
+  std::vector<double> worsts;
+  double spreadMax = 0;
+  for (const Group& g : groups) {
+    if (g.experiment != Experiment::Motions) continue;
+    const ShapeSpec& shape = config.shapes[g.shape];
+    out << "| " << shape.name << " | " << shape.source << " | " << skeletonLabel(*g.runs.front()) << " |";
+    double best = 0;
+    for (const RunRecord* run : g.runs) {
+      const double rate = run->error.empty() ? run->rate5 : 0.0;
+      best = std::max(best, rate);
+      out << ' ' << fixed(rate) << (run->error.empty() ? "" : "*") << " |";
+    }
+    const double mean = g.mean([](const RunRecord& r) { return r.rate5; });
+    means.push_back(mean);
+    worsts.push_back(g.minRate5());
+    spreadMax = std::max(spreadMax, best - g.minRate5());
+    out << ' ' << fixed(mean) << " | " << fixed(g.minRate5()) << " | " << fixed(best - g.minRate5()) << " |\n";
+  }
+  if (means.empty()) return;
+  std::vector<double> sorted = means;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  const double median = n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  double total = 0;
+  for (const double mean : means) total += mean;
+  const auto below = std::count_if(worsts.begin(), worsts.end(), [](double w) { return w < 0.8; });
+  out << "\n"
+      << n << " shapes: mean " << fixed(total / static_cast<double>(n)) << ", median " << fixed(median) << ", worst "
+      << fixed(*std::min_element(worsts.begin(), worsts.end())) << "; " << below
+      << " with a motion below 0.80; largest spread " << fixed(spreadMax) << ".";
+  std::vector<double> rates;
+  std::vector<double> distortions;
+  std::vector<double> scores;
+  std::size_t warned = 0;
+  std::size_t poorUnwarned = 0;
+  for (const Group& g : groups) {
+    if (g.experiment != Experiment::Motions) continue;
+    for (const RunRecord* run : g.runs) {
+      if (!run->error.empty()) continue;
+      rates.push_back(run->rate5);
+      distortions.push_back(run->distortion);
+      scores.push_back(run->confidence);
+      const bool warning = run->confidence < core::ConfidenceOptions{}.warnBelow;
+      warned += warning ? 1 : 0;
+      poorUnwarned += !warning && run->rate5 < 0.8 ? 1 : 0;
+    }
+  }
+  if (rates.size() >= 3) {
+    out << " The map's confidence (distortion) against the true rate over the " << rates.size() << " runs: correlation "
+        << fixed(pearson(distortions, rates)) << " (estimated rate: " << fixed(pearson(scores, rates)) << "); "
+        << warned << " runs warned, " << poorUnwarned << " below 0.80 without a warning.";
+  }
+  out << "\n\n";
 }
 
 /// One compact table per experiment: a row per shape, a column per level, rate at 5%.
@@ -624,6 +805,9 @@ void writeExperimentTable(std::ostream& out, const SweepConfig& config, const st
       out << "| shape | skeleton |";
       for (const std::string& level : levels) out << ' ' << (level == "rest" ? "rest pose" : "pose " + level) << " |";
       break;
+    case Experiment::Motions:
+      writeMotionTable(out, config, groups);
+      return;
   }
   out << "\n|---|---|";
   for (std::size_t i = 0; i < levels.size(); ++i) out << "---|";
@@ -648,7 +832,7 @@ void writeExperimentTable(std::ostream& out, const SweepConfig& config, const st
 void writeMarkdown(std::ostream& out, const SweepConfig& config, const std::vector<Group>& groups, double wallSeconds) {
   bool anySynthetic = false;
   bool anyTosca = false;
-  for (const ShapeSpec& shape : config.shapes) (shape.synthetic ? anySynthetic : anyTosca) = true;
+  for (const ShapeSpec& shape : config.shapes) (shape.synthetic() ? anySynthetic : anyTosca) = true;
   out << "## Robustness sweep (`symskel sweep`, " << version() << ", git " << gitRevision() << ")\n\n";
   out << "Parameters: " << config.paramsLabel << ". ";
   if (anySynthetic) {
@@ -657,7 +841,10 @@ void writeMarkdown(std::ostream& out, const SweepConfig& config, const std::vect
         << (config.extractSynthetic ? "extracted from each input (Cao et al. 2010)" : "given (the generator's joints)")
         << ". ";
   }
-  if (anyTosca) out << "TOSCA shapes: mesh vertices, skeleton extracted from each input (Cao et al. 2010). ";
+  if (anyTosca) {
+    out << "TOSCA and FAUST shapes: mesh vertices" << (config.faces ? " with the mesh's faces" : "")
+        << ", skeleton extracted from each input. ";
+  }
   out << "Rate at 5% (10%): share of the samples with a true partner whose detected partner lies within 5% (10%) of "
          "the input's bounding-box diagonal of the true one (`symskel eval`'s protocol); mean over the seeds, a "
          "failed run (marked *) counting as 0. Noise: Gaussian, σ = level × the mean point spacing; views: points "
@@ -716,6 +903,8 @@ std::string levelLabel(Experiment experiment, const std::string& level) {
       return level + (level == "1" ? " view" : " views");
     case Experiment::Poses:
       return level == "rest" ? "rest pose" : "pose " + level;
+    case Experiment::Motions:
+      return "rigid motion";
   }
   return level;
 }
@@ -800,7 +989,7 @@ int runSweep(const ParsedOptions& options) {
   std::vector<fs::path> protectedInputs;
   std::map<std::size_t, BaseShape> toscaBases;
   for (std::size_t s = 0; s < config.shapes.size(); ++s) {
-    if (config.shapes[s].synthetic) continue;
+    if (config.shapes[s].synthetic()) continue;
     protectedInputs.push_back(config.shapes[s].mesh);
     protectedInputs.push_back(config.shapes[s].truth);
     if (const auto partner = io::partnerVertexList(config.shapes[s].truth)) protectedInputs.push_back(*partner);
@@ -820,8 +1009,8 @@ int runSweep(const ParsedOptions& options) {
                      1.0 / static_cast<double>(runs.size()));
     sink.report(0, "");
     const ShapeSpec& shape = config.shapes[spec.shape];
-    const RunInput input =
-        perturb(shape.synthetic ? syntheticBase(shape.name, config, spec) : toscaBases.at(spec.shape), spec);
+    const RunInput input = perturb(
+        shape.synthetic() ? syntheticBase(shape.name, config, spec) : toscaBases.at(spec.shape), spec, config.jitter);
     RunRecord record;
     record.spec = spec;
     if (!executeRun(config, input, label, record, &sink) || progress.cancelled()) {
@@ -896,7 +1085,9 @@ Command sweepCommand() {
       "and 1 virtual views (Fig. 9) and re-posed shapes (Fig. 7: the symmetric rest pose and seeded asymmetric\n"
       "poses; synthetic shapes only, TOSCA has one pose per shape). Shapes: the seeded synthetic humanoid and\n"
       "quadruped (detected with their own skeleton, or with --skeleton extract an extracted one) and the TOSCA\n"
-      "shapes cat0, horse0, david0, michael0 with their ground truth (always with an extracted skeleton).\n"
+      "shapes cat0, horse0, david0, michael0 with their ground truth (always with an extracted skeleton);\n"
+      "--shapes real takes every TOSCA and FAUST shape with its truth. The motions experiment detects each shape\n"
+      "under --seeds random rigid motions and reports per shape the mean, the worst and the spread.\n"
       "Each run detects as `symskel detect` does and records the rate at 5% and 10% of the bounding-box diagonal,\n"
       "coverage, orbit consistency and time. Writes DIR/runs.csv (one row per run), DIR/summary.csv and\n"
       "DIR/sweep.md (mean over seeds per shape, experiment and level) and DIR/plots/ (per shape and experiment\n"
@@ -906,17 +1097,24 @@ Command sweepCommand() {
       {"out", "DIR", "the folder to write (created; an existing non-empty one needs --force)", true},
       {"force", "", "write into an existing non-empty --out folder, replacing the sweep's files there"},
       {"shapes", "LIST",
-       "humanoid, quadruped, cat0, horse0, david0, michael0, another NAME in --tosca, synthetic, tosca, all "
-       "(default: all)"},
+       "humanoid, quadruped, cat0, horse0, david0, michael0, another NAME in --tosca or --faust, synthetic, tosca, "
+       "faust (every FAUST shape), real (every TOSCA and FAUST shape with its truth), all (default: all)"},
       {"tosca", "DIR",
        "the TOSCA folder: NAME.off and corres/NAME.vts + NAME.sym.vts (default: ../shared/data/tosca_sym)"},
-      {"experiments", "LIST", "comma-separated: noise, views, poses (default: all three)"},
+      {"faust", "DIR", "the FAUST folder, laid out as the TOSCA one (default: ../shared/data/faust_sym)"},
+      {"experiments", "LIST",
+       "comma-separated: noise, views, poses, motions (default: noise, views, poses; motions: each shape under "
+       "--seeds rigid motions)"},
       {"noise", "LIST", "noise levels, × the mean point spacing (default: 0,0.2,0.5,1)"},
       {"views", "LIST", "virtual view counts (default: 5,3,2,1)"},
       {"seeds", "N", "seeds 1..N per level: sampling and pose of the synthetic shapes, noise, scanners (default: 3)"},
       {"poses", "N", "asymmetric poses besides the rest pose, synthetic shapes only (default: 4)"},
       {"points", "N", "points of a complete synthetic shape (default: 6000)"},
       {"skeleton", "given|extract", "synthetic shapes: the generator's skeleton or an extracted one (default: given)"},
+      {"faces", "", "TOSCA and FAUST: give the extraction the mesh's faces (complete inputs; default: vertices only)"},
+      {"jitter", "SIGMA",
+       "motions: Gaussian jitter after each motion, SIGMA × the diagonal (e.g. 1e-5: far below any scanner's noise; "
+       "default: 0)"},
       {"params", "FILE.json", "parameter file (\"name\": value, optional \"preset\")"},
       {"preset", "default|paper", "base parameters (default: default)"},
       {"set", "NAME=VALUE", "set one parameter, e.g. similarity.threshold=0.05", false, true},

@@ -195,5 +195,52 @@ TEST(CliSweepOptions, OpenToscaScansFinish) {
   }
 }
 
+// The real benchmark's protocol (issue 21): a shape of each source under three rigid motions, with the per-shape
+// table (each motion, mean, worst, spread), the set's mean, median and worst, and the confidence against the rate.
+// The skeleton is extracted in the cloud's principal frame, so a rigid motion leaves the result as it is.
+TEST(CliSweepOptions, RealShapesUnderRigidMotions) {
+  const fs::path tosca = sharedData() / "tosca_sym";
+  const fs::path faust = sharedData() / "faust_sym";
+  if (!fs::exists(tosca / "cat0.off") || !fs::exists(faust / "tr_reg_001.off")) GTEST_SKIP() << "no shared data";
+  const ScratchDir scratch;
+  const fs::path out = scratch / "out";
+  const RunResult run =
+      runSymskel({"sweep", "--out", out.string(), "--shapes", "cat0,tr_reg_001", "--tosca", tosca.string(), "--faust",
+                  faust.string(), "--experiments", "motions", "--seeds", "3"},
+                 scratch);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto rows = readCsv(out / "runs.csv");
+  ASSERT_EQ(rows.size(), 6U);
+  std::map<std::string, std::vector<double>> rates;
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.at("experiment"), "motions");
+    EXPECT_EQ(row.at("error"), "");
+    EXPECT_EQ(row.at("source"), row.at("shape") == "cat0" ? "tosca" : "faust");
+    rates[row.at("shape")].push_back(std::stod(row.at("rate_at_5pct")));
+    const double confidence = std::stod(row.at("confidence"));
+    EXPECT_GE(confidence, 0.0);
+    EXPECT_LE(confidence, 1.0);
+    EXPECT_GT(std::stod(row.at("distortion")), 0.0);
+  }
+  for (const auto& [shape, values] : rates) {
+    ASSERT_EQ(values.size(), 3U);
+    // Measured 2026-12-24: cat0 0.895 and tr_reg_001 1.000 under every motion.
+    for (const double rate : values) EXPECT_NEAR(rate, values.front(), 0.05) << shape;
+    EXPECT_GE(values.front(), 0.8) << shape;
+  }
+  EXPECT_THAT(run.out, HasSubstr("| cat0 | tosca | extracted |"));
+  EXPECT_THAT(run.out, HasSubstr("| tr_reg_001 | faust | extracted |"));
+  EXPECT_THAT(run.out, HasSubstr("2 shapes: mean "));
+  EXPECT_THAT(run.out, HasSubstr("correlation"));
+}
+
+TEST(CliSweepOptions, TheRealSetNeedsItsFolders) {
+  const ScratchDir scratch;
+  expectOneLineError(runSymskel({"sweep", "--out", (scratch / "out").string(), "--shapes", "real", "--tosca",
+                                 (scratch / "nowhere").string(), "--faust", (scratch / "nowhere").string()},
+                                scratch),
+                     3, "nowhere");
+}
+
 }  // namespace
 }  // namespace symskel::cli::test
