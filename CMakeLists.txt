@@ -40,6 +40,8 @@ if(SYMSKEL_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
 endif()
 find_package(nlohmann_json 3 REQUIRED)
+find_package(CGAL 5.5 REQUIRED)  # core/src/skeleton_mcf.cpp; header-only
+include(CGAL_Eigen3_support)
 
 add_subdirectory(version)
 add_subdirectory(core)

@@ -9,6 +9,7 @@ add_library(symskel_core
   src/skeleton_extraction.cpp
   src/skeleton_choice.cpp
   src/skeleton_levelset.cpp
+  src/skeleton_mcf.cpp
   src/skeleton_junctions.cpp
   src/skeleton_edit.cpp
   src/surface_map.cpp
@@ -32,6 +33,8 @@ add_library(symskel_core
 add_library(symskel::core ALIAS symskel_core)
 target_include_directories(symskel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(symskel_core PUBLIC Eigen3::Eigen nanoflann::nanoflann PRIVATE Spectra::Spectra)
+# CGAL (header-only; its exact number types bring GMP and MPFR) for the mean curvature skeleton, in one file.
+target_link_libraries(symskel_core PRIVATE CGAL::CGAL CGAL::Eigen3_support)
 target_compile_options(symskel_core PRIVATE -Wall -Wextra -Wpedantic)
 if(SYMSKEL_OPENMP)
   target_link_libraries(symskel_core PRIVATE OpenMP::OpenMP_CXX)

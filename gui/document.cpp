@@ -347,8 +347,10 @@ void Document::extractSkeleton() {
     m_busy = true;
     emit busyChanged(true);
   }
-  log(LogLevel::Info, tr("Extracting a skeleton from %1 (candidates: Laplacian-based contraction, Cao et al. 2010, "
-                         "and level sets of the average geodesic distance; the most trusted map is kept)")
+  log(LogLevel::Info, (m_params.extraction.levelSet
+                           ? tr("Extracting a skeleton from %1 (candidates: Laplacian-based contraction, Cao et al. "
+                                "2010, and level sets of the average geodesic distance)")
+                           : tr("Extracting a skeleton from %1 (Laplacian-based contraction, Cao et al. 2010)"))
                           .arg(QFileInfo(m_inputs.cloudPath).fileName()));
   const auto inputs = m_inputs.data;
   const core::Params params = m_params;
@@ -392,12 +394,12 @@ void Document::extractSkeleton() {
                        : tr("failed"));
       }
       const core::SkeletonCandidate& kept = choice.candidates[static_cast<std::size_t>(choice.chosen)];
-      log(LogLevel::Info,
-          tr("Extracted %1 candidate skeletons (contraction seeds and level sets); %2 of their detections %3; kept %4")
-              .arg(choice.candidates.size())
-              .arg(byConfidence ? tr("confidence") : tr("agreement"))
-              .arg(scores.join(QLatin1Char(' ')))
-              .arg(kept.method == "contraction" ? tr("seed %1").arg(kept.seed) : tr("the level-set skeleton")));
+      log(LogLevel::Info, tr("Extracted %1 candidate skeletons; %2 of their detections %3; kept %4")
+                              .arg(choice.candidates.size())
+                              .arg(byConfidence ? tr("confidence") : tr("agreement"))
+                              .arg(scores.join(QLatin1Char(' ')))
+                              .arg(kept.method == "contraction" ? tr("contraction seed %1").arg(kept.seed)
+                                                                : tr("the level-set skeleton")));
       if (!byConfidence && choice.candidatesDisagree()) {
         log(LogLevel::Warning, tr("No two candidate skeletons give agreeing detections (best %1): the extracted "
                                   "skeleton is likely wrong; open a skeleton file instead")
@@ -654,7 +656,7 @@ void Document::onWorkerResult(int request) {
   log(LogLevel::Info, message);
   if (result.confidence && result.confidence->poor) {
     log(LogLevel::Warning,
-        QString::fromStdString(core::confidenceWarning(*result.confidence, m_inputs.skeletonPath.isEmpty())));
+        QString::fromStdString(core::confidenceWarning(*result.confidence, m_inputs.skeletonPath.isEmpty(), false)));
   }
   emit runFinished(true, message);
 }

@@ -1002,9 +1002,8 @@ void SceneView::updateLegend() {
       content.warnings << tr("Unreliable map: estimated rate %1 < %2.")
                               .arg(locale.toString(confidence.score, 'f', 2),
                                    locale.toString(result.params.confidence.warnBelow, 'f', 2))
-                       << (m_doc->inputs().skeletonPath.isEmpty()
-                               ? tr("Open a skeleton file or the mesh with its faces;")
-                               : tr("Check the skeleton against the cloud;"))
+                       << (m_doc->inputs().skeletonPath.isEmpty() ? tr("Open a skeleton file instead;")
+                                                                  : tr("Check the skeleton against the cloud;"))
                        << tr("the Clusters panel lists each region's confidence.");
     }
   }

@@ -947,10 +947,6 @@
         <translation>没有两个候选骨架给出一致的检测结果（最佳 %1）：提取的骨架很可能有误；请改为打开骨架文件</translation>
     </message>
     <message>
-        <source>Extracted %1 candidate skeletons (contraction seeds and level sets); %2 of their detections %3; kept %4</source>
-        <translation>提取了 %1 个候选骨架（收缩种子与水平集）；其检测的%2为 %3；保留 %4</translation>
-    </message>
-    <message>
         <source>confidence</source>
         <translation>置信度</translation>
     </message>
@@ -959,16 +955,24 @@
         <translation>一致度</translation>
     </message>
     <message>
-        <source>seed %1</source>
-        <translation>种子 %1</translation>
-    </message>
-    <message>
         <source>the level-set skeleton</source>
         <translation>水平集骨架</translation>
     </message>
     <message>
-        <source>Extracting a skeleton from %1 (candidates: Laplacian-based contraction, Cao et al. 2010, and level sets of the average geodesic distance; the most trusted map is kept)</source>
-        <translation>正在从 %1 提取骨架（候选：拉普拉斯收缩，Cao 等 2010，以及平均测地距离的水平集；保留最可信的映射）</translation>
+        <source>Extracting a skeleton from %1 (candidates: Laplacian-based contraction, Cao et al. 2010, and level sets of the average geodesic distance)</source>
+        <translation>正在从 %1 提取骨架（候选：拉普拉斯收缩，Cao 等 2010，以及平均测地距离的水平集）</translation>
+    </message>
+    <message>
+        <source>Extracting a skeleton from %1 (Laplacian-based contraction, Cao et al. 2010)</source>
+        <translation>正在从 %1 提取骨架（拉普拉斯收缩，Cao 等 2010）</translation>
+    </message>
+    <message>
+        <source>Extracted %1 candidate skeletons; %2 of their detections %3; kept %4</source>
+        <translation>提取了 %1 个候选骨架；其检测的%2为 %3；保留 %4</translation>
+    </message>
+    <message>
+        <source>contraction seed %1</source>
+        <translation>收缩种子 %1</translation>
     </message>
 </context>
 <context>
@@ -2666,16 +2670,16 @@
         <translation>映射不可靠：估计正确率 %1 &lt; %2。</translation>
     </message>
     <message>
-        <source>Open a skeleton file or the mesh with its faces;</source>
-        <translation>请打开骨架文件或带面片的网格；</translation>
-    </message>
-    <message>
         <source>Check the skeleton against the cloud;</source>
         <translation>请对照点云检查骨架；</translation>
     </message>
     <message>
         <source>the Clusters panel lists each region&apos;s confidence.</source>
         <translation>“聚类”面板列出各区域的置信度。</translation>
+    </message>
+    <message>
+        <source>Open a skeleton file instead;</source>
+        <translation>请改为打开骨架文件；</translation>
     </message>
 </context>
 <context>

@@ -81,8 +81,9 @@ struct InputSummary {
   bool normals = false;
   int skeletonNodes = 0;
   std::size_t skeletonEdges = 0;
-  int keptNodes = -1;  ///< nodes of the largest component, -1 without --largest-component
-  std::string choice;  ///< the extraction's candidates (describeChoice), empty for a given skeleton
+  int keptNodes = -1;     ///< nodes of the largest component, -1 without --largest-component
+  std::string choice;     ///< the extraction's candidates (describeChoice), empty for a given skeleton
+  std::size_t faces = 0;  ///< the mesh's triangles the extraction was given (0: a point cloud, or a given skeleton)
 };
 
 void printSummary(std::ostream& out, const DetectInputs& files, const InputSummary& input,
@@ -98,8 +99,12 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
   }
   out << "cloud        " << files.cloudPath << ": " << input.points << " points"
       << (input.normals ? " with normals" : "") << '\n';
-  out << "skeleton     " << (files.skeletonPath.empty() ? "extracted" : files.skeletonPath) << ": "
-      << input.skeletonNodes << " nodes, " << input.skeletonEdges << " edges";
+  out << "skeleton     "
+      << (files.skeletonPath.empty()
+              ? (input.faces > 0 ? "extracted (with the mesh's " + std::to_string(input.faces) + " triangles)"
+                                 : std::string("extracted from the points"))
+              : files.skeletonPath)
+      << ": " << input.skeletonNodes << " nodes, " << input.skeletonEdges << " edges";
   if (input.keptNodes >= 0) out << " (largest component: " << input.keptNodes << " nodes)";
   out << '\n';
   if (!input.choice.empty()) out << "candidates   " << input.choice << '\n';
@@ -197,6 +202,7 @@ int runDetect(const ParsedOptions& options) {
   summary.skeletonNodes = inputs->skeleton.nodeCount();
   summary.skeletonEdges = inputs->skeleton.edges.size();
   summary.choice = skeletonChoice;
+  summary.faces = triangles.size();
   if (files.mapPath) {
     inputs->surfaceMap = io::readSurfaceMap(*files.mapPath, inputs->cloud.size(), inputs->skeleton.nodeCount());
   }
@@ -251,7 +257,7 @@ int runDetect(const ParsedOptions& options) {
 
   if (!quiet) printSummary(std::cout, files, summary, result);
   if (!quiet && result.confidence && result.confidence->poor) {
-    printWarning(core::confidenceWarning(*result.confidence, files.skeletonPath.empty()));
+    printWarning(core::confidenceWarning(*result.confidence, files.skeletonPath.empty(), triangles.empty()));
   }
   return kExitOk;
 }

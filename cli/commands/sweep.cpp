@@ -7,7 +7,6 @@
 #include "console.h"
 #include "progress_line.h"
 
-#include "symskel/core/confidence.h"
 #include "symskel/core/error.h"
 #include "symskel/core/evaluated_detection.h"
 #include "symskel/core/evaluation.h"
@@ -122,6 +121,7 @@ struct RunRecord {
   double distortion = 0;  ///< the map's confidence (core/confidence.h): mean neighbour distortion
   double involution = 0;
   double confidence = 0;  ///< the estimated rate
+  bool poor = false;      ///< the map's confidence is below confidence.warn_below (a warning)
   double extractMs = 0;
   double detectMs = 0;
   std::vector<double> curve;  ///< rate against the bounding-box diagonal along the thresholds
@@ -574,11 +574,12 @@ bool executeRun(const SweepConfig& config, const RunInput& input, const std::str
     record.coverage = evaluation.coverage;
     record.orbit = evaluation.hasRegions ? evaluation.orbitConsistency : 0.0;
     record.curve = evaluation.diagonal.rate;
-    const core::MapConfidence confidence =
-        core::mapConfidence(input.points, result.sampling->samples, result.pointMap->partnerPoint);
-    record.distortion = confidence.distortion;
-    record.involution = confidence.involution;
-    record.confidence = confidence.score;
+    if (result.confidence) {
+      record.distortion = result.confidence->distortion;
+      record.involution = result.confidence->involution;
+      record.confidence = result.confidence->score;
+      record.poor = result.confidence->poor;
+    }
   } catch (const InputError& error) {
     record.error = oneLine(error.what());
   }
@@ -765,7 +766,7 @@ void writeMotionTable(std::ostream& out, const SweepConfig& config, const std::v
       rates.push_back(run->rate5);
       distortions.push_back(run->distortion);
       scores.push_back(run->confidence);
-      const bool warning = run->confidence < core::ConfidenceOptions{}.warnBelow;
+      const bool warning = run->poor;
       warned += warning ? 1 : 0;
       poorUnwarned += !warning && run->rate5 < 0.8 ? 1 : 0;
     }

@@ -5,10 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace symskel::core {
 
 namespace {
+
+double linearRate(double distortion, double mappedShare, const ConfidenceOptions& options) {
+  return (1.0 - (distortion - options.distortionFloor) / options.distortionScale) * mappedShare;
+}
 
 double estimatedRate(double distortion, double mappedShare, const ConfidenceOptions& options) {
   return std::clamp(1.0 - (distortion - options.distortionFloor) / options.distortionScale, 0.0, 1.0) * mappedShare;
@@ -18,7 +23,9 @@ double estimatedRate(double distortion, double mappedShare, const ConfidenceOpti
 
 MapConfidence mapConfidence(const std::vector<Vec3>& points, const std::vector<int>& samples,
                             const std::vector<int>& partnerPoint, const ConfidenceOptions& options) {
-  MapConfidence result;
+  MapConfidence result;  // score 0 until measured
+  result.linearScore = -std::numeric_limits<double>::infinity();
+  result.poor = options.warnBelow > 0;
   const auto count = static_cast<int>(samples.size());
   result.sampleDistortion.assign(samples.size(), -1.0);
   if (count < 2 || partnerPoint.size() != samples.size()) return result;
@@ -73,6 +80,7 @@ MapConfidence mapConfidence(const std::vector<Vec3>& points, const std::vector<i
   result.distortion = distortionSum / static_cast<double>(measured);
   result.involution = involutionSum / static_cast<double>(mapped);
   result.score = estimatedRate(result.distortion, result.mappedShare, options);
+  result.linearScore = linearRate(result.distortion, result.mappedShare, options);
   result.poor = result.score < options.warnBelow;
   return result;
 }
@@ -90,7 +98,7 @@ double groupScore(const MapConfidence& confidence, const std::vector<int>& membe
   return estimatedRate(sum / static_cast<double>(measured), static_cast<double>(measured) / members.size(), options);
 }
 
-std::string confidenceWarning(const MapConfidence& confidence, bool extracted) {
+std::string confidenceWarning(const MapConfidence& confidence, bool extracted, bool suggestFaces) {
   if (!confidence.poor) return {};
   char figures[160];
   std::snprintf(figures, sizeof figures,
@@ -98,8 +106,11 @@ std::string confidenceWarning(const MapConfidence& confidence, bool extracted) {
                 "samples mapped)",
                 confidence.score, confidence.distortion, 100.0 * confidence.mappedShare);
   std::string text = figures;
-  text += extracted ? "; the extracted skeleton is the likely cause (touching parts, a lost limb): give a skeleton "
-                      "file, or the mesh with its faces, and check the regions with the lowest confidence"
+  text += extracted ? std::string(
+                          "; the extracted skeleton is the likely cause (touching parts, a lost limb): give "
+                          "a skeleton file") +
+                          (suggestFaces ? ", or the mesh with its faces," : "") +
+                          " and check the regions with the lowest confidence"
                     : "; check the skeleton against the cloud (a missing or bridged limb) and the regions with the "
                       "lowest confidence";
   return text;

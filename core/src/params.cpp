@@ -184,15 +184,19 @@ std::vector<ParamInfo> parameterTable() {
                        "a larger cloud is skeletonised from this many random points (0: all, as Cao 2010)",
                        "— (all points)", 0, kBig, [](Params& p) -> int& { return p.extraction.maxPoints; }));
   t.push_back(intParam("skeleton.candidates", "skeletons", "—",
-                       "skeletons extracted with consecutive seeds; the one whose detection agrees most with the "
-                       "others' is kept (1: a single extraction)",
+                       "contraction skeletons extracted with consecutive seeds; each is detected and one is kept "
+                       "(skeleton.choice)",
                        "— (one)", 1, 50, [](Params& p) -> int& { return p.extraction.candidates; }));
-  t.push_back(doubleParam("skeleton.agreement_radius", "× bbox diagonal", "—",
+  t.push_back(doubleParam("skeleton.agreement_radius", "× principal diagonal", "—",
                           "two detections agree on a sample whose partners lie within this", "—", 1e-4, 1,
                           [](Params& p) -> double& { return p.extraction.agreementRadius; }));
   t.push_back(boolParam("skeleton.level_set", "—",
                         "also a level-set skeleton (Reeb graph of the average geodesic distance) among the candidates",
                         "— (the contraction only)", [](Params& p) -> bool& { return p.extraction.levelSet; }));
+  t.push_back(boolParam("skeleton.mean_curvature", "—",
+                        "for a closed mesh, also its mean curvature skeleton (CGAL) among the candidates (off: it "
+                        "fools the confidence, docs/results.md)",
+                        "— (the contraction only)", [](Params& p) -> bool& { return p.extraction.meanCurvature; }));
   t.push_back(choiceParam("skeleton.choice", "—", "how the kept candidate is chosen: its map's confidence or agreement",
                           "— (one skeleton)", {"confidence", "agreement"},
                           [](Params& p) -> SkeletonChoiceRule& { return p.extraction.choice; }));
@@ -206,8 +210,16 @@ std::vector<ParamInfo> parameterTable() {
                           "width of one level of the average geodesic distance", "—", 1e-4, 0.5,
                           [](Params& p) -> double& { return p.extraction.levelSetOptions.levelWidth; }));
   t.push_back(doubleParam("skeleton.level_twig_reach", "× junction radius", "—",
-                          "level-set branches whose points stay within this of their junction are removed", "—", 0, 10,
-                          [](Params& p) -> double& { return p.extraction.levelSetOptions.twigReach; }));
+                          "level-set branches whose points stay within this of their junction (and that span at most "
+                          "skeleton.level_twig_levels levels) are removed",
+                          "—", 0, 10, [](Params& p) -> double& { return p.extraction.levelSetOptions.twigReach; }));
+  t.push_back(
+      doubleParam("skeleton.level_twig_levels", "levels", "—",
+                  "level-set branches spanning at most this many levels (and within the twig reach) are removed", "—",
+                  0, 1000, [](Params& p) -> double& { return p.extraction.levelSetOptions.twigLevels; }));
+  t.push_back(intParam("skeleton.level_min_points", "points", "—",
+                       "a level's component with fewer points joins its best-connected neighbour", "—", 1, 1000000,
+                       [](Params& p) -> int& { return p.extraction.levelSetOptions.minimumPoints; }));
   t.push_back(boolParam("refine.decimate", "§3.1",
                         "drop chain nodes closer than h of an over-dense skeleton before inserting nodes",
                         "— (§3.1 asks adjacent nodes about h apart; its skeletons only needed insertion)",

@@ -3,6 +3,7 @@
 #include "symskel/core/error.h"
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/core/skeleton_levelset.h"
+#include "symskel/core/skeleton_mcf.h"
 
 #include <string_view>
 
@@ -102,12 +103,29 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
   all.maxPoints = 0;
   std::vector<SkeletonExtraction> extractions =
       extractSkeletons(working.points, all, options.candidates, &extractionSink);
+  // A mesh's faces serve only when the candidates are detected on every vertex.
+  const bool mesh = triangles != nullptr && !triangles->empty() && subset.empty();
+  std::vector<std::string> methods(extractions.size(), "contraction");
+  // The other extractors' refusals (a cloud too small for the level sets' options, a mesh that is not closed) cost
+  // their candidate, not the choice: a note says why.
+  std::vector<std::string> refusals;
   if (options.levelSet && extractions.front().status != Status::Cancelled) {
-    // A mesh's edges serve the level sets only when the candidates are detected on every vertex.
-    const bool mesh = triangles != nullptr && !triangles->empty() && subset.empty();
-    extractions.push_back(
-        extractLevelSetSkeleton(working.points, options.levelSetOptions, &extractionSink, mesh ? triangles : nullptr));
-    if (extractions.back().status == Status::Cancelled) extractions.front().status = Status::Cancelled;
+    try {
+      extractions.push_back(extractLevelSetSkeleton(working.points, options.levelSetOptions, &extractionSink,
+                                                    mesh ? triangles : nullptr));
+      methods.emplace_back("level sets");
+      if (extractions.back().status == Status::Cancelled) extractions.front().status = Status::Cancelled;
+    } catch (const Error& error) {
+      refusals.push_back(std::string(error.what()) + "; no level-set candidate");
+    }
+  }
+  if (options.meanCurvature && mesh && extractions.front().status != Status::Cancelled && !isCancelled(sink)) {
+    try {
+      extractions.push_back(extractMeanCurvatureSkeleton(working.points, *triangles));
+      methods.emplace_back("mean curvature flow");
+    } catch (const Error& error) {
+      refusals.push_back(std::string(error.what()) + "; no mean-curvature candidate");
+    }
   }
   SkeletonChoice choice;
   choice.rule = options.choice;
@@ -119,9 +137,9 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
   };
   if (extractions.front().status == Status::Cancelled) return cancelled();
   for (std::size_t k = 0; k < extractions.size(); ++k) {
-    const bool levelSets = static_cast<int>(k) >= options.candidates;
-    choice.candidates.push_back(candidateOf(extractions[k].skeleton, levelSets ? 0 : options.seed + k));
-    if (levelSets) choice.candidates.back().method = "level sets";
+    const bool contraction = methods[k] == "contraction";
+    choice.candidates.push_back(candidateOf(extractions[k].skeleton, contraction ? options.seed + k : 0));
+    choice.candidates.back().method = methods[k];
   }
 
   // Detect with each candidate on one pipeline: the cloud and so the farthest point samples stay the same. Only
@@ -132,6 +150,7 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
   pipeline.setMemoryLimit(memoryLimit);
   std::vector<DetectionResult> maps;
   std::vector<std::size_t> mapped;  // the candidate of each entry of `maps`
+  std::vector<double> ranks;        // and its map's unclipped estimated rate (MapConfidence::linearScore)
   for (std::size_t k = 0; k < extractions.size(); ++k) {
     const double share = 0.6 / static_cast<double>(extractions.size());
     PartSink detectionSink(sink, 0.4 + share * static_cast<double>(k), 0.4 + share * static_cast<double>(k + 1),
@@ -152,6 +171,7 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
     if (detection.status == Status::Cancelled) return cancelled();
     choice.candidates[k].symmetricPairs = detection.stats.symmetricPairs;
     choice.candidates[k].confidence = detection.confidence ? detection.confidence->score : 0.0;
+    ranks.push_back(detection.confidence ? detection.confidence->linearScore : -1e300);
     DetectionResult map;
     map.sampling = detection.sampling;
     map.pointMap = detection.pointMap;
@@ -177,11 +197,12 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
       if (mean > bestAgreement) bestAgreement = mean, best = mapped[a];
     }
     if (options.choice == SkeletonChoiceRule::Confidence) {
-      double bestConfidence = -1;
-      for (const std::size_t k : mapped) {
-        if (choice.candidates[k].confidence > bestConfidence)
-          bestConfidence = choice.candidates[k].confidence, best = k;
+      // The unclipped line ranks maps whose estimates both clip to 0 (or to 1); ties go to the earlier candidate.
+      std::size_t top = 0;
+      for (std::size_t m = 1; m < mapped.size(); ++m) {
+        if (ranks[m] > ranks[top]) top = m;
       }
+      best = mapped[top];
     }
   }
   choice.chosen = static_cast<int>(best);
@@ -189,6 +210,7 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
     extractions[best].notes.push_back("no candidate skeleton could be detected with (" +
                                       choice.candidates.front().error + "); kept the first");
   }
+  for (const std::string& refusal : refusals) extractions[best].notes.push_back(refusal);
   choice.extraction = subset.empty() ? std::move(extractions[best])
                                      : extendToAllPoints(std::move(extractions[best]), cloud.points, subset);
   report(sink, 1.0, kStage);

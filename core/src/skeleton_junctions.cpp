@@ -57,17 +57,19 @@ class DepthField {
   [[nodiscard]] bool inBox(const Vec3& at) const {
     return (m_frame.toLocal(at).cwiseAbs().array() <= 0.5 * m_frame.extent.array()).all();
   }
-  /// Whether the cloud encloses `at`: of the rays from it along the 26 directions of a 3×3×3 stencil, at most
+  /// Whether the cloud encloses `at`: of the rays from it along the 26 directions of a 3×3×3 stencil in the
+  /// principal axes, at most
   /// `escaping` leave the principal box without passing within `touch` of a cloud point. Deep places outside the
   /// body (below a tail, between legs) have the distance of a medial ball but see out on one side; a place inside
   /// a closed or a scanned surface sees the surface in all but a few directions (the scan's holes).
   [[nodiscard]] bool encloses(const Vec3& at, double touch, int escaping) const {
+    if (!(touch > 0)) return true;  // no spacing to march by: the test cannot tell
     int escaped = 0;
     for (int x = -1; x <= 1; ++x) {
       for (int y = -1; y <= 1; ++y) {
         for (int z = -1; z <= 1; ++z) {
           if (x == 0 && y == 0 && z == 0) continue;
-          const Vec3 direction = Vec3(x, y, z).normalized();
+          const Vec3 direction = m_frame.axes * Vec3(x, y, z).normalized();  // turns with the cloud
           Vec3 ray = at;
           bool hit = false;
           for (int step = 0; step < 4096 && inBox(ray); ++step) {
@@ -111,9 +113,11 @@ double meanSpacing(const std::vector<Vec3>& points, const PointIndex& index) {
   int count = 0;
   for (std::size_t i = 0; i < points.size(); i += stride) {
     std::vector<double> squared;
-    (void)index.nearestK(points[i], 2, &squared);
-    if (squared.size() < 2) continue;
-    sum += std::sqrt(squared[1]);
+    (void)index.nearestK(points[i], 8, &squared);
+    // The nearest other point at a distance: repeated points (merged scans) would make the spacing 0.
+    const auto other = std::find_if(squared.begin(), squared.end(), [](double d) { return d > 0; });
+    if (other == squared.end()) continue;
+    sum += std::sqrt(*other);
     ++count;
   }
   return count > 0 ? sum / count : 0;

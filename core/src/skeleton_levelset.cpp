@@ -155,6 +155,8 @@ void validate(const std::vector<Vec3>& points, const LevelSetOptions& options) {
   if (options.minimumPoints < 1) throw ParameterError("level-set skeleton: minimum points must be at least 1");
   if (!(options.twigReach >= 0 && options.twigReach <= 10))
     throw ParameterError("level-set skeleton: twig reach must be in 0..10");
+  if (!(options.twigLevels >= 0 && options.twigLevels <= 1000))
+    throw ParameterError("level-set skeleton: twig levels must be in 0..1000");
   const std::size_t fewest = 4 * (static_cast<std::size_t>(options.neighbours) + 1);
   if (points.size() < fewest)
     throw InputError("level-set skeleton: expected at least " + std::to_string(fewest) + " points, got " +
@@ -167,9 +169,59 @@ void validate(const std::vector<Vec3>& points, const LevelSetOptions& options) {
 
 }  // namespace
 
+namespace {
+
+SkeletonExtraction extractDistinct(const std::vector<Vec3>& points, const LevelSetOptions& options, ProgressSink* sink,
+                                   const std::vector<std::array<int, 3>>* triangles);
+
+}  // namespace
+
 SkeletonExtraction extractLevelSetSkeleton(const std::vector<Vec3>& points, const LevelSetOptions& options,
                                            ProgressSink* sink, const std::vector<std::array<int, 3>>* triangles) {
   validate(points, options);
+  if (triangles != nullptr && !triangles->empty()) return extractDistinct(points, options, sink, triangles);
+  // Repeated points (merged scans) would fill each other's kNN and thin the graph: the level sets run on the
+  // distinct points (the lowest index of each), and each copy takes its twin's node.
+  const double tolerance = 1e-9 * principalDiagonal(points);
+  const PointIndex index(points);
+  std::vector<int> distinctOf(points.size(), -1);
+  std::vector<Vec3> distinct;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    int representative = static_cast<int>(i);
+    for (const int j : index.withinRadius(points[i], tolerance)) representative = std::min(representative, j);
+    if (representative == static_cast<int>(i)) {
+      distinctOf[i] = static_cast<int>(distinct.size());
+      distinct.push_back(points[i]);
+    } else {
+      distinctOf[i] = distinctOf[representative];
+    }
+  }
+  if (distinct.size() == points.size()) return extractDistinct(points, options, sink, nullptr);
+  const std::size_t fewest = 4 * (static_cast<std::size_t>(options.neighbours) + 1);
+  if (distinct.size() < fewest) {
+    throw InputError("level-set skeleton: expected at least " + std::to_string(fewest) + " distinct points, got " +
+                     std::to_string(distinct.size()));
+  }
+  SkeletonExtraction part = extractDistinct(distinct, options, sink, nullptr);
+  if (part.status == Status::Cancelled) return part;
+  SkeletonExtraction result;
+  result.skeleton = std::move(part.skeleton);
+  result.notes = std::move(part.notes);
+  result.notes.push_back(std::to_string(points.size() - distinct.size()) +
+                         " repeated points take the node of their twin");
+  result.pointToNode.resize(points.size());
+  result.contracted.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    result.pointToNode[i] = part.pointToNode[distinctOf[i]];
+    result.contracted[i] = result.pointToNode[i] >= 0 ? result.skeleton.nodes[result.pointToNode[i]] : points[i];
+  }
+  return result;
+}
+
+namespace {
+
+SkeletonExtraction extractDistinct(const std::vector<Vec3>& points, const LevelSetOptions& options, ProgressSink* sink,
+                                   const std::vector<std::array<int, 3>>* triangles) {
   SkeletonExtraction result;
   const int n = static_cast<int>(points.size());
   const double diagonal = principalDiagonal(points);
@@ -202,13 +254,19 @@ SkeletonExtraction extractLevelSetSkeleton(const std::vector<Vec3>& points, cons
 
   // f: the average geodesic distance from the sources (each source's distances kept apart and summed in source
   // order, so that the result does not depend on the number of threads).
+  // Batches of kBatch sources bound the memory to kBatch distance arrays whatever the source count.
   const std::vector<int> sources = farthestSources(points, members, options.sources);
-  std::vector<std::vector<double>> fromSource(sources.size());
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int s = 0; s < static_cast<int>(sources.size()); ++s) fromSource[s] = geodesicsFrom(graph, sources[s]);
+  constexpr int kBatch = 8;
   std::vector<double> f(n, 0.0);
-  for (const std::vector<double>& distance : fromSource) {
-    for (const int i : members) f[i] += distance[i];
+  std::vector<std::vector<double>> fromSource(kBatch);
+  for (int first = 0; first < static_cast<int>(sources.size()); first += kBatch) {
+    const int count = std::min<int>(kBatch, static_cast<int>(sources.size()) - first);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int s = 0; s < count; ++s) fromSource[s] = geodesicsFrom(graph, sources[first + s]);
+    for (int s = 0; s < count; ++s) {
+      for (const int i : members) f[i] += fromSource[s][i];
+    }
+    if (isCancelled(sink)) return SkeletonExtraction{{}, {}, {}, 0, 1.0, Status::Cancelled, {}};
   }
   for (const int i : members) f[i] /= static_cast<double>(sources.size());
   fromSource.clear();
@@ -250,7 +308,8 @@ SkeletonExtraction extractLevelSetSkeleton(const std::vector<Vec3>& points, cons
     }
   }
 
-  // Nodes in the order of their lowest point; edges weighted by the graph edges between two components.
+  // Nodes numbered in the order of their lowest point index; edges weighted by the graph edges between two
+  // components (the spanning tree below breaks ties between equal weights in that order).
   std::vector<int> nodeOf(n, -1);
   std::map<int, int> nodeOfRoot;
   for (const int i : members) {
@@ -301,6 +360,12 @@ SkeletonExtraction extractLevelSetSkeleton(const std::vector<Vec3>& points, cons
   // junction's centre and that span at most twigLevels levels of f (the first levels around f's minimum, which are
   // patches of one side of the torso, fingers, ripples of the levels on noise; a head is as short as a twig but
   // rises many levels). Their points join the junction. Repeats, as in the contraction's pruning.
+  // Each junction's cross-section radius as the levels gave it: absorbed twigs must not widen it (nor move its
+  // centre), or each pruned twig would make the next one easier to prune, in the order of the nodes.
+  std::vector<double> sectionRadius(nodes, 0.0);
+  for (int v = 0; v < nodes; ++v) {
+    for (const int i : pointsOf[v]) sectionRadius[v] = std::max(sectionRadius[v], (points[i] - centre[v]).norm());
+  }
   std::vector<bool> alive(nodes, true);
   for (bool changed = true; changed && options.twigReach > 0;) {
     changed = false;
@@ -317,8 +382,7 @@ SkeletonExtraction extractLevelSetSkeleton(const std::vector<Vec3>& points, cons
       }
       if (adjacent[current].size() < 3) continue;  // the whole tree is one path
       const int junction = current;
-      double radius = 0;
-      for (const int i : pointsOf[junction]) radius = std::max(radius, (points[i] - centre[junction]).norm());
+      const double radius = sectionRadius[junction];
       double reach = 0;
       for (const int v : branch) {
         for (const int i : pointsOf[v]) reach = std::max(reach, (points[i] - centre[junction]).norm());
@@ -361,5 +425,7 @@ SkeletonExtraction extractLevelSetSkeleton(const std::vector<Vec3>& points, cons
   report(sink, 1.0, kStage);
   return result;
 }
+
+}  // namespace
 
 }  // namespace symskel::core

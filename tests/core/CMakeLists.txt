@@ -22,6 +22,7 @@ symskel_add_test(core_tests core
   evaluation_test.cpp
   confidence_test.cpp
   skeleton_levelset_test.cpp
+  skeleton_mcf_test.cpp
   virtual_scan_test.cpp
   memory_test.cpp
   LIBS symskel::core symskel::test_support)

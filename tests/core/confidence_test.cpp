@@ -60,6 +60,9 @@ TEST(Confidence, AScrambledMapIsPoorAndSaysWhatToDo) {
   const std::string warning = confidenceWarning(confidence, true);
   EXPECT_NE(warning.find("unreliable"), std::string::npos) << warning;
   EXPECT_NE(warning.find("skeleton file"), std::string::npos) << warning;
+  EXPECT_NE(warning.find("faces"), std::string::npos) << warning;
+  // With the mesh's faces already used (or where they cannot be given), they are not suggested.
+  EXPECT_EQ(confidenceWarning(confidence, true, false).find("faces"), std::string::npos);
 }
 
 // Half the samples keep the mirror map, the other half (x > 0.6 and their mirrors) are sent to random points: the
@@ -136,7 +139,9 @@ TEST(Confidence, EmptyOrUnmappedInputScoresZero) {
   const MapConfidence none = mapConfidence(points, samples, {-1, -1, -1, -1});
   EXPECT_DOUBLE_EQ(none.score, 0.0);
   EXPECT_DOUBLE_EQ(none.mappedShare, 0.0);
-  EXPECT_TRUE(none.poor || none.score == 0.0);
+  EXPECT_TRUE(none.poor);  // a map that maps nothing is warned about
+  EXPECT_FALSE(confidenceWarning(none, true).empty());
+  EXPECT_TRUE(mapConfidence(points, {}, {}).poor);
 }
 
 TEST(PrincipalFrame, ItsBoxIsTheSameUnderAnyRigidMotion) {

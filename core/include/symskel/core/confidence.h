@@ -28,11 +28,15 @@ struct MapConfidence {
   /// mean ‖a − b‖ (the sample spacing): 0 for an isometry. T(a) is the sample's partner point.
   double distortion = 0;
   /// Mean over the mapped samples of ‖T(T(a)) − a‖ in the same unit, T of a point taken as that of its nearest
-  /// sample: 0 for an involution.
+  /// sample (a return trip that ends unmapped counts as 2k spacings): 0 for an involution. Reported beside the
+  /// distortion; the estimated rate does not use it (over the real benchmark it correlated −0.74 with the true
+  /// rate, the distortion −0.85, and adding it did not help).
   double involution = 0;
   double mappedShare = 0;  ///< share of the samples with a partner
   double score = 0;        ///< the estimated rate at 5% in [0, 1] (see ConfidenceOptions::distortionScale)
-  bool poor = false;       ///< score < ConfidenceOptions::warnBelow
+  /// The same line before the clip to [0, 1] (times the mapped share): ranks maps that both clip to 0 or 1.
+  double linearScore = 0;
+  bool poor = true;  ///< score < ConfidenceOptions::warnBelow (also for a map that could not be measured)
   /// #M per sample: its own distortion (mean over its mapped neighbours, same unit); −1 for a sample without a
   /// partner or without a mapped neighbour.
   std::vector<double> sampleDistortion;
@@ -50,7 +54,8 @@ struct MapConfidence {
                                 const ConfidenceOptions& options = {});
 
 /// The plain warning for a poor map (empty when the map is not poor): what is wrong and the next step to take.
-/// `extracted`: the skeleton was extracted from the cloud (not given by the user).
-[[nodiscard]] std::string confidenceWarning(const MapConfidence& confidence, bool extracted);
+/// `extracted`: the skeleton was extracted from the cloud (not given by the user); `suggestFaces`: giving the mesh's
+/// faces is a step the caller can take (not when they were used already, nor where they cannot be passed).
+[[nodiscard]] std::string confidenceWarning(const MapConfidence& confidence, bool extracted, bool suggestFaces = true);
 
 }  // namespace symskel::core

@@ -21,7 +21,8 @@
 namespace symskel::core {
 
 struct SkeletonCandidate {
-  std::string method = "contraction";  ///< "contraction" (Cao et al. 2010) or "level sets" (skeleton_levelset.h)
+  std::string method = "contraction";  ///< "contraction" (Cao et al. 2010), "level sets" (skeleton_levelset.h) or
+                                       ///< "mean curvature flow" (skeleton_mcf.h)
   std::uint64_t seed = 0;              ///< a contraction's seed (skeleton.seed + k); 0 for the level sets
   int nodes = 0;
   int terminals = 0;
@@ -53,10 +54,11 @@ struct SkeletonChoice {
 };
 
 /// Extracts skeleton.candidates skeletons of `cloud` (extractSkeletons) and, with skeleton.level_set, a level-set
-/// skeleton (on the mesh's edges when `triangles` are given), detects with each (`params`, on one pipeline: the
-/// sampling is shared) and keeps the one of highest confidence (skeleton.choice confidence) or agreement, the first
-/// on ties; with a single candidate only extracts. A candidate whose detection throws gets agreement -1 and its error;
-/// a lone detected candidate agreement 0; if none can be detected the first is kept, with a note. Throws as
+/// skeleton (on the mesh's edges when `triangles` are given), and for a closed mesh with skeleton.mean_curvature its
+/// mean curvature skeleton (a mesh that is not closed gets a note instead), detects with each (`params`, on one
+/// pipeline: the sampling is shared) and keeps the one of highest confidence (skeleton.choice confidence) or agreement,
+/// the first on ties; with a single candidate only extracts. A candidate whose detection throws gets agreement -1 and
+/// its error; a lone detected candidate agreement 0; if none can be detected the first is kept, with a note. Throws as
 /// extractSkeleton. Above skeleton.max_points the candidates come from extractSkeleton's subset and are detected on it;
 /// the kept one is then extended to every point. `memoryLimit` as Pipeline::setMemoryLimit.
 [[nodiscard]] SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, ProgressSink* sink = nullptr,

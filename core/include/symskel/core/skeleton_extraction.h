@@ -102,6 +102,12 @@ struct SkeletonExtractionOptions {
   /// Used by chooseSkeleton: also a level-set skeleton (skeleton_levelset.h) among the candidates. Not in Cao 2010.
   bool levelSet = true;
   LevelSetOptions levelSetOptions;
+  /// Used by chooseSkeleton when it is given a closed mesh's faces: also the mean curvature skeleton of the mesh
+  /// (skeleton_mcf.h) among the candidates. Not in Cao 2010. Off by default, measured on the real benchmark with
+  /// the faces (docs/results.md): the worst shape 0.01 → 0.21 and the mean 0.772 → 0.801, but 17 → 22 shapes
+  /// with a motion below 0.80, and 12 poor runs not warned (its skeletons flip with the motion, and their maps
+  /// fool the confidence).
+  bool meanCurvature = false;
   /// How chooseSkeleton picks among the candidates: by the confidence of each one's map (confidence.h; default) or,
   /// as before it, by the agreement of the maps (the medoid).
   SkeletonChoiceRule choice = SkeletonChoiceRule::Confidence;
