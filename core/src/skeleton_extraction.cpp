@@ -3,6 +3,8 @@
 // detail open, this follows the authors' MATLAB code (cloudcontr) and says so.
 #include "symskel/core/skeleton_extraction.h"
 
+#include "disjoint_sets.h"
+
 #include "symskel/core/error.h"
 #include "symskel/core/point_index.h"
 #include "symskel/core/sampling.h"
@@ -155,14 +157,6 @@ Rings buildRings(const std::vector<Vec3>& points, int k, ProgressSink* sink, boo
     rings.triangleStart.push_back(static_cast<int>(rings.triangles.size()));
   }
   return rings;
-}
-
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
 }
 
 /// Connected components of the symmetrised 1-ring graph; returns the points of the largest, ascending.

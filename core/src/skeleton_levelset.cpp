@@ -1,6 +1,8 @@
 // The level-set (Reeb graph) skeleton of the average geodesic distance; see skeleton_levelset.h.
 #include "symskel/core/skeleton_levelset.h"
 
+#include "disjoint_sets.h"
+
 #include "symskel/core/error.h"
 #include "symskel/core/point_index.h"
 
@@ -28,6 +30,24 @@ struct Graph {
   [[nodiscard]] int size() const { return static_cast<int>(start.size()) - 1; }
 };
 
+/// The graph of each point's neighbour list (symmetric, repeats allowed) with Euclidean edge lengths.
+Graph compressedRows(const std::vector<Vec3>& points, std::vector<std::vector<int>>& rows) {
+  const int n = static_cast<int>(points.size());
+  Graph graph;
+  graph.start.reserve(n + 1);
+  for (int i = 0; i < n; ++i) {
+    std::vector<int>& row = rows[i];
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    for (const int j : row) {
+      graph.target.push_back(j);
+      graph.length.push_back((points[i] - points[j]).norm());
+    }
+    graph.start.push_back(static_cast<int>(graph.target.size()));
+  }
+  return graph;
+}
+
 Graph knnGraph(const std::vector<Vec3>& points, int k) {
   const int n = static_cast<int>(points.size());
   const PointIndex index(points);
@@ -44,19 +64,7 @@ Graph knnGraph(const std::vector<Vec3>& points, int k) {
       rows[j].push_back(i);
     }
   }
-  Graph graph;
-  graph.start.reserve(n + 1);
-  for (int i = 0; i < n; ++i) {
-    std::vector<int>& row = rows[i];
-    std::sort(row.begin(), row.end());
-    row.erase(std::unique(row.begin(), row.end()), row.end());
-    for (const int j : row) {
-      graph.target.push_back(j);
-      graph.length.push_back((points[i] - points[j]).norm());
-    }
-    graph.start.push_back(static_cast<int>(graph.target.size()));
-  }
-  return graph;
+  return compressedRows(points, rows);
 }
 
 /// The graph of a mesh's edges.
@@ -72,34 +80,7 @@ Graph meshGraph(const std::vector<Vec3>& points, const std::vector<std::array<in
       rows[b].push_back(a);
     }
   }
-  Graph graph;
-  graph.start.reserve(n + 1);
-  for (int i = 0; i < n; ++i) {
-    std::vector<int>& row = rows[i];
-    std::sort(row.begin(), row.end());
-    row.erase(std::unique(row.begin(), row.end()), row.end());
-    for (const int j : row) {
-      graph.target.push_back(j);
-      graph.length.push_back((points[i] - points[j]).norm());
-    }
-    graph.start.push_back(static_cast<int>(graph.target.size()));
-  }
-  return graph;
-}
-
-int findRoot(std::vector<int>& parent, int x) {
-  while (parent[x] != x) {
-    parent[x] = parent[parent[x]];
-    x = parent[x];
-  }
-  return x;
-}
-
-/// Union of a and b; the smaller root survives, so that labels do not depend on the order of the unions.
-void unite(std::vector<int>& parent, int a, int b) {
-  a = findRoot(parent, a);
-  b = findRoot(parent, b);
-  if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  return compressedRows(points, rows);
 }
 
 std::vector<double> geodesicsFrom(const Graph& graph, int source) {
