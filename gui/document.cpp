@@ -44,6 +44,7 @@ std::filesystem::path toPath(const QString& path) { return std::filesystem::path
 // What a background load produced: the parts read (null/empty when not asked for), or the reader's message.
 struct LoadOutcome {
   std::optional<core::PointCloud> cloud;
+  std::vector<std::array<int, 3>> faces;  ///< a mesh file's faces (vertices mode), or empty
   std::vector<std::uint8_t> synthesized;  ///< the cloud file's `synthesized` column (a completed scan), or empty
   std::optional<core::Skeleton> skeleton;
   std::optional<std::vector<int>> map;
@@ -211,7 +212,7 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
             io::CloudReadOptions options;
             options.meshMode = sampleMesh ? io::MeshMode::Sample : io::MeshMode::Vertices;
             options.memoryLimit = io::availableMemory();
-            outcome.cloud = io::readPointCloud(toPath(cloudPath), options);
+            outcome.cloud = io::readPointCloud(toPath(cloudPath), options, &outcome.faces);
             const QString suffix = QFileInfo(cloudPath).suffix().toLower();
             if (!sampleMesh && (suffix == "ply" || suffix == "xyz" || suffix == "pcd")) {
               try {  // a completed scan written by the studio or `symskel complete` keeps its flags
@@ -276,6 +277,9 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
           data->cloudName = cloudPath.toStdString();
           next.cloudPath = cloudPath;
           next.meshSampled = sampleMesh;
+          next.faces = outcome.faces.empty()
+                           ? nullptr
+                           : std::make_shared<const std::vector<std::array<int, 3>>>(std::move(outcome.faces));
           next.truth.reset();  // a ground truth belongs to the cloud it was read for
           next.synthesized = outcome.synthesized;
           ++next.cloudVersion;
@@ -355,12 +359,19 @@ void Document::extractSkeleton() {
   const auto inputs = m_inputs.data;
   const core::Params params = m_params;
   const auto cancel = m_extractionCancel;
-  const auto extract = [this, inputs, params, cancel]() {
+  // A mesh's faces index the points as loaded: not after completion added points.
+  std::shared_ptr<const std::vector<std::array<int, 3>>> faces = m_inputs.faces;
+  if (faces != nullptr) {
+    int highest = -1;
+    for (const auto& face : *faces) highest = std::max({highest, face[0], face[1], face[2]});
+    if (static_cast<std::size_t>(highest + 1) > inputs->cloud.size() || m_inputs.synthesizedCount() > 0) faces.reset();
+  }
+  const auto extract = [this, inputs, params, cancel, faces]() {
     ExtractionOutcome outcome;
     try {
       // The candidate whose detection's map is most trusted (skeleton_choice.h).
       ExtractionSink sink(this, cancel);
-      outcome.choice = core::chooseSkeleton(inputs->cloud, params, &sink, io::availableMemory());
+      outcome.choice = core::chooseSkeleton(inputs->cloud, params, &sink, io::availableMemory(), faces.get());
     } catch (const std::exception& error) {
       outcome.error = QString::fromStdString(inputs->cloudName + ": " + error.what());
     }

@@ -63,7 +63,11 @@ struct Inputs {
   QString cloudPath;
   QString skeletonPath;
   QString mapPath;
-  bool meshSampled = false;     ///< the cloud was area-sampled from a mesh (io::MeshMode::Sample)
+  bool meshSampled = false;  ///< the cloud was area-sampled from a mesh (io::MeshMode::Sample)
+  /// The mesh's faces when the cloud is a mesh file's vertices (null for a point format or a sampled mesh): the
+  /// skeleton extraction's level sets run on its edges. They index the points as loaded; a cloud of another size
+  /// (points added by completion) does not use them.
+  std::shared_ptr<const std::vector<std::array<int, 3>>> faces;
   bool skeletonEdited = false;  ///< edited by hand since it was loaded: sessions store it inline
   /// The cloud's ground truth, null for none; another cloud clears it. Changing only the truth keeps the result.
   std::shared_ptr<const GroundTruth> truth;

@@ -846,12 +846,18 @@ void writeMarkdown(std::ostream& out, const SweepConfig& config, const std::vect
     out << "TOSCA and FAUST shapes: mesh vertices" << (config.faces ? " with the mesh's faces" : "")
         << ", skeleton extracted from each input. ";
   }
+  const auto running = [&config](Experiment e) {
+    return std::find(config.experiments.begin(), config.experiments.end(), e) != config.experiments.end();
+  };
   out << "Rate at 5% (10%): share of the samples with a true partner whose detected partner lies within 5% (10%) of "
          "the input's bounding-box diagonal of the true one (`symskel eval`'s protocol); mean over the seeds, a "
-         "failed run (marked *) counting as 0. Noise: Gaussian, σ = level × the mean point spacing; views: points "
-         "seen by k virtual depth scanners around the up axis, 20° above the horizon. TOSCA has one pose per shape: "
-         "the pose rows cover the synthetic shapes only. Whole sweep: "
-      << fixed(wallSeconds, 0) << " s.\n\n";
+         "failed run (marked *) counting as 0. ";
+  if (running(Experiment::Noise)) out << "Noise: Gaussian, σ = level × the mean point spacing. ";
+  if (running(Experiment::Views))
+    out << "Views: points seen by k virtual depth scanners around the up axis, 20° above the horizon. ";
+  if (running(Experiment::Poses))
+    out << "TOSCA has one pose per shape: the pose rows cover the synthetic shapes only. ";
+  out << "Whole sweep: " << fixed(wallSeconds, 0) << " s.\n\n";
   for (const Experiment experiment : config.experiments) writeExperimentTable(out, config, groups, experiment);
   out << "### All figures\n\n";
   out << "| shape | skeleton | experiment | level | runs | points | rate@5% | min | rate@10% | coverage | orbit "
