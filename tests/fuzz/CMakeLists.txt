@@ -32,8 +32,8 @@ endif()
 find_package(ZLIB REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
 
-# The readers and the part of core they call (the parameter table, skeleton validation), compiled once with
-# coverage instrumentation and the sanitizers. The fuzzers need nothing else of core and io, and leaving the rest
+# The readers and the part of core they call (the parameter table, skeleton validation, the result writer's region
+# confidence), compiled once with coverage instrumentation and the sanitizers. The fuzzers need nothing else of core and io, and leaving the rest
 # out keeps the clang build short in CI; a reader that starts to call more of core fails to link here.
 set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
     -O1 -g)
@@ -43,6 +43,7 @@ add_library(symskel_fuzz_readers STATIC
   ${CMAKE_SOURCE_DIR}/core/src/skeleton_graph.cpp
   ${CMAKE_SOURCE_DIR}/core/src/geometry.cpp
   ${CMAKE_SOURCE_DIR}/core/src/memory.cpp
+  ${CMAKE_SOURCE_DIR}/core/src/confidence.cpp
   ${CMAKE_SOURCE_DIR}/io/src/parsing.cpp
   ${CMAKE_SOURCE_DIR}/io/src/memory_limit.cpp
   ${CMAKE_SOURCE_DIR}/io/src/cloud_io.cpp
