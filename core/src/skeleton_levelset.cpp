@@ -148,59 +148,7 @@ void validate(const std::vector<Vec3>& points, const LevelSetOptions& options) {
   if (!(principalDiagonal(points) > 0)) throw InputError("level-set skeleton: all points are identical");
 }
 
-}  // namespace
-
-namespace {
-
-SkeletonExtraction extractDistinct(const std::vector<Vec3>& points, const LevelSetOptions& options, ProgressSink* sink,
-                                   const std::vector<std::array<int, 3>>* triangles);
-
-}  // namespace
-
-SkeletonExtraction extractLevelSetSkeleton(const std::vector<Vec3>& points, const LevelSetOptions& options,
-                                           ProgressSink* sink, const std::vector<std::array<int, 3>>* triangles) {
-  validate(points, options);
-  if (triangles != nullptr && !triangles->empty()) return extractDistinct(points, options, sink, triangles);
-  // Repeated points (merged scans) would fill each other's kNN and thin the graph: the level sets run on the
-  // distinct points (the lowest index of each), and each copy takes its twin's node.
-  const double tolerance = 1e-9 * principalDiagonal(points);
-  const PointIndex index(points);
-  std::vector<int> distinctOf(points.size(), -1);
-  std::vector<Vec3> distinct;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    int representative = static_cast<int>(i);
-    for (const int j : index.withinRadius(points[i], tolerance)) representative = std::min(representative, j);
-    if (representative == static_cast<int>(i)) {
-      distinctOf[i] = static_cast<int>(distinct.size());
-      distinct.push_back(points[i]);
-    } else {
-      distinctOf[i] = distinctOf[representative];
-    }
-  }
-  if (distinct.size() == points.size()) return extractDistinct(points, options, sink, nullptr);
-  const std::size_t fewest = 4 * (static_cast<std::size_t>(options.neighbours) + 1);
-  if (distinct.size() < fewest) {
-    throw InputError("level-set skeleton: expected at least " + std::to_string(fewest) + " distinct points, got " +
-                     std::to_string(distinct.size()));
-  }
-  SkeletonExtraction part = extractDistinct(distinct, options, sink, nullptr);
-  if (part.status == Status::Cancelled) return part;
-  SkeletonExtraction result;
-  result.skeleton = std::move(part.skeleton);
-  result.notes = std::move(part.notes);
-  result.notes.push_back(std::to_string(points.size() - distinct.size()) +
-                         " repeated points take the node of their twin");
-  result.pointToNode.resize(points.size());
-  result.contracted.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    result.pointToNode[i] = part.pointToNode[distinctOf[i]];
-    result.contracted[i] = result.pointToNode[i] >= 0 ? result.skeleton.nodes[result.pointToNode[i]] : points[i];
-  }
-  return result;
-}
-
-namespace {
-
+/// The level-set skeleton of points without repeats (or of a mesh's vertices); see extractLevelSetSkeleton.
 SkeletonExtraction extractDistinct(const std::vector<Vec3>& points, const LevelSetOptions& options, ProgressSink* sink,
                                    const std::vector<std::array<int, 3>>* triangles) {
   SkeletonExtraction result;
@@ -208,7 +156,7 @@ SkeletonExtraction extractDistinct(const std::vector<Vec3>& points, const LevelS
   const double diagonal = principalDiagonal(points);
   report(sink, 0.0, kStage);
 
-  // The kNN graph and its largest connected piece.
+  // The graph (kNN, or the mesh's edges) and its largest connected piece.
   const Graph graph = triangles != nullptr && !triangles->empty() ? meshGraph(points, *triangles)
                                                                   : knnGraph(points, options.neighbours);
   std::vector<int> piece(n);
@@ -233,9 +181,9 @@ SkeletonExtraction extractDistinct(const std::vector<Vec3>& points, const LevelS
   }
   if (isCancelled(sink)) return SkeletonExtraction{{}, {}, {}, 0, 1.0, Status::Cancelled, {}};
 
-  // f: the average geodesic distance from the sources (each source's distances kept apart and summed in source
-  // order, so that the result does not depend on the number of threads).
-  // Batches of kBatch sources bound the memory to kBatch distance arrays whatever the source count.
+  // f: the average geodesic distance from the sources, in batches of kBatch sources (the memory is kBatch distance
+  // arrays whatever the source count), each batch's distances kept apart and summed in source order, so that the
+  // result does not depend on the number of threads.
   const std::vector<int> sources = farthestSources(points, members, options.sources);
   constexpr int kBatch = 8;
   std::vector<double> f(n, 0.0);
@@ -408,5 +356,47 @@ SkeletonExtraction extractDistinct(const std::vector<Vec3>& points, const LevelS
 }
 
 }  // namespace
+
+SkeletonExtraction extractLevelSetSkeleton(const std::vector<Vec3>& points, const LevelSetOptions& options,
+                                           ProgressSink* sink, const std::vector<std::array<int, 3>>* triangles) {
+  validate(points, options);
+  if (triangles != nullptr && !triangles->empty()) return extractDistinct(points, options, sink, triangles);
+  // Repeated points (merged scans) would fill each other's kNN and thin the graph: the level sets run on the
+  // distinct points (the lowest index of each), and each copy takes its twin's node.
+  const double tolerance = 1e-9 * principalDiagonal(points);
+  const PointIndex index(points);
+  std::vector<int> distinctOf(points.size(), -1);
+  std::vector<Vec3> distinct;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    int representative = static_cast<int>(i);
+    for (const int j : index.withinRadius(points[i], tolerance)) representative = std::min(representative, j);
+    if (representative == static_cast<int>(i)) {
+      distinctOf[i] = static_cast<int>(distinct.size());
+      distinct.push_back(points[i]);
+    } else {
+      distinctOf[i] = distinctOf[representative];
+    }
+  }
+  if (distinct.size() == points.size()) return extractDistinct(points, options, sink, nullptr);
+  const std::size_t fewest = 4 * (static_cast<std::size_t>(options.neighbours) + 1);
+  if (distinct.size() < fewest) {
+    throw InputError("level-set skeleton: expected at least " + std::to_string(fewest) + " distinct points, got " +
+                     std::to_string(distinct.size()));
+  }
+  SkeletonExtraction part = extractDistinct(distinct, options, sink, nullptr);
+  if (part.status == Status::Cancelled) return part;
+  SkeletonExtraction result;
+  result.skeleton = std::move(part.skeleton);
+  result.notes = std::move(part.notes);
+  result.notes.push_back(std::to_string(points.size() - distinct.size()) +
+                         " repeated points take the node of their twin");
+  result.pointToNode.resize(points.size());
+  result.contracted.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    result.pointToNode[i] = part.pointToNode[distinctOf[i]];
+    result.contracted[i] = result.pointToNode[i] >= 0 ? result.skeleton.nodes[result.pointToNode[i]] : points[i];
+  }
+  return result;
+}
 
 }  // namespace symskel::core
