@@ -175,6 +175,7 @@ int runDetect(const ParsedOptions& options) {
 
   auto inputs = std::make_shared<core::PipelineInputs>();
   std::string skeletonChoice;
+  std::optional<core::SkeletonChoice> keptChoice;  // the candidates, for the result JSON (without the extraction)
   inputs->cloudName = files.cloudPath;
   inputs->skeletonName = files.skeletonPath;
   std::vector<std::array<int, 3>> triangles;  // a mesh's faces: the level-set skeleton's geodesics run on them
@@ -191,6 +192,8 @@ int runDetect(const ParsedOptions& options) {
     skeletonChoice = describeChoice(choice);
     inputs->skeleton = std::move(choice.extraction.skeleton);
     inputs->surfaceMap = std::move(choice.extraction.pointToNode);
+    choice.extraction = core::SkeletonExtraction{};
+    keptChoice = std::move(choice);
     inputs->skeletonName = files.cloudPath + " (extracted skeleton)";
   } else {
     inputs->skeleton = io::readSkeleton(files.skeletonPath);
@@ -244,7 +247,7 @@ int runDetect(const ParsedOptions& options) {
   // All outputs or none: a result JSON without the labels the user asked for is a partial run, and a result
   // JSON that was there before comes back when the labels cannot be written.
   io::PreviousFile previousResult(files.outPath);
-  io::writeResultJson(files.outPath, result, source, protectedInputs);
+  io::writeResultJson(files.outPath, result, source, protectedInputs, keptChoice ? &*keptChoice : nullptr);
   if (files.labelsPath) {
     try {
       io::writePointCloudPly(*files.labelsPath, inputs->cloud, io::labelledAttributes(inputs->cloud, result),

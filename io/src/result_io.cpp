@@ -164,7 +164,7 @@ class ResultReader {
 }  // namespace
 
 void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result, const ResultSource& source,
-                     const std::vector<std::filesystem::path>& protectedInputs) {
+                     const std::vector<std::filesystem::path>& protectedInputs, const core::SkeletonChoice* choice) {
   const auto array = [] { return OrderedJson::array(); };
   OrderedJson root;
   root["format"] = "symskel-result";
@@ -236,6 +236,26 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
                           {"mapped_share", c.mappedShare}};
   } else {
     root["confidence"] = OrderedJson();
+  }
+
+  if (choice != nullptr && !choice->candidates.empty()) {
+    OrderedJson candidates = array();
+    for (const core::SkeletonCandidate& c : choice->candidates) {
+      candidates.push_back({{"method", c.method},
+                            {"seed", c.seed},
+                            {"nodes", c.nodes},
+                            {"terminals", c.terminals},
+                            {"junctions", c.junctions},
+                            {"confidence", c.confidence},
+                            {"agreement", c.agreement},
+                            {"error", c.error.empty() ? OrderedJson() : OrderedJson(c.error)}});
+    }
+    root["skeleton_choice"] = {
+        {"rule", choice->rule == core::SkeletonChoiceRule::Confidence ? "confidence" : "agreement"},
+        {"kept", choice->chosen},
+        {"candidates", std::move(candidates)}};
+  } else {
+    root["skeleton_choice"] = OrderedJson();
   }
 
   const core::DetectionStats& st = result.stats;

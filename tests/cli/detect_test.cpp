@@ -207,6 +207,34 @@ TEST_F(CliDetect, BundledSampleWritesResultLabelsAndSummary) {
   }
 }
 
+// Without --skeleton the skeleton is extracted: the result JSON lists the candidates and which one was kept (the
+// one of highest confidence), and the summary says the extraction had the mesh's faces (the sample is an .off
+// mesh); with a given skeleton skeleton_choice is null.
+TEST_F(CliDetect, AnExtractedSkeletonsCandidatesAreInTheResult) {
+  const RunResult run = runSymskel({"detect", "--cloud", kCloud.string(), "--out", out().string()}, m_scratch);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("extracted (with the mesh's"));
+  const nlohmann::json result = readResult();
+  ASSERT_TRUE(result.contains("skeleton_choice") && result["skeleton_choice"].is_object());
+  const nlohmann::json& choice = result["skeleton_choice"];
+  EXPECT_EQ(choice["rule"], "confidence");
+  const auto& candidates = choice["candidates"];
+  ASSERT_EQ(candidates.size(), 10U);  // nine contraction seeds and the level sets
+  EXPECT_EQ(candidates.back()["method"], "level sets");
+  const int kept = choice["kept"].get<int>();
+  ASSERT_GE(kept, 0);
+  ASSERT_LT(kept, 10);
+  for (const auto& candidate : candidates) {
+    if (!candidate["error"].is_null()) continue;
+    EXPECT_GE(candidates[kept]["confidence"].get<double>(), candidate["confidence"].get<double>());
+  }
+  EXPECT_GT(candidates[kept]["nodes"].get<int>(), 1);
+
+  fs::remove(out());
+  ASSERT_EQ(detect(kCloud, kSkeleton).exitCode, 0);
+  EXPECT_TRUE(readResult()["skeleton_choice"].is_null());
+}
+
 TEST_F(CliDetect, QuietPrintsNothingAndStillWrites) {
   const RunResult run = detect(kCloud, kSkeleton, {"--quiet"});
   ASSERT_EQ(run.exitCode, 0) << run.err;

@@ -3,6 +3,7 @@
 
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
+#include "symskel/core/skeleton_choice.h"
 
 #include <filesystem>
 #include <string>
@@ -24,8 +25,11 @@ struct ResultSource {
 /// axis_nodes, samples, sample_nodes, clusters, regions [{id, kind, partner, cluster, samples (input indices)}],
 /// point_pairs [[i,j]] (input indices), stats {...}, timings_ms {preprocess, electors, vote, scm, point_map,
 /// spectral, regions, total}.
+/// With `choice` (the skeleton was extracted), also skeleton_choice {rule, kept, candidates [{method, seed, nodes,
+/// terminals, junctions, confidence, agreement, error}]}; null otherwise.
 void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result, const ResultSource& source,
-                     const std::vector<std::filesystem::path>& protectedInputs = {});
+                     const std::vector<std::filesystem::path>& protectedInputs = {},
+                     const core::SkeletonChoice* choice = nullptr);
 
 /// What later tools (eval, completion) need back from a result file.
 struct StoredResult {
