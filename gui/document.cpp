@@ -359,13 +359,7 @@ void Document::extractSkeleton() {
   const auto inputs = m_inputs.data;
   const core::Params params = m_params;
   const auto cancel = m_extractionCancel;
-  // A mesh's faces index the points as loaded: not after completion added points.
-  std::shared_ptr<const std::vector<std::array<int, 3>>> faces = m_inputs.faces;
-  if (faces != nullptr) {
-    int highest = -1;
-    for (const auto& face : *faces) highest = std::max({highest, face[0], face[1], face[2]});
-    if (static_cast<std::size_t>(highest + 1) > inputs->cloud.size() || m_inputs.synthesizedCount() > 0) faces.reset();
-  }
+  const auto faces = m_inputs.faces;
   const auto extract = [this, inputs, params, cancel, faces]() {
     ExtractionOutcome outcome;
     try {
@@ -409,8 +403,9 @@ void Document::extractSkeleton() {
                               .arg(choice.candidates.size())
                               .arg(byConfidence ? tr("confidence") : tr("agreement"))
                               .arg(scores.join(QLatin1Char(' ')))
-                              .arg(kept.method == "contraction" ? tr("contraction seed %1").arg(kept.seed)
-                                                                : tr("the level-set skeleton")));
+                              .arg(kept.method == "contraction"  ? tr("contraction seed %1").arg(kept.seed)
+                                   : kept.method == "level sets" ? tr("the level-set skeleton")
+                                                                 : tr("the mean curvature skeleton")));
       if (!byConfidence && choice.candidatesDisagree()) {
         log(LogLevel::Warning, tr("No two candidate skeletons give agreeing detections (best %1): the extracted "
                                   "skeleton is likely wrong; open a skeleton file instead")
@@ -808,6 +803,7 @@ void Document::acceptCompletion(const core::CompletionResult& completion, int cl
     ++next.mapVersion;
   }
   next.synthesized = std::move(flags);
+  next.faces.reset();  // the mesh's faces index the points as loaded, not the completed cloud
   next.data = std::move(data);
   // A version never applied before: the worker's pipeline must not take this cloud for one it has cached.
   next.cloudVersion = m_maxCloudVersion + 1;

@@ -974,6 +974,10 @@
         <source>contraction seed %1</source>
         <translation>收缩种子 %1</translation>
     </message>
+    <message>
+        <source>the mean curvature skeleton</source>
+        <translation>平均曲率骨架</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::EvaluationPanel</name>

@@ -456,26 +456,29 @@ Eigen::Affine3d rigidMotion(const std::vector<core::Vec3>& points, std::uint64_t
 /// Noise on the positions (σ = spec.noise × the clean mean spacing, normals kept clean as a scanner's surface
 /// model would be), then the virtual scan; the truth is restricted to the kept points and renumbered. A run of
 /// the motions experiment moves the points, the skeleton and the normals rigidly.
-RunInput perturb(BaseShape base, const RunSpec& spec, double jitter) {
-  std::vector<core::Vec3> unmoved;
+RunInput perturb(const BaseShape& base, const RunSpec& spec, double jitter) {
   if (spec.moved) {
-    unmoved = base.cloud.points;
+    BaseShape moved = base;
     const Eigen::Affine3d motion = rigidMotion(base.cloud.points, static_cast<std::uint64_t>(spec.seed));
-    for (core::Vec3& p : base.cloud.points) p = motion * p;
+    for (core::Vec3& p : moved.cloud.points) p = motion * p;
     if (jitter > 0) {  // far below the point spacing: results that change with it flip on rounding
       std::mt19937_64 rng(mixSeed(static_cast<std::uint64_t>(spec.seed), 6));
-      std::normal_distribution<double> gauss(0.0, jitter * core::principalDiagonal(unmoved));
-      for (core::Vec3& p : base.cloud.points) p += core::Vec3(gauss(rng), gauss(rng), gauss(rng));
+      std::normal_distribution<double> gauss(0.0, jitter * core::principalDiagonal(base.cloud.points));
+      for (core::Vec3& p : moved.cloud.points) p += core::Vec3(gauss(rng), gauss(rng), gauss(rng));
     }
-    for (core::Vec3& n : base.cloud.normals) n = motion.linear() * n;
-    if (base.skeleton) {
-      for (core::Vec3& node : base.skeleton->nodes) node = motion * node;
+    for (core::Vec3& n : moved.cloud.normals) n = motion.linear() * n;
+    if (moved.skeleton) {
+      for (core::Vec3& node : moved.skeleton->nodes) node = motion * node;
     }
+    RunSpec still = spec;
+    still.moved = false;
+    RunInput input = perturb(moved, still, 0);
+    input.scored = base.cloud.points;
+    return input;
   }
   RunInput input;
   input.points = base.cloud.points;
   input.skeleton = base.skeleton;
-  if (spec.moved) input.scored = std::move(unmoved);
   const double spacing = core::meanSpacing(base.cloud.points);
   const double sigma = spec.noise * spacing;
   if (sigma > 0) {

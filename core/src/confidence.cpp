@@ -11,12 +11,13 @@ namespace symskel::core {
 
 namespace {
 
-double linearRate(double distortion, double mappedShare, const ConfidenceOptions& options) {
-  return (1.0 - (distortion - options.distortionFloor) / options.distortionScale) * mappedShare;
+/// The calibrated line: 1 at the floor, 0 a scale above it (ConfidenceOptions).
+double line(double distortion, const ConfidenceOptions& options) {
+  return 1.0 - (distortion - options.distortionFloor) / options.distortionScale;
 }
 
 double estimatedRate(double distortion, double mappedShare, const ConfidenceOptions& options) {
-  return std::clamp(1.0 - (distortion - options.distortionFloor) / options.distortionScale, 0.0, 1.0) * mappedShare;
+  return std::clamp(line(distortion, options), 0.0, 1.0) * mappedShare;
 }
 
 }  // namespace
@@ -80,7 +81,7 @@ MapConfidence mapConfidence(const std::vector<Vec3>& points, const std::vector<i
   result.distortion = distortionSum / static_cast<double>(measured);
   result.involution = involutionSum / static_cast<double>(mapped);
   result.score = estimatedRate(result.distortion, result.mappedShare, options);
-  result.linearScore = linearRate(result.distortion, result.mappedShare, options);
+  result.linearScore = line(result.distortion, options) * result.mappedShare;
   result.poor = result.score < options.warnBelow;
   return result;
 }
