@@ -130,7 +130,9 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
       << " samples covered";
   if (s.scmSamples < s.samples) out << " (the first " << s.scmSamples << " of " << s.samples << ", scm.max_samples)";
   out << '\n';
-  out << "clusters     " << s.clusterCount << '\n';
+  out << "clusters     " << s.clusterCount;
+  if (s.spectralClusters != s.clusterCount) out << " orbits (" << s.spectralClusters << " spectral clusters merged)";
+  out << '\n';
   out << "regions      " << s.regions << " (" << selfRegions << " self-symmetric, " << pairRegions / 2 << " pairs of "
       << "mutually symmetric regions)\n";
   out << "point map    " << s.mappedSamples << " of " << s.samples << " samples mapped\n";

@@ -35,6 +35,7 @@ struct EvalFiles {
   std::string resultPath;
   std::string truthPath;
   std::optional<std::string> truthSymPath;
+  std::optional<std::string> partsPath;
   std::optional<std::string> outPath;
   std::optional<std::string> plotPath;  ///< the PNG; the SVG goes next to it
   std::optional<std::string> svgPath;
@@ -45,6 +46,7 @@ struct EvalFiles {
       files.emplace_back(*truthSymPath);
     else if (const auto partner = io::partnerVertexList(truthPath))
       files.push_back(*partner);
+    if (partsPath) files.emplace_back(*partsPath);
     return files;
   }
 };
@@ -111,8 +113,18 @@ OrderedJson rateJson(const core::RateCurve& curve) {
   return {{"length", curve.normaliser}, {"rate_at_5pct", curve.atReport}, {"rate_at_10pct", curve.atSecond}};
 }
 
+OrderedJson partsJson(const std::optional<core::PartEvaluation>& parts) {
+  if (!parts) return {};
+  return {{"labelled_samples", parts->labelledSamples},
+          {"parts", parts->partCount},
+          {"orbits", parts->orbitCount},
+          {"cluster_ari", parts->hasRegions ? OrderedJson(parts->clusterAri) : OrderedJson()},
+          {"region_ari", parts->hasRegions ? OrderedJson(parts->regionAri) : OrderedJson()}};
+}
+
 OrderedJson reportJson(const EvalFiles& files, const io::SymmetryTruth& truth, std::size_t points,
-                       std::size_t triangles, const std::string& distance, const core::CorrespondenceEvaluation& e) {
+                       std::size_t triangles, const std::string& distance, const core::CorrespondenceEvaluation& e,
+                       const std::optional<core::PartEvaluation>& parts) {
   std::size_t pointsWithTruth = 0;
   for (const auto& partners : truth.partners) pointsWithTruth += partners.empty() ? 0 : 1;
   OrderedJson curve = {{"epsilon", e.thresholds}, {"rate_diagonal", e.diagonal.rate}};
@@ -120,7 +132,11 @@ OrderedJson reportJson(const EvalFiles& files, const io::SymmetryTruth& truth, s
   return {
       {"format", "symskel-evaluation"},
       {"version", 1},
-      {"source", {{"cloud", files.cloudPath}, {"result", files.resultPath}, {"truth", truth.files}}},
+      {"source",
+       {{"cloud", files.cloudPath},
+        {"result", files.resultPath},
+        {"truth", truth.files},
+        {"parts", files.partsPath ? OrderedJson(*files.partsPath) : OrderedJson()}}},
       {"points", points},
       {"triangles", triangles},
       {"truth_pairs", truth.pairCount},
@@ -135,6 +151,7 @@ OrderedJson reportJson(const EvalFiles& files, const io::SymmetryTruth& truth, s
       {"unassigned", e.unassignedCount},
       {"diagonal", rateJson(e.diagonal)},
       {"sqrt_area", e.hasArea ? rateJson(e.sqrtArea) : OrderedJson()},
+      {"parts", partsJson(parts)},
       {"curve", std::move(curve)},
   };
 }
@@ -156,7 +173,7 @@ io::CurvePlot curvePlot(const core::CorrespondenceEvaluation& e, const std::stri
 
 void printSummary(std::ostream& out, const EvalFiles& files, const io::TriangleMesh& mesh,
                   const io::SymmetryTruth& truth, const std::string& distance, const core::CorrespondenceEvaluation& e,
-                  const std::vector<std::string>& written) {
+                  const std::optional<core::PartEvaluation>& parts, const std::vector<std::string>& written) {
   const auto both = [&](double diagonal, double area) {
     return fixed(diagonal) + " (diagonal)" + (e.hasArea ? ", " + fixed(area) + " (√area)" : "");
   };
@@ -178,6 +195,13 @@ void printSummary(std::ostream& out, const EvalFiles& files, const io::TriangleM
         << " region consistency; " << e.unassignedCount << " samples in no region\n";
   } else {
     out << "orbits       the result has no regions\n";
+  }
+  if (parts && parts->hasRegions) {
+    out << "parts        " << *files.partsPath << ": " << parts->partCount << " parts in " << parts->orbitCount
+        << " orbits; adjusted Rand index " << fixed(parts->clusterAri) << " (clusters vs orbits), "
+        << fixed(parts->regionAri) << " (regions vs parts)\n";
+  } else if (parts) {
+    out << "parts        the result has no regions to compare with " << *files.partsPath << '\n';
   }
   if (!written.empty()) out << "wrote        " << joined(written) << '\n';
 }
@@ -211,6 +235,7 @@ int runEval(const ParsedOptions& options) {
   files.resultPath = options.value("result");
   files.truthPath = options.value("truth");
   files.truthSymPath = options.optionalValue("truth-sym");
+  files.partsPath = options.optionalValue("parts");
   files.outPath = options.optionalValue("out");
   files.plotPath = options.optionalValue("plot");
   files.csvPath = options.optionalValue("csv");
@@ -262,10 +287,19 @@ int runEval(const ParsedOptions& options) {
   } catch (const InputError& error) {
     throw InputError(files.resultPath + ": " + error.what());
   }
+  std::optional<core::PartEvaluation> parts;
+  if (files.partsPath) {
+    const std::vector<int> labels = io::readPartLabels(*files.partsPath, n);
+    try {
+      parts = core::evaluateParts(detection, labels, truth.partners);
+    } catch (const InputError& error) {
+      throw InputError(*files.partsPath + ": " + error.what());
+    }
+  }
 
   OutputSet written;
   if (files.outPath) {
-    const OrderedJson report = reportJson(files, truth, n, mesh.triangles.size(), distanceName, evaluation);
+    const OrderedJson report = reportJson(files, truth, n, mesh.triangles.size(), distanceName, evaluation, parts);
     written.write(*files.outPath, [&] {
       io::writeFileAtomically(
           *files.outPath, [&](std::ostream& out) { out << report.dump(1) << '\n'; }, protectedInputs);
@@ -281,7 +315,7 @@ int runEval(const ParsedOptions& options) {
     written.write(*files.plotPath, [&] { io::writeCurvePng(*files.plotPath, plot, protectedInputs); });
     written.write(*files.svgPath, [&] { io::writeCurveSvg(*files.svgPath, plot, protectedInputs); });
   }
-  if (!quiet) printSummary(std::cout, files, mesh, truth, distanceName, evaluation, written.written());
+  if (!quiet) printSummary(std::cout, files, mesh, truth, distanceName, evaluation, parts, written.written());
   return kExitOk;
 }
 
@@ -303,12 +337,18 @@ Command evalCommand() {
       "self-symmetric region, the partner region for a pair). A true partner that is not a sample takes the\n"
       "region of its nearest sample.\n"
       "Ground truth: X.vts (+ X.sym.vts, found next to it; TOSCA/BCICP, 1-based, line i of one is the partner of\n"
-      "line i of the other), or a text file with the 0-based partner index of each point, -1 for none.";
+      "line i of the other), or a text file with the 0-based partner index of each point, -1 for none.\n"
+      "Parts (--parts): the limb of each point with its side (trunk, left arm, right arm, ...); two parts are one\n"
+      "orbit when a fifth of one's points have their true partner in the other. Reported: the adjusted Rand\n"
+      "index of the samples' clusters against their parts' orbits, and of their regions against their parts.";
   command.options = {
       {"cloud", "FILE", "the cloud or mesh the detection ran on (meshes are read by their vertices)", true},
       {"result", "RESULT.json", "the result of `symskel detect --out`", true},
       {"truth", "TRUTH", "ground truth: X.vts (with X.sym.vts) or a per-point partner list (.txt)", true},
       {"truth-sym", "SYM.vts", "the partner list of a .vts truth, if not X.sym.vts next to it"},
+      {"parts", "PARTS.txt",
+       "a part label per point (one line each, -1 for none): score the orbits and regions against it by the "
+       "adjusted Rand index"},
       {"distance", "euclidean|geodesic",
        "error distance; geodesic: shortest path on the mesh edges (default: euclidean)"},
       {"out", "REPORT.json", "write every figure and the curve as JSON"},

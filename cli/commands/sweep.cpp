@@ -118,7 +118,13 @@ struct RunRecord {
   double rate10 = 0;
   double coverage = 0;
   double orbit = 0;
-  double distortion = 0;  ///< the map's confidence (core/confidence.h): mean neighbour distortion
+  bool hasParts = false;  ///< the shape has limb labels (synthetic) and the detection regions
+  double clusterAri = 0;  ///< adjusted Rand index of the clusters against the limbs' orbits
+  double regionAri = 0;   ///< of the regions against the limbs with their side
+  int clusters = 0;       ///< orbits (clusters after merging) and regions of the detection
+  int regions = 0;
+  int spectralClusters = 0;  ///< the spectral analysis's count K
+  double distortion = 0;     ///< the map's confidence (core/confidence.h): mean neighbour distortion
   double involution = 0;
   double confidence = 0;  ///< the estimated rate
   bool poor = false;      ///< the map's confidence is below confidence.warn_below (a warning)
@@ -135,6 +141,7 @@ struct BaseShape {
   std::vector<std::array<int, 3>> triangles;  ///< TOSCA and FAUST: the mesh's faces
   std::optional<core::Skeleton> skeleton;
   std::vector<std::vector<int>> truth;
+  std::vector<int> parts;               ///< synthetic: each point's limb with its side (empty for real shapes)
   core::Vec3 up = core::Vec3::UnitY();  ///< the axis the virtual scanners circle
 };
 
@@ -146,6 +153,7 @@ struct RunInput {
                                    ///< indices; so every motion of a shape is scored against the same diagonal)
   std::optional<core::Skeleton> skeleton;
   std::vector<std::vector<int>> truth;
+  std::vector<int> parts;  ///< per point, as BaseShape::parts
 };
 
 std::string fixed(double value, int decimals = 3) {
@@ -421,6 +429,7 @@ BaseShape syntheticBase(const std::string& name, const SweepConfig& config, cons
   for (std::size_t i = 0; i < shape.truePartner.size(); ++i) {
     if (shape.truePartner[i] >= 0) base.truth[i] = {shape.truePartner[i]};
   }
+  base.parts = std::move(shape.pointPart);
   base.up = core::Vec3::UnitY();
   return base;
 }
@@ -488,6 +497,7 @@ RunInput perturb(const BaseShape& base, const RunSpec& spec, double jitter) {
   }
   if (spec.views == 0) {
     input.truth = base.truth;
+    input.parts = base.parts;
     input.triangles = base.triangles;
     return input;
   }
@@ -507,6 +517,7 @@ RunInput perturb(const BaseShape& base, const RunSpec& spec, double jitter) {
   for (std::size_t k = 0; k < seen.kept.size(); ++k) {
     const auto old = static_cast<std::size_t>(seen.kept[k]);
     kept.push_back(input.points[old]);
+    if (!base.parts.empty()) input.parts.push_back(base.parts[old]);
     for (const int partner : base.truth[old]) {
       if (newIndex[static_cast<std::size_t>(partner)] >= 0)
         input.truth[k].push_back(newIndex[static_cast<std::size_t>(partner)]);
@@ -577,6 +588,18 @@ bool executeRun(const SweepConfig& config, const RunInput& input, const std::str
     record.coverage = evaluation.coverage;
     record.orbit = evaluation.hasRegions ? evaluation.orbitConsistency : 0.0;
     record.curve = evaluation.diagonal.rate;
+    if (result.regions) {
+      record.regions = static_cast<int>(result.regions->regions.size());
+      record.clusters = result.regions->clusterCount;
+      record.spectralClusters = result.stats.spectralClusters;
+    }
+    if (!input.parts.empty()) {
+      const core::PartEvaluation parts =
+          core::evaluateParts(core::evaluatedDetection(result), input.parts, input.truth);
+      record.hasParts = parts.hasRegions;
+      record.clusterAri = parts.clusterAri;
+      record.regionAri = parts.regionAri;
+    }
     if (result.confidence) {
       record.distortion = result.confidence->distortion;
       record.involution = result.confidence->involution;
@@ -665,15 +688,19 @@ std::string csvField(const std::string& text) {
 
 void writeRunsCsv(std::ostream& out, const SweepConfig& config, const std::vector<RunRecord>& records) {
   out << "shape,source,skeleton,experiment,level,seed,points,samples,evaluated,rate_at_5pct,rate_at_10pct,coverage,"
-         "orbit_consistency,distortion,involution,confidence,extract_ms,detect_ms,time_ms,error\n";
+         "orbit_consistency,spectral_clusters,clusters,regions,cluster_ari,region_ari,distortion,involution,confidence,"
+         "extract_ms,detect_ms,"
+         "time_ms,error\n";
   for (const RunRecord& r : records) {
     const ShapeSpec& shape = config.shapes[r.spec.shape];
     out << shape.name << ',' << shape.source << ',' << skeletonLabel(r) << ',' << experimentName(r.spec.experiment)
         << ',' << r.spec.level << ',' << r.spec.seed << ',' << r.points << ',' << r.samples << ',' << r.evaluated << ','
         << fixed(r.rate5, 4) << ',' << fixed(r.rate10, 4) << ',' << fixed(r.coverage, 4) << ',' << fixed(r.orbit, 4)
-        << ',' << fixed(r.distortion, 4) << ',' << fixed(r.involution, 4) << ',' << fixed(r.confidence, 4) << ','
-        << fixed(r.extractMs, 1) << ',' << fixed(r.detectMs, 1) << ',' << fixed(r.extractMs + r.detectMs, 1) << ','
-        << csvField(r.error) << '\n';
+        << ',' << r.spectralClusters << ',' << r.clusters << ',' << r.regions << ','
+        << (r.hasParts ? fixed(r.clusterAri, 4) : std::string()) << ','
+        << (r.hasParts ? fixed(r.regionAri, 4) : std::string()) << ',' << fixed(r.distortion, 4) << ','
+        << fixed(r.involution, 4) << ',' << fixed(r.confidence, 4) << ',' << fixed(r.extractMs, 1) << ','
+        << fixed(r.detectMs, 1) << ',' << fixed(r.extractMs + r.detectMs, 1) << ',' << csvField(r.error) << '\n';
   }
 }
 

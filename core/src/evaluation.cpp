@@ -1,5 +1,6 @@
 #include "symskel/core/evaluation.h"
 
+#include "disjoint_sets.h"
 #include "symskel/core/error.h"
 #include "symskel/core/point_index.h"
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <queue>
 #include <string>
@@ -241,6 +243,101 @@ CorrespondenceEvaluation evaluateCorrespondence(const std::vector<Vec3>& points,
   }
   result.orbitConsistency = orbitSum / static_cast<double>(result.evaluatedCount);
   result.regionConsistency = regionSum / static_cast<double>(result.evaluatedCount);
+  return result;
+}
+
+double adjustedRandIndex(const std::vector<int>& detected, const std::vector<int>& truth) {
+  if (detected.size() != truth.size()) {
+    fail("the labellings have " + std::to_string(detected.size()) + " and " + std::to_string(truth.size()) +
+         " entries");
+  }
+  // Contingency table over the items with a true label (Hubert & Arabie 1985).
+  std::map<std::pair<int, int>, double> cells;
+  std::map<int, double> rows;
+  std::map<int, double> columns;
+  double n = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (truth[i] < 0) continue;
+    cells[{detected[i], truth[i]}] += 1;
+    rows[detected[i]] += 1;
+    columns[truth[i]] += 1;
+    n += 1;
+  }
+  const auto pairs = [](double count) { return count * (count - 1) / 2; };
+  double index = 0;
+  for (const auto& [cell, count] : cells) index += pairs(count);
+  double rowPairs = 0;
+  for (const auto& [label, count] : rows) rowPairs += pairs(count);
+  double columnPairs = 0;
+  for (const auto& [label, count] : columns) columnPairs += pairs(count);
+  const double all = pairs(n);
+  if (all <= 0) return 1;
+  const double expected = rowPairs * columnPairs / all;
+  const double maximum = 0.5 * (rowPairs + columnPairs);
+  if (maximum == expected) return 1;  // both put every item in one label, or each in its own
+  return (index - expected) / (maximum - expected);
+}
+
+PartEvaluation evaluateParts(const EvaluatedDetection& detection, const std::vector<int>& pointPart,
+                             const std::vector<std::vector<int>>& truePartners) {
+  if (pointPart.size() != truePartners.size()) {
+    fail("the part labels have " + std::to_string(pointPart.size()) + " entries for " +
+         std::to_string(truePartners.size()) + " points");
+  }
+  PartEvaluation result;
+  const int parts = pointPart.empty() ? 0 : *std::max_element(pointPart.begin(), pointPart.end()) + 1;
+  // Orbits: part a joins part b when a fifth of a's points with a true partner have one in b.
+  std::vector<std::map<int, double>> into(static_cast<std::size_t>(std::max(parts, 0)));
+  std::vector<double> mapped(into.size(), 0);
+  for (std::size_t p = 0; p < pointPart.size(); ++p) {
+    const int a = pointPart[p];
+    if (a < 0 || truePartners[p].empty()) continue;
+    const double weight = 1.0 / static_cast<double>(truePartners[p].size());
+    for (int q : truePartners[p]) {
+      if (q < 0 || static_cast<std::size_t>(q) >= pointPart.size()) fail("a true partner is out of range");
+      if (pointPart[q] >= 0) into[a][pointPart[q]] += weight;
+    }
+    mapped[a] += 1;
+  }
+  std::vector<int> parent(into.size());
+  for (std::size_t a = 0; a < parent.size(); ++a) parent[a] = static_cast<int>(a);
+  for (std::size_t a = 0; a < into.size(); ++a) {
+    for (const auto& [b, count] : into[a]) {
+      if (count >= 0.2 * mapped[a]) unite(parent, static_cast<int>(a), b);
+    }
+  }
+  result.partOrbit.resize(into.size());
+  for (std::size_t a = 0; a < into.size(); ++a) result.partOrbit[a] = findRoot(parent, static_cast<int>(a));
+
+  std::vector<int> truePart;
+  std::vector<int> trueOrbit;
+  std::vector<int> orbit;
+  std::vector<int> region;
+  result.hasRegions = !detection.sampleOrbit.empty() && !detection.sampleRegion.empty();
+  for (std::size_t s = 0; s < detection.samples.size(); ++s) {
+    const int point = detection.samples[s];
+    if (point < 0 || static_cast<std::size_t>(point) >= pointPart.size()) fail("a sample is out of range");
+    const int part = pointPart[point];
+    if (part < 0) continue;
+    truePart.push_back(part);
+    trueOrbit.push_back(result.partOrbit[part]);
+    if (result.hasRegions) {
+      orbit.push_back(detection.sampleOrbit[s]);
+      region.push_back(detection.sampleRegion[s]);
+    }
+  }
+  result.labelledSamples = truePart.size();
+  if (truePart.empty()) fail("no sample lies on a labelled part");
+  std::vector<int> distinct = truePart;
+  std::sort(distinct.begin(), distinct.end());
+  result.partCount = static_cast<std::size_t>(std::unique(distinct.begin(), distinct.end()) - distinct.begin());
+  distinct = trueOrbit;
+  std::sort(distinct.begin(), distinct.end());
+  result.orbitCount = static_cast<std::size_t>(std::unique(distinct.begin(), distinct.end()) - distinct.begin());
+  if (result.hasRegions) {
+    result.clusterAri = adjustedRandIndex(orbit, trueOrbit);
+    result.regionAri = adjustedRandIndex(region, truePart);
+  }
   return result;
 }
 

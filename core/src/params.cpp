@@ -43,6 +43,11 @@ Params paperParams() {
   p.spectral.normalise = false;
   p.spectral.rowNormalise = false;
   p.spectral.fillUncovered = false;
+  p.spectral.fewestOnTies = false;
+  p.spectral.maxClusters = 10;
+  p.regions.mergeTouching = false;
+  p.regions.fragmentShare = 0;
+  p.regions.minOrbitShare = 0;
   return p;
 }
 
@@ -348,6 +353,10 @@ std::vector<ParamInfo> parameterTable() {
                        [](Params& p) -> int& { return p.spectral.affinityNeighbours; }));
   t.push_back(intParam("spectral.kmeans_restarts", "", "§3.6", "k-means++ restarts", "silent", 1, 1000,
                        [](Params& p) -> int& { return p.spectral.kmeansRestarts; }));
+  t.push_back(boolParam("spectral.fewest_on_ties", "beyond §3.6",
+                        "self-tuning: of the counts that align best, the fewest (off: the most, as Zelnik-Manor & "
+                        "Perona)",
+                        "off", [](Params& p) -> bool& { return p.spectral.fewestOnTies; }));
   t.push_back(intParam("spectral.seed", "", "§3.6", "seed of k-means", "—", 0, kBig,
                        [](Params& p) -> std::uint64_t& { return p.spectral.seed; }));
   t.push_back(doubleParam("regions.pair_share", "share of samples", "§3, Fig. 1",
@@ -357,6 +366,24 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("regions.far_distance", "× node spacing h", "§3, Fig. 1",
                           "a counterpart this far along the skeleton is on the other side", "silent", 0, 1000,
                           [](Params& p) -> double& { return p.regions.farDistance; }));
+  t.push_back(boolParam("regions.merge", "beyond §3.6",
+                        "clusters of one kind that touch along the surface are one orbit (one limb's pieces)", "off",
+                        [](Params& p) -> bool& { return p.regions.mergeTouching; }));
+  t.push_back(doubleParam("regions.touch_share", "share of samples", "beyond §3.6",
+                          "clusters touch when this share of the smaller one's samples neighbours the other", "—", 0, 1,
+                          [](Params& p) -> double& { return p.regions.touchShare; }));
+  t.push_back(doubleParam("regions.touch_distance", "× node spacing h", "beyond §3.6",
+                          "neighbouring samples whose nodes are farther apart along the skeleton do not touch", "—", 0,
+                          1000, [](Params& p) -> double& { return p.regions.touchDistance; }));
+  t.push_back(doubleParam("regions.fragment_share", "share of the largest piece", "beyond §3.6",
+                          "smaller pieces of a region join the region they touch most (0: keep)", "0", 0, 1,
+                          [](Params& p) -> double& { return p.regions.fragmentShare; }));
+  t.push_back(doubleParam("regions.min_orbit_share", "share of samples", "beyond §3.6",
+                          "smaller orbits join the regions they touch most (0: keep)", "0", 0, 1,
+                          [](Params& p) -> double& { return p.regions.minOrbitShare; }));
+  t.push_back(intParam("regions.neighbours", "samples", "beyond §3.6",
+                       "nearest samples that make a sample's neighbourhood for touching and connectivity", "—", 1, 64,
+                       [](Params& p) -> int& { return p.regions.neighbours; }));
   // The map's confidence (confidence.h; beyond the paper, which reports no confidence).
   t.push_back(intParam("confidence.neighbours", "samples", "—",
                        "each sample's distances to this many nearest samples should survive the map", "—", 1, 64,

@@ -480,6 +480,7 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
       regionInputs.skeleton = &skel.refined.skeleton;
       regionInputs.geodesics = &skel.geodesics;
       regionInputs.spacing = skel.refined.spacing;
+      regionInputs.positions = &s.sampling.value->positions;
       return std::make_shared<const RegionResult>(extractRegions(regionInputs, p.regions));
     });
   }
@@ -533,7 +534,8 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   st.scmNonZeros = out.scm->nonZeros;
   st.scmCoveredSamples = out.scm->coveredSamples;
   st.scmSamples = static_cast<std::size_t>(out.scm->matrix.rows());
-  st.clusterCount = out.spectral->clusterCount;
+  st.spectralClusters = out.spectral->clusterCount;
+  st.clusterCount = out.regions->clusterCount;
   st.regions = out.regions->regions.size();
   for (int partner : out.pointMap->partnerPoint) st.mappedSamples += partner >= 0 ? 1 : 0;
   return out;

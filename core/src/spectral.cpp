@@ -1097,11 +1097,23 @@ SpectralResult spectralAnalysis(const Eigen::SparseMatrix<double>& scm, const Sf
       const Index largestComponent = components > 0 ? largestComponentSize(a) : 0;
       constexpr double kDominantShare = 0.75;
       const bool dominant = static_cast<double>(largestComponent) >= kDominantShare * static_cast<double>(mc);
-      const Index smallest = dominant && components >= 2 && components < candidates ? components + 1 : 2;
+      // Fewer clusters than separate components would join blocks that share no symmetry.
+      const Index separate = std::clamp<Index>(components, 2, std::max<Index>(candidates, 2));
+      const Index smallest = dominant && components >= 2 && components < candidates ? components + 1
+                             : options.fewestOnTies                                 ? separate
+                                                                                    : 2;
+      constexpr double kFlatAlignment = 0.01;  // every count aligns to within this of perfectly
       double bestAllowed = -1;
       for (Index c = smallest; c <= candidates; ++c) bestAllowed = std::max(bestAllowed, result.countScores[c - 1]);
       if (smallest > 2) best = bestAllowed;
-      for (Index c = candidates; c >= smallest; --c) {
+      // Among the counts that align as well as the best: the most (Zelnik-Manor & Perona), or, where every count
+      // aligns (almost) perfectly (the affinity graph falls apart into more pieces than any count considered, so
+      // the criterion says nothing), the fewest.
+      bool uninformative = options.fewestOnTies && candidates >= smallest;
+      for (Index c = smallest; c <= candidates && uninformative; ++c)
+        uninformative = result.countScores[c - 1] >= 1.0 - kFlatAlignment;
+      for (Index k = 0; k <= candidates - smallest; ++k) {
+        const Index c = uninformative ? smallest + k : candidates - k;
         if (result.countScores[c - 1] >= best - kCountTolerance) {
           count = static_cast<int>(c);
           break;

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
 #include <stdexcept>
@@ -202,15 +203,22 @@ struct HalfShape {
   std::vector<Vec3> nodes;
   std::vector<std::pair<int, int>> bones;
   std::vector<TubeShape> tubes;
+  std::vector<int> bonePart;           ///< per bone: its limb (index into partNames)
+  std::vector<std::string> partNames;  ///< the limbs of the half shape ("arm": the left and the right arm)
   std::vector<Motion> motions;
 
   int node(double x, double y, double z) {
     nodes.emplace_back(x, y, z);
     return static_cast<int>(nodes.size()) - 1;
   }
-  int bone(int from, int to, const TubeShape& tube) {
+  int part(const std::string& name) {
+    partNames.push_back(name);
+    return static_cast<int>(partNames.size()) - 1;
+  }
+  int bone(int from, int to, const TubeShape& tube, int limb) {
     bones.emplace_back(from, to);
     tubes.push_back(tube);
+    bonePart.push_back(limb);
     return static_cast<int>(bones.size()) - 1;
   }
 };
@@ -220,6 +228,8 @@ struct Rig {
   Skeleton skeleton;
   std::vector<int> nodePartner;
   std::vector<int> bonePartner;
+  std::vector<int> boneHalf;  ///< per bone: the half-shape bone it was made from
+  std::vector<int> boneSide;  ///< per bone: 0 on the mirror plane, 1 left, 2 right
   std::vector<Tube> tubes;
   std::vector<int> parentBone;  ///< -1 for bones leaving the root
   std::vector<std::vector<int>> childBones;
@@ -279,6 +289,8 @@ Rig buildRig(const HalfShape& half) {
         halfToMirrorBone[b] = index;
       }
       shapes.push_back(half.tubes[b]);
+      rig.boneHalf.push_back(static_cast<int>(b));
+      rig.boneSide.push_back(pass);
     }
   }
   const int boneCount = static_cast<int>(rig.skeleton.edges.size());
@@ -493,6 +505,21 @@ SyntheticShape makeShape(const HalfShape& half, const SyntheticOptions& options)
   const bool planePoint = options.points % 2 == 1;
 
   SyntheticShape shape;
+  // Limbs: one part per half-shape limb on the mirror plane, a left and a right part for the others; each
+  // limb's parts form one orbit.
+  std::map<std::pair<int, int>, int> partOf;  // (half limb, side) → part
+  std::vector<int> bonePartIndex(rig.skeleton.edges.size());
+  for (std::size_t b = 0; b < rig.skeleton.edges.size(); ++b) {
+    const int limb = half.bonePart[static_cast<std::size_t>(rig.boneHalf[b])];
+    const int side = rig.boneSide[b];
+    const auto [it, added] = partOf.emplace(std::make_pair(limb, side), static_cast<int>(shape.partNames.size()));
+    if (added) {
+      static const char* const prefix[] = {"", "left ", "right "};
+      shape.partNames.push_back(prefix[side] + half.partNames[static_cast<std::size_t>(limb)]);
+      shape.partOrbit.push_back(limb);
+    }
+    bonePartIndex[b] = it->second;
+  }
   shape.skeleton = rig.skeleton;
   shape.trueSkeletonPartner = rig.nodePartner;
   shape.trueBonePartner = rig.bonePartner;
@@ -501,6 +528,7 @@ SyntheticShape makeShape(const HalfShape& half, const SyntheticOptions& options)
   shape.cloud.normals.resize(total);
   shape.truePartner.resize(total);
   shape.pointBone.resize(total);
+  shape.pointPart.resize(total);
   shape.surfaceMap.resize(total);
   std::vector<double> axial(total);
   auto store = [&](std::size_t index, const RestSample& s, bool mirrored, int partner) {
@@ -509,6 +537,7 @@ SyntheticShape makeShape(const HalfShape& half, const SyntheticOptions& options)
     shape.cloud.normals[index] = mirrored ? mirror(s.normal) : s.normal;
     shape.truePartner[index] = partner;
     shape.pointBone[index] = bone;
+    shape.pointPart[index] = bonePartIndex[static_cast<std::size_t>(bone)];
     const auto [from, to] = rig.skeleton.edges[bone];
     shape.surfaceMap[index] = s.axial < 0.5 * rig.boneLength[bone] ? from : to;
     axial[index] = s.axial;
@@ -551,12 +580,15 @@ SyntheticShape makeShape(const HalfShape& half, const SyntheticOptions& options)
     partial.skeleton = std::move(shape.skeleton);
     partial.trueSkeletonPartner = std::move(shape.trueSkeletonPartner);
     partial.trueBonePartner = std::move(shape.trueBonePartner);
+    partial.partNames = std::move(shape.partNames);
+    partial.partOrbit = std::move(shape.partOrbit);
     for (std::size_t i = 0; i < total; ++i) {
       if (!keep[i]) continue;
       partial.cloud.points.push_back(shape.cloud.points[i]);
       partial.cloud.normals.push_back(shape.cloud.normals[i]);
       partial.truePartner.push_back(newIndex[shape.truePartner[i]]);
       partial.pointBone.push_back(shape.pointBone[i]);
+      partial.pointPart.push_back(shape.pointPart[i]);
       partial.surfaceMap.push_back(shape.surfaceMap[i]);
     }
     return partial;
@@ -586,16 +618,20 @@ SyntheticShape makeHumanoid(const SyntheticOptions& options) {
   const int elbow = h.node(elbowAt.x(), elbowAt.y(), elbowAt.z());
   const int hand = h.node(handAt.x(), handAt.y(), handAt.z());
 
-  h.bone(spine, pelvis, {.r0 = 0.13, .r1 = 0.16, .sy = 0.62, .c1 = 0.7});  // abdomen and hips
-  h.bone(spine, chest, {.r0 = 0.13, .r1 = 0.18, .sy = 0.6, .c1 = 0.6});    // chest, flat shoulders
-  h.bone(chest, neck, {.r0 = 0.05, .r1 = 0.05});
-  h.bone(neck, head, {.r0 = 0.105, .r1 = 0.105, .a0 = 0.55, .a1 = 0.55});  // a sphere
-  h.bone(pelvis, hip, {.r0 = 0.07, .r1 = 0.07});
-  const int thigh = h.bone(hip, knee, {.r0 = 0.085, .r1 = 0.06});
-  const int shin = h.bone(knee, foot, {.r0 = 0.06, .r1 = 0.045});
-  h.bone(chest, shoulder, {.r0 = 0.055, .r1 = 0.055});
-  const int upperArm = h.bone(shoulder, elbow, {.r0 = 0.05, .r1 = 0.04});
-  const int forearm = h.bone(elbow, hand, {.r0 = 0.04, .r1 = 0.032});
+  const int trunk = h.part("trunk");
+  const int headLimb = h.part("head");
+  const int arm = h.part("arm");
+  const int leg = h.part("leg");
+  h.bone(spine, pelvis, {.r0 = 0.13, .r1 = 0.16, .sy = 0.62, .c1 = 0.7}, trunk);  // abdomen and hips
+  h.bone(spine, chest, {.r0 = 0.13, .r1 = 0.18, .sy = 0.6, .c1 = 0.6}, trunk);    // chest, flat shoulders
+  h.bone(chest, neck, {.r0 = 0.05, .r1 = 0.05}, headLimb);
+  h.bone(neck, head, {.r0 = 0.105, .r1 = 0.105, .a0 = 0.55, .a1 = 0.55}, headLimb);  // a sphere
+  h.bone(pelvis, hip, {.r0 = 0.07, .r1 = 0.07}, leg);
+  const int thigh = h.bone(hip, knee, {.r0 = 0.085, .r1 = 0.06}, leg);
+  const int shin = h.bone(knee, foot, {.r0 = 0.06, .r1 = 0.045}, leg);
+  h.bone(chest, shoulder, {.r0 = 0.055, .r1 = 0.055}, arm);
+  const int upperArm = h.bone(shoulder, elbow, {.r0 = 0.05, .r1 = 0.04}, arm);
+  const int forearm = h.bone(elbow, hand, {.r0 = 0.04, .r1 = 0.032}, arm);
 
   // Walking: the left thigh swings forward, the right one back; the left arm is raised sideways, the right
   // one forward; knees and elbows flex.
@@ -625,18 +661,23 @@ SyntheticShape makeQuadruped(const SyntheticOptions& options) {
   const int elbow = q.node(-0.10, 0.28, 0.36);
   const int frontFoot = q.node(-0.10, 0.02, 0.34);
 
-  q.bone(spine, pelvis, {.r0 = 0.15, .r1 = 0.13, .sx = 0.8, .c1 = 0.8});
-  q.bone(spine, chest, {.r0 = 0.15, .r1 = 0.15, .sx = 0.8, .c1 = 0.9});
-  const int tailBase = q.bone(pelvis, tailMid, {.r0 = 0.035, .r1 = 0.028});
-  q.bone(tailMid, tailTip, {.r0 = 0.028, .r1 = 0.015});
-  q.bone(chest, neck, {.r0 = 0.07, .r1 = 0.06});
-  q.bone(neck, nose, {.r0 = 0.09, .r1 = 0.04, .a0 = 0.25, .a1 = 0.85});  // skull blob tapering to a snout
-  q.bone(pelvis, hip, {.r0 = 0.07, .r1 = 0.07});
-  const int thigh = q.bone(hip, knee, {.r0 = 0.065, .r1 = 0.045});
-  const int hindShin = q.bone(knee, hindFoot, {.r0 = 0.04, .r1 = 0.03});
-  q.bone(chest, shoulder, {.r0 = 0.06, .r1 = 0.06});
-  const int upperLeg = q.bone(shoulder, elbow, {.r0 = 0.055, .r1 = 0.042});
-  const int foreleg = q.bone(elbow, frontFoot, {.r0 = 0.038, .r1 = 0.03});
+  const int trunk = q.part("trunk");
+  const int tail = q.part("tail");
+  const int headLimb = q.part("head");
+  const int frontLeg = q.part("front leg");
+  const int hindLeg = q.part("hind leg");
+  q.bone(spine, pelvis, {.r0 = 0.15, .r1 = 0.13, .sx = 0.8, .c1 = 0.8}, trunk);
+  q.bone(spine, chest, {.r0 = 0.15, .r1 = 0.15, .sx = 0.8, .c1 = 0.9}, trunk);
+  const int tailBase = q.bone(pelvis, tailMid, {.r0 = 0.035, .r1 = 0.028}, tail);
+  q.bone(tailMid, tailTip, {.r0 = 0.028, .r1 = 0.015}, tail);
+  q.bone(chest, neck, {.r0 = 0.07, .r1 = 0.06}, headLimb);
+  q.bone(neck, nose, {.r0 = 0.09, .r1 = 0.04, .a0 = 0.25, .a1 = 0.85}, headLimb);  // skull blob tapering to a snout
+  q.bone(pelvis, hip, {.r0 = 0.07, .r1 = 0.07}, hindLeg);
+  const int thigh = q.bone(hip, knee, {.r0 = 0.065, .r1 = 0.045}, hindLeg);
+  const int hindShin = q.bone(knee, hindFoot, {.r0 = 0.04, .r1 = 0.03}, hindLeg);
+  q.bone(chest, shoulder, {.r0 = 0.06, .r1 = 0.06}, frontLeg);
+  const int upperLeg = q.bone(shoulder, elbow, {.r0 = 0.055, .r1 = 0.042}, frontLeg);
+  const int foreleg = q.bone(elbow, frontFoot, {.r0 = 0.038, .r1 = 0.03}, frontLeg);
 
   // Trotting: both left legs swing forward and both right legs back (so front and hind legs never meet);
   // the lower legs flex against the swing, keeping the feet below the body; the tail wags to a random side.

@@ -194,7 +194,11 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
   const std::vector<int>& samples = result.sampling ? result.sampling->samples : noSamples;
   root["samples"] = samples;
   root["sample_nodes"] = result.sampling ? OrderedJson(result.sampling->sampleNode) : array();
-  root["clusters"] = result.spectral ? OrderedJson(result.spectral->labels) : array();
+  // The orbits (the spectral clusters after merging, core/regions.h); the spectral analysis's own labels beside.
+  root["clusters"] = result.regions    ? OrderedJson(result.regions->clusterOfSample)
+                     : result.spectral ? OrderedJson(result.spectral->labels)
+                                       : array();
+  root["spectral_clusters"] = result.spectral ? OrderedJson(result.spectral->labels) : array();
 
   const auto inputIndex = [&](int sample) {
     return sample >= 0 && static_cast<std::size_t>(sample) < samples.size() ? samples[sample] : -1;
@@ -277,6 +281,7 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
       {"scm_covered_samples", st.scmCoveredSamples},
       {"scm_samples", st.scmSamples},
       {"cluster_count", st.clusterCount},
+      {"spectral_cluster_count", st.spectralClusters},
       {"regions", st.regions},
       {"mapped_samples", st.mappedSamples},
       {"eigenvalues", result.spectral ? OrderedJson(result.spectral->eigenvalues) : array()},

@@ -123,4 +123,38 @@ SymmetryTruth parsePartnerList(std::string_view text, const std::string& name, s
   return truth;
 }
 
+std::vector<int> readPartLabels(const fs::path& path, std::size_t pointCount) {
+  return parsePartLabels(parsing::readWholeFile(path), path.string(), pointCount);
+}
+
+std::vector<int> parsePartLabels(std::string_view text, const std::string& name, std::size_t pointCount) {
+  constexpr long long kMaxLabel = 999999;
+  if (text.empty()) parsing::fail(name, "the file is empty");
+  parsing::LineReader reader(text, name, {.commas = false, .comment = '#'});
+  std::vector<int> labels;
+  labels.reserve(pointCount);
+  while (reader.next()) {
+    if (labels.size() == pointCount) {
+      reader.fail("more lines than the cloud's " + std::to_string(pointCount) + " points (one part per point)");
+    }
+    const long long label = lineInteger(reader, "part label (-1 for none)");
+    if (label < -1 || label > kMaxLabel) {
+      reader.fail("part label " + std::to_string(label) + " is out of range: expected -1 (none) or 0 to " +
+                  std::to_string(kMaxLabel));
+    }
+    labels.push_back(static_cast<int>(label));
+  }
+  if (labels.size() != pointCount) {
+    parsing::fail(name, "has " + std::to_string(labels.size()) + " part lines for " + std::to_string(pointCount) +
+                            " points (one line per point, -1 for none)");
+  }
+  return labels;
+}
+
+std::string formatPartLabels(const std::vector<int>& labels) {
+  std::string text = "# symskel part labels: one line per point, -1 for none\n";
+  for (int label : labels) text += std::to_string(label) + '\n';
+  return text;
+}
+
 }  // namespace symskel::io

@@ -3,7 +3,11 @@
 #include "cli_runner.h"
 
 #include "symskel/core/point_index.h"
+#include "symskel/core/synthetic_shapes.h"
 #include "symskel/io/cloud_io.h"
+#include "symskel/io/output.h"
+#include "symskel/io/skeleton_io.h"
+#include "symskel/io/symmetry_truth.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -119,6 +123,55 @@ TEST_F(CliEval, ElephantMirrorSymmetryIsRecovered) {
       eval({"--truth", truth().string(), "--distance", "geodesic", "--out", (m_scratch / "geodesic.json").string()});
   ASSERT_EQ(geodesic.exitCode, 0) << geodesic.err;
   EXPECT_GE(readJson(m_scratch / "geodesic.json")["diagonal"]["rate_at_5pct"].get<double>(), 0.9);
+}
+
+// --parts: a synthetic human written to disk with its limbs (trunk, head, left/right arm, left/right leg) as
+// part labels; the orbits should be its trunk, arms and legs.
+TEST(CliEvalParts, TheOrbitsAndRegionsAreScoredAgainstTheLimbs) {
+  const ScratchDir scratch;
+  core::SyntheticOptions options;
+  options.points = 4000;
+  options.seed = 5;
+  const core::SyntheticShape shape = core::makeHumanoid(options);
+  io::writePointCloudPly(scratch / "human.ply", shape.cloud);
+  io::writeSkeleton(scratch / "human.cg", shape.skeleton);
+  std::string partners;
+  for (const int partner : shape.truePartner) partners += std::to_string(partner) + "\n";
+  writeText(scratch / "truth.txt", partners);
+  writeText(scratch / "parts.txt", io::formatPartLabels(shape.pointPart));
+  const RunResult detect =
+      runSymskel({"detect", "--cloud", (scratch / "human.ply").string(), "--skeleton", (scratch / "human.cg").string(),
+                  "--out", (scratch / "result.json").string(), "--quiet"},
+                 scratch);
+  ASSERT_EQ(detect.exitCode, 0) << detect.err;
+  const std::vector<std::string> base = {"eval",
+                                         "--cloud",
+                                         (scratch / "human.ply").string(),
+                                         "--result",
+                                         (scratch / "result.json").string(),
+                                         "--truth",
+                                         (scratch / "truth.txt").string()};
+  std::vector<std::string> arguments = base;
+  for (const char* extra : {"--parts", "", "--out", ""}) arguments.emplace_back(extra);
+  arguments[base.size() + 1] = (scratch / "parts.txt").string();
+  arguments[base.size() + 3] = (scratch / "report.json").string();
+  const RunResult run = runSymskel(arguments, scratch);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("6 parts in 4 orbits; adjusted Rand index"));
+  const nlohmann::json report = nlohmann::json::parse(readText(scratch / "report.json"));
+  EXPECT_EQ(report["parts"]["parts"], 6);
+  EXPECT_EQ(report["parts"]["orbits"], 4);
+  // Measured 0.71 / 0.68 on the generator's humans: trunk (with the head), arms and legs come out as orbits, the
+  // boundary strip where the trunk meets a limb costs the rest. Clusters by chance would score about 0.
+  EXPECT_GE(report["parts"]["cluster_ari"].get<double>(), 0.6);
+  EXPECT_GE(report["parts"]["region_ari"].get<double>(), 0.6);
+  EXPECT_EQ(report["source"]["parts"], (scratch / "parts.txt").string());
+
+  writeText(scratch / "short.txt", "0\n1\n");
+  arguments = base;
+  arguments.emplace_back("--parts");
+  arguments.push_back((scratch / "short.txt").string());
+  expectOneLineError(runSymskel(arguments, scratch), 3, "short.txt: has 2 part lines for 4000 points");
 }
 
 TEST_F(CliEval, BadTruthFilesGiveOneLineErrors) {

@@ -213,5 +213,44 @@ TEST(EvaluateCorrespondence, RejectsInconsistentInputs) {
   EXPECT_THROW((void)evaluateCorrespondence(points, allSamples({10}), mirrorTruth(), {{0, 1, 11}}), InputError);
 }
 
+TEST(AdjustedRandIndex, IsOneForTheSamePartitionUnderAnyNamingAndKnownOtherwise) {
+  EXPECT_DOUBLE_EQ(adjustedRandIndex({0, 0, 1, 1, 2}, {5, 5, 3, 3, 9}), 1.0);
+  // Hubert & Arabie's index of {0,0,1,1} against {0,0,1,2}: 4/7 (the value scikit-learn's documentation gives).
+  EXPECT_NEAR(adjustedRandIndex({0, 0, 1, 2}, {0, 0, 1, 1}), 4.0 / 7.0, 1e-12);
+  // Every item in one cluster says nothing: 0.
+  EXPECT_NEAR(adjustedRandIndex({0, 0, 0, 0}, {0, 0, 1, 1}), 0.0, 1e-12);
+  // Items without a true label are skipped; a detected -1 is a label of its own.
+  EXPECT_DOUBLE_EQ(adjustedRandIndex({0, 0, 7, 1, 1}, {0, 0, -1, 1, 1}), 1.0);
+  EXPECT_LT(adjustedRandIndex({0, -1, 1, 1}, {0, 0, 1, 1}), 1.0);
+  EXPECT_THROW((void)adjustedRandIndex({0}, {0, 1}), InputError);
+}
+
+TEST(EvaluateParts, OrbitsComeFromTheTruePartnersAndBothIndicesAreScored) {
+  // Six points: a self-symmetric trunk {0, 1} (each the other's partner), a left arm {2, 3} and a right arm {4, 5}.
+  const std::vector<int> parts = {0, 0, 1, 1, 2, 2};
+  const std::vector<std::vector<int>> truth = {{1}, {0}, {4}, {5}, {2}, {3}};
+  EvaluatedDetection detection;
+  detection.samples = {0, 1, 2, 3, 4, 5};
+  detection.detectedPartner = {1, 0, 4, 5, 2, 3};
+  detection.sampleOrbit = {0, 0, 1, 1, 1, 1};
+  detection.sampleRegion = {0, 0, 1, 1, 2, 2};
+  detection.regionCounterpart = {0, 2, 1};
+  const PartEvaluation right = evaluateParts(detection, parts, truth);
+  EXPECT_EQ(right.partOrbit[1], right.partOrbit[2]) << "the arms are one orbit";
+  EXPECT_NE(right.partOrbit[0], right.partOrbit[1]);
+  EXPECT_EQ(right.orbitCount, 2U);
+  EXPECT_EQ(right.partCount, 3U);
+  EXPECT_DOUBLE_EQ(right.clusterAri, 1.0);
+  EXPECT_DOUBLE_EQ(right.regionAri, 1.0);
+  // One region per arm side missed: the arms split across the orbit boundary.
+  detection.sampleOrbit = {0, 0, 0, 1, 1, 1};
+  detection.sampleRegion = {0, 0, 0, 1, 2, 2};
+  const PartEvaluation wrong = evaluateParts(detection, parts, truth);
+  EXPECT_LT(wrong.clusterAri, 1.0);
+  EXPECT_LT(wrong.regionAri, 1.0);
+  EXPECT_THROW((void)evaluateParts(detection, {0, 0, 1}, truth), InputError);
+  EXPECT_THROW((void)evaluateParts(detection, {-1, -1, -1, -1, -1, -1}, truth), InputError);
+}
+
 }  // namespace
 }  // namespace symskel::core

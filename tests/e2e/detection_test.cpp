@@ -22,6 +22,10 @@ struct DetectionCase {
   Maker make;
   double noise = 0;  ///< × mean spacing
   int views = 0;
+  /// The regions as the parts a researcher expects (issue 22's measure): adjusted Rand index of the orbits against
+  /// the limbs' orbits and of the regions against the limbs with their side, at least.
+  double minClusterAri = 0;
+  double minRegionAri = 0;
 };
 
 // Names the case in gtest messages instead of dumping its bytes; gtest looks the function up by this name.
@@ -74,13 +78,18 @@ TEST_P(DefaultDetection, FindsTheIntrinsicMirrorSymmetry) {
   EXPECT_GE(s.clusterCount, 3);
   EXPECT_GT(s.selfRegions, 0U) << "no self-symmetric region (torso, head, tail)";
   EXPECT_GT(s.pairRegions, 0U) << "no pair of mutually symmetric regions (limbs)";
+  const auto& c = GetParam();
+  EXPECT_GE(s.clusterAri, c.minClusterAri) << "orbits against the limbs' orbits (trunk, arms, legs, …)";
+  EXPECT_GE(s.regionAri, c.minRegionAri) << "regions against the limbs with their side";
+  EXPECT_LE(s.selfRegions + s.pairRegions, 8U) << "over-split regions";
+  EXPECT_LT(s.clusterCount, core::Params{}.spectral.maxClusters) << "the count stopped at its safety bound";
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, DefaultDetection,
-                         ::testing::Values(DetectionCase{"HumanoidClean", makeHumanoid},
-                                           DetectionCase{"HumanoidNoisy", makeHumanoid, 0.5},
-                                           DetectionCase{"QuadrupedClean", makeQuadruped},
-                                           DetectionCase{"QuadrupedNoisy", makeQuadruped, 0.5}),
+                         ::testing::Values(DetectionCase{"HumanoidClean", makeHumanoid, 0, 0, 0.6, 0.6},
+                                           DetectionCase{"HumanoidNoisy", makeHumanoid, 0.5, 0, 0.6, 0.6},
+                                           DetectionCase{"QuadrupedClean", makeQuadruped, 0, 0, 0.45, 0.45},
+                                           DetectionCase{"QuadrupedNoisy", makeQuadruped, 0.5, 0, 0.45, 0.45}),
                          caseName);
 
 void expectFinite(const DetectionScores& s) {

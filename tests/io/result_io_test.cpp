@@ -33,7 +33,7 @@ core::DetectionResult handMadeResult() {
   votes->axisNodes = {0};
   result.votes = votes;
   auto spectral = std::make_shared<core::SpectralResult>();
-  spectral->labels = {0, 0, 1, -1};
+  spectral->labels = {0, 2, 1, -1};  // clusters 0 and 2 merged into one orbit
   spectral->eigenvalues = {1.0, 0.25};
   spectral->countScores = {0.5, 0.9};
   spectral->affinityEigenvalues = {1.0, 0.75};
@@ -42,6 +42,9 @@ core::DetectionResult handMadeResult() {
   regions->regions = {{.id = 0, .kind = core::RegionKind::Pair, .partner = 1, .cluster = 0, .samples = {0}},
                       {.id = 1, .kind = core::RegionKind::Pair, .partner = 0, .cluster = 0, .samples = {1}},
                       {.id = 2, .kind = core::RegionKind::Self, .partner = -1, .cluster = 1, .samples = {2}}};
+  regions->regionOfSample = {0, 1, 2, -1};
+  regions->clusterOfSample = {0, 0, 1, -1};
+  regions->clusterCount = 2;
   result.regions = regions;
   auto pointMap = std::make_shared<core::PointMapResult>();
   pointMap->partnerPoint = {20, 10, -1, 30};
@@ -71,8 +74,10 @@ TEST(ResultJson, WritesTheDocumentedKeysAndReadsBack) {
   EXPECT_EQ(json["stats"]["count_scores"], nlohmann::json({0.5, 0.9}));
   EXPECT_EQ(json["timings_ms"]["point_map"], 0.0);
   EXPECT_EQ(json["timings_ms"]["total"], 2.5);
+  EXPECT_EQ(json["clusters"], nlohmann::json({0, 0, 1, -1})) << "the orbits, after merging";
+  EXPECT_EQ(json["spectral_clusters"], nlohmann::json({0, 2, 1, -1}));
   for (const char* key : {"skeleton", "symmetric_node_pairs", "axis_nodes", "samples", "sample_nodes", "clusters",
-                          "regions", "point_pairs", "stats", "timings_ms"}) {
+                          "spectral_clusters", "regions", "point_pairs", "stats", "timings_ms"}) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
 
@@ -84,7 +89,7 @@ TEST(ResultJson, WritesTheDocumentedKeysAndReadsBack) {
   EXPECT_EQ(back.axisNodes, std::vector<int>{0});
   EXPECT_EQ(back.samples, result.sampling->samples);
   EXPECT_EQ(back.sampleNodes, result.sampling->sampleNode);
-  EXPECT_EQ(back.clusters, result.spectral->labels);
+  EXPECT_EQ(back.clusters, result.regions->clusterOfSample);
   ASSERT_EQ(back.regions.size(), 3u);
   EXPECT_EQ(back.regions[1].samples, std::vector<int>{20});  // input indices, not sample indices
   EXPECT_EQ(back.regions[1].partner, 0);

@@ -73,5 +73,26 @@ TEST(SymmetryTruthRejects, MalformedFilesWithFileAndLine) {
   EXPECT_THAT(inputErrorOf([&] { (void)readSymmetryTruth(dir / "missing.txt", 3); }), HasSubstr("missing.txt"));
 }
 
+TEST(PartLabels, OneLabelPerLineWithMinusOneForNoneAndRoundTrip) {
+  TempDir dir;
+  EXPECT_THAT(readPartLabels(dir.write("p.txt", "# parts\n0\n3\n-1\n"), 3), ElementsAre(0, 3, -1));
+  const std::vector<int> labels = {2, 0, -1, 1};
+  EXPECT_EQ(parsePartLabels(formatPartLabels(labels), "written", labels.size()), labels);
+}
+
+TEST(PartLabelsRejects, MalformedFilesWithFileAndLine) {
+  TempDir dir;
+  EXPECT_THAT(inputErrorOf([&] { (void)readPartLabels(dir.write("p.txt", "0\n1\n"), 3); }),
+              HasSubstr("p.txt: has 2 part lines for 3 points"));
+  EXPECT_THAT(inputErrorOf([&] { (void)readPartLabels(dir.write("p.txt", "0\n1\n2\n3\n"), 3); }),
+              HasSubstr("p.txt:4: more lines than the cloud's 3 points"));
+  EXPECT_THAT(inputErrorOf([&] { (void)readPartLabels(dir.write("p.txt", "0\n-2\n1\n"), 3); }),
+              HasSubstr("p.txt:2: part label -2 is out of range: expected -1 (none) or 0 to 999999"));
+  EXPECT_THAT(inputErrorOf([&] { (void)readPartLabels(dir.write("p.txt", "0\narm\n1\n"), 3); }),
+              HasSubstr("p.txt:2: expected an integer"));
+  EXPECT_THAT(inputErrorOf([&] { (void)readPartLabels(dir.write("p.txt", ""), 3); }),
+              HasSubstr("p.txt: the file is empty"));
+}
+
 }  // namespace
 }  // namespace symskel::io

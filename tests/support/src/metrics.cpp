@@ -1,5 +1,8 @@
 #include "symskel/testing/metrics.h"
 
+#include "symskel/core/evaluated_detection.h"
+#include "symskel/core/evaluation.h"
+
 #include "symskel/core/point_index.h"
 
 #include <algorithm>
@@ -188,6 +191,14 @@ DetectionScores evaluate(const core::DetectionResult& result, const SyntheticSha
   scores.orbitConsistency = orbitConsistency(result, shape);
   scores.largestClusterShare = largestClusterShare(result);
   scores.clusterCount = stage(result.spectral, "spectral").clusterCount;
+  scores.orbitCount = stage(result.regions, "regions").clusterCount;
+  std::vector<std::vector<int>> truth(shape.truePartner.size());
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (shape.truePartner[i] >= 0) truth[i] = {shape.truePartner[i]};
+  }
+  const core::PartEvaluation parts = core::evaluateParts(core::evaluatedDetection(result), shape.pointPart, truth);
+  scores.clusterAri = parts.clusterAri;
+  scores.regionAri = parts.regionAri;
   scores.symmetricPairs = stage(result.votes, "vote").symmetricPairs.size();
   for (const core::Region& region : stage(result.regions, "regions").regions) {
     if (region.kind == core::RegionKind::Self) {
@@ -204,8 +215,8 @@ std::ostream& operator<<(std::ostream& out, const DetectionScores& scores) {
   const auto precision = out.precision();
   out << std::fixed << std::setprecision(3) << "np " << scores.nodePairPrecision << " pr " << scores.pointMapAccuracy
       << " oc " << scores.orbitConsistency << " lc " << scores.largestClusterShare << " K " << scores.clusterCount
-      << " pairs " << scores.symmetricPairs << " regions " << scores.selfRegions << " self + " << scores.pairRegions
-      << " pair";
+      << " orbits " << scores.orbitCount << " ARI " << scores.clusterAri << " / " << scores.regionAri << " pairs "
+      << scores.symmetricPairs << " regions " << scores.selfRegions << " self + " << scores.pairRegions << " pair";
   out.flags(flags);
   out.precision(precision);
   return out;

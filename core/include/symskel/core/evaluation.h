@@ -78,4 +78,29 @@ struct CorrespondenceEvaluation {
                                                               const std::vector<std::array<int, 3>>& triangles,
                                                               const EvaluationOptions& options = {});
 
+/// Hubert & Arabie's adjusted Rand index of two labellings of the same items: 1 for the same partition, about 0
+/// for labellings no better than chance, negative for worse. Items whose `truth` is < 0 are skipped; a `detected`
+/// -1 (no cluster) is one more label. 1 when both give the skipped-free items one label each; InputError if the
+/// sizes differ.
+[[nodiscard]] double adjustedRandIndex(const std::vector<int>& detected, const std::vector<int>& truth);
+
+/// How well the detection's orbits and regions are the parts a researcher expects (paper §3.6: a cluster is one
+/// symmetry orbit, e.g. the arms of a human; its regions the left and the right arm).
+struct PartEvaluation {
+  std::size_t labelledSamples = 0;  ///< samples whose point has a part
+  std::vector<int> partOrbit;       ///< per part: its orbit, derived from the true partners (see evaluateParts)
+  std::size_t orbitCount = 0;       ///< distinct orbits among the labelled samples' parts
+  std::size_t partCount = 0;        ///< distinct parts among the labelled samples
+  bool hasRegions = false;          ///< false when the detection gave no regions (the indices are then 0)
+  double clusterAri = 0;            ///< adjusted Rand index of the samples' clusters against their parts' orbits
+  double regionAri = 0;             ///< adjusted Rand index of the samples' regions against their parts
+};
+
+/// Scores the detection's orbits and regions against `pointPart` (#P part of each point, -1 for none). Two parts
+/// are one orbit when at least a fifth of the points of one with a true partner have it in the other (the left
+/// and the right arm; a part whose points map into itself is an orbit of its own). Throws InputError if the
+/// sizes differ or no sample has a part.
+[[nodiscard]] PartEvaluation evaluateParts(const EvaluatedDetection& detection, const std::vector<int>& pointPart,
+                                           const std::vector<std::vector<int>>& truePartners);
+
 }  // namespace symskel::core

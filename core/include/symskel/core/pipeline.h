@@ -91,7 +91,8 @@ struct DetectionStats {
   std::size_t scmNonZeros = 0;
   int scmCoveredSamples = 0;
   std::size_t scmSamples = 0;  ///< samples the SCM spans: all, or the first scm.max_samples
-  int clusterCount = 0;
+  int clusterCount = 0;        ///< orbits: the spectral clusters after merging (RegionResult::clusterCount)
+  int spectralClusters = 0;    ///< the spectral analysis's count K (§3.6), before merging
   std::size_t regions = 0;
   std::size_t mappedSamples = 0;  ///< samples with a counterpart
 };

@@ -36,9 +36,18 @@ struct SpectralOptions {
   bool fillUncovered = true;
   ClusterCount countMethod = ClusterCount::SelfTuning;
   int clusterCount = 0;  ///< used when countMethod == Manual (≥ 1)
-  /// Largest count the automatic methods consider (paper: silent). 10: with 12 the self-tuning alignment
-  /// over-segmented the synthetic shapes (K = 12 on 5 of 7, measured), with 8 it gave K = 2 on one.
-  int maxClusters = 10;
+  /// Largest count the automatic methods consider (paper: silent): a safety bound. With the count chosen as the
+  /// fewest of the best-aligned (fewestOnTies), the count is the number of separate pieces of the SCM or just above
+  /// (measured: 2–10 on the synthetic shapes); the paper preset keeps 10, where taking the most of the best-aligned
+  /// counts stops (with 12, K = 12 on 5 of 7 synthetic shapes).
+  int maxClusters = 16;
+  /// Self-tuning, beyond the paper: when every count considered aligns (to within 0.01) perfectly, take the fewest
+  /// counts that align as well as the best (at least one per separate piece of the SCM) rather than the most
+  /// (Zelnik-Manor & Perona). At the diffusion time 20 the SFE collapses each piece of the SCM to a few points, the
+  /// affinity graph falls apart, and every count up to maxClusters aligns perfectly: the most was always
+  /// maxClusters (measured: on every synthetic test shape). The orbits come from the regions stage
+  /// (RegionOptions::mergeTouching), which joins pieces that touch, so fewer clusters lose nothing there.
+  bool fewestOnTies = true;
   int localScaleNeighbour = 7;  ///< Zelnik-Manor & Perona's local scale σ_i: distance to the 7th neighbour
   int affinityNeighbours = 20;  ///< the self-tuning affinity is kept for this many SFE neighbours per sample
   int kmeansRestarts = 10;      ///< k-means++ restarts; the lowest inertia wins

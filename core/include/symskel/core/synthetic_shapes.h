@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace symskel::core {
@@ -24,6 +25,11 @@ struct SyntheticShape {
   std::vector<int> trueBonePartner;      ///< #edges mirror bone (mid-plane bones: themselves)
   std::vector<int> pointBone;            ///< #P the bone (skeleton edge) whose surface the point was sampled on
   std::vector<int> surfaceMap;           ///< #P the nearer end node of the point's bone (along the bone's axis)
+  /// #P the limb the point lies on, with its side (index into partNames): the parts a researcher expects the
+  /// regions to be (trunk, head, left arm, right arm, …; see makeHumanoid, makeQuadruped).
+  std::vector<int> pointPart;
+  std::vector<std::string> partNames;  ///< per part: "trunk", "left arm", "right arm", …
+  std::vector<int> partOrbit;          ///< per part: its symmetry orbit (a left and a right limb share one)
 };
 
 struct SyntheticOptions {

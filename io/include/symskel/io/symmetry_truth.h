@@ -37,6 +37,14 @@ struct SymmetryTruth {
                                                 std::size_t pointCount);
 [[nodiscard]] SymmetryTruth parsePartnerList(std::string_view text, const std::string& name, std::size_t pointCount);
 
+/// A per-point part labelling for `symskel eval --parts` (the limbs with their side: trunk, left arm, right arm, …),
+/// against which the detected orbits and regions are scored: one line per point (non-blank lines, '#' starts a
+/// comment), the point's part as an integer 0 … 999999, -1 for a point in no part. Throws InputError
+/// "FILE:LINE: what was expected" for a non-integer, a label out of range or a wrong line count.
+[[nodiscard]] std::vector<int> readPartLabels(const std::filesystem::path& path, std::size_t pointCount);
+[[nodiscard]] std::vector<int> parsePartLabels(std::string_view text, const std::string& name, std::size_t pointCount);
+/// The text parsePartLabels reads: a header comment and one label per line.
+[[nodiscard]] std::string formatPartLabels(const std::vector<int>& labels);
 /// The partner list of a TOSCA vertex list: X.vts ↔ X.sym.vts, or nothing if `path` does not end in .vts.
 [[nodiscard]] std::optional<std::filesystem::path> partnerVertexList(const std::filesystem::path& path);
 

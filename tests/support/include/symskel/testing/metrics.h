@@ -38,7 +38,10 @@ struct DetectionScores {
   double pointMapAccuracy = 0;
   double orbitConsistency = 0;
   double largestClusterShare = 0;
-  int clusterCount = 0;
+  int clusterCount = 0;   ///< the spectral analysis's K (§3.6)
+  int orbitCount = 0;     ///< the orbits after merging (RegionResult::clusterCount)
+  double clusterAri = 0;  ///< adjusted Rand index of the orbits against the limbs' orbits (core::evaluateParts)
+  double regionAri = 0;   ///< of the regions against the limbs with their side
   std::size_t symmetricPairs = 0;
   std::size_t selfRegions = 0;
   std::size_t pairRegions = 0;  ///< regions of kind Pair (two per mutually symmetric pair)
