@@ -29,6 +29,11 @@ QColor labelColour(int label) {
   return {rgb[0], rgb[1], rgb[2]};
 }
 
+QColor regionColour(const std::vector<core::Region>& regions, int region) {
+  const auto rgb = io::regionColor(regions, region);
+  return {rgb[0], rgb[1], rgb[2]};
+}
+
 QColor sequentialColour(double t, SequentialMap map) {
   const auto& stops = map == SequentialMap::Viridis ? kViridis : kInferno;
   if (!std::isfinite(t)) t = 0;

@@ -6,10 +6,18 @@
 #include <QImage>
 #include <QString>
 
+#include "symskel/core/regions.h"
+
+#include <vector>
+
 namespace symskel::gui {
 
 /// Categorical colour of a label (region, cluster, branch); grey for -1. Same palette as io::labelColor.
 [[nodiscard]] QColor labelColour(int label);
+
+/// The colour of region `region` of `regions`: one hue per orbit, a pair's two regions a darker and a lighter
+/// shade of it (io::regionColor, as in the labelled PLY); grey for -1.
+[[nodiscard]] QColor regionColour(const std::vector<core::Region>& regions, int region);
 
 /// Inferno leaves out its darkest fifth, so that low values stay visible on a dark background.
 enum class SequentialMap { Viridis, Inferno };

@@ -56,6 +56,14 @@
 namespace symskel::gui {
 namespace {
 
+/// Each sample's orbit: the regions' merged clusters where the result has regions, else the spectral labels (empty
+/// without either).
+const std::vector<int>& clusterLabels(const core::DetectionResult& result) {
+  static const std::vector<int> kNone;
+  if (result.regions) return result.regions->clusterOfSample;
+  return result.spectral ? result.spectral->labels : kNone;
+}
+
 constexpr Rgb kPlainColour{214, 212, 204};
 constexpr Rgb kPairColour{245, 245, 245};
 constexpr Rgb kMapColour{110, 220, 255};
@@ -600,7 +608,7 @@ bool SceneView::isColourModeAvailable(ColourMode mode) const {
     case ColourMode::Region:
       return fits && result.regions && result.regions->regionOfSample.size() == m_sampling->samples.size();
     case ColourMode::Cluster:
-      return fits && result.spectral && result.spectral->labels.size() == m_sampling->samples.size();
+      return fits && clusterLabels(result).size() == m_sampling->samples.size();
     case ColourMode::Sdf:
       return fits && result.skeleton &&
              result.surface->features.sdf.size() == result.skeleton->refined.skeleton.nodes.size();
@@ -645,10 +653,11 @@ void SceneView::recolourCloud() {
       break;
     }
     case ColourMode::Region:
-      for (const int region : result.regions->regionOfSample) sampleColours.push_back(rgbOf(labelColour(region)));
+      for (const int region : result.regions->regionOfSample)
+        sampleColours.push_back(rgbOf(regionColour(result.regions->regions, region)));
       break;
     case ColourMode::Cluster:
-      for (const int label : result.spectral->labels) sampleColours.push_back(rgbOf(labelColour(label)));
+      for (const int label : clusterLabels(result)) sampleColours.push_back(rgbOf(labelColour(label)));
       break;
     case ColourMode::Sdf: {
       const auto& sdf = result.surface->features.sdf;
@@ -700,12 +709,17 @@ void SceneView::recolourCloud() {
   if (!sampleColours.empty())
     for (std::size_t i = 0; i < count; ++i) colours[i] = sampleColours[static_cast<std::size_t>(m_pointToSample[i])];
 
-  // A selected region stands out: every other point fades towards the background.
+  // A selected region stands out with its mirror partner: every other point fades towards the background.
   if (m_colouredRegion >= 0 && result.regions && !m_pointToSample.empty() &&
       result.regions->regionOfSample.size() == m_sampling->samples.size()) {
     const auto& regionOfSample = result.regions->regionOfSample;
+    const auto& regions = result.regions->regions;
+    const int partner = static_cast<std::size_t>(m_colouredRegion) < regions.size()
+                            ? regions[static_cast<std::size_t>(m_colouredRegion)].partner
+                            : -1;
     for (std::size_t i = 0; i < count; ++i) {
-      if (regionOfSample[static_cast<std::size_t>(m_pointToSample[i])] == m_colouredRegion) continue;
+      const int region = regionOfSample[static_cast<std::size_t>(m_pointToSample[i])];
+      if (region == m_colouredRegion || (partner >= 0 && region == partner)) continue;
       for (int c = 0; c < 3; ++c)
         colours[i][c] = static_cast<std::uint8_t>((colours[i][c] * 3 + kDimTarget[c] * 7) / 10);
     }
@@ -871,7 +885,7 @@ void SceneView::updateLegend() {
         // "0 ↔ 1": region 0 mirrors region 1; "2 self": a self-symmetric region.
         const QString name = region.kind == core::RegionKind::Self ? tr("%1 self").arg(region.id)
                                                                    : tr("%1 ↔ %2").arg(region.id).arg(region.partner);
-        content.entries.push_back({labelColour(region.id),
+        content.entries.push_back({regionColour(regions, region.id),
                                    tr("%1 · %2").arg(name, locale.toString(static_cast<int>(region.samples.size()))),
                                    LegendEntry::Shape::Square});
       }
@@ -879,10 +893,14 @@ void SceneView::updateLegend() {
       if (std::count(result.regions->regionOfSample.begin(), result.regions->regionOfSample.end(), -1) > 0)
         content.entries.push_back({labelColour(-1), tr("in no region")});
     } else if (m_colourMode == ColourMode::Cluster) {
-      const auto& labels = result.spectral->labels;
+      const auto& labels = clusterLabels(result);
       std::map<int, int> sizes;
       for (const int label : labels) ++sizes[label];
-      content.title = tr("Clusters (K = %1), samples").arg(result.spectral->clusterCount);
+      content.title = result.regions && result.spectral && result.regions->clusterCount != result.spectral->clusterCount
+                          ? tr("Orbits (%1, from %2 spectral clusters), samples")
+                                .arg(result.regions->clusterCount)
+                                .arg(result.spectral->clusterCount)
+                          : tr("Clusters (K = %1), samples").arg(result.spectral->clusterCount);
       for (const auto& [label, size] : sizes) {
         if (static_cast<int>(content.entries.size()) == kMaxEntries) break;
         content.entries.push_back({labelColour(label), label < 0

@@ -2685,6 +2685,10 @@
         <source>Open a skeleton file instead;</source>
         <translation>请改为打开骨架文件；</translation>
     </message>
+    <message>
+        <source>Orbits (%1, from %2 spectral clusters), samples</source>
+        <translation>轨道（%1 个，由 %2 个谱聚类合并），样本</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::SfeScatter</name>
@@ -2739,6 +2743,10 @@
     <message>
         <source>PC%1 · %2 % of variance</source>
         <translation>PC%1 · 方差占比 %2 %</translation>
+    </message>
+    <message>
+        <source>Orbit %1</source>
+        <translation>轨道 %1</translation>
     </message>
 </context>
 <context>

@@ -356,12 +356,12 @@ void ClustersPanel::refreshTable() {
     covered += region.samples.size();
     const auto r = static_cast<int>(row);
     auto* id = cell(QString::number(region.id));
-    id->setIcon(swatch(labelColour(region.id)));
+    id->setIcon(swatch(regionColour(m_regions->regions, region.id)));
     id->setData(Qt::UserRole, region.id);
     m_table->setItem(r, RegionColumn, id);
     m_table->setItem(r, KindColumn, cell(pair ? tr("pair") : tr("self")));
     m_table->setItem(r, PartnerColumn, cell(pair ? QString::number(region.partner) : QStringLiteral("—")));
-    if (pair) m_table->item(r, PartnerColumn)->setIcon(swatch(labelColour(region.partner)));
+    if (pair) m_table->item(r, PartnerColumn)->setIcon(swatch(regionColour(m_regions->regions, region.partner)));
     m_table->setItem(r, ClusterColumn, cell(QString::number(region.cluster), Qt::AlignRight | Qt::AlignVCenter));
     m_table->setItem(r, SamplesColumn, cell(QString::number(region.samples.size()), Qt::AlignRight | Qt::AlignVCenter));
     m_table->setItem(

@@ -440,8 +440,15 @@ int SfeScatter::labelOf(int sample) const {
     if (m_regions == nullptr || sample >= static_cast<int>(m_regions->regionOfSample.size())) return -1;
     return m_regions->regionOfSample[sample];
   }
+  if (m_regions != nullptr && sample < static_cast<int>(m_regions->clusterOfSample.size()))
+    return m_regions->clusterOfSample[sample];  // the orbits, as the 3D view's cluster colouring
   if (m_spectral == nullptr || sample >= static_cast<int>(m_spectral->labels.size())) return -1;
   return m_spectral->labels[sample];
+}
+
+QColor SfeScatter::colourOf(int label) const {
+  if (m_colouring == Colouring::Region && m_regions != nullptr) return regionColour(m_regions->regions, label);
+  return labelColour(label);
 }
 
 std::vector<int> SfeScatter::legendLabels() const {
@@ -449,6 +456,8 @@ std::vector<int> SfeScatter::legendLabels() const {
   if (m_colouring == Colouring::Region) {
     if (m_regions != nullptr)
       for (const core::Region& region : m_regions->regions) labels.push_back(region.id);
+  } else if (m_regions != nullptr) {
+    for (int c = 0; c < m_regions->clusterCount; ++c) labels.push_back(c);
   } else if (m_spectral != nullptr) {
     for (int c = 0; c < m_spectral->clusterCount; ++c) labels.push_back(c);
   }
@@ -456,7 +465,9 @@ std::vector<int> SfeScatter::legendLabels() const {
 }
 
 QString SfeScatter::legendName(int label) const {
-  return m_colouring == Colouring::Region ? tr("Region %1").arg(label) : tr("Cluster %1").arg(label);
+  return m_colouring == Colouring::Region ? tr("Region %1").arg(label)
+         : m_regions != nullptr           ? tr("Orbit %1").arg(label)
+                                          : tr("Cluster %1").arg(label);
 }
 
 SfeScatter::Layout SfeScatter::layout(const QRectF& area) const {
@@ -464,7 +475,7 @@ SfeScatter::Layout SfeScatter::layout(const QRectF& area) const {
   l.tick = plotFont(*this, 0.9);
   l.title = plotFont(*this);
   std::vector<LegendEntry> entries;
-  for (const int label : legendLabels()) entries.push_back({labelColour(label), legendName(label)});
+  for (const int label : legendLabels()) entries.push_back({colourOf(label), legendName(label)});
   const double legendHeight =
       drawLegendRows(nullptr, l.tick, QPointF(area.left() + kPad, area.top() + kPad), area.width() - 2 * kPad, entries);
   l.legend = QRectF(area.left() + kPad, area.top() + kPad, area.width() - 2 * kPad, legendHeight);
@@ -485,7 +496,7 @@ void SfeScatter::paintPlot(QPainter& painter, const QRectF& area) const {
   drawAxes(painter, l.axes, l.tick, l.title, axisTitle(m_xComponent), axisTitle(m_yComponent));
 
   std::vector<LegendEntry> entries;
-  for (const int label : legendLabels()) entries.push_back({labelColour(label), legendName(label)});
+  for (const int label : legendLabels()) entries.push_back({colourOf(label), legendName(label)});
   drawLegendRows(&painter, l.tick, l.legend.topLeft(), l.legend.width(), entries);
 
   painter.save();
@@ -499,7 +510,7 @@ void SfeScatter::paintPlot(QPainter& painter, const QRectF& area) const {
       if (highlighted != highlightedPass) continue;
       const QPointF p = l.axes.map(m_points[k].x(), m_points[k].y());
       if (!l.axes.plot.adjusted(-6, -6, 6, 6).contains(p)) continue;
-      QColor colour = labelColour(labelOf(sample));
+      QColor colour = colourOf(labelOf(sample));
       if (highlighted) {
         painter.setPen(QPen(QColor(0x10, 0x10, 0x10), 1.2));
         painter.setBrush(colour);

@@ -95,6 +95,7 @@ class SfeScatter : public PlotWidget {
   struct Layout;
   [[nodiscard]] Layout layout(const QRectF& area) const;
   [[nodiscard]] int labelOf(int sample) const;
+  [[nodiscard]] QColor colourOf(int label) const;  ///< a label's colour as the 3D view gives it
   [[nodiscard]] std::vector<int> legendLabels() const;
   [[nodiscard]] QString legendName(int label) const;
   void rebuildCoordinates();

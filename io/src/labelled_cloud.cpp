@@ -21,7 +21,9 @@ PointAttributes labelledAttributes(const core::PointCloud& cloud, const core::De
   attributes.region.assign(pointCount, -1);
   attributes.partner.assign(pointCount, -1);
 
-  const std::vector<int>* labels = result.spectral ? &result.spectral->labels : nullptr;
+  const std::vector<int>* labels = result.regions    ? &result.regions->clusterOfSample
+                                   : result.spectral ? &result.spectral->labels
+                                                     : nullptr;
   const std::vector<int>* regions = result.regions ? &result.regions->regionOfSample : nullptr;
   const std::vector<int>* partners = result.pointMap ? &result.pointMap->partnerPoint : nullptr;
 
@@ -46,7 +48,9 @@ PointAttributes labelledAttributes(const core::PointCloud& cloud, const core::De
   }
 
   attributes.colors.reserve(pointCount);
-  for (const int region : attributes.region) attributes.colors.push_back(labelColor(region));
+  static const std::vector<core::Region> kNoRegions;
+  const std::vector<core::Region>& described = result.regions ? result.regions->regions : kNoRegions;
+  for (const int region : attributes.region) attributes.colors.push_back(regionColor(described, region));
   return attributes;
 }
 

@@ -7,6 +7,7 @@
 
 #include <bit>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -204,6 +205,19 @@ std::array<std::uint8_t, 3> labelColor(int label) {
   }};
   if (label < 0) return {160, 160, 160};
   return kPalette[static_cast<std::size_t>(label) % kPalette.size()];
+}
+
+std::array<std::uint8_t, 3> regionColor(const std::vector<core::Region>& regions, int region) {
+  if (region < 0 || static_cast<std::size_t>(region) >= regions.size()) return labelColor(-1);
+  const core::Region& r = regions[static_cast<std::size_t>(region)];
+  std::array<std::uint8_t, 3> colour = labelColor(r.cluster);
+  if (r.kind != core::RegionKind::Pair || r.partner < 0) return colour;
+  const bool darker = r.id < r.partner;
+  for (std::uint8_t& c : colour) {
+    const double value = darker ? 0.62 * c : c + 0.45 * (255.0 - c);
+    c = static_cast<std::uint8_t>(std::lround(value));
+  }
+  return colour;
 }
 
 }  // namespace symskel::io

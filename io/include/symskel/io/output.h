@@ -1,6 +1,7 @@
 // Atomic output files and labelled clouds.
 #pragma once
 
+#include "symskel/core/regions.h"
 #include "symskel/core/types.h"
 
 #include <array>
@@ -52,5 +53,10 @@ void writePointCloudPly(const std::filesystem::path& path, const core::PointClou
 
 /// A distinct, stable colour for label `label` (≥ 0); grey for -1.
 [[nodiscard]] std::array<std::uint8_t, 3> labelColor(int label);
+
+/// The colour of a region (core/regions.h) as the studio and the labelled PLY show it: one hue per orbit
+/// (labelColor of its cluster), the two regions of a pair a darker and a lighter shade of it (the lower id
+/// darker), a self-symmetric region the hue itself; grey for -1 or an id out of range.
+[[nodiscard]] std::array<std::uint8_t, 3> regionColor(const std::vector<core::Region>& regions, int region);
 
 }  // namespace symskel::io
