@@ -265,6 +265,7 @@ void SceneView::setUpScene() {
   m_selectedPairActor = lineActor(m_overlay, 7.0);
   m_selectedPairActor->GetProperty()->SetRenderLinesAsTubes(true);
   m_selectedPairActor->GetProperty()->SetLighting(true);
+  m_regionPairsActor = lineActor(m_overlay, 2.5);
   m_selectedNodesMapper = vtkSmartPointer<vtkGlyph3DMapper>::New();
   m_selectedNodesMapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
   m_selectedNodesMapper->SetSourceConnection(sphere->GetOutputPort());
@@ -854,6 +855,28 @@ void SceneView::rebuildSelection() {
   }
   vtkMapper::SafeDownCast(m_selectedSamplesActor->GetMapper())
       ->SetInputDataObject(markerPolyData(samples, kHighlightColour));
+
+  // A selected region: a few of its samples joined to their counterparts (in the partner region for a pair).
+  std::vector<int> regionSamples;
+  std::vector<int> regionPartners;
+  const core::DetectionResult& result = m_doc->result();
+  const int region = m_doc->selectedRegion();
+  if (resultFitsCloud() && result.regions && result.pointMap && region >= 0 &&
+      static_cast<std::size_t>(region) < result.regions->regions.size()) {
+    for (const int s : result.regions->regions[static_cast<std::size_t>(region)].samples) {
+      if (static_cast<std::size_t>(s) >= result.pointMap->partnerPoint.size()) continue;
+      regionSamples.push_back(result.sampling->samples[static_cast<std::size_t>(s)]);
+      regionPartners.push_back(result.pointMap->partnerPoint[static_cast<std::size_t>(s)]);
+    }
+  }
+  if (!regionSamples.empty()) {
+    constexpr std::size_t kRegionPairLines = 24;
+    vtkMapper::SafeDownCast(m_regionPairsActor->GetMapper())
+        ->SetInputDataObject(
+            pointMapLines(m_inputs->cloud.points, regionSamples, regionPartners, kRegionPairLines, kHighlightColour));
+  } else {
+    vtkMapper::SafeDownCast(m_regionPairsActor->GetMapper())->SetInputDataObject(vtkSmartPointer<vtkPolyData>::New());
+  }
 }
 
 // ---- legend and actions ------------------------------------------------------------------------------------

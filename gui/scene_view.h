@@ -315,6 +315,7 @@ class SceneView : public QWidget {
   vtkSmartPointer<vtkActor> m_selectedNodesActor;
   vtkSmartPointer<vtkGlyph3DMapper> m_selectedNodesMapper;
   vtkSmartPointer<vtkActor> m_selectedPairActor;
+  vtkSmartPointer<vtkActor> m_regionPairsActor;  ///< a few point pairs of the selected region
   vtkSmartPointer<vtkActor> m_selectedSamplesActor;
   vtkSmartPointer<vtkAxesActor> m_axes;
   vtkSmartPointer<vtkOrientationMarkerWidget> m_axesWidget;

@@ -194,10 +194,6 @@
         <translation>自对称，或一对相互对称区域中的一个</translation>
     </message>
     <message>
-        <source>The SFE cluster (orbit) the region came from</source>
-        <translation>该区域所属的 SFE 聚类（轨道）</translation>
-    </message>
-    <message>
         <source>Share of all samples</source>
         <translation>占全部样本的比例</translation>
     </message>
@@ -272,10 +268,6 @@
     <message>
         <source>The eigenvalues and the criterion behind the automatic cluster count (§3.6)</source>
         <translation>特征值及自动确定聚类数所依据的准则（§3.6）</translation>
-    </message>
-    <message>
-        <source>Spectral parameters</source>
-        <translation>谱聚类参数</translation>
     </message>
     <message>
         <source>Diffusion time t</source>
@@ -392,6 +384,38 @@
     <message>
         <source>The estimated rate of the region&apos;s samples, from how well the map keeps their neighbour distances (below the warning level in red)</source>
         <translation>该区域样本的估计正确率，依据映射保持其邻域距离的程度（低于警告阈值时显示为红色）</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>轨道</translation>
+    </message>
+    <message>
+        <source>The orbit the region belongs to: the SFE clusters of one kind that touch, merged</source>
+        <translation>区域所属的轨道：同类且相接的 SFE 聚类合并而成</translation>
+    </message>
+    <message>
+        <source>Merge touching clusters</source>
+        <translation>合并相接的聚类</translation>
+    </message>
+    <message>
+        <source>Touching share</source>
+        <translation>相接比例</translation>
+    </message>
+    <message>
+        <source>Smallest orbit</source>
+        <translation>最小轨道</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>The SCM&apos;s, the spectral analysis&apos;s and the regions&apos; parameters (§3.5, §3.6)</source>
+        <translation>SCM、谱分析与区域的参数（§3.5、§3.6）</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; orbits (from %2 spectral clusters), &lt;b&gt;%3&lt;/b&gt; regions</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; 个轨道（由 %2 个谱聚类得到），&lt;b&gt;%3&lt;/b&gt; 个区域</translation>
     </message>
 </context>
 <context>
@@ -2746,6 +2770,18 @@
     </message>
     <message>
         <source>Orbit %1</source>
+        <translation>轨道 %1</translation>
+    </message>
+    <message>
+        <source>(one of %1 samples on this spot)</source>
+        <translation>（此处共 %1 个样本）</translation>
+    </message>
+    <message>
+        <source>SFE cluster %1</source>
+        <translation>SFE 聚类 %1</translation>
+    </message>
+    <message>
+        <source>orbit %1</source>
         <translation>轨道 %1</translation>
     </message>
 </context>

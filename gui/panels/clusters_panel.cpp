@@ -20,6 +20,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QPixmap>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QSplitter>
@@ -98,11 +99,12 @@ ClustersPanel::ClustersPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   m_table = new QTableWidget(0, ColumnCount, regionsBox);
   m_table->setObjectName(QStringLiteral("regionsTable"));
   m_table->setHorizontalHeaderLabels(
-      {tr("Region"), tr("Kind"), tr("Partner"), tr("Cluster"), tr("Samples"), tr("Share"), tr("Confidence")});
+      {tr("Region"), tr("Kind"), tr("Partner"), tr("Orbit"), tr("Samples"), tr("Share"), tr("Confidence")});
   m_table->horizontalHeaderItem(KindColumn)
       ->setToolTip(tr("Self-symmetric, or one of a pair of mutually "
                       "symmetric regions"));
-  m_table->horizontalHeaderItem(ClusterColumn)->setToolTip(tr("The SFE cluster (orbit) the region came from"));
+  m_table->horizontalHeaderItem(ClusterColumn)
+      ->setToolTip(tr("The orbit the region belongs to: the SFE clusters of one kind that touch, merged"));
   m_table->horizontalHeaderItem(ShareColumn)->setToolTip(tr("Share of all samples"));
   m_table->horizontalHeaderItem(ConfidenceColumn)
       ->setToolTip(tr("The estimated rate of the region's samples, from how well the map keeps their neighbour "
@@ -116,9 +118,10 @@ ClustersPanel::ClustersPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   m_table->setSelectionMode(QAbstractItemView::SingleSelection);
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_table->setAlternatingRowColors(true);
-  // Four rows stay visible however the splitter is dragged.
+  // Six rows (a human's or a quadruped's regions) stay visible however the splitter is dragged; more scroll.
   m_table->setMinimumHeight(m_table->horizontalHeader()->sizeHint().height() +
-                            4 * m_table->verticalHeader()->defaultSectionSize() + 2 * m_table->frameWidth());
+                            6 * m_table->verticalHeader()->defaultSectionSize() + 2 * m_table->frameWidth() +
+                            m_table->horizontalScrollBar()->sizeHint().height());
   regionsLayout->addWidget(m_table);
   m_summary = new QLabel(regionsBox);
   m_summary->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
@@ -209,8 +212,10 @@ ClustersPanel::ClustersPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   splitter->setStretchFactor(1, 5);
   layout->addWidget(splitter, 1);
 
-  // Parameters of the SCM and of the spectral stage.
-  auto* paramsBox = new QGroupBox(tr("Spectral parameters"), content);
+  // Parameters of the SCM, the spectral stage and the regions: a tab of their own, so that the plots keep the
+  // height.
+  auto* paramsBox = new QWidget(plots);
+  paramsBox->setObjectName(QStringLiteral("clusterParameters"));
   auto* form = new QFormLayout(paramsBox);
   form->setContentsMargins(6, 6, 6, 6);
   form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
@@ -239,7 +244,11 @@ ClustersPanel::ClustersPanel(Document* doc, QWidget* parent) : QWidget(parent), 
   countRow->addWidget(m_countMode, 1);
   countRow->addWidget(m_countBox);
   form->addRow(tr("Cluster count"), countRow);
-  layout->addWidget(paramsBox);
+  form->addRow(tr("Merge touching clusters"), new ParameterEditor(doc, QStringLiteral("regions.merge"), paramsBox));
+  form->addRow(tr("Touching share"), new ParameterEditor(doc, QStringLiteral("regions.touch_share"), paramsBox));
+  form->addRow(tr("Smallest orbit"), new ParameterEditor(doc, QStringLiteral("regions.min_orbit_share"), paramsBox));
+  plots->addTab(paramsBox, tr("Parameters"));
+  plots->setTabToolTip(2, tr("The SCM's, the spectral analysis's and the regions' parameters (§3.5, §3.6)"));
   connect(m_countMode, &QComboBox::activated, this, &ClustersPanel::onCountModeChosen);
   connect(m_countBox, &QSpinBox::valueChanged, this, &ClustersPanel::onManualCountChosen);
 
@@ -393,9 +402,15 @@ void ClustersPanel::refreshStatus() {
   } else if (computing && m_spectral == nullptr) {
     text = tr("Computing…");
   } else if (m_spectral != nullptr) {
-    text = tr("<b>%1</b> clusters, <b>%2</b> regions")
-               .arg(m_spectral->clusterCount)
-               .arg(m_regions != nullptr ? static_cast<int>(m_regions->regions.size()) : 0);
+    const int regions = m_regions != nullptr ? static_cast<int>(m_regions->regions.size()) : 0;
+    if (m_regions != nullptr && m_regions->clusterCount != m_spectral->clusterCount) {
+      text = tr("<b>%1</b> orbits (from %2 spectral clusters), <b>%3</b> regions")
+                 .arg(m_regions->clusterCount)
+                 .arg(m_spectral->clusterCount)
+                 .arg(regions);
+    } else {
+      text = tr("<b>%1</b> clusters, <b>%2</b> regions").arg(m_spectral->clusterCount).arg(regions);
+    }
     if (computing) text += QStringLiteral(" · ") + tr("computing…");
   }
   m_status->setText(text);

@@ -20,6 +20,8 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <map>
+#include <tuple>
 
 namespace symskel::gui {
 namespace {
@@ -479,7 +481,14 @@ SfeScatter::Layout SfeScatter::layout(const QRectF& area) const {
   const double legendHeight =
       drawLegendRows(nullptr, l.tick, QPointF(area.left() + kPad, area.top() + kPad), area.width() - 2 * kPad, entries);
   l.legend = QRectF(area.left() + kPad, area.top() + kPad, area.width() - 2 * kPad, legendHeight);
-  const QRectF axesArea = area.adjusted(0, kPad + legendHeight + (legendHeight > 0 ? 4 : 0), 0, 0);
+  QRectF axesArea = area.adjusted(0, kPad + legendHeight + (legendHeight > 0 ? 4 : 0), 0, 0);
+  // A square plot (the axes' labels aside): distances in SFE space read the same along both axes.
+  const double labels = 3.2 * QFontMetricsF(l.tick).height();
+  const double side = std::max(0.0, std::min(axesArea.width() - labels, axesArea.height() - labels));
+  if (axesArea.width() - labels > side) {
+    const double spare = axesArea.width() - labels - side;
+    axesArea.adjust(spare / 2, 0, -spare / 2, 0);
+  }
   l.axes =
       makeAxes(axesArea, l.tick, l.title, m_view.left(), m_view.right(), m_view.top(), m_view.bottom(), false, false);
   return l;
@@ -503,23 +512,39 @@ void SfeScatter::paintPlot(QPainter& painter, const QRectF& area) const {
   painter.setClipRect(l.axes.plot.adjusted(1, 1, -1, -1));
   painter.setRenderHint(QPainter::Antialiasing, true);
   const double radius = 2.6;
+  // Samples on one spot (the SFE gives every sample of a tight orbit nearly the same coordinates) are drawn as one
+  // disc whose area grows with their number, so that 2,000 samples on 8 spots do not read as 8 samples.
   const auto drawPoints = [&](bool highlightedPass) {
+    struct Spot {
+      QPointF at;
+      QColor colour;
+      int count = 0;
+    };
+    std::map<std::tuple<long, long, int>, Spot> spots;  // (pixel x, pixel y, label) → samples drawn there
     for (std::size_t k = 0; k < m_plotted.size(); ++k) {
       const int sample = m_plotted[k];
       const bool highlighted = m_anyHighlighted && m_highlighted[static_cast<std::size_t>(sample)] != 0;
       if (highlighted != highlightedPass) continue;
       const QPointF p = l.axes.map(m_points[k].x(), m_points[k].y());
       if (!l.axes.plot.adjusted(-6, -6, 6, 6).contains(p)) continue;
-      QColor colour = colourOf(labelOf(sample));
-      if (highlighted) {
+      const int label = labelOf(sample);
+      Spot& spot = spots[{std::lround(p.x() / 2), std::lround(p.y() / 2), label}];
+      if (spot.count++ == 0) {
+        spot.at = p;
+        spot.colour = colourOf(label);
+      }
+    }
+    for (auto& [key, spot] : spots) {
+      const double r = std::min(radius * std::sqrt(1.0 + 0.25 * (spot.count - 1)), 16.0);
+      if (highlightedPass) {
         painter.setPen(QPen(QColor(0x10, 0x10, 0x10), 1.2));
-        painter.setBrush(colour);
-        painter.drawEllipse(p, radius + 1.6, radius + 1.6);
+        painter.setBrush(spot.colour);
+        painter.drawEllipse(spot.at, r + 1.6, r + 1.6);
       } else {
-        if (m_anyHighlighted) colour.setAlphaF(0.25);
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(colour);
-        painter.drawEllipse(p, radius, radius);
+        if (m_anyHighlighted) spot.colour.setAlphaF(0.25);
+        painter.setPen(spot.count > 1 ? QPen(spot.colour.darker(140), 0.8) : QPen(Qt::NoPen));
+        painter.setBrush(spot.colour);
+        painter.drawEllipse(spot.at, r, r);
       }
     }
   };
@@ -636,7 +661,19 @@ void SfeScatter::showToolTip(QPointF pos, const QPoint& globalPos) {
   }
   const int cluster = m_spectral->labels[static_cast<std::size_t>(sample)];
   QString text = tr("Sample %1").arg(sample);
-  text += QLatin1Char('\n') + (cluster >= 0 ? tr("Cluster %1").arg(cluster) : tr("No cluster"));
+  // Samples drawn on the same spot (see paintPlot).
+  const Layout l = layout(QRectF(rect()));
+  const QPointF at = samplePosition(sample);
+  int stacked = 0;
+  for (const QPointF& d : m_points) {
+    const QPointF p = l.axes.map(d.x(), d.y()) - at;
+    if (std::abs(p.x()) <= 1 && std::abs(p.y()) <= 1) ++stacked;
+  }
+  if (stacked > 1) text += QLatin1Char(' ') + tr("(one of %1 samples on this spot)").arg(stacked);
+  text += QLatin1Char('\n') + (cluster >= 0 ? tr("SFE cluster %1").arg(cluster) : tr("No cluster"));
+  if (m_regions != nullptr && sample < static_cast<int>(m_regions->clusterOfSample.size()) &&
+      m_regions->clusterOfSample[static_cast<std::size_t>(sample)] >= 0)
+    text += QStringLiteral(" · ") + tr("orbit %1").arg(m_regions->clusterOfSample[static_cast<std::size_t>(sample)]);
   if (m_regions != nullptr && sample < static_cast<int>(m_regions->regionOfSample.size())) {
     const int region = m_regions->regionOfSample[static_cast<std::size_t>(sample)];
     if (region < 0) {
