@@ -283,6 +283,18 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
           next.truth.reset();  // a ground truth belongs to the cloud it was read for
           next.synthesized = outcome.synthesized;
           ++next.cloudVersion;
+          // So does a skeleton: another cloud opened alone drops it (one undo step brings both back), so that no
+          // detection runs on the new cloud with the old shape's skeleton. Reopening the same file keeps it.
+          if (!outcome.skeleton && data->skeleton.nodeCount() > 0 && cloudPath != m_inputs.cloudPath) {
+            log(LogLevel::Info,
+                tr("Closed the skeleton %1: it belongs to %2 (Edit ▸ Undo brings it back)")
+                    .arg(next.skeletonPath.isEmpty() ? tr("(extracted)") : QFileInfo(next.skeletonPath).fileName(),
+                         QFileInfo(m_inputs.cloudPath).fileName()));
+            data->skeleton = {};
+            data->skeletonName.clear();
+            next.skeletonPath.clear();
+            ++next.skeletonVersion;
+          }
         }
         if (outcome.truth) next.truth = outcome.truth;
         if (outcome.skeleton) {
@@ -378,11 +390,13 @@ void Document::extractSkeleton() {
     if (!outcome.error.isEmpty()) {
       m_lastError = outcome.error;
       log(LogLevel::Error, outcome.error);
+      m_runAfterExtraction = false;
       emit loadFailed(outcome.error);
       emit runFinished(false, outcome.error);
       return;
     }
     if (cancel->load() || outcome.choice->status == core::Status::Cancelled) {
+      m_runAfterExtraction = false;
       log(LogLevel::Warning, tr("Skeleton extraction cancelled"));
       emit runFinished(false, tr("Skeleton extraction cancelled"));
       return;
@@ -426,6 +440,7 @@ void Document::extractSkeleton() {
                             .arg(extraction.iterations));
     next.data = std::move(data);
     m_undo->push(new InputsCommand(this, m_inputs, std::move(next), m_params, m_params, tr("Extract skeleton")));
+    if (std::exchange(m_runAfterExtraction, false) && !m_autoRun) run();  // with auto-run the new inputs ran it
   });
 }
 
@@ -578,6 +593,24 @@ void Document::setAutoRun(bool on) {
 
 void Document::scheduleRun() {
   if (m_autoRun) run();
+}
+
+void Document::detect() {
+  if (m_inputs.hasCloud() && !m_inputs.hasSkeleton()) {
+    // As `symskel detect` without --skeleton: extract one first; the detection follows the new inputs.
+    if (!m_extracting) {
+      log(LogLevel::Info, tr("%1 has no skeleton: extracting one first (Run ▸ Extract skeleton), then detecting")
+                              .arg(QFileInfo(m_inputs.cloudPath).fileName()));
+      m_runAfterExtraction = true;
+      extractSkeleton();
+    }
+    return;
+  }
+  if (!m_inputs.hasCloud()) {
+    log(LogLevel::Warning, tr("Nothing to detect: open a point cloud first (File ▸ Open cloud…, Ctrl+O)"));
+    return;
+  }
+  run();
 }
 
 void Document::run() {

@@ -147,6 +147,9 @@ class Document : public QObject {
   /// Run automatically after every change of inputs or parameters (default on).
   [[nodiscard]] bool autoRun() const { return m_autoRun; }
   void setAutoRun(bool on);
+  /// The user's Detect (Run ▸ Detect symmetry, F5): run(), or without a skeleton extract one first and then run,
+  /// as `symskel detect` does; says so in the log.
+  void detect();
   /// Schedules a detection with the current inputs and parameters (no-op without cloud and skeleton).
   void run();
   /// Cancels the computation in flight; the previous result stays.
@@ -280,6 +283,7 @@ class Document : public QObject {
   bool m_busy = false;
   int m_loading = 0;
   bool m_extracting = false;
+  bool m_runAfterExtraction = false;  ///< Detect was asked for without a skeleton: run once it is extracted
   std::shared_ptr<std::atomic<bool>> m_extractionCancel;
   QString m_lastError;
   int m_selectedNode = -1;

@@ -122,7 +122,9 @@ MainWindow::MainWindow(Document* doc, QString autosavePath, QWidget* parent)
       if (!path.isEmpty()) addRecentFile(path);
     }
     if (in.hasCloud() && !in.hasSkeleton()) {
-      m_status->setText(tr("Open the cloud's skeleton (File ▸ Open skeleton…, Ctrl+K) to detect its symmetry."));
+      m_status->setText(
+          tr("No skeleton yet: ▶ Detect (F5) extracts one from the cloud (Run ▸ Extract skeleton), or "
+             "open the cloud's skeleton (File ▸ Open skeleton…, Ctrl+K)."));
     } else if (!in.hasCloud() && in.hasSkeleton()) {
       m_status->setText(tr("Open the point cloud of this skeleton (File ▸ Open cloud…, Ctrl+O)."));
     }
@@ -375,8 +377,8 @@ void MainWindow::createMenus() {
 
   // Run
   QMenu* run = menuBar()->addMenu(tr("&Run"));
-  QAction* runNow =
-      run->addAction(QIcon(":/icons/run.svg"), tr("&Detect symmetry"), QKeySequence(Qt::Key_F5), m_doc, &Document::run);
+  QAction* runNow = run->addAction(QIcon(":/icons/run.svg"), tr("&Detect symmetry"), QKeySequence(Qt::Key_F5), m_doc,
+                                   &Document::detect);
   QAction* cancel =
       run->addAction(QIcon(":/icons/cancel.svg"), tr("&Cancel"), QKeySequence(tr("Ctrl+.")), m_doc, &Document::cancel);
   cancel->setEnabled(false);

@@ -191,6 +191,12 @@ SceneView::SceneView(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
 
   connect(m_doc, &Document::inputsChanged, this, &SceneView::onInputsChanged);
   connect(m_doc, &Document::resultChanged, this, &SceneView::onResultChanged);
+  connect(m_doc, &Document::busyChanged, this, [this](bool busy) {
+    if (busy || !m_showingStale) return;
+    recolourCloud();  // the run ended without the colouring: the dimmed previous one goes
+    updateLegend();
+    sceneChanged();
+  });
   connect(m_doc, &Document::selectionChanged, this, &SceneView::onSelectionChanged);
   connect(m_doc, &Document::shownPairsChanged, this, &SceneView::onShownPairsChanged);
   connect(m_doc, &Document::evaluationChanged, this, &SceneView::onEvaluationChanged);
@@ -449,6 +455,7 @@ void SceneView::onInputsChanged() {
   const bool completedOnly = cloudChanged && sameScan(m_inputs, data);
   m_inputs = data;
   if (cloudChanged) {
+    m_staleColours.clear();  // colours of another cloud
     m_pointIndex.reset();
     rebuildCloudGeometry();
     m_sampling.reset();
@@ -637,7 +644,23 @@ void SceneView::recolourCloud() {
   const auto& cloud = m_inputs->cloud;
   const std::size_t count = cloud.size();
   std::vector<Rgb> colours(count, kPlainColour);
-  const ColourMode mode = isColourModeAvailable(m_colourMode) ? m_colourMode : ColourMode::Plain;
+  const bool available = isColourModeAvailable(m_colourMode);
+  const bool resultColouring = m_colourMode == ColourMode::Region || m_colourMode == ColourMode::Cluster ||
+                               m_colourMode == ColourMode::Sdf || m_colourMode == ColourMode::PartnerDistance ||
+                               m_colourMode == ColourMode::Error;
+  // While a new result of the same cloud is computed, its colouring is not there yet: the previous one stays,
+  // dimmed (the legend says "updating"), instead of a plain grey frame on every step of a slider drag.
+  m_showingStale =
+      !available && resultColouring && m_doc->isBusy() && m_staleMode == m_colourMode && m_staleColours.size() == count;
+  if (m_showingStale) {
+    for (std::size_t i = 0; i < count; ++i)
+      for (int c = 0; c < 3; ++c)
+        colours[i][c] = static_cast<std::uint8_t>((m_staleColours[i][c] * 4 + kDimTarget[c]) / 5);
+    setCloudColours(m_cloudFull, colours);
+    if (m_cloudSubset) setCloudColours(m_cloudSubset, colours, &m_interactionSubset);
+    return;
+  }
+  const ColourMode mode = available ? m_colourMode : ColourMode::Plain;
 
   // Per-sample colours, spread to the points through their nearest sample.
   std::vector<Rgb> sampleColours;
@@ -709,6 +732,12 @@ void SceneView::recolourCloud() {
   }
   if (!sampleColours.empty())
     for (std::size_t i = 0; i < count; ++i) colours[i] = sampleColours[static_cast<std::size_t>(m_pointToSample[i])];
+  if (available && resultColouring) {
+    m_staleColours = colours;
+    m_staleMode = mode;
+  } else if (!available) {
+    m_staleColours.clear();
+  }
 
   // A selected region stands out with its mirror partner: every other point fades towards the background.
   if (m_colouredRegion >= 0 && result.regions && !m_pointToSample.empty() &&
@@ -892,7 +921,17 @@ void SceneView::updateLegend() {
 
   if (hasCloud && m_layerVisible[0]) {
     content.title = colourModeName();
-    if (!available) {
+    if (!available && m_showingStale) {
+      // The previous result's colours stay (dimmed) while the new one is computed, with their legend.
+      content.title = m_staleLegend.title;
+      content.entries = m_staleLegend.entries;
+      content.moreEntries = m_staleLegend.moreEntries;
+      content.colourBar = m_staleLegend.colourBar;
+      content.barMap = m_staleLegend.barMap;
+      content.barMin = m_staleLegend.barMin;
+      content.barMax = m_staleLegend.barMax;
+      content.notes << tr("updating… (showing the previous result, dimmed)");
+    } else if (!available) {
       if (m_colourMode == ColourMode::InputColour) {
         content.notes << tr("The cloud has no colours: plain");
       } else if (m_colourMode == ColourMode::Synthesized) {
@@ -985,6 +1024,16 @@ void SceneView::updateLegend() {
     } else if (m_colourMode == ColourMode::Plain) {
       content.title.clear();
     }
+    if (available) {
+      m_staleLegend = LegendContent{};
+      m_staleLegend.title = content.title;
+      m_staleLegend.entries = content.entries;
+      m_staleLegend.moreEntries = content.moreEntries;
+      m_staleLegend.colourBar = content.colourBar;
+      m_staleLegend.barMap = content.barMap;
+      m_staleLegend.barMin = content.barMin;
+      m_staleLegend.barMax = content.barMax;
+    }
   }
 
   if (m_skeleton != nullptr && m_layerVisible[1]) {
@@ -1050,8 +1099,8 @@ void SceneView::updateLegend() {
   }
   if (m_paintingHoles) content.notes << tr("paint: drag · Shift erases · Ctrl selects a rectangle");
   if (hasCloud && !m_doc->inputs().hasSkeleton())
-    content.warnings << tr("No skeleton: open the cloud's skeleton")
-                     << tr("(File ▸ Open skeleton…) to detect symmetry.");
+    content.warnings << tr("No skeleton: ▶ Detect (F5) extracts one,")
+                     << tr("or open the cloud's skeleton (File ▸ Open skeleton…).");
   if (m_skeletonMismatch)
     content.warnings << tr("The skeleton does not fit the cloud (position or scale):")
                      << tr("is it this cloud's skeleton, in the same units?");

@@ -20,6 +20,7 @@
 #include <QWidget>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -316,6 +317,11 @@ class SceneView : public QWidget {
   vtkSmartPointer<vtkGlyph3DMapper> m_selectedNodesMapper;
   vtkSmartPointer<vtkActor> m_selectedPairActor;
   vtkSmartPointer<vtkActor> m_regionPairsActor;  ///< a few point pairs of the selected region
+  /// The last result colouring of this cloud and its legend, shown dimmed while the next result is computed.
+  std::vector<std::array<std::uint8_t, 3>> m_staleColours;  ///< vtk_adapter.h's Rgb, per point
+  ColourMode m_staleMode = ColourMode::Plain;
+  LegendContent m_staleLegend;
+  bool m_showingStale = false;
   vtkSmartPointer<vtkActor> m_selectedSamplesActor;
   vtkSmartPointer<vtkAxesActor> m_axes;
   vtkSmartPointer<vtkOrientationMarkerWidget> m_axesWidget;

@@ -1002,6 +1002,22 @@
         <source>the mean curvature skeleton</source>
         <translation>平均曲率骨架</translation>
     </message>
+    <message>
+        <source>Closed the skeleton %1: it belongs to %2 (Edit ▸ Undo brings it back)</source>
+        <translation>已关闭骨架 %1：它属于 %2（编辑 ▸ 撤销可恢复）</translation>
+    </message>
+    <message>
+        <source>(extracted)</source>
+        <translation>（提取的）</translation>
+    </message>
+    <message>
+        <source>%1 has no skeleton: extracting one first (Run ▸ Extract skeleton), then detecting</source>
+        <translation>%1 没有骨架：先提取一个（运行 ▸ 提取骨架），然后检测</translation>
+    </message>
+    <message>
+        <source>Nothing to detect: open a point cloud first (File ▸ Open cloud…, Ctrl+O)</source>
+        <translation>没有可检测的内容：请先打开点云（文件 ▸ 打开点云…，Ctrl+O）</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::EvaluationPanel</name>
@@ -1886,10 +1902,6 @@
         <translation>关于 SymSkel Studio</translation>
     </message>
     <message>
-        <source>Open the cloud&apos;s skeleton (File ▸ Open skeleton…, Ctrl+K) to detect its symmetry.</source>
-        <translation>打开该点云的骨架（文件 ▸ 打开骨架…，Ctrl+K）以检测其对称性。</translation>
-    </message>
-    <message>
         <source>Open the point cloud of this skeleton (File ▸ Open cloud…, Ctrl+O).</source>
         <translation>打开该骨架对应的点云（文件 ▸ 打开点云…，Ctrl+O）。</translation>
     </message>
@@ -2056,6 +2068,10 @@
     <message>
         <source>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;Git revision %2&lt;/p&gt;&lt;p&gt;Intrinsic symmetry of imperfect point clouds through their curve skeletons.&lt;/p&gt;&lt;p&gt;Implements %3.&lt;/p&gt;&lt;p&gt;Bundled sample shapes (File ▸ Samples), for research and academic use with attribution: the elephant from libigl-tutorial-data and alecjacobson/common-3d-test-models; the test animation humanoid from taiya/cloudcontr (Cao, Tagliasacchi, Olson, Zhang, Cohen-Or, &lt;i&gt;Point Cloud Skeletons via Laplacian-Based Contraction&lt;/i&gt;, SMI 2010). Cite these sources in any publication that uses the shapes.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;SymSkel Studio %1&lt;/h3&gt;&lt;p&gt;Git 修订版本 %2&lt;/p&gt;&lt;p&gt;借助曲线骨架检测不完美点云的内蕴对称性。&lt;/p&gt;&lt;p&gt;实现了论文 %3（基于骨架的点云内蕴对称检测）。&lt;/p&gt;&lt;p&gt;随附的示例形状（文件 ▸ 示例）仅供署名的科研与学术使用：大象来自 libigl-tutorial-data 与 alecjacobson/common-3d-test-models；测试动画人形来自 taiya/cloudcontr（Cao、Tagliasacchi、Olson、Zhang、Cohen-Or，&lt;i&gt;Point Cloud Skeletons via Laplacian-Based Contraction&lt;/i&gt;，SMI 2010）。在任何使用这些形状的出版物中请引用上述来源。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>No skeleton yet: ▶ Detect (F5) extracts one from the cloud (Run ▸ Extract skeleton), or open the cloud&apos;s skeleton (File ▸ Open skeleton…, Ctrl+K).</source>
+        <translation>尚无骨架：▶ 检测（F5）会从点云提取一个（运行 ▸ 提取骨架），或打开点云的骨架（文件 ▸ 打开骨架…，Ctrl+K）。</translation>
     </message>
 </context>
 <context>
@@ -2536,14 +2552,6 @@
         <translation>无 · %1</translation>
     </message>
     <message>
-        <source>No skeleton: open the cloud&apos;s skeleton</source>
-        <translation>无骨架：请打开该点云的骨架</translation>
-    </message>
-    <message>
-        <source>(File ▸ Open skeleton…) to detect symmetry.</source>
-        <translation>（文件 ▸ 打开骨架…）以检测对称性。</translation>
-    </message>
-    <message>
         <source>The skeleton does not fit the cloud (position or scale):</source>
         <translation>骨架与点云不匹配（位置或尺度）：</translation>
     </message>
@@ -2712,6 +2720,18 @@
     <message>
         <source>Orbits (%1, from %2 spectral clusters), samples</source>
         <translation>轨道（%1 个，由 %2 个谱聚类合并），样本</translation>
+    </message>
+    <message>
+        <source>updating… (showing the previous result, dimmed)</source>
+        <translation>更新中…（显示上一次结果，已变暗）</translation>
+    </message>
+    <message>
+        <source>No skeleton: ▶ Detect (F5) extracts one,</source>
+        <translation>无骨架：▶ 检测（F5）会提取一个，</translation>
+    </message>
+    <message>
+        <source>or open the cloud&apos;s skeleton (File ▸ Open skeleton…).</source>
+        <translation>或打开点云的骨架（文件 ▸ 打开骨架…）。</translation>
     </message>
 </context>
 <context>

@@ -215,6 +215,41 @@ TEST(Document, OpeningOtherFilesWhileAComputationRunsGivesTheirResult) {
   EXPECT_TRUE(doc.resultIsCurrent());
 }
 
+// Issue 23: the elephant's skeleton must not stay, floating beside another cloud, and be detected with it.
+TEST(Document, OpeningAnotherCloudDropsTheSkeletonOfThePreviousOneInOneUndoStep) {
+  Document doc;
+  ASSERT_TRUE(openSampleAndRun(doc));
+  doc.openCloud(QStringLiteral(SYMSKEL_SAMPLES_DIR "/test_animation.off"));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  EXPECT_EQ(doc.inputs().data->cloud.size(), 919u);
+  EXPECT_FALSE(doc.inputs().hasSkeleton()) << "the elephant's skeleton stayed with another cloud";
+  EXPECT_TRUE(doc.inputs().skeletonPath.isEmpty());
+  EXPECT_FALSE(doc.hasResult()) << "a result of the elephant's skeleton on the new cloud";
+  doc.undoStack()->undo();  // both come back
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  EXPECT_EQ(doc.inputs().data->cloud.size(), 6034u);
+  EXPECT_TRUE(doc.inputs().hasSkeleton());
+  // Reopening the same cloud keeps its skeleton.
+  doc.openCloud(sampleCloud());
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  EXPECT_TRUE(doc.inputs().hasSkeleton());
+}
+
+TEST(Document, DetectWithoutASkeletonExtractsOneFirstAndThenDetects) {
+  Document doc;
+  doc.openCloud(QStringLiteral(SYMSKEL_SAMPLES_DIR "/test_animation.off"));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  ASSERT_FALSE(doc.inputs().hasSkeleton());
+  EXPECT_FALSE(doc.hasResult()) << "opening a cloud alone must not start an extraction";
+  QStringList log;
+  QObject::connect(&doc, &Document::logMessage, [&](LogLevel, const QString& message) { log << message; });
+  doc.detect();
+  ASSERT_TRUE(waitFor([&] { return doc.inputs().hasSkeleton() && doc.resultIsCurrent() && doc.result().complete; }))
+      << doc.lastError().toStdString();
+  EXPECT_TRUE(log.join('\n').contains(QStringLiteral("has no skeleton: extracting one first")))
+      << log.join('\n').toStdString();
+}
+
 TEST(Document, SkeletonEditsAreUndoableAndAnEditedSkeletonTravelsInTheSession) {
   Document doc;
   ASSERT_TRUE(openSampleAndRun(doc));

@@ -133,6 +133,29 @@ TEST_F(StudioWindow, AThresholdChangeUpdatesTheCountsAndThePicture) {
   EXPECT_NE(window->scene()->screenshot(), pictureBefore);
 }
 
+// Issue 23: while a slider is dragged, every partial result used to turn the view plain grey ("Region not computed
+// yet") until the complete one arrived. The previous colouring now stays, dimmed, with an "updating" note.
+TEST_F(StudioWindow, WhileANewResultIsComputedThePreviousColouringStays) {
+  ASSERT_EQ(window->scene()->colourMode(), ColourMode::Region);
+  int partialFrames = 0;
+  int plainFrames = 0;
+  QObject::connect(&doc, &Document::resultChanged, window.get(), [&] {
+    if (doc.result().complete) return;
+    ++partialFrames;
+    const LegendContent& legend = window->scene()->legend();
+    if (legend.title.isEmpty() || legend.entries.empty() || legend.notes.join(' ').contains("not computed"))
+      ++plainFrames;
+  });
+  for (const double value : {0.06, 0.07, 0.08}) {
+    doc.setParameter("similarity.threshold", value);  // each a filter change: counts first, then the regions
+    ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  }
+  EXPECT_GT(partialFrames, 0) << "no partial result came: the test measures nothing";
+  EXPECT_EQ(plainFrames, 0) << "frames without the previous colouring during the update";
+  settle();
+  EXPECT_FALSE(window->scene()->legend().notes.join(' ').contains("updating")) << "the badge stayed after the run";
+}
+
 TEST_F(StudioWindow, ClickingAVoteMatrixCellSelectsItsNodePairAndListsItsElectors) {
   VoteMatrixPanel* votes = window->voteMatrixPanel();
   window->findChild<QDockWidget*>("dock.votes")->raise();
