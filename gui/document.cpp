@@ -283,9 +283,15 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
           next.truth.reset();  // a ground truth belongs to the cloud it was read for
           next.synthesized = outcome.synthesized;
           ++next.cloudVersion;
-          // So does a skeleton: another cloud opened alone drops it (one undo step brings both back), so that no
-          // detection runs on the new cloud with the old shape's skeleton. Reopening the same file keeps it.
-          if (!outcome.skeleton && data->skeleton.nodeCount() > 0 && cloudPath != m_inputs.cloudPath) {
+          // So does a skeleton: another cloud opened alone drops the previous cloud's skeleton (one undo step
+          // brings both back), so that no detection runs on the new cloud with the old shape's skeleton. Kept: a
+          // skeleton opened before any cloud, or one that did not fit the previous cloud but fits this one (opened
+          // for it), and the skeleton when the same file is reopened.
+          const bool previousCloud = m_inputs.hasCloud() && cloudPath != m_inputs.cloudPath;
+          const bool belongsToPrevious = previousCloud && data->skeleton.nodeCount() > 0 &&
+                                         (core::skeletonFitsCloud(data->skeleton, m_inputs.data->cloud.points) ||
+                                          !core::skeletonFitsCloud(data->skeleton, outcome.cloud->points));
+          if (!outcome.skeleton && belongsToPrevious) {
             log(LogLevel::Info,
                 tr("Closed the skeleton %1: it belongs to %2 (Edit ▸ Undo brings it back)")
                     .arg(next.skeletonPath.isEmpty() ? tr("(extracted)") : QFileInfo(next.skeletonPath).fileName(),
@@ -293,6 +299,7 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
             data->skeleton = {};
             data->skeletonName.clear();
             next.skeletonPath.clear();
+            next.skeletonEdited = false;
             ++next.skeletonVersion;
           }
         }
@@ -369,6 +376,7 @@ void Document::extractSkeleton() {
                            : tr("Extracting a skeleton from %1 (Laplacian-based contraction, Cao et al. 2010)"))
                           .arg(QFileInfo(m_inputs.cloudPath).fileName()));
   const auto inputs = m_inputs.data;
+  const int cloudVersion = m_inputs.cloudVersion;
   const core::Params params = m_params;
   const auto cancel = m_extractionCancel;
   const auto faces = m_inputs.faces;
@@ -383,10 +391,16 @@ void Document::extractSkeleton() {
     }
     return outcome;
   };
-  runInBackground(this, extract, [this, cancel](ExtractionOutcome outcome) {
+  runInBackground(this, extract, [this, cancel, cloudVersion](ExtractionOutcome outcome) {
     m_extracting = false;
     m_busy = false;
     emit busyChanged(false);
+    if (m_inputs.cloudVersion != cloudVersion) {  // another cloud was opened meanwhile: not its skeleton
+      m_runAfterExtraction = false;
+      log(LogLevel::Warning, tr("The extracted skeleton was dropped: another cloud was opened while it was made"));
+      emit runFinished(false, tr("Skeleton extraction superseded"));
+      return;
+    }
     if (!outcome.error.isEmpty()) {
       m_lastError = outcome.error;
       log(LogLevel::Error, outcome.error);
@@ -560,6 +574,13 @@ void Document::applyInputs(const Inputs& inputs) {
   emit selectionChanged();
   scheduleEvaluation();
   scheduleRun();
+  // A run of the previous inputs that no new run replaced (no skeleton now, or no automatic re-run): stop it, or
+  // the Document would stay busy with a result nobody takes.
+  if (m_busy && !m_extracting && m_request != m_submitted) {
+    m_worker->cancel();
+    m_busy = false;
+    emit busyChanged(false);
+  }
 }
 
 // ---- parameters -----------------------------------------------------------------------------------------
@@ -601,9 +622,9 @@ void Document::detect() {
     if (!m_extracting) {
       log(LogLevel::Info, tr("%1 has no skeleton: extracting one first (Run ▸ Extract skeleton), then detecting")
                               .arg(QFileInfo(m_inputs.cloudPath).fileName()));
-      m_runAfterExtraction = true;
       extractSkeleton();
     }
+    m_runAfterExtraction = true;
     return;
   }
   if (!m_inputs.hasCloud()) {
@@ -623,6 +644,7 @@ void Document::run() {
   request.params = m_params;
   request.serial = ++m_request;
   const int serial = request.serial;
+  m_submitted = serial;
   m_worker->submit(std::move(request));
   m_progressClock.start();
   // A filter threshold change needs a few milliseconds of the worker to give the new counts. Giving it up to

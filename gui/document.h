@@ -283,7 +283,9 @@ class Document : public QObject {
   bool m_busy = false;
   int m_loading = 0;
   bool m_extracting = false;
-  bool m_runAfterExtraction = false;  ///< Detect was asked for without a skeleton: run once it is extracted
+  bool m_runAfterExtraction = false;
+  int m_submitted = -1;  ///< serial of the last request given to the worker  ///< Detect was asked for without a
+                         ///< skeleton: run once it is extracted
   std::shared_ptr<std::atomic<bool>> m_extractionCancel;
   QString m_lastError;
   int m_selectedNode = -1;

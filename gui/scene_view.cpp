@@ -650,8 +650,8 @@ void SceneView::recolourCloud() {
                                m_colourMode == ColourMode::Error;
   // While a new result of the same cloud is computed, its colouring is not there yet: the previous one stays,
   // dimmed (the legend says "updating"), instead of a plain grey frame on every step of a slider drag.
-  m_showingStale =
-      !available && resultColouring && m_doc->isBusy() && m_staleMode == m_colourMode && m_staleColours.size() == count;
+  m_showingStale = !available && resultColouring && m_doc->isBusy() && m_staleMode == m_colourMode &&
+                   m_staleLegendMode == m_colourMode && m_staleColours.size() == count;
   if (m_showingStale) {
     for (std::size_t i = 0; i < count; ++i)
       for (int c = 0; c < 3; ++c)
@@ -741,6 +741,7 @@ void SceneView::recolourCloud() {
 
   // A selected region stands out with its mirror partner: every other point fades towards the background.
   if (m_colouredRegion >= 0 && result.regions && !m_pointToSample.empty() &&
+      static_cast<std::size_t>(m_colouredRegion) < result.regions->regions.size() &&
       result.regions->regionOfSample.size() == m_sampling->samples.size()) {
     const auto& regionOfSample = result.regions->regionOfSample;
     const auto& regions = result.regions->regions;
@@ -1024,7 +1025,11 @@ void SceneView::updateLegend() {
     } else if (m_colourMode == ColourMode::Plain) {
       content.title.clear();
     }
-    if (available) {
+    const bool resultColouring = m_colourMode == ColourMode::Region || m_colourMode == ColourMode::Cluster ||
+                                 m_colourMode == ColourMode::Sdf || m_colourMode == ColourMode::PartnerDistance ||
+                                 m_colourMode == ColourMode::Error;
+    if (available && resultColouring) {
+      m_staleLegendMode = m_colourMode;
       m_staleLegend = LegendContent{};
       m_staleLegend.title = content.title;
       m_staleLegend.entries = content.entries;

@@ -321,6 +321,7 @@ class SceneView : public QWidget {
   std::vector<std::array<std::uint8_t, 3>> m_staleColours;  ///< vtk_adapter.h's Rgb, per point
   ColourMode m_staleMode = ColourMode::Plain;
   LegendContent m_staleLegend;
+  ColourMode m_staleLegendMode = ColourMode::Plain;  ///< the mode m_staleLegend describes
   bool m_showingStale = false;
   vtkSmartPointer<vtkActor> m_selectedSamplesActor;
   vtkSmartPointer<vtkAxesActor> m_axes;

@@ -1018,6 +1018,14 @@
         <source>Nothing to detect: open a point cloud first (File ▸ Open cloud…, Ctrl+O)</source>
         <translation>没有可检测的内容：请先打开点云（文件 ▸ 打开点云…，Ctrl+O）</translation>
     </message>
+    <message>
+        <source>The extracted skeleton was dropped: another cloud was opened while it was made</source>
+        <translation>提取的骨架已丢弃：提取期间打开了另一个点云</translation>
+    </message>
+    <message>
+        <source>Skeleton extraction superseded</source>
+        <translation>骨架提取已被取代</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::EvaluationPanel</name>

@@ -314,6 +314,10 @@ PartEvaluation evaluateParts(const EvaluatedDetection& detection, const std::vec
   std::vector<int> orbit;
   std::vector<int> region;
   result.hasRegions = !detection.sampleOrbit.empty() && !detection.sampleRegion.empty();
+  if (result.hasRegions && (detection.sampleOrbit.size() != detection.samples.size() ||
+                            detection.sampleRegion.size() != detection.samples.size())) {
+    fail("the detection's orbits or regions do not cover its " + std::to_string(detection.samples.size()) + " samples");
+  }
   for (std::size_t s = 0; s < detection.samples.size(); ++s) {
     const int point = detection.samples[s];
     if (point < 0 || static_cast<std::size_t>(point) >= pointPart.size()) fail("a sample is out of range");

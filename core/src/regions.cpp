@@ -291,6 +291,8 @@ std::size_t joinFragments(RegionResult& result, const std::vector<std::vector<in
       for (int s : pieces[k]) {
         for (int t : graph[s]) {
           const int other = regionOf[t];
+          if (other >= 0 && wholeFragment && result.regions[other].cluster == region.cluster)
+            continue;  // a small orbit goes as a whole: not into its own partner region
           if (other >= 0 && result.regions[other].cluster != region.cluster &&
               static_cast<double>(orbitSize[result.regions[other].cluster]) < tiny)
             continue;  // not into another fragment

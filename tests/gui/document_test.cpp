@@ -235,6 +235,21 @@ TEST(Document, OpeningAnotherCloudDropsTheSkeletonOfThePreviousOneInOneUndoStep)
   EXPECT_TRUE(doc.inputs().hasSkeleton());
 }
 
+TEST(Document, ASkeletonOpenedBeforeItsCloudIsKept) {
+  Document doc;
+  doc.openSkeleton(sampleSkeleton());
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  doc.openCloud(sampleCloud());
+  ASSERT_TRUE(waitFor([&] { return doc.resultIsCurrent() && doc.result().complete; })) << doc.lastError().toStdString();
+  EXPECT_TRUE(doc.inputs().hasSkeleton());
+  // Another cloud opened during a run: the skeleton goes and the Document does not stay busy.
+  doc.setParameter("sampling.count", 6000LL);
+  doc.openCloud(QStringLiteral(SYMSKEL_SAMPLES_DIR "/test_animation.off"));
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs)) << "busy with a run of the previous inputs";
+  EXPECT_FALSE(doc.inputs().hasSkeleton());
+  EXPECT_FALSE(doc.isBusy());
+}
+
 TEST(Document, DetectWithoutASkeletonExtractsOneFirstAndThenDetects) {
   Document doc;
   doc.openCloud(QStringLiteral(SYMSKEL_SAMPLES_DIR "/test_animation.off"));

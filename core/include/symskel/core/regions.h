@@ -37,8 +37,8 @@ struct RegionOptions {
   double touchShare = 0.05;
   double touchDistance = 3.0;  ///< in node spacings h
   /// Beyond the paper: a region's pieces that are not connected to its largest piece through its own samples and
-  /// hold less than this share of it join the region they touch most (regions are connected on the surface);
-  /// 0 keeps every piece.
+  /// hold less than this share of it join the region they touch most (one pass, decided on the regions before it:
+  /// two pieces that touch only each other can swap and stay apart); 0 keeps every piece.
   double fragmentShare = 0.5;
   /// Beyond the paper: an orbit with fewer samples than this share of all joins, piece by piece, the regions it
   /// touches most (a few samples cut off where the kinds meet are no part of the shape); 0 keeps every orbit.
@@ -63,10 +63,10 @@ struct RegionResult {
   std::vector<Region> regions;
   std::vector<int> regionOfSample;  ///< #M, -1 for samples in no cluster
   /// #M the orbit of each sample (its region's cluster: the spectral clusters after merging, renumbered 0 … n−1 in
-  /// the order of their first sample), -1 for samples in no cluster.
+  /// the order of their first sample before fragments moved), -1 for samples in no cluster.
   std::vector<int> clusterOfSample;
   int clusterCount = 0;  ///< orbits after merging
-  /// Per orbit: the spectral clusters merged into it (ascending).
+  /// Per orbit: the spectral clusters merged into it (ascending; not updated for fragments that moved).
   std::vector<std::vector<int>> mergedClusters;
   std::size_t movedFragmentSamples = 0;  ///< samples moved to another region to make the regions connected
 };
