@@ -56,6 +56,12 @@
 namespace symskel::gui {
 namespace {
 
+/// The colourings that come from a detection result (and are missing while a new one is computed).
+bool isResultColouring(ColourMode mode) {
+  return mode == ColourMode::Region || mode == ColourMode::Cluster || mode == ColourMode::Sdf ||
+         mode == ColourMode::PartnerDistance || mode == ColourMode::Error;
+}
+
 /// Each sample's orbit: the regions' merged clusters where the result has regions, else the spectral labels (empty
 /// without either).
 const std::vector<int>& clusterLabels(const core::DetectionResult& result) {
@@ -645,9 +651,7 @@ void SceneView::recolourCloud() {
   const std::size_t count = cloud.size();
   std::vector<Rgb> colours(count, kPlainColour);
   const bool available = isColourModeAvailable(m_colourMode);
-  const bool resultColouring = m_colourMode == ColourMode::Region || m_colourMode == ColourMode::Cluster ||
-                               m_colourMode == ColourMode::Sdf || m_colourMode == ColourMode::PartnerDistance ||
-                               m_colourMode == ColourMode::Error;
+  const bool resultColouring = isResultColouring(m_colourMode);
   // While a new result of the same cloud is computed, its colouring is not there yet: the previous one stays,
   // dimmed (the legend says "updating"), instead of a plain grey frame on every step of a slider drag.
   m_showingStale = !available && resultColouring && m_doc->isBusy() && m_staleMode == m_colourMode &&
@@ -924,13 +928,7 @@ void SceneView::updateLegend() {
     content.title = colourModeName();
     if (!available && m_showingStale) {
       // The previous result's colours stay (dimmed) while the new one is computed, with their legend.
-      content.title = m_staleLegend.title;
-      content.entries = m_staleLegend.entries;
-      content.moreEntries = m_staleLegend.moreEntries;
-      content.colourBar = m_staleLegend.colourBar;
-      content.barMap = m_staleLegend.barMap;
-      content.barMin = m_staleLegend.barMin;
-      content.barMax = m_staleLegend.barMax;
+      content = m_staleLegend;  // only the colour section was saved
       content.notes << tr("updating… (showing the previous result, dimmed)");
     } else if (!available) {
       if (m_colourMode == ColourMode::InputColour) {
@@ -1025,19 +1023,9 @@ void SceneView::updateLegend() {
     } else if (m_colourMode == ColourMode::Plain) {
       content.title.clear();
     }
-    const bool resultColouring = m_colourMode == ColourMode::Region || m_colourMode == ColourMode::Cluster ||
-                                 m_colourMode == ColourMode::Sdf || m_colourMode == ColourMode::PartnerDistance ||
-                                 m_colourMode == ColourMode::Error;
-    if (available && resultColouring) {
+    if (available && isResultColouring(m_colourMode)) {  // the colour section so far, for the dimmed view
       m_staleLegendMode = m_colourMode;
-      m_staleLegend = LegendContent{};
-      m_staleLegend.title = content.title;
-      m_staleLegend.entries = content.entries;
-      m_staleLegend.moreEntries = content.moreEntries;
-      m_staleLegend.colourBar = content.colourBar;
-      m_staleLegend.barMap = content.barMap;
-      m_staleLegend.barMin = content.barMin;
-      m_staleLegend.barMax = content.barMax;
+      m_staleLegend = content;
     }
   }
 
