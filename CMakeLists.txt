@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C as well as CXX: Debian's VTK config needs MPI::MPI_C at generate time (../shared/notes/vtk-qt6.md).
+# C as well as CXX: Debian's VTK config needs MPI::MPI_C at generate time.
 project(SymSkel VERSION 0.1.0 DESCRIPTION "Skeleton-based intrinsic symmetry detection on point clouds"
         LANGUAGES C CXX)
 

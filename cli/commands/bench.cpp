@@ -7,6 +7,7 @@
 #include "console.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/evaluation.h"
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/skeleton_extraction.h"
@@ -365,27 +366,12 @@ DetectRun measureDetection(const BenchInput& input, const core::Params& params, 
 }
 
 /// Adjusted Rand index of two labelings over the samples both label (≥ 0): 1 = the same partition.
-double adjustedRand(const std::vector<int>& a, const std::vector<int>& b) {
-  std::map<std::pair<int, int>, double> joint;
-  std::map<int, double> rows;
-  std::map<int, double> cols;
-  double n = 0;
+double adjustedRand(const std::vector<int>& a, std::vector<int> b) {
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    if (a[i] < 0 || b[i] < 0) continue;
-    joint[{a[i], b[i]}] += 1;
-    rows[a[i]] += 1;
-    cols[b[i]] += 1;
-    n += 1;
+    if (a[i] < 0) b[i] = -1;  // core::adjustedRandIndex skips the items b leaves unlabelled
   }
-  const auto choose2 = [](double x) { return x * (x - 1) / 2; };
-  double index = 0, sumRows = 0, sumCols = 0;
-  for (const auto& [key, count] : joint) index += choose2(count);
-  for (const auto& [key, count] : rows) sumRows += choose2(count);
-  for (const auto& [key, count] : cols) sumCols += choose2(count);
-  if (n < 2) return 1.0;
-  const double expected = sumRows * sumCols / choose2(n);
-  const double maximum = 0.5 * (sumRows + sumCols);
-  return maximum == expected ? 1.0 : (index - expected) / (maximum - expected);
+  b.resize(a.size(), -1);
+  return core::adjustedRandIndex(a, b);
 }
 
 /// The sparse path against the dense reference on the same input.

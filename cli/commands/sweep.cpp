@@ -579,8 +579,9 @@ bool executeRun(const SweepConfig& config, const RunInput& input, const std::str
     const core::DetectionResult result = core::detectSymmetry(*inputs, config.params, sink);
     record.detectMs = millisecondsSince(start);
     if (result.status == core::Status::Cancelled) return false;
-    const core::CorrespondenceEvaluation evaluation = core::evaluateCorrespondence(
-        input.scored.empty() ? input.points : input.scored, core::evaluatedDetection(result), input.truth, {});
+    const core::EvaluatedDetection detection = core::evaluatedDetection(result);
+    const core::CorrespondenceEvaluation evaluation =
+        core::evaluateCorrespondence(input.scored.empty() ? input.points : input.scored, detection, input.truth, {});
     record.samples = evaluation.sampleCount;
     record.evaluated = evaluation.evaluatedCount;
     record.rate5 = evaluation.diagonal.atReport;
@@ -594,8 +595,7 @@ bool executeRun(const SweepConfig& config, const RunInput& input, const std::str
       record.spectralClusters = result.stats.spectralClusters;
     }
     if (!input.parts.empty()) {
-      const core::PartEvaluation parts =
-          core::evaluateParts(core::evaluatedDetection(result), input.parts, input.truth);
+      const core::PartEvaluation parts = core::evaluateParts(detection, input.parts, input.truth);
       record.hasParts = parts.hasRegions;
       record.clusterAri = parts.clusterAri;
       record.regionAri = parts.regionAri;

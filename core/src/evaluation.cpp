@@ -332,12 +332,12 @@ PartEvaluation evaluateParts(const EvaluatedDetection& detection, const std::vec
   }
   result.labelledSamples = truePart.size();
   if (truePart.empty()) fail("no sample lies on a labelled part");
-  std::vector<int> distinct = truePart;
-  std::sort(distinct.begin(), distinct.end());
-  result.partCount = static_cast<std::size_t>(std::unique(distinct.begin(), distinct.end()) - distinct.begin());
-  distinct = trueOrbit;
-  std::sort(distinct.begin(), distinct.end());
-  result.orbitCount = static_cast<std::size_t>(std::unique(distinct.begin(), distinct.end()) - distinct.begin());
+  const auto distinctCount = [](std::vector<int> labels) {
+    std::sort(labels.begin(), labels.end());
+    return static_cast<std::size_t>(std::unique(labels.begin(), labels.end()) - labels.begin());
+  };
+  result.partCount = distinctCount(truePart);
+  result.orbitCount = distinctCount(trueOrbit);
   if (result.hasRegions) {
     result.clusterAri = adjustedRandIndex(orbit, trueOrbit);
     result.regionAri = adjustedRandIndex(region, truePart);

@@ -73,19 +73,48 @@ std::vector<std::vector<int>> sampleGraph(const RegionInputs& in, const RegionOp
   const std::vector<Vec3>& positions = *in.positions;
   const std::vector<int>& sampleNode = *in.sampleNode;
   const double reach = options.touchDistance * in.spacing;
-  std::vector<std::set<int>> linked(positions.size());
   if (positions.empty()) return {};
+  std::vector<std::vector<int>> graph(positions.size());
   const PointIndex index(positions);
   for (std::size_t s = 0; s < positions.size(); ++s) {
     for (int t : index.nearestK(positions[s], options.neighbours + 1)) {
       if (t == static_cast<int>(s) || (*in.geodesics)(sampleNode[s], sampleNode[t]) > reach) continue;
-      linked[s].insert(t);
-      linked[t].insert(static_cast<int>(s));
+      graph[s].push_back(t);
+      graph[t].push_back(static_cast<int>(s));
     }
   }
-  std::vector<std::vector<int>> graph(positions.size());
-  for (std::size_t s = 0; s < positions.size(); ++s) graph[s].assign(linked[s].begin(), linked[s].end());
+  for (std::vector<int>& neighbours : graph) {
+    std::sort(neighbours.begin(), neighbours.end());
+    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+  }
   return graph;
+}
+
+// The connected pieces of `samples` in `graph` restricted to the samples for which `inside` holds, in the order
+// their first sample comes in `samples` (each piece in the order it was reached).
+template <class Inside>
+std::vector<std::vector<int>> connectedPieces(const std::vector<int>& samples,
+                                              const std::vector<std::vector<int>>& graph, Inside inside) {
+  std::vector<std::vector<int>> pieces;
+  std::vector<bool> reached(graph.size(), false);
+  for (int start : samples) {
+    if (reached[start]) continue;
+    pieces.emplace_back();
+    std::vector<int> stack{start};
+    reached[start] = true;
+    while (!stack.empty()) {
+      const int at = stack.back();
+      stack.pop_back();
+      pieces.back().push_back(at);
+      for (int t : graph[at]) {
+        if (!reached[t] && inside(t)) {
+          reached[t] = true;
+          stack.push_back(t);
+        }
+      }
+    }
+  }
+  return pieces;
 }
 
 // The two sides of a pair orbit as the two largest pieces its samples fall into on the surface, when they are
@@ -96,26 +125,13 @@ std::vector<int> sidesByPieces(const std::vector<int>& members, const RegionInpu
                                const std::vector<std::vector<int>>& graph, const std::vector<int>& fallback) {
   std::map<int, int> local;  // sample → position in members
   for (std::size_t k = 0; k < members.size(); ++k) local[members[k]] = static_cast<int>(k);
+  const std::vector<std::vector<int>> pieces =
+      connectedPieces(members, graph, [&](int t) { return local.count(t) != 0; });
   std::vector<int> piece(members.size(), -1);
   std::vector<std::size_t> size;
-  for (std::size_t k = 0; k < members.size(); ++k) {
-    if (piece[k] >= 0) continue;
-    const int id = static_cast<int>(size.size());
-    size.push_back(0);
-    std::vector<int> stack{static_cast<int>(k)};
-    piece[k] = id;
-    while (!stack.empty()) {
-      const int at = stack.back();
-      stack.pop_back();
-      ++size[id];
-      for (int t : graph[members[at]]) {
-        const auto it = local.find(t);
-        if (it != local.end() && piece[it->second] < 0) {
-          piece[it->second] = id;
-          stack.push_back(it->second);
-        }
-      }
-    }
+  for (const std::vector<int>& samples : pieces) {
+    for (int sample : samples) piece[local.at(sample)] = static_cast<int>(size.size());
+    size.push_back(samples.size());
   }
   if (size.size() < 2) return {};
   std::vector<int> order(size.size());
@@ -195,25 +211,12 @@ std::vector<std::vector<int>> connectedParts(const std::vector<std::vector<int>>
   std::vector<std::vector<int>> parts;
   std::vector<int> partOf(pieceOf.size(), -1);
   for (std::size_t piece = 0; piece < pieces.size(); ++piece) {
-    for (int start : pieces[piece]) {
-      if (partOf[start] >= 0) continue;
-      const int id = static_cast<int>(parts.size());
-      parts.emplace_back();
+    for (std::vector<int>& part :
+         connectedPieces(pieces[piece], graph, [&](int t) { return pieceOf[t] == static_cast<int>(piece); })) {
+      std::sort(part.begin(), part.end());
+      for (int s : part) partOf[s] = static_cast<int>(parts.size());
       pieceOfPart.push_back(static_cast<int>(piece));
-      std::vector<int> stack{start};
-      partOf[start] = id;
-      while (!stack.empty()) {
-        const int at = stack.back();
-        stack.pop_back();
-        parts.back().push_back(at);
-        for (int t : graph[at]) {
-          if (partOf[t] < 0 && pieceOf[t] == static_cast<int>(piece)) {
-            partOf[t] = id;
-            stack.push_back(t);
-          }
-        }
-      }
-      std::sort(parts.back().begin(), parts.back().end());
+      parts.push_back(std::move(part));
     }
   }
   for (std::size_t s = 0; s < pieceOf.size(); ++s) pieceOf[s] = partOf[s];
@@ -261,23 +264,8 @@ std::size_t joinFragments(RegionResult& result, const std::vector<std::vector<in
   for (const Region& region : result.regions) {
     const bool wholeFragment = static_cast<double>(orbitSize[region.cluster]) < tiny;
     // Connected pieces of the region through its own samples.
-    std::map<int, int> piece;  // sample → piece
-    std::vector<std::vector<int>> pieces;
-    for (int start : region.samples) {
-      if (piece.count(start) != 0) continue;
-      pieces.emplace_back();
-      std::vector<int> stack{start};
-      piece[start] = static_cast<int>(pieces.size()) - 1;
-      while (!stack.empty()) {
-        const int s = stack.back();
-        stack.pop_back();
-        pieces.back().push_back(s);
-        for (int t : graph[s]) {
-          if (regionOf[t] == region.id && piece.emplace(t, static_cast<int>(pieces.size()) - 1).second)
-            stack.push_back(t);
-        }
-      }
-    }
+    const std::vector<std::vector<int>> pieces =
+        connectedPieces(region.samples, graph, [&](int t) { return regionOf[t] == region.id; });
     if (pieces.size() < 2 && !wholeFragment) continue;
     std::size_t largest = 0;
     for (std::size_t k = 1; k < pieces.size(); ++k) {

@@ -52,7 +52,7 @@ struct SupportOptions {
   /// §3.3.4: a pair passes with more than fraction · C(N, 2) supporting pairs (paper: p_d = 0.01% = 1e-4).
   double fraction = 1e-4;
   /// ε for the equalities of Eq. 1, in units of the node spacing h (paper: silent). 0.25 h keeps ε "well
-  /// under the node spacing", which paper-calibration.md measured to matter when counting over all pairs.
+  /// under the node spacing", which matters when counting over all pairs (README: where SymSkel departs).
   double tolerance = 0.25;
   SupportDomain domain = SupportDomain::Survivors;
   DeviationForm deviation = DeviationForm::Absolute;

@@ -15,8 +15,8 @@ namespace symskel::core {
 enum class PointMapMethod {
   /// Beyond the paper (default): per node, an improper rigid transform (a reflection) fitted to the symmetric
   /// node pairs within a geodesic window; each sample is mirrored by a blend of its nodes' transforms and
-  /// snapped to the nearest input point associated with the partner node. Measured pr 0.60 → 0.99
-  /// (paper-calibration.md).
+  /// snapped to the nearest input point associated with the partner node (measured against the paper's reading:
+  /// README, where SymSkel departs from the paper).
   ReflectiveAlignment,
   /// The paper's reading: the sample j ≠ i with the largest C_ij in the SCM.
   ScmArgmax,
