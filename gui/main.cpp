@@ -226,17 +226,25 @@ int main(int argc, char** argv) {
   const QCommandLineOption frameTimes(
       "frame-times",
       QApplication::translate("main", "Print the 3D view's frame times: N frames turning once around, N still."), "N");
+  const QCommandLineOption inspect(
+      "inspect",
+      QApplication::translate("main",
+                              "Inspect this cloud point when done, as a click on it would (its partner, error)."),
+      "point");
+  const QCommandLineOption measure(
+      "measure", QApplication::translate("main", "Measure the distance between two cloud points when done."), "A,B");
   const QCommandLineOption noRecovery("no-recovery",
                                       QApplication::translate("main", "Do not offer to recover an autosaved session."));
-  parser.addOptions({cloud, skeleton, truth, params, session, run, hole, complete, screenshot, panelShots, frameTimes,
-                     size, quit, lang, noRecovery});
+  parser.addOptions({cloud, skeleton, truth, params, session, run, hole, complete, inspect, measure, screenshot,
+                     panelShots, frameTimes, size, quit, lang, noRecovery});
   parser.addPositionalArgument("files", QApplication::translate("main", "Files to open (clouds, skeletons, sessions)."),
                                "[files...]");
   parser.process(app);
   installTranslations(app, parser.value(lang));
 
   const bool scripted = parser.isSet(quit) || parser.isSet(screenshot) || parser.isSet(run) ||
-                        parser.isSet(panelShots) || parser.isSet(complete) || parser.isSet(frameTimes);
+                        parser.isSet(panelShots) || parser.isSet(complete) || parser.isSet(frameTimes) ||
+                        parser.isSet(inspect) || parser.isSet(measure);
   std::vector<std::pair<symskel::core::Vec3, double>> spheres;
   for (const QString& text : parser.values(hole)) {
     const auto sphere = parseSphere(text);
@@ -279,6 +287,38 @@ int main(int argc, char** argv) {
                   QApplication::translate("main", "--frame-times %1: expected a frame count from 1 to 10000")
                       .arg(parser.value(frameTimes)));
     }
+  }
+
+  // Point indices are checked against the cloud once it is loaded.
+  auto parsePoints = [](const QString& text, int count) -> std::optional<std::vector<int>> {
+    const QStringList parts = text.split(',');
+    if (parts.size() != count) return std::nullopt;
+    std::vector<int> points;
+    for (const QString& part : parts) {
+      bool ok = false;
+      const int point = part.trimmed().toInt(&ok);
+      if (!ok || point < 0) return std::nullopt;
+      points.push_back(point);
+    }
+    return points;
+  };
+  std::vector<int> inspected;
+  std::vector<int> measured;
+  if (parser.isSet(inspect)) {
+    const auto points = parsePoints(parser.value(inspect), 1);
+    if (!points)
+      return fail(
+          kExitUsage,
+          QApplication::translate("main", "--inspect %1: expected a point index (0, 1, …)").arg(parser.value(inspect)));
+    inspected = *points;
+  }
+  if (parser.isSet(measure)) {
+    const auto points = parsePoints(parser.value(measure), 2);
+    if (!points)
+      return fail(
+          kExitUsage,
+          QApplication::translate("main", "--measure %1: expected two point indices, A,B").arg(parser.value(measure)));
+    measured = *points;
   }
 
   Document doc;
@@ -378,6 +418,20 @@ int main(int argc, char** argv) {
       if (!result.points.empty() && !panel->accept()) failure = panel->statusText();
       if (failure.isEmpty() && !doc.waitUntilIdle(kRunTimeoutMs))
         failure = QApplication::translate("main", "timed out");
+    }
+  }
+  if (failure.isEmpty() && (!inspected.empty() || !measured.empty())) {
+    const std::size_t cloudSize = doc.inputs().hasCloud() ? doc.inputs().data->cloud.size() : 0;
+    for (const std::vector<int>* points : {&inspected, &measured})
+      for (const int point : *points)
+        if (static_cast<std::size_t>(point) >= cloudSize && failure.isEmpty())
+          failure = QApplication::translate("main", "point %1: the cloud has %2 points (--inspect, --measure)")
+                        .arg(point)
+                        .arg(cloudSize);
+    if (failure.isEmpty() && !inspected.empty()) window.scene()->setInspectedPoint(inspected.front());
+    if (failure.isEmpty() && !measured.empty()) {
+      window.scene()->setMeasuring(true);
+      for (const int point : measured) window.scene()->addMeasuredPoint(point);
     }
   }
   if (failure.isEmpty() && frames > 0) {

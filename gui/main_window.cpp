@@ -371,6 +371,7 @@ void MainWindow::createMenus() {
   layers->addActions(m_scene->layerActions());
   QMenu* colours = m_viewMenu->addMenu(tr("&Colour points by"));
   colours->addActions(m_scene->colourModeActions());
+  m_viewMenu->addAction(m_scene->measureAction());
   m_viewMenu->addSeparator();
   QMenu* panels = m_viewMenu->addMenu(tr("&Panels"));
   for (QDockWidget* dock : findChildren<QDockWidget*>()) panels->addAction(dock->toggleViewAction());
@@ -413,6 +414,7 @@ void MainWindow::createMenus() {
   viewTools->addSeparator();
   viewTools->addAction(m_scene->moveJointsAction());
   viewTools->addAction(m_scene->paintHoleAction());
+  viewTools->addAction(m_scene->measureAction());
 }
 
 int MainWindow::selectedInputNode() {

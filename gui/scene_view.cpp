@@ -34,6 +34,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QApplication>
 #include <QColorDialog>
 #include <QElapsedTimer>
 #include <QJsonArray>
@@ -41,6 +42,8 @@
 #include <QLocale>
 #include <QMouseEvent>
 #include <QRubberBand>
+#include <QTimer>
+#include <QToolTip>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -191,6 +194,12 @@ SceneView::SceneView(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
   m_legend = new LegendWidget(this);
   m_legend->move(10, 10);
   m_legend->raise();
+  m_inspector = new LegendWidget(this);
+  m_inspector->hide();
+  m_hoverTimer = new QTimer(this);
+  m_hoverTimer->setSingleShot(true);
+  m_hoverTimer->setInterval(350);
+  connect(m_hoverTimer, &QTimer::timeout, this, &SceneView::showHoverTooltip);
 
   setUpScene();
   createActions();
@@ -212,6 +221,7 @@ SceneView::SceneView(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
   connect(m_view, &VtkView::clicked, this, &SceneView::pick);
   connect(m_view, &QOpenGLWidget::frameSwapped, this, &SceneView::rendered);
   m_view->installEventFilter(this);
+  m_view->setMouseTracking(true);  // the hover tooltip and the joints mode's cursor
   onInputsChanged();
 }
 
@@ -304,6 +314,9 @@ void SceneView::setUpScene() {
   m_previewActor = markerActor(base, 5);
   m_completionPairsActor = lineActor(m_overlay, 2.5);
   m_completionNodesActor = markerActor(m_overlay, 9);
+  m_inspectLinesActor = lineActor(m_overlay, 3.0);
+  m_inspectLinesActor->GetProperty()->SetRenderLinesAsTubes(true);
+  m_inspectMarkersActor = markerActor(m_overlay, 13);
 
   m_axes = vtkSmartPointer<vtkAxesActor>::New();
   for (vtkCaptionActor2D* caption :
@@ -450,6 +463,16 @@ void SceneView::createActions() {
   m_paintHoleAction->setToolTip(paintTip);
   m_paintHoleAction->setStatusTip(paintTip);
   connect(m_paintHoleAction, &QAction::toggled, this, &SceneView::setPaintingHoles);
+
+  m_measureAction = new QAction(tr("&Measure"), this);
+  m_measureAction->setIconText(tr("Measure"));
+  m_measureAction->setShortcut(QKeySequence(tr("D")));
+  m_measureAction->setCheckable(true);
+  const QString measureTip =
+      tr("Measure the distance between two points of the cloud: click one, then the other (Esc clears)");
+  m_measureAction->setToolTip(measureTip);
+  m_measureAction->setStatusTip(measureTip);
+  connect(m_measureAction, &QAction::toggled, this, &SceneView::setMeasuring);
 }
 
 // ---- document signals -------------------------------------------------------------------------------------
@@ -466,6 +489,10 @@ void SceneView::onInputsChanged() {
     rebuildCloudGeometry();
     m_sampling.reset();
     m_pointToSample.clear();
+    if (!completedOnly) {
+      m_inspected = -1;  // indices into another cloud
+      m_measured.clear();
+    }
   }
   rebuildFromResult();
   rebuildCompletionOverlay();
@@ -492,6 +519,7 @@ void SceneView::rebuildFromResult() {
   rebuildSelection();
   updateActionStates();
   updateLegend();
+  updateInspector();
 }
 
 void SceneView::onResultChanged() {
@@ -501,6 +529,14 @@ void SceneView::onResultChanged() {
 }
 
 void SceneView::onSelectionChanged() {
+  const bool nothingSelected = m_doc->selectedNode() < 0 && !m_doc->hasSelectedPair() && m_doc->selectedRegion() < 0 &&
+                               m_doc->selectedSamples().empty();
+  if (nothingSelected && (m_inspected >= 0 || !m_measured.empty())) {
+    // Edit ▸ Clear Selection (Esc) and a click on nothing also clear the inspected point and the distance.
+    m_inspected = -1;
+    m_measured.clear();
+    updateInspector();
+  }
   if (m_doc->selectedRegion() != m_colouredRegion) recolourCloud();
   rebuildSelection();
   updateLegend();
@@ -515,6 +551,7 @@ void SceneView::onShownPairsChanged() {
 
 void SceneView::onEvaluationChanged() {
   updateActionStates();
+  updateInspector();
   if (m_colourMode != ColourMode::Error) return;
   recolourCloud();
   updateLegend();
@@ -1399,6 +1436,7 @@ void SceneView::resizeEvent(QResizeEvent* event) {
   m_legend->move(m_legend->isCompact() ? 6 : 10, m_legend->isCompact() ? 6 : 10);
   if (m_pointSize <= 0) applyPointSize();
   updateLegend();
+  updateInspector();
 }
 
 // ---- picking and level of detail --------------------------------------------------------------------------------
@@ -1417,35 +1455,51 @@ int SceneView::nodeAt(const QPointF& displayPosition) const {
 }
 
 void SceneView::pick(const QPoint& displayPosition) {
-  const double x = displayPosition.x();
-  const double y = displayPosition.y();
-  if (const int node = nodeAt(displayPosition); node >= 0) {
-    m_doc->selectNode(node);
+  const QPointF widget = m_view->fromDisplay(QPointF(displayPosition));
+  if (m_measuring) {
+    if (const int point = cloudPointAt(widget); point >= 0) addMeasuredPoint(point);
     return;
   }
-  if (m_inputs != nullptr && !m_inputs->cloud.empty() && m_layerVisible[0]) {
-    // The cell picker returns the front-most vertex within the tolerance (a point picker takes the one nearest
-    // the ray, which may lie on the far side of the shape).
-    auto picker = vtkSmartPointer<vtkCellPicker>::New();
-    picker->SetTolerance(0.004);
-    picker->PickFromListOn();
-    picker->AddPickList(m_cloudActor);
-    if (picker->Pick(x, y, 0, m_view->renderer()) != 0 && picker->GetPointId() >= 0) {
-      const auto point = static_cast<std::size_t>(picker->GetPointId());
-      const core::DetectionResult& result = m_doc->result();
-      if (m_colourMode == ColourMode::Error && isColourModeAvailable(ColourMode::Error)) describeError(point);
-      if (point < m_pointToSample.size() && result.regions &&
-          result.regions->regionOfSample.size() == m_sampling->samples.size()) {
-        m_doc->selectRegion(result.regions->regionOfSample[static_cast<std::size_t>(m_pointToSample[point])]);
-        return;
-      }
-      if (resultFitsCloud() && m_skeletonSource == result.skeleton) {
-        m_doc->selectNode(result.surface->pointToNode[point]);
-        return;
-      }
-    }
+  if (const int node = nodeAt(displayPosition); node >= 0) {
+    m_doc->selectNode(node);
+    setInspectedPoint(-1);
+    return;
   }
-  m_doc->clearSelection();
+  const int point = cloudPointAt(widget);
+  if (point < 0) {
+    m_doc->clearSelection();
+    setInspectedPoint(-1);
+    return;
+  }
+  const auto p = static_cast<std::size_t>(point);
+  const core::DetectionResult& result = m_doc->result();
+  if (m_colourMode == ColourMode::Error && isColourModeAvailable(ColourMode::Error)) describeError(p);
+  if (p < m_pointToSample.size() && result.regions &&
+      result.regions->regionOfSample.size() == m_sampling->samples.size()) {
+    m_doc->selectRegion(result.regions->regionOfSample[static_cast<std::size_t>(m_pointToSample[p])]);
+  } else if (resultFitsCloud() && m_skeletonSource == result.skeleton) {
+    m_doc->selectNode(result.surface->pointToNode[p]);
+  } else {
+    m_doc->clearSelection();
+  }
+  setInspectedPoint(point);
+}
+
+int SceneView::cloudPointAt(const QPointF& widgetPosition) const {
+  if (m_inputs == nullptr || m_inputs->cloud.empty() || !m_layerVisible[0]) return -1;
+  const QPointF display = m_view->toDisplay(widgetPosition);
+  // The cell picker returns the front-most vertex within the tolerance (a point picker takes the one nearest
+  // the ray, which may lie on the far side of the shape).
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->SetTolerance(0.004);
+  picker->PickFromListOn();
+  picker->AddPickList(m_cloudActor);
+  if (picker->Pick(display.x(), display.y(), 0, m_view->renderer()) == 0 || picker->GetPointId() < 0) return -1;
+  const auto id = static_cast<std::size_t>(picker->GetPointId());
+  // While the camera moves the mapper draws the subset: its ids are subset positions.
+  if (m_cloudMapper->GetInput() == m_cloudSubset.GetPointer() && !m_interactionSubset.empty())
+    return id < m_interactionSubset.size() ? m_interactionSubset[id] : -1;
+  return id < m_inputs->cloud.size() ? static_cast<int>(id) : -1;
 }
 
 QColor SceneView::pointColour(std::size_t point) const {
@@ -1541,7 +1595,10 @@ void SceneView::onStartRender() {
 
 void SceneView::setMovingJoints(bool on) {
   if (on == m_movingJoints) return;
-  if (on) setPaintingHoles(false);
+  if (on) {
+    setPaintingHoles(false);
+    setMeasuring(false);
+  }
   m_movingJoints = on;
   m_moveJointsAction->setChecked(on);
   if (m_drag) finishNodeDrag(false);
@@ -1559,6 +1616,22 @@ std::optional<core::Vec3> SceneView::draggedPosition() const {
 }
 
 bool SceneView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == m_view) {
+    // The hover tooltip: shown where the mouse rests on the cloud, gone as soon as it moves or leaves.
+    if (event->type() == QEvent::MouseMove) {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      QToolTip::hideText();
+      if (mouse->buttons() == Qt::NoButton) {
+        m_hoverPosition = mouse->position();
+        m_hoverTimer->start();
+      } else {
+        m_hoverTimer->stop();
+      }
+    } else if (event->type() == QEvent::Leave || event->type() == QEvent::MouseButtonPress ||
+               event->type() == QEvent::Wheel) {
+      m_hoverTimer->stop();
+    }
+  }
   if (watched == m_view && m_paintingHoles) return handlePaintModeEvent(event);
   if (watched != m_view || !m_movingJoints) return QWidget::eventFilter(watched, event);
   switch (event->type()) {
@@ -1701,7 +1774,10 @@ namespace symskel::gui {
 
 void SceneView::setPaintingHoles(bool on) {
   if (on == m_paintingHoles) return;
-  if (on) setMovingJoints(false);
+  if (on) {
+    setMovingJoints(false);
+    setMeasuring(false);
+  }
   m_paintingHoles = on;
   m_paintHoleAction->setChecked(on);
   m_stroking = false;
@@ -1863,6 +1939,231 @@ void SceneView::rebuildCompletionOverlay() {
   for (std::size_t k = 0; k < n; ++k)
     std::memcpy(colours->GetPointer(static_cast<vtkIdType>(3 * (2 * k + 1))), kTargetColour.data(), 3);
   vtkMapper::SafeDownCast(m_completionNodesActor->GetMapper())->SetInputDataObject(nodes);
+}
+
+}  // namespace symskel::gui
+
+// ---- inspecting points and measuring ----------------------------------------------------------------------------
+
+namespace symskel::gui {
+namespace {
+
+constexpr Rgb kInspectedColour{250, 250, 250};
+constexpr Rgb kPartnerColour{110, 220, 255};
+constexpr Rgb kTruePartnerColour{90, 230, 120};
+constexpr Rgb kMeasureColour{255, 214, 0};
+
+}  // namespace
+
+PointInspection SceneView::inspection() const {
+  if (m_inputs == nullptr || m_inspected < 0) return {};
+  const core::DetectionResult& result = m_doc->result();
+  // The nearest-sample map is the result's only while the result belongs to this cloud.
+  static const std::vector<int> kNone;
+  const bool fits = resultFitsCloud() && m_sampling == result.sampling;
+  const auto evaluation = m_doc->evaluation();
+  return gui::inspectPoint(m_inspected, m_inputs->cloud, fits ? m_pointToSample : kNone, result, evaluation.get());
+}
+
+void SceneView::setInspectedPoint(int point) {
+  if (m_inputs == nullptr || point < 0 || static_cast<std::size_t>(point) >= m_inputs->cloud.size()) point = -1;
+  if (point == m_inspected) return;
+  m_inspected = point;
+  updateInspector();
+  sceneChanged();
+}
+
+void SceneView::setMeasuring(bool on) {
+  if (on == m_measuring) return;
+  if (on) {
+    setMovingJoints(false);
+    setPaintingHoles(false);
+  }
+  m_measuring = on;
+  m_measureAction->setChecked(on);
+  if (on) {
+    m_view->setCursor(Qt::CrossCursor);
+  } else {
+    m_view->unsetCursor();
+    m_measured.clear();
+  }
+  updateInspector();
+  sceneChanged();
+  emit statusMessage(on ? tr("Measure: click two points of the cloud; the camera still turns with a drag") : QString());
+}
+
+void SceneView::addMeasuredPoint(int point) {
+  if (m_inputs == nullptr || point < 0 || static_cast<std::size_t>(point) >= m_inputs->cloud.size()) return;
+  if (m_measured.size() == 2) m_measured.clear();
+  m_measured.push_back(point);
+  updateInspector();
+  sceneChanged();
+  if (m_measured.size() == 2) {
+    const auto& points = m_inputs->cloud.points;
+    const double distance =
+        (points[static_cast<std::size_t>(m_measured[1])] - points[static_cast<std::size_t>(m_measured[0])]).norm();
+    const QLocale locale;
+    emit statusMessage(tr("Distance between points %1 and %2: %3 (%4% of the diagonal)")
+                           .arg(locale.toString(m_measured[0]), locale.toString(m_measured[1]),
+                                locale.toString(distance, 'g', 5),
+                                locale.toString(m_cloudDiagonal > 0 ? 100 * distance / m_cloudDiagonal : 0, 'f', 2)));
+  }
+}
+
+LegendContent SceneView::inspectionContent(const PointInspection& inspection) const {
+  LegendContent content;
+  if (inspection.point < 0) return content;
+  const QLocale locale;
+  const double diagonal = m_cloudDiagonal;
+  auto percent = [&](double distance) {
+    return locale.toString(diagonal > 0 ? 100 * distance / diagonal : 0.0, 'f', 2);
+  };
+  auto coordinates = [&](const core::Vec3& v) {
+    return tr("(%1, %2, %3)")
+        .arg(locale.toString(v.x(), 'g', 5), locale.toString(v.y(), 'g', 5), locale.toString(v.z(), 'g', 5));
+  };
+  content.title = tr("Point %1").arg(locale.toString(inspection.point));
+  content.entries.push_back({qColour(kInspectedColour), coordinates(inspection.position), LegendEntry::Shape::Disc});
+  const core::DetectionResult& result = m_doc->result();
+  if (inspection.region >= 0 && result.regions) {
+    const QString kind =
+        inspection.regionPartner >= 0
+            ? tr("region %1, the mirror of region %2").arg(inspection.region).arg(inspection.regionPartner)
+            : tr("region %1, self-symmetric").arg(inspection.region);
+    content.entries.push_back(
+        {regionColour(result.regions->regions, inspection.region), kind, LegendEntry::Shape::Square});
+  } else if (inspection.sample >= 0 && result.regions) {
+    content.notes << tr("in no region (its sample is unassigned)");
+  }
+  if (inspection.sample < 0) {
+    content.notes << tr("no detection of this cloud yet: no partner");
+    return content;
+  }
+  if (inspection.partnerPoint >= 0) {
+    content.entries.push_back(
+        {qColour(kPartnerColour),
+         tr("partner point %1 · %2 (%3% of the diagonal)")
+             .arg(locale.toString(inspection.partnerPoint), locale.toString(inspection.partnerDistance, 'g', 4),
+                  percent(inspection.partnerDistance)),
+         LegendEntry::Shape::Disc});
+  } else {
+    content.notes << tr("no detected partner");
+  }
+  if (!inspection.truePartners.empty()) {
+    QStringList partners;
+    for (const int partner : inspection.truePartners) partners << locale.toString(partner);
+    const QString error = inspection.error < 0 ? tr("not evaluated")
+                          : std::isfinite(inspection.error)
+                              ? tr("error %1% of the diagonal").arg(locale.toString(100 * inspection.error, 'f', 2))
+                              : tr("no detected partner within reach");
+    content.entries.push_back({qColour(kTruePartnerColour),
+                               tr("true partner %1 · %2").arg(partners.join(QStringLiteral(", ")), error),
+                               LegendEntry::Shape::Disc});
+  } else if (m_doc->hasTruth()) {
+    content.notes << tr("no true partner in the ground truth");
+  }
+  if (inspection.samplePoint != inspection.point)
+    content.notes << tr("the map is defined on samples: through sample %1 (point %2)")
+                         .arg(locale.toString(inspection.sample), locale.toString(inspection.samplePoint));
+  else
+    content.notes << tr("sample %1").arg(locale.toString(inspection.sample));
+  return content;
+}
+
+void SceneView::updateInspector() {
+  std::vector<core::Vec3> markers;
+  std::vector<Rgb> markerColours;
+  std::vector<core::Vec3> ends;
+  std::vector<Rgb> lineColours;
+  LegendContent content;
+  if (m_inputs != nullptr) {
+    const auto& points = m_inputs->cloud.points;
+    auto at = [&](int point) { return points[static_cast<std::size_t>(point)]; };
+    if (!m_measured.empty()) {
+      content.title = tr("Distance");
+      const QLocale locale;
+      for (std::size_t i = 0; i < m_measured.size(); ++i) {
+        markers.push_back(at(m_measured[i]));
+        markerColours.push_back(kMeasureColour);
+        const core::Vec3 v = at(m_measured[i]);
+        content.entries.push_back(
+            {qColour(kMeasureColour),
+             tr("%1: point %2 (%3, %4, %5)")
+                 .arg(i == 0 ? QStringLiteral("A") : QStringLiteral("B"), locale.toString(m_measured[i]),
+                      locale.toString(v.x(), 'g', 5), locale.toString(v.y(), 'g', 5), locale.toString(v.z(), 'g', 5)),
+             LegendEntry::Shape::Disc});
+      }
+      if (m_measured.size() == 2) {
+        ends = {at(m_measured[0]), at(m_measured[1])};
+        lineColours = {kMeasureColour};
+        const double distance = (ends[1] - ends[0]).norm();
+        content.entries.push_back(
+            {qColour(kMeasureColour),
+             tr("A–B %1 (%2% of the diagonal)")
+                 .arg(locale.toString(distance, 'g', 5),
+                      locale.toString(m_cloudDiagonal > 0 ? 100 * distance / m_cloudDiagonal : 0.0, 'f', 2)),
+             LegendEntry::Shape::Line});
+      } else {
+        content.notes << tr("click the second point");
+      }
+    } else if (m_inspected >= 0) {
+      const PointInspection inspection = this->inspection();
+      content = inspectionContent(inspection);
+      markers.push_back(inspection.position);
+      markerColours.push_back(kInspectedColour);
+      const core::Vec3 from = inspection.samplePoint >= 0 ? at(inspection.samplePoint) : inspection.position;
+      if (inspection.partnerPoint >= 0) {
+        markers.push_back(at(inspection.partnerPoint));
+        markerColours.push_back(kPartnerColour);
+        ends.insert(ends.end(), {from, at(inspection.partnerPoint)});
+        lineColours.push_back(kPartnerColour);
+      }
+      for (const int partner : inspection.truePartners) {
+        if (partner < 0 || static_cast<std::size_t>(partner) >= points.size()) continue;
+        markers.push_back(at(partner));
+        markerColours.push_back(kTruePartnerColour);
+        ends.insert(ends.end(), {from, at(partner)});
+        lineColours.push_back(kTruePartnerColour);
+      }
+    }
+  }
+  vtkMapper::SafeDownCast(m_inspectMarkersActor->GetMapper())
+      ->SetInputDataObject(colouredMarkers(markers, markerColours));
+  vtkMapper::SafeDownCast(m_inspectLinesActor->GetMapper())->SetInputDataObject(colouredSegments(ends, lineColours));
+  m_inspector->setContent(content);
+  m_inspector->setCompact(m_legend->isCompact());
+  m_inspector->setVisible(!content.title.isEmpty());
+  // The bottom-right corner: the legend has the top-left one, the axes the bottom-left.
+  const int margin = m_legend->isCompact() ? 6 : 10;
+  m_inspector->move(std::max(0, width() - m_inspector->width() - margin),
+                    std::max(0, height() - m_inspector->height() - margin));
+  m_inspector->raise();
+}
+
+QString SceneView::pointTooltip(int point) const {
+  if (m_inputs == nullptr || point < 0 || static_cast<std::size_t>(point) >= m_inputs->cloud.size()) return {};
+  const core::DetectionResult& result = m_doc->result();
+  static const std::vector<int> kNone;
+  const bool fits = resultFitsCloud() && m_sampling == result.sampling;
+  const auto evaluation = m_doc->evaluation();
+  const LegendContent content = inspectionContent(
+      gui::inspectPoint(point, m_inputs->cloud, fits ? m_pointToSample : kNone, result, evaluation.get()));
+  QStringList lines{QStringLiteral("<b>%1</b>").arg(content.title.toHtmlEscaped())};
+  for (const auto& entry : content.entries)
+    lines << QStringLiteral("<span style='color:%1'>●</span> %2").arg(entry.colour.name(), entry.text.toHtmlEscaped());
+  for (const auto& note : content.notes) lines << QStringLiteral("<i>%1</i>").arg(note.toHtmlEscaped());
+  return lines.join(QStringLiteral("<br>"));
+}
+
+void SceneView::showHoverTooltip() {
+  if (!m_view->underMouse() || m_paintingHoles || m_movingJoints || QApplication::mouseButtons() != Qt::NoButton)
+    return;
+  const QString text = pointTooltip(cloudPointAt(m_hoverPosition));
+  if (text.isEmpty()) {
+    QToolTip::hideText();
+    return;
+  }
+  QToolTip::showText(m_view->mapToGlobal(m_hoverPosition.toPoint()), text, m_view);
 }
 
 }  // namespace symskel::gui

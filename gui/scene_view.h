@@ -9,6 +9,7 @@
 
 #include "document.h"
 #include "legend_widget.h"
+#include "point_inspection.h"
 
 #include <vtkSmartPointer.h>
 
@@ -28,6 +29,7 @@
 class QAction;
 class QActionGroup;
 class QRubberBand;
+class QTimer;
 class vtkActor;
 class vtkAxesActor;
 class vtkCamera;
@@ -112,6 +114,32 @@ class SceneView : public QWidget {
   void paintRectangle(const QRectF& widgetRectangle, bool erase = false);
   void setCompletionOverlay(CompletionOverlay overlay);
   [[nodiscard]] const CompletionOverlay& completionOverlay() const { return m_completion; }
+
+  // ---- inspecting points and measuring --------------------------------------------------------------------
+  /// A click on the cloud inspects the front-most point under the cursor: a card in the view's bottom-right corner
+  /// gives its index, coordinates and region, its detected partner and the distance to it, and with a ground
+  /// truth the true partner and the error (inspectPoint); the point (white), its partner (cyan) and true partner
+  /// (green) are marked, with lines to them. Resting the mouse on a point shows the same as a tooltip.
+  [[nodiscard]] int inspectedPoint() const { return m_inspected; }
+  /// Inspects a cloud point (-1 or out of range: the card goes).
+  void setInspectedPoint(int point);
+  [[nodiscard]] PointInspection inspection() const;
+  /// "Measure" (checkable, D): clicks on the cloud pick the two ends of a distance, shown as a yellow line and on
+  /// the card in the cloud's units and in % of the bounding-box diagonal; a third click starts a new one, Esc
+  /// clears it. Turns the joints and paint modes off, and the other way round.
+  [[nodiscard]] QAction* measureAction() const { return m_measureAction; }
+  [[nodiscard]] bool isMeasuring() const { return m_measuring; }
+  void setMeasuring(bool on);
+  /// The measured points (0, 1 or 2 cloud point indices).
+  [[nodiscard]] const std::vector<int>& measuredPoints() const { return m_measured; }
+  /// Adds an end of the distance (as a click in the measure mode does); a third point starts a new distance.
+  void addMeasuredPoint(int point);
+  /// What the card in the bottom-right corner shows (empty title: no card).
+  [[nodiscard]] const LegendContent& inspectorCard() const { return m_inspector->content(); }
+  /// The front-most cloud point drawn under a widget position (logical pixels), -1 for none.
+  [[nodiscard]] int cloudPointAt(const QPointF& widgetPosition) const;
+  /// The hover tooltip's text for a cloud point (the card's lines), empty for none.
+  [[nodiscard]] QString pointTooltip(int point) const;
 
   // ---- moving joints -----------------------------------------------------------------------------------
   /// In this mode the view draws the input skeleton (the nodes an edit can move, not the refined ones) and a left
@@ -233,6 +261,11 @@ class SceneView : public QWidget {
   void applyBackground();
 
   void pick(const QPoint& displayPosition);
+  /// The card of the inspected point or the measured distance, and their markers and lines.
+  void updateInspector();
+  /// The card's content for an inspection (title empty when there is nothing to show).
+  [[nodiscard]] LegendContent inspectionContent(const PointInspection& inspection) const;
+  void showHoverTooltip();
   /// The status line of a picked point in the Error colouring: its sample's detected and true partners and error.
   void describeError(std::size_t point);
   /// The drawn skeleton node under a display position, or -1.
@@ -280,6 +313,7 @@ class SceneView : public QWidget {
   QAction* m_gradientAction = nullptr;
   QAction* m_moveJointsAction = nullptr;
   QAction* m_paintHoleAction = nullptr;
+  QAction* m_measureAction = nullptr;
 
   ColourMode m_colourMode = ColourMode::Region;
   std::array<bool, 6> m_layerVisible{true, true, true, false, true, true};
@@ -349,6 +383,15 @@ class SceneView : public QWidget {
   QPointF m_bandOrigin;
   mutable std::unique_ptr<core::PointIndex> m_pointIndex;  ///< over m_inputs->cloud, built at the first stroke
   CompletionOverlay m_completion;
+
+  int m_inspected = -1;
+  bool m_measuring = false;
+  std::vector<int> m_measured;
+  LegendWidget* m_inspector = nullptr;              ///< the card in the bottom-right corner
+  vtkSmartPointer<vtkActor> m_inspectMarkersActor;  ///< overlay: the point, its partners, the measured ends
+  vtkSmartPointer<vtkActor> m_inspectLinesActor;    ///< overlay: lines to the partners, the measured distance
+  QTimer* m_hoverTimer = nullptr;
+  QPointF m_hoverPosition;                           ///< widget position where the mouse rests
   vtkSmartPointer<vtkActor> m_paintedActor;          ///< base layer: depth-tested against the cloud
   vtkSmartPointer<vtkActor> m_previewActor;          ///< base layer
   vtkSmartPointer<vtkActor> m_completionPairsActor;  ///< overlay: source → target lines

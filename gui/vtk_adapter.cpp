@@ -82,22 +82,7 @@ vtkSmartPointer<vtkPolyData> glyphPoints(const core::Skeleton& skeleton, const s
 
 /// Segments between consecutive entries of `ends` (#2L positions), all in `colour`.
 vtkSmartPointer<vtkPolyData> segments(const std::vector<core::Vec3>& ends, Rgb colour) {
-  auto points = floatPoints(ends.size());
-  float* xyz = coordinatesOf(points);
-  for (std::size_t i = 0; i < ends.size(); ++i) store(xyz + 3 * i, ends[i]);
-  auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
-  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(ends.size()));
-  for (std::size_t i = 0; i < ends.size(); ++i) connectivity->SetValue(static_cast<vtkIdType>(i), static_cast<int>(i));
-  auto lines = vtkSmartPointer<vtkCellArray>::New();
-  lines->SetData(2, connectivity);
-  auto colours = colourArray(ends.size() / 2);
-  for (std::size_t i = 0; i < ends.size() / 2; ++i)
-    std::memcpy(colours->GetPointer(static_cast<vtkIdType>(3 * i)), colour.data(), 3);
-  auto polyData = vtkSmartPointer<vtkPolyData>::New();
-  polyData->SetPoints(points);
-  polyData->SetLines(lines);
-  polyData->GetCellData()->SetScalars(colours);
-  return polyData;
+  return colouredSegments(ends, std::vector<Rgb>(ends.size() / 2, colour));
 }
 
 /// Every k-th index of 0 … count−1 so that at most `maxCount` are taken, spread over the whole range.
@@ -215,18 +200,44 @@ vtkSmartPointer<vtkPolyData> pointMapLines(const std::vector<core::Vec3>& points
   return segments(ends, colour);
 }
 
-vtkSmartPointer<vtkPolyData> markerPolyData(const std::vector<core::Vec3>& positions, Rgb colour) {
-  auto points = floatPoints(positions.size());
+vtkSmartPointer<vtkPolyData> colouredSegments(const std::vector<core::Vec3>& ends, const std::vector<Rgb>& colours) {
+  const std::size_t count = std::min(ends.size() / 2, colours.size());
+  auto points = floatPoints(2 * count);
   float* xyz = coordinatesOf(points);
-  auto colours = colourArray(positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i) {
+  for (std::size_t i = 0; i < 2 * count; ++i) store(xyz + 3 * i, ends[i]);
+  auto connectivity = vtkSmartPointer<vtkTypeInt32Array>::New();
+  connectivity->SetNumberOfTuples(static_cast<vtkIdType>(2 * count));
+  for (std::size_t i = 0; i < 2 * count; ++i) connectivity->SetValue(static_cast<vtkIdType>(i), static_cast<int>(i));
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  lines->SetData(2, connectivity);
+  auto cellColours = colourArray(count);
+  for (std::size_t i = 0; i < count; ++i)
+    std::memcpy(cellColours->GetPointer(static_cast<vtkIdType>(3 * i)), colours[i].data(), 3);
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  polyData->SetPoints(points);
+  polyData->SetLines(lines);
+  polyData->GetCellData()->SetScalars(cellColours);
+  return polyData;
+}
+
+vtkSmartPointer<vtkPolyData> markerPolyData(const std::vector<core::Vec3>& positions, Rgb colour) {
+  return colouredMarkers(positions, std::vector<Rgb>(positions.size(), colour));
+}
+
+vtkSmartPointer<vtkPolyData> colouredMarkers(const std::vector<core::Vec3>& positions,
+                                             const std::vector<Rgb>& colours) {
+  const std::size_t count = std::min(positions.size(), colours.size());
+  auto points = floatPoints(count);
+  float* xyz = coordinatesOf(points);
+  auto pointColours = colourArray(count);
+  for (std::size_t i = 0; i < count; ++i) {
     store(xyz + 3 * i, positions[i]);
-    std::memcpy(colours->GetPointer(static_cast<vtkIdType>(3 * i)), colour.data(), 3);
+    std::memcpy(pointColours->GetPointer(static_cast<vtkIdType>(3 * i)), colours[i].data(), 3);
   }
   auto polyData = vtkSmartPointer<vtkPolyData>::New();
   polyData->SetPoints(points);
-  polyData->SetVerts(vertexCells(positions.size()));
-  polyData->GetPointData()->SetScalars(colours);
+  polyData->SetVerts(vertexCells(count));
+  polyData->GetPointData()->SetScalars(pointColours);
   return polyData;
 }
 

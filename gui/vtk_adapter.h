@@ -58,5 +58,11 @@ inline constexpr Rgb kTerminalColour{255, 200, 40};
 
 /// Marker positions (one vertex each) in one colour, for highlights.
 [[nodiscard]] vtkSmartPointer<vtkPolyData> markerPolyData(const std::vector<core::Vec3>& positions, Rgb colour);
+/// Markers with one colour each (colours[i] for positions[i]).
+[[nodiscard]] vtkSmartPointer<vtkPolyData> colouredMarkers(const std::vector<core::Vec3>& positions,
+                                                           const std::vector<Rgb>& colours);
+/// Line segments ends[2i] → ends[2i+1], segment i in colours[i] (cell colours).
+[[nodiscard]] vtkSmartPointer<vtkPolyData> colouredSegments(const std::vector<core::Vec3>& ends,
+                                                            const std::vector<Rgb>& colours);
 
 }  // namespace symskel::gui

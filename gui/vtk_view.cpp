@@ -159,6 +159,11 @@ QPointF VtkView::toDisplay(const QPointF& widgetPosition) const {
   return {widgetPosition.x() * ratio, (height() - 1 - widgetPosition.y()) * ratio};
 }
 
+QPointF VtkView::fromDisplay(const QPointF& displayPosition) const {
+  const double ratio = devicePixelRatioF();
+  return {displayPosition.x() / ratio, height() - 1 - displayPosition.y() / ratio};
+}
+
 void VtkView::setEventInformation(const QPointF& position, Qt::KeyboardModifiers modifiers, int repeat) {
   const double ratio = devicePixelRatioF();
   m_interactor->SetEventInformationFlipY(

@@ -40,6 +40,8 @@ class VtkView : public QOpenGLWidget {
   /// VTK display coordinates (device pixels, origin bottom left) of a widget position (logical pixels, origin top
   /// left).
   [[nodiscard]] QPointF toDisplay(const QPointF& widgetPosition) const;
+  /// The widget position (logical pixels) of VTK display coordinates: the inverse of toDisplay.
+  [[nodiscard]] QPointF fromDisplay(const QPointF& displayPosition) const;
   /// A left press that moves less than this (Manhattan length, logical pixels) before its release is a click.
   static constexpr int kClickSlop = 4;
 

@@ -275,6 +275,16 @@ TEST(EvaluationPanel, TheErrorColouringShowsEachSamplesError) {
   const QString message = status.front().front().toString();
   EXPECT_TRUE(message.startsWith("Sample ")) << message.toStdString();
   EXPECT_TRUE(message.contains("partner")) << message.toStdString();
+  // The card has the true partner and the error too, the same the evaluation gives.
+  const PointInspection inspection = scene->inspection();
+  ASSERT_GE(inspection.sample, 0);  // the front-most point under the click: its own nearest sample
+  const auto shown = static_cast<std::size_t>(inspection.sample);
+  EXPECT_EQ(inspection.truePartners, studio.doc.inputs().truth->map.partners[samples[shown]]);
+  EXPECT_DOUBLE_EQ(inspection.error, error[shown]);
+  bool hasTruePartner = false;
+  for (const auto& entry : scene->inspectorCard().entries)
+    hasTruePartner = hasTruePartner || entry.text.startsWith(QStringLiteral("true partner"));
+  EXPECT_TRUE(hasTruePartner);
 }
 
 TEST(EvaluationPanel, ANewCloudDropsTheTruthAndUndoBringsItBack) {

@@ -177,6 +177,98 @@ TEST_F(StudioWindow, ClickingASkeletonNodeIn3DSelectsIt) {
   EXPECT_EQ(doc.selectedNode(), node);
 }
 
+// A sample of the result that the view draws in front at its own position (the click lands on it), or -1.
+int frontSample(SceneView* scene, const core::DetectionResult& result) {
+  const auto& sampling = *result.sampling;
+  for (std::size_t s = 0; s < sampling.samples.size(); s += 7) {
+    const QPointF at = scene->widgetPosition(sampling.positions[s]);
+    if (!QRectF(scene->rect()).contains(at)) continue;
+    if (scene->cloudPointAt(at) == sampling.samples[s] && result.pointMap->partnerPoint[s] >= 0)
+      return static_cast<int>(s);
+  }
+  return -1;
+}
+
+TEST_F(StudioWindow, ClickingAPointShowsItsRegionPartnerAndDistance) {
+  SceneView* scene = window->scene();
+  scene->setLayerVisible(SceneLayer::Skeleton, false);  // the click goes to the cloud, not to a joint
+  settle();
+  const core::DetectionResult& result = doc.result();
+  const int s = frontSample(scene, result);
+  ASSERT_GE(s, 0);
+  const int point = result.sampling->samples[static_cast<std::size_t>(s)];
+  scene->pickAt(scene->widgetPosition(result.sampling->positions[static_cast<std::size_t>(s)]));
+  EXPECT_EQ(scene->inspectedPoint(), point);
+  const PointInspection inspection = scene->inspection();
+  EXPECT_EQ(inspection.sample, s);
+  EXPECT_EQ(inspection.partnerPoint, result.pointMap->partnerPoint[static_cast<std::size_t>(s)]);
+  EXPECT_EQ(inspection.region, result.regions->regionOfSample[static_cast<std::size_t>(s)]);
+  const auto& points = doc.inputs().data->cloud.points;
+  EXPECT_NEAR(
+      inspection.partnerDistance,
+      (points[static_cast<std::size_t>(inspection.partnerPoint)] - points[static_cast<std::size_t>(point)]).norm(),
+      1e-9);
+  // The card names the point, its region and its partner; the region is selected as before.
+  const LegendContent& card = scene->inspectorCard();
+  EXPECT_EQ(card.title, QStringLiteral("Point %1").arg(QLocale().toString(point)));
+  QStringList lines;
+  for (const auto& entry : card.entries) lines << entry.text;
+  const QString text = lines.join('\n');
+  EXPECT_TRUE(text.contains(QStringLiteral("partner point %1").arg(QLocale().toString(inspection.partnerPoint))))
+      << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("region %1").arg(inspection.region))) << text.toStdString();
+  EXPECT_EQ(doc.selectedRegion(), inspection.region);
+  EXPECT_FALSE(scene->pointTooltip(point).isEmpty());
+
+  // Esc (Clear selection) takes the card away; so does another cloud.
+  doc.clearSelection();
+  EXPECT_EQ(scene->inspectedPoint(), -1);
+  EXPECT_TRUE(scene->inspectorCard().title.isEmpty());
+}
+
+TEST_F(StudioWindow, TheMeasureToolGivesTheDistanceOfTwoPickedPoints) {
+  SceneView* scene = window->scene();
+  scene->setLayerVisible(SceneLayer::Skeleton, false);
+  settle();
+  const core::DetectionResult& result = doc.result();
+  std::vector<int> picked;
+  std::vector<QPointF> where;
+  const auto& sampling = *result.sampling;
+  for (std::size_t s = 0; s < sampling.samples.size() && picked.size() < 3; s += 97) {
+    const QPointF at = scene->widgetPosition(sampling.positions[s]);
+    if (QRectF(scene->rect()).contains(at) && scene->cloudPointAt(at) == sampling.samples[s]) {
+      picked.push_back(sampling.samples[s]);
+      where.push_back(at);
+    }
+  }
+  ASSERT_EQ(picked.size(), 3U);
+  scene->measureAction()->trigger();
+  ASSERT_TRUE(scene->isMeasuring());
+  scene->pickAt(where[0]);
+  EXPECT_EQ(scene->measuredPoints(), std::vector<int>{picked[0]});
+  EXPECT_EQ(doc.selectedRegion(), -1);  // measuring does not select
+  scene->pickAt(where[1]);
+  ASSERT_EQ(scene->measuredPoints(), (std::vector<int>{picked[0], picked[1]}));
+  const auto& points = doc.inputs().data->cloud.points;
+  const double distance =
+      (points[static_cast<std::size_t>(picked[1])] - points[static_cast<std::size_t>(picked[0])]).norm();
+  const LegendContent& card = scene->inspectorCard();
+  ASSERT_EQ(card.entries.size(), 3U);
+  EXPECT_TRUE(card.entries[2].text.contains(QLocale().toString(distance, 'g', 5)))
+      << card.entries[2].text.toStdString();
+  EXPECT_TRUE(card.entries[2].text.contains(QStringLiteral("of the diagonal")));
+  // A third point starts a new distance; leaving the mode clears it.
+  scene->pickAt(where[2]);
+  EXPECT_EQ(scene->measuredPoints(), std::vector<int>{picked[2]});
+  scene->measureAction()->trigger();
+  EXPECT_FALSE(scene->isMeasuring());
+  EXPECT_TRUE(scene->measuredPoints().empty());
+  // The joints mode and the measure mode exclude each other.
+  scene->setMeasuring(true);
+  scene->moveJointsAction()->trigger();
+  EXPECT_FALSE(scene->isMeasuring());
+}
+
 TEST_F(StudioWindow, CtrlZRestoresThePreviousParameterAndResult) {
   const CascadeCounts before = shownCounts();
   QDoubleSpinBox* threshold = spinBoxOf("profile.threshold");
