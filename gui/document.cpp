@@ -943,18 +943,22 @@ void Document::showPairs(PairLayer layer) {
 
 // ---- sessions -------------------------------------------------------------------------------------------
 
-QJsonObject Document::sessionJson(const QJsonObject& view) const {
+QJsonObject Document::sessionJson(const QJsonObject& view, const std::vector<core::Hole>& holes,
+                                  const QString& completedCloud) const {
   QJsonObject params;
   for (const core::ParamInfo& info : core::parameterTable()) {
     params.insert(QString::fromStdString(info.name), toJson(info.get(m_params)));
   }
+  const bool completed = !completedCloud.isEmpty();
   QJsonObject inputs;
-  inputs.insert("cloud", m_inputs.cloudPath);
+  inputs.insert("cloud", completed ? completedCloud : m_inputs.cloudPath);
   inputs.insert("skeleton", m_inputs.skeletonPath);
-  inputs.insert("surface_map", m_inputs.mapPath);
-  inputs.insert("sample_mesh", m_inputs.meshSampled);
+  // A surface map file names the scanned points only: the completed cloud's map goes inline with the skeleton.
+  const bool mapInline = completed && !m_inputs.mapPath.isEmpty();
+  inputs.insert("surface_map", mapInline ? QString() : m_inputs.mapPath);
+  inputs.insert("sample_mesh", !completed && m_inputs.meshSampled);
   inputs.insert("ground_truth", m_inputs.truth ? m_inputs.truth->path : QString());
-  if (m_inputs.hasSkeleton() && m_inputs.skeletonEdited) {
+  if (m_inputs.hasSkeleton() && (m_inputs.skeletonEdited || mapInline)) {
     // Edited by hand: the session holds the skeleton itself (and its map), not a file that no longer matches.
     QJsonArray nodes;
     for (const core::Vec3& node : m_inputs.data->skeleton.nodes) nodes.append(QJsonArray{node.x(), node.y(), node.z()});
@@ -974,32 +978,63 @@ QJsonObject Document::sessionJson(const QJsonObject& view) const {
   session.insert("params", params);
   session.insert("evaluation", QJsonObject{{"distance", QString::fromLatin1(sessionDistanceKey(m_evaluationDistance))},
                                            {"error_colour_limit", m_errorColourLimit}});
+  if (const QJsonArray stored = sessionHolesJson(holes); !stored.isEmpty())
+    session.insert("completion", QJsonObject{{"holes", stored}});
   session.insert("view", view);
   return session;
 }
 
-void Document::saveSession(const QString& path, const QJsonObject& view) {
-  const QByteArray bytes = QJsonDocument(sessionJson(view)).toJson(QJsonDocument::Indented);
+QString Document::writeSessionFiles(const QString& path, const QJsonObject& view,
+                                    const std::vector<core::Hole>& holes) {
   std::vector<std::filesystem::path> inputs;
   for (const QString& input : {m_inputs.cloudPath, m_inputs.skeletonPath, m_inputs.mapPath}) {
     if (!input.isEmpty()) inputs.push_back(toPath(input));
   }
   if (m_inputs.truth)
     for (const std::string& file : m_inputs.truth->map.files) inputs.emplace_back(file);
+  QString completed;
+  if (m_inputs.synthesizedCount() > 0) {
+    // NAME.completed.ply beside the session; the session's own completed cloud (reopened, completed further) is
+    // rewritten, a file of another origin is left alone.
+    const QFileInfo session(path);
+    const QString stem = session.absoluteDir().filePath(session.completeBaseName() + QStringLiteral(".completed"));
+    const QString own = QFileInfo(m_inputs.cloudPath).absoluteFilePath();
+    for (int n = 1; n < 1000 && completed.isEmpty(); ++n) {
+      const QString candidate = n == 1 ? stem + QStringLiteral(".ply") : stem + QStringLiteral("-%1.ply").arg(n);
+      if (!QFileInfo::exists(candidate) || QFileInfo(candidate).absoluteFilePath() == own) completed = candidate;
+    }
+    if (completed.isEmpty()) throw OutputError(path.toStdString() + ": no free name for the completed scan beside it");
+    std::vector<std::filesystem::path> others;
+    for (const auto& input : inputs)
+      if (QFileInfo(QString::fromStdString(input.string())).absoluteFilePath() != completed) others.push_back(input);
+    std::vector<std::uint8_t> flags = m_inputs.synthesized;
+    flags.resize(m_inputs.data->cloud.size(), 0);
+    io::writeFlaggedCloud(toPath(completed), m_inputs.data->cloud, flags, others);
+    inputs.push_back(toPath(completed));
+  }
+  const QByteArray bytes = QJsonDocument(sessionJson(view, holes, completed)).toJson(QJsonDocument::Indented);
   io::writeFileAtomically(
       toPath(path), [&](std::ostream& out) { out.write(bytes.constData(), bytes.size()); }, inputs);
-  if (const std::size_t added = m_inputs.synthesizedCount(); added > 0) {
-    log(LogLevel::Warning,
-        tr("The session names the input files: the %n point(s) added by completion are not in it. Export the "
-           "completed scan (File ▸ Export ▸ Completed scan…) and open that instead to keep them",
-           "", static_cast<int>(added)));
+  return completed;
+}
+
+void Document::saveSession(const QString& path, const QJsonObject& view, const std::vector<core::Hole>& holes) {
+  const QString completed = writeSessionFiles(path, view, holes);
+  if (!completed.isEmpty()) {
+    log(LogLevel::Info, tr("The completed scan (%n synthesized point(s)) is saved with the session: %1", "",
+                           static_cast<int>(m_inputs.synthesizedCount()))
+                            .arg(completed));
   }
   m_sessionPath = path;
   m_undo->setClean();
   log(LogLevel::Info, tr("Session saved: %1").arg(path));
 }
 
-QJsonObject Document::openSession(const QString& path) {
+void Document::autosaveSession(const QString& path, const QJsonObject& view, const std::vector<core::Hole>& holes) {
+  writeSessionFiles(path, view, holes);
+}
+
+Document::OpenedSession Document::openSession(const QString& path) {
   const std::string file = path.toStdString();
   QFile in(path);
   if (!in.open(QIODevice::ReadOnly)) throw InputError(file + ": cannot open the session file");
@@ -1020,7 +1055,7 @@ QJsonObject Document::openSession(const QString& path) {
   const QString title = tr("Open session %1").arg(QFileInfo(path).fileName());
   if (session.cloud.isEmpty()) {
     setParams(session.params, title);
-    return session.view;
+    return {session.view, {}};
   }
   if (session.inlineSkeleton) {
     connect(
@@ -1039,7 +1074,7 @@ QJsonObject Document::openSession(const QString& path) {
   }
   loadInBackground(session.cloud, session.skeleton, session.surfaceMap, session.sampleMesh, title, session.params,
                    session.groundTruth);
-  return session.view;
+  return {session.view, session.holes};
 }
 
 bool Document::isModified() const { return !m_undo->isClean(); }

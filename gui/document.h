@@ -213,14 +213,27 @@ class Document : public QObject {
   void showPairs(PairLayer layer);
 
   // ---- sessions -----------------------------------------------------------------------------------------
-  /// Saves a `.symskel` session (JSON: format version, input paths, every parameter, `view`). Atomic.
-  /// Throws symskel::Error on failure.
-  void saveSession(const QString& path, const QJsonObject& view);
-  /// Opens a session: loads its inputs and parameters (one undo step) and returns its `view` object.
+  /// Saves a `.symskel` session (JSON: format version, input paths, every parameter, `view`, the Completion
+  /// panel's painted `holes`). Atomic. When the cloud holds points added by completion, the completed scan (with
+  /// its synthesized flags, io::writeFlaggedCloud) is written beside the session as NAME.completed.ply and the
+  /// session names it as its cloud; a file of that name that is not this session's own cloud is never replaced
+  /// (NAME.completed-2.ply, … instead). Throws symskel::Error on failure.
+  void saveSession(const QString& path, const QJsonObject& view, const std::vector<core::Hole>& holes = {});
+  /// The crash-recovery copy of the session: as saveSession (a completed cloud beside it), without marking the
+  /// session saved. Throws symskel::Error on failure.
+  void autosaveSession(const QString& path, const QJsonObject& view, const std::vector<core::Hole>& holes = {});
+  /// What a session gives back besides the inputs and parameters it loads.
+  struct OpenedSession {
+    QJsonObject view;
+    std::vector<core::Hole> holes;  ///< painted holes, indices into the session's cloud (checked on load)
+  };
+  /// Opens a session: loads its inputs and parameters (one undo step) and returns its `view` and holes.
   /// Throws symskel::Error with the file and what was wrong.
-  QJsonObject openSession(const QString& path);
-  /// The session as JSON (what saveSession writes; also the autosave).
-  [[nodiscard]] QJsonObject sessionJson(const QJsonObject& view) const;
+  OpenedSession openSession(const QString& path);
+  /// The session as JSON (what saveSession writes). `completedCloud`: the file the completed scan was written to,
+  /// named as the session's cloud (empty: the loaded cloud's own file).
+  [[nodiscard]] QJsonObject sessionJson(const QJsonObject& view, const std::vector<core::Hole>& holes = {},
+                                        const QString& completedCloud = {}) const;
   [[nodiscard]] QString sessionPath() const { return m_sessionPath; }
   /// True when inputs or parameters changed since the last save or open.
   [[nodiscard]] bool isModified() const;
@@ -301,6 +314,8 @@ class Document : public QObject {
   core::EvaluationDistance m_evaluationDistance = core::EvaluationDistance::Euclidean;
   double m_errorColourLimit = 0.1;
   QString m_sessionPath;
+  /// Writes the session (and the completed scan beside it when there is one); returns the completed scan's path.
+  QString writeSessionFiles(const QString& path, const QJsonObject& view, const std::vector<core::Hole>& holes);
   int m_maxCloudVersion = 0;      ///< the largest cloud version applied: a completion takes the next (never reused)
   QElapsedTimer m_progressClock;  ///< since the run started or the last progress update passed on
 };

@@ -540,7 +540,8 @@ void MainWindow::openFiles(const QStringList& paths) {
 
 bool MainWindow::saveSessionTo(const QString& path) {
   try {
-    m_doc->saveSession(path, m_scene->viewState());
+    m_doc->saveSession(path, m_scene->viewState(), m_completion->holes());
+    m_completion->markSaved();
     addRecentFile(path);
     updateTitle();
     return true;
@@ -552,15 +553,23 @@ bool MainWindow::saveSessionTo(const QString& path) {
 
 bool MainWindow::openSessionFrom(const QString& path) {
   try {
-    const QJsonObject view = m_doc->openSession(path);
-    // The camera applies once the inputs are in (a new cloud resets the camera first).
+    const Document::OpenedSession session = m_doc->openSession(path);
+    // The camera and the painted holes apply once the inputs are in (a new cloud resets the camera and drops the
+    // holes of the previous one first).
+    auto apply = [this, session] {
+      m_scene->setViewState(session.view);
+      if (!session.holes.empty()) {
+        m_completion->restoreHoles(session.holes);
+        showCompletionPanel();
+      }
+    };
     auto* once = new QObject(this);
-    connect(m_doc, &Document::inputsChanged, once, [this, view, once] {
-      m_scene->setViewState(view);
+    connect(m_doc, &Document::inputsChanged, once, [apply, once] {
+      apply();
       once->deleteLater();
     });
     if (!m_doc->isLoading()) {
-      m_scene->setViewState(view);
+      apply();
       once->deleteLater();
     }
     addRecentFile(path);
@@ -591,18 +600,24 @@ void MainWindow::autosave() {
   if (m_autosavePath.isEmpty() || !m_doc->inputs().hasCloud()) return;
   try {
     QDir().mkpath(QFileInfo(m_autosavePath).absolutePath());
-    const QByteArray bytes = QJsonDocument(m_doc->sessionJson(m_scene->viewState())).toJson();
-    io::writeFileAtomically(toPath(m_autosavePath),
-                            [&](std::ostream& out) { out.write(bytes.constData(), bytes.size()); });
+    m_doc->autosaveSession(m_autosavePath, m_scene->viewState(), m_completion->holes());
   } catch (const std::exception& error) {
     m_doc->log(LogLevel::Warning, tr("Autosave failed: %1").arg(QString::fromStdString(error.what())));
   }
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (m_interactive && m_doc->isModified() && m_doc->inputs().hasCloud()) {
-    const auto answer = QMessageBox::question(this, tr("Unsaved session"),
-                                              tr("The session has unsaved changes. Save it before closing?"),
+  const bool unsavedHoles = m_completion->hasUnsavedWork();
+  if (m_interactive && m_doc->inputs().hasCloud() && (m_doc->isModified() || unsavedHoles)) {
+    const QString what =
+        !m_doc->isModified()
+            ? tr("The painted holes or the completion preview are not saved. Save the session before closing?")
+        : m_doc->inputs().synthesizedCount() > 0
+            ? tr("The session has unsaved changes, among them %n point(s) added by completion. Save it "
+                 "(with the completed scan beside it) before closing?",
+                 "", static_cast<int>(m_doc->inputs().synthesizedCount()))
+            : tr("The session has unsaved changes. Save it before closing?");
+    const auto answer = QMessageBox::question(this, tr("Unsaved session"), what,
                                               QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Cancel) {
       event->ignore();

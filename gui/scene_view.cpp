@@ -80,10 +80,11 @@ constexpr Rgb kHighlightColour{255, 40, 150};
 constexpr Rgb kDimTarget{64, 70, 82};
 constexpr Rgb kUnmappedColour{40, 190, 255};     ///< Error colouring: an evaluated sample without a detected partner
 constexpr Rgb kSynthesizedColour{255, 150, 30};  ///< points added by completion (Synthesized colouring)
-constexpr Rgb kPaintedColour{255, 40, 150};      ///< the painted hole regions
-constexpr Rgb kPreviewColour{60, 235, 110};      ///< the completion's preview points
-constexpr Rgb kSourceColour{255, 90, 255};       ///< n_s of the completion's node pairs (and the lines)
-constexpr Rgb kTargetColour{255, 220, 60};       ///< n_t
+// Completion draws over a grey cloud (recolourCloud): no colour of the region palette can be taken for a hole.
+constexpr Rgb kPaintedColour{200, 70, 255};         ///< the painted hole regions (violet)
+constexpr Rgb kPreviewColour = kSynthesizedColour;  ///< the preview: what Accept adds, in its colour
+constexpr Rgb kSourceColour{255, 90, 255};          ///< n_s of the completion's node pairs (and the lines)
+constexpr Rgb kTargetColour{255, 220, 60};          ///< n_t
 
 constexpr std::array<ColourMode, 8> kColourModes{
     ColourMode::Plain, ColourMode::InputColour,     ColourMode::Region, ColourMode::Cluster,
@@ -796,8 +797,21 @@ void SceneView::recolourCloud() {
         colours[i][c] = static_cast<std::uint8_t>((colours[i][c] * 3 + kDimTarget[c] * 7) / 10);
     }
   }
+  if (completionBackdrop()) {
+    // Painting a hole or previewing its fill: the cloud in greys (its shading kept), so that the hole and the new
+    // points are the only colours.
+    for (auto& colour : colours) {
+      const int grey = (colour[0] * 30 + colour[1] * 59 + colour[2] * 11) / 100;
+      const auto toned = static_cast<std::uint8_t>(70 + grey * 110 / 255);
+      colour = {toned, toned, toned};
+    }
+  }
   setCloudColours(m_cloudFull, colours);
   if (m_cloudSubset) setCloudColours(m_cloudSubset, colours, &m_interactionSubset);
+}
+
+bool SceneView::completionBackdrop() const {
+  return !m_completion.paintedPoints.empty() || !m_completion.preview.empty();
 }
 
 // ---- skeleton, pairs, map, selection ----------------------------------------------------------------------
@@ -1097,6 +1111,13 @@ void SceneView::updateLegend() {
                                    .arg(locale.toString(static_cast<qulonglong>(m_mapLinesDrawn)),
                                         locale.toString(static_cast<qulonglong>(m_mapLinesTotal))),
                                LegendEntry::Shape::Line});
+  }
+  if (completionBackdrop() && !content.title.isEmpty()) {
+    // The colour section describes a colouring that is not on show: the cloud is grey under the completion.
+    content.title = tr("Completion: the cloud in grey");
+    content.entries.clear();
+    content.moreEntries = 0;
+    content.colourBar = false;
   }
   if (!m_completion.paintedPoints.empty())
     content.symbols.push_back({qColour(kPaintedColour),
@@ -1907,7 +1928,9 @@ bool SceneView::handlePaintModeEvent(QEvent* event) {
 }
 
 void SceneView::setCompletionOverlay(CompletionOverlay overlay) {
+  const bool backdrop = completionBackdrop();
   m_completion = std::move(overlay);
+  if (completionBackdrop() != backdrop) recolourCloud();
   rebuildCompletionOverlay();
   updateLegend();
   sceneChanged();

@@ -293,6 +293,8 @@ class SceneView : public QWidget {
   /// The paint mode's mouse handling (eventFilter); true if the event was taken.
   bool handlePaintModeEvent(QEvent* event);
   void rebuildCompletionOverlay();
+  /// True while the completion overlay shows painted points or a preview: the cloud is then drawn in greys.
+  [[nodiscard]] bool completionBackdrop() const;
   void onStartInteraction();
   void onEndInteraction();
   void onStartRender();

@@ -91,7 +91,55 @@ void readInlineSkeleton(const QJsonObject& stored, const std::string& file, Sess
   session.inlineSkeleton = std::move(parsed);
 }
 
+/// `completion.holes`: [{"points": [i, ...]} or {"sphere": [x, y, z, r]}, ...].
+std::vector<core::Hole> readHoles(const QJsonValue& value, const std::string& file) {
+  const std::string where = file + ": completion.holes";
+  if (!value.isArray()) throw InputError(where + ": expected an array of holes");
+  std::vector<core::Hole> holes;
+  int h = 0;
+  for (const QJsonValue& entry : value.toArray()) {
+    const std::string at = where + "[" + std::to_string(h++) + "]";
+    const QJsonObject hole = entry.toObject();
+    if (hole.contains("points")) {
+      std::vector<int> indices;
+      for (const QJsonValue& point : hole.value("points").toArray()) {
+        const std::optional<int> index = jsonInt(point);
+        if (!index || *index < 0) throw InputError(at + ".points: expected point indices (0, 1, ...)");
+        indices.push_back(*index);
+      }
+      if (indices.empty()) throw InputError(at + ".points: expected at least one point index");
+      holes.push_back(core::Hole::fromIndices(std::move(indices)));
+    } else if (hole.contains("sphere")) {
+      const QJsonArray sphere = hole.value("sphere").toArray();
+      bool ok = sphere.size() == 4;
+      for (const QJsonValue& v : sphere) ok = ok && v.isDouble() && std::isfinite(v.toDouble());
+      if (!ok || !(sphere[3].toDouble() > 0))
+        throw InputError(at + ".sphere: expected [x, y, z, r] with a radius r > 0");
+      holes.push_back(
+          core::Hole::sphere({sphere[0].toDouble(), sphere[1].toDouble(), sphere[2].toDouble()}, sphere[3].toDouble()));
+    } else {
+      throw InputError(at + ": expected {\"points\": [...]} or {\"sphere\": [x, y, z, r]}");
+    }
+  }
+  return holes;
+}
+
 }  // namespace
+
+QJsonArray sessionHolesJson(const std::vector<core::Hole>& holes) {
+  QJsonArray out;
+  for (const core::Hole& hole : holes) {
+    if (hole.kind == core::Hole::Kind::Indices) {
+      if (hole.indices.empty()) continue;  // a hole started but not painted yet
+      QJsonArray points;
+      for (const int index : hole.indices) points.append(index);
+      out.append(QJsonObject{{"points", points}});
+    } else {
+      out.append(QJsonObject{{"sphere", QJsonArray{hole.centre.x(), hole.centre.y(), hole.centre.z(), hole.radius}}});
+    }
+  }
+  return out;
+}
 
 const char* sessionDistanceKey(core::EvaluationDistance distance) { return kDistanceKeys[static_cast<int>(distance)]; }
 
@@ -151,6 +199,12 @@ SessionFile parseSessionFile(const QByteArray& bytes, const QString& path) {
     if (!(limit > 0) || !std::isfinite(limit))
       throw InputError(file + ": evaluation.error_colour_limit: expected a positive number");
     session.errorColourLimit = limit;
+  }
+  if (root.contains("completion")) {
+    const QJsonObject completion = root.value("completion").toObject();
+    if (completion.contains("holes")) session.holes = readHoles(completion.value("holes"), file);
+    if (!session.holes.empty() && session.cloud.isEmpty())
+      throw InputError(file + ": completion.holes: holes need the session's cloud");
   }
   session.view = root.value("view").toObject();
   return session;

@@ -3,11 +3,13 @@
 // runs without a display (tests/gui, tests/fuzz).
 #pragma once
 
+#include "symskel/core/completion.h"
 #include "symskel/core/evaluation.h"
 #include "symskel/core/params.h"
 #include "symskel/core/types.h"
 
 #include <QByteArray>
+#include <QJsonArray>
 #include <QJsonObject>
 #include <QString>
 
@@ -34,7 +36,13 @@ struct SessionFile {
   std::optional<core::EvaluationDistance> distance;  ///< `evaluation.distance`, if given
   std::optional<double> errorColourLimit;            ///< `evaluation.error_colour_limit` (> 0), if given
   QJsonObject view;                                  ///< the scene's `view` state, applied by the SceneView
+  /// `completion.holes`: the Completion panel's holes, [{"points": [i, ...]} or {"sphere": [x, y, z, r]}, ...].
+  /// Point indices are checked against the cloud once it is loaded.
+  std::vector<core::Hole> holes;
 };
+
+/// The holes as a session's `completion.holes` array (painted holes without points are left out).
+[[nodiscard]] QJsonArray sessionHolesJson(const std::vector<core::Hole>& holes);
 
 /// Parses the session `bytes` read from `path`. Throws InputError "PATH: what was expected" for anything that is
 /// not a version-1 session: not JSON, another format, unknown parameters or values of the wrong type, a malformed

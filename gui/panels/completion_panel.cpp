@@ -254,6 +254,58 @@ void CompletionPanel::removeHole(int hole) {
   emitOverlay();
 }
 
+namespace {
+
+/// The holes that hold something (an empty painted hole is not work to keep).
+std::vector<core::Hole> nonEmpty(const std::vector<core::Hole>& holes) {
+  std::vector<core::Hole> out;
+  for (const core::Hole& hole : holes)
+    if (hole.kind == core::Hole::Kind::Sphere || !hole.indices.empty()) out.push_back(hole);
+  return out;
+}
+
+bool sameHoles(const std::vector<core::Hole>& a, const std::vector<core::Hole>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const core::Hole& x, const core::Hole& y) {
+    return x.kind == y.kind && x.indices == y.indices && x.centre == y.centre && x.radius == y.radius;
+  });
+}
+
+}  // namespace
+
+void CompletionPanel::restoreHoles(std::vector<core::Hole> holes) {
+  const std::size_t points = m_doc->inputs().hasCloud() ? m_doc->inputs().data->cloud.size() : 0;
+  std::vector<core::Hole> kept;
+  for (core::Hole& hole : holes) {
+    const bool fits = hole.kind == core::Hole::Kind::Sphere ||
+                      std::all_of(hole.indices.begin(), hole.indices.end(),
+                                  [&](int i) { return i >= 0 && static_cast<std::size_t>(i) < points; });
+    if (!fits) {
+      m_doc->log(LogLevel::Warning, tr("A painted hole of the session names points the cloud does not have (it has "
+                                       "%n point(s)): the hole is left out",
+                                       "", static_cast<int>(points)));
+      continue;
+    }
+    if (hole.kind == core::Hole::Kind::Indices) {
+      std::sort(hole.indices.begin(), hole.indices.end());
+      hole.indices.erase(std::unique(hole.indices.begin(), hole.indices.end()), hole.indices.end());
+    }
+    kept.push_back(std::move(hole));
+  }
+  dropPreview();
+  m_holes = std::move(kept);
+  m_current = static_cast<int>(m_holes.size()) - 1;
+  m_cloudVersion = m_doc->inputs().cloudVersion;
+  m_savedHoles = nonEmpty(m_holes);
+  refresh();
+  emitOverlay();
+}
+
+bool CompletionPanel::hasUnsavedWork() const {
+  return (m_preview && !m_preview->points.empty()) || !sameHoles(nonEmpty(m_holes), m_savedHoles);
+}
+
+void CompletionPanel::markSaved() { m_savedHoles = nonEmpty(m_holes); }
+
 double CompletionPanel::brushRadius() const { return m_brush->value() / 100.0; }
 
 void CompletionPanel::setBrushRadius(double fractionOfDiagonal) { m_brush->setValue(fractionOfDiagonal * 100.0); }
@@ -389,16 +441,12 @@ bool CompletionPanel::accept() {
     return false;
   }
   try {
-    // The figures and the pairs used stay on show for the completed cloud; the holes and the preview go with
-    // the cloud they were made on (onInputsChanged, from the Document's change).
+    // The figures stay on show for the completed cloud; the holes, the preview and its pairs go with the cloud
+    // they were made on (onInputsChanged, from the Document's change), so the new points are seen unhidden.
     const QString figures = m_figures->text();
-    std::vector<core::Vec3> sources = m_previewSources;
-    std::vector<core::Vec3> targets = m_previewTargets;
     m_doc->acceptCompletion(*m_preview, m_previewCloudVersion);
     const std::size_t added = m_doc->inputs().synthesizedCount();
     m_acceptedFigures = figures;
-    m_previewSources = std::move(sources);
-    m_previewTargets = std::move(targets);
     m_status = tr("The cloud holds %n synthesized point(s) now (Edit ▸ Undo takes them out again).", "",
                   static_cast<int>(added));
     refresh();
@@ -442,6 +490,7 @@ void CompletionPanel::onInputsChanged() {
   // Another cloud (or the completed one): the painted indices and the preview belong to the previous one.
   m_cloudVersion = version;
   m_holes.clear();
+  m_savedHoles.clear();
   m_current = -1;
   dropPreview();
   refresh();

@@ -55,6 +55,14 @@ class CompletionPanel : public QWidget {
   /// Empties the current hole's points.
   void clearCurrentHole();
   void removeHole(int hole);
+  /// The holes of a session (indices into the loaded cloud): those out of range are dropped with a warning in
+  /// the log. Replaces the current holes; what it restores counts as saved.
+  void restoreHoles(std::vector<core::Hole> holes);
+  /// True when the holes differ from the ones last saved or restored (markSaved), or a preview waits for Accept:
+  /// work that closing the window would lose.
+  [[nodiscard]] bool hasUnsavedWork() const;
+  /// The holes as they are now were saved with the session.
+  void markSaved();
   /// Brush radius as a fraction of the bounding-box diagonal (the spin box shows percent).
   [[nodiscard]] double brushRadius() const;
   void setBrushRadius(double fractionOfDiagonal);
@@ -109,6 +117,7 @@ class CompletionPanel : public QWidget {
 
   Document* m_doc;
   std::vector<core::Hole> m_holes;
+  std::vector<core::Hole> m_savedHoles;  ///< the holes as last saved or restored (non-empty ones)
   int m_current = -1;
   int m_cloudVersion = -1;  ///< the cloud the holes' indices and the preview refer to
   std::optional<core::CompletionResult> m_preview;

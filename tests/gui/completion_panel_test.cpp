@@ -284,6 +284,76 @@ TEST_F(CompletionPanelTest, PaintPreviewAcceptUndoRedoAndExport) {
   EXPECT_EQ(QDir(dir.path()).entryList({"*.tmp*", ".*completed*"}, QDir::Files | QDir::Hidden).size(), 0);
 }
 
+TEST_F(CompletionPanelTest, TheSessionKeepsThePaintedHolesAndTheAcceptedPoints) {
+  // While a hole is painted the cloud is grey: no region colour can be taken for the hole.
+  scene()->paintHoleAction()->trigger();
+  const std::vector<int> painted = paintRim();
+  ASSERT_FALSE(painted.empty());
+  settle();
+  const QColor elsewhere = scene()->pointColour(0);
+  EXPECT_TRUE(elsewhere.red() == elsewhere.green() && elsewhere.green() == elsewhere.blue());
+  EXPECT_TRUE(panel()->hasUnsavedWork());  // closing would ask
+
+  // Saved: the session lists the hole; reopened, the hole is back on the same points.
+  const QString first = dir.filePath("painted.symskel");
+  ASSERT_TRUE(window->saveSessionTo(first));
+  EXPECT_FALSE(panel()->hasUnsavedWork());
+  const std::vector<core::Hole> holes = panel()->holes();
+  panel()->removeHole(0);
+  EXPECT_TRUE(panel()->hasUnsavedWork());
+  ASSERT_TRUE(window->openSessionFrom(first));
+  ASSERT_TRUE(doc.waitUntilIdle(120'000));
+  settle();
+  ASSERT_EQ(panel()->holes().size(), 1U);
+  EXPECT_EQ(panel()->holes()[0].indices, holes[0].indices);
+  EXPECT_FALSE(panel()->hasUnsavedWork());
+
+  // Accepted points: the preview's pairs go with the preview, the new points stay, unhidden.
+  panel()->preview();
+  ASSERT_TRUE(waitForPreview());
+  ASSERT_TRUE(panel()->previewResult().has_value()) << panel()->statusText().toStdString();
+  EXPECT_FALSE(scene()->completionOverlay().sources.empty());
+  ASSERT_TRUE(panel()->accept());
+  EXPECT_TRUE(scene()->completionOverlay().sources.empty());
+  EXPECT_TRUE(scene()->completionOverlay().preview.empty());
+  ASSERT_TRUE(doc.waitUntilIdle(120'000));
+  const core::PointCloud completed = doc.inputs().data->cloud;
+  const std::vector<std::uint8_t> flags = doc.inputs().synthesized;
+  ASSERT_GT(doc.inputs().synthesizedCount(), 0U);
+
+  // A file of that name that is not the session's is left alone: the completed scan takes another name.
+  const QString taken = dir.filePath("completed-session.completed.ply");
+  {
+    QFile keep(taken);
+    ASSERT_TRUE(keep.open(QIODevice::WriteOnly));
+    keep.write("not ours\n");
+  }
+  const QString second = dir.filePath("completed-session.symskel");
+  ASSERT_TRUE(window->saveSessionTo(second));
+  QFile kept(taken);
+  ASSERT_TRUE(kept.open(QIODevice::ReadOnly));
+  EXPECT_EQ(kept.readAll(), QByteArray("not ours\n"));
+  const QString beside = dir.filePath("completed-session.completed-2.ply");
+  ASSERT_TRUE(QFileInfo::exists(beside));
+  EXPECT_EQ(io::readSynthesizedFlags(beside.toStdString()), flags);
+
+  // Reopened elsewhere: the completed cloud with its flags.
+  Document other;
+  MainWindow otherWindow(&other);
+  otherWindow.setInteractive(false);
+  ASSERT_TRUE(otherWindow.openSessionFrom(second));
+  ASSERT_TRUE(other.waitUntilIdle(120'000)) << other.lastError().toStdString();
+  ASSERT_TRUE(other.inputs().hasCloud());
+  ASSERT_EQ(other.inputs().data->cloud.size(), completed.size());
+  EXPECT_EQ(other.inputs().synthesized, flags);
+  for (std::size_t i = 0; i < completed.size(); i += 53)
+    EXPECT_LT((other.inputs().data->cloud.points[i] - completed.points[i]).norm(), 1e-4);
+  // Saved again from there, the session's own completed scan is rewritten, not duplicated.
+  ASSERT_TRUE(otherWindow.saveSessionTo(second));
+  EXPECT_FALSE(QFileInfo::exists(dir.filePath("completed-session.completed-3.ply")));
+  other.cancel();
+}
+
 TEST_F(CompletionPanelTest, MouseStrokesPaintEraseAndSelectARectangleWithoutTurningTheCamera) {
   QWidget* view = scene()->vtkView();
   const auto& points = doc.inputs().data->cloud.points;

@@ -128,7 +128,7 @@ TEST(Document, ASessionSavesAndReopensToTheSameResult) {
     saved = doc.result();
   }
   Document doc;
-  const QJsonObject reopened = doc.openSession(path);
+  const QJsonObject reopened = doc.openSession(path).view;
   EXPECT_EQ(reopened, view);
   ASSERT_TRUE(doc.waitUntilIdle(120'000));
   ASSERT_TRUE(doc.hasResult() && doc.result().complete);
