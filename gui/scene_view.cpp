@@ -285,7 +285,7 @@ void SceneView::setUpScene() {
   m_pairsActor = lineActor(m_overlay, 1.5);
   m_mapActor = lineActor(m_overlay, 1.0);
 
-  m_selectedPairActor = lineActor(m_overlay, 7.0);
+  m_selectedPairActor = lineActor(m_overlay, 9.0);
   m_selectedPairActor->GetProperty()->SetRenderLinesAsTubes(true);
   m_selectedPairActor->GetProperty()->SetLighting(true);
   m_regionPairsActor = lineActor(m_overlay, 2.5);
@@ -873,7 +873,7 @@ void SceneView::drawSkeleton() {
     m_nodeMappers[i]->SetInputData(nodes[i]);
     m_nodeMappers[i]->SetScaleFactor(radius);
   }
-  m_selectedNodesMapper->SetScaleFactor(radius * 2.6);
+  m_selectedNodesMapper->SetScaleFactor(radius * 3.4);  // the selected pair: boldly, not to be missed
 }
 
 double SceneView::nodeRadius() const {

@@ -73,18 +73,70 @@ void HeatmapWidget::setSelectedNode(int node) {
   update();
 }
 
+void HeatmapWidget::setBlocks(std::vector<HeatmapBlock> blocks) {
+  const bool changed = blocks.size() != m_blocks.size();
+  m_blocks = std::move(blocks);
+  if (changed) m_zoomColumnBlock = m_zoomRowBlock = -1;
+  if (m_fitted) fitToView();
+  update();
+}
+
+QRectF HeatmapWidget::plotArea() const {
+  const double strip = m_blocks.empty() ? 0 : kAxisStrip;
+  return QRectF(rect()).adjusted(strip, strip, 0, 0);
+}
+
 double HeatmapWidget::minimumScale() const {
   const int n = std::max(1, size());
-  return std::max(1e-3, (std::min(width(), height()) - 2 * kMargin) / n) * 0.5;
+  const QRectF area = plotArea();
+  return std::max(1e-3, (std::min(area.width(), area.height()) - 2 * kMargin) / n) * 0.5;
 }
 
 void HeatmapWidget::fitToView() {
   const int n = std::max(1, size());
-  const double side = std::max(1.0, std::min(width(), height()) - 2 * kMargin);
+  const QRectF area = plotArea();
+  const double side = std::max(1.0, std::min(area.width(), area.height()) - 2 * kMargin);
   m_scale = side / n;
-  m_offset = QPointF((width() - side) / 2, (height() - side) / 2);
-  m_fitted = true;
+  m_offset = QPointF(area.left() + (area.width() - side) / 2, area.top() + (area.height() - side) / 2);
+  m_fitted = true;  // the branch picks stay: after Fit a label of the other axis pairs with them
   update();
+}
+
+void HeatmapWidget::zoomToBlocks(int column, int row) {
+  const int count = static_cast<int>(m_blocks.size());
+  if (column < 0 || row < 0 || column >= count || row >= count) return;
+  m_zoomColumnBlock = column;
+  m_zoomRowBlock = row;
+  const HeatmapBlock& c = m_blocks[static_cast<std::size_t>(column)];
+  const HeatmapBlock& r = m_blocks[static_cast<std::size_t>(row)];
+  const QRectF area = plotArea().adjusted(kMargin, kMargin, -kMargin, -kMargin);
+  const double scale = std::clamp(std::min(area.width() / std::max(1, c.length), area.height() / std::max(1, r.length)),
+                                  minimumScale(), kMaximumScale);
+  m_scale = scale;
+  // The block's centre at the centre of the plot area.
+  const QPointF centre(c.start + c.length / 2.0, r.start + r.length / 2.0);
+  m_offset = area.center() - centre * m_scale;
+  m_fitted = false;
+  update();
+}
+
+std::pair<int, bool> HeatmapWidget::labelAt(const QPoint& widgetPos) const {
+  if (m_blocks.empty() || m_image.isNull()) return {-1, false};
+  const bool top = widgetPos.y() < kAxisStrip && widgetPos.x() >= kAxisStrip;
+  const bool left = widgetPos.x() < kAxisStrip && widgetPos.y() >= kAxisStrip;
+  if (!top && !left) return {-1, false};
+  const double at = top ? toMatrix(widgetPos).x() : toMatrix(widgetPos).y();
+  for (std::size_t b = 0; b < m_blocks.size(); ++b)
+    if (at >= m_blocks[b].start && at < m_blocks[b].start + m_blocks[b].length) return {static_cast<int>(b), top};
+  return {-1, top};
+}
+
+QPoint HeatmapWidget::labelCentre(int block, bool top) const {
+  if (block < 0 || block >= static_cast<int>(m_blocks.size())) return {-1, -1};
+  const HeatmapBlock& b = m_blocks[static_cast<std::size_t>(block)];
+  const double middle = b.start + b.length / 2.0;
+  if (top) return QPointF(m_offset.x() + middle * m_scale, kAxisStrip / 2.0).toPoint();
+  return QPointF(kAxisStrip / 2.0, m_offset.y() + middle * m_scale).toPoint();
 }
 
 QPointF HeatmapWidget::toMatrix(const QPointF& widgetPos) const { return (widgetPos - m_offset) / m_scale; }
@@ -94,6 +146,7 @@ QRectF HeatmapWidget::cellRect(int column, int row) const {
 }
 
 QPoint HeatmapWidget::cellAt(const QPoint& widgetPos) const {
+  if (!m_blocks.empty() && (widgetPos.x() < kAxisStrip || widgetPos.y() < kAxisStrip)) return {-1, -1};  // labels
   const QPointF m = toMatrix(QPointF(widgetPos) + QPointF(0.5, 0.5));
   const int column = static_cast<int>(std::floor(m.x()));
   const int row = static_cast<int>(std::floor(m.y()));
@@ -131,7 +184,7 @@ void HeatmapWidget::paintEvent(QPaintEvent*) {
   };
 
   // Branch boundaries.
-  painter.setPen(QPen(QColor(255, 255, 255, 60), 0));
+  painter.setPen(QPen(QColor(255, 255, 255, 95), 0));
   for (int k : m_separators) {
     const double x = m_offset.x() + k * m_scale;
     const double y = m_offset.y() + k * m_scale;
@@ -183,6 +236,48 @@ void HeatmapWidget::paintEvent(QPaintEvent*) {
 
   painter.setPen(QPen(palette().color(QPalette::Mid), 0));
   painter.drawRect(matrix);
+  paintAxisStrips(painter);
+}
+
+void HeatmapWidget::paintAxisStrips(QPainter& painter) const {
+  if (m_blocks.empty()) return;
+  const QRectF area = plotArea();
+  const QColor background = palette().color(QPalette::Window);
+  painter.fillRect(QRectF(0, 0, width(), kAxisStrip), background);
+  painter.fillRect(QRectF(0, 0, kAxisStrip, height()), background);
+  QFont small = font();
+  small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.8));
+  painter.setFont(small);
+  const QFontMetricsF metrics(small);
+  for (std::size_t b = 0; b < m_blocks.size(); ++b) {
+    const HeatmapBlock& block = m_blocks[b];
+    const double from = block.start * m_scale;
+    const double to = (block.start + block.length) * m_scale;
+    const bool picked = static_cast<int>(b) == m_zoomColumnBlock || static_cast<int>(b) == m_zoomRowBlock;
+    for (const bool top : {true, false}) {
+      QRectF band = top ? QRectF(m_offset.x() + from, 2, to - from, kAxisStrip - 4)
+                        : QRectF(2, m_offset.y() + from, kAxisStrip - 4, to - from);
+      band = band.intersected(top ? QRectF(area.left(), 0, area.width(), kAxisStrip)
+                                  : QRectF(0, area.top(), kAxisStrip, area.height()));
+      if (band.isEmpty()) continue;
+      QColor fill = block.colour;
+      fill.setAlpha(picked ? 255 : 190);
+      painter.fillRect(band.adjusted(top ? 0.5 : 0, top ? 0 : 0.5, top ? -0.5 : 0, top ? 0 : -0.5), fill);
+      const double extent = top ? band.width() : band.height();
+      if (metrics.horizontalAdvance(block.label) + 4 > extent) continue;
+      painter.setPen(qGray(fill.rgb()) > 150 ? QColor(20, 20, 20) : QColor(245, 245, 245));
+      painter.save();
+      if (top) {
+        painter.drawText(band, Qt::AlignCenter, block.label);
+      } else {
+        painter.translate(band.center());
+        painter.rotate(-90);
+        painter.drawText(QRectF(-band.height() / 2, -band.width() / 2, band.height(), band.width()), Qt::AlignCenter,
+                         block.label);
+      }
+      painter.restore();
+    }
+  }
 }
 
 void HeatmapWidget::resizeEvent(QResizeEvent*) {
@@ -242,7 +337,15 @@ void HeatmapWidget::mouseReleaseEvent(QMouseEvent* event) {
   m_dragging = false;
   setCursor(Qt::CrossCursor);
   if (click) {
-    const QPoint cell = cellAt(event->position().toPoint());
+    const QPoint pos = event->position().toPoint();
+    if (const auto [block, top] = labelAt(pos); block >= 0) {
+      // The other axis keeps its pick; at first it takes the same branch (its diagonal block).
+      const int column = top ? block : (m_zoomColumnBlock >= 0 ? m_zoomColumnBlock : block);
+      const int row = top ? (m_zoomRowBlock >= 0 ? m_zoomRowBlock : block) : block;
+      zoomToBlocks(column, row);
+      return;
+    }
+    const QPoint cell = cellAt(pos);
     if (cell.x() >= 0) emit cellClicked(cell.x(), cell.y());
   }
 }
@@ -258,6 +361,17 @@ void HeatmapWidget::leaveEvent(QEvent*) {
 bool HeatmapWidget::event(QEvent* event) {
   if (event->type() == QEvent::ToolTip) {
     auto* help = static_cast<QHelpEvent*>(event);
+    if (const auto [block, top] = labelAt(help->pos()); block >= 0) {
+      QToolTip::showText(
+          help->globalPos(),
+          m_blocks[static_cast<std::size_t>(block)].toolTip +
+              QStringLiteral("<br><i>%1</i>")
+                  .arg(tr("Click: zoom to this branch; a label on the other axis then pairs it with that branch's %1 "
+                          "(Fit first if it is out of view)")
+                           .arg(top ? tr("rows") : tr("columns"))),
+          this);
+      return true;
+    }
     const QPoint cell = cellAt(help->pos());
     if (cell.x() >= 0 && m_toolTip) {
       const QRectF r = cellRect(m_position[cell.x()], m_position[cell.y()]);

@@ -13,10 +13,22 @@
 
 namespace symskel::gui {
 
+/// A run of consecutive display indices (a skeleton branch) with its label on both axes.
+struct HeatmapBlock {
+  int start = 0;    ///< first display index
+  int length = 0;   ///< display indices in the block
+  QString label;    ///< short, e.g. "B3"
+  QColor colour;    ///< the branch's colour in the 3D view
+  QString toolTip;  ///< e.g. "branch 3: 14 nodes, 5 … 17"
+};
+
 class HeatmapWidget : public QWidget {
   Q_OBJECT
 
  public:
+  /// Width of the label strips along the top and the left of the matrix, in pixels.
+  static constexpr int kAxisStrip = 18;
+
   explicit HeatmapWidget(QWidget* parent = nullptr);
 
   /// `image` is n × n in display order; `order` maps display index → node; `separators` are display indices
@@ -24,6 +36,18 @@ class HeatmapWidget : public QWidget {
   /// zoomed in far enough for an outline not to hide the cell's colour.
   /// Keeps the zoom when n is unchanged, fits otherwise.
   void setMatrix(const QImage& image, std::vector<int> order, std::vector<int> separators, std::vector<QPoint> marked);
+  /// The branch blocks labelled along both axes (display indices). A click on a label of the top strip picks the
+  /// columns, on the left strip the rows, of the block the view zooms to (the other axis keeps its pick, or takes
+  /// the same branch at first): B3 on top, then (after Fit, if it is out of view) B5 on the left shows the cells of
+  /// branch 3 × branch 5. The picks stay until the blocks change.
+  void setBlocks(std::vector<HeatmapBlock> blocks);
+  [[nodiscard]] const std::vector<HeatmapBlock>& blocks() const { return m_blocks; }
+  /// Zooms to the cells of column block `column` × row block `row` (indices into blocks()).
+  void zoomToBlocks(int column, int row);
+  /// The block whose label is under a widget position and whether it is on the top strip, or -1.
+  [[nodiscard]] std::pair<int, bool> labelAt(const QPoint& widgetPos) const;
+  /// Widget position of the centre of block `block`'s label on the top (or left) strip.
+  [[nodiscard]] QPoint labelCentre(int block, bool top) const;
   /// Replaces only the colours (same size and order), e.g. when the threshold overlay changes.
   void setImage(const QImage& image);
   void clear(const QString& placeholder);
@@ -60,12 +84,18 @@ class HeatmapWidget : public QWidget {
   [[nodiscard]] QPointF toMatrix(const QPointF& widgetPos) const;  ///< display-cell coordinates (fractional)
   [[nodiscard]] QRectF cellRect(int column, int row) const;        ///< display indices → widget rect
   [[nodiscard]] double minimumScale() const;
+  /// The area the matrix is fitted into: the widget less the label strips.
+  [[nodiscard]] QRectF plotArea() const;
+  void paintAxisStrips(class QPainter& painter) const;
 
   QImage m_image;
   std::vector<int> m_order;
   std::vector<int> m_position;  ///< node → display index
   std::vector<int> m_separators;
   std::vector<QPoint> m_marked;
+  std::vector<HeatmapBlock> m_blocks;
+  int m_zoomColumnBlock = -1;  ///< the blocks picked by label clicks
+  int m_zoomRowBlock = -1;
   QString m_placeholder;
   std::function<QString(int, int)> m_toolTip;
   double m_scale = 1;  ///< widget pixels per cell

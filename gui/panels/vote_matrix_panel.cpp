@@ -29,6 +29,7 @@ const QColor kZeroCell(38, 40, 46);  ///< cells without votes: neutral, darker t
 constexpr double kDimming = 0.5;     ///< how far cells at or below the threshold blend towards kZeroCell
 constexpr int kMaxElectorRows = 5000;
 constexpr int kVectorCellLimit = 400;  ///< larger matrices go into an SVG as an embedded image
+constexpr int kExportStrip = 22;       ///< the exported figure's branch-label strips, pixels
 
 /// Position of `votes` on the colour bar.
 double barPosition(double votes, double maxVotes, bool logScale) {
@@ -80,6 +81,69 @@ void paintLegend(QPainter& painter, const QRectF& area, double maxVotes, double 
   if (logScale) painter.drawText(below, Qt::AlignHCenter | Qt::AlignVCenter, QObject::tr("log scale"));
 }
 
+/// The key to the cell markers, on one line: outlined cell = symmetric pair, orange frame = selected pair, orange band
+/// = the selected node's row and column, thin lines = branch boundaries. Returns the height used.
+double paintMarkerKey(QPainter& painter, const QRectF& area, const QColor& text) {
+  const QFontMetricsF metrics(painter.font());
+  const double h = metrics.height();
+  const double box = std::min(10.0, h - 3);
+  double x = area.left() + 4;
+  const double y = area.top() + (h - box) / 2;
+  auto label = [&](const QString& string) {
+    painter.setPen(text);
+    const double w = metrics.horizontalAdvance(string);
+    painter.drawText(QRectF(x, area.top(), w + 1, h), Qt::AlignLeft | Qt::AlignVCenter, string);
+    x += w + 12;
+  };
+  painter.setBrush(sequentialColour(0.9));
+  painter.setPen(QPen(QColor(20, 20, 20), 1.2));
+  painter.drawRect(QRectF(x, y, box, box));
+  x += box + 4;
+  label(QObject::tr("symmetric pair"));
+  painter.setBrush(Qt::NoBrush);
+  painter.setPen(QPen(QColor(255, 140, 0), 2));
+  painter.drawRect(QRectF(x, y, box, box));
+  x += box + 4;
+  label(QObject::tr("selected pair"));
+  painter.fillRect(QRectF(x, y + box / 2 - 2, box * 1.6, 4), QColor(255, 140, 0, 160));
+  x += box * 1.6 + 4;
+  label(QObject::tr("selected node"));
+  painter.setPen(QPen(text, 0, Qt::SolidLine));
+  painter.drawLine(QPointF(x + box / 2, area.top() + 1), QPointF(x + box / 2, area.top() + h - 1));
+  x += box + 4;
+  label(QObject::tr("branch boundary"));
+  return h;
+}
+
+/// Branch labels in strips of `strip` pixels above and left of `matrix` (n display indices), for the export.
+void paintBlockStrips(QPainter& painter, const QRectF& matrix, int n, const std::vector<HeatmapBlock>& blocks,
+                      double strip) {
+  const double cell = matrix.width() / std::max(1, n);
+  const QFontMetricsF metrics(painter.font());
+  for (const HeatmapBlock& block : blocks) {
+    const double from = block.start * cell;
+    const double extent = block.length * cell;
+    const QRectF top(matrix.left() + from, matrix.top() - strip, extent, strip - 2);
+    const QRectF left(matrix.left() - strip, matrix.top() + from, strip - 2, extent);
+    for (const bool horizontal : {true, false}) {
+      const QRectF& band = horizontal ? top : left;
+      painter.fillRect(band.adjusted(0.5, 0.5, -0.5, -0.5), block.colour);
+      if (metrics.horizontalAdvance(block.label) + 4 > extent) continue;
+      painter.setPen(qGray(block.colour.rgb()) > 150 ? QColor(20, 20, 20) : QColor(245, 245, 245));
+      painter.save();
+      if (horizontal) {
+        painter.drawText(band, Qt::AlignCenter, block.label);
+      } else {
+        painter.translate(band.center());
+        painter.rotate(-90);
+        painter.drawText(QRectF(-band.height() / 2, -band.width() / 2, band.height(), band.width()), Qt::AlignCenter,
+                         block.label);
+      }
+      painter.restore();
+    }
+  }
+}
+
 /// A table cell showing formatted text that sorts by its number (DisplayRole doubles print as 0.13441, 0.143101).
 class NumericItem : public QTableWidgetItem {
  public:
@@ -99,7 +163,7 @@ class NumericItem : public QTableWidgetItem {
 class VoteLegend : public QWidget {
  public:
   explicit VoteLegend(QWidget* parent) : QWidget(parent) {
-    setMinimumHeight(3 * fontMetrics().height() + 8);
+    setMinimumHeight(4 * fontMetrics().height() + 12);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
   }
   void setState(double maxVotes, double threshold, bool logScale) {
@@ -111,8 +175,10 @@ class VoteLegend : public QWidget {
   void paintEvent(QPaintEvent*) override {
     if (m_max <= 0) return;
     QPainter painter(this);
-    paintLegend(painter, QRectF(rect()).adjusted(4, 0, -4, 0), m_max, m_threshold, m_log,
-                palette().color(QPalette::WindowText));
+    const QColor text = palette().color(QPalette::WindowText);
+    const double keyHeight = fontMetrics().height() + 2;
+    paintLegend(painter, QRectF(rect()).adjusted(4, 0, -4, -keyHeight), m_max, m_threshold, m_log, text);
+    paintMarkerKey(painter, QRectF(4, height() - keyHeight, width() - 8, keyHeight), text);
   }
 
  private:
@@ -230,6 +296,8 @@ void VoteMatrixPanel::rebuild() {
     m_n = 0;
     m_order.clear();
     m_separators.clear();
+    m_blocks.clear();
+    m_heatmap->setBlocks({});
     m_symmetric.clear();
     const Inputs& inputs = m_doc->inputs();
     m_heatmap->clear(inputs.hasSkeleton() && inputs.hasCloud() ? tr("Run the detection to see the vote matrix.")
@@ -255,16 +323,30 @@ void VoteMatrixPanel::rebuild() {
       m_order.push_back(node);
     }
   };
+  m_blocks.clear();
   if (result.skeleton) {
-    for (const std::vector<int>& branch : result.skeleton->topology.branches) {
+    const auto& branches = result.skeleton->topology.branches;
+    for (std::size_t b = 0; b < branches.size(); ++b) {
       const std::size_t start = m_order.size();
-      for (int node : branch) append(node);
+      for (int node : branches[b]) append(node);
       if (start > 0 && m_order.size() > start) m_separators.push_back(static_cast<int>(start));
+      if (m_order.size() == start) continue;
+      // The branch's colour and number as in the 3D view's skeleton.
+      m_blocks.push_back(
+          {static_cast<int>(start), static_cast<int>(m_order.size() - start), tr("B%1").arg(b),
+           labelColour(static_cast<int>(b)),
+           tr("<b>Branch %1</b>: %n node(s), from node %2 to node %3", "", static_cast<int>(branches[b].size()))
+               .arg(b)
+               .arg(branches[b].front())
+               .arg(branches[b].back())});
     }
   }
   const std::size_t rest = m_order.size();
   for (int node = 0; node < m_n; ++node) append(node);
   if (rest > 0 && m_order.size() > rest) m_separators.push_back(static_cast<int>(rest));
+  if (m_order.size() > rest)
+    m_blocks.push_back({static_cast<int>(rest), static_cast<int>(m_order.size() - rest), tr("–"), labelColour(-1),
+                        tr("Nodes on no branch")});
   std::vector<int> position(static_cast<std::size_t>(m_n));
   for (int k = 0; k < m_n; ++k) position[m_order[k]] = k;
 
@@ -277,6 +359,7 @@ void VoteMatrixPanel::rebuild() {
     marked.emplace_back(position[b], position[a]);
   }
   m_heatmap->setMatrix(colourImage(1), m_order, m_separators, std::move(marked));
+  m_heatmap->setBlocks(m_blocks);
   m_legend->setState(result.votes->maxVotes, m_doc->params().vote.threshold, m_logScale->isChecked());
   m_export->setEnabled(true);
   refreshSelection();
@@ -394,18 +477,21 @@ void VoteMatrixPanel::paintExport(QPainter& painter, const QSize& size, bool vec
   const core::VoteResult& votes = *m_doc->result().votes;
   const double margin = 16;
   const QFontMetricsF metrics(painter.font());
-  const double titleHeight = metrics.height() + 8;
+  const double titleHeight = 2 * metrics.height() + 8;
   const double legendHeight = 3 * metrics.height() + 12;
-  const double side = size.width() - 2 * margin;
+  const double strip = kExportStrip;
+  const double side = size.width() - 2 * margin - strip;
   const double cell = side / m_n;
-  const QRectF matrix(margin, margin + titleHeight, side, side);
+  const QRectF matrix(margin + strip, margin + titleHeight + strip, side, side);
 
   painter.fillRect(QRectF(QPointF(0, 0), QSizeF(size)), Qt::white);
   painter.setPen(Qt::black);
-  painter.drawText(QRectF(margin, margin, side, titleHeight), Qt::AlignLeft | Qt::AlignVCenter,
-                   tr("Vote matrix (§3.4): %1 nodes, %2 symmetric pairs")
+  painter.drawText(QRectF(margin, margin, size.width() - 2 * margin, titleHeight), Qt::AlignLeft | Qt::AlignVCenter,
+                   tr("Vote matrix (§3.4): %1 nodes, %2 symmetric pairs\nRows and columns: skeleton nodes, branch "
+                      "after branch (B0, B1, … as in the 3D view)")
                        .arg(m_n)
                        .arg(static_cast<qulonglong>(votes.symmetricPairs.size())));
+  paintBlockStrips(painter, matrix, m_n, m_blocks, strip);
   const double limit = m_doc->params().vote.threshold * votes.maxVotes;
   if (vectorCells) {
     painter.fillRect(matrix, kZeroCell);
@@ -421,7 +507,7 @@ void VoteMatrixPanel::paintExport(QPainter& painter, const QSize& size, bool vec
     painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
     painter.drawImage(matrix, colourImage(1));
   }
-  painter.setPen(QPen(QColor(255, 255, 255, 60), 0));
+  painter.setPen(QPen(QColor(255, 255, 255, 95), 0));
   for (int k : m_separators) {
     painter.drawLine(QPointF(matrix.left() + k * cell, matrix.top()),
                      QPointF(matrix.left() + k * cell, matrix.bottom()));
@@ -442,19 +528,23 @@ void VoteMatrixPanel::paintExport(QPainter& painter, const QSize& size, bool vec
   }
   painter.setPen(QPen(Qt::gray, 0));
   painter.drawRect(matrix);
-  paintLegend(painter, QRectF(margin, matrix.bottom() + 6, side, legendHeight), votes.maxVotes,
+  paintLegend(painter, QRectF(matrix.left(), matrix.bottom() + 6, side, legendHeight), votes.maxVotes,
               m_doc->params().vote.threshold, m_logScale->isChecked(), Qt::black);
+  paintMarkerKey(painter, QRectF(matrix.left(), matrix.bottom() + 6 + legendHeight, side, metrics.height() + 2),
+                 Qt::black);
 }
 
 bool VoteMatrixPanel::exportImage(const QString& path) {
   if (m_n == 0 || !m_doc->result().votes) return false;
   // At least ~900 px across, whole pixels per cell so that no cell is resampled.
   const int cellPixels = std::max(1, static_cast<int>(std::ceil(900.0 / m_n)));
-  const int side = m_n * cellPixels + 32;
   QFont font;
   font.setPointSize(10);
   const QFontMetrics metrics(font);
-  const QSize size(side, side + metrics.height() + 8 + 3 * metrics.height() + 12 + 6);
+  const int side = m_n * cellPixels + 32 + kExportStrip;
+  // Title (two lines), the top strip, the matrix, the colour bar and the marker key.
+  const QSize size(side, (2 * metrics.height() + 8) + kExportStrip + (side - 32 - kExportStrip) + 6 +
+                             (3 * metrics.height() + 12) + metrics.height() + 2 + 16 + 16);
 
   if (QFileInfo(path).suffix().compare(QLatin1String("svg"), Qt::CaseInsensitive) == 0) {
     QSvgGenerator svg;

@@ -1,10 +1,12 @@
 // The Vote-matrix panel (issue 3, panel 3): the N × N vote matrix of §3.4 (Fig. 4) as a heatmap with legend,
 // zoom, pan and hover; the selection threshold drawn (cells at or below vote.threshold × max votes are dimmed,
 // symmetric pairs outlined) and editable; clicking a cell selects the node pair and lists its electors.
-// Rows and columns follow the skeleton's branches, with thin separators between branches.
+// Rows and columns follow the skeleton's branches, with separators between branches and the branches' numbers and
+// colours (as in the 3D view) in strips along both axes; a click on a branch label zooms to its cells.
 #pragma once
 
 #include "document.h"
+#include "panels/heatmap_widget.h"
 
 #include <QImage>
 #include <QPoint>
@@ -58,9 +60,10 @@ class VoteMatrixPanel : public QWidget {
   QAction* m_logScale = nullptr;
   QAction* m_export = nullptr;
   int m_builtSerial = -1;
-  std::vector<int> m_order;       ///< display index → node
-  std::vector<int> m_separators;  ///< display indices where a branch starts
-  std::vector<char> m_symmetric;  ///< n × n, 1 for the symmetric pairs of the result
+  std::vector<int> m_order;            ///< display index → node
+  std::vector<int> m_separators;       ///< display indices where a branch starts
+  std::vector<HeatmapBlock> m_blocks;  ///< the branches along the axes (display indices)
+  std::vector<char> m_symmetric;       ///< n × n, 1 for the symmetric pairs of the result
   int m_n = 0;
 };
 

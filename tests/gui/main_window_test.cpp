@@ -1,8 +1,10 @@
 // The studio as a user drives it: the main window with every panel, on the bundled sample, under a real display.
 #include "main_window.h"
 
+#include "colour_maps.h"
 #include "document.h"
 #include "panels/clusters_panel.h"
+#include "panels/heatmap_widget.h"
 #include "panels/log_panel.h"
 #include "panels/vote_matrix_panel.h"
 #include "parameter_editor.h"
@@ -419,6 +421,63 @@ TEST_F(StudioWindow, ThePlotsAndTheVoteMatrixExportAsPngAndSvg) {
   }
   ASSERT_TRUE(window->scene()->saveScreenshot(dir.filePath("view.png")));
   EXPECT_EQ(QImage(dir.filePath("view.png")).size(), window->scene()->size() * window->devicePixelRatio());
+}
+
+TEST_F(StudioWindow, TheVoteMatrixIsLabelledByBranchAndZoomsToABranchPair) {
+  auto* votes = window->voteMatrixPanel();
+  window->findChild<QDockWidget*>("dock.votes")->raise();
+  settle();
+  auto* heatmap = qobject_cast<HeatmapWidget*>(votes->heatmapWidget());
+  ASSERT_NE(heatmap, nullptr);
+  const auto& branches = doc.result().skeleton->topology.branches;
+  const std::vector<HeatmapBlock>& blocks = heatmap->blocks();
+  ASSERT_GE(blocks.size(), 2U);
+  EXPECT_EQ(blocks.front().label, QStringLiteral("B0"));
+  int covered = 0;
+  for (const HeatmapBlock& block : blocks) covered += block.length;
+  EXPECT_EQ(covered, heatmap->size());          // every node in one block
+  EXPECT_EQ(blocks[0].colour, labelColour(0));  // the 3D view's branch colour
+  EXPECT_LE(blocks[0].length, static_cast<int>(branches[0].size()));
+
+  // B1 on top, then B0 on the left: the view shows branch 1's columns × branch 0's rows.
+  const QPoint before = heatmap->cellAt(heatmap->rect().center());
+  const QPoint top = heatmap->labelCentre(1, true);
+  EXPECT_EQ(heatmap->labelAt(top), (std::pair<int, bool>{1, true}));
+  QTest::mouseClick(heatmap, Qt::LeftButton, {}, top);
+  heatmap->fitToView();  // branch 0's rows are out of view: Fit, then its label
+  const QPoint left = heatmap->labelCentre(0, false);
+  EXPECT_EQ(heatmap->labelAt(left), (std::pair<int, bool>{0, false}));
+  QTest::mouseClick(heatmap, Qt::LeftButton, {}, left);
+  const QPoint middle = heatmap->rect().center() + QPoint(HeatmapWidget::kAxisStrip, HeatmapWidget::kAxisStrip) / 2;
+  const QPoint cell = heatmap->cellAt(middle);
+  ASSERT_GE(cell.x(), 0);
+  auto blockOf = [&](int node) {
+    for (std::size_t b = 0; b < branches.size(); ++b)
+      if (std::find(branches[b].begin(), branches[b].end(), node) != branches[b].end()) return static_cast<int>(b);
+    return -1;
+  };
+  EXPECT_EQ(blockOf(cell.x()), 1);
+  EXPECT_EQ(blockOf(cell.y()), 0);
+  EXPECT_NE(cell, before);
+  // A click on the labels does not select a pair.
+  EXPECT_FALSE(doc.hasSelectedPair());
+
+  // The exported figure carries the labels: the SVG names the branches, the PNG has their colours in the strips.
+  QTemporaryDir dir;
+  const QString svg = dir.filePath("votes.svg");
+  ASSERT_TRUE(votes->exportImage(svg));
+  QFile file(svg);
+  ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+  const QByteArray text = file.readAll();
+  EXPECT_TRUE(text.contains(">B0<") || text.contains("B0")) << "no branch label in the SVG";
+  EXPECT_TRUE(text.contains("symmetric pair"));
+  const QString png = dir.filePath("votes.png");
+  ASSERT_TRUE(votes->exportImage(png));
+  const QImage image(png);
+  bool found = false;
+  for (int x = 0; x < image.width() && !found; ++x)
+    for (int y = 0; y < image.height() / 4 && !found; ++y) found = image.pixelColor(x, y) == blocks[0].colour;
+  EXPECT_TRUE(found) << "branch 0's colour is not in the exported figure's top strip";
 }
 
 TEST(StudioSkeleton, ExtractingASkeletonFromTheDataPanelRunsTheDetectionAndIsUndoable) {
