@@ -11,12 +11,16 @@
 #include <QHBoxLayout>
 #include <QKeyEvent>
 #include <QKeySequence>
+#include <QPainter>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStyle>
+#include <QStyleOptionSlider>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace symskel::gui {
 namespace {
@@ -49,6 +53,48 @@ class CompactDoubleSpinBox : public QDoubleSpinBox {
   }
 };
 
+/// A slider with marks under its groove: the paper's value (amber) and SymSkel's default (white), where they
+/// differ from the track's ends and from each other.
+class MarkedSlider : public QSlider {
+ public:
+  using QSlider::QSlider;
+  struct Mark {
+    int position = 0;
+    QColor colour;
+  };
+  void setMarks(std::vector<Mark> marks) {
+    m_marks = std::move(marks);
+    update();
+  }
+  [[nodiscard]] const std::vector<Mark>& marks() const { return m_marks; }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override {
+    QSlider::paintEvent(event);
+    if (m_marks.empty()) return;
+    QStyleOptionSlider option;
+    initStyleOption(&option);
+    const QRect groove = style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderGroove, this);
+    const QRect handle = style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, this);
+    const int span = groove.width() - handle.width();
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    for (const Mark& mark : m_marks) {
+      const int x = groove.left() + handle.width() / 2 +
+                    QStyle::sliderPositionFromValue(minimum(), maximum(), mark.position, span, option.upsideDown);
+      const double y = height() - 1.0;
+      QPolygonF triangle;
+      triangle << QPointF(x, y - 5) << QPointF(x - 3.5, y) << QPointF(x + 3.5, y);
+      painter.setPen(QPen(QColor(0, 0, 0, 140), 0.8));
+      painter.setBrush(mark.colour);
+      painter.drawPolygon(triangle);
+    }
+  }
+
+ private:
+  std::vector<Mark> m_marks;
+};
+
 }  // namespace
 
 QString ParameterEditor::describe(const core::ParamInfo& info) {
@@ -64,6 +110,8 @@ QString ParameterEditor::describe(const core::ParamInfo& info) {
                                             QString::fromStdString(core::formatParameterValue(defaultValue)));
   if (info.type == core::ParamType::Int || info.type == core::ParamType::Double) {
     text += QStringLiteral("<br>") + tr("Range: [%1, %2]").arg(formatNumber(info.min), formatNumber(info.max));
+    text += QStringLiteral("<br>") + tr("On the slider: <span style='color:#ffb74d'>▲</span> the paper's value, ▲ "
+                                        "SymSkel's default");
   } else if (info.type == core::ParamType::Choice) {
     QStringList choices;
     for (const auto& c : info.choices) choices << QString::fromStdString(c);
@@ -89,9 +137,19 @@ ParameterEditor::ParameterEditor(Document* doc, const QString& paramName, QWidge
       m_logSlider = true;
       m_sliderMin = m_info.min > 0 ? m_info.min : defaultNumber / 100;
     }
-    m_slider = new QSlider(Qt::Horizontal, this);
+    auto* slider = new MarkedSlider(Qt::Horizontal, this);
+    m_slider = slider;
     m_slider->setRange(0, kSliderSteps);
     m_slider->setMinimumWidth(80);
+    // The paper's value and the default marked on the track (the tooltip names them).
+    std::vector<MarkedSlider::Mark> marks;
+    const double paperNumber = numberOf(m_info.get(core::paperParams()));
+    const int defaultPosition = valueToSlider(defaultNumber);
+    const int paperPosition = valueToSlider(paperNumber);
+    if (paperNumber >= m_sliderMin && paperNumber <= m_sliderMax && paperPosition != defaultPosition)
+      marks.push_back({paperPosition, QColor(255, 183, 77)});
+    marks.push_back({defaultPosition, QColor(235, 238, 242)});
+    slider->setMarks(std::move(marks));
     layout->addWidget(m_slider, 1);
     if (m_info.type == core::ParamType::Double) {
       m_doubleBox = new CompactDoubleSpinBox(this);
@@ -103,7 +161,7 @@ ParameterEditor::ParameterEditor(Document* doc, const QString& paramName, QWidge
       m_doubleBox->setDecimals(std::clamp(decimals, 2, 8));
       m_doubleBox->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
       m_doubleBox->setKeyboardTracking(false);
-      m_doubleBox->setMinimumWidth(86);
+      m_doubleBox->setFixedWidth(std::max(86, m_doubleBox->sizeHint().width()));  // steady while values change
       m_doubleBox->setAlignment(Qt::AlignRight);
       layout->addWidget(m_doubleBox);
       connect(m_doubleBox, &QDoubleSpinBox::valueChanged, this, [this](double v) { commit(core::ParamValue{v}); });
@@ -112,7 +170,7 @@ ParameterEditor::ParameterEditor(Document* doc, const QString& paramName, QWidge
       m_intBox->setRange(static_cast<int>(m_info.min), static_cast<int>(std::min(m_info.max, 2147483647.0)));
       m_intBox->setStepType(QAbstractSpinBox::AdaptiveDecimalStepType);
       m_intBox->setKeyboardTracking(false);
-      m_intBox->setMinimumWidth(86);
+      m_intBox->setFixedWidth(std::max(86, m_intBox->sizeHint().width()));
       m_intBox->setAlignment(Qt::AlignRight);
       layout->addWidget(m_intBox);
       connect(m_intBox, &QSpinBox::valueChanged, this,
@@ -135,7 +193,7 @@ ParameterEditor::ParameterEditor(Document* doc, const QString& paramName, QWidge
     connect(m_check, &QCheckBox::toggled, this, [this](bool on) { commit(core::ParamValue{on}); });
   } else {
     m_combo = new QComboBox(this);
-    for (const auto& choice : m_info.choices) m_combo->addItem(QString::fromStdString(choice));
+    for (const auto& choice : m_info.choices) m_combo->addItem(choiceLabel(QString::fromStdString(choice)));
     layout->addWidget(m_combo, 1);
     connect(m_combo, &QComboBox::currentIndexChanged, this, [this](int index) {
       if (index >= 0) commit(core::ParamValue{m_info.choices[static_cast<std::size_t>(index)]});
@@ -153,6 +211,30 @@ ParameterEditor::ParameterEditor(Document* doc, const QString& paramName, QWidge
 
   connect(m_doc, &Document::paramsChanged, this, &ParameterEditor::refresh);
   refresh();
+}
+
+QString ParameterEditor::choiceLabel(const QString& choice) {
+  // The names are those of the parameter files and `symskel detect --set`; a translation shows them beside its
+  // own words ("幸存节点对 (survivors)").
+  static const std::map<QString, const char*> kLabels{{"confidence", QT_TR_NOOP("confidence")},
+                                                      {"agreement", QT_TR_NOOP("agreement")},
+                                                      {"survivors", QT_TR_NOOP("survivors")},
+                                                      {"all", QT_TR_NOOP("all")},
+                                                      {"absolute", QT_TR_NOOP("absolute")},
+                                                      {"signed", QT_TR_NOOP("signed")},
+                                                      {"mapped", QT_TR_NOOP("mapped")},
+                                                      {"knn", QT_TR_NOOP("knn")},
+                                                      {"symmetric", QT_TR_NOOP("symmetric")},
+                                                      {"electors", QT_TR_NOOP("electors")},
+                                                      {"normalised", QT_TR_NOOP("normalised")},
+                                                      {"paper", QT_TR_NOOP("paper")},
+                                                      {"reflective", QT_TR_NOOP("reflective")},
+                                                      {"scm", QT_TR_NOOP("scm")},
+                                                      {"self-tuning", QT_TR_NOOP("self-tuning")},
+                                                      {"eigengap", QT_TR_NOOP("eigengap")},
+                                                      {"manual", QT_TR_NOOP("manual")}};
+  const auto it = kLabels.find(choice);
+  return it == kLabels.end() ? choice : tr(it->second);
 }
 
 bool ParameterEditor::eventFilter(QObject* watched, QEvent* event) {
@@ -229,7 +311,8 @@ void ParameterEditor::refresh() {
   }
   if (m_combo != nullptr) {
     const QSignalBlocker block(m_combo);
-    m_combo->setCurrentText(QString::fromStdString(std::get<std::string>(value)));
+    const auto it = std::find(m_info.choices.begin(), m_info.choices.end(), std::get<std::string>(value));
+    if (it != m_info.choices.end()) m_combo->setCurrentIndex(static_cast<int>(it - m_info.choices.begin()));
   }
 }
 

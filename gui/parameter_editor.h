@@ -28,6 +28,8 @@ class ParameterEditor : public QWidget {
   [[nodiscard]] const core::ParamInfo& info() const { return m_info; }
   /// The rich-text tooltip of `info`: name, section, description, unit, paper and default values, range.
   [[nodiscard]] static QString describe(const core::ParamInfo& info);
+  /// A choice's name as shown (translated; the file and CLI name where no translation is loaded).
+  [[nodiscard]] static QString choiceLabel(const QString& choice);
   /// The slider is shown by default for numbers, except for seeds (a slider over 10^9 identifiers means nothing).
   void setSliderVisible(bool visible);
 

@@ -31,6 +31,22 @@
         <source>Ground-truth symmetric maps (*.vts *.txt);;All files (*)</source>
         <translation>真值对称映射 (*.vts *.txt);;所有文件 (*)</translation>
     </message>
+    <message>
+        <source>symmetric pair</source>
+        <translation>对称节点对</translation>
+    </message>
+    <message>
+        <source>selected pair</source>
+        <translation>选中的节点对</translation>
+    </message>
+    <message>
+        <source>selected node</source>
+        <translation>选中的节点</translation>
+    </message>
+    <message>
+        <source>branch boundary</source>
+        <translation>分支边界</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -141,6 +157,26 @@
     <message>
         <source>--frame-times %1: expected a frame count from 1 to 10000</source>
         <translation>--frame-times %1：应为 1 到 10000 之间的帧数</translation>
+    </message>
+    <message>
+        <source>Inspect this cloud point when done, as a click on it would (its partner, error).</source>
+        <translation>完成后查看此点云点，如同单击该点（其对称点、误差）。</translation>
+    </message>
+    <message>
+        <source>Measure the distance between two cloud points when done.</source>
+        <translation>完成后测量两个点云点之间的距离。</translation>
+    </message>
+    <message>
+        <source>--inspect %1: expected a point index (0, 1, …)</source>
+        <translation>--inspect %1：应为点的索引（0, 1, …）</translation>
+    </message>
+    <message>
+        <source>--measure %1: expected two point indices, A,B</source>
+        <translation>--measure %1：应为两个点的索引，A,B</translation>
+    </message>
+    <message>
+        <source>point %1: the cloud has %2 points (--inspect, --measure)</source>
+        <translation>点 %1：点云只有 %2 个点（--inspect、--measure）</translation>
     </message>
 </context>
 <context>
@@ -660,6 +696,12 @@
         <source>Residual %1 (no ICP)</source>
         <translation>残差 %1（未进行 ICP）</translation>
     </message>
+    <message numerus="yes">
+        <source>A painted hole of the session names points the cloud does not have (it has %n point(s)): the hole is left out</source>
+        <translation>
+            <numerusform>会话中的一个涂选孔洞引用了点云中不存在的点（点云有 %n 个点）：该孔洞被忽略</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::DataPanel</name>
@@ -956,12 +998,6 @@
             <numerusform>已接受补全：添加了 %n 个点</numerusform>
         </translation>
     </message>
-    <message numerus="yes">
-        <source>The session names the input files: the %n point(s) added by completion are not in it. Export the completed scan (File ▸ Export ▸ Completed scan…) and open that instead to keep them</source>
-        <translation>
-            <numerusform>会话只记录输入文件：补全添加的 %n 个点不在其中。要保留这些点，请导出补全后的扫描（文件 ▸ 导出 ▸ 补全后的扫描…）并改为打开该文件</numerusform>
-        </translation>
-    </message>
     <message>
         <source>failed</source>
         <translation>失败</translation>
@@ -1025,6 +1061,12 @@
     <message>
         <source>Skeleton extraction superseded</source>
         <translation>骨架提取已被取代</translation>
+    </message>
+    <message numerus="yes">
+        <source>The completed scan (%n synthesized point(s)) is saved with the session: %1</source>
+        <translation>
+            <numerusform>补全后的扫描（%n 个合成点）已随会话保存：%1</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1389,6 +1431,21 @@
     <message>
         <source>Computing… %1 %</source>
         <translation>计算中… %1 %</translation>
+    </message>
+</context>
+<context>
+    <name>symskel::gui::HeatmapWidget</name>
+    <message>
+        <source>Click: zoom to this branch; a label on the other axis then pairs it with that branch&apos;s %1 (Fit first if it is out of view)</source>
+        <translation>单击：缩放到此分支；随后单击另一坐标轴上的标签，可将其与该分支的%1配对（若不在视野内，先点“适应窗口”）</translation>
+    </message>
+    <message>
+        <source>rows</source>
+        <translation>行</translation>
+    </message>
+    <message>
+        <source>columns</source>
+        <translation>列</translation>
     </message>
 </context>
 <context>
@@ -2081,6 +2138,16 @@
         <source>No skeleton yet: ▶ Detect (F5) extracts one from the cloud (Run ▸ Extract skeleton), or open the cloud&apos;s skeleton (File ▸ Open skeleton…, Ctrl+K).</source>
         <translation>尚无骨架：▶ 检测（F5）会从点云提取一个（运行 ▸ 提取骨架），或打开点云的骨架（文件 ▸ 打开骨架…，Ctrl+K）。</translation>
     </message>
+    <message>
+        <source>The painted holes or the completion preview are not saved. Save the session before closing?</source>
+        <translation>涂选的孔洞或补全预览尚未保存。关闭前保存会话吗？</translation>
+    </message>
+    <message numerus="yes">
+        <source>The session has unsaved changes, among them %n point(s) added by completion. Save it (with the completed scan beside it) before closing?</source>
+        <translation>
+            <numerusform>会话有未保存的更改，其中包括补全添加的 %n 个点。关闭前保存会话（并在旁边保存补全后的扫描）吗？</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::ParameterEditor</name>
@@ -2099,6 +2166,78 @@
     <message>
         <source>Choices: %1</source>
         <translation>可选值：%1</translation>
+    </message>
+    <message>
+        <source>On the slider: &lt;span style=&apos;color:#ffb74d&apos;&gt;▲&lt;/span&gt; the paper&apos;s value, ▲ SymSkel&apos;s default</source>
+        <translation>滑块上：&lt;span style=&apos;color:#ffb74d&apos;&gt;▲&lt;/span&gt; 论文的取值，▲ SymSkel 的默认值</translation>
+    </message>
+    <message>
+        <source>confidence</source>
+        <translation>置信度 (confidence)</translation>
+    </message>
+    <message>
+        <source>agreement</source>
+        <translation>一致性 (agreement)</translation>
+    </message>
+    <message>
+        <source>survivors</source>
+        <translation>幸存节点对 (survivors)</translation>
+    </message>
+    <message>
+        <source>all</source>
+        <translation>全部 (all)</translation>
+    </message>
+    <message>
+        <source>absolute</source>
+        <translation>绝对值 (absolute)</translation>
+    </message>
+    <message>
+        <source>signed</source>
+        <translation>带符号 (signed)</translation>
+    </message>
+    <message>
+        <source>mapped</source>
+        <translation>映射 (mapped)</translation>
+    </message>
+    <message>
+        <source>knn</source>
+        <translation>k 近邻 (knn)</translation>
+    </message>
+    <message>
+        <source>symmetric</source>
+        <translation>对称节点对 (symmetric)</translation>
+    </message>
+    <message>
+        <source>electors</source>
+        <translation>选举者 (electors)</translation>
+    </message>
+    <message>
+        <source>normalised</source>
+        <translation>归一化 (normalised)</translation>
+    </message>
+    <message>
+        <source>paper</source>
+        <translation>论文 (paper)</translation>
+    </message>
+    <message>
+        <source>reflective</source>
+        <translation>反射 (reflective)</translation>
+    </message>
+    <message>
+        <source>scm</source>
+        <translation>SCM (scm)</translation>
+    </message>
+    <message>
+        <source>self-tuning</source>
+        <translation>自调节 (self-tuning)</translation>
+    </message>
+    <message>
+        <source>eigengap</source>
+        <translation>特征间隙 (eigengap)</translation>
+    </message>
+    <message>
+        <source>manual</source>
+        <translation>手动 (manual)</translation>
     </message>
 </context>
 <context>
@@ -2741,6 +2880,110 @@
         <source>or open the cloud&apos;s skeleton (File ▸ Open skeleton…).</source>
         <translation>或打开点云的骨架（文件 ▸ 打开骨架…）。</translation>
     </message>
+    <message>
+        <source>&amp;Measure</source>
+        <translation>测量(&amp;M)</translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation>测量</translation>
+    </message>
+    <message>
+        <source>D</source>
+        <translation>D</translation>
+    </message>
+    <message>
+        <source>Measure the distance between two points of the cloud: click one, then the other (Esc clears)</source>
+        <translation>测量点云中两点之间的距离：先单击一点，再单击另一点（Esc 清除）</translation>
+    </message>
+    <message>
+        <source>Completion: the cloud in grey</source>
+        <translation>补全：点云以灰色显示</translation>
+    </message>
+    <message>
+        <source>Measure: click two points of the cloud; the camera still turns with a drag</source>
+        <translation>测量：单击点云中的两点；拖动仍可旋转相机</translation>
+    </message>
+    <message>
+        <source>Distance between points %1 and %2: %3 (%4% of the diagonal)</source>
+        <translation>点 %1 与点 %2 之间的距离：%3（对角线的 %4%）</translation>
+    </message>
+    <message>
+        <source>(%1, %2, %3)</source>
+        <translation>(%1, %2, %3)</translation>
+    </message>
+    <message>
+        <source>Point %1</source>
+        <translation>点 %1</translation>
+    </message>
+    <message>
+        <source>region %1, the mirror of region %2</source>
+        <translation>区域 %1，与区域 %2 互为镜像</translation>
+    </message>
+    <message>
+        <source>region %1, self-symmetric</source>
+        <translation>区域 %1，自对称</translation>
+    </message>
+    <message>
+        <source>in no region (its sample is unassigned)</source>
+        <translation>不属于任何区域（其样本未被分配）</translation>
+    </message>
+    <message>
+        <source>no detection of this cloud yet: no partner</source>
+        <translation>此点云尚未检测：没有对称点</translation>
+    </message>
+    <message>
+        <source>partner point %1 · %2 (%3% of the diagonal)</source>
+        <translation>对称点 %1 · %2（对角线的 %3%）</translation>
+    </message>
+    <message>
+        <source>no detected partner</source>
+        <translation>未检测到对称点</translation>
+    </message>
+    <message>
+        <source>not evaluated</source>
+        <translation>未评估</translation>
+    </message>
+    <message>
+        <source>error %1% of the diagonal</source>
+        <translation>误差为对角线的 %1%</translation>
+    </message>
+    <message>
+        <source>no detected partner within reach</source>
+        <translation>可达范围内没有检测到的对称点</translation>
+    </message>
+    <message>
+        <source>true partner %1 · %2</source>
+        <translation>真实对称点 %1 · %2</translation>
+    </message>
+    <message>
+        <source>no true partner in the ground truth</source>
+        <translation>真值中没有对称点</translation>
+    </message>
+    <message>
+        <source>the map is defined on samples: through sample %1 (point %2)</source>
+        <translation>映射定义在样本上：经由样本 %1（点 %2）</translation>
+    </message>
+    <message>
+        <source>sample %1</source>
+        <translation>样本 %1</translation>
+    </message>
+    <message>
+        <source>Distance</source>
+        <translation>距离</translation>
+    </message>
+    <message>
+        <source>%1: point %2 (%3, %4, %5)</source>
+        <translation>%1：点 %2 (%3, %4, %5)</translation>
+    </message>
+    <message>
+        <source>A–B %1 (%2% of the diagonal)</source>
+        <translation>A–B %1（对角线的 %2%）</translation>
+    </message>
+    <message>
+        <source>click the second point</source>
+        <translation>单击第二个点</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::SfeScatter</name>
@@ -2997,10 +3240,6 @@
         <translation>悬停于单元格上查看票数；单击以选中该节点对。</translation>
     </message>
     <message>
-        <source>Vote matrix (§3.4): %1 nodes, %2 symmetric pairs</source>
-        <translation>投票矩阵（§3.4）：%1 个节点，%2 个对称节点对</translation>
-    </message>
-    <message>
         <source>SymSkel vote matrix</source>
         <translation>SymSkel 投票矩阵</translation>
     </message>
@@ -3023,6 +3262,30 @@
     <message>
         <source>Open the cloud&apos;s skeleton (File ▸ Open skeleton…) to see the vote matrix.</source>
         <translation>打开该点云的骨架（文件 ▸ 打开骨架…）以查看投票矩阵。</translation>
+    </message>
+    <message>
+        <source>B%1</source>
+        <translation>B%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;Branch %1&lt;/b&gt;: %n node(s), from node %2 to node %3</source>
+        <translation>
+            <numerusform>&lt;b&gt;分支 %1&lt;/b&gt;：%n 个节点，从节点 %2 到节点 %3</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>–</source>
+        <translation>–</translation>
+    </message>
+    <message>
+        <source>Nodes on no branch</source>
+        <translation>不在任何分支上的节点</translation>
+    </message>
+    <message>
+        <source>Vote matrix (§3.4): %1 nodes, %2 symmetric pairs
+Rows and columns: skeleton nodes, branch after branch (B0, B1, … as in the 3D view)</source>
+        <translation>投票矩阵（§3.4）：%1 个节点，%2 个对称节点对
+行与列：骨架节点，按分支依次排列（B0、B1、…，与三维视图一致）</translation>
     </message>
 </context>
 </TS>

@@ -6,6 +6,7 @@
 #include "symskel/core/error.h"
 
 #include <QComboBox>
+#include <QFontMetrics>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -227,6 +228,12 @@ void FiltersPanel::addCount(QFormLayout* form, const QString& key, PairLayer lay
   QFont bold = count.label->font();
   bold.setBold(true);
   count.label->setFont(bold);
+  // The numbers grow while a threshold is dragged: they must not widen the panel and move the slider away.
+  // Room for five-digit counts, always the same (longer ones are cut; the tooltip has them whole).
+  count.label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+  count.label->setMinimumWidth(QFontMetrics(bold).horizontalAdvance(
+      tr("%1 → %2 %3 (%4%)")
+          .arg(QLocale().toString(88888), QLocale().toString(88888), tr("pairs"), QLocale().toString(88.8))));
   layout->addWidget(count.label, 1);
   if (layer != PairLayer::None) {
     count.show = new QToolButton(row);
@@ -296,7 +303,7 @@ void FiltersPanel::refreshCounts() {
       tip = tr("%1% of all %2 candidate pairs").arg(share(out, s.candidatePairs), number(s.candidatePairs));
     }
     count.label->setText(text);
-    count.label->setToolTip(tip);
+    count.label->setToolTip(QStringLiteral("<b>%1</b><br>%2").arg(text.toHtmlEscaped(), tip.toHtmlEscaped()));
     count.label->setProperty("count", have ? QVariant(static_cast<qulonglong>(out)) : QVariant());
     if (count.show != nullptr) count.show->setEnabled(have);
   }
