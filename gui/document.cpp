@@ -874,7 +874,7 @@ void Document::acceptCompletion(const core::CompletionResult& completion, int cl
   log(LogLevel::Info, tr("Completion accepted: %n point(s) added", "", added));
 }
 
-void Document::exportCompletedScan(const QString& path, bool onlyNew) const {
+void Document::exportCompletedScan(const QString& path, bool onlyNew, io::XyzLayout xyz) const {
   if (!m_inputs.hasCloud()) throw InputError("there is no cloud to export");
   const core::PointCloud& cloud = m_inputs.data->cloud;
   std::vector<std::uint8_t> flags = m_inputs.synthesized;
@@ -884,7 +884,7 @@ void Document::exportCompletedScan(const QString& path, bool onlyNew) const {
     if (!input.isEmpty()) inputs.push_back(toPath(input));
   }
   if (!onlyNew) {
-    io::writeFlaggedCloud(toPath(path), cloud, flags, inputs);
+    io::writeFlaggedCloud(toPath(path), cloud, flags, inputs, xyz);
     return;
   }
   core::PointCloud added;
@@ -895,7 +895,7 @@ void Document::exportCompletedScan(const QString& path, bool onlyNew) const {
     if (cloud.hasColors()) added.colors.push_back(cloud.colors[i]);
   }
   if (added.empty()) throw InputError("no point was synthesized: accept a completion first (Completion panel)");
-  io::writeFlaggedCloud(toPath(path), added, std::vector<std::uint8_t>(added.size(), 1), inputs);
+  io::writeFlaggedCloud(toPath(path), added, std::vector<std::uint8_t>(added.size(), 1), inputs, xyz);
 }
 
 // ---- selection ------------------------------------------------------------------------------------------

@@ -9,6 +9,7 @@
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/types.h"
+#include "symskel/io/completed_cloud.h"
 #include "symskel/io/symmetry_truth.h"
 
 #include <QElapsedTimer>
@@ -193,9 +194,10 @@ class Document : public QObject {
   /// cloud changed since the completion was computed.
   void acceptCompletion(const core::CompletionResult& completion, int cloudVersion);
   /// Writes the cloud with one `synthesized` flag per point (io::writeFlaggedCloud; by the extension: .ply, .xyz,
-  /// .pcd), or only the synthesized points (all flagged 1). Atomic, never over an input file; throws symskel::Error
+  /// .pcd; an .xyz is plain x y z [nx ny nz] unless `xyz` asks for the flag column), or only the synthesized points
+  /// (all flagged 1). Atomic, never over an input file; throws symskel::Error
   /// (nothing written) on failure, or when `onlyNew` and no point was synthesized.
-  void exportCompletedScan(const QString& path, bool onlyNew) const;
+  void exportCompletedScan(const QString& path, bool onlyNew, io::XyzLayout xyz = io::XyzLayout::Plain) const;
 
   // ---- selection, shared by the 3D view and the panels ---------------------------------------------------
   [[nodiscard]] int selectedNode() const { return m_selectedNode; }  ///< refined skeleton node, -1 for none

@@ -233,10 +233,19 @@ int main(int argc, char** argv) {
       "point");
   const QCommandLineOption measure(
       "measure", QApplication::translate("main", "Measure the distance between two cloud points when done."), "A,B");
+  const QCommandLineOption viewShot(
+      "view-screenshot",
+      QApplication::translate("main", "Save the 3D view alone (PNG) when done: see --scale, --transparent."), "png");
+  const QCommandLineOption shotScale(
+      "scale", QApplication::translate("main", "--view-screenshot at N times the view's size (1 to 4, default 1)."),
+      "N");
+  const QCommandLineOption transparent(
+      "transparent", QApplication::translate("main", "--view-screenshot without its background (PNG with alpha)."));
   const QCommandLineOption noRecovery("no-recovery",
                                       QApplication::translate("main", "Do not offer to recover an autosaved session."));
-  parser.addOptions({cloud, skeleton, truth, params, session, run, hole, complete, inspect, measure, screenshot,
-                     panelShots, frameTimes, size, quit, lang, noRecovery});
+  parser.addOptions({cloud,      skeleton,   truth,   params,     session,  run,       hole,
+                     complete,   inspect,    measure, screenshot, viewShot, shotScale, transparent,
+                     panelShots, frameTimes, size,    quit,       lang,     noRecovery});
   parser.addPositionalArgument("files", QApplication::translate("main", "Files to open (clouds, skeletons, sessions)."),
                                "[files...]");
   parser.process(app);
@@ -244,7 +253,7 @@ int main(int argc, char** argv) {
 
   const bool scripted = parser.isSet(quit) || parser.isSet(screenshot) || parser.isSet(run) ||
                         parser.isSet(panelShots) || parser.isSet(complete) || parser.isSet(frameTimes) ||
-                        parser.isSet(inspect) || parser.isSet(measure);
+                        parser.isSet(inspect) || parser.isSet(measure) || parser.isSet(viewShot);
   std::vector<std::pair<symskel::core::Vec3, double>> spheres;
   for (const QString& text : parser.values(hole)) {
     const auto sphere = parseSphere(text);
@@ -302,6 +311,16 @@ int main(int argc, char** argv) {
     }
     return points;
   };
+  int scale = 1;
+  if (parser.isSet(shotScale)) {
+    bool ok = false;
+    scale = parser.value(shotScale).toInt(&ok);
+    if (!ok || scale < 1 || scale > 4)
+      return fail(kExitUsage,
+                  QApplication::translate("main", "--scale %1: expected 1, 2, 3 or 4").arg(parser.value(shotScale)));
+  }
+  if ((parser.isSet(shotScale) || parser.isSet(transparent)) && !parser.isSet(viewShot))
+    return fail(kExitUsage, QApplication::translate("main", "--scale and --transparent are used by --view-screenshot"));
   std::vector<int> inspected;
   std::vector<int> measured;
   if (parser.isSet(inspect)) {
@@ -453,6 +472,18 @@ int main(int argc, char** argv) {
       symskel::gui::writeImageFile(parser.value(screenshot), window.grabWindow());
     } catch (const std::exception& error) {
       if (failure.isEmpty()) failure = QString::fromStdString(error.what());
+    }
+  }
+  if (parser.isSet(viewShot) && failure.isEmpty()) {
+    for (int i = 0; i < 5; ++i) {
+      QApplication::processEvents();
+      QThread::msleep(20);
+    }
+    try {
+      symskel::gui::writeImageFile(parser.value(viewShot),
+                                   window.scene()->renderImage(scale, parser.isSet(transparent)));
+    } catch (const std::exception& error) {
+      failure = QString::fromStdString(error.what());
     }
   }
   if (parser.isSet(panelShots) && failure.isEmpty()) {

@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include "document.h"
+#include "file_dialogs.h"
 #include "image_files.h"
 #include "panels/clusters_panel.h"
 #include "panels/completion_panel.h"
@@ -20,7 +21,11 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QCloseEvent>
+#include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -28,6 +33,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QInputDialog>
 #include <QJsonDocument>
 #include <QLabel>
@@ -91,6 +97,10 @@ MainWindow::MainWindow(Document* doc, QString autosavePath, QWidget* parent)
   setWindowIcon(QIcon(":/icons/symskel.svg"));
   setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::AllowNestedDocks);
+  // The side panels run the window's full height and the Log sits under the 3D view: spanning the width, it was
+  // held to the side panels' minimum heights and could hardly grow (dragged up, it now takes what the view gives).
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
   m_scene = new SceneView(doc, this);
   setCentralWidget(m_scene);
@@ -100,7 +110,7 @@ MainWindow::MainWindow(Document* doc, QString autosavePath, QWidget* parent)
   m_status = new QLabel;
   m_progress = new ProgressIndicator;
   m_progress->setRange(0, 1000);
-  m_progress->setMaximumWidth(220);
+  m_progress->setMaximumWidth(340);  // room for "Skeleton extraction: 100 %"
   m_progress->setVisible(false);
   statusBar()->addWidget(m_status, 1);
   statusBar()->addPermanentWidget(m_progress);
@@ -189,18 +199,18 @@ void MainWindow::createDocks() {
   tabifyDockWidget(evaluation, completion);
   votes->raise();
   resizeDocks({filters, votes}, {380, 460}, Qt::Horizontal);
-  resizeDocks({log}, {170}, Qt::Vertical);
+  resizeDocks({log}, {200}, Qt::Vertical);
 
   connect(m_data, &DataPanel::openCloudRequested, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a point cloud or mesh"), {}, kCloudFilter);
+    const QString path = chooseOpenFile(this, tr("Open a point cloud or mesh"), kCloudFilter, inputFolder());
     if (!path.isEmpty()) m_doc->openCloud(path);
   });
   connect(m_data, &DataPanel::openSkeletonRequested, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a skeleton"), {}, kSkeletonFilter);
+    const QString path = chooseOpenFile(this, tr("Open a skeleton"), kSkeletonFilter, inputFolder());
     if (!path.isEmpty()) m_doc->openSkeleton(path);
   });
   connect(m_data, &DataPanel::saveSkeletonRequested, this, [this] {
-    const QString path = chooseSaveFile(tr("Save the skeleton"), tr("Skeletons (*.cg *.ply)"), "cg");
+    const QString path = chooseSaveFile(tr("Save the skeleton"), tr("Skeletons (*.cg *.ply)"), "cg", "skeleton");
     if (path.isEmpty()) return;
     try {
       m_doc->saveSkeleton(path);
@@ -230,7 +240,7 @@ void MainWindow::createDocks() {
     if (on) showCompletionPanel();
   });
   connect(m_data, &DataPanel::openSurfaceMapRequested, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a surface map"), {}, tr("All files (*)"));
+    const QString path = chooseOpenFile(this, tr("Open a surface map"), tr("All files (*)"), inputFolder());
     if (!path.isEmpty()) m_doc->openSurfaceMap(path);
   });
 }
@@ -239,19 +249,19 @@ void MainWindow::createMenus() {
   // File
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(QIcon(":/icons/open-cloud.svg"), tr("Open &cloud…"), QKeySequence::Open, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a point cloud or mesh"), {}, kCloudFilter);
+    const QString path = chooseOpenFile(this, tr("Open a point cloud or mesh"), kCloudFilter, inputFolder());
     if (!path.isEmpty()) m_doc->openCloud(path);
   });
   file->addAction(tr("Open mesh, &sampled…"), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a mesh and sample its surface"), {}, kCloudFilter);
+    const QString path = chooseOpenFile(this, tr("Open a mesh and sample its surface"), kCloudFilter, inputFolder());
     if (!path.isEmpty()) m_doc->openCloud(path, true);
   });
   file->addAction(QIcon(":/icons/open-skeleton.svg"), tr("Open s&keleton…"), QKeySequence(tr("Ctrl+K")), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a skeleton"), {}, kSkeletonFilter);
+    const QString path = chooseOpenFile(this, tr("Open a skeleton"), kSkeletonFilter, inputFolder());
     if (!path.isEmpty()) m_doc->openSkeleton(path);
   });
   file->addAction(tr("Open surface &map…"), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a surface map"), {}, tr("All files (*)"));
+    const QString path = chooseOpenFile(this, tr("Open a surface map"), tr("All files (*)"), inputFolder());
     if (!path.isEmpty()) m_doc->openSurfaceMap(path);
   });
   m_loadTruthAction = file->addAction(tr("Load &Ground Truth…"), this, &MainWindow::loadTruth);
@@ -266,16 +276,17 @@ void MainWindow::createMenus() {
   m_recentMenu = file->addMenu(tr("&Recent files"));
   file->addSeparator();
   file->addAction(tr("Open s&ession…"), QKeySequence(tr("Ctrl+Shift+O")), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a session"), {}, kSessionFilter);
+    const QString path = chooseOpenFile(this, tr("Open a session"), kSessionFilter, inputFolder());
     if (!path.isEmpty()) openSessionFrom(path);
   });
   file->addAction(QIcon(":/icons/save.svg"), tr("&Save session"), QKeySequence::Save, this, [this] {
-    const QString path = m_doc->sessionPath().isEmpty() ? chooseSaveFile(tr("Save session"), kSessionFilter, "symskel")
-                                                        : m_doc->sessionPath();
+    const QString path = m_doc->sessionPath().isEmpty()
+                             ? chooseSaveFile(tr("Save session"), kSessionFilter, "symskel", "session")
+                             : m_doc->sessionPath();
     if (!path.isEmpty()) saveSessionTo(path);
   });
   file->addAction(tr("Save session &as…"), QKeySequence::SaveAs, this, [this] {
-    const QString path = chooseSaveFile(tr("Save session"), kSessionFilter, "symskel");
+    const QString path = chooseSaveFile(tr("Save session"), kSessionFilter, "symskel", "session");
     if (!path.isEmpty()) saveSessionTo(path);
   });
   file->addSeparator();
@@ -289,25 +300,34 @@ void MainWindow::createMenus() {
       return;
     }
     const QString path = chooseSaveFile(tr("Export the correspondence-rate curve"),
-                                        tr("PNG images (*.png);;SVG drawings (*.svg)"), "png");
+                                        tr("PNG images (*.png);;SVG drawings (*.svg)"), "png", "rate_curve");
     if (!path.isEmpty() && !m_evaluation->curve()->exportTo(path, QSize(640, 420)))
       showError(tr("Export failed"), tr("%1: cannot write").arg(path));
   });
-  exportMenu->addAction(tr("Co&mpleted scan (PLY/XYZ/PCD)…"), this, [this] {
-    const QString path = chooseSaveFile(tr("Export the completed scan, with a synthesized flag per point"),
-                                        tr("PLY clouds (*.ply);;XYZ text (*.xyz);;PCD clouds (*.pcd)"), "ply");
-    if (!path.isEmpty()) exportCompletedScan(path, false);
+  // Plain XYZ (x y z [nx ny nz], what every tool reads) unless the flagged layout is chosen explicitly.
+  const QString flaggedXyz = tr("XYZ text with a synthesized column (*.xyz)");
+  const QString scanFilters = tr("PLY clouds, with a synthesized flag per point (*.ply)") + QStringLiteral(";;") +
+                              tr("XYZ text, plain x y z (*.xyz)") + QStringLiteral(";;") + flaggedXyz +
+                              QStringLiteral(";;") + tr("PCD clouds, with a synthesized field (*.pcd)");
+  exportMenu->addAction(tr("Co&mpleted scan (PLY/XYZ/PCD)…"), this, [this, scanFilters, flaggedXyz] {
+    QString filter;
+    const QString path = chooseSaveFile(tr("Export the completed scan"), scanFilters, "ply", "completed", &filter);
+    if (!path.isEmpty())
+      exportCompletedScan(path, false, filter == flaggedXyz ? io::XyzLayout::Flagged : io::XyzLayout::Plain);
   });
-  exportMenu->addAction(tr("Completed scan, &new points only…"), this, [this] {
-    const QString path = chooseSaveFile(tr("Export only the points made by completion"),
-                                        tr("PLY clouds (*.ply);;XYZ text (*.xyz);;PCD clouds (*.pcd)"), "ply");
-    if (!path.isEmpty()) exportCompletedScan(path, true);
+  exportMenu->addAction(tr("Completed scan, &new points only…"), this, [this, scanFilters, flaggedXyz] {
+    QString filter;
+    const QString path =
+        chooseSaveFile(tr("Export only the points made by completion"), scanFilters, "ply", "new_points", &filter);
+    if (!path.isEmpty())
+      exportCompletedScan(path, true, filter == flaggedXyz ? io::XyzLayout::Flagged : io::XyzLayout::Plain);
   });
   exportMenu->addSeparator();
   exportMenu->addAction(tr("3D view &screenshot (PNG)…"), QKeySequence(tr("Ctrl+P")), this,
                         &MainWindow::exportScreenshot);
   exportMenu->addAction(tr("&Window screenshot (PNG)…"), this, [this] {
-    const QString path = chooseSaveFile(tr("Save a screenshot of the window"), tr("PNG images (*.png)"), "png");
+    const QString path =
+        chooseSaveFile(tr("Save a screenshot of the window"), tr("PNG images (*.png)"), "png", "window");
     if (path.isEmpty()) return;
     try {
       writeImageFile(path, grabWindow());
@@ -317,19 +337,19 @@ void MainWindow::createMenus() {
   });
   exportMenu->addAction(tr("&Vote matrix (PNG/SVG)…"), this, [this] {
     const QString path =
-        chooseSaveFile(tr("Export the vote matrix"), tr("PNG images (*.png);;SVG drawings (*.svg)"), "png");
+        chooseSaveFile(tr("Export the vote matrix"), tr("PNG images (*.png);;SVG drawings (*.svg)"), "png", "votes");
     if (!path.isEmpty() && !m_votes->exportImage(path))
       showError(tr("Export failed"), tr("%1: cannot write").arg(path));
   });
   exportMenu->addAction(tr("SFE s&catter (PNG/SVG)…"), this, [this] {
     const QString path =
-        chooseSaveFile(tr("Export the SFE scatter"), tr("PNG images (*.png);;SVG drawings (*.svg)"), "png");
+        chooseSaveFile(tr("Export the SFE scatter"), tr("PNG images (*.png);;SVG drawings (*.svg)"), "png", "sfe");
     if (!path.isEmpty() && !m_clusters->exportScatter(path))
       showError(tr("Export failed"), tr("%1: cannot write").arg(path));
   });
   exportMenu->addAction(tr("&Eigenvalue plot (PNG/SVG)…"), this, [this] {
-    const QString path =
-        chooseSaveFile(tr("Export the eigenvalue plot"), tr("PNG images (*.png);;SVG drawings (*.svg)"), "png");
+    const QString path = chooseSaveFile(tr("Export the eigenvalue plot"),
+                                        tr("PNG images (*.png);;SVG drawings (*.svg)"), "png", "spectrum");
     if (!path.isEmpty() && !m_clusters->exportEigenvalues(path)) {
       showError(tr("Export failed"), tr("%1: cannot write").arg(path));
     }
@@ -625,7 +645,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     }
     if (answer == QMessageBox::Save) {
       const QString path = m_doc->sessionPath().isEmpty()
-                               ? chooseSaveFile(tr("Save session"), kSessionFilter, "symskel")
+                               ? chooseSaveFile(tr("Save session"), kSessionFilter, "symskel", "session")
                                : m_doc->sessionPath();
       if (path.isEmpty() || !saveSessionTo(path)) {
         event->ignore();
@@ -688,12 +708,15 @@ void MainWindow::showError(const QString& title, const QString& message) {
   if (m_interactive) QMessageBox::warning(this, title, message);
 }
 
-QString MainWindow::chooseSaveFile(const QString& title, const QString& filters, const QString& suffix) {
-  QFileDialog dialog(this, title, QFileInfo(m_doc->inputs().cloudPath).absolutePath(), filters);
-  dialog.setAcceptMode(QFileDialog::AcceptSave);
-  dialog.setDefaultSuffix(suffix);
-  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
-  return dialog.selectedFiles().front();
+QString MainWindow::chooseSaveFile(const QString& title, const QString& filters, const QString& suffix,
+                                   const QString& what, QString* selectedFilter) {
+  return gui::chooseSaveFile(this, title, filters, suffix,
+                             suggestedFileName(m_doc->inputs().cloudPath, what.isEmpty() ? suffix : what, suffix),
+                             inputFolder(), selectedFilter);
+}
+
+QString MainWindow::inputFolder() const {
+  return m_doc->inputs().cloudPath.isEmpty() ? QString() : QFileInfo(m_doc->inputs().cloudPath).absolutePath();
 }
 
 namespace {
@@ -713,7 +736,7 @@ void MainWindow::exportResultJson() {
     showError(tr("Nothing to export"), tr("Run the detection first."));
     return;
   }
-  const QString path = chooseSaveFile(tr("Export the result"), tr("SymSkel results (*.json)"), "json");
+  const QString path = chooseSaveFile(tr("Export the result"), tr("SymSkel results (*.json)"), "json", "result");
   if (path.isEmpty()) return;
   const Inputs& in = m_doc->inputs();
   io::ResultSource source{in.cloudPath.toStdString(), in.skeletonPath.toStdString(), in.mapPath.toStdString(),
@@ -731,7 +754,7 @@ void MainWindow::exportLabelledPly() {
     showError(tr("Nothing to export"), tr("Run the detection first."));
     return;
   }
-  const QString path = chooseSaveFile(tr("Export the labelled cloud"), tr("PLY clouds (*.ply)"), "ply");
+  const QString path = chooseSaveFile(tr("Export the labelled cloud"), tr("PLY clouds (*.ply)"), "ply", "labelled");
   if (path.isEmpty()) return;
   const Inputs& in = m_doc->inputs();
   try {
@@ -749,7 +772,7 @@ void MainWindow::exportNodePairsCsv() {
     showError(tr("Nothing to export"), tr("Run the detection first."));
     return;
   }
-  const QString path = chooseSaveFile(tr("Export the symmetric node pairs"), tr("CSV tables (*.csv)"), "csv");
+  const QString path = chooseSaveFile(tr("Export the symmetric node pairs"), tr("CSV tables (*.csv)"), "csv", "pairs");
   if (path.isEmpty()) return;
   try {
     io::writeFileAtomically(
@@ -776,8 +799,7 @@ void MainWindow::loadTruth() {
     showError(tr("Cannot load a ground truth"), tr("Open the cloud first: a ground truth names its points."));
     return;
   }
-  const QString path = QFileDialog::getOpenFileName(this, tr("Load a ground-truth symmetric map"),
-                                                    QFileInfo(m_doc->inputs().cloudPath).absolutePath(), kTruthFilter);
+  const QString path = chooseOpenFile(this, tr("Load a ground-truth symmetric map"), kTruthFilter, inputFolder());
   if (!path.isEmpty()) m_doc->openTruth(path);
 }
 
@@ -795,13 +817,13 @@ void MainWindow::showCompletionPanel() {
   }
 }
 
-bool MainWindow::exportCompletedScan(const QString& path, bool onlyNew) {
+bool MainWindow::exportCompletedScan(const QString& path, bool onlyNew, io::XyzLayout xyz) {
   if (!m_doc->inputs().hasCloud()) {
     showError(tr("Nothing to export"), tr("Open a cloud and complete it first (Completion panel)."));
     return false;
   }
   try {
-    m_doc->exportCompletedScan(path, onlyNew);
+    m_doc->exportCompletedScan(path, onlyNew, xyz);
     const Inputs& in = m_doc->inputs();
     const std::size_t added = in.synthesizedCount();
     m_doc->log(LogLevel::Info, onlyNew ? tr("New points written: %1 (%2 points)").arg(path).arg(added)
@@ -817,13 +839,40 @@ bool MainWindow::exportCompletedScan(const QString& path, bool onlyNew) {
 }
 
 void MainWindow::exportScreenshot() {
-  const QString path = chooseSaveFile(tr("Save a screenshot of the 3D view"), tr("PNG images (*.png)"), "png");
-  if (!path.isEmpty() && !m_scene->saveScreenshot(path))
-    showError(tr("Export failed"), tr("%1: cannot write").arg(path));
+  // Scale and background first (remembered), then the file.
+  QSettings settings;
+  QDialog options(this);
+  options.setWindowTitle(tr("3D view screenshot"));
+  auto* form = new QFormLayout(&options);
+  auto* scale = new QComboBox(&options);
+  for (int s = 1; s <= 4; ++s) {
+    const QSize size = m_scene->size() * m_scene->devicePixelRatioF() * s;
+    scale->addItem(tr("%1× (%2 × %3 pixels)").arg(s).arg(size.width()).arg(size.height()), s);
+  }
+  scale->setCurrentIndex(std::clamp(settings.value("screenshot/scale", 1).toInt(), 1, 4) - 1);
+  auto* transparent = new QCheckBox(tr("Transparent background"), &options);
+  transparent->setChecked(settings.value("screenshot/transparent", false).toBool());
+  transparent->setToolTip(tr("The shape on an empty background (PNG with alpha), for figures and slides"));
+  form->addRow(tr("Size"), scale);
+  form->addRow(QString(), transparent);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &options);
+  connect(buttons, &QDialogButtonBox::accepted, &options, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &options, &QDialog::reject);
+  form->addRow(buttons);
+  if (options.exec() != QDialog::Accepted) return;
+  settings.setValue("screenshot/scale", scale->currentData().toInt());
+  settings.setValue("screenshot/transparent", transparent->isChecked());
+  const QString path = chooseSaveFile(tr("Save a screenshot of the 3D view"), tr("PNG images (*.png)"), "png", "view");
+  if (path.isEmpty()) return;
+  try {
+    writeImageFile(path, m_scene->renderImage(scale->currentData().toInt(), transparent->isChecked()));
+  } catch (const std::exception& error) {
+    showError(tr("Export failed"), QString::fromStdString(error.what()));
+  }
 }
 
 void MainWindow::loadParameters() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Load parameters"), {}, tr("Parameter files (*.json)"));
+  const QString path = chooseOpenFile(this, tr("Load parameters"), tr("Parameter files (*.json)"), inputFolder());
   if (path.isEmpty()) return;
   try {
     m_doc->setParams(io::readParamsJson(toPath(path), m_doc->params()),
@@ -834,7 +883,7 @@ void MainWindow::loadParameters() {
 }
 
 void MainWindow::saveParameters() {
-  const QString path = chooseSaveFile(tr("Save parameters"), tr("Parameter files (*.json)"), "json");
+  const QString path = chooseSaveFile(tr("Save parameters"), tr("Parameter files (*.json)"), "json", "params");
   if (path.isEmpty()) return;
   try {
     io::writeParamsJson(toPath(path), m_doc->params(), protectedInputs(m_doc->inputs()));

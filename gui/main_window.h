@@ -2,6 +2,8 @@
 // view and run, the status bar with progress, drag and drop, recent files, autosave and crash recovery.
 #pragma once
 
+#include "symskel/io/completed_cloud.h"
+
 #include <QMainWindow>
 #include <QStringList>
 
@@ -44,7 +46,7 @@ class MainWindow : public QMainWindow {
   void showCompletionPanel();
   /// File ▸ Export ▸ Completed scan…: writes the cloud with its `synthesized` flags (PLY / XYZ / PCD by the
   /// extension), or only the synthesized points; false (and the user is told) on failure, nothing written.
-  bool exportCompletedScan(const QString& path, bool onlyNew);
+  bool exportCompletedScan(const QString& path, bool onlyNew, io::XyzLayout xyz = io::XyzLayout::Plain);
   /// File ▸ Load Ground Truth… (asks for the file, then Document::openTruth).
   [[nodiscard]] QAction* loadTruthAction() const { return m_loadTruthAction; }
   /// Brings the Evaluation panel to the front of its dock tabs (scripted screenshots).
@@ -79,7 +81,11 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void autosave();
   void showError(const QString& title, const QString& message);
-  QString chooseSaveFile(const QString& title, const QString& filters, const QString& suffix);
+  /// A save dialog in the last export folder, suggesting CLOUD_what.suffix.
+  QString chooseSaveFile(const QString& title, const QString& filters, const QString& suffix, const QString& what,
+                         QString* selectedFilter = nullptr);
+  /// The loaded cloud's folder (empty without one): where dialogs start before any folder is remembered.
+  [[nodiscard]] QString inputFolder() const;
 
   void exportResultJson();
   void exportLabelledPly();

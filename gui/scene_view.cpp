@@ -19,6 +19,7 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkGlyph3DMapper.h>
+#include <vtkImageData.h>
 #include <vtkInteractorObserver.h>
 #include <vtkMatrix4x4.h>
 #include <vtkOrientationMarkerWidget.h>
@@ -31,6 +32,7 @@
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <QAction>
 #include <QActionGroup>
@@ -41,6 +43,7 @@
 #include <QKeyEvent>
 #include <QLocale>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QRubberBand>
 #include <QTimer>
 #include <QToolTip>
@@ -1376,6 +1379,86 @@ QImage SceneView::screenshot() {
 }
 
 bool SceneView::saveScreenshot(const QString& pngPath) { return screenshot().save(pngPath, "PNG"); }
+
+QImage SceneView::renderImage(int scale, bool transparent) {
+  scale = std::clamp(scale, 1, 4);
+  vtkRenderer* base = m_view->renderer();
+  const bool axes = m_axesWidget->GetEnabled() != 0;
+  if (scale > 1 && axes) m_axesWidget->SetEnabled(0);
+  // Points and lines are sized in pixels: scaled with the picture, so that it looks as on screen.
+  std::vector<std::pair<vtkProperty*, std::array<float, 2>>> sizes;
+  for (vtkActor* actor :
+       {m_cloudActor.GetPointer(), m_bonesActor.GetPointer(), m_pairsActor.GetPointer(), m_mapActor.GetPointer(),
+        m_selectedPairActor.GetPointer(), m_regionPairsActor.GetPointer(), m_selectedSamplesActor.GetPointer(),
+        m_paintedActor.GetPointer(), m_previewActor.GetPointer(), m_completionPairsActor.GetPointer(),
+        m_completionNodesActor.GetPointer(), m_inspectLinesActor.GetPointer(), m_inspectMarkersActor.GetPointer()}) {
+    vtkProperty* property = actor->GetProperty();
+    sizes.push_back({property, {property->GetPointSize(), property->GetLineWidth()}});
+    property->SetPointSize(property->GetPointSize() * static_cast<float>(scale));
+    property->SetLineWidth(property->GetLineWidth() * static_cast<float>(scale));
+  }
+  auto capture = [&]() {
+    auto filter = vtkSmartPointer<vtkWindowToImageFilter>::New();
+    filter->SetInput(m_view->renderWindow());
+    filter->SetScale(scale, scale);
+    filter->SetInputBufferTypeToRGB();
+    filter->ReadFrontBufferOff();
+    filter->ShouldRerenderOn();
+    filter->Update();
+    vtkImageData* data = filter->GetOutput();
+    int dims[3] = {0, 0, 0};
+    data->GetDimensions(dims);
+    QImage image(dims[0], dims[1], QImage::Format_RGB888);
+    const auto* pixels = static_cast<const unsigned char*>(data->GetScalarPointer());
+    for (int y = 0; y < dims[1]; ++y)  // VTK's rows run bottom to top
+      std::memcpy(image.scanLine(dims[1] - 1 - y), pixels + static_cast<std::size_t>(y) * dims[0] * 3,
+                  static_cast<std::size_t>(dims[0]) * 3);
+    return image.convertToFormat(QImage::Format_ARGB32);
+  };
+  QImage image;
+  if (transparent) {
+    const bool gradient = base->GetGradientBackground();
+    double background[3];
+    base->GetBackground(background);
+    base->GradientBackgroundOff();
+    base->SetBackground(0, 0, 0);
+    const QImage onBlack = capture();
+    base->SetBackground(1, 1, 1);
+    const QImage onWhite = capture();
+    base->SetBackground(background);
+    base->SetGradientBackground(gradient);
+    image = QImage(onBlack.size(), QImage::Format_ARGB32);
+    for (int y = 0; y < image.height(); ++y) {
+      const auto* black = reinterpret_cast<const QRgb*>(onBlack.constScanLine(y));
+      const auto* white = reinterpret_cast<const QRgb*>(onWhite.constScanLine(y));
+      auto* out = reinterpret_cast<QRgb*>(image.scanLine(y));
+      for (int x = 0; x < image.width(); ++x) {
+        // On black c·a, on white c·a + (1 − a): the difference is 1 − a.
+        const int difference = (qRed(white[x]) - qRed(black[x]) + qGreen(white[x]) - qGreen(black[x]) +
+                                qBlue(white[x]) - qBlue(black[x])) /
+                               3;
+        const int alpha = std::clamp(255 - difference, 0, 255);
+        auto unmix = [&](int c) { return alpha == 0 ? 0 : std::clamp(c * 255 / alpha, 0, 255); };
+        out[x] = qRgba(unmix(qRed(black[x])), unmix(qGreen(black[x])), unmix(qBlue(black[x])), alpha);
+      }
+    }
+  } else {
+    image = capture();
+  }
+  for (const auto& [property, size] : sizes) {
+    property->SetPointSize(size[0]);
+    property->SetLineWidth(size[1]);
+  }
+  if (scale > 1 && axes) m_axesWidget->SetEnabled(1);
+  m_view->scheduleRender();
+  // The overlays Qt draws: the legend and the point card, at the same scale.
+  QPainter painter(&image);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.scale(scale * m_view->devicePixelRatioF(), scale * m_view->devicePixelRatioF());
+  for (QWidget* overlay : {static_cast<QWidget*>(m_legend), static_cast<QWidget*>(m_inspector)})
+    if (overlay->isVisible()) overlay->render(&painter, overlay->pos(), QRegion(), QWidget::DrawChildren);
+  return image;
+}
 
 QJsonObject SceneView::viewState() const {
   vtkCamera* camera = m_view->renderer()->GetActiveCamera();

@@ -184,6 +184,11 @@ class SceneView : public QWidget {
   /// The 3D view's pixels with the legend drawn over them.
   [[nodiscard]] QImage screenshot();
   bool saveScreenshot(const QString& pngPath);
+  /// The 3D view rendered at `scale` (1 … 4) times its size, the legend and the point card drawn over it at the
+  /// same scale; with `transparent` the background is left out (alpha 0; the picture is rendered on black and on
+  /// white and each pixel's coverage read from the difference, so anti-aliased edges keep their partial alpha).
+  /// The orientation axes are left out above scale 1 (VTK would tile them).
+  [[nodiscard]] QImage renderImage(int scale, bool transparent);
   /// Camera (position, focal point, view up, parallel and its scale, view angle), colour mode, layers, point
   /// size, background. Applied to the camera after the next load when inputs are still loading.
   [[nodiscard]] QJsonObject viewState() const;

@@ -178,6 +178,26 @@
         <source>point %1: the cloud has %2 points (--inspect, --measure)</source>
         <translation>点 %1：点云只有 %2 个点（--inspect、--measure）</translation>
     </message>
+    <message>
+        <source>Save the 3D view alone (PNG) when done: see --scale, --transparent.</source>
+        <translation>完成后单独保存三维视图（PNG）：参见 --scale、--transparent。</translation>
+    </message>
+    <message>
+        <source>--view-screenshot at N times the view&apos;s size (1 to 4, default 1).</source>
+        <translation>--view-screenshot 的尺寸为视图的 N 倍（1 到 4，默认 1）。</translation>
+    </message>
+    <message>
+        <source>--view-screenshot without its background (PNG with alpha).</source>
+        <translation>--view-screenshot 不含背景（带 alpha 通道的 PNG）。</translation>
+    </message>
+    <message>
+        <source>--scale %1: expected 1, 2, 3 or 4</source>
+        <translation>--scale %1：应为 1、2、3 或 4</translation>
+    </message>
+    <message>
+        <source>--scale and --transparent are used by --view-screenshot</source>
+        <translation>--scale 和 --transparent 需与 --view-screenshot 一起使用</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::ClustersPanel</name>
@@ -2103,14 +2123,6 @@
         <translation>补全后的扫描(&amp;M)（PLY/XYZ/PCD）…</translation>
     </message>
     <message>
-        <source>Export the completed scan, with a synthesized flag per point</source>
-        <translation>导出补全后的扫描，每个点带有合成标志</translation>
-    </message>
-    <message>
-        <source>PLY clouds (*.ply);;XYZ text (*.xyz);;PCD clouds (*.pcd)</source>
-        <translation>PLY 点云 (*.ply);;XYZ 文本 (*.xyz);;PCD 点云 (*.pcd)</translation>
-    </message>
-    <message>
         <source>Completed scan, &amp;new points only…</source>
         <translation>补全后的扫描，仅新点(&amp;N)…</translation>
     </message>
@@ -2147,6 +2159,46 @@
         <translation>
             <numerusform>会话有未保存的更改，其中包括补全添加的 %n 个点。关闭前保存会话（并在旁边保存补全后的扫描）吗？</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>XYZ text with a synthesized column (*.xyz)</source>
+        <translation>带合成标记列的 XYZ 文本 (*.xyz)</translation>
+    </message>
+    <message>
+        <source>PLY clouds, with a synthesized flag per point (*.ply)</source>
+        <translation>PLY 点云，每点带合成标记 (*.ply)</translation>
+    </message>
+    <message>
+        <source>XYZ text, plain x y z (*.xyz)</source>
+        <translation>XYZ 文本，仅 x y z (*.xyz)</translation>
+    </message>
+    <message>
+        <source>PCD clouds, with a synthesized field (*.pcd)</source>
+        <translation>PCD 点云，带合成字段 (*.pcd)</translation>
+    </message>
+    <message>
+        <source>Export the completed scan</source>
+        <translation>导出补全后的扫描</translation>
+    </message>
+    <message>
+        <source>3D view screenshot</source>
+        <translation>三维视图截图</translation>
+    </message>
+    <message>
+        <source>%1× (%2 × %3 pixels)</source>
+        <translation>%1×（%2 × %3 像素）</translation>
+    </message>
+    <message>
+        <source>Transparent background</source>
+        <translation>透明背景</translation>
+    </message>
+    <message>
+        <source>The shape on an empty background (PNG with alpha), for figures and slides</source>
+        <translation>形状位于空白背景上（带 alpha 通道的 PNG），用于插图和幻灯片</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>尺寸</translation>
     </message>
 </context>
 <context>

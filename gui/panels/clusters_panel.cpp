@@ -1,5 +1,7 @@
 #include "panels/clusters_panel.h"
 
+#include "file_dialogs.h"
+
 #include "colour_maps.h"
 #include "panels/plot_widgets.h"
 #include "panels/scrolling_panel.h"
@@ -502,10 +504,12 @@ void ClustersPanel::onSamplesPicked(const std::vector<int>& samples, bool extend
 
 void ClustersPanel::exportWithDialog(bool scatter) {
   const QString title = scatter ? tr("Export SFE scatter") : tr("Export spectrum plot");
-  const QString suggested = scatter ? QStringLiteral("sfe_scatter.png") : QStringLiteral("spectrum.png");
+  const QString cloud = m_doc->inputs().cloudPath;
+  const QString suggested =
+      suggestedFileName(cloud, scatter ? QStringLiteral("sfe") : QStringLiteral("spectrum"), "png");
   QString filter;
-  QString path =
-      QFileDialog::getSaveFileName(this, title, suggested, tr("PNG image (*.png);;SVG drawing (*.svg)"), &filter);
+  QString path = chooseSaveFile(this, title, tr("PNG image (*.png);;SVG drawing (*.svg)"), "png", suggested,
+                                cloud.isEmpty() ? QString() : QFileInfo(cloud).absolutePath(), &filter);
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += filter.contains(QStringLiteral("svg")) ? ".svg" : ".png";
   const bool ok = scatter ? exportScatter(path) : exportEigenvalues(path);

@@ -224,7 +224,7 @@ void LogPanel::resizeEvent(QResizeEvent* event) {
         names = std::max(names, m_timings->fontMetrics().horizontalAdvance(item->text()));
     const int timings = names + m_timings->horizontalHeader()->sectionSize(TimeColumn) +
                         m_timings->horizontalHeader()->sectionSize(ShareColumn) + 60;
-    const int progress = std::max(320, length / 4);
+    const int progress = std::max(200, length / 5);  // the log itself gets what is left, the most
     m_splitter->setSizes({progress, timings, std::max(1, length - progress - timings)});
   } else {
     m_splitter->setSizes({length / 5, 2 * length / 5, 2 * length / 5});

@@ -1,6 +1,7 @@
 #include "panels/vote_matrix_panel.h"
 
 #include "colour_maps.h"
+#include "file_dialogs.h"
 #include "panels/heatmap_widget.h"
 #include "parameter_editor.h"
 
@@ -570,8 +571,10 @@ bool VoteMatrixPanel::exportImage(const QString& path) {
 
 void VoteMatrixPanel::exportWithDialog() {
   QString filter;
-  QString path = QFileDialog::getSaveFileName(this, tr("Export vote matrix"), QStringLiteral("vote_matrix.png"),
-                                              tr("PNG image (*.png);;SVG drawing (*.svg)"), &filter);
+  const QString cloud = m_doc->inputs().cloudPath;
+  QString path = chooseSaveFile(this, tr("Export vote matrix"), tr("PNG image (*.png);;SVG drawing (*.svg)"), "png",
+                                suggestedFileName(cloud, QStringLiteral("votes"), "png"),
+                                cloud.isEmpty() ? QString() : QFileInfo(cloud).absolutePath(), &filter);
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += filter.contains(QLatin1String("svg")) ? ".svg" : ".png";
   if (exportImage(path)) {

@@ -23,14 +23,16 @@ std::string lowerExtension(const fs::path& path) {
 }
 
 /// x y z [nx ny nz] flag, full float precision, space separated.
-void writeRow(std::ostream& out, const core::PointCloud& cloud, std::size_t i, std::uint8_t flag) {
+/// One point per line: x y z [nx ny nz] [flag]; a negative flag writes none.
+void writeRow(std::ostream& out, const core::PointCloud& cloud, std::size_t i, int flag) {
   const core::Vec3& p = cloud.points[i];
   out << static_cast<float>(p.x()) << ' ' << static_cast<float>(p.y()) << ' ' << static_cast<float>(p.z());
   if (cloud.hasNormals()) {
     const core::Vec3& n = cloud.normals[i];
     out << ' ' << static_cast<float>(n.x()) << ' ' << static_cast<float>(n.y()) << ' ' << static_cast<float>(n.z());
   }
-  out << ' ' << static_cast<int>(flag) << '\n';
+  if (flag >= 0) out << ' ' << flag;
+  out << '\n';
 }
 
 std::uint8_t flagValue(double value, const std::string& file, std::size_t row) {
@@ -44,7 +46,8 @@ std::uint8_t flagValue(double value, const std::string& file, std::size_t row) {
 }  // namespace
 
 void writeFlaggedCloud(const fs::path& path, const core::PointCloud& cloud,
-                       const std::vector<std::uint8_t>& synthesized, const std::vector<fs::path>& protectedInputs) {
+                       const std::vector<std::uint8_t>& synthesized, const std::vector<fs::path>& protectedInputs,
+                       XyzLayout xyz) {
   if (synthesized.size() != cloud.size()) {
     throw OutputError(path.string() + ": cannot write: " + std::to_string(synthesized.size()) +
                       " synthesized flags for " + std::to_string(cloud.size()) + " points");
@@ -69,7 +72,10 @@ void writeFlaggedCloud(const fs::path& path, const core::PointCloud& cloud,
         // 9 significant digits: floats survive the text round trip exactly.
         out << std::setprecision(9);
         const bool normals = cloud.hasNormals();
-        if (ext == ".xyz") {
+        const bool plain = ext == ".xyz" && xyz == XyzLayout::Plain;
+        if (plain) {
+          // What every tool reads: no header, no extra column.
+        } else if (ext == ".xyz") {
           out << (normals ? "x y z nx ny nz synthesized\n" : "x y z synthesized\n");
         } else {
           out << "# .PCD v0.7 - Point Cloud Data file format (written by SymSkel)\nVERSION 0.7\n"
@@ -79,7 +85,7 @@ void writeFlaggedCloud(const fs::path& path, const core::PointCloud& cloud,
               << "WIDTH " << cloud.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << cloud.size()
               << "\nDATA ascii\n";
         }
-        for (std::size_t i = 0; i < cloud.size(); ++i) writeRow(out, cloud, i, synthesized[i]);
+        for (std::size_t i = 0; i < cloud.size(); ++i) writeRow(out, cloud, i, plain ? -1 : synthesized[i]);
       },
       protectedInputs);
 }

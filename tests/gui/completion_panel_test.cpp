@@ -244,13 +244,26 @@ TEST_F(CompletionPanelTest, PaintPreviewAcceptUndoRedoAndExport) {
   // Export: PLY, XYZ and PCD with the flag; the points read back as written (single precision in PLY).
   for (const char* name : {"completed.ply", "completed.xyz", "completed.pcd"}) {
     const QString path = dir.filePath(QString::fromLatin1(name));
-    ASSERT_TRUE(window->exportCompletedScan(path, false)) << name;
+    ASSERT_TRUE(window->exportCompletedScan(path, false, io::XyzLayout::Flagged)) << name;
     const core::PointCloud back = io::readPointCloud(path.toStdString());
     ASSERT_EQ(back.size(), completed.size()) << name;
     for (std::size_t i = 0; i < back.size(); i += 97)
       EXPECT_LT((back.points[i] - completed.points[i]).norm(), 1e-5 * diagonal) << name << " point " << i;
     EXPECT_EQ(io::readSynthesizedFlags(path.toStdString()), flags) << name;
   }
+  // XYZ is plain by default: x y z on every line, no header, no flag column (what other tools read).
+  const QString plain = dir.filePath("plain.xyz");
+  ASSERT_TRUE(window->exportCompletedScan(plain, false));
+  QFile plainFile(plain);
+  ASSERT_TRUE(plainFile.open(QIODevice::ReadOnly));
+  const QList<QByteArray> lines = plainFile.readAll().split('\n');
+  ASSERT_GE(lines.size(), static_cast<qsizetype>(completed.size()));
+  EXPECT_EQ(lines.front().split(' ').size(), completed.hasNormals() ? 6 : 3) << lines.front().toStdString();
+  bool isNumber = false;
+  lines.front().split(' ').front().toDouble(&isNumber);
+  EXPECT_TRUE(isNumber) << "a header line: " << lines.front().toStdString();
+  EXPECT_EQ(io::readPointCloud(plain.toStdString()).size(), completed.size());
+  EXPECT_TRUE(io::readSynthesizedFlags(plain.toStdString()).empty());
   // Only the new points.
   const QString onlyNew = dir.filePath("new_points.ply");
   ASSERT_TRUE(window->exportCompletedScan(onlyNew, true));
