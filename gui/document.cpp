@@ -26,6 +26,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QLocale>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -1072,6 +1073,15 @@ Document::OpenedSession Document::openSession(const QString& path) {
   } else if (session.extractedSkeleton && session.skeleton.isEmpty()) {
     connect(this, &Document::inputsChanged, this, &Document::extractSkeleton, Qt::SingleShotConnection);
   }
+  // Once its inputs are in (and an edited skeleton applied, connected above), the session is what is saved.
+  // A load that fails leaves nothing to mark.
+  auto* once = new QObject(this);
+  connect(this, &Document::inputsChanged, once, [this, once] {
+    // After the push that emitted the signal (a command is on the stack only once its redo has run).
+    QTimer::singleShot(0, this, [this] { m_undo->setClean(); });
+    once->deleteLater();
+  });
+  connect(this, &Document::loadFailed, once, [once] { once->deleteLater(); });
   loadInBackground(session.cloud, session.skeleton, session.surfaceMap, session.sampleMesh, title, session.params,
                    session.groundTruth);
   return {session.view, session.holes};

@@ -10,6 +10,7 @@
 #include "main_window.h"
 #include "panels/completion_panel.h"
 #include "scene_view.h"
+#include "ui_map.h"
 #include "vtk_view.h"
 
 #include "symskel/io/memory_limit.h"
@@ -346,6 +347,7 @@ int main(int argc, char** argv) {
                                           QStringLiteral("/autosave.symskel");
   MainWindow window(&doc, autosave);
   window.setInteractive(!scripted);
+  symskel::gui::startUiMap(qEnvironmentVariable("SYMSKEL_STUDIO_UI_MAP"), &window, &doc);
   if (scripted || parser.isSet(size)) window.resize(windowSize);
   window.show();
 

@@ -97,9 +97,8 @@ MainWindow::MainWindow(Document* doc, QString autosavePath, QWidget* parent)
   setWindowIcon(QIcon(":/icons/symskel.svg"));
   setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::AllowNestedDocks);
-  // The side panels run the window's full height and the Log sits under the 3D view: spanning the width, it was
-  // held to the side panels' minimum heights and could hardly grow (dragged up, it now takes what the view gives).
-  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  // The right-hand panels run the window's full height and the Log spans the Filters and the 3D view: spanning
+  // the whole width, it was held to the vote matrix's minimum height and could hardly be dragged taller.
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
   m_scene = new SceneView(doc, this);

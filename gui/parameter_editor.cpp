@@ -138,6 +138,7 @@ ParameterEditor::ParameterEditor(Document* doc, const QString& paramName, QWidge
       m_sliderMin = m_info.min > 0 ? m_info.min : defaultNumber / 100;
     }
     auto* slider = new MarkedSlider(Qt::Horizontal, this);
+    slider->setObjectName(paramName + QStringLiteral(".slider"));
     m_slider = slider;
     m_slider->setRange(0, kSliderSteps);
     m_slider->setMinimumWidth(80);

@@ -44,8 +44,8 @@
         <translation>选中的节点</translation>
     </message>
     <message>
-        <source>branch boundary</source>
-        <translation>分支边界</translation>
+        <source>branch</source>
+        <translation>分支</translation>
     </message>
 </context>
 <context>
@@ -618,12 +618,6 @@
         <source>The completion failed: %1</source>
         <translation>补全失败：%1</translation>
     </message>
-    <message numerus="yes">
-        <source>Preview: %n new point(s) in green. Accept adds them to the cloud.</source>
-        <translation>
-            <numerusform>预览：%n 个新点（绿色）。点击“接受”将其加入点云。</numerusform>
-        </translation>
-    </message>
     <message>
         <source>The completion found nothing to add (see the notes below).</source>
         <translation>补全未找到可添加的点（见下方说明）。</translation>
@@ -720,6 +714,12 @@
         <source>A painted hole of the session names points the cloud does not have (it has %n point(s)): the hole is left out</source>
         <translation>
             <numerusform>会话中的一个涂选孔洞引用了点云中不存在的点（点云有 %n 个点）：该孔洞被忽略</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Preview: %n new point(s) in orange. Accept adds them to the cloud.</source>
+        <translation>
+            <numerusform>预览：%n 个新点（橙色）。点击“接受”将其加入点云。</numerusform>
         </translation>
     </message>
 </context>

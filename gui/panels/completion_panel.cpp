@@ -427,7 +427,7 @@ void CompletionPanel::onFinished() {
   }
   const std::size_t added = m_preview->points.size();
   m_status = added > 0
-                 ? tr("Preview: %n new point(s) in green. Accept adds them to the cloud.", "", static_cast<int>(added))
+                 ? tr("Preview: %n new point(s) in orange. Accept adds them to the cloud.", "", static_cast<int>(added))
                  : tr("The completion found nothing to add (see the notes below).");
   m_doc->log(LogLevel::Info, tr("Completion preview: %n new point(s)", "", static_cast<int>(added)));
   refresh();

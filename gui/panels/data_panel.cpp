@@ -1,5 +1,7 @@
 #include "panels/data_panel.h"
 
+#include "panels/scrolling_panel.h"
+
 #include "document.h"
 #include "parameter_editor.h"
 
@@ -32,7 +34,8 @@ QLabel* infoLabel(const QString& objectName) {
 }  // namespace
 
 DataPanel::DataPanel(Document* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
-  auto* layout = new QVBoxLayout(this);
+  // Scrolling, as the other panels: its dock then does not hold the Log under it to a minimum height.
+  QVBoxLayout* layout = scrollingContent(this);
 
   auto* buttons = new QHBoxLayout;
   auto* openCloud = new QPushButton(tr("Cloud…"));

@@ -112,7 +112,7 @@ double paintMarkerKey(QPainter& painter, const QRectF& area, const QColor& text)
   painter.setPen(QPen(text, 0, Qt::SolidLine));
   painter.drawLine(QPointF(x + box / 2, area.top() + 1), QPointF(x + box / 2, area.top() + h - 1));
   x += box + 4;
-  label(QObject::tr("branch boundary"));
+  label(QObject::tr("branch"));
   return h;
 }
 
