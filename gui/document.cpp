@@ -288,15 +288,22 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
           // brings both back), so that no detection runs on the new cloud with the old shape's skeleton. Kept: a
           // skeleton opened before any cloud, or one that did not fit the previous cloud but fits this one (opened
           // for it), and the skeleton when the same file is reopened.
+          // A skeleton that does not fit the new cloud goes too, whichever cloud it came with.
           const bool previousCloud = m_inputs.hasCloud() && cloudPath != m_inputs.cloudPath;
-          const bool belongsToPrevious = previousCloud && data->skeleton.nodeCount() > 0 &&
-                                         (core::skeletonFitsCloud(data->skeleton, m_inputs.data->cloud.points) ||
-                                          !core::skeletonFitsCloud(data->skeleton, outcome.cloud->points));
-          if (!outcome.skeleton && belongsToPrevious) {
-            log(LogLevel::Info,
-                tr("Closed the skeleton %1: it belongs to %2 (Edit ▸ Undo brings it back)")
-                    .arg(next.skeletonPath.isEmpty() ? tr("(extracted)") : QFileInfo(next.skeletonPath).fileName(),
-                         QFileInfo(m_inputs.cloudPath).fileName()));
+          const bool fitsNew =
+              data->skeleton.nodeCount() > 0 && core::skeletonFitsCloud(data->skeleton, outcome.cloud->points);
+          const bool belongsToPrevious =
+              previousCloud && data->skeleton.nodeCount() > 0 &&
+              (core::skeletonFitsCloud(data->skeleton, m_inputs.data->cloud.points) || !fitsNew);
+          const bool unfit = data->skeleton.nodeCount() > 0 && !fitsNew;
+          if (!outcome.skeleton && (belongsToPrevious || unfit)) {
+            const QString skeletonName =
+                next.skeletonPath.isEmpty() ? tr("(extracted)") : QFileInfo(next.skeletonPath).fileName();
+            log(LogLevel::Info, belongsToPrevious
+                                    ? tr("Closed the skeleton %1: it belongs to %2 (Edit ▸ Undo brings it back)")
+                                          .arg(skeletonName, QFileInfo(m_inputs.cloudPath).fileName())
+                                    : tr("Closed the skeleton %1: it does not fit %2 (Edit ▸ Undo brings it back)")
+                                          .arg(skeletonName, QFileInfo(cloudPath).fileName()));
             data->skeleton = {};
             data->skeletonName.clear();
             next.skeletonPath.clear();
@@ -305,6 +312,24 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
           }
         }
         if (outcome.truth) next.truth = outcome.truth;
+        if (outcome.skeleton && !data->cloud.empty() &&
+            !core::skeletonFitsCloud(*outcome.skeleton, data->cloud.points)) {
+          // Refused: a skeleton of another shape, or in other units, would give a plausible-looking result that
+          // means nothing. The cloud of the same load, if any, still comes in.
+          const QString message =
+              tr("%1 does not fit %2: its position or size differs from the cloud's (another shape, or other "
+                 "units?); the skeleton was not loaded")
+                  .arg(QFileInfo(skeletonPath).fileName(), QFileInfo(next.cloudPath).fileName());
+          m_lastError = message;
+          log(LogLevel::Error, message);
+          emit inputRefused(message);
+          outcome.skeleton.reset();
+          outcome.map.reset();
+          if (!outcome.cloud && !outcome.truth) {
+            emit loadingChanged(isLoading());
+            return;
+          }
+        }
         if (outcome.skeleton) {
           data->skeleton = *outcome.skeleton;
           data->skeletonName = skeletonPath.toStdString();

@@ -255,6 +255,9 @@ class Document : public QObject {
   void busyChanged(bool busy);
   void loadingChanged(bool loading);
   void loadFailed(const QString& message);
+  /// An input was refused, the rest of its load applied: a skeleton that does not fit the cloud
+  /// (core::skeletonFitsCloud). The message names both files.
+  void inputRefused(const QString& message);
   void selectionChanged();
   void shownPairsChanged();
   /// The ground truth was loaded, replaced or cleared (inputsChanged does not fire for the truth alone).

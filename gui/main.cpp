@@ -353,6 +353,7 @@ int main(int argc, char** argv) {
 
   QString failure;
   QObject::connect(&doc, &Document::loadFailed, [&](const QString& message) { failure = message; });
+  QObject::connect(&doc, &Document::inputRefused, [&](const QString& message) { failure = message; });
   if (scripted) {  // no one reads the log panel of a scripted run: warnings go to stderr (errors end the run)
     QObject::connect(&doc, &Document::logMessage, [](symskel::gui::LogLevel level, const QString& message) {
       if (level == symskel::gui::LogLevel::Warning) {

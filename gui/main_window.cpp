@@ -125,6 +125,10 @@ MainWindow::MainWindow(Document* doc, QString autosavePath, QWidget* parent)
     m_status->setText(message);
     if (m_interactive) showError(tr("Cannot open the file"), message);
   });
+  connect(doc, &Document::inputRefused, this, [this](const QString& message) {
+    m_status->setText(message);
+    if (m_interactive) showError(tr("Skeleton not loaded"), message);
+  });
   connect(doc, &Document::inputsChanged, this, [this] {
     const Inputs& in = m_doc->inputs();
     for (const QString& path : {in.cloudPath, in.skeletonPath}) {

@@ -223,6 +223,11 @@ SceneView::SceneView(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
     if (m_colourMode == ColourMode::Error) onEvaluationChanged();
   });
   connect(m_view, &VtkView::clicked, this, &SceneView::pick);
+  connect(m_doc, &Document::inputRefused, this, [this](const QString& message) {
+    m_refusal = message;  // shown in the legend until the inputs change
+    updateLegend();
+    sceneChanged();
+  });
   connect(m_view, &QOpenGLWidget::frameSwapped, this, &SceneView::rendered);
   m_view->installEventFilter(this);
   m_view->setMouseTracking(true);  // the hover tooltip and the joints mode's cursor
@@ -482,6 +487,7 @@ void SceneView::createActions() {
 // ---- document signals -------------------------------------------------------------------------------------
 
 void SceneView::onInputsChanged() {
+  m_refusal.clear();
   if (m_drag) finishNodeDrag(false);  // the dragged node belongs to the skeleton that was replaced
   const auto data = m_doc->inputs().data;
   const bool cloudChanged = !sameCloud(m_inputs, data);
@@ -1158,6 +1164,9 @@ void SceneView::updateLegend() {
   if (m_skeletonMismatch)
     content.warnings << tr("The skeleton does not fit the cloud (position or scale):")
                      << tr("is it this cloud's skeleton, in the same units?");
+  if (!m_refusal.isEmpty())
+    content.warnings << tr("Not loaded: the skeleton opened does not fit the cloud")
+                     << tr("(position or size: another shape, or other units?).");
   if (m_drag) {
     content.notes << tr("moving node %1 (Esc cancels)").arg(m_drag->node);
   } else if (m_movingJoints) {

@@ -376,7 +376,9 @@ class SceneView : public QWidget {
   int m_sceneSerial = 0;
   std::array<double, 6> m_bounds{1, -1, 1, -1, 1, -1};
   double m_cloudDiagonal = 0;
-  bool m_skeletonMismatch = false;  ///< the skeleton's box is far off the cloud's or of another size
+  bool m_skeletonMismatch = false;
+  QString m_refusal;  ///< the last refused input (Document::inputRefused), until the inputs change  ///< the skeleton's
+                      ///< box is far off the cloud's or of another size
   bool m_cameraFitted = false;
   bool m_movingJoints = false;
   std::optional<NodeDrag> m_drag;

@@ -1088,6 +1088,14 @@
             <numerusform>补全后的扫描（%n 个合成点）已随会话保存：%1</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Closed the skeleton %1: it does not fit %2 (Edit ▸ Undo brings it back)</source>
+        <translation>已关闭骨架 %1：它与 %2 不匹配（编辑 ▸ 撤销可恢复）</translation>
+    </message>
+    <message>
+        <source>%1 does not fit %2: its position or size differs from the cloud&apos;s (another shape, or other units?); the skeleton was not loaded</source>
+        <translation>%1 与 %2 不匹配：其位置或尺寸与点云不同（是另一个形状，或单位不同？）；未加载该骨架</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::EvaluationPanel</name>
@@ -2200,6 +2208,10 @@
         <source>Size</source>
         <translation>尺寸</translation>
     </message>
+    <message>
+        <source>Skeleton not loaded</source>
+        <translation>未加载骨架</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::ParameterEditor</name>
@@ -3035,6 +3047,14 @@
     <message>
         <source>click the second point</source>
         <translation>单击第二个点</translation>
+    </message>
+    <message>
+        <source>Not loaded: the skeleton opened does not fit the cloud</source>
+        <translation>未加载：打开的骨架与点云不匹配</translation>
+    </message>
+    <message>
+        <source>(position or size: another shape, or other units?).</source>
+        <translation>（位置或尺寸：是另一个形状，或单位不同？）。</translation>
     </message>
 </context>
 <context>

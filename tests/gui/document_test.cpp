@@ -235,6 +235,34 @@ TEST(Document, OpeningAnotherCloudDropsTheSkeletonOfThePreviousOneInOneUndoStep)
   EXPECT_TRUE(doc.inputs().hasSkeleton());
 }
 
+TEST(Document, ASkeletonThatDoesNotFitTheCloudIsRefusedAndNothingChanges) {
+  Document doc;
+  ASSERT_TRUE(openSampleAndRun(doc));
+  const core::Skeleton kept = doc.inputs().data->skeleton;
+  const int undoSteps = doc.undoStack()->count();
+  // The elephant's skeleton in other units (×50) and elsewhere: another shape's, as far as the cloud can tell.
+  core::Skeleton other = kept;
+  for (core::Vec3& node : other.nodes) node = node * 50.0 + core::Vec3(1000, 0, 0);
+  QTemporaryDir dir;
+  const QString path = dir.filePath("other.cg");
+  io::writeSkeleton(path.toStdString(), other);
+  QSignalSpy refused(&doc, &Document::inputRefused);
+  doc.openSkeleton(path);
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  ASSERT_EQ(refused.count(), 1);
+  const QString message = refused.front().front().toString();
+  EXPECT_TRUE(message.contains("other.cg") && message.contains("does not fit")) << message.toStdString();
+  EXPECT_EQ(doc.inputs().data->skeleton.nodes, kept.nodes);  // the fitting skeleton stays
+  EXPECT_EQ(doc.undoStack()->count(), undoSteps);            // nothing to undo: nothing changed
+  EXPECT_TRUE(doc.resultIsCurrent());
+
+  // A cloud that the loaded skeleton does not fit (here: the first opened alone) drops it, undoably.
+  doc.openPair(sampleCloud(), path);  // the pair refuses the skeleton and brings the cloud alone
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  EXPECT_EQ(refused.count(), 2);
+  EXPECT_FALSE(doc.inputs().hasSkeleton() && doc.inputs().data->skeleton.nodes == other.nodes);
+}
+
 TEST(Document, ASkeletonOpenedBeforeItsCloudIsKept) {
   Document doc;
   doc.openSkeleton(sampleSkeleton());
