@@ -5,6 +5,7 @@
 
 #include "symskel/core/error.h"
 #include "symskel/io/memory_limit.h"
+#include "symskel/io/output.h"
 #include "symskel/io/result_io.h"
 
 #include <algorithm>
@@ -26,7 +27,10 @@ void checkOutputPath(const std::string& output, const std::vector<fs::path>& inp
   }
   std::error_code error;
   if (fs::is_directory(output, error)) throw OutputError("cannot write " + output + ": it is a folder");
-  const fs::path folder = fs::path(output).parent_path();
+  const io::OutputTarget target = io::outputTarget(output);
+  if (!target.problem.empty()) throw UsageError("--" + option + " " + output + ": " + target.problem);
+  if (target.nullDevice) return;
+  const fs::path folder = target.file.parent_path();
   if (!folder.empty() && !fs::is_directory(folder, error)) {
     throw OutputError("cannot write " + output + ": the folder " + folder.string() + " does not exist");
   }

@@ -16,8 +16,9 @@
 
 namespace symskel::cli {
 
-/// Fails before any work if `output` would replace an input or its folder does not exist, so that a long run
-/// does not end in an error that was known from the start. io checks the inputs again when writing.
+/// Fails before any work if `output` would replace an input, is not a regular file (a device, FIFO or socket:
+/// UsageError, exit 2; the null device is allowed) or its folder does not exist, so that a long run does not end
+/// in an error that was known from the start. io checks the inputs again when writing.
 void checkOutputPath(const std::string& output, const std::vector<std::filesystem::path>& inputs,
                      const std::string& option);
 

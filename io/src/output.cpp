@@ -3,6 +3,8 @@
 #include "symskel/core/error.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <bit>
@@ -10,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <new>
 #include <random>
 #include <string>
 #include <system_error>
@@ -71,6 +74,35 @@ void syncToDisk(const fs::path& file, const fs::path& target) {
   if (result != 0) failOutput(target, std::string("cannot flush to disk: ") + std::strerror(error));
 }
 
+/// What a non-regular file is, for a message.
+std::string kindOf(mode_t mode) {
+  if (S_ISDIR(mode)) return "is a folder";
+  if (S_ISCHR(mode)) return "is a character device";
+  if (S_ISBLK(mode)) return "is a block device";
+  if (S_ISFIFO(mode)) return "is a FIFO (named pipe)";
+  if (S_ISSOCK(mode)) return "is a socket";
+  return "is not a regular file";
+}
+
+/// The end of the chain of symlinks starting at `path`, which does not exist (a dangling link, or `path` itself).
+/// Sets `problem` for a loop or a chain longer than the system follows.
+fs::path danglingTarget(const fs::path& path, std::string& problem) {
+  fs::path at = path;
+  for (int hop = 0; hop < 40; ++hop) {
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(at, ec);
+    if (!fs::is_symlink(status)) return at;
+    const fs::path next = fs::read_symlink(at, ec);
+    if (ec) {
+      problem = "cannot read the symbolic link " + at.string() + ": " + ec.message();
+      return path;
+    }
+    at = next.is_absolute() ? next : at.parent_path() / next;
+  }
+  problem = "too many levels of symbolic links";
+  return path;
+}
+
 template <class T>
 void append(std::string& buffer, T value) {
   const auto* bytes = reinterpret_cast<const char*>(&value);
@@ -79,17 +111,62 @@ void append(std::string& buffer, T value) {
 
 }  // namespace
 
+OutputTarget outputTarget(const fs::path& path) {
+  OutputTarget target;
+  target.file = path;
+  if (path.empty()) {
+    target.problem = "expected a file name, found an empty one";
+    return target;
+  }
+  struct stat info {};
+  if (::stat(path.c_str(), &info) == 0) {
+    if (S_ISREG(info.st_mode)) {
+      std::error_code ec;
+      const fs::path resolved = fs::canonical(path, ec);  // the file a chain of links ends at
+      if (!ec) target.file = resolved;
+      target.exists = true;
+    } else if (S_ISCHR(info.st_mode) && info.st_rdev == makedev(1, 3)) {
+      target.nullDevice = true;
+    } else {
+      target.problem = kindOf(info.st_mode) + ", expected a regular file (SymSkel replaces only regular files)";
+    }
+    return target;
+  }
+  const int error = errno;
+  if (error != ENOENT) {
+    target.problem = error == ELOOP ? std::string("too many levels of symbolic links") : std::strerror(error);
+    return target;
+  }
+  target.file = danglingTarget(path, target.problem);  // a link to a missing file: it is created where it points
+  return target;
+}
+
 void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
                          const std::vector<fs::path>& protectedInputs) {
   for (const fs::path& input : protectedInputs) {
     if (sameFile(path, input)) failOutput(path, "refusing to overwrite an input file (" + input.string() + ")");
   }
+  const OutputTarget target = outputTarget(path);
+  if (!target.problem.empty()) failOutput(path, target.problem);
   std::error_code ec;
-  if (fs::is_directory(path, ec)) failOutput(path, "is a folder, expected a file name");
-  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  if (target.nullDevice) {  // nothing to replace: written through, so that a failing writer still reports
+    try {
+      std::ofstream out(path, std::ios::binary);
+      if (!out) failOutput(path, std::string("cannot open for writing: ") + std::strerror(errno));
+      write(out);
+    } catch (const std::bad_alloc&) {
+      failOutput(path, "out of memory while writing");
+    }
+    return;
+  }
+  const fs::path& file = target.file;
+  if (fs::is_directory(file, ec)) failOutput(path, "is a folder, expected a file name");
+  const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
   if (!fs::is_directory(folder, ec)) failOutput(path, "the folder " + folder.string() + " does not exist");
+  struct stat existing {};
+  const bool keepMode = target.exists && ::stat(file.c_str(), &existing) == 0;
 
-  const fs::path temporary = createTemporaryNextTo(path.parent_path().empty() ? folder / path.filename() : path);
+  const fs::path temporary = createTemporaryNextTo(file.parent_path().empty() ? folder / file.filename() : file);
   try {
     {
       std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
@@ -100,12 +177,26 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
       out.close();
       if (out.fail()) failOutput(path, "closing the file failed (disk full?)");
     }
+    if (keepMode) {
+      // The replacement gets the mode of the file it replaces (a 0600 result stays private), and its owner
+      // where this process may give it (root; others keep their own, as any editor saving a file does).
+      if (::chown(temporary.c_str(), existing.st_uid, existing.st_gid) != 0) {
+        // not permitted: the new file is this user's, which is what writing it means
+      }
+      if (::chmod(temporary.c_str(), existing.st_mode & 07777) != 0) {
+        failOutput(path,
+                   std::string("cannot give the new file the existing one's permissions: ") + std::strerror(errno));
+      }
+    }
     syncToDisk(temporary, path);
-    fs::rename(temporary, path, ec);
+    fs::rename(temporary, file, ec);
     if (ec) failOutput(path, "cannot replace the file: " + ec.message());
   } catch (const OutputError&) {
     fs::remove(temporary, ec);
     throw;
+  } catch (const std::bad_alloc&) {
+    fs::remove(temporary, ec);
+    failOutput(path, "out of memory while writing (nothing was written)");
   } catch (const std::exception& e) {
     fs::remove(temporary, ec);
     failOutput(path, std::string("writing failed: ") + e.what());
@@ -116,8 +207,14 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
 }
 
 PreviousFile::PreviousFile(fs::path path) : m_path(std::move(path)) {
+  const OutputTarget target = outputTarget(m_path);
+  if (!target.problem.empty() || target.nullDevice) {
+    m_active = false;  // nothing of the user's to keep; writing it fails (or discards) on its own
+    return;
+  }
+  m_path = target.file;
   std::error_code ec;
-  if (!fs::is_regular_file(m_path, ec)) return;
+  if (!target.exists) return;
   const fs::path folder = m_path.parent_path().empty() ? fs::path(".") : m_path.parent_path();
   m_kept = createTemporaryNextTo(folder / m_path.filename());
   fs::remove(m_kept, ec);
@@ -136,6 +233,7 @@ PreviousFile::~PreviousFile() {
 
 void PreviousFile::restore() noexcept {
   std::error_code ec;
+  if (!m_active) return;
   if (m_kept.empty()) {
     fs::remove(m_path, ec);
     return;

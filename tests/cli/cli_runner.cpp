@@ -38,11 +38,18 @@ RunResult runSymskel(const std::vector<std::string>& arguments, const ScratchDir
 
 RunResult runSymskelWithFileSizeLimit(const std::vector<std::string>& arguments, const ScratchDir& scratch,
                                       int kibibytes) {
+  // SIGXFSZ ignored (an ignored signal stays ignored across exec): the write fails with EFBIG, as on a full disk.
+  return runSymskelIn(kibibytes > 0 ? "trap '' XFSZ; ulimit -f " + std::to_string(kibibytes) : std::string(), arguments,
+                      scratch);
+}
+
+RunResult runSymskelIn(const std::string& setup, const std::vector<std::string>& arguments, const ScratchDir& scratch,
+                       int seconds) {
   const std::filesystem::path outFile = scratch / ".stdout";
   const std::filesystem::path errFile = scratch / ".stderr";
-  // SIGXFSZ ignored (an ignored signal stays ignored across exec): the write fails with EFBIG, as on a full disk.
-  std::string command =
-      kibibytes > 0 ? "trap '' XFSZ; ulimit -f " + std::to_string(kibibytes) + "; exec " : std::string();
+  std::string command = setup.empty() ? std::string() : setup + "; ";
+  command += "exec ";
+  if (seconds > 0) command += "timeout -k 5 " + std::to_string(seconds) + " ";
   command += shellQuote(SYMSKEL_CLI_PATH);
   for (const std::string& argument : arguments) command += " " + shellQuote(argument);
   command += " </dev/null >" + shellQuote(outFile.string()) + " 2>" + shellQuote(errFile.string());

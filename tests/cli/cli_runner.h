@@ -34,6 +34,11 @@ class ScratchDir {
 [[nodiscard]] RunResult runSymskelWithFileSizeLimit(const std::vector<std::string>& arguments,
                                                     const ScratchDir& scratch, int kibibytes);
 
+/// runSymskel under shell commands `setup` run first (e.g. "ulimit -v 400000"), and ended by `timeout` after
+/// `seconds` (0: never): a run that hangs then fails with exit code 124 instead of stopping the test suite.
+[[nodiscard]] RunResult runSymskelIn(const std::string& setup, const std::vector<std::string>& arguments,
+                                     const ScratchDir& scratch, int seconds = 0);
+
 /// The lines of `text`, without the line breaks; a final empty line is dropped.
 [[nodiscard]] std::vector<std::string> lines(const std::string& text);
 

@@ -8,6 +8,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
+#include <new>
 #include <set>
 
 namespace symskel::io {
@@ -132,6 +135,91 @@ TEST(WriteFileAtomically, ReplacesAndReportsMissingFolder) {
   EXPECT_EQ(dir.entries(), 1u);
   EXPECT_THROW(writeFileAtomically(dir / "missing" / "a.txt", [](std::ostream&) {}), OutputError);
   EXPECT_THROW(writeFileAtomically(dir.path(), [](std::ostream&) {}), OutputError);
+}
+
+// Issue 25: the rename of the temporary file replaced whatever `path` was (a FIFO, a device, a symlink) by a regular
+// file, and an existing file's mode became the umask's default.
+TEST(WriteFileAtomically, RefusesFifosAndSocketsAndLeavesThemInPlace) {
+  TempDir dir;
+  const auto fifo = dir / "out.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  try {
+    writeFileAtomically(fifo, [](std::ostream& out) { out << "x"; });
+    ADD_FAILURE() << "no OutputError for a FIFO";
+  } catch (const OutputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("is a FIFO (named pipe), expected a regular file"));
+  }
+  EXPECT_TRUE(std::filesystem::is_fifo(fifo));
+  EXPECT_EQ(dir.entries(), 1u);  // no temporary left
+  // A link to the FIFO is refused the same way; the link stays.
+  std::filesystem::create_symlink(fifo, dir / "link.json");
+  EXPECT_THROW(writeFileAtomically(dir / "link.json", [](std::ostream& out) { out << "x"; }), OutputError);
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.json"));
+  EXPECT_EQ(outputTarget(dir / "link.json").problem,
+            "is a FIFO (named pipe), expected a regular file (SymSkel replaces only regular files)");
+  EXPECT_FALSE(outputTarget("/dev/zero").problem.empty());  // a character device other than the null device
+}
+
+TEST(WriteFileAtomically, WritesThroughTheNullDeviceWithoutReplacingIt) {
+  const OutputTarget target = outputTarget("/dev/null");
+  EXPECT_TRUE(target.nullDevice);
+  EXPECT_TRUE(target.problem.empty());
+  writeFileAtomically("/dev/null", [](std::ostream& out) { out << "discarded"; });
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/null"));
+  EXPECT_THROW(writeFileAtomically("/dev/null", [](std::ostream&) { throw std::bad_alloc(); }), OutputError);
+}
+
+TEST(WriteFileAtomically, FollowsASymlinkAndReplacesItsTarget) {
+  TempDir dir;
+  std::filesystem::create_directory(dir / "real");
+  const auto file = dir.write("real/result.json", "old");
+  std::filesystem::create_symlink("real/result.json", dir / "link.json");  // relative, as `ln -s` makes them
+  writeFileAtomically(dir / "link.json", [](std::ostream& out) { out << "new"; });
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.json"));
+  EXPECT_EQ(readText(file), "new");
+  EXPECT_EQ(dir.entries(), 2u);  // real/, link.json: no temporary beside the link
+  // A dangling link: the file is created where it points.
+  std::filesystem::create_symlink("real/fresh.json", dir / "dangling.json");
+  writeFileAtomically(dir / "dangling.json", [](std::ostream& out) { out << "fresh"; });
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "dangling.json"));
+  EXPECT_EQ(readText(dir / "real" / "fresh.json"), "fresh");
+  // PreviousFile keeps and puts back the target, not the link.
+  {
+    PreviousFile previous(dir / "link.json");
+    writeFileAtomically(dir / "link.json", [](std::ostream& out) { out << "newer"; });
+    previous.restore();
+  }
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.json"));
+  EXPECT_EQ(readText(file), "new");
+  // A loop is named as one.
+  std::filesystem::create_symlink("loop.json", dir / "loop.json");
+  try {
+    writeFileAtomically(dir / "loop.json", [](std::ostream& out) { out << "x"; });
+    ADD_FAILURE() << "no OutputError for a symlink loop";
+  } catch (const OutputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("too many levels of symbolic links"));
+  }
+}
+
+TEST(WriteFileAtomically, KeepsTheExistingPermissionBits) {
+  TempDir dir;
+  const auto file = dir.write("private.json", "old");
+  std::filesystem::permissions(file, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  writeFileAtomically(file, [](std::ostream& out) { out << "new"; });
+  EXPECT_EQ(readText(file), "new");
+  EXPECT_EQ(std::filesystem::status(file).permissions() & std::filesystem::perms::mask,
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+}
+
+TEST(WriteFileAtomically, OutOfMemoryIsNotAWritingFailure) {
+  TempDir dir;
+  try {
+    writeFileAtomically(dir / "r.json", [](std::ostream&) { throw std::bad_alloc(); });
+    ADD_FAILURE() << "no OutputError";
+  } catch (const OutputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("out of memory while writing"));
+  }
+  EXPECT_EQ(dir.entries(), 0u);
 }
 
 TEST(LabelColor, DistinctCyclingAndGreyForNone) {

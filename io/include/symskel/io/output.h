@@ -14,15 +14,29 @@
 
 namespace symskel::io {
 
-/// Writes `path` atomically: `write` fills a temporary file in the same folder, which is renamed over `path`
-/// only when everything was written and flushed. Throws OutputError (and leaves any existing `path`
-/// untouched, no temporary file behind) on failure, or if `path` is one of `protectedInputs` (same file).
+/// Where an output named `path` goes. SymSkel writes regular files only: a symlink is followed to the file it
+/// names (which is then replaced, the link kept), and the null device is written through (its data discarded);
+/// anything else that exists (a character or block device, a FIFO, a socket) is refused.
+struct OutputTarget {
+  std::filesystem::path file;  ///< the file written: `path`, or the end of its chain of symlinks
+  bool exists = false;         ///< `file` is an existing regular file (its mode and owner are kept)
+  bool nullDevice = false;     ///< `path` is /dev/null or a link to it: written directly, nothing replaced
+  std::string problem;         ///< non-empty: why `path` cannot be written ("is a FIFO, expected a regular file")
+};
+[[nodiscard]] OutputTarget outputTarget(const std::filesystem::path& path);
+
+/// Writes `path` atomically: `write` fills a temporary file in the folder of the target (outputTarget), which is
+/// renamed over the target only when everything was written and flushed; an existing target keeps its
+/// permission bits (and owner, where allowed). Throws OutputError (and leaves any existing `path` untouched,
+/// no temporary file behind) on failure, if `path` is not a regular file (outputTarget's problem) or if it is
+/// one of `protectedInputs` (same file). Running out of memory while writing is an OutputError saying so.
 void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write,
                          const std::vector<std::filesystem::path>& protectedInputs = {});
 
 /// Keeps what `path` holds while a group of outputs is written, so that a failure of a later one can put it back
 /// (all outputs of a run or none, and a file the user had is never lost): a hard link next to the file (a copy
 /// where links fail), removed by the destructor. Without an existing `path` restore() removes what was written.
+/// A symlink `path` is followed (the file it names is kept); for the null device it does nothing.
 class PreviousFile {
  public:
   explicit PreviousFile(std::filesystem::path path);
@@ -35,6 +49,7 @@ class PreviousFile {
  private:
   std::filesystem::path m_path;
   std::filesystem::path m_kept;  ///< empty: `path` did not exist
+  bool m_active = true;          ///< false: `path` is not a file (the null device, or unusable)
 };
 
 /// Per-point attributes for a labelled PLY; each vector is empty or one entry per point.

@@ -1,0 +1,139 @@
+// Issue 25 ("Hardening, round two"), run against the real binary: outputs that are not regular files, deeply
+// nested JSON, memory running out (ulimit -v), reads of FIFOs, devices and huge files, tiny skeletons of huge
+// cost, and control characters in messages. Every run here ends in well under a second once fixed; the runs
+// that used to hang have a timeout, so that a regression fails instead of stopping the suite.
+#include "cli_runner.h"
+
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace symskel::cli::test {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const fs::path kCloud = samplesDir() / "test_animation.off";
+const fs::path kSkeleton = samplesDir() / "test_animation.skeleton";
+const fs::path kElephant = samplesDir() / "elephant.obj";
+
+/// How long a run may take before it counts as hanging (it takes well under a second).
+constexpr int kHang = 60;
+
+class CliHardening : public ::testing::Test {
+ protected:
+  [[nodiscard]] RunResult detect(const std::vector<std::string>& extra, const std::string& setup = {},
+                                 const fs::path& cloud = kCloud) const {
+    std::vector<std::string> arguments = {"detect", "--cloud", cloud.string(), "--quiet"};
+    arguments.insert(arguments.end(), extra.begin(), extra.end());
+    return runSymskelIn(setup, arguments, m_scratch, kHang);
+  }
+
+  /// A star skeleton: a centre at the elephant's middle and `arms` bones of 40 units to points spread evenly
+  /// over a sphere (the golden spiral), written as .tgf; `complete` joins every pair of the sphere's points
+  /// instead (a complete graph, no centre).
+  [[nodiscard]] fs::path starSkeleton(int arms, bool complete = false) const {
+    // The mean of the elephant's vertices: the star lies inside the cloud it is detected on.
+    double cx = 0, cy = 0, cz = 0;
+    int count = 0;
+    std::istringstream obj(readText(kElephant));
+    for (std::string line; std::getline(obj, line);) {
+      if (line.rfind("v ", 0) != 0) continue;
+      std::istringstream values(line.substr(2));
+      double x = 0, y = 0, z = 0;
+      values >> x >> y >> z;
+      cx += x, cy += y, cz += z, ++count;
+    }
+    cx /= count, cy /= count, cz /= count;
+    std::string nodes;
+    std::string bones;
+    int id = 1;
+    if (!complete) {
+      nodes += "1\t" + std::to_string(cx) + "\t" + std::to_string(cy) + "\t" + std::to_string(cz) + "\n";
+      ++id;
+    }
+    for (int k = 0; k < arms; ++k) {
+      const double z = 1 - 2 * (k + 0.5) / arms;
+      const double r = std::sqrt(1 - z * z);
+      const double phi = k * std::numbers::pi * (3 - std::sqrt(5.0));
+      nodes += std::to_string(id++) + "\t" + std::to_string(cx + 40 * r * std::cos(phi)) + "\t" +
+               std::to_string(cy + 40 * r * std::sin(phi)) + "\t" + std::to_string(cz + 40 * z) + "\n";
+    }
+    if (complete) {
+      for (int a = 1; a <= arms; ++a) {
+        for (int b = a + 1; b <= arms; ++b) bones += std::to_string(a) + "\t" + std::to_string(b) + "\n";
+      }
+    } else {
+      for (int k = 2; k <= arms + 1; ++k) bones += "1\t" + std::to_string(k) + "\n";
+    }
+    const fs::path path = m_scratch / ((complete ? "complete" : "star") + std::to_string(arms) + ".tgf");
+    writeText(path, nodes + "#\n" + bones);
+    return path;
+  }
+
+  ScratchDir m_scratch;
+};
+
+// ---- 1. outputs that are not regular files -----------------------------------------------------------------
+
+TEST_F(CliHardening, AFifoAsOutIsRefusedBeforeAnyWorkAndLeftInPlace) {
+  const fs::path fifo = m_scratch / "out.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", fifo.string()});
+  expectOneLineError(run, 2, "--out " + fifo.string() + ": is a FIFO (named pipe), expected a regular file");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  const RunResult labels =
+      detect({"--skeleton", kSkeleton.string(), "--out", (m_scratch / "r.json").string(), "--labels", fifo.string()});
+  expectOneLineError(labels, 2, "--labels");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+}
+
+// A device node (the null device made here, not the system's): written through, never replaced; any other
+// device is refused.
+TEST_F(CliHardening, TheNullDeviceIsWrittenThroughAndOtherDevicesAreRefused) {
+  const fs::path null = m_scratch / "null";
+  const fs::path zero = m_scratch / "zero";
+  if (::mknod(null.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0 ||
+      ::mknod(zero.c_str(), S_IFCHR | 0666, makedev(1, 5)) != 0) {
+    GTEST_SKIP() << "cannot make device nodes here (not root)";
+  }
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", null.string()});
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_TRUE(fs::is_character_file(null));
+  const RunResult device = detect({"--skeleton", kSkeleton.string(), "--out", zero.string()});
+  expectOneLineError(device, 2, "is a character device");
+  EXPECT_TRUE(fs::is_character_file(zero));
+}
+
+TEST_F(CliHardening, ASymlinkedOutWritesItsTargetAndKeepsTheLinkAndTheMode) {
+  fs::create_directory(m_scratch / "real");
+  const fs::path target = m_scratch / "real" / "result.json";
+  writeText(target, "{}\n");
+  fs::permissions(target, fs::perms::owner_read | fs::perms::owner_write);
+  fs::create_symlink("real/result.json", m_scratch / "link.json");
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", (m_scratch / "link.json").string()});
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_TRUE(fs::is_symlink(m_scratch / "link.json"));
+  EXPECT_THAT(readText(target), HasSubstr("symskel-result"));
+  EXPECT_EQ(fs::status(target).permissions() & fs::perms::mask, fs::perms::owner_read | fs::perms::owner_write);
+  for (const auto& entry : fs::directory_iterator(m_scratch / "real")) {
+    EXPECT_EQ(entry.path().filename(), "result.json") << "left behind";
+  }
+}
+
+}  // namespace
+}  // namespace symskel::cli::test
