@@ -14,6 +14,7 @@ add_library(symskel_io
   src/symmetry_truth.cpp
   src/curve_plot.cpp
   src/memory_limit.cpp
+  src/json_support.cpp
 )
 add_library(symskel::io ALIAS symskel_io)
 target_include_directories(symskel_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

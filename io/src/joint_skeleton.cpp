@@ -3,6 +3,8 @@
 #include "symskel/core/error.h"
 #include "symskel/io/parsing.h"
 
+#include "json_support.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -22,6 +24,14 @@ using parsing::fail;
 using parsing::failAtLine;
 using parsing::LineReader;
 using Json = nlohmann::json;
+
+/// A JSON value for a message, quoted as excerpt() quotes text: 'VALUE' (cut, never serialised whole).
+std::string quotedJson(const Json& value) {
+  std::string quoted(1, '\'');  // built in place: GCC 12 warns falsely on "'" + std::string
+  quoted += json_support::excerpt(value);
+  quoted += '\'';
+  return quoted;
+}
 
 struct JointInfo {
   std::string_view name;
@@ -507,6 +517,9 @@ class JsonJointReader {
   JsonJointReader(std::string_view text, std::string file) : m_text(text), m_file(std::move(file)), m_locator(text) {}
 
   JointSkeleton read() {
+    if (const auto deep = json_support::tooDeepAt(m_text)) {
+      failAtLine(m_file, m_locator.lineAt(*deep), json_support::tooDeepMessage());
+    }
     try {
       m_doc = Json::parse(m_text);
     } catch (const Json::parse_error& e) {
@@ -556,7 +569,7 @@ class JsonJointReader {
     failAtLine(m_file, m_locator.line(path), path.empty() ? what : pathText(path) + ": " + what);
   }
 
-  static std::string kind(const Json& value) { return std::string(value.type_name()) + " " + excerpt(value.dump()); }
+  static std::string kind(const Json& value) { return std::string(value.type_name()) + " " + quotedJson(value); }
 
   JointSdk declaredSdk() const {
     const Json& value = m_doc["sdk"];
@@ -564,7 +577,7 @@ class JsonJointReader {
     for (const JointSdk sdk : kSdks) {
       if (!given.empty() && normalisedName(sdkId(sdk)) == given) return sdk;
     }
-    failAt({"sdk"}, "expected \"kinect_v1\", \"kinect_v2\" or \"azure_kinect\", found " + excerpt(value.dump()));
+    failAt({"sdk"}, "expected \"kinect_v1\", \"kinect_v2\" or \"azure_kinect\", found " + quotedJson(value));
   }
 
   /// A joint entry: null, [x, y, z], [x, y, z, confidence], {"x", "y", "z"} or {"position"}, with an optional
@@ -581,7 +594,7 @@ class JsonJointReader {
     } else if (value.is_object() && value.contains("position")) {
       const Json& position = value["position"];
       if (!position.is_array() || position.size() != 3) {
-        failAt(path, "expected \"position\": [x, y, z] for " + what + ", found " + excerpt(position.dump()));
+        failAt(path, "expected \"position\": [x, y, z] for " + what + ", found " + quotedJson(position));
       }
       for (int c = 0; c < 3; ++c) xyz[c] = &position[c];
     } else if (value.is_object() && value.contains("x") && value.contains("y") && value.contains("z")) {
@@ -603,7 +616,7 @@ class JsonJointReader {
         continue;
       }
       if (!xyz[c]->is_number()) {
-        failAt(path, "expected a number for the " + axis + " of " + what + ", found " + excerpt(xyz[c]->dump()));
+        failAt(path, "expected a number for the " + axis + " of " + what + ", found " + quotedJson(*xyz[c]));
       }
       p[c] = xyz[c]->get<double>();
       if (!std::isfinite(p[c])) failAt(path, "expected a finite number for the " + axis + " of " + what);
@@ -613,8 +626,8 @@ class JsonJointReader {
       if (confidence->is_number()) level = confidenceOf(confidence->dump());
       if (confidence->is_string()) level = confidenceOf(confidence->get<std::string>());
       if (!level) {
-        failAt(path, "expected " + std::string(kConfidenceExpected) + " for " + what + ", found " +
-                         excerpt(confidence->dump()));
+        failAt(path,
+               "expected " + std::string(kConfidenceExpected) + " for " + what + ", found " + quotedJson(*confidence));
       }
       if (*level == 0) tracked = false;
     }

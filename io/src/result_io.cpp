@@ -4,12 +4,15 @@
 #include "symskel/io/output.h"
 #include "symskel/io/parsing.h"
 
+#include "json_support.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <limits>
 #include <string>
 #include <variant>
+#include <vector>
 
 namespace symskel::io {
 
@@ -20,6 +23,7 @@ using OrderedJson = nlohmann::ordered_json;  // keeps the documented key order i
 
 Json parseJson(std::string_view text, const std::string& file) {
   if (text.empty()) parsing::fail(file, "the file is empty");
+  if (const auto deep = json_support::tooDeepAt(text)) parsing::failAtByte(file, *deep, json_support::tooDeepMessage());
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {
@@ -54,12 +58,8 @@ OrderedJson paramsJson(const core::Params& params) {
   return object;
 }
 
-/// `value` for a message: as JSON (dump() escapes control characters), cut after a few dozen characters.
-std::string shown(const Json& value) {
-  constexpr std::size_t kMax = 40;
-  const std::string text = value.dump();
-  return text.size() > kMax ? text.substr(0, kMax) + "..." : text;
-}
+/// `value` for a message: as JSON (control characters escaped), cut after a few dozen characters.
+std::string shown(const Json& value) { return json_support::excerpt(value); }
 
 [[noreturn]] void wrongType(const core::ParamInfo& info, const Json& value, const std::string& file,
                             const char* expected) {
@@ -105,13 +105,29 @@ core::ParamValue paramValue(const core::ParamInfo& info, const Json& value, cons
   wrongType(info, value, file, "a value");
 }
 
-/// Applies every "dotted.name": value, or nested {"section": {"name": value}}, of `object` to `params`.
-void applyParams(const Json& object, const std::string& prefix, core::Params& params, const std::string& file) {
-  for (const auto& [key, value] : object.items()) {
-    if (prefix.empty() && key == "preset") continue;
-    const std::string name = prefix + key;
+/// Applies every "dotted.name": value, or nested {"section": {"name": value}}, of `root` to `params`, in file
+/// order (depth first). A stack instead of recursion: the depth of the input decides nothing about the stack.
+void applyParams(const Json& root, core::Params& params, const std::string& file) {
+  struct Level {
+    const Json* object;
+    Json::const_iterator next;
+    std::string prefix;
+  };
+  std::vector<Level> stack;
+  stack.push_back({&root, root.begin(), ""});
+  while (!stack.empty()) {
+    Level& level = stack.back();
+    if (level.next == level.object->end()) {
+      stack.pop_back();
+      continue;
+    }
+    const std::string key = level.next.key();
+    const Json& value = *level.next;
+    ++level.next;
+    if (stack.size() == 1 && key == "preset") continue;
+    const std::string name = level.prefix + key;
     if (value.is_object()) {
-      applyParams(value, name + ".", params, file);
+      stack.push_back({&value, value.begin(), name + "."});  // `level` is not used after this
       continue;
     }
     const core::ParamInfo info = withFile(file, [&] { return core::findParameter(name); });
@@ -129,7 +145,7 @@ core::Params paramsFromJson(const Json& root, core::Params params, const std::st
       parsing::fail(file, "expected \"preset\": \"default\" or \"paper\", found " + shown(*preset));
     params = withFile(file, [&] { return core::presetParams(preset->get<std::string>()); });
   }
-  applyParams(root, "", params, file);
+  applyParams(root, params, file);
   return params;
 }
 

@@ -135,5 +135,42 @@ TEST_F(CliHardening, ASymlinkedOutWritesItsTargetAndKeepsTheLinkAndTheMode) {
   }
 }
 
+// ---- 2. deeply nested JSON ---------------------------------------------------------------------------------
+
+TEST_F(CliHardening, DeeplyNestedJsonIsRefusedWithExit3NotACrash) {
+  const std::size_t depth = 100000;
+  const fs::path arrays = m_scratch / "arrays.json";
+  writeText(arrays, "{\"sampling.count\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--params", arrays.string(), "--out", "r.json"}), 3,
+                     "arrays.json: byte ");
+  std::string objects;
+  for (int i = 0; i < 15000; ++i) objects += "{\"a\":";
+  objects += "1" + std::string(15000, '}');
+  const fs::path nested = m_scratch / "objects.json";
+  writeText(nested, objects);
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--params", nested.string(), "--out", "r.json"});
+  expectOneLineError(run, 3, "nesting deeper than 64 levels");
+
+  const fs::path joints = m_scratch / "deep.joints.json";
+  writeText(joints, "{\"joints\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
+  expectOneLineError(detect({"--skeleton", joints.string(), "--out", "r.json"}), 3, "deep.joints.json:1: nesting");
+
+  const fs::path result = m_scratch / "deep-result.json";
+  writeText(result, "{\"format\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
+  const RunResult eval = runSymskelIn(
+      "", {"eval", "--cloud", kCloud.string(), "--result", result.string(), "--truth", "none.txt"}, m_scratch, kHang);
+  expectOneLineError(eval, 3, "deep-result.json: byte ");
+}
+
+TEST_F(CliHardening, AHugeJsonValueIsShownCutInTheMessage) {
+  std::string values = "[0";
+  for (int i = 1; i < 100000; ++i) values += "," + std::to_string(i);
+  const fs::path params = m_scratch / "huge.json";
+  writeText(params, "{\"sampling.count\": " + values + "]}");
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", "r.json"});
+  expectOneLineError(run, 2, "huge.json: parameter 'sampling.count': expected an integer, found [0,1,2,");
+  EXPECT_LT(run.err.size(), 300u) << run.err.substr(0, 300);
+}
+
 }  // namespace
 }  // namespace symskel::cli::test
