@@ -24,10 +24,81 @@ std::string oneLine(std::string_view message) {
   return line;
 }
 
-void printError(std::string_view message) { std::cerr << "symskel: error: " << oneLine(message) << '\n'; }
+namespace {
 
-void printHint(std::string_view message) { std::cerr << "symskel: hint: " << oneLine(message) << '\n'; }
-void printWarning(std::string_view message) { std::cerr << "symskel: warning: " << oneLine(message) << '\n'; }
+/// The length of the well-formed UTF-8 sequence of 2 to 4 bytes at `text[i]` (RFC 3629: no overlong forms, no
+/// surrogates, nothing above U+10FFFF), or 0.
+std::size_t utf8Length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  std::size_t length = 0;
+  unsigned char low = 0x80;
+  unsigned char high = 0xBF;
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    length = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    length = 3;
+    if (lead == 0xE0) low = 0xA0;
+    if (lead == 0xED) high = 0x9F;
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    length = 4;
+    if (lead == 0xF0) low = 0x90;
+    if (lead == 0xF4) high = 0x8F;
+  } else {
+    return 0;
+  }
+  if (i + length > text.size()) return 0;
+  if (byte(i + 1) < low || byte(i + 1) > high) return 0;
+  for (std::size_t k = 2; k < length; ++k) {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  }
+  return length;
+}
+
+void appendEscaped(std::string& out, unsigned char c) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  out += "\\x";
+  out += kHex[c >> 4];
+  out += kHex[c & 0xF];
+}
+
+}  // namespace
+
+std::string terminalSafe(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c == 0x7F) {
+        appendEscaped(out, c);
+      } else {
+        out += static_cast<char>(c);
+      }
+      ++i;
+      continue;
+    }
+    const std::size_t length = utf8Length(text, i);
+    const bool c1 = length == 2 && c == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0;  // U+0080–U+009F
+    if (length == 0 || c1) {
+      const std::size_t bytes = c1 ? 2 : 1;
+      for (std::size_t k = 0; k < bytes; ++k) appendEscaped(out, static_cast<unsigned char>(text[i + k]));
+      i += bytes;
+      continue;
+    }
+    out.append(text.substr(i, length));
+    i += length;
+  }
+  return out;
+}
+
+void printError(std::string_view message) { std::cerr << "symskel: error: " << oneLine(terminalSafe(message)) << '\n'; }
+
+void printHint(std::string_view message) { std::cerr << "symskel: hint: " << oneLine(terminalSafe(message)) << '\n'; }
+void printWarning(std::string_view message) {
+  std::cerr << "symskel: warning: " << oneLine(terminalSafe(message)) << '\n';
+}
 
 bool stderrIsTerminal() { return isatty(STDERR_FILENO) == 1; }
 

@@ -16,11 +16,18 @@ inline constexpr int kExitCancelled = 130;  ///< interrupted (Ctrl-C), nothing w
 /// `message` on one line: line breaks and tabs become spaces, runs of them collapse.
 [[nodiscard]] std::string oneLine(std::string_view message);
 
-/// "symskel: error: MESSAGE" on stderr, one line.
+/// `text` safe to print on a terminal: every byte that is not printable text, that is C0 controls (but for line
+/// breaks and tabs, which oneLine() turns into spaces), DEL, the C1 controls U+0080–U+009F (the 8-bit CSI 0x9b
+/// among them) and bytes that are not well-formed UTF-8, becomes \xNN (a backslash itself stays as it is).
+/// Valid UTF-8 text (é, ≥, →) is kept. Applied to every message printError, printHint and printWarning print, so
+/// file names, excerpts, JSON strings and arguments in them cannot move the cursor or retitle the terminal.
+[[nodiscard]] std::string terminalSafe(std::string_view text);
+
+/// "symskel: error: MESSAGE" on stderr, one line, terminalSafe.
 void printError(std::string_view message);
-/// "symskel: hint: MESSAGE" on stderr, one line.
+/// "symskel: hint: MESSAGE" on stderr, one line, terminalSafe.
 void printHint(std::string_view message);
-/// "symskel: warning: MESSAGE" on stderr, one line.
+/// "symskel: warning: MESSAGE" on stderr, one line, terminalSafe.
 void printWarning(std::string_view message);
 
 [[nodiscard]] bool stderrIsTerminal();

@@ -776,7 +776,7 @@ int runBench(const ParsedOptions& options) {
   if (csvPath) checkOutputPath(*csvPath, {}, "csv");
   if (markdownPath) checkOutputPath(*markdownPath, {}, "markdown");
   const auto log = [&](const std::string& line) {
-    if (!config.quiet) std::cerr << "bench: " << line << std::endl;
+    if (!config.quiet) std::cerr << "bench: " << terminalSafe(line) << std::endl;
   };
   const std::string loadBefore = loadAverage();
   log("load average " + loadBefore);

@@ -1061,12 +1061,12 @@ int runSweep(const ParsedOptions& options) {
     }
     progress.finish();
     if (!config.quiet) {
-      std::cerr << "symskel: " << counter << label << ": ";
+      std::cerr << "symskel: " << counter << terminalSafe(label) << ": ";
       if (record.error.empty()) {
         std::cerr << "rate@5% " << fixed(record.rate5) << ", coverage " << fixed(record.coverage) << ", "
                   << record.points << " points, " << fixed((record.extractMs + record.detectMs) / 1000, 1) << " s\n";
       } else {
-        std::cerr << "failed: " << record.error << '\n';
+        std::cerr << "failed: " << oneLine(terminalSafe(record.error)) << '\n';
       }
     }
     records.push_back(std::move(record));

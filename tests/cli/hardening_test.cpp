@@ -172,5 +172,45 @@ TEST_F(CliHardening, AHugeJsonValueIsShownCutInTheMessage) {
   EXPECT_LT(run.err.size(), 300u) << run.err.substr(0, 300);
 }
 
+// ---- 6. terminal-safe messages --------------------------------------------------------------------------------
+
+/// True if `text` holds a byte a terminal acts on: C0 but the line break, DEL, or the 8-bit CSI.
+bool hasRawControls(const std::string& text) {
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && byte != '\n') || byte == 0x7F || byte == 0x9B) return true;
+  }
+  return false;
+}
+
+TEST_F(CliHardening, ControlCharactersInMessagesAreEscaped) {
+  // A file name with ESC and BEL.
+  const std::string name = "evil\x1b]0;title\x07.cg";
+  const RunResult missing = detect({"--skeleton", (m_scratch / name).string(), "--out", "r.json"});
+  expectOneLineError(missing, 3, "evil\\x1b]0;title\\x07.cg: no such file");
+  EXPECT_FALSE(hasRawControls(missing.err));
+  // A JSON string with escape sequences: ESC (C0) and the CSI of C1 (U+009B, two bytes in UTF-8).
+  const fs::path params = m_scratch / "p.json";
+  writeText(params, "{\"preset\": \"\\u001b[31m\\u009b[2Jred\"}");
+  const RunResult preset = detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", "r.json"});
+  EXPECT_EQ(preset.exitCode, 2) << preset.err;
+  EXPECT_THAT(preset.err, HasSubstr("\\xc2\\x9b[2Jred"));
+  EXPECT_FALSE(hasRawControls(preset.err));
+  EXPECT_THAT(preset.err, Not(HasSubstr("\xc2\x9b")));
+  // An argument with ESC, DEL and a lone 8-bit CSI.
+  const RunResult argument =
+      detect({"--skeleton", kSkeleton.string(), "--set", "x\x1b[2J\x7f\x9b=1", "--out", "r.json"});
+  EXPECT_EQ(argument.exitCode, 2) << argument.err;
+  EXPECT_THAT(argument.err, HasSubstr("[2J?\\x9b"));  // core shows C0 and DEL as ?
+  EXPECT_FALSE(hasRawControls(argument.err));
+  // File excerpts: DEL, the 8-bit CSI (a lone byte, and as UTF-8 U+009B), a byte that is not UTF-8; é stays.
+  const fs::path cloud = m_scratch / "bad.xyz";
+  writeText(cloud, "1 2 3\n\x7f\x9b\xc2\x9b\xff\xc3\xa9 2 3\n");
+  const RunResult excerpt = detect({"--skeleton", kSkeleton.string(), "--out", "r.json"}, {}, cloud);
+  expectOneLineError(excerpt, 3, "bad.xyz:2: ");
+  EXPECT_THAT(excerpt.err, HasSubstr("\\x7f\\x9b\\xc2\\x9b\\xff\xc3\xa9"));
+  EXPECT_FALSE(hasRawControls(excerpt.err));
+}
+
 }  // namespace
 }  // namespace symskel::cli::test
