@@ -1,4 +1,5 @@
 #include "symskel/core/electors.h"
+#include "symskel/core/parallel.h"
 
 #include "symskel/core/error.h"
 #include "symskel/core/memory.h"
@@ -122,22 +123,26 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
   const std::size_t chunk = std::max<std::size_t>(64, count / 40);
   for (std::size_t begin = 0; begin < count; begin += chunk) {
     const std::size_t end = std::min(count, begin + chunk);
+    ParallelFailure failure;  // std::bad_alloc of a growing list: rethrown after the loop, not an abort
 #pragma omp parallel for schedule(dynamic, 4)
     for (long long c = static_cast<long long>(begin); c < static_cast<long long>(end); ++c) {
       if (overLimit.load(std::memory_order_relaxed)) continue;
-      const NodePair pq = candidates[c];
-      auto& list = supporters[c];
-      for (const NodePair& st : domain) {
-        if (st == pq) continue;
-        if (supportsEachOther(geodesics, pq, st, result.epsilon)) list.push_back(st);
-      }
-      passes[c] = !options.enabled || static_cast<double>(list.size()) > result.supportThreshold;
-      if (!passes[c]) {
-        std::vector<NodePair>().swap(list);  // a failed candidate's list is not needed again
-      } else if (entries.fetch_add(list.size(), std::memory_order_relaxed) + list.size() > maxEntries) {
-        overLimit.store(true, std::memory_order_relaxed);
-      }
+      failure.run([&] {
+        const NodePair pq = candidates[c];
+        auto& list = supporters[c];
+        for (const NodePair& st : domain) {
+          if (st == pq) continue;
+          if (supportsEachOther(geodesics, pq, st, result.epsilon)) list.push_back(st);
+        }
+        passes[c] = !options.enabled || static_cast<double>(list.size()) > result.supportThreshold;
+        if (!passes[c]) {
+          std::vector<NodePair>().swap(list);  // a failed candidate's list is not needed again
+        } else if (entries.fetch_add(list.size(), std::memory_order_relaxed) + list.size() > maxEntries) {
+          overLimit.store(true, std::memory_order_relaxed);
+        }
+      });
     }
+    failure.rethrow();
     if (overLimit.load()) {
       throw InputError("Symmetry-Support filter (§3.3.4): the supporting pairs of " + std::to_string(count) +
                        " candidate pairs need more than " + formatBytes(memoryLimit) +
@@ -165,12 +170,16 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
   std::set<NodePair> distinct;
   for (const Elector& elector : result.electors) distinct.insert(elector.pairs.begin(), elector.pairs.end());
   result.distinctPairs = distinct.size();
+  ParallelFailure failure;
 #pragma omp parallel for schedule(dynamic, 4)
   for (long long e = 0; e < static_cast<long long>(result.electors.size()); ++e) {
-    Elector& elector = result.electors[e];
-    elector.deviation =
-        intrinsicDeviation(geodesics, elector.pairs, options.deviation, static_cast<std::uint64_t>(e) + 1);
+    failure.run([&] {
+      Elector& elector = result.electors[e];
+      elector.deviation =
+          intrinsicDeviation(geodesics, elector.pairs, options.deviation, static_cast<std::uint64_t>(e) + 1);
+    });
   }
+  failure.rethrow();
   report(sink, 1.0, "electors");
   return result;
 }

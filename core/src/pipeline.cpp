@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <new>
 #include <string>
 
 namespace symskel::core {
@@ -271,12 +272,21 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   out.params = p;
 
   // Runs `compute` for `entry` unless it is fresh; returns false on cancellation (the entry is not updated).
-  auto stage = [&](auto& entry, const std::vector<std::uint64_t>& deps, const auto& options, double begin, double end,
-                   auto compute) -> bool {
+  // `name` says in a message which stage ran out of memory: std::bad_alloc (from any thread: the parallel regions
+  // pass it on, parallel.h) becomes one Error naming it and the limits a process can be under.
+  auto stage = [&](const char* name, auto& entry, const std::vector<std::uint64_t>& deps, const auto& options,
+                   double begin, double end, auto compute) -> bool {
     if (entry.fresh(deps, options)) return true;
     StageSink stageSink(sink, begin, end);
     const auto start = Clock::now();
-    auto value = compute(stageSink);
+    decltype(compute(stageSink)) value;
+    try {
+      value = compute(stageSink);
+    } catch (const std::bad_alloc&) {
+      throw Error(std::string("out of memory in ") + name +
+                  " (the limit of this process: ulimit -v, the cgroup's memory.max or SYMSKEL_MEMORY_LIMIT, or the "
+                  "machine's memory)");
+    }
     if (value == nullptr) return false;
     // The same as the current value keeps the serial; the same as the one before it takes that one's serial back
     // (a change undone after a cancelled run: the later stages may still hold results of the value before).
@@ -326,7 +336,7 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   Params withoutDense = p;
   withoutDense.scm.dense = false;
   withoutDense.spectral.dense = false;
-  stage(s.skeleton, s.deps(Stage::Skeleton), p.refine, 0.0, 0.05, [&](ProgressSink&) {
+  stage("the skeleton refinement (§3.1)", s.skeleton, s.deps(Stage::Skeleton), p.refine, 0.0, 0.05, [&](ProgressSink&) {
     auto result = std::make_shared<SkeletonStage>();
     // Without decimation refinement keeps every input node (and computes their geodesics).
     if (!p.refine.decimate) checkMemory(s.cleanSkeleton.nodes.size(), false, withoutDense);
@@ -343,23 +353,25 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
                      " terminal nodes): the Branch filter would leave no node pair, and the Distance-Profile "
                      "filter needs several terminal nodes to tell symmetric nodes apart (paper §4.7)");
   }
-  if (!stage(s.surface, s.deps(Stage::Surface), NoOptions{}, 0.05, 0.08, [&](ProgressSink&) {
-        auto result = std::make_shared<SurfaceStage>();
-        result->pointToNode = in.surfaceMap.empty() ? nearestNodeMap(in.cloud.points, skel.refined.skeleton.nodes)
-                                                    : transferSurfaceMap(in.cloud.points, skel.refined, in.surfaceMap);
-        result->features = computeNodeFeatures(in.cloud.points, result->pointToNode, skel.refined.skeleton,
-                                               skel.geodesics, skel.topology);
-        return std::shared_ptr<const SurfaceStage>(std::move(result));
-      })) {
+  if (!stage("the surface map and node features (§3.1–3.2)", s.surface, s.deps(Stage::Surface), NoOptions{}, 0.05, 0.08,
+             [&](ProgressSink&) {
+               auto result = std::make_shared<SurfaceStage>();
+               result->pointToNode = in.surfaceMap.empty()
+                                         ? nearestNodeMap(in.cloud.points, skel.refined.skeleton.nodes)
+                                         : transferSurfaceMap(in.cloud.points, skel.refined, in.surfaceMap);
+               result->features = computeNodeFeatures(in.cloud.points, result->pointToNode, skel.refined.skeleton,
+                                                      skel.geodesics, skel.topology);
+               return std::shared_ptr<const SurfaceStage>(std::move(result));
+             })) {
     return cancelled();
   }
-  if (!stage(s.fps, s.fpsDeps(), p.sampling, 0.08, 0.25, [&](ProgressSink& stageSink) {
+  if (!stage("the sampling (§3.1)", s.fps, s.fpsDeps(), p.sampling, 0.08, 0.25, [&](ProgressSink& stageSink) {
         auto result = std::make_shared<SamplingResult>(farthestPointSampling(in.cloud.points, p.sampling, &stageSink));
         return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const SamplingResult>(std::move(result));
       })) {
     return cancelled();
   }
-  stage(s.sampling, s.deps(Stage::Sampling), NoOptions{}, 0.25, 0.26, [&](ProgressSink&) {
+  stage("the sampling (§3.1)", s.sampling, s.deps(Stage::Sampling), NoOptions{}, 0.25, 0.26, [&](ProgressSink&) {
     auto result = std::make_shared<SamplingStage>();
     result->samples = s.fps.value->indices;
     for (int index : result->samples) {
@@ -371,42 +383,47 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
 
   // §3.3 the filter cascade and the electors.
   const NodeFeatures& features = s.surface.value->features;
-  stage(s.similarity, s.deps(Stage::Similarity), p.similarity, 0.26, 0.28, [&](ProgressSink&) {
-    auto result = std::make_shared<FilterStage>();
-    result->pairs = similarityFilter(allNodePairs(skel.refined.skeleton.nodeCount()), features, p.similarity);
-    return std::shared_ptr<const FilterStage>(std::move(result));
-  });
-  stage(s.branch, s.deps(Stage::Branch), p.branch, 0.28, 0.29, [&](ProgressSink&) {
+  stage("the Similarity filter (§3.3.1)", s.similarity, s.deps(Stage::Similarity), p.similarity, 0.26, 0.28,
+        [&](ProgressSink&) {
+          auto result = std::make_shared<FilterStage>();
+          result->pairs = similarityFilter(allNodePairs(skel.refined.skeleton.nodeCount()), features, p.similarity);
+          return std::shared_ptr<const FilterStage>(std::move(result));
+        });
+  stage("the Branch filter (§3.3.2)", s.branch, s.deps(Stage::Branch), p.branch, 0.28, 0.29, [&](ProgressSink&) {
     auto result = std::make_shared<FilterStage>();
     result->pairs = branchFilter(s.similarity.value->pairs, skel.topology, p.branch);
     return std::shared_ptr<const FilterStage>(std::move(result));
   });
-  stage(s.profile, s.deps(Stage::Profile), p.profile, 0.29, 0.30, [&](ProgressSink&) {
-    auto result = std::make_shared<FilterStage>();
-    result->pairs = profileFilter(s.branch.value->pairs, features, p.profile);
-    return std::shared_ptr<const FilterStage>(std::move(result));
-  });
-  if (!stage(s.electors, s.deps(Stage::Electors), p.support, 0.30, 0.45, [&](ProgressSink& stageSink) {
-        std::shared_ptr<ElectorResult> result;
-        try {
-          result = std::make_shared<ElectorResult>(selectElectors(
-              s.profile.value->pairs, skel.geodesics, skel.refined.spacing, p.support, &stageSink, s.memoryLimit));
-        } catch (const InputError& error) {
-          throw InputError(in.skeletonName + ": " + error.what());
-        }
-        return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ElectorResult>(std::move(result));
-      })) {
+  stage("the Distance-Profile filter (§3.3.3)", s.profile, s.deps(Stage::Profile), p.profile, 0.29, 0.30,
+        [&](ProgressSink&) {
+          auto result = std::make_shared<FilterStage>();
+          result->pairs = profileFilter(s.branch.value->pairs, features, p.profile);
+          return std::shared_ptr<const FilterStage>(std::move(result));
+        });
+  if (!stage("the Symmetry-Support filter and the electors (§3.3.4)", s.electors, s.deps(Stage::Electors), p.support,
+             0.30, 0.45, [&](ProgressSink& stageSink) {
+               std::shared_ptr<ElectorResult> result;
+               try {
+                 result = std::make_shared<ElectorResult>(selectElectors(s.profile.value->pairs, skel.geodesics,
+                                                                         skel.refined.spacing, p.support, &stageSink,
+                                                                         s.memoryLimit));
+               } catch (const InputError& error) {
+                 throw InputError(in.skeletonName + ": " + error.what());
+               }
+               return result->status == Status::Cancelled ? nullptr
+                                                          : std::shared_ptr<const ElectorResult>(std::move(result));
+             })) {
     return cancelled();
   }
   // §3.4 voting.
-  stage(s.vote, s.deps(Stage::Vote), p.vote, 0.45, 0.47, [&](ProgressSink&) {
+  stage("the voting (§3.4)", s.vote, s.deps(Stage::Vote), p.vote, 0.45, 0.47, [&](ProgressSink&) {
     return std::make_shared<const VoteResult>(
         voteNodePairs(*s.electors.value, skel.geodesics, skel.refined.spacing, p.vote));
   });
   const bool complete = last > Stage::Vote;
   if (complete) {
     // §3.5 the SCM.
-    if (!stage(s.scm, s.deps(Stage::Scm), p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
+    if (!stage("the SCM (§3.5)", s.scm, s.deps(Stage::Scm), p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
           checkMemory(skel.refined.skeleton.nodes.size(), true, p);
           auto result = std::make_shared<ScmResult>(buildScm(s.sampling.value->positions, s.sampling.value->sampleNode,
                                                              skel.refined.skeleton, *s.electors.value, *s.vote.value,
@@ -415,28 +432,30 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
         })) {
       return cancelled();
     }
-    if (!stage(s.pointMap, s.deps(Stage::PointMap), p.pointMap, 0.65, 0.72, [&](ProgressSink& stageSink) {
-          PointMapInputs mapInputs;
-          mapInputs.points = &in.cloud.points;
-          mapInputs.pointToNode = &s.surface.value->pointToNode;
-          mapInputs.samples = &s.sampling.value->samples;
-          mapInputs.skeleton = &skel.refined.skeleton;
-          mapInputs.geodesics = &skel.geodesics;
-          mapInputs.spacing = skel.refined.spacing;
-          mapInputs.maxPathLength = skel.refined.maxPathLength;
-          mapInputs.votes = s.vote.value.get();
-          mapInputs.scm = &s.scm.value->matrix;
-          if (p.pointMap.method == PointMapMethod::ScmArgmax &&
-              static_cast<std::size_t>(s.scm.value->matrix.rows()) < s.sampling.value->samples.size()) {
-            throw ParameterError("point_map.method: 'scm' reads each sample's SCM row, but the SCM covers the first " +
-                                 std::to_string(s.scm.value->matrix.rows()) + " of " +
-                                 std::to_string(s.sampling.value->samples.size()) +
-                                 " samples (scm.max_samples); set scm.max_samples=0 or use 'reflective'");
-          }
-          auto result = std::make_shared<PointMapResult>(computePointMap(mapInputs, p.pointMap, &stageSink));
-          return result->status == Status::Cancelled ? nullptr
-                                                     : std::shared_ptr<const PointMapResult>(std::move(result));
-        })) {
+    if (!stage("the point map", s.pointMap, s.deps(Stage::PointMap), p.pointMap, 0.65, 0.72,
+               [&](ProgressSink& stageSink) {
+                 PointMapInputs mapInputs;
+                 mapInputs.points = &in.cloud.points;
+                 mapInputs.pointToNode = &s.surface.value->pointToNode;
+                 mapInputs.samples = &s.sampling.value->samples;
+                 mapInputs.skeleton = &skel.refined.skeleton;
+                 mapInputs.geodesics = &skel.geodesics;
+                 mapInputs.spacing = skel.refined.spacing;
+                 mapInputs.maxPathLength = skel.refined.maxPathLength;
+                 mapInputs.votes = s.vote.value.get();
+                 mapInputs.scm = &s.scm.value->matrix;
+                 if (p.pointMap.method == PointMapMethod::ScmArgmax &&
+                     static_cast<std::size_t>(s.scm.value->matrix.rows()) < s.sampling.value->samples.size()) {
+                   throw ParameterError(
+                       "point_map.method: 'scm' reads each sample's SCM row, but the SCM covers the first " +
+                       std::to_string(s.scm.value->matrix.rows()) + " of " +
+                       std::to_string(s.sampling.value->samples.size()) +
+                       " samples (scm.max_samples); set scm.max_samples=0 or use 'reflective'");
+                 }
+                 auto result = std::make_shared<PointMapResult>(computePointMap(mapInputs, p.pointMap, &stageSink));
+                 return result->status == Status::Cancelled ? nullptr
+                                                            : std::shared_ptr<const PointMapResult>(std::move(result));
+               })) {
       return cancelled();
     }
     const std::vector<std::uint64_t> confidenceDeps{s.pointMap.serial};
@@ -447,32 +466,34 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
       s.confidence.options = p.confidence;
     }
     // §3.6 spectral analysis.
-    if (!stage(s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97, [&](ProgressSink& stageSink) {
-          checkMemory(skel.refined.skeleton.nodes.size(), true, p);
-          const std::vector<std::uint64_t> basisDeps{s.scm.serial};
-          const SfeBasisOptions basisKey = basisOptions(p.spectral);
-          if (!s.basis.fresh(basisDeps, basisKey)) {
-            auto basis = std::make_shared<SfeBasis>(sfeBasis(s.scm.value->matrix, p.spectral, &stageSink));
-            if (basis->status == Status::Cancelled) return std::shared_ptr<const SpectralResult>();
-            s.basis.value = std::move(basis);
-            s.basis.deps = basisDeps;
-            s.basis.options = basisKey;
-          }
-          auto result = std::make_shared<SpectralResult>(
-              spectralAnalysis(s.scm.value->matrix, *s.basis.value, p.spectral, &stageSink));
-          const SamplingStage& sampling = *s.sampling.value;
-          if (p.spectral.fillUncovered && result->status == Status::Ok) {
-            result->labels = fillUnlabelled(result->labels, sampling.sampleNode, sampling.positions, skel.geodesics);
-          }
-          if (result->status == Status::Ok && result->labels.size() < sampling.samples.size()) {
-            extendToAllSamples(*result, sampling, skel.refined.skeleton);
-          }
-          return result->status == Status::Cancelled ? nullptr
-                                                     : std::shared_ptr<const SpectralResult>(std::move(result));
-        })) {
+    if (!stage("the spectral analysis (§3.6)", s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97,
+               [&](ProgressSink& stageSink) {
+                 checkMemory(skel.refined.skeleton.nodes.size(), true, p);
+                 const std::vector<std::uint64_t> basisDeps{s.scm.serial};
+                 const SfeBasisOptions basisKey = basisOptions(p.spectral);
+                 if (!s.basis.fresh(basisDeps, basisKey)) {
+                   auto basis = std::make_shared<SfeBasis>(sfeBasis(s.scm.value->matrix, p.spectral, &stageSink));
+                   if (basis->status == Status::Cancelled) return std::shared_ptr<const SpectralResult>();
+                   s.basis.value = std::move(basis);
+                   s.basis.deps = basisDeps;
+                   s.basis.options = basisKey;
+                 }
+                 auto result = std::make_shared<SpectralResult>(
+                     spectralAnalysis(s.scm.value->matrix, *s.basis.value, p.spectral, &stageSink));
+                 const SamplingStage& sampling = *s.sampling.value;
+                 if (p.spectral.fillUncovered && result->status == Status::Ok) {
+                   result->labels =
+                       fillUnlabelled(result->labels, sampling.sampleNode, sampling.positions, skel.geodesics);
+                 }
+                 if (result->status == Status::Ok && result->labels.size() < sampling.samples.size()) {
+                   extendToAllSamples(*result, sampling, skel.refined.skeleton);
+                 }
+                 return result->status == Status::Cancelled ? nullptr
+                                                            : std::shared_ptr<const SpectralResult>(std::move(result));
+               })) {
       return cancelled();
     }
-    stage(s.regions, s.deps(Stage::Regions), p.regions, 0.97, 1.0, [&](ProgressSink&) {
+    stage("the region extraction", s.regions, s.deps(Stage::Regions), p.regions, 0.97, 1.0, [&](ProgressSink&) {
       RegionInputs regionInputs;
       regionInputs.labels = &s.spectral.value->labels;
       regionInputs.sampleNode = &s.sampling.value->sampleNode;

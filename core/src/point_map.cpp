@@ -1,4 +1,5 @@
 #include "symskel/core/point_map.h"
+#include "symskel/core/parallel.h"
 
 #include "symskel/core/point_index.h"
 
@@ -178,8 +179,7 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
   const std::vector<double> axisDistance =
       options.axisPlane ? distanceFromAxis(geodesics, in.votes->axisNodes) : std::vector<double>();
   const double rootScale = options.axisRootScale * in.maxPathLength;
-#pragma omp parallel for schedule(dynamic, 4)
-  for (int v = 0; v < n; ++v) {
+  const auto fitNode = [&](int v) {
     if (options.axisPlane && partner[v] == v) {
       for (double radius = startRadius; radius > 0; radius *= options.windowGrowth) {
         if (fitAxisPlane(v, radius, in, partner, axisDistance, rootScale, result.nodeRotation[v],
@@ -189,7 +189,7 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
         }
         if (radius > largest) break;
       }
-      continue;
+      return;
     }
     std::vector<Vec3> from;
     std::vector<Vec3> to;
@@ -219,7 +219,11 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
       }
       if (radius > largest) break;
     }
-  }
+  };
+  ParallelFailure failure;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int v = 0; v < n; ++v) failure.run([&] { fitNode(v); });
+  failure.rethrow();
   for (int v = 0; v < n; ++v) result.nodeHasFit[v] = hasFit[v] != 0;
   report(sink, 0.3, "point map");
   if (isCancelled(sink)) {
@@ -262,8 +266,7 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
   const PointIndex nodeIndex(nodes);
   constexpr int kSnapCandidates = 32;
   constexpr int kFirstCandidates = 8;
-#pragma omp parallel for schedule(dynamic, 64)
-  for (long long s = 0; s < static_cast<long long>(samples.size()); ++s) {
+  const auto mapSample = [&](long long s) {
     const Vec3& x = points[samples[s]];
     const int v = pointToNode[samples[s]];
     // Blend the mirrored positions of the nearby nodes' transforms (inverse distance weights).
@@ -277,7 +280,7 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
     }
     if (total <= 0) {
       const int f = source[v];
-      if (f < 0) continue;
+      if (f < 0) return;
       mirrored = result.nodeRotation[f] * x + result.nodeTranslation[f];
     } else {
       mirrored /= total;
@@ -302,7 +305,11 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
     }
     result.partnerPoint[s] = chosen;
     result.partnerNode[s] = chosen >= 0 ? pointToNode[chosen] : -1;
-  }
+  };
+  ParallelFailure sampleFailure;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (long long s = 0; s < static_cast<long long>(samples.size()); ++s) sampleFailure.run([&] { mapSample(s); });
+  sampleFailure.rethrow();
   report(sink, 1.0, "point map");
   return result;
 }

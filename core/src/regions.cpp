@@ -1,4 +1,5 @@
 #include "symskel/core/regions.h"
+#include "symskel/core/parallel.h"
 
 #include "symskel/core/point_index.h"
 
@@ -376,20 +377,24 @@ std::vector<int> nearestCoreSamples(int coreCount, const std::vector<Vec3>& samp
   }
   const std::vector<Vec3> corePositions(samples.begin(), samples.begin() + coreCount);
   const PointIndex index(corePositions);
+  ParallelFailure failure;
 #pragma omp parallel for schedule(dynamic, 256)
   for (int s = coreCount; s < m; ++s) {
-    const std::vector<int> nearest = index.nearestK(samples[s], candidates);
-    const int node = sampleNode[s];
-    const auto& adjacent = neighbours[node];
-    core[s] = nearest.front();
-    for (int c : nearest) {
-      const int other = sampleNode[c];
-      if (other == node || std::find(adjacent.begin(), adjacent.end(), other) != adjacent.end()) {
-        core[s] = c;
-        break;
+    failure.run([&] {
+      const std::vector<int> nearest = index.nearestK(samples[s], candidates);
+      const int node = sampleNode[s];
+      const auto& adjacent = neighbours[node];
+      core[s] = nearest.front();
+      for (int c : nearest) {
+        const int other = sampleNode[c];
+        if (other == node || std::find(adjacent.begin(), adjacent.end(), other) != adjacent.end()) {
+          core[s] = c;
+          break;
+        }
       }
-    }
+    });
   }
+  failure.rethrow();
   return core;
 }
 

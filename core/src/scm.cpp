@@ -1,4 +1,5 @@
 #include "symskel/core/scm.h"
+#include "symskel/core/parallel.h"
 
 #include "symskel/core/memory.h"
 #include "symskel/core/point_index.h"
@@ -287,38 +288,42 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
   constexpr std::int64_t kRowBlock = 2048;
   for (std::int64_t block = 0; block < rows; block += kRowBlock) {
     const std::int64_t blockEnd = std::min(rows, block + kRowBlock);
+    ParallelFailure failure;
 #pragma omp parallel if (m > 500)
     {
       std::vector<Relevant> gamma, merged;
       std::vector<std::size_t> runs, mergedRuns;
 #pragma omp for schedule(dynamic, 32)
       for (std::int64_t i = block; i < blockEnd; ++i) {
-        gamma.clear();
-        runs.clear();
-        for (const int p : nodesOf[i]) {
-          const double di = (samples[i] - skeleton.nodes[p]).norm();
-          for (const auto& [q, deviation] : partners[p]) {
-            const Vec3& nq = skeleton.nodes[q];
-            const std::vector<int>& members = eta[q];
-            runs.push_back(gamma.size());
-            for (auto j = std::upper_bound(members.begin(), members.end(), i); j != members.end(); ++j)
-              gamma.push_back(
-                  {*j, static_cast<float>(std::max(di, (samples[*j] - nq).norm())), static_cast<float>(deviation)});
+        failure.run([&] {
+          gamma.clear();
+          runs.clear();
+          for (const int p : nodesOf[i]) {
+            const double di = (samples[i] - skeleton.nodes[p]).norm();
+            for (const auto& [q, deviation] : partners[p]) {
+              const Vec3& nq = skeleton.nodes[q];
+              const std::vector<int>& members = eta[q];
+              runs.push_back(gamma.size());
+              for (auto j = std::upper_bound(members.begin(), members.end(), i); j != members.end(); ++j)
+                gamma.push_back(
+                    {*j, static_cast<float>(std::max(di, (samples[*j] - nq).norm())), static_cast<float>(deviation)});
+            }
           }
-        }
-        mergeRuns(gamma, runs, merged, mergedRuns);
-        std::size_t distinct = 0;
-        for (auto r = gamma.begin(); r != gamma.end(); ++r)
-          distinct += (r == gamma.begin() || r->j != (r - 1)->j) ? 1 : 0;
-        upper[i].reserve(distinct);
-        for (auto begin = gamma.begin(); begin != gamma.end();) {
-          auto end = begin;
-          while (end != gamma.end() && end->j == begin->j) ++end;
-          upper[i].push_back({begin->j, blend(begin, end, options.blending)});
-          begin = end;
-        }
+          mergeRuns(gamma, runs, merged, mergedRuns);
+          std::size_t distinct = 0;
+          for (auto r = gamma.begin(); r != gamma.end(); ++r)
+            distinct += (r == gamma.begin() || r->j != (r - 1)->j) ? 1 : 0;
+          upper[i].reserve(distinct);
+          for (auto begin = gamma.begin(); begin != gamma.end();) {
+            auto end = begin;
+            while (end != gamma.end() && end->j == begin->j) ++end;
+            upper[i].push_back({begin->j, blend(begin, end, options.blending)});
+            begin = end;
+          }
+        });
       }
     }
+    failure.rethrow();
     report(sink, 0.2 + 0.6 * static_cast<double>(blockEnd) / static_cast<double>(rows), "scm");
     if (isCancelled(sink)) {
       result.status = Status::Cancelled;

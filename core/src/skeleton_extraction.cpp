@@ -2,6 +2,7 @@
 // §3.1 point-cloud Laplacian, §3.2 contraction, §4 topological thinning and re-centring. Where the paper leaves a
 // detail open, this follows the authors' MATLAB code (cloudcontr) and says so.
 #include "symskel/core/skeleton_extraction.h"
+#include "symskel/core/parallel.h"
 
 #include "disjoint_sets.h"
 
@@ -137,13 +138,17 @@ Rings buildRings(const std::vector<Vec3>& points, int k, ProgressSink* sink, boo
   cancelled = false;
   for (int begin = 0; begin < n && !cancelled; begin += kChunk) {
     const int end = std::min(n, begin + kChunk);
+    ParallelFailure failure;
 #pragma omp parallel for schedule(dynamic, 64)
     for (int i = begin; i < end; ++i) {
-      std::vector<int> knn = index.nearestK(points[i], k + 1);
-      std::erase(knn, i);
-      if (static_cast<int>(knn.size()) > k) knn.resize(k);
-      localRing(points[i], points, knn, ring[i], triangles[i]);
+      failure.run([&] {
+        std::vector<int> knn = index.nearestK(points[i], k + 1);
+        std::erase(knn, i);
+        if (static_cast<int>(knn.size()) > k) knn.resize(k);
+        localRing(points[i], points, knn, ring[i], triangles[i]);
+      });
     }
+    failure.rethrow();
     report(sink, 0.1 * end / n, "contraction");
     cancelled = isCancelled(sink);
   }

@@ -1,4 +1,5 @@
 #include "symskel/core/skeleton_graph.h"
+#include "symskel/core/parallel.h"
 
 #include "symskel/core/error.h"
 
@@ -131,26 +132,30 @@ Eigen::MatrixXd geodesicDistances(const Skeleton& skeleton) {
   const int n = skeleton.nodeCount();
   const auto graph = adjacency(skeleton);
   Eigen::MatrixXd distances = Eigen::MatrixXd::Constant(n, n, std::numeric_limits<double>::infinity());
+  ParallelFailure failure;
 #pragma omp parallel for schedule(dynamic, 8)
   for (int source = 0; source < n; ++source) {
-    std::vector<double> dist(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
-    using Entry = std::pair<double, int>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-    dist[static_cast<std::size_t>(source)] = 0;
-    queue.emplace(0.0, source);
-    while (!queue.empty()) {
-      const auto [d, u] = queue.top();
-      queue.pop();
-      if (d > dist[static_cast<std::size_t>(u)]) continue;
-      for (const auto& [v, w] : graph[static_cast<std::size_t>(u)]) {
-        if (d + w < dist[static_cast<std::size_t>(v)]) {
-          dist[static_cast<std::size_t>(v)] = d + w;
-          queue.emplace(d + w, v);
+    failure.run([&] {
+      std::vector<double> dist(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+      using Entry = std::pair<double, int>;
+      std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+      dist[static_cast<std::size_t>(source)] = 0;
+      queue.emplace(0.0, source);
+      while (!queue.empty()) {
+        const auto [d, u] = queue.top();
+        queue.pop();
+        if (d > dist[static_cast<std::size_t>(u)]) continue;
+        for (const auto& [v, w] : graph[static_cast<std::size_t>(u)]) {
+          if (d + w < dist[static_cast<std::size_t>(v)]) {
+            dist[static_cast<std::size_t>(v)] = d + w;
+            queue.emplace(d + w, v);
+          }
         }
       }
-    }
-    for (int j = 0; j < n; ++j) distances(source, j) = dist[static_cast<std::size_t>(j)];
+      for (int j = 0; j < n; ++j) distances(source, j) = dist[static_cast<std::size_t>(j)];
+    });
   }
+  failure.rethrow();
   // Symmetrise away rounding differences between the two Dijkstra runs.
   distances = (0.5 * (distances + distances.transpose())).eval();
   return distances;

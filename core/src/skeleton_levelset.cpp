@@ -1,5 +1,6 @@
 // The level-set (Reeb graph) skeleton of the average geodesic distance; see skeleton_levelset.h.
 #include "symskel/core/skeleton_levelset.h"
+#include "symskel/core/parallel.h"
 
 #include "disjoint_sets.h"
 
@@ -52,11 +53,15 @@ Graph knnGraph(const std::vector<Vec3>& points, int k) {
   const int n = static_cast<int>(points.size());
   const PointIndex index(points);
   std::vector<std::vector<int>> near(n);
+  ParallelFailure failure;
 #pragma omp parallel for schedule(dynamic, 256)
   for (int i = 0; i < n; ++i) {
-    near[i] = index.nearestK(points[i], k + 1);
-    std::erase(near[i], i);
+    failure.run([&] {
+      near[i] = index.nearestK(points[i], k + 1);
+      std::erase(near[i], i);
+    });
   }
+  failure.rethrow();
   std::vector<std::vector<int>> rows(n);
   for (int i = 0; i < n; ++i) {
     for (const int j : near[i]) {
@@ -190,8 +195,10 @@ SkeletonExtraction extractDistinct(const std::vector<Vec3>& points, const LevelS
   std::vector<std::vector<double>> fromSource(kBatch);
   for (int first = 0; first < static_cast<int>(sources.size()); first += kBatch) {
     const int count = std::min<int>(kBatch, static_cast<int>(sources.size()) - first);
+    ParallelFailure failure;
 #pragma omp parallel for schedule(dynamic, 1)
-    for (int s = 0; s < count; ++s) fromSource[s] = geodesicsFrom(graph, sources[first + s]);
+    for (int s = 0; s < count; ++s) failure.run([&] { fromSource[s] = geodesicsFrom(graph, sources[first + s]); });
+    failure.rethrow();
     for (int s = 0; s < count; ++s) {
       for (const int i : members) f[i] += fromSource[s][i];
     }

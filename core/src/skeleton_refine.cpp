@@ -1,5 +1,6 @@
 #include "symskel/core/skeleton_refine.h"
 
+#include "symskel/core/parallel.h"
 #include "symskel/core/skeleton_graph.h"
 
 #include <algorithm>
@@ -154,8 +155,12 @@ double maximalPathLength(const Skeleton& skeleton) {
   const bool tree = static_cast<int>(skeleton.edges.size()) == n - 1 && connectedComponents(skeleton, component) == 1;
   if (!tree && n <= kExactPathNodes) {
     double longest = 0;
+    ParallelFailure failure;
 #pragma omp parallel for schedule(dynamic, 8) reduction(max : longest)
-    for (int source = 0; source < n; ++source) longest = std::max(longest, farthestNode(graph, source).second);
+    for (int source = 0; source < n; ++source) {
+      failure.run([&] { longest = std::max(longest, farthestNode(graph, source).second); });
+    }
+    failure.rethrow();
     return longest;
   }
   // Farthest-node sweeps: on a tree the node farthest from any node ends a longest path (two sweeps are exact).

@@ -18,6 +18,7 @@
 //   rotated vectors, its angle found by a grid plus golden-section search. Same objective and quality as ZP's
 //   gradient descent over all angles, but O(n·c) per angle and no step size to tune.
 #include "symskel/core/spectral.h"
+#include "symskel/core/parallel.h"
 
 #include "symskel/core/error.h"
 
@@ -515,21 +516,25 @@ SparseMatrix selfTuningAffinity(const SubMatrix& scm, const RowMatrix& points, i
   Eigen::VectorXd sigma = Eigen::VectorXd::Zero(n);
   // The candidates of a row in one scratch list per thread; a row keeps only its nearest (as lists reserved
   // at the SCM row's length, the candidates were 2.8 MB of new memory at 2,000 samples of the bundled elephant).
+  ParallelFailure failure;
 #pragma omp parallel if (n > 500)
   {
     std::vector<std::pair<double, Index>> candidates;
 #pragma omp for schedule(dynamic, 64)
     for (Index i = 0; i < n; ++i) {
-      candidates.clear();
-      scm.forEachIn(i, [&](Index row, double value) {
-        if (row != i && value != 0) candidates.emplace_back((points.row(i) - points.row(row)).squaredNorm(), row);
+      failure.run([&] {
+        candidates.clear();
+        scm.forEachIn(i, [&](Index row, double value) {
+          if (row != i && value != 0) candidates.emplace_back((points.row(i) - points.row(row)).squaredNorm(), row);
+        });
+        const auto kept = static_cast<std::ptrdiff_t>(std::min<std::size_t>(candidates.size(), neighbours));
+        std::partial_sort(candidates.begin(), candidates.begin() + kept, candidates.end());
+        near[i].assign(candidates.begin(), candidates.begin() + kept);
+        if (kept > 0) sigma[i] = std::sqrt(near[i][std::min<std::ptrdiff_t>(kept, localScale) - 1].first);
       });
-      const auto kept = static_cast<std::ptrdiff_t>(std::min<std::size_t>(candidates.size(), neighbours));
-      std::partial_sort(candidates.begin(), candidates.begin() + kept, candidates.end());
-      near[i].assign(candidates.begin(), candidates.begin() + kept);
-      if (kept > 0) sigma[i] = std::sqrt(near[i][std::min<std::ptrdiff_t>(kept, localScale) - 1].first);
     }
   }
+  failure.rethrow();
   // Resolution: SFE distances below 1e-3 of the embedding's RMS extent are not resolved. Without this floor a
   // cluster whose samples coincide to 1e-9 (λ^t of its inner eigenvalues) has σ ≈ 1e-9, and any sample slightly
   // off it (e.g. one with an SCM entry into another cluster) loses every affinity and becomes its own cluster.
@@ -560,26 +565,30 @@ SparseMatrix selfTuningAffinity(const SubMatrix& scm, const RowMatrix& points, i
     }
   }
   std::vector<int> kept(static_cast<std::size_t>(n), 0);
+  ParallelFailure columnFailure;
 #pragma omp parallel if (n > 500)
   {
     std::vector<std::pair<int, double>> column;
 #pragma omp for schedule(dynamic, 64)
     for (Index j = 0; j < n; ++j) {
-      column.clear();
-      for (int k = start[j]; k < start[j + 1]; ++k)
-        if (!(values[k] <= 0)) column.emplace_back(inner[k], values[k]);
-      // A repeated row keeps its largest weight (setFromTriplets' max; both sides give the same one today).
-      std::sort(column.begin(), column.end(), [](const auto& x, const auto& y) {
-        return x.first != y.first ? x.first < y.first : x.second > y.second;
+      columnFailure.run([&] {
+        column.clear();
+        for (int k = start[j]; k < start[j + 1]; ++k)
+          if (!(values[k] <= 0)) column.emplace_back(inner[k], values[k]);
+        // A repeated row keeps its largest weight (setFromTriplets' max; both sides give the same one today).
+        std::sort(column.begin(), column.end(), [](const auto& x, const auto& y) {
+          return x.first != y.first ? x.first < y.first : x.second > y.second;
+        });
+        column.erase(
+            std::unique(column.begin(), column.end(), [](const auto& x, const auto& y) { return x.first == y.first; }),
+            column.end());
+        int k = start[j];
+        for (const auto& [row, w] : column) inner[k] = row, values[k++] = w;
+        kept[j] = k - start[j];
       });
-      column.erase(
-          std::unique(column.begin(), column.end(), [](const auto& x, const auto& y) { return x.first == y.first; }),
-          column.end());
-      int k = start[j];
-      for (const auto& [row, w] : column) inner[k] = row, values[k++] = w;
-      kept[j] = k - start[j];
     }
   }
+  columnFailure.rethrow();
   int next = 0;
   for (Index j = 0; j < n; ++j) {
     outer[j] = next;
@@ -857,13 +866,17 @@ bool kMeansRows(const RowMatrix& x, int clusters, int restarts, std::uint64_t se
   // that the result does not depend on the threads; the winner is chosen in restart order afterwards.
   std::vector<Clustering> runs(static_cast<std::size_t>(restarts));
   std::vector<char> done(static_cast<std::size_t>(restarts), 0);
+  ParallelFailure failure;
 #pragma omp parallel for schedule(dynamic, 1) if (n * k * x.cols() > 20000)
   for (int r = 0; r < restarts; ++r) {
     if (isCancelled(sink)) continue;
-    std::mt19937_64 rng(seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(r));
-    runs[r] = lloyd(x, k, rng);
-    done[r] = 1;
+    failure.run([&] {
+      std::mt19937_64 rng(seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(r));
+      runs[r] = lloyd(x, k, rng);
+      done[r] = 1;
+    });
   }
+  failure.rethrow();
   Clustering best;
   for (int r = 0; r < restarts; ++r) {
     if (done[r] == 0) return false;

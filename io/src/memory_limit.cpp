@@ -14,6 +14,10 @@
 #endif
 #include <optional>
 #include <string>
+#include <thread>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 namespace symskel::io {
 
@@ -47,6 +51,22 @@ std::optional<std::uint64_t> cgroupRoom(const char* limitPath, const char* usage
   // cgroup v1 reports "no limit" as a huge number (about 2^63): no room worth reporting then.
   if (!limit || !usage || *limit >= (std::uint64_t{1} << 60)) return std::nullopt;
   return *limit > *usage ? *limit - *usage : 0;
+}
+
+/// The room left under the address-space limit (RLIMIT_AS, `ulimit -v`): the limit less the process's virtual size
+/// now, less what each thread reserves without using it yet (its stack and the C library's arena for it, some
+/// 72 MB a thread): an allocation beyond that fails however much memory the machine has.
+std::optional<std::uint64_t> addressSpaceRoom() {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return std::nullopt;
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t pages = 0;
+  if (!(statm >> pages)) pages = 0;
+  const std::uint64_t used = pages * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+  const std::uint64_t perThread = std::uint64_t{72} << 20;
+  const std::uint64_t reserved = used + perThread * std::max(1U, std::thread::hardware_concurrency());
+  const auto cap = static_cast<std::uint64_t>(limit.rlim_cur);
+  return cap > reserved ? cap - reserved : 0;
 }
 
 }  // namespace
@@ -90,6 +110,7 @@ std::uint64_t availableMemory() {
   };
   lower(cgroupRoom("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory.current"));
   lower(cgroupRoom("/sys/fs/cgroup/memory/memory.limit_in_bytes", "/sys/fs/cgroup/memory/memory.usage_in_bytes"));
+  lower(addressSpaceRoom());
   if (const char* limit = std::getenv("SYMSKEL_MEMORY_LIMIT"); limit != nullptr && *limit != '\0') {
     lower(parseMemorySize(limit, "SYMSKEL_MEMORY_LIMIT"));
   }

@@ -172,6 +172,28 @@ TEST_F(CliHardening, AHugeJsonValueIsShownCutInTheMessage) {
   EXPECT_LT(run.err.size(), 300u) << run.err.substr(0, 300);
 }
 
+// ---- 3. memory running out ----------------------------------------------------------------------------------
+
+// ulimit -v: the address-space limit is part of the memory the estimate compares with (it used to be ignored,
+// the allocation then failed, and inside an OpenMP loop that was an abort). A 5,000-node skeleton without
+// decimation needs some 600 MB of N×N arrays.
+TEST_F(CliHardening, TheAddressSpaceLimitIsHonouredWithAMessageNotAnAbort) {
+  std::string nodes = "1\t0\t0\t0\n";
+  std::string bones;
+  for (int i = 2; i <= 5000; ++i) {
+    nodes += std::to_string(i) + "\t" + std::to_string(0.01 * i) + "\t" + std::to_string(i % 2) + "\t0\n";
+    bones += std::to_string(i - 1) + "\t" + std::to_string(i) + "\n";
+  }
+  bones += "2500\t5000\n";  // a junction, so that the path is not refused for lacking one
+  const fs::path skeleton = m_scratch / "dense.tgf";
+  writeText(skeleton, nodes + "#\n" + bones);
+  const RunResult run = detect({"--skeleton", skeleton.string(), "--out", "r.json", "--set", "refine.decimate=false"},
+                               "ulimit -v 400000");
+  expectOneLineError(run, 3, "dense.tgf: the skeleton has 5000 nodes");
+  EXPECT_THAT(run.err, HasSubstr("available"));
+  EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+}
+
 // ---- 6. terminal-safe messages --------------------------------------------------------------------------------
 
 /// True if `text` holds a byte a terminal acts on: C0 but the line break, DEL, or the 8-bit CSI.

@@ -25,6 +25,7 @@ symskel_add_test(core_tests core
   skeleton_mcf_test.cpp
   virtual_scan_test.cpp
   memory_test.cpp
+  parallel_test.cpp
   LIBS symskel::core symskel::test_support)
 target_compile_definitions(core_tests PRIVATE SYMSKEL_CORE_DIR="${CMAKE_SOURCE_DIR}/core")
 if(SYMSKEL_OPENMP)

@@ -8,8 +8,10 @@
 namespace symskel::io {
 
 /// The memory available to this process in bytes: MemAvailable of /proc/meminfo, lowered by the cgroup's limit
-/// (cgroup v2 memory.max − memory.current, or v1 memory.limit_in_bytes − memory.usage_in_bytes) and by
-/// $SYMSKEL_MEMORY_LIMIT (see parseMemorySize) when set; 0 when nothing is known (no limit is applied then).
+/// (cgroup v2 memory.max − memory.current, or v1 memory.limit_in_bytes − memory.usage_in_bytes), by the room under
+/// the address-space limit (RLIMIT_AS, `ulimit -v`: the limit less the virtual size and some 72 MB a thread for
+/// stacks and arenas) and by $SYMSKEL_MEMORY_LIMIT (see parseMemorySize) when set; 0 when nothing is known (no
+/// limit is applied then).
 /// Throws ParameterError for a malformed $SYMSKEL_MEMORY_LIMIT.
 [[nodiscard]] std::uint64_t availableMemory();
 
