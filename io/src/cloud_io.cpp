@@ -629,22 +629,32 @@ Mesh parseMesh(std::string_view bytes, const std::string& file) {
 /// point, 48 with normals) and the cloud made from them.
 constexpr double kLoadBytesPerFileByte = 3.0;
 
-Mesh readMesh(const std::filesystem::path& path) {
+/// `memoryLimit`: the loading memory is checked against it (0: not), after the file's first bytes were seen to be
+/// of its format.
+Mesh readMesh(const std::filesystem::path& path, std::uint64_t memoryLimit = 0) {
   const std::string file = path.string();
-  checkExtension(file, lowerExtension(path));  // before reading: an unknown format is not read at all
-  return parseMesh(parsing::readWholeFile(path), file);
+  const std::string ext = lowerExtension(path);
+  checkExtension(file, ext);  // before reading: an unknown format is not read at all
+  // A file that is not of its format is refused from its first 4 kB, not after reading it whole: PLY by its magic,
+  // the text formats by a NUL byte (binary PCD and STL have neither a magic nor text to check).
+  parsing::ReadLimits limits;
+  limits.kind = "point cloud";
+  limits.memoryPerByte = kLoadBytesPerFileByte;
+  limits.memoryLimit = memoryLimit;
+  if (ext == ".ply") {
+    limits.magic = "ply";
+    limits.magicWhat = "expected 'ply' on the first line";
+  } else {
+    limits.text = ext != ".pcd" && ext != ".stl";
+  }
+  return parseMesh(parsing::readWholeFile(path, limits), file);
 }
 
 }  // namespace
 
 core::PointCloud readPointCloud(const std::filesystem::path& path, const CloudReadOptions& options,
                                 std::vector<std::array<int, 3>>* triangles) {
-  if (options.memoryLimit != 0) {
-    std::error_code error;
-    const std::uintmax_t size = std::filesystem::file_size(path, error);
-    if (!error) checkLoadMemory(path.string(), size, kLoadBytesPerFileByte, options.memoryLimit);
-  }
-  Mesh mesh = readMesh(path);
+  Mesh mesh = readMesh(path, options.memoryLimit);
   if (triangles != nullptr) {
     triangles->clear();
     if (options.meshMode == MeshMode::Vertices) triangles->swap(mesh.triangles);

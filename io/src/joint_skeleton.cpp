@@ -786,7 +786,11 @@ JointSkeleton buildJointSkeleton(JointSdk sdk, const std::vector<std::optional<c
 }
 
 JointSkeleton readJointSkeleton(const std::filesystem::path& path) {
-  return parseJointSkeleton(parsing::readWholeFile(path), path.string());
+  parsing::ReadLimits limits;
+  limits.maxBytes = parsing::kMaxJointFileBytes;
+  limits.kind = "joint skeleton";
+  limits.text = true;
+  return parseJointSkeleton(parsing::readWholeFile(path, limits), path.string());
 }
 
 JointSkeleton parseJointSkeleton(std::string_view text, const std::string& name) {

@@ -1,6 +1,12 @@
 #include "symskel/io/parsing.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/memory.h"
+#include "symskel/io/memory_limit.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <bit>
@@ -39,15 +45,85 @@ std::string_view withoutPlus(std::string_view token) {
 
 }  // namespace
 
-std::string readWholeFile(const std::filesystem::path& path) {
+namespace {
+
+/// What a file that is not a regular one is, for a message.
+std::string kindOfFile(mode_t mode) {
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+/// Closes a file descriptor on every path out.
+struct FileDescriptor {
+  int fd = -1;
+  ~FileDescriptor() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::string readWholeFile(const std::filesystem::path& path, const ReadLimits& limits) {
   const std::string file = path.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) fail(file, "no such file");
-  if (std::filesystem::is_directory(path, ec)) fail(file, "expected a file, found a folder");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(file, std::string("cannot open the file for reading: ") + std::strerror(errno));
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) fail(file, "cannot read the file");
+  // O_NONBLOCK: opening a FIFO must not wait for a writer (it is refused below); cleared for the reads.
+  FileDescriptor in{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
+  if (in.fd < 0) {
+    const int error = errno;
+    if (error == ENOENT) fail(file, "no such file");
+    if (error == ELOOP) fail(file, "too many levels of symbolic links");
+    if (error == EISDIR) fail(file, "expected a file, found a folder");
+    fail(file, std::string("cannot open the file for reading: ") + std::strerror(error));
+  }
+  struct stat info {};
+  if (::fstat(in.fd, &info) != 0) fail(file, std::string("cannot read the file: ") + std::strerror(errno));
+  if (S_ISDIR(info.st_mode)) fail(file, "expected a file, found a folder");
+  if (!S_ISREG(info.st_mode)) fail(file, "expected a regular file, found " + kindOfFile(info.st_mode));
+  const int flags = ::fcntl(in.fd, F_GETFL);
+  if (flags >= 0) ::fcntl(in.fd, F_SETFL, flags & ~O_NONBLOCK);
+  const auto size = static_cast<std::uint64_t>(info.st_size);
+  if (limits.maxBytes != 0 && size > limits.maxBytes) {
+    fail(file, "the file is " + core::formatBytes(size) + ", more than the " + core::formatBytes(limits.maxBytes) +
+                   " a " + limits.kind + " file may have (README: Limits)");
+  }
+  std::string bytes;
+  constexpr std::size_t kChunk = std::size_t{1} << 20;
+  constexpr std::size_t kHead = 4096;
+  bytes.reserve(kHead);
+  bool headChecked = false;
+  for (;;) {
+    const std::size_t at = bytes.size();
+    // The head first, then large chunks up to the size, then small reads to see the end (or growth).
+    std::size_t want = kHead;
+    if (at >= kHead && at < size) want = std::min<std::uint64_t>(kChunk, size - at);
+    if (at < kHead) want = kHead - at;
+    bytes.resize(at + want);
+    const ssize_t got = ::read(in.fd, bytes.data() + at, want);
+    if (got < 0) {
+      if (errno == EINTR) {
+        bytes.resize(at);
+        continue;
+      }
+      fail(file, std::string("cannot read the file: ") + std::strerror(errno));
+    }
+    bytes.resize(at + static_cast<std::size_t>(got));
+    if (!headChecked && (bytes.size() >= kHead || got == 0)) {
+      headChecked = true;
+      if (!limits.magic.empty() && !std::string_view(bytes).starts_with(limits.magic)) fail(file, limits.magicWhat);
+      if (const std::size_t nul = bytes.find('\0'); limits.text && nul != std::string::npos) {
+        failAtByte(file, nul, "a NUL byte: expected a text file (is it binary, or the wrong file?)");
+      }
+      if (limits.memoryLimit != 0) checkLoadMemory(file, size, limits.memoryPerByte, limits.memoryLimit);
+      bytes.reserve(static_cast<std::size_t>(size) + kHead);  // the size, and room to see the end of the file
+    }
+    if (got == 0) break;
+    if (limits.maxBytes != 0 && bytes.size() > limits.maxBytes) {  // grown while read, or a size that lied
+      fail(file, "the file has more than the " + core::formatBytes(limits.maxBytes) + " a " + limits.kind +
+                     " file may have (README: Limits)");
+    }
+  }
   if (bytes.empty()) fail(file, "the file is empty");
   return bytes;
 }

@@ -314,7 +314,11 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
 }
 
 StoredResult readResultJson(const std::filesystem::path& path) {
-  return parseResultJson(parsing::readWholeFile(path), path.string());
+  parsing::ReadLimits limits;
+  limits.maxBytes = parsing::kMaxResultFileBytes;
+  limits.kind = "result";
+  limits.text = true;
+  return parseResultJson(parsing::readWholeFile(path, limits), path.string());
 }
 
 StoredResult parseResultJson(std::string_view text, const std::string& name) {
@@ -373,7 +377,11 @@ StoredResult parseResultJson(std::string_view text, const std::string& name) {
 }
 
 core::Params readParamsJson(const std::filesystem::path& path, const core::Params& base) {
-  return parseParamsJson(parsing::readWholeFile(path), path.string(), base);
+  parsing::ReadLimits limits;
+  limits.maxBytes = parsing::kMaxParamsFileBytes;
+  limits.kind = "parameter";
+  limits.text = true;
+  return parseParamsJson(parsing::readWholeFile(path, limits), path.string(), base);
 }
 
 core::Params parseParamsJson(std::string_view text, const std::string& name, const core::Params& base) {

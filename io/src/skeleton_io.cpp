@@ -369,7 +369,15 @@ core::Skeleton readSkeleton(const std::filesystem::path& path) {
   const std::string file = path.string();
   const SkeletonParser parser = skeletonParser(file);
   if (parser == nullptr) return readJointSkeleton(path).skeleton;
-  return checkedSkeleton(parser(parsing::readWholeFile(path), file), file);
+  parsing::ReadLimits limits;
+  limits.maxBytes = parsing::kMaxSkeletonFileBytes;
+  limits.kind = "skeleton";
+  limits.text = !file.ends_with(".ply") && !file.ends_with(".PLY");
+  if (!limits.text) {
+    limits.magic = "ply";
+    limits.magicWhat = "expected 'ply' on the first line";
+  }
+  return checkedSkeleton(parser(parsing::readWholeFile(path, limits), file), file);
 }
 
 core::Skeleton parseSkeleton(std::string_view bytes, const std::string& name) {
@@ -415,7 +423,12 @@ void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skel
 }
 
 std::vector<int> readSurfaceMap(const std::filesystem::path& path, std::size_t pointCount, int nodeCount) {
-  return parseSurfaceMap(parsing::readWholeFile(path), path.string(), pointCount, nodeCount);
+  // One node index per point: 24 bytes a line is more than any index with its line break, comments aside.
+  parsing::ReadLimits limits;
+  limits.maxBytes = 24 * static_cast<std::uint64_t>(pointCount) + (1 << 20);
+  limits.kind = "surface map for this cloud";
+  limits.text = true;
+  return parseSurfaceMap(parsing::readWholeFile(path, limits), path.string(), pointCount, nodeCount);
 }
 
 std::vector<int> parseSurfaceMap(std::string_view text, const std::string& file, std::size_t pointCount,

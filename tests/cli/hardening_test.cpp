@@ -194,6 +194,47 @@ TEST_F(CliHardening, TheAddressSpaceLimitIsHonouredWithAMessageNotAnAbort) {
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
 }
 
+// ---- 4. bounded reads -----------------------------------------------------------------------------------------
+
+TEST_F(CliHardening, FifosAndDevicesAsInputsAreRefusedWithoutWaiting) {
+  const fs::path fifo = m_scratch / "pipe.cg";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expectOneLineError(detect({"--skeleton", fifo.string(), "--out", "r.json"}), 3,
+                     "pipe.cg: expected a regular file, found a FIFO (named pipe)");
+  const fs::path cloudFifo = m_scratch / "pipe.xyz";
+  ASSERT_EQ(::mkfifo(cloudFifo.c_str(), 0600), 0);
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", "r.json"}, {}, cloudFifo), 3, "pipe.xyz");
+  const RunResult params = detect({"--skeleton", kSkeleton.string(), "--params", "/dev/zero", "--out", "r.json"});
+  expectOneLineError(params, 3, "/dev/zero: expected a regular file, found a character device");
+  EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+}
+
+// Sparse files: no disk space, but 8 GB and 1 GB to whoever reads them whole. Under a 300 MB address space, as
+// reading them used to need more.
+TEST_F(CliHardening, HugeFilesAreRefusedBySizeOrByTheirFirstBytes) {
+  const fs::path params = m_scratch / "sparse.json";
+  writeText(params, "");
+  fs::resize_file(params, std::uintmax_t{8} << 30);
+  expectOneLineError(
+      detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", "r.json"}, "ulimit -v 300000"), 3,
+      "sparse.json: the file is 8.0 GB, more than the 1.0 MB a parameter file may have");
+  const fs::path skeleton = m_scratch / "zeros.cg";
+  writeText(skeleton, "");
+  fs::resize_file(skeleton, std::uintmax_t{1} << 30);
+  expectOneLineError(detect({"--skeleton", skeleton.string(), "--out", "r.json"}, "ulimit -v 300000"), 3,
+                     "zeros.cg: the file is 1.0 GB, more than the 256 MB a skeleton file may have");
+  const fs::path cloud = m_scratch / "zeros.ply";
+  writeText(cloud, "");
+  fs::resize_file(cloud, std::uintmax_t{1} << 30);
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", "r.json"}, "ulimit -v 300000", cloud), 3,
+                     "zeros.ply: expected 'ply' on the first line");
+  const fs::path text = m_scratch / "zeros.xyz";
+  writeText(text, "");
+  fs::resize_file(text, std::uintmax_t{1} << 30);
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", "r.json"}, "ulimit -v 300000", text), 3,
+                     "zeros.xyz: byte 0: a NUL byte: expected a text file");
+}
+
 // ---- 6. terminal-safe messages --------------------------------------------------------------------------------
 
 /// True if `text` holds a byte a terminal acts on: C0 but the line break, DEL, or the 8-bit CSI.

@@ -16,8 +16,30 @@
 
 namespace symskel::io::parsing {
 
-/// The whole file as bytes. Throws InputError if it is missing, unreadable, a folder or empty.
-[[nodiscard]] std::string readWholeFile(const std::filesystem::path& path);
+/// How readWholeFile bounds a read.
+struct ReadLimits {
+  std::uint64_t maxBytes = 0;  ///< a larger file is refused before it is read (0: no bound)
+  const char* kind = "";       ///< what the file is, for that message ("skeleton", "parameter")
+  bool text = false;           ///< a text format: a NUL byte in its first 4 kB is refused before the rest is read
+  std::string_view magic;      ///< the file must start with these bytes (checked before the rest is read)
+  const char* magicWhat = "";  ///< the message when it does not ("expected 'ply' on the first line")
+  /// Checked after the first 4 kB (a file not of its format is named as such first): the memory loading the
+  /// file takes, `memoryPerByte` × its size (checkLoadMemory), against `memoryLimit` (0: none).
+  double memoryPerByte = 0;
+  std::uint64_t memoryLimit = 0;
+};
+
+/// Size bounds of the formats whose size does not follow from the data they describe (README: Limits). Every
+/// real file is far below: the 99,985-node skeleton of tests/cli is 4 MB, a parameter file 3 kB.
+inline constexpr std::uint64_t kMaxSkeletonFileBytes = std::uint64_t{256} << 20;
+inline constexpr std::uint64_t kMaxParamsFileBytes = std::uint64_t{1} << 20;
+inline constexpr std::uint64_t kMaxJointFileBytes = std::uint64_t{64} << 20;
+inline constexpr std::uint64_t kMaxResultFileBytes = std::uint64_t{1} << 30;
+
+/// The whole file as bytes, read in chunks. Throws InputError if it is missing, unreadable, a folder, not a
+/// regular file (a FIFO, a device, a socket: refused without waiting on it), larger than `limits.maxBytes`,
+/// (for text) binary in its first 4 kB, not starting with `limits.magic`, or empty.
+[[nodiscard]] std::string readWholeFile(const std::filesystem::path& path, const ReadLimits& limits = {});
 
 [[noreturn]] void fail(const std::string& file, const std::string& what);
 [[noreturn]] void failAtLine(const std::string& file, std::size_t line, const std::string& what);
