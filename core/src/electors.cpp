@@ -130,9 +130,17 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
       failure.run([&] {
         const NodePair pq = candidates[c];
         auto& list = supporters[c];
+        // supportsEachOther on the columns of p and q: the matrix is symmetric (geodesicDistances), so
+        // d_S(p, s) = column p at row s, and the two columns stay in the cache while st runs over the domain
+        // (rows of p and q, N doubles apart a step, made the star skeletons' tests 5-10 times slower).
+        const double* fromP = geodesics.col(pq.a).data();
+        const double* fromQ = geodesics.col(pq.b).data();
+        const double epsilon = result.epsilon;
         for (const NodePair& st : domain) {
           if (st == pq) continue;
-          if (supportsEachOther(geodesics, pq, st, result.epsilon)) list.push_back(st);
+          if (std::abs(fromP[st.a] - fromQ[st.b]) <= epsilon && std::abs(fromP[st.b] - fromQ[st.a]) <= epsilon) {
+            list.push_back(st);
+          }
         }
         passes[c] = !options.enabled || static_cast<double>(list.size()) > result.supportThreshold;
         if (!passes[c]) {
