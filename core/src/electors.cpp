@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <set>
+#include <string>
 
 namespace symskel::core {
 
@@ -98,6 +100,13 @@ double intrinsicDeviation(const Eigen::MatrixXd& geodesics, const std::vector<No
   return sum / static_cast<double>(drawn);
 }
 
+/// A large count for a message: "356357", "1.3e+11".
+std::string formatCount(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, value < 1e7 ? "%.0f" : "%.2g", value);
+  return text;
+}
+
 }  // namespace
 
 ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& geodesics, double spacing,
@@ -108,8 +117,19 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
   result.epsilon = options.tolerance * spacing;
   result.supportThreshold = options.fraction * allPairs;
 
-  const PairList domain = options.domain == SupportDomain::AllPairs ? allNodePairs(n) : candidates;
   const std::size_t count = candidates.size();
+  const double domainSize = options.domain == SupportDomain::AllPairs ? allPairs : static_cast<double>(count);
+  if (static_cast<double>(count) * domainSize > kMaxSupportTests) {
+    throw InputError("Symmetry-Support filter (§3.3.4): " + std::to_string(count) + " candidate pairs, each tested " +
+                     "against " + formatCount(domainSize) + " node pairs, are " +
+                     formatCount(static_cast<double>(count) * domainSize) + " tests, more than the " +
+                     formatCount(kMaxSupportTests) + " the detection is bounded to (README: Limits): the skeleton (" +
+                     std::to_string(n) +
+                     " nodes after refinement) has many interchangeable branches or is much finer "
+                     "than the shape; use a skeleton of the shape's limbs, a larger refine.spacing or stricter "
+                     "similarity.threshold / profile.threshold");
+  }
+  const PairList domain = options.domain == SupportDomain::AllPairs ? allNodePairs(n) : candidates;
   std::vector<std::vector<NodePair>> supporters(count);
   std::vector<char> passes(count, 0);
   // The supporter lists are the filter's only large arrays (up to C(N,2) entries per candidate); they are counted
@@ -164,6 +184,19 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     }
   }
 
+  double terms = 0;
+  for (std::size_t c = 0; c < count; ++c) {
+    if (!passes[c]) continue;
+    const double size = static_cast<double>(supporters[c].size()) + 1;
+    terms += std::min(0.5 * size * (size - 1), static_cast<double>(kExactTerms));
+  }
+  if (terms > kMaxDeviationTerms) {
+    throw InputError("Symmetry-Support filter (§3.3.4): the intrinsic deviations (Eq. 2) of the electors would take " +
+                     formatCount(terms) + " pair distances, more than the " + formatCount(kMaxDeviationTerms) +
+                     " the detection is bounded to (README: Limits): nearly every candidate pair supports every other "
+                     "(a skeleton of many interchangeable branches); use a skeleton of the shape's limbs or a larger "
+                     "support.fraction");
+  }
   for (std::size_t c = 0; c < count; ++c) {
     if (!passes[c]) continue;
     result.survivors.push_back(candidates[c]);

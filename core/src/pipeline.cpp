@@ -340,7 +340,11 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     auto result = std::make_shared<SkeletonStage>();
     // Without decimation refinement keeps every input node (and computes their geodesics).
     if (!p.refine.decimate) checkMemory(s.cleanSkeleton.nodes.size(), false, withoutDense);
-    result->refined = refineSkeleton(s.cleanSkeleton, p.refine);
+    try {
+      result->refined = refineSkeleton(s.cleanSkeleton, p.refine);
+    } catch (const InputError& error) {
+      throw InputError(in.skeletonName + ": " + error.what());
+    }
     checkMemory(result->refined.skeleton.nodes.size(), true, withoutDense);
     result->geodesics = geodesicDistances(result->refined.skeleton);
     result->topology = analyseTopology(result->refined.skeleton);

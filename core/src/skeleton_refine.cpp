@@ -1,15 +1,18 @@
 #include "symskel/core/skeleton_refine.h"
 
+#include "symskel/core/error.h"
 #include "symskel/core/parallel.h"
 #include "symskel/core/skeleton_graph.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <numeric>
 #include <queue>
 #include <set>
+#include <string>
 #include <utility>
 
 namespace symskel::core {
@@ -204,12 +207,39 @@ RefinedSkeleton refineSkeleton(const Skeleton& input, const RefineOptions& optio
     std::iota(result.nodeOfInput.begin(), result.nodeOfInput.end(), 0);
   }
 
+  // The node count first (in double: a bone far longer than h would overflow an int), so that a skeleton whose
+  // refinement is beyond every N×N stage is refused before anything is allocated for it.
+  const auto segmentsOf = [&](double length) {
+    return result.spacing > 0 ? std::max(1.0, std::round(length / result.spacing)) : 1.0;
+  };
+  double total = static_cast<double>(skeleton->nodes.size());
+  double bones = 0;
+  for (const auto& [a, b] : skeleton->edges) {
+    const double length = (skeleton->nodes[b] - skeleton->nodes[a]).norm();
+    total += segmentsOf(length) - 1;
+    bones += length;
+  }
+  if (!(total <= static_cast<double>(kMaxRefinedNodes))) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.0f", total);
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%.0f", bones / std::max(result.maxPathLength, 1e-300));
+    char spacing[32];
+    std::snprintf(spacing, sizeof spacing, "%.4g", result.spacing);
+    throw InputError(std::string("refined at the spacing h = ") + spacing +
+                     " (refine.spacing x the maximal path length, §3.1) the skeleton would have " + count +
+                     " nodes, more than the " + std::to_string(kMaxRefinedNodes) +
+                     " the detection is bounded to (README: Limits): its bones add up to " + ratio +
+                     " times its maximal path length (a tree-like skeleton of a shape: 2-10); use a skeleton of the "
+                     "shape's limbs or a larger refine.spacing");
+  }
+
   for (std::size_t e = 0; e < skeleton->edges.size(); ++e) {
     const auto [a, b] = skeleton->edges[e];
     const Vec3 pa = skeleton->nodes[a];
     const Vec3 pb = skeleton->nodes[b];
     const double length = (pb - pa).norm();
-    const int segments = result.spacing > 0 ? std::max(1, static_cast<int>(std::lround(length / result.spacing))) : 1;
+    const int segments = static_cast<int>(segmentsOf(length));
     int previous = a;
     for (int s = 1; s < segments; ++s) {
       const double t = static_cast<double>(s) / segments;

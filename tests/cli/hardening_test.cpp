@@ -235,6 +235,23 @@ TEST_F(CliHardening, HugeFilesAreRefusedBySizeOrByTheirFirstBytes) {
                      "zeros.xyz: byte 0: a NUL byte: expected a text file");
 }
 
+// ---- 5. tiny inputs of huge cost ------------------------------------------------------------------------------
+
+// A 61-node star (60 equal arms: every candidate pair supports every other) and a complete graph on 30 nodes,
+// a few kB each: more than 100 s and several GB before, now refused at once naming the bound.
+TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
+  const RunResult star = detect({"--skeleton", starSkeleton(60).string(), "--out", "r.json"}, {}, kElephant);
+  expectOneLineError(star, 3, "star60.tgf: Symmetry-Support filter (§3.3.4): ");
+  EXPECT_THAT(star.err, HasSubstr("README: Limits"));
+  const RunResult complete = detect({"--skeleton", starSkeleton(30, true).string(), "--out", "r.json"}, {}, kElephant);
+  expectOneLineError(complete, 3, "complete30.tgf: refined at the spacing h = ");
+  EXPECT_THAT(complete.err, HasSubstr("more than the 5000 the detection is bounded to"));
+  EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+  // A star of six arms is an ordinary input.
+  const RunResult six = detect({"--skeleton", starSkeleton(6).string(), "--out", "r.json"}, {}, kElephant);
+  EXPECT_EQ(six.exitCode, 0) << six.err;
+}
+
 // ---- 6. terminal-safe messages --------------------------------------------------------------------------------
 
 /// True if `text` holds a byte a terminal acts on: C0 but the line break, DEL, or the 8-bit CSI.

@@ -1,11 +1,14 @@
 #include "symskel/core/skeleton_refine.h"
 
 #include "fixtures.h"
+#include "symskel/core/error.h"
 #include "symskel/core/skeleton_graph.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
+#include <string>
 
 namespace symskel::core {
 namespace {
@@ -158,6 +161,32 @@ TEST(SkeletonRefine, MaximalPathLengthIsTheLargestGeodesicDistance) {
   for (const Skeleton& skeleton : {testfix::stickFigure(), testfix::densified(testfix::stickFigure(), 20), theta}) {
     EXPECT_NEAR(maximalPathLength(skeleton), geodesicDistances(skeleton).maxCoeff(), 1e-9);
   }
+}
+
+// Issue 25: a complete graph on 30 nodes (a 5 kB file) refined to 29,499 nodes and every N×N stage after it took
+// minutes and 6.8 GB. The count is known before anything is inserted: refused with the bound named.
+TEST(RefineSkeleton, RefusesARefinementBeyondTheNodeBound) {
+  Skeleton complete;
+  const int n = 30;
+  for (int k = 0; k < n; ++k) {
+    const double z = 1 - 2 * (k + 0.5) / n;
+    const double r = std::sqrt(1 - z * z);
+    const double phi = k * 2.399963229728653;  // the golden angle: points spread over the sphere
+    complete.nodes.emplace_back(40 * r * std::cos(phi), 40 * r * std::sin(phi), 40 * z);
+  }
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) complete.edges.emplace_back(a, b);
+  }
+  try {
+    static_cast<void>(refineSkeleton(complete, RefineOptions{}));
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("more than the 5000 the detection is bounded to"), std::string::npos)
+        << error.what();
+  }
+  // Fewer bones of the same length stay below it.
+  complete.edges.resize(40);
+  EXPECT_LE(refineSkeleton(complete, RefineOptions{}).skeleton.nodes.size(), kMaxRefinedNodes);
 }
 
 }  // namespace

@@ -88,9 +88,20 @@ struct ElectorResult {
   Status status = Status::Ok;
 };
 
+/// The most Eq. 1 tests the Symmetry-Support filter may make (candidates × the pairs support is counted among):
+/// about 3 s on two cores (2026-12-24: 1.4·10⁹ tests in 3.8 s). The shapes of shared/data need at most 2·10⁶
+/// (lion.off, 1,438 candidates); a 61-node star of 60 equal arms (3,001 refined nodes, 356,357 candidates of
+/// which every one supports every other) 1.3·10¹¹, hours and tens of GB.
+inline constexpr double kMaxSupportTests = 1e9;
+
+/// The most pair distances (Eq. 2) the intrinsic deviations of all electors may take together: each elector
+/// takes min(C(|E|, 2), 200,000) of them. The shapes of shared/data need at most a few million.
+inline constexpr double kMaxDeviationTerms = 2e8;
+
 /// §3.3.4 and Eq. 2. `candidates` are the pairs that passed the first three filters; `spacing` is h. Throws
 /// InputError when the supporter lists would need more than `memoryLimit` bytes (0: no limit; a skeleton much
-/// denser than h gives each candidate thousands of supporters).
+/// denser than h gives each candidate thousands of supporters), and before any work when the filter would make
+/// more than kMaxSupportTests tests, or the electors would take more than kMaxDeviationTerms pair distances.
 [[nodiscard]] ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& geodesics, double spacing,
                                            const SupportOptions& options, ProgressSink* sink = nullptr,
                                            std::uint64_t memoryLimit = 0);

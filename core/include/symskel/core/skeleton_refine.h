@@ -6,6 +6,7 @@
 
 #include "symskel/core/types.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace symskel::core {
@@ -33,6 +34,13 @@ struct RefinedSkeleton {
   double maxPathLength = 0;      ///< the maximal geodesic distance between two nodes of the input skeleton
 };
 
+/// The most nodes a refined skeleton may have. The detection's N×N stages (geodesics, the candidate pairs, the
+/// votes) then stay below about 1.5 GB and a few seconds; the skeletons of real shapes have 150–350 after
+/// refinement (tosca, FAUST, the meshes of shared/data: 169–323), the bundled elephant's 191. Only a skeleton
+/// whose bones are long for its maximal path (a complete graph on 30 nodes: 31,000 nodes) or a refine.spacing far
+/// below the default reaches it.
+inline constexpr std::size_t kMaxRefinedNodes = 5000;
+
 /// Decimation (options.decimate): on every chain of degree-2 nodes between two other nodes, a node is kept if
 /// one of its two bones is at least h/2 long or the chain has run at least h since the last kept node; the
 /// others are dropped, their neighbours joined by a chord (a loop that would lose all its inner nodes keeps its
@@ -40,6 +48,7 @@ struct RefinedSkeleton {
 /// equal segments. h = spacingFraction × the input's maximal path length (exact for trees and below 4,000
 /// nodes; for a larger skeleton with cycles the best of eight farthest-node sweeps, a lower bound).
 /// The input must be valid (see validateSkeleton). The maximal path length is invariant under insertion.
+/// Throws InputError, before inserting anything, when the refined skeleton would have more than kMaxRefinedNodes.
 [[nodiscard]] RefinedSkeleton refineSkeleton(const Skeleton& skeleton, const RefineOptions& options);
 
 /// The maximal geodesic distance between two nodes (as refineSkeleton computes it, without an N×N matrix).
