@@ -42,6 +42,9 @@ class CliHardening : public ::testing::Test {
     return runSymskelIn(setup, arguments, m_scratch, kHang);
   }
 
+  /// The result file of a run: in the scratch folder, never in the working directory.
+  [[nodiscard]] std::string out() const { return (m_scratch / "r.json").string(); }
+
   /// A star skeleton: a centre at the elephant's middle and `arms` bones of 40 units to points spread evenly
   /// over a sphere (the golden spiral), written as .tgf; `complete` joins every pair of the sphere's points
   /// instead (a complete graph, no centre).
@@ -95,8 +98,7 @@ TEST_F(CliHardening, AFifoAsOutIsRefusedBeforeAnyWorkAndLeftInPlace) {
   const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", fifo.string()});
   expectOneLineError(run, 2, "--out " + fifo.string() + ": is a FIFO (named pipe), expected a regular file");
   EXPECT_TRUE(fs::is_fifo(fifo));
-  const RunResult labels =
-      detect({"--skeleton", kSkeleton.string(), "--out", (m_scratch / "r.json").string(), "--labels", fifo.string()});
+  const RunResult labels = detect({"--skeleton", kSkeleton.string(), "--out", out(), "--labels", fifo.string()});
   expectOneLineError(labels, 2, "--labels");
   EXPECT_TRUE(fs::is_fifo(fifo));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
@@ -141,19 +143,19 @@ TEST_F(CliHardening, DeeplyNestedJsonIsRefusedWithExit3NotACrash) {
   const std::size_t depth = 100000;
   const fs::path arrays = m_scratch / "arrays.json";
   writeText(arrays, "{\"sampling.count\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
-  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--params", arrays.string(), "--out", "r.json"}), 3,
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--params", arrays.string(), "--out", out()}), 3,
                      "arrays.json: byte ");
   std::string objects;
   for (int i = 0; i < 15000; ++i) objects += "{\"a\":";
   objects += "1" + std::string(15000, '}');
   const fs::path nested = m_scratch / "objects.json";
   writeText(nested, objects);
-  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--params", nested.string(), "--out", "r.json"});
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--params", nested.string(), "--out", out()});
   expectOneLineError(run, 3, "nesting deeper than 64 levels");
 
   const fs::path joints = m_scratch / "deep.joints.json";
   writeText(joints, "{\"joints\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
-  expectOneLineError(detect({"--skeleton", joints.string(), "--out", "r.json"}), 3, "deep.joints.json:1: nesting");
+  expectOneLineError(detect({"--skeleton", joints.string(), "--out", out()}), 3, "deep.joints.json:1: nesting");
 
   const fs::path result = m_scratch / "deep-result.json";
   writeText(result, "{\"format\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
@@ -167,7 +169,7 @@ TEST_F(CliHardening, AHugeJsonValueIsShownCutInTheMessage) {
   for (int i = 1; i < 100000; ++i) values += "," + std::to_string(i);
   const fs::path params = m_scratch / "huge.json";
   writeText(params, "{\"sampling.count\": " + values + "]}");
-  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", "r.json"});
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", out()});
   expectOneLineError(run, 2, "huge.json: parameter 'sampling.count': expected an integer, found [0,1,2,");
   EXPECT_LT(run.err.size(), 300u) << run.err.substr(0, 300);
 }
@@ -187,8 +189,8 @@ TEST_F(CliHardening, TheAddressSpaceLimitIsHonouredWithAMessageNotAnAbort) {
   bones += "2500\t5000\n";  // a junction, so that the path is not refused for lacking one
   const fs::path skeleton = m_scratch / "dense.tgf";
   writeText(skeleton, nodes + "#\n" + bones);
-  const RunResult run = detect({"--skeleton", skeleton.string(), "--out", "r.json", "--set", "refine.decimate=false"},
-                               "ulimit -v 400000");
+  const RunResult run =
+      detect({"--skeleton", skeleton.string(), "--out", out(), "--set", "refine.decimate=false"}, "ulimit -v 400000");
   expectOneLineError(run, 3, "dense.tgf: the skeleton has 5000 nodes");
   EXPECT_THAT(run.err, HasSubstr("available"));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
@@ -199,12 +201,12 @@ TEST_F(CliHardening, TheAddressSpaceLimitIsHonouredWithAMessageNotAnAbort) {
 TEST_F(CliHardening, FifosAndDevicesAsInputsAreRefusedWithoutWaiting) {
   const fs::path fifo = m_scratch / "pipe.cg";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  expectOneLineError(detect({"--skeleton", fifo.string(), "--out", "r.json"}), 3,
+  expectOneLineError(detect({"--skeleton", fifo.string(), "--out", out()}), 3,
                      "pipe.cg: expected a regular file, found a FIFO (named pipe)");
   const fs::path cloudFifo = m_scratch / "pipe.xyz";
   ASSERT_EQ(::mkfifo(cloudFifo.c_str(), 0600), 0);
-  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", "r.json"}, {}, cloudFifo), 3, "pipe.xyz");
-  const RunResult params = detect({"--skeleton", kSkeleton.string(), "--params", "/dev/zero", "--out", "r.json"});
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", out()}, {}, cloudFifo), 3, "pipe.xyz");
+  const RunResult params = detect({"--skeleton", kSkeleton.string(), "--params", "/dev/zero", "--out", out()});
   expectOneLineError(params, 3, "/dev/zero: expected a regular file, found a character device");
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
 }
@@ -216,22 +218,22 @@ TEST_F(CliHardening, HugeFilesAreRefusedBySizeOrByTheirFirstBytes) {
   writeText(params, "");
   fs::resize_file(params, std::uintmax_t{8} << 30);
   expectOneLineError(
-      detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", "r.json"}, "ulimit -v 300000"), 3,
+      detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", out()}, "ulimit -v 300000"), 3,
       "sparse.json: the file is 8.0 GB, more than the 1.0 MB a parameter file may have");
   const fs::path skeleton = m_scratch / "zeros.cg";
   writeText(skeleton, "");
   fs::resize_file(skeleton, std::uintmax_t{1} << 30);
-  expectOneLineError(detect({"--skeleton", skeleton.string(), "--out", "r.json"}, "ulimit -v 300000"), 3,
+  expectOneLineError(detect({"--skeleton", skeleton.string(), "--out", out()}, "ulimit -v 300000"), 3,
                      "zeros.cg: the file is 1.0 GB, more than the 256 MB a skeleton file may have");
   const fs::path cloud = m_scratch / "zeros.ply";
   writeText(cloud, "");
   fs::resize_file(cloud, std::uintmax_t{1} << 30);
-  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", "r.json"}, "ulimit -v 300000", cloud), 3,
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", out()}, "ulimit -v 300000", cloud), 3,
                      "zeros.ply: expected 'ply' on the first line");
   const fs::path text = m_scratch / "zeros.xyz";
   writeText(text, "");
   fs::resize_file(text, std::uintmax_t{1} << 30);
-  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", "r.json"}, "ulimit -v 300000", text), 3,
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", out()}, "ulimit -v 300000", text), 3,
                      "zeros.xyz: byte 0: a NUL byte: expected a text file");
 }
 
@@ -240,15 +242,15 @@ TEST_F(CliHardening, HugeFilesAreRefusedBySizeOrByTheirFirstBytes) {
 // A 61-node star (60 equal arms: every candidate pair supports every other) and a complete graph on 30 nodes,
 // a few kB each: more than 100 s and several GB before, now refused at once naming the bound.
 TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
-  const RunResult star = detect({"--skeleton", starSkeleton(60).string(), "--out", "r.json"}, {}, kElephant);
+  const RunResult star = detect({"--skeleton", starSkeleton(60).string(), "--out", out()}, {}, kElephant);
   expectOneLineError(star, 3, "star60.tgf: Symmetry-Support filter (§3.3.4): ");
   EXPECT_THAT(star.err, HasSubstr("README: Limits"));
-  const RunResult complete = detect({"--skeleton", starSkeleton(30, true).string(), "--out", "r.json"}, {}, kElephant);
+  const RunResult complete = detect({"--skeleton", starSkeleton(30, true).string(), "--out", out()}, {}, kElephant);
   expectOneLineError(complete, 3, "complete30.tgf: refined at the spacing h = ");
   EXPECT_THAT(complete.err, HasSubstr("more than the 5000 the detection is bounded to"));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
   // A star of six arms is an ordinary input.
-  const RunResult six = detect({"--skeleton", starSkeleton(6).string(), "--out", "r.json"}, {}, kElephant);
+  const RunResult six = detect({"--skeleton", starSkeleton(6).string(), "--out", out()}, {}, kElephant);
   EXPECT_EQ(six.exitCode, 0) << six.err;
 }
 
@@ -266,27 +268,26 @@ bool hasRawControls(const std::string& text) {
 TEST_F(CliHardening, ControlCharactersInMessagesAreEscaped) {
   // A file name with ESC and BEL.
   const std::string name = "evil\x1b]0;title\x07.cg";
-  const RunResult missing = detect({"--skeleton", (m_scratch / name).string(), "--out", "r.json"});
+  const RunResult missing = detect({"--skeleton", (m_scratch / name).string(), "--out", out()});
   expectOneLineError(missing, 3, "evil\\x1b]0;title\\x07.cg: no such file");
   EXPECT_FALSE(hasRawControls(missing.err));
   // A JSON string with escape sequences: ESC (C0) and the CSI of C1 (U+009B, two bytes in UTF-8).
   const fs::path params = m_scratch / "p.json";
   writeText(params, "{\"preset\": \"\\u001b[31m\\u009b[2Jred\"}");
-  const RunResult preset = detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", "r.json"});
+  const RunResult preset = detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", out()});
   EXPECT_EQ(preset.exitCode, 2) << preset.err;
   EXPECT_THAT(preset.err, HasSubstr("\\xc2\\x9b[2Jred"));
   EXPECT_FALSE(hasRawControls(preset.err));
   EXPECT_THAT(preset.err, Not(HasSubstr("\xc2\x9b")));
   // An argument with ESC, DEL and a lone 8-bit CSI.
-  const RunResult argument =
-      detect({"--skeleton", kSkeleton.string(), "--set", "x\x1b[2J\x7f\x9b=1", "--out", "r.json"});
+  const RunResult argument = detect({"--skeleton", kSkeleton.string(), "--set", "x\x1b[2J\x7f\x9b=1", "--out", out()});
   EXPECT_EQ(argument.exitCode, 2) << argument.err;
   EXPECT_THAT(argument.err, HasSubstr("[2J?\\x9b"));  // core shows C0 and DEL as ?
   EXPECT_FALSE(hasRawControls(argument.err));
   // File excerpts: DEL, the 8-bit CSI (a lone byte, and as UTF-8 U+009B), a byte that is not UTF-8; é stays.
   const fs::path cloud = m_scratch / "bad.xyz";
   writeText(cloud, "1 2 3\n\x7f\x9b\xc2\x9b\xff\xc3\xa9 2 3\n");
-  const RunResult excerpt = detect({"--skeleton", kSkeleton.string(), "--out", "r.json"}, {}, cloud);
+  const RunResult excerpt = detect({"--skeleton", kSkeleton.string(), "--out", out()}, {}, cloud);
   expectOneLineError(excerpt, 3, "bad.xyz:2: ");
   EXPECT_THAT(excerpt.err, HasSubstr("\\x7f\\x9b\\xc2\\x9b\\xff\xc3\xa9"));
   EXPECT_FALSE(hasRawControls(excerpt.err));
