@@ -33,6 +33,19 @@ const fs::path kElephant = samplesDir() / "elephant.obj";
 /// How long a run may take before it counts as hanging (it takes well under a second).
 constexpr int kHang = 60;
 
+/// A sanitizer build's binary cannot start under `ulimit -v` (ASan reserves terabytes of shadow address space,
+/// TSan too): the runs that need an address-space limit leave it out there.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+/// "ulimit -v KIB", or nothing in a sanitizer build.
+std::string addressSpaceLimit(int kibibytes) {
+  return kSanitized ? std::string() : "ulimit -v " + std::to_string(kibibytes);
+}
+
 class CliHardening : public ::testing::Test {
  protected:
   [[nodiscard]] RunResult detect(const std::vector<std::string>& extra, const std::string& setup = {},
@@ -180,6 +193,7 @@ TEST_F(CliHardening, AHugeJsonValueIsShownCutInTheMessage) {
 // the allocation then failed, and inside an OpenMP loop that was an abort). A 5,000-node skeleton without
 // decimation needs some 600 MB of N×N arrays.
 TEST_F(CliHardening, TheAddressSpaceLimitIsHonouredWithAMessageNotAnAbort) {
+  if (kSanitized) GTEST_SKIP() << "a sanitizer build cannot run under ulimit -v";
   std::string nodes = "1\t0\t0\t0\n";
   std::string bones;
   for (int i = 2; i <= 5000; ++i) {
@@ -189,8 +203,8 @@ TEST_F(CliHardening, TheAddressSpaceLimitIsHonouredWithAMessageNotAnAbort) {
   bones += "2500\t5000\n";  // a junction, so that the path is not refused for lacking one
   const fs::path skeleton = m_scratch / "dense.tgf";
   writeText(skeleton, nodes + "#\n" + bones);
-  const RunResult run =
-      detect({"--skeleton", skeleton.string(), "--out", out(), "--set", "refine.decimate=false"}, "ulimit -v 400000");
+  const RunResult run = detect({"--skeleton", skeleton.string(), "--out", out(), "--set", "refine.decimate=false"},
+                               addressSpaceLimit(400000));
   expectOneLineError(run, 3, "dense.tgf: the skeleton has 5000 nodes");
   EXPECT_THAT(run.err, HasSubstr("available"));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
@@ -217,23 +231,23 @@ TEST_F(CliHardening, HugeFilesAreRefusedBySizeOrByTheirFirstBytes) {
   const fs::path params = m_scratch / "sparse.json";
   writeText(params, "");
   fs::resize_file(params, std::uintmax_t{8} << 30);
-  expectOneLineError(
-      detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", out()}, "ulimit -v 300000"), 3,
-      "sparse.json: the file is 8.0 GB, more than the 1.0 MB a parameter file may have");
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", out()},
+                            addressSpaceLimit(300000)),
+                     3, "sparse.json: the file is 8.0 GB, more than the 1.0 MB a parameter file may have");
   const fs::path skeleton = m_scratch / "zeros.cg";
   writeText(skeleton, "");
   fs::resize_file(skeleton, std::uintmax_t{1} << 30);
-  expectOneLineError(detect({"--skeleton", skeleton.string(), "--out", out()}, "ulimit -v 300000"), 3,
+  expectOneLineError(detect({"--skeleton", skeleton.string(), "--out", out()}, addressSpaceLimit(300000)), 3,
                      "zeros.cg: the file is 1.0 GB, more than the 256 MB a skeleton file may have");
   const fs::path cloud = m_scratch / "zeros.ply";
   writeText(cloud, "");
   fs::resize_file(cloud, std::uintmax_t{1} << 30);
-  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", out()}, "ulimit -v 300000", cloud), 3,
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", out()}, addressSpaceLimit(300000), cloud), 3,
                      "zeros.ply: expected 'ply' on the first line");
   const fs::path text = m_scratch / "zeros.xyz";
   writeText(text, "");
   fs::resize_file(text, std::uintmax_t{1} << 30);
-  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", out()}, "ulimit -v 300000", text), 3,
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", out()}, addressSpaceLimit(300000), text), 3,
                      "zeros.xyz: byte 0: a NUL byte: expected a text file");
 }
 
