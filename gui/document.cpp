@@ -259,6 +259,30 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
           emit loadingChanged(isLoading());
           return;
         }
+        // A skeleton clearly of another cloud (elsewhere, or in other units) is refused: it would give a
+        // plausible-looking result that means nothing. The rest of the load (a cloud) still comes in, and then
+        // drops a previous skeleton that does not fit it either.
+        QString refusal;
+        if (outcome.skeleton) {
+          const std::vector<core::Vec3>* points = outcome.cloud         ? &outcome.cloud->points
+                                                  : m_inputs.hasCloud() ? &m_inputs.data->cloud.points
+                                                                        : nullptr;
+          if (points != nullptr && core::skeletonForeignToCloud(*outcome.skeleton, *points)) {
+            refusal = tr("%1 does not fit %2: its position or size differs from the cloud's (another shape, or "
+                         "other units?); the skeleton was not loaded")
+                          .arg(QFileInfo(skeletonPath).fileName(),
+                               QFileInfo(outcome.cloud ? cloudPath : m_inputs.cloudPath).fileName());
+            m_lastError = refusal;
+            log(LogLevel::Error, refusal);
+            outcome.skeleton.reset();
+            outcome.map.reset();
+            if (!outcome.cloud && !outcome.truth) {
+              emit inputRefused(refusal);
+              emit loadingChanged(isLoading());
+              return;
+            }
+          }
+        }
         Inputs next = m_inputs;
         if (outcome.truth && !outcome.cloud && !outcome.skeleton && !outcome.map) {  // the truth alone
           next.truth = outcome.truth;
@@ -295,7 +319,7 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
           const bool belongsToPrevious =
               previousCloud && data->skeleton.nodeCount() > 0 &&
               (core::skeletonFitsCloud(data->skeleton, m_inputs.data->cloud.points) || !fitsNew);
-          const bool unfit = data->skeleton.nodeCount() > 0 && !fitsNew;
+          const bool unfit = core::skeletonForeignToCloud(data->skeleton, outcome.cloud->points);
           if (!outcome.skeleton && (belongsToPrevious || unfit)) {
             const QString skeletonName =
                 next.skeletonPath.isEmpty() ? tr("(extracted)") : QFileInfo(next.skeletonPath).fileName();
@@ -312,24 +336,6 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
           }
         }
         if (outcome.truth) next.truth = outcome.truth;
-        if (outcome.skeleton && !data->cloud.empty() &&
-            !core::skeletonFitsCloud(*outcome.skeleton, data->cloud.points)) {
-          // Refused: a skeleton of another shape, or in other units, would give a plausible-looking result that
-          // means nothing. The cloud of the same load, if any, still comes in.
-          const QString message =
-              tr("%1 does not fit %2: its position or size differs from the cloud's (another shape, or other "
-                 "units?); the skeleton was not loaded")
-                  .arg(QFileInfo(skeletonPath).fileName(), QFileInfo(next.cloudPath).fileName());
-          m_lastError = message;
-          log(LogLevel::Error, message);
-          emit inputRefused(message);
-          outcome.skeleton.reset();
-          outcome.map.reset();
-          if (!outcome.cloud && !outcome.truth) {
-            emit loadingChanged(isLoading());
-            return;
-          }
-        }
         if (outcome.skeleton) {
           data->skeleton = *outcome.skeleton;
           data->skeletonName = skeletonPath.toStdString();
@@ -355,6 +361,7 @@ void Document::loadInBackground(const QString& cloudFile, const QString& skeleto
         next.data = std::move(data);
         m_undo->push(
             new InputsCommand(this, m_inputs, std::move(next), m_params, params.value_or(m_params), description));
+        if (!refusal.isEmpty()) emit inputRefused(refusal);  // after the inputs it leaves, for the view to keep
         emit loadingChanged(isLoading());
       });
 }
@@ -984,7 +991,11 @@ QJsonObject Document::sessionJson(const QJsonObject& view, const std::vector<cor
   inputs.insert("surface_map", mapInline ? QString() : m_inputs.mapPath);
   inputs.insert("sample_mesh", !completed && m_inputs.meshSampled);
   inputs.insert("ground_truth", m_inputs.truth ? m_inputs.truth->path : QString());
-  if (m_inputs.hasSkeleton() && (m_inputs.skeletonEdited || mapInline)) {
+  if (completed) inputs.insert("completed_scan", true);  // the cloud is this session's own file (rewritten)
+  // A completed cloud keeps the skeleton it was completed with: extracted again from the completed points (or
+  // matched to them through a file's map) it would be another one.
+  if (m_inputs.hasSkeleton() &&
+      (m_inputs.skeletonEdited || mapInline || (completed && m_inputs.skeletonPath.isEmpty()))) {
     // Edited by hand: the session holds the skeleton itself (and its map), not a file that no longer matches.
     QJsonArray nodes;
     for (const core::Vec3& node : m_inputs.data->skeleton.nodes) nodes.append(QJsonArray{node.x(), node.y(), node.z()});
@@ -1024,15 +1035,18 @@ QString Document::writeSessionFiles(const QString& path, const QJsonObject& view
     // rewritten, a file of another origin is left alone.
     const QFileInfo session(path);
     const QString stem = session.absoluteDir().filePath(session.completeBaseName() + QStringLiteral(".completed"));
-    const QString own = QFileInfo(m_inputs.cloudPath).absoluteFilePath();
+    // Ours: a completed scan this Document wrote, or the one an opened session declared as its own. Any other
+    // file of that name is the user's, an input cloud among them, and is never replaced.
     for (int n = 1; n < 1000 && completed.isEmpty(); ++n) {
       const QString candidate = n == 1 ? stem + QStringLiteral(".ply") : stem + QStringLiteral("-%1.ply").arg(n);
-      if (!QFileInfo::exists(candidate) || QFileInfo(candidate).absoluteFilePath() == own) completed = candidate;
+      if (!QFileInfo::exists(candidate) || m_ownCompletedScans.contains(QFileInfo(candidate).absoluteFilePath()))
+        completed = QFileInfo(candidate).absoluteFilePath();
     }
     if (completed.isEmpty()) throw OutputError(path.toStdString() + ": no free name for the completed scan beside it");
     std::vector<std::filesystem::path> others;
     for (const auto& input : inputs)
       if (QFileInfo(QString::fromStdString(input.string())).absoluteFilePath() != completed) others.push_back(input);
+    m_ownCompletedScans.insert(completed);
     std::vector<std::uint8_t> flags = m_inputs.synthesized;
     flags.resize(m_inputs.data->cloud.size(), 0);
     io::writeFlaggedCloud(toPath(completed), m_inputs.data->cloud, flags, others);
@@ -1070,22 +1084,32 @@ Document::OpenedSession Document::openSession(const QString& path) {
       throw InputError(file + ": the session's input " + input.toStdString() + " does not exist");
     }
   }
+  const QString previousSession = m_sessionPath;
   m_sessionPath = path;
   setErrorColourLimit(session.errorColourLimit.value_or(m_errorColourLimit));
+  // What applies once the inputs are in hangs on `context`: a load that fails takes all of it away (it must not
+  // act on the next cloud opened), and the session is not the open one then.
+  auto* context = new QObject(this);
+  connect(this, &Document::loadFailed, context, [this, context, path, previousSession] {
+    if (m_sessionPath == path) m_sessionPath = previousSession;
+    context->deleteLater();
+  });
   if (session.distance && !session.groundTruth.isEmpty()) {
     // Applied once the truth (with its faces) is in; Euclidean needs nothing.
     connect(
-        this, &Document::truthChanged, this, [this, d = *session.distance] { setEvaluationDistance(d); },
+        this, &Document::truthChanged, context, [this, d = *session.distance] { setEvaluationDistance(d); },
         Qt::SingleShotConnection);
   }
   const QString title = tr("Open session %1").arg(QFileInfo(path).fileName());
   if (session.cloud.isEmpty()) {
+    delete context;
     setParams(session.params, title);
     return {session.view, {}};
   }
+  if (session.completedScan) m_ownCompletedScans.insert(QFileInfo(session.cloud).absoluteFilePath());
   if (session.inlineSkeleton) {
     connect(
-        this, &Document::inputsChanged, this,
+        this, &Document::inputsChanged, context,
         [this, stored = *session.inlineSkeleton, inlineMap = session.inlineMap] {
           if (!inlineMap.empty() && inlineMap.size() != m_inputs.data->cloud.size()) {
             log(LogLevel::Warning, tr("The session's skeleton map does not fit the cloud; nearest nodes are used"));
@@ -1096,17 +1120,18 @@ Document::OpenedSession Document::openSession(const QString& path) {
         },
         Qt::SingleShotConnection);
   } else if (session.extractedSkeleton && session.skeleton.isEmpty()) {
-    connect(this, &Document::inputsChanged, this, &Document::extractSkeleton, Qt::SingleShotConnection);
+    connect(
+        this, &Document::inputsChanged, context, [this] { extractSkeleton(); }, Qt::SingleShotConnection);
   }
   // Once its inputs are in (and an edited skeleton applied, connected above), the session is what is saved.
-  // A load that fails leaves nothing to mark.
-  auto* once = new QObject(this);
-  connect(this, &Document::inputsChanged, once, [this, once] {
-    // After the push that emitted the signal (a command is on the stack only once its redo has run).
-    QTimer::singleShot(0, this, [this] { m_undo->setClean(); });
-    once->deleteLater();
-  });
-  connect(this, &Document::loadFailed, once, [once] { once->deleteLater(); });
+  connect(
+      this, &Document::inputsChanged, context,
+      [this, context] {
+        // After the push that emitted the signal (a command is on the stack only once its redo has run).
+        QTimer::singleShot(0, this, [this] { m_undo->setClean(); });
+        context->deleteLater();  // the hooks above are single-shot and have run
+      },
+      Qt::SingleShotConnection);
   loadInBackground(session.cloud, session.skeleton, session.surfaceMap, session.sampleMesh, title, session.params,
                    session.groundTruth);
   return {session.view, session.holes};

@@ -15,6 +15,7 @@
 #include <QElapsedTimer>
 #include <QJsonObject>
 #include <QObject>
+#include <QSet>
 #include <QString>
 #include <QStringList>
 
@@ -255,8 +256,8 @@ class Document : public QObject {
   void busyChanged(bool busy);
   void loadingChanged(bool loading);
   void loadFailed(const QString& message);
-  /// An input was refused, the rest of its load applied: a skeleton that does not fit the cloud
-  /// (core::skeletonFitsCloud). The message names both files.
+  /// An input was refused, the rest of its load applied: a skeleton clearly of another cloud
+  /// (core::skeletonForeignToCloud). The message names both files.
   void inputRefused(const QString& message);
   void selectionChanged();
   void shownPairsChanged();
@@ -319,6 +320,7 @@ class Document : public QObject {
   core::EvaluationDistance m_evaluationDistance = core::EvaluationDistance::Euclidean;
   double m_errorColourLimit = 0.1;
   QString m_sessionPath;
+  QSet<QString> m_ownCompletedScans;  ///< completed scans written (or declared) for sessions: theirs to rewrite
   /// Writes the session (and the completed scan beside it when there is one); returns the completed scan's path.
   QString writeSessionFiles(const QString& path, const QJsonObject& view, const std::vector<core::Hole>& holes);
   int m_maxCloudVersion = 0;      ///< the largest cloud version applied: a completion takes the next (never reused)

@@ -364,7 +364,7 @@ int main(int argc, char** argv) {
   if (!scripted && !parser.isSet(noRecovery) && !parser.isSet(session) && !parser.isSet(cloud)) {
     window.offerRecovery();
   }
-  if (parser.isSet(session) && !window.openSessionFrom(parser.value(session))) failure = doc.lastError();
+  if (parser.isSet(session) && !window.openSessionFrom(parser.value(session))) failure = window.lastSessionError();
   if (parser.isSet(cloud) && parser.isSet(skeleton)) {
     doc.openPair(parser.value(cloud), parser.value(skeleton));
   } else if (parser.isSet(cloud)) {

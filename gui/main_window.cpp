@@ -591,6 +591,8 @@ bool MainWindow::openSessionFrom(const QString& path) {
       apply();
       once->deleteLater();
     });
+    // A session whose inputs fail to load leaves its camera and holes behind (not on the next cloud opened).
+    connect(m_doc, &Document::loadFailed, once, [once] { once->deleteLater(); });
     if (!m_doc->isLoading()) {
       apply();
       once->deleteLater();
@@ -598,8 +600,9 @@ bool MainWindow::openSessionFrom(const QString& path) {
     addRecentFile(path);
     return true;
   } catch (const std::exception& error) {
-    m_doc->log(LogLevel::Error, QString::fromStdString(error.what()));
-    if (m_interactive) showError(tr("Cannot open the session"), QString::fromStdString(error.what()));
+    m_lastSessionError = QString::fromStdString(error.what());
+    m_doc->log(LogLevel::Error, m_lastSessionError);
+    if (m_interactive) showError(tr("Cannot open the session"), m_lastSessionError);
     return false;
   }
 }

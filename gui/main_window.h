@@ -58,6 +58,8 @@ class MainWindow : public QMainWindow {
   /// Saves the session; returns false (and tells the user) on failure.
   bool saveSessionTo(const QString& path);
   bool openSessionFrom(const QString& path);
+  /// Why the last openSessionFrom failed (the file and what was wrong).
+  [[nodiscard]] QString lastSessionError() const { return m_lastSessionError; }
   /// The whole window as an image (scripted screenshots, README figures).
   [[nodiscard]] QImage grabWindow();
   /// Offers to recover an autosaved session left by a crash; returns true if one was restored.
@@ -113,6 +115,7 @@ class MainWindow : public QMainWindow {
   QMenu* m_viewMenu = nullptr;
   ProgressIndicator* m_progress = nullptr;
   QLabel* m_status = nullptr;
+  QString m_lastSessionError;
   QTimer* m_autosaveTimer = nullptr;
   QString m_autosavePath;
   bool m_interactive = true;

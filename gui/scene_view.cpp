@@ -499,10 +499,11 @@ void SceneView::onInputsChanged() {
     rebuildCloudGeometry();
     m_sampling.reset();
     m_pointToSample.clear();
-    if (!completedOnly) {
-      m_inspected = -1;  // indices into another cloud
+    // Indices into another cloud go; on the same scan completed (or the completion undone) those that remain.
+    const auto size = static_cast<int>(m_inputs != nullptr ? m_inputs->cloud.size() : 0);
+    if (!completedOnly || m_inspected >= size) m_inspected = -1;
+    if (!completedOnly || std::any_of(m_measured.begin(), m_measured.end(), [&](int p) { return p >= size; }))
       m_measured.clear();
-    }
   }
   rebuildFromResult();
   rebuildCompletionOverlay();
@@ -543,9 +544,11 @@ void SceneView::onSelectionChanged() {
                                m_doc->selectedSamples().empty();
   if (nothingSelected && (m_inspected >= 0 || !m_measured.empty())) {
     // Edit ▸ Clear Selection (Esc) and a click on nothing also clear the inspected point and the distance.
+    const bool measured = !m_measured.empty();
     m_inspected = -1;
     m_measured.clear();
     updateInspector();
+    if (measured) emit statusMessage(QString());  // the distance's status line goes with it
   }
   if (m_doc->selectedRegion() != m_colouredRegion) recolourCloud();
   rebuildSelection();

@@ -175,6 +175,7 @@ SessionFile parseSessionFile(const QByteArray& bytes, const QString& path) {
   session.groundTruth = resolve("ground_truth");
   session.sampleMesh = inputs.value("sample_mesh").toBool();
   session.extractedSkeleton = inputs.value("extracted_skeleton").toBool();
+  session.completedScan = inputs.value("completed_scan").toBool();
   if (inputs.contains("skeleton_inline")) readInlineSkeleton(inputs.value("skeleton_inline").toObject(), file, session);
   const bool hasSkeleton = !session.skeleton.isEmpty() || session.extractedSkeleton || session.inlineSkeleton;
   if (session.cloud.isEmpty() == hasSkeleton) {

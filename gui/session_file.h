@@ -29,10 +29,11 @@ struct SessionFile {
   QString skeleton;
   QString surfaceMap;
   QString groundTruth;
-  bool sampleMesh = false;                       ///< the cloud is sampled on its faces
-  bool extractedSkeleton = false;                ///< the skeleton was extracted in the studio and is extracted again
-  std::optional<core::Skeleton> inlineSkeleton;  ///< a skeleton edited by hand, stored in the session
-  std::vector<int> inlineMap;                    ///< its point → node map (may be empty)
+  bool sampleMesh = false;         ///< the cloud is sampled on its faces
+  bool extractedSkeleton = false;  ///< the skeleton was extracted in the studio and is extracted again
+  bool completedScan = false;      ///< `inputs.completed_scan`: the cloud is the completed scan saved with the session
+  std::optional<core::Skeleton> inlineSkeleton;      ///< a skeleton edited by hand, stored in the session
+  std::vector<int> inlineMap;                        ///< its point → node map (may be empty)
   std::optional<core::EvaluationDistance> distance;  ///< `evaluation.distance`, if given
   std::optional<double> errorColourLimit;            ///< `evaluation.error_colour_limit` (> 0), if given
   QJsonObject view;                                  ///< the scene's `view` state, applied by the SceneView

@@ -221,6 +221,22 @@ int runDetect(const ParsedOptions& options) {
     summary.keptNodes = inputs->skeleton.nodeCount();
   }
 
+  // Several components are reported by the pipeline, with the flag that repairs them.
+  if (!options.has("any-skeleton") && (keepLargest || componentCount(inputs->skeleton) <= 1) &&
+      core::skeletonForeignToCloud(inputs->skeleton, inputs->cloud.points)) {
+    // Another shape's skeleton, or one in other units, runs to a plausible-looking result that means nothing.
+    const core::BoundingBox cloudBox = core::boundingBox(inputs->cloud.points);
+    const core::BoundingBox nodeBox = core::boundingBox(inputs->skeleton.nodes);
+    const double diagonal = std::max(cloudBox.diagonal(), 1e-300);
+    std::ostringstream what;
+    what << std::setprecision(3) << files.skeletonPath << ": does not fit the cloud " << files.cloudPath
+         << " (its size is " << nodeBox.diagonal() / diagonal << " x the cloud's, its centre "
+         << ((nodeBox.min + nodeBox.max) / 2 - (cloudBox.min + cloudBox.max) / 2).norm() / diagonal
+         << " cloud diagonals from the cloud's; expected 0.01-2 x and inside the cloud's box): another shape's "
+            "skeleton, or other units? --any-skeleton runs anyway";
+    throw InputError(what.str());
+  }
+
   core::Pipeline pipeline;
   pipeline.setInputs(inputs);
   pipeline.setParams(params);
@@ -289,6 +305,7 @@ Command detectCommand() {
       {"preset", "default|paper", "base parameters: SymSkel's defaults or the paper as printed (default: default)"},
       {"set", "NAME=VALUE", "set one parameter, e.g. similarity.threshold=0.05", false, true},
       {"largest-component", "", "keep only the largest connected component of the skeleton"},
+      {"any-skeleton", "", "run with a --skeleton that does not fit the cloud (its size or place; refused otherwise)"},
       {"mesh-mode", "vertices|sample", "meshes: use the vertices (default) or area-weighted samples"},
       {"out", "RESULT.json", "the result file to write", true},
       {"labels", "OUT.ply", "also write the cloud labelled and coloured by region"},

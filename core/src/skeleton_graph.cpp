@@ -56,6 +56,19 @@ bool skeletonFitsCloud(const Skeleton& skeleton, const std::vector<Vec3>& points
   return inside && scale >= 0.15 && scale <= 2.0;
 }
 
+bool skeletonForeignToCloud(const Skeleton& skeleton, const std::vector<Vec3>& points) {
+  if (skeleton.nodes.empty() || points.empty()) return false;
+  const BoundingBox cloud = boundingBox(points);
+  const BoundingBox bones = boundingBox(skeleton.nodes);
+  const double diagonal = std::max(cloud.diagonal(), 1e-12);
+  const Vec3 margin = Vec3::Constant(0.1 * diagonal);
+  const Vec3 centre = 0.5 * (bones.min + bones.max);
+  const bool inside =
+      (centre.array() >= (cloud.min - margin).array()).all() && (centre.array() <= (cloud.max + margin).array()).all();
+  const double scale = bones.diagonal() / diagonal;
+  return !inside || scale > 2.0 || scale < 0.01;
+}
+
 Skeleton withUniqueEdges(const Skeleton& skeleton) {
   Skeleton result;
   result.nodes = skeleton.nodes;

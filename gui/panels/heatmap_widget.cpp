@@ -81,6 +81,12 @@ void HeatmapWidget::setBlocks(std::vector<HeatmapBlock> blocks) {
   update();
 }
 
+QPointF HeatmapWidget::stripOrigin() const {
+  // Against the matrix's top and left edges, kept inside the widget while the matrix is panned past them.
+  return {std::clamp(m_offset.x() - kAxisStrip, 0.0, std::max(0.0, width() - 2.0 * kAxisStrip)),
+          std::clamp(m_offset.y() - kAxisStrip, 0.0, std::max(0.0, height() - 2.0 * kAxisStrip))};
+}
+
 QRectF HeatmapWidget::plotArea() const {
   const double strip = m_blocks.empty() ? 0 : kAxisStrip;
   return QRectF(rect()).adjusted(strip, strip, 0, 0);
@@ -122,8 +128,11 @@ void HeatmapWidget::zoomToBlocks(int column, int row) {
 
 std::pair<int, bool> HeatmapWidget::labelAt(const QPoint& widgetPos) const {
   if (m_blocks.empty() || m_image.isNull()) return {-1, false};
-  const bool top = widgetPos.y() < kAxisStrip && widgetPos.x() >= kAxisStrip;
-  const bool left = widgetPos.x() < kAxisStrip && widgetPos.y() >= kAxisStrip;
+  const QPointF origin = stripOrigin();
+  const bool top = widgetPos.y() >= origin.y() && widgetPos.y() < origin.y() + kAxisStrip &&
+                   widgetPos.x() >= origin.x() + kAxisStrip;
+  const bool left = widgetPos.x() >= origin.x() && widgetPos.x() < origin.x() + kAxisStrip &&
+                    widgetPos.y() >= origin.y() + kAxisStrip;
   if (!top && !left) return {-1, false};
   const double at = top ? toMatrix(widgetPos).x() : toMatrix(widgetPos).y();
   for (std::size_t b = 0; b < m_blocks.size(); ++b)
@@ -135,8 +144,9 @@ QPoint HeatmapWidget::labelCentre(int block, bool top) const {
   if (block < 0 || block >= static_cast<int>(m_blocks.size())) return {-1, -1};
   const HeatmapBlock& b = m_blocks[static_cast<std::size_t>(block)];
   const double middle = b.start + b.length / 2.0;
-  if (top) return QPointF(m_offset.x() + middle * m_scale, kAxisStrip / 2.0).toPoint();
-  return QPointF(kAxisStrip / 2.0, m_offset.y() + middle * m_scale).toPoint();
+  const QPointF origin = stripOrigin();
+  if (top) return QPointF(m_offset.x() + middle * m_scale, origin.y() + kAxisStrip / 2.0).toPoint();
+  return QPointF(origin.x() + kAxisStrip / 2.0, m_offset.y() + middle * m_scale).toPoint();
 }
 
 QPointF HeatmapWidget::toMatrix(const QPointF& widgetPos) const { return (widgetPos - m_offset) / m_scale; }
@@ -146,7 +156,12 @@ QRectF HeatmapWidget::cellRect(int column, int row) const {
 }
 
 QPoint HeatmapWidget::cellAt(const QPoint& widgetPos) const {
-  if (!m_blocks.empty() && (widgetPos.x() < kAxisStrip || widgetPos.y() < kAxisStrip)) return {-1, -1};  // labels
+  if (!m_blocks.empty()) {  // the label strips are not cells
+    const QPointF origin = stripOrigin();
+    if ((widgetPos.x() >= origin.x() && widgetPos.x() < origin.x() + kAxisStrip) ||
+        (widgetPos.y() >= origin.y() && widgetPos.y() < origin.y() + kAxisStrip))
+      return {-1, -1};
+  }
   const QPointF m = toMatrix(QPointF(widgetPos) + QPointF(0.5, 0.5));
   const int column = static_cast<int>(std::floor(m.x()));
   const int row = static_cast<int>(std::floor(m.y()));
@@ -241,10 +256,10 @@ void HeatmapWidget::paintEvent(QPaintEvent*) {
 
 void HeatmapWidget::paintAxisStrips(QPainter& painter) const {
   if (m_blocks.empty()) return;
-  const QRectF area = plotArea();
   const QColor background = palette().color(QPalette::Window);
-  painter.fillRect(QRectF(0, 0, width(), kAxisStrip), background);
-  painter.fillRect(QRectF(0, 0, kAxisStrip, height()), background);
+  const QPointF origin = stripOrigin();
+  painter.fillRect(QRectF(0, origin.y(), width(), kAxisStrip), background);
+  painter.fillRect(QRectF(origin.x(), 0, kAxisStrip, height()), background);
   QFont small = font();
   small.setPointSizeF(std::max(6.0, small.pointSizeF() * 0.8));
   painter.setFont(small);
@@ -255,10 +270,10 @@ void HeatmapWidget::paintAxisStrips(QPainter& painter) const {
     const double to = (block.start + block.length) * m_scale;
     const bool picked = static_cast<int>(b) == m_zoomColumnBlock || static_cast<int>(b) == m_zoomRowBlock;
     for (const bool top : {true, false}) {
-      QRectF band = top ? QRectF(m_offset.x() + from, 2, to - from, kAxisStrip - 4)
-                        : QRectF(2, m_offset.y() + from, kAxisStrip - 4, to - from);
-      band = band.intersected(top ? QRectF(area.left(), 0, area.width(), kAxisStrip)
-                                  : QRectF(0, area.top(), kAxisStrip, area.height()));
+      QRectF band = top ? QRectF(m_offset.x() + from, origin.y() + 2, to - from, kAxisStrip - 4)
+                        : QRectF(origin.x() + 2, m_offset.y() + from, kAxisStrip - 4, to - from);
+      band = band.intersected(top ? QRectF(origin.x() + kAxisStrip, origin.y(), width(), kAxisStrip)
+                                  : QRectF(origin.x(), origin.y() + kAxisStrip, kAxisStrip, height()));
       if (band.isEmpty()) continue;
       QColor fill = block.colour;
       fill.setAlpha(picked ? 255 : 190);

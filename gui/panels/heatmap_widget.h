@@ -86,6 +86,8 @@ class HeatmapWidget : public QWidget {
   [[nodiscard]] double minimumScale() const;
   /// The area the matrix is fitted into: the widget less the label strips.
   [[nodiscard]] QRectF plotArea() const;
+  /// Top-left corner of the label strips: just above and left of the matrix.
+  [[nodiscard]] QPointF stripOrigin() const;
   void paintAxisStrips(class QPainter& painter) const;
 
   QImage m_image;

@@ -303,6 +303,21 @@ TEST_F(CliDetect, SkeletonEdgeOutOfRangeIsBadInput) {
   expectNoOutputs();
 }
 
+TEST_F(CliDetect, ASkeletonOfAnotherCloudIsRefusedUnlessAsked) {
+  // The sample's skeleton moved far away and scaled: another shape's, as far as this cloud can tell.
+  core::Skeleton skeleton = io::readSkeleton(kSkeleton);
+  for (core::Vec3& node : skeleton.nodes) node = node * 30.0 + core::Vec3(5000, 0, 0);
+  const fs::path foreign = m_scratch / "foreign.cg";
+  io::writeSkeleton(foreign, skeleton);
+  const RunResult run = detect(kCloud, foreign);
+  expectOneLineError(run, 3, "foreign.cg");
+  EXPECT_THAT(run.err, HasSubstr("does not fit the cloud"));
+  EXPECT_THAT(run.err, HasSubstr("--any-skeleton"));
+  expectNoOutputs();
+  const RunResult anyway = detect(kCloud, foreign, {"--any-skeleton"});
+  EXPECT_EQ(anyway.exitCode, 0) << anyway.err;
+}
+
 TEST_F(CliDetect, DisconnectedSkeletonIsBadInputAndNamesTheFlag) {
   const fs::path skeleton = disconnectedSkeleton();
   const RunResult run = detect(kCloud, skeleton);

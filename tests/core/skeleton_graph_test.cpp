@@ -24,6 +24,17 @@ TEST(SkeletonGraph, ASkeletonFitsItsCloudButNotAnotherScaleOrPlace) {
   for (Vec3& node : elsewhere.nodes) node += Vec3(100, 0, 0);
   EXPECT_FALSE(skeletonFitsCloud(elsewhere, cloud));
   EXPECT_TRUE(skeletonFitsCloud(Skeleton{}, cloud));
+  // Foreign (what the studio and `symskel detect` refuse): elsewhere, or far larger; not merely short.
+  EXPECT_FALSE(skeletonForeignToCloud(skeleton, cloud));
+  EXPECT_FALSE(skeletonForeignToCloud(unitBox, cloud));  // 0.02 ×: a compact shape's skeleton may be that short
+  EXPECT_TRUE(skeletonForeignToCloud(elsewhere, cloud));
+  Skeleton huge = skeleton;
+  for (Vec3& node : huge.nodes) node *= 5.0;
+  EXPECT_TRUE(skeletonForeignToCloud(huge, cloud));
+  Skeleton tiny = skeleton;
+  for (Vec3& node : tiny.nodes) node = node / 1000.0 + Vec3(0, 4, 0);
+  EXPECT_TRUE(skeletonForeignToCloud(tiny, cloud));
+  EXPECT_FALSE(skeletonForeignToCloud(Skeleton{}, cloud));
 }
 
 TEST(SkeletonGraph, GeodesicsFollowTheBones) {

@@ -348,6 +348,8 @@ TEST_F(CompletionPanelTest, TheSessionKeepsThePaintedHolesAndTheAcceptedPoints) 
   EXPECT_EQ(kept.readAll(), QByteArray("not ours\n"));
   const QString beside = dir.filePath("completed-session.completed-2.ply");
   ASSERT_TRUE(QFileInfo::exists(beside));
+  ASSERT_TRUE(window->saveSessionTo(second));  // saved again: its own file rewritten, no new name
+  EXPECT_FALSE(QFileInfo::exists(dir.filePath("completed-session.completed-3.ply")));
   EXPECT_EQ(io::readSynthesizedFlags(beside.toStdString()), flags);
 
   // Reopened elsewhere: the completed cloud with its flags.

@@ -256,11 +256,42 @@ TEST(Document, ASkeletonThatDoesNotFitTheCloudIsRefusedAndNothingChanges) {
   EXPECT_EQ(doc.undoStack()->count(), undoSteps);            // nothing to undo: nothing changed
   EXPECT_TRUE(doc.resultIsCurrent());
 
-  // A cloud that the loaded skeleton does not fit (here: the first opened alone) drops it, undoably.
-  doc.openPair(sampleCloud(), path);  // the pair refuses the skeleton and brings the cloud alone
+  // Opened with another cloud: the cloud comes in alone, without the refused skeleton nor the previous one.
+  doc.openPair(QStringLiteral(SYMSKEL_SAMPLES_DIR "/test_animation.off"), path);
   ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   EXPECT_EQ(refused.count(), 2);
-  EXPECT_FALSE(doc.inputs().hasSkeleton() && doc.inputs().data->skeleton.nodes == other.nodes);
+  EXPECT_EQ(doc.inputs().data->cloud.size(), 919u);
+  EXPECT_FALSE(doc.inputs().hasSkeleton()) << "a skeleton stayed with a cloud it does not belong to";
+}
+
+TEST(Document, ASessionThatFailsToLoadLeavesNothingForTheNextCloud) {
+  QTemporaryDir dir;
+  const QString broken = dir.filePath("broken.ply");
+  {
+    QFile file(broken);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nend_header\n1\n");
+  }
+  const QString session = dir.filePath("broken.symskel");
+  {
+    QFile file(session);
+    ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+    file.write(QStringLiteral("{\"format\": \"symskel-session\", \"version\": 1, \"inputs\": {\"cloud\": \"%1\", "
+                              "\"extracted_skeleton\": true}, \"params\": {}}")
+                   .arg(broken)
+                   .toUtf8());
+  }
+  Document doc;
+  QSignalSpy failed(&doc, &Document::loadFailed);
+  doc.openSession(session);
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  ASSERT_EQ(failed.count(), 1);
+  EXPECT_TRUE(doc.sessionPath().isEmpty()) << "a session that did not open is the open one";
+  // The next cloud is not extracted for, nor marked as that session's.
+  doc.openCloud(sampleCloud());
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  EXPECT_FALSE(doc.inputs().hasSkeleton()) << "the failed session's extraction ran on the next cloud";
+  EXPECT_TRUE(doc.sessionPath().isEmpty());
 }
 
 TEST(Document, ASkeletonOpenedBeforeItsCloudIsKept) {

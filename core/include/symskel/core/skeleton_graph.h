@@ -24,6 +24,13 @@ void validateSkeleton(const Skeleton& skeleton, const std::string& source);
 /// True when either is empty.
 [[nodiscard]] bool skeletonFitsCloud(const Skeleton& skeleton, const std::vector<Vec3>& points);
 
+/// Whether `skeleton` clearly belongs to another cloud than `points`: its bounding-box centre outside the cloud's
+/// box grown by 10% of the cloud's diagonal, or its diagonal above 2 × or below 0.01 × the cloud's. Weaker than
+/// !skeletonFitsCloud, which also doubts short skeletons: a compact shape's skeleton may be a fortieth of its
+/// cloud (the paper's SimpleJoint model: 0.025 ×). What the studio and `symskel detect` refuse. False when either
+/// is empty.
+[[nodiscard]] bool skeletonForeignToCloud(const Skeleton& skeleton, const std::vector<Vec3>& points);
+
 /// Connected-component label of every node (0-based, component 0 holds node 0); returns the count.
 int connectedComponents(const Skeleton& skeleton, std::vector<int>& componentOfNode);
 
