@@ -30,6 +30,9 @@ std::string formatNumber(double value) {
 
 namespace {
 
+/// Editors on Windows start UTF-8 text with this mark; it is not part of the first line (issue 25, item 8).
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
 std::string formatPoint(const core::Vec3& p) {
   return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ", " + formatNumber(p.z()) + ")";
 }
@@ -111,7 +114,9 @@ std::string readWholeFile(const std::filesystem::path& path, const ReadLimits& l
     bytes.resize(at + static_cast<std::size_t>(got));
     if (!headChecked && (bytes.size() >= kHead || got == 0)) {
       headChecked = true;
-      if (!limits.magic.empty() && !std::string_view(bytes).starts_with(limits.magic)) fail(file, limits.magicWhat);
+      std::string_view head(bytes);
+      if (head.starts_with(kUtf8ByteOrderMark)) head.remove_prefix(kUtf8ByteOrderMark.size());
+      if (!limits.magic.empty() && !head.starts_with(limits.magic)) fail(file, limits.magicWhat);
       if (const std::size_t nul = bytes.find('\0'); limits.text && nul != std::string::npos) {
         failAtByte(file, nul, "a NUL byte: expected a text file (is it binary, or the wrong file?)");
       }
@@ -187,7 +192,10 @@ std::string jsonErrorText(std::string_view what) {
 // ---- LineReader -----------------------------------------------------------------------------------------
 
 LineReader::LineReader(std::string_view text, std::string file, Options options)
-    : m_all(text), m_file(std::move(file)), m_options(options) {}
+    : m_all(text), m_file(std::move(file)), m_options(options) {
+  // A UTF-8 byte-order mark (editors on Windows write one) is not part of the first line.
+  if (m_all.starts_with(kUtf8ByteOrderMark)) m_pos = kUtf8ByteOrderMark.size();
+}
 
 bool LineReader::next() {
   while (m_pos < m_all.size()) {

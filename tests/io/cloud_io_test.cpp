@@ -171,6 +171,23 @@ TEST(ReadPointCloud, ObjVerticesWithNormals) {
   EXPECT_EQ(mesh.size(), 5u);
 }
 
+// Issue 25 item 8: editors on Windows start text files with a UTF-8 byte-order mark; it used to swallow the first
+// point (XYZ, OBJ) or fail the header (PLY).
+TEST(ReadPointCloud, Utf8ByteOrderMarkIsSkippedInEveryTextFormat) {
+  TempDir dir;
+  const std::string bom = "\xEF\xBB\xBF";
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"a.xyz", "1 2 3\n4 5 6\n"},
+           {"a.obj", "v 1 2 3\nv 4 5 6\n"},
+           {"a.ply",
+            "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+            "property float z\nend_header\n1 2 3\n4 5 6\n"}}) {
+    const core::PointCloud cloud = readPointCloud(dir.write(name, bom + text));
+    ASSERT_EQ(cloud.size(), 2u) << name;
+    EXPECT_EQ(cloud.points[0], core::Vec3(1, 2, 3)) << name;
+  }
+}
+
 TEST(ReadPointCloud, StlAsciiAndBinaryMergeCorners) {
   TempDir dir;
   const std::string ascii =

@@ -67,6 +67,13 @@ TEST(ReadSkeleton, ObjPolylinesWithRelativeIndices) {
   EXPECT_EQ(s.edges, (Edges{{0, 1}, {1, 2}, {3, 0}}));
 }
 
+TEST(ReadSkeleton, Utf8ByteOrderMarkIsSkipped) {
+  TempDir dir;
+  const core::Skeleton s = readSkeleton(dir.write("s.obj", "\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nl 1 2\n"));
+  EXPECT_EQ(s.nodeCount(), 2);
+  EXPECT_EQ(s.nodes[0], core::Vec3(0, 0, 0));
+}
+
 TEST(ReadSkeleton, BinaryPlyWithEdgeElement) {
   TempDir dir;
   std::string bytes =
