@@ -204,9 +204,9 @@ TEST_F(CliHardening, TheAddressSpaceLimitIsHonouredWithAMessageNotAnAbort) {
   const fs::path skeleton = m_scratch / "dense.tgf";
   writeText(skeleton, nodes + "#\n" + bones);
   // --any-skeleton: a path along x, ten times the cloud's size; the memory bound is what is tested here.
-  const RunResult run = detect(
-      {"--skeleton", skeleton.string(), "--any-skeleton", "--out", out(), "--set", "refine.decimate=false"},
-      addressSpaceLimit(400000));
+  const RunResult run =
+      detect({"--skeleton", skeleton.string(), "--any-skeleton", "--out", out(), "--set", "refine.decimate=false"},
+             addressSpaceLimit(400000));
   expectOneLineError(run, 3, "dense.tgf: the skeleton has 5000 nodes");
   EXPECT_THAT(run.err, HasSubstr("available"));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
