@@ -34,6 +34,8 @@ void checkOutputPath(const std::string& output, const std::vector<fs::path>& inp
   if (!folder.empty() && !fs::is_directory(folder, error)) {
     throw OutputError("cannot write " + output + ": the folder " + folder.string() + " does not exist");
   }
+  if (const std::string problem = io::writeAccessProblem(target); !problem.empty())
+    throw OutputError("cannot write " + output + ": " + problem);
 }
 
 bool sameFile(const std::string& a, const std::string& b) {

@@ -745,8 +745,12 @@ void MainWindow::exportResultJson() {
   const QString path = chooseSaveFile(tr("Export the result"), tr("SymSkel results (*.json)"), "json", "result");
   if (path.isEmpty()) return;
   const Inputs& in = m_doc->inputs();
-  io::ResultSource source{in.cloudPath.toStdString(), in.skeletonPath.toStdString(), in.mapPath.toStdString(),
-                          in.data->cloud.size()};
+  io::ResultSource source{in.cloudPath.toStdString(),
+                          in.skeletonPath.toStdString(),
+                          in.mapPath.toStdString(),
+                          in.data->cloud.size(),
+                          {},
+                          {}};
   try {
     io::writeResultJson(toPath(path), m_doc->result(), source, protectedInputs(in));
     m_doc->log(LogLevel::Info, tr("Result written: %1").arg(path));

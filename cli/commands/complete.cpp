@@ -327,20 +327,15 @@ int runComplete(const ParsedOptions& options) {
   } else {
     output = core::completedCloud(cloud, completion, &synthesized);
   }
-  io::writeFlaggedCloud(outPath, output, synthesized, inputs);
+  io::OutputGroup outputs;  // all outputs or none, the report (naming the cloud) last
+  io::writeFlaggedCloud(outPath, output, synthesized, inputs, io::XyzLayout::Flagged, &outputs);
   if (reportPath) {
     const OrderedJson report = reportJson(holes, completion, params, cloudPath, skeletonSource, resultPath.value_or(""),
                                           cloud.size(), outPath, onlyNew);
-    try {
-      io::writeFileAtomically(
-          *reportPath, [&](std::ostream& out) { out << report.dump(2) << '\n'; }, inputs);
-    } catch (...) {
-      // All outputs or none.
-      std::error_code error;
-      fs::remove(outPath, error);
-      throw;
-    }
+    io::writeFileAtomically(
+        *reportPath, [&](std::ostream& out) { out << report.dump(2) << '\n'; }, inputs, &outputs);
   }
+  outputs.commit();
 
   if (!quiet) {
     std::cout << "cloud        " << cloudPath << ": " << cloud.size() << " points"

@@ -17,7 +17,9 @@
 #include "symskel/io/result_io.h"
 #include "symskel/io/skeleton_io.h"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -168,6 +170,13 @@ int runDetect(const ParsedOptions& options) {
   if (files.labelsPath) {
     checkOutputPath(*files.labelsPath, protectedInputs, "labels");
     if (sameFile(files.outPath, *files.labelsPath)) throw UsageError("--out and --labels name the same file");
+    std::string extension = fs::path(*files.labelsPath).extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (extension != ".ply" && !io::outputTarget(*files.labelsPath).nullDevice) {
+      throw UsageError("--labels " + *files.labelsPath +
+                       ": the labelled cloud is a PLY (per-point label, region, partner); name it .ply");
+    }
   }
 
   const core::Params params = resolveParams(options);
@@ -261,20 +270,20 @@ int runDetect(const ParsedOptions& options) {
     return kExitCancelled;
   }
 
-  const io::ResultSource source{files.cloudPath, files.skeletonPath, files.mapPath.value_or(""), inputs->cloud.size()};
-  // All outputs or none: a result JSON without the labels the user asked for is a partial run, and a result
-  // JSON that was there before comes back when the labels cannot be written.
-  io::PreviousFile previousResult(files.outPath);
-  io::writeResultJson(files.outPath, result, source, protectedInputs, keptChoice ? &*keptChoice : nullptr);
+  io::ResultSource source{
+      files.cloudPath, files.skeletonPath, files.mapPath.value_or(""), inputs->cloud.size(), {}, {}};
+  // All outputs or none, as one commit: the labels first, the result JSON (naming them and this run) last, so
+  // that a concurrent run or a kill never pairs a result with another run's labels unnoticed (io::OutputGroup).
+  io::OutputGroup outputs;
   if (files.labelsPath) {
-    try {
-      io::writePointCloudPly(*files.labelsPath, inputs->cloud, io::labelledAttributes(inputs->cloud, result),
-                             protectedInputs);
-    } catch (...) {
-      previousResult.restore();
-      throw;
-    }
+    source.labelsPath = *files.labelsPath;
+    source.run = io::newRunId();
+    io::PointAttributes attributes = io::labelledAttributes(inputs->cloud, result);
+    attributes.comment = "symskel run " + source.run;
+    io::writePointCloudPly(*files.labelsPath, inputs->cloud, attributes, protectedInputs, &outputs);
   }
+  io::writeResultJson(files.outPath, result, source, protectedInputs, keptChoice ? &*keptChoice : nullptr, &outputs);
+  outputs.commit();
 
   if (!quiet) printSummary(std::cout, files, summary, result);
   if (!quiet && result.confidence && result.confidence->poor) {

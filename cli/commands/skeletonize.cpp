@@ -8,6 +8,7 @@
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/memory_limit.h"
+#include "symskel/io/output.h"
 #include "symskel/io/skeleton_io.h"
 
 #include <chrono>
@@ -28,6 +29,8 @@ int runSkeletonize(const ParsedOptions& options) {
   std::vector<fs::path> inputs = {cloudPath};
   if (const auto params = options.optionalValue("params")) inputs.emplace_back(*params);
   checkOutputPath(outPath, inputs, "out");
+  if (const std::string problem = io::skeletonWriteProblem(outPath); !problem.empty())
+    throw UsageError("--out " + outPath + ": " + problem);
   if (mapPath) {
     checkOutputPath(*mapPath, inputs, "map");
     if (sameFile(outPath, *mapPath)) throw UsageError("--out and --map name the same file");
@@ -48,8 +51,10 @@ int runSkeletonize(const ParsedOptions& options) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  io::writeSkeleton(outPath, extraction.skeleton, inputs);
-  if (mapPath) io::writeSurfaceMap(*mapPath, extraction.pointToNode, inputs);
+  io::OutputGroup outputs;  // both or neither
+  if (mapPath) io::writeSurfaceMap(*mapPath, extraction.pointToNode, inputs, &outputs);
+  io::writeSkeleton(outPath, extraction.skeleton, inputs, &outputs);
+  outputs.commit();
 
   if (!quiet) {
     const core::SkeletonTopology topology = core::analyseTopology(extraction.skeleton);

@@ -179,7 +179,11 @@ std::vector<std::string> splitList(const std::string& text) {
   return items;
 }
 
-int parseCount(const std::string& text, const std::string& option, int minimum) {
+/// More virtual scanners than this cover a shape as a complete scan would (the paper's Fig. 9 uses up to 6).
+constexpr int kMaxViews = 64;
+
+/// A whole number in [minimum, maximum] (the maxima keep a sweep's work bounded: README: Limits).
+int parseCount(const std::string& text, const std::string& option, int minimum, int maximum = 1000000) {
   std::size_t used = 0;
   long value = 0;
   try {
@@ -187,8 +191,9 @@ int parseCount(const std::string& text, const std::string& option, int minimum) 
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || text.empty() || value < minimum || value > 1000000) {
-    throw UsageError("--" + option + " expects a whole number >= " + std::to_string(minimum) + ", got '" + text + "'");
+  if (used != text.size() || text.empty() || value < minimum || value > maximum) {
+    throw UsageError("--" + option + " expects a whole number from " + std::to_string(minimum) + " to " +
+                     std::to_string(maximum) + ", got '" + text + "'");
   }
   return static_cast<int>(value);
 }
@@ -327,8 +332,8 @@ SweepConfig parseConfig(const ParsedOptions& options) {
     config.poses = 1;
     config.points = 3000;
   }
-  if (const auto seeds = options.optionalValue("seeds")) config.seeds = parseCount(*seeds, "seeds", 1);
-  if (const auto poses = options.optionalValue("poses")) config.poses = parseCount(*poses, "poses", 1);
+  if (const auto seeds = options.optionalValue("seeds")) config.seeds = parseCount(*seeds, "seeds", 1, 1000);
+  if (const auto poses = options.optionalValue("poses")) config.poses = parseCount(*poses, "poses", 1, 1000);
   if (const auto points = options.optionalValue("points")) config.points = parseCount(*points, "points", 200);
   if (const auto noise = options.optionalValue("noise")) {
     config.noiseLevels.clear();
@@ -337,7 +342,8 @@ SweepConfig parseConfig(const ParsedOptions& options) {
   }
   if (const auto views = options.optionalValue("views")) {
     config.viewCounts.clear();
-    for (const std::string& item : splitList(*views)) config.viewCounts.push_back(parseCount(item, "views", 1));
+    for (const std::string& item : splitList(*views))
+      config.viewCounts.push_back(parseCount(item, "views", 1, kMaxViews));
     if (config.viewCounts.empty()) throw UsageError("--views names no view count");
   }
   const std::string skeleton = options.valueOr("skeleton", "given");

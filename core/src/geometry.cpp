@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <cstdio>
 #include <limits>
 
 namespace symskel::core {
@@ -15,6 +16,17 @@ BoundingBox boundingBox(const std::vector<Vec3>& points) {
     box.max = box.max.cwiseMax(p);
   }
   return box;
+}
+
+std::string cloudSpanProblem(const std::vector<Vec3>& points) {
+  const BoundingBox box = boundingBox(points);
+  const double span = (box.max - box.min).maxCoeff();  // no squares: the norm itself may overflow
+  if (!(span > 0)) return "all points coincide";
+  if (span >= kMinCloudSpan && span <= kMaxCloudSpan) return {};
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", span);
+  return std::string("the points spread over ") + text + " units; a spread between 1e-100 and 1e+100 is needed " +
+         "(squared distances " + (span > kMaxCloudSpan ? "overflow" : "underflow") + " beyond): rescale the cloud";
 }
 
 PrincipalFrame principalFrame(const std::vector<Vec3>& points) {

@@ -15,7 +15,8 @@ std::uint64_t squared(std::size_t n) { return static_cast<std::uint64_t>(n) * st
 
 }  // namespace
 
-MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, const Params& params) {
+MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, const Params& params,
+                                       std::size_t points) {
   MemoryEstimate estimate;
   // Geodesics (double) and votes (double): 8 N² each; candidates and Similarity survivors: C(N, 2) NodePairs of
   // 8 bytes, 4 N² each at most.
@@ -26,6 +27,17 @@ MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, c
   // The SCM and the spectral analysis cover at most scm.max_samples of them.
   const std::size_t covered = scmSpan(samples, params.scm);
   estimate.sampleBytes = squared(covered) * perSamplePair;
+  // The linear parts (see the header for where the constants come from).
+  constexpr std::uint64_t kFixed = 16ull << 20;
+  constexpr std::uint64_t kPerPoint = 110;
+  constexpr std::uint64_t kPerFirstSample = 1500;
+  constexpr std::uint64_t kPerFurtherSample = 700;
+  constexpr std::size_t kFirstSamples = 100000;
+  if (points > 0) {
+    estimate.pointBytes = kFixed + kPerPoint * points;
+    const std::size_t first = std::min(samples, kFirstSamples);
+    estimate.sampledBytes = kPerFirstSample * first + kPerFurtherSample * (samples - first);
+  }
   return estimate;
 }
 
@@ -58,16 +70,29 @@ std::string formatBytes(std::uint64_t bytes) {
 }
 
 void checkDetectionMemory(const MemoryEstimate& estimate, std::uint64_t limit, std::size_t nodes, bool refined,
-                          std::size_t samples, const std::string& skeletonName) {
+                          std::size_t samples, const std::string& skeletonName, std::size_t points,
+                          const std::string& cloudName) {
   if (limit == 0 || estimate.total() <= limit) return;
   const std::string need =
       "the detection needs about " + formatBytes(estimate.total()) + " of memory, " + formatBytes(limit) + " available";
-  if (estimate.skeletonBytes >= estimate.sampleBytes) {
+  // Named: the skeleton when its N² arrays are the largest part; else the dense reference when it outweighs the
+  // linear per-sample part (it is the one to turn off); else the samples or the cloud, whichever costs more.
+  const bool skeletonLargest =
+      estimate.skeletonBytes >= std::max({estimate.sampleBytes, estimate.pointBytes, estimate.sampledBytes});
+  if (skeletonLargest) {
     throw InputError(skeletonName + ": the skeleton has " + std::to_string(nodes) + " nodes" +
                      (refined ? "" : " (refinement only adds more)") + ": " + need +
                      " (N×N geodesic distances, candidate pairs and votes, §3.1–3.4); use a skeleton with fewer "
                      "nodes, refine.decimate=true or a larger refine.spacing (the bundled elephant's has 191 after "
                      "refinement)");
+  }
+  if (estimate.sampleBytes == 0 || estimate.sampleBytes < estimate.sampledBytes) {
+    if (estimate.sampledBytes >= estimate.pointBytes) {
+      throw ParameterError("sampling.count: " + std::to_string(samples) + " samples: " + need +
+                           " (the sampling, the point map and the spectral rows grow with it); use fewer samples");
+    }
+    throw InputError(cloudName + ": " + std::to_string(points) + " points: " + need +
+                     " (the cloud, its search trees and per-point maps); use a subsampled cloud");
   }
   throw ParameterError("sampling.count: " + std::to_string(samples) + " samples with the dense reference (" +
                        "scm.dense, spectral.dense): " + need + " (M×M matrices); use fewer samples or the sparse path");

@@ -508,9 +508,13 @@ void setParameter(Params& params, const ParamInfo& info, const ParamValue& value
   auto fail = [&](const std::string& what) { return ParameterError("parameter " + info.name + ": " + what); };
   auto checkRange = [&](double v) {
     if (!(v >= info.min && v <= info.max)) {
-      std::ostringstream range;
-      range << "value " << v << " is outside [" << info.min << ", " << info.max << "]";
-      throw fail(range.str());
+      // The shortest form that reads back exactly: 1.0000001 must not show as the bound 1 it exceeds.
+      auto exact = [](double x) {
+        std::array<char, 32> text{};
+        const auto end = std::to_chars(text.data(), text.data() + text.size(), x).ptr;
+        return std::string(text.data(), end);
+      };
+      throw fail("value " + exact(v) + " is outside [" + exact(info.min) + ", " + exact(info.max) + "]");
     }
   };
   switch (info.type) {

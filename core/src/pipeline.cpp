@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <new>
 #include <string>
 
@@ -103,7 +104,24 @@ void validateCloud(const PointCloud& cloud, const std::string& name) {
       throw InputError(name + ": point " + std::to_string(i) + " has a NaN or infinite coordinate");
     }
   }
-  if (boundingBox(cloud.points).diagonal() <= 0) throw InputError(name + ": all points are identical");
+  if (const std::string problem = cloudSpanProblem(cloud.points); !problem.empty())
+    throw InputError(name + ": " + problem);
+}
+
+/// A skeleton whose nodes all lie at one point (within 1e-9 of the cloud's size) has bones of no length: every
+/// geodesic is 0, and the detection would report a result that means nothing (issue 25, item 8). Refused even
+/// where a foreign skeleton is allowed (--any-skeleton).
+void checkSkeletonHasLength(const PipelineInputs& in) {
+  const BoundingBox cloud = boundingBox(in.cloud.points);
+  const BoundingBox bones = boundingBox(in.skeleton.nodes);
+  const double cloudSpan = (cloud.max - cloud.min).maxCoeff();
+  const double skeletonSpan = (bones.max - bones.min).maxCoeff();
+  if (skeletonSpan > 1e-9 * cloudSpan) return;
+  char text[64];
+  std::snprintf(text, sizeof text, "%.3g against the cloud's %.3g", skeletonSpan, cloudSpan);
+  throw InputError(in.skeletonName + ": all " + std::to_string(in.skeleton.nodeCount()) +
+                   " nodes lie at one point (they spread over " + text +
+                   "): its bones have no length; expected a skeleton of this cloud");
 }
 
 // Beyond the paper (scale, ScmOptions::maxSamples): the samples after the SCM's take the cluster and the SFE row
@@ -314,15 +332,17 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     return out;
   };
 
+  const bool checkSizes = s.validatedSkeleton != s.skeletonVersion || s.validatedCloud != s.cloudVersion;
+  if (s.validatedCloud != s.cloudVersion) {
+    validateCloud(in.cloud, in.cloudName);
+    s.validatedCloud = s.cloudVersion;
+  }
   if (s.validatedSkeleton != s.skeletonVersion) {
     validateSkeleton(in.skeleton, in.skeletonName);
     s.cleanSkeleton = withUniqueEdges(in.skeleton);
     s.validatedSkeleton = s.skeletonVersion;
   }
-  if (s.validatedCloud != s.cloudVersion) {
-    validateCloud(in.cloud, in.cloudName);
-    s.validatedCloud = s.cloudVersion;
-  }
+  if (checkSizes) checkSkeletonHasLength(in);
 
   // §3.1 preprocessing.
   // The N×N and M×M arrays are checked against the memory limit before they are allocated: without decimation with
@@ -330,8 +350,8 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   const std::size_t sampleCount =
       std::min(static_cast<std::size_t>(std::max(p.sampling.sampleCount, 0)), in.cloud.size());
   auto checkMemory = [&](std::size_t nodes, bool refined, const Params& params) {
-    checkDetectionMemory(estimateDetectionMemory(nodes, sampleCount, params), s.memoryLimit, nodes, refined,
-                         sampleCount, in.skeletonName);
+    checkDetectionMemory(estimateDetectionMemory(nodes, sampleCount, params, in.cloud.size()), s.memoryLimit, nodes,
+                         refined, sampleCount, in.skeletonName, in.cloud.size(), in.cloudName);
   };
   Params withoutDense = p;
   withoutDense.scm.dense = false;

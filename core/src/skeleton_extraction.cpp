@@ -573,13 +573,15 @@ void validate(const std::vector<Vec3>& points, const SkeletonExtractionOptions& 
     if (!points[i].allFinite())
       throw InputError("skeleton extraction: point " + std::to_string(i) + " has a non-finite coordinate");
   }
+  if (const std::string problem = cloudSpanProblem(points); !problem.empty())
+    throw InputError("skeleton extraction: " + problem);
   Vec3 mean = Vec3::Zero();
   for (const Vec3& p : points) mean += p;
   mean /= static_cast<double>(points.size());
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   for (const Vec3& p : points) covariance += (p - mean) * (p - mean).transpose();
   const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
-  if (!(spread[2] > 0)) throw InputError("skeleton extraction: all points coincide");
+  if (!(spread[2] > 0)) throw InputError("skeleton extraction: all points coincide");  // too few distinct ones
   if (spread[0] < kFlatness * kFlatness * spread[2])
     throw InputError(
         "skeleton extraction: the cloud is flat (planar or linear); a curve skeleton needs the surface of a solid");

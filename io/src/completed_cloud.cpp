@@ -47,7 +47,7 @@ std::uint8_t flagValue(double value, const std::string& file, std::size_t row) {
 
 void writeFlaggedCloud(const fs::path& path, const core::PointCloud& cloud,
                        const std::vector<std::uint8_t>& synthesized, const std::vector<fs::path>& protectedInputs,
-                       XyzLayout xyz) {
+                       XyzLayout xyz, OutputGroup* group) {
   if (synthesized.size() != cloud.size()) {
     throw OutputError(path.string() + ": cannot write: " + std::to_string(synthesized.size()) +
                       " synthesized flags for " + std::to_string(cloud.size()) + " points");
@@ -60,7 +60,7 @@ void writeFlaggedCloud(const fs::path& path, const core::PointCloud& cloud,
   if (ext == ".ply") {
     PointAttributes attributes;
     attributes.synthesized = synthesized;
-    writePointCloudPly(path, cloud, attributes, protectedInputs);
+    writePointCloudPly(path, cloud, attributes, protectedInputs, group);
     return;
   }
   if (ext != ".xyz" && ext != ".pcd") {
@@ -87,7 +87,7 @@ void writeFlaggedCloud(const fs::path& path, const core::PointCloud& cloud,
         }
         for (std::size_t i = 0; i < cloud.size(); ++i) writeRow(out, cloud, i, plain ? -1 : synthesized[i]);
       },
-      protectedInputs);
+      protectedInputs, group);
 }
 
 std::vector<std::uint8_t> readSynthesizedFlags(const fs::path& path) {

@@ -3,17 +3,24 @@
 #include "symskel/core/error.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <cerrno>
+#include <climits>
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <new>
 #include <random>
+#include <set>
 #include <string>
 #include <system_error>
 
@@ -44,25 +51,164 @@ bool sameFile(const fs::path& a, const fs::path& b) {
   return ca == cb;
 }
 
-/// Creates a new, empty file next to `path` whose name no other file has (O_EXCL) and returns its path.
-fs::path createTemporaryNextTo(const fs::path& path) {
+// ---- Temporaries and signals ---------------------------------------------------------------------------
+// A signal handler can reach only globals: the paths of this process's temporary files live in a fixed table
+// it reads (a slot's text is written before its flag is set, and the flag cleared before the slot is reused).
+
+constexpr int kSignalSlots = 32;
+char g_temporaryPath[kSignalSlots][PATH_MAX];
+volatile std::sig_atomic_t g_temporaryListed[kSignalSlots];
+std::mutex g_slotMutex;  // slots are taken and given back by whichever thread writes
+
+extern "C" void removeTemporariesAndResignal(int signal) {
+  for (int i = 0; i < kSignalSlots; ++i) {
+    if (g_temporaryListed[i]) ::unlink(g_temporaryPath[i]);
+  }
+  ::raise(signal);  // SA_RESETHAND made the action the default again: the process ends as it would have
+}
+
+constexpr std::array<int, 3> kCleanupSignals = {SIGTERM, SIGHUP, SIGINT};
+
+/// Installs the handler for each cleanup signal whose action is the default (a program's own handler, such as
+/// the CLI's SIGINT cancellation while it computes, is left alone).
+void installCleanupHandler() {
+  for (const int signal : kCleanupSignals) {
+    struct sigaction current {};
+    if (::sigaction(signal, nullptr, &current) != 0 || current.sa_handler != SIG_DFL) continue;
+    struct sigaction action {};
+    action.sa_handler = removeTemporariesAndResignal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    ::sigaction(signal, &action, nullptr);
+  }
+}
+
+/// Lists `file` for the signal handler; -1 when the table is full or the path too long (it is then only
+/// removed on the ordinary paths).
+int listTemporary(const fs::path& file) {
+  const std::string text = file.string();
+  if (text.size() + 1 > PATH_MAX) return -1;
+  const std::lock_guard lock(g_slotMutex);
+  for (int i = 0; i < kSignalSlots; ++i) {
+    if (g_temporaryListed[i]) continue;
+    std::memcpy(g_temporaryPath[i], text.c_str(), text.size() + 1);
+    g_temporaryListed[i] = 1;
+    installCleanupHandler();
+    return i;
+  }
+  return -1;
+}
+
+void unlistTemporary(int slot) {
+  if (slot < 0) return;
+  const std::lock_guard lock(g_slotMutex);
+  g_temporaryListed[slot] = 0;
+}
+
+/// The prefix of the temporaries of `path`: ".NAME.tmp-" (hidden; built in place, as GCC 12 warns falsely on
+/// "." + std::string).
+std::string temporaryPrefix(const fs::path& path) {
+  std::string name = path.filename().string();
+  name.insert(0, 1, '.');
+  name += ".tmp-";
+  return name;
+}
+
+/// Removes the temporaries of `path` left by processes that no longer run (killed outright, SIGKILL or a power
+/// cut): ".NAME.tmp-PID-N" whose PID is gone and which nobody wrote for a minute.
+void removeStaleTemporaries(const fs::path& path) {
+  const std::string prefix = temporaryPrefix(path);
+  const fs::path folder = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  std::error_code ec;
+  fs::directory_iterator entries(folder, ec);
+  if (ec) return;
+  const auto now = fs::file_time_type::clock::now();
+  for (const fs::directory_entry& entry : entries) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(prefix)) continue;
+    const std::string rest = name.substr(prefix.size());
+    const std::size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos || dash > 9 ||
+        !std::all_of(rest.begin(), rest.begin() + static_cast<std::ptrdiff_t>(dash),
+                     [](char c) { return c >= '0' && c <= '9'; }))
+      continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(rest.substr(0, dash)));
+    if (pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    const fs::file_status status = entry.symlink_status(ec);
+    if (ec || !fs::is_regular_file(status)) continue;
+    const auto written = entry.last_write_time(ec);
+    if (ec || now - written < std::chrono::minutes(1)) continue;
+    fs::remove(entry.path(), ec);
+  }
+}
+
+/// Creates a new, empty file ".NAME.tmp-PID-N" next to `path` whose name no other file has (O_EXCL) and returns
+/// its path. With `slot`, the name is listed for the signal handler before the file exists (a signal between the
+/// two must not leave it behind) and `*slot` is its entry.
+fs::path createTemporaryNextTo(const fs::path& path, int* slot = nullptr) {
   std::random_device entropy;
   std::mt19937_64 random((static_cast<std::uint64_t>(entropy()) << 32) ^ entropy() ^
                          static_cast<std::uint64_t>(getpid()));
   for (int attempt = 0; attempt < 16; ++attempt) {
-    std::string name = path.filename().string();
-    name.insert(0, 1, '.');  // hidden; built in place (GCC 12 warns falsely on "." + std::string)
-    name += ".tmp-" + std::to_string(random() % 1000000000);
+    const std::string name =
+        temporaryPrefix(path) + std::to_string(::getpid()) + "-" + std::to_string(random() % 1000000000);
     const fs::path candidate = path.parent_path() / name;
+    if (slot != nullptr) *slot = listTemporary(candidate);
     const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {
       ::close(fd);
       return candidate;
     }
-    if (errno != EEXIST) failOutput(path, std::string("cannot create a temporary file here: ") + std::strerror(errno));
+    const int error = errno;
+    if (slot != nullptr) {
+      unlistTemporary(*slot);
+      *slot = -1;
+    }
+    if (error != EEXIST) failOutput(path, std::string("cannot create a temporary file here: ") + std::strerror(error));
   }
   failOutput(path, "cannot create a temporary file here: every name tried exists");
 }
+
+/// Blocks the cleanup signals for its lifetime: a commit is not cut between two renames (a signal that arrives
+/// meanwhile takes effect after it).
+class SignalsHeld {
+ public:
+  SignalsHeld() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (const int signal : kCleanupSignals) sigaddset(&set, signal);
+    ::pthread_sigmask(SIG_BLOCK, &set, &m_previous);
+  }
+  ~SignalsHeld() { ::pthread_sigmask(SIG_SETMASK, &m_previous, nullptr); }
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+ private:
+  sigset_t m_previous{};
+};
+
+/// An exclusive lock on each folder (flock on the folder itself: nothing is created), taken in a fixed order so
+/// that two runs cannot wait for each other; released by the destructor or when the process ends.
+class FolderLocks {
+ public:
+  explicit FolderLocks(const std::set<fs::path>& folders) {
+    for (const fs::path& folder : folders) {  // std::set: sorted, the fixed order
+      const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+      if (fd < 0) continue;  // a folder that cannot be opened cannot be locked; the renames still report
+      while (::flock(fd, LOCK_EX) != 0 && errno == EINTR) {
+      }
+      m_fds.push_back(fd);
+    }
+  }
+  ~FolderLocks() {
+    for (const int fd : m_fds) ::close(fd);
+  }
+  FolderLocks(const FolderLocks&) = delete;
+  FolderLocks& operator=(const FolderLocks&) = delete;
+
+ private:
+  std::vector<int> m_fds;
+};
 
 /// Writes the page cache of `file` to disk (a crash after the rename must not leave an empty file).
 void syncToDisk(const fs::path& file, const fs::path& target) {
@@ -141,8 +287,43 @@ OutputTarget outputTarget(const fs::path& path) {
   return target;
 }
 
+std::string writeAccessProblem(const OutputTarget& target) {
+  if (!target.problem.empty() || target.nullDevice) return {};
+  const fs::path folder = target.file.parent_path().empty() ? fs::path(".") : target.file.parent_path();
+  if (target.exists && ::access(target.file.c_str(), W_OK) != 0 && errno == EACCES)
+    return "the file is read-only (its permissions forbid writing; SymSkel does not replace it)";
+  if (::access(folder.c_str(), W_OK | X_OK) != 0 && (errno == EACCES || errno == EROFS))
+    return "the folder " + folder.string() + " is not writable (" + std::strerror(errno) + ")";
+  if (target.exists && ::access(target.file.c_str(), W_OK) != 0 && errno == EROFS)
+    return "the file is on a read-only file system";
+  return {};
+}
+
 void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
-                         const std::vector<fs::path>& protectedInputs) {
+                         const std::vector<fs::path>& protectedInputs, OutputGroup* group) {
+  if (group != nullptr) {
+    group->stage(path, write, protectedInputs);
+    return;
+  }
+  OutputGroup single;
+  single.stage(path, write, protectedInputs);
+  single.commit();
+}
+
+OutputGroup::~OutputGroup() {
+  for (Staged& staged : m_staged) discard(staged);
+}
+
+void OutputGroup::discard(Staged& staged) noexcept {
+  std::error_code ec;
+  if (!staged.temporary.empty()) fs::remove(staged.temporary, ec);
+  unlistTemporary(staged.slot);
+  staged.temporary.clear();
+  staged.slot = -1;
+}
+
+void OutputGroup::stage(const fs::path& path, const std::function<void(std::ostream&)>& write,
+                        const std::vector<fs::path>& protectedInputs) {
   for (const fs::path& input : protectedInputs) {
     if (sameFile(path, input)) failOutput(path, "refusing to overwrite an input file (" + input.string() + ")");
   }
@@ -163,10 +344,18 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
   if (fs::is_directory(file, ec)) failOutput(path, "is a folder, expected a file name");
   const fs::path folder = file.parent_path().empty() ? fs::path(".") : file.parent_path();
   if (!fs::is_directory(folder, ec)) failOutput(path, "the folder " + folder.string() + " does not exist");
+  if (const std::string problem = writeAccessProblem(target); !problem.empty()) failOutput(path, problem);
+  for (const Staged& other : m_staged) {
+    if (other.file == file) failOutput(path, "is also another output of this run (" + other.path.string() + ")");
+  }
   struct stat existing {};
   const bool keepMode = target.exists && ::stat(file.c_str(), &existing) == 0;
 
-  const fs::path temporary = createTemporaryNextTo(file.parent_path().empty() ? folder / file.filename() : file);
+  const fs::path named = file.parent_path().empty() ? folder / file.filename() : file;
+  removeStaleTemporaries(named);
+  Staged staged{path, named, {}, -1};
+  staged.temporary = createTemporaryNextTo(named, &staged.slot);
+  const fs::path& temporary = staged.temporary;
   try {
     {
       std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
@@ -189,21 +378,93 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
       }
     }
     syncToDisk(temporary, path);
-    fs::rename(temporary, file, ec);
-    if (ec) failOutput(path, "cannot replace the file: " + ec.message());
+    m_staged.push_back(staged);
   } catch (const OutputError&) {
-    fs::remove(temporary, ec);
+    discard(staged);
     throw;
   } catch (const std::bad_alloc&) {
-    fs::remove(temporary, ec);
+    discard(staged);
     failOutput(path, "out of memory while writing (nothing was written)");
   } catch (const std::exception& e) {
-    fs::remove(temporary, ec);
+    discard(staged);
     failOutput(path, std::string("writing failed: ") + e.what());
   } catch (...) {
-    fs::remove(temporary, ec);
+    discard(staged);
     throw;
   }
+}
+
+void OutputGroup::commit() {
+  if (m_staged.empty()) return;
+  const SignalsHeld held;
+  std::set<fs::path> folders;
+  for (const Staged& staged : m_staged) {
+    std::error_code ec;
+    const fs::path folder = fs::weakly_canonical(staged.file.parent_path(), ec);
+    folders.insert(ec ? staged.file.parent_path() : folder);
+  }
+  const FolderLocks locks(folders);
+
+  // With several files, each existing target is kept (a hard link) until all are replaced, to put back.
+  std::vector<fs::path> kept(m_staged.size());
+  const auto dropKept = [&] {
+    std::error_code ec;
+    for (const fs::path& k : kept) {
+      if (!k.empty()) fs::remove(k, ec);
+    }
+  };
+  std::vector<int> keptSlots(m_staged.size(), -1);
+  if (m_staged.size() > 1) {
+    for (std::size_t i = 0; i < m_staged.size(); ++i) {
+      std::error_code ec;
+      if (!fs::exists(m_staged[i].file, ec)) continue;
+      kept[i] = createTemporaryNextTo(m_staged[i].file);
+      fs::remove(kept[i], ec);
+      fs::create_hard_link(m_staged[i].file, kept[i], ec);
+      if (ec) fs::copy_file(m_staged[i].file, kept[i], fs::copy_options::overwrite_existing, ec);
+      if (ec) {
+        kept[i].clear();
+        dropKept();
+        failOutput(m_staged[i].path, "cannot keep the existing file while writing: " + ec.message());
+      }
+    }
+  }
+  for (std::size_t i = 0; i < m_staged.size(); ++i) {
+    std::error_code ec;
+    fs::rename(m_staged[i].temporary, m_staged[i].file, ec);
+    if (!ec) {
+      unlistTemporary(m_staged[i].slot);
+      m_staged[i].slot = -1;
+      m_staged[i].temporary.clear();
+      continue;
+    }
+    for (std::size_t j = 0; j < i; ++j) {  // put back what this commit replaced
+      std::error_code ignored;
+      if (kept[j].empty()) {
+        fs::remove(m_staged[j].file, ignored);
+      } else {
+        fs::rename(kept[j], m_staged[j].file, ignored);
+        if (!ignored) kept[j].clear();
+      }
+    }
+    dropKept();
+    const std::string what = ec.message();
+    const fs::path path = m_staged[i].path;
+    for (Staged& staged : m_staged) discard(staged);
+    m_staged.clear();
+    failOutput(path,
+               "cannot replace the file: " + what + (i > 0 ? " (the outputs written before it were put back)" : ""));
+  }
+  dropKept();
+  m_staged.clear();
+}
+
+std::string newRunId() {
+  std::random_device entropy;
+  const std::uint64_t id = (static_cast<std::uint64_t>(entropy()) << 32) ^ entropy();
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(id));
+  return text;
 }
 
 PreviousFile::PreviousFile(fs::path path) : m_path(std::move(path)) {
@@ -243,7 +504,7 @@ void PreviousFile::restore() noexcept {
 }
 
 void writePointCloudPly(const fs::path& path, const core::PointCloud& cloud, const PointAttributes& attributes,
-                        const std::vector<fs::path>& protectedInputs) {
+                        const std::vector<fs::path>& protectedInputs, OutputGroup* group) {
   const std::size_t n = cloud.size();
   const auto check = [&](std::size_t size, const char* name) {
     if (size != 0 && size != n) {
@@ -263,7 +524,9 @@ void writePointCloudPly(const fs::path& path, const core::PointCloud& cloud, con
   writeFileAtomically(
       path,
       [&](std::ostream& out) {
-        out << "ply\nformat binary_little_endian 1.0\ncomment written by SymSkel\nelement vertex " << n << "\n"
+        out << "ply\nformat binary_little_endian 1.0\ncomment written by SymSkel\n";
+        if (!attributes.comment.empty()) out << "comment " << attributes.comment << '\n';
+        out << "element vertex " << n << "\n"
             << "property float x\nproperty float y\nproperty float z\n";
         if (normals) out << "property float nx\nproperty float ny\nproperty float nz\n";
         if (hasColors) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
@@ -290,7 +553,7 @@ void writePointCloudPly(const fs::path& path, const core::PointCloud& cloud, con
           }
         }
       },
-      protectedInputs);
+      protectedInputs, group);
 }
 
 std::array<std::uint8_t, 3> labelColor(int label) {

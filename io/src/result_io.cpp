@@ -180,7 +180,8 @@ class ResultReader {
 }  // namespace
 
 void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result, const ResultSource& source,
-                     const std::vector<std::filesystem::path>& protectedInputs, const core::SkeletonChoice* choice) {
+                     const std::vector<std::filesystem::path>& protectedInputs, const core::SkeletonChoice* choice,
+                     OutputGroup* group) {
   const auto array = [] { return OrderedJson::array(); };
   OrderedJson root;
   root["format"] = "symskel-result";
@@ -189,6 +190,7 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
                     {"skeleton", source.skeletonPath},
                     {"surface_map", source.surfaceMapPath.empty() ? OrderedJson() : OrderedJson(source.surfaceMapPath)},
                     {"points", source.pointCount}};
+  if (!source.labelsPath.empty()) root["outputs"] = {{"labels", source.labelsPath}, {"run", source.run}};
   root["params"] = paramsJson(result.params);
 
   OrderedJson nodes = array();
@@ -310,7 +312,7 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
       {"point_map", t.pointMap},    {"spectral", t.spectral}, {"regions", t.regions}, {"total", t.total}};
 
   writeFileAtomically(
-      path, [&](std::ostream& out) { out << root.dump(1) << '\n'; }, protectedInputs);
+      path, [&](std::ostream& out) { out << root.dump(1) << '\n'; }, protectedInputs, group);
 }
 
 StoredResult readResultJson(const std::filesystem::path& path) {
@@ -385,7 +387,14 @@ core::Params readParamsJson(const std::filesystem::path& path, const core::Param
 }
 
 core::Params parseParamsJson(std::string_view text, const std::string& name, const core::Params& base) {
-  return paramsFromJson(parseJson(text, name), base, name);
+  // What a parameter file says is a parameter error (exit 2) whatever is wrong with it — syntax, nesting, a value
+  // out of range or of the wrong type — so that one kind of mistake gets one exit code (issue 25, item 9); only a
+  // file that cannot be read at all stays an input error.
+  try {
+    return paramsFromJson(parseJson(text, name), base, name);
+  } catch (const InputError& e) {
+    throw ParameterError(e.what());
+  }
 }
 
 void writeParamsJson(const std::filesystem::path& path, const core::Params& params,

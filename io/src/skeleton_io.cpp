@@ -388,7 +388,7 @@ core::Skeleton parseSkeleton(std::string_view bytes, const std::string& name) {
 }
 
 void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skeleton,
-                   const std::vector<std::filesystem::path>& protectedInputs) {
+                   const std::vector<std::filesystem::path>& protectedInputs, OutputGroup* group) {
   checkEdges(path, skeleton);
   const std::string name = lowerName(path);
   if (endsWith(name, ".cg")) {
@@ -401,7 +401,7 @@ void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skel
           }
           for (const auto& [a, b] : skeleton.edges) out << "e " << a + 1 << ' ' << b + 1 << '\n';
         },
-        protectedInputs);
+        protectedInputs, group);
   } else if (endsWith(name, ".ply")) {
     // Ascii: skeletons are small, and the text stays readable; coordinates are written exactly.
     writeFileAtomically(
@@ -415,11 +415,16 @@ void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skel
           }
           for (const auto& [a, b] : skeleton.edges) out << a << ' ' << b << '\n';
         },
-        protectedInputs);
+        protectedInputs, group);
   } else {
-    throw OutputError(path.string() + ": unknown skeleton extension '" + path.extension().string() +
-                      "' for writing (supported: .cg, .ply)");
+    throw OutputError(path.string() + ": " + skeletonWriteProblem(path));
   }
+}
+
+std::string skeletonWriteProblem(const std::filesystem::path& path) {
+  const std::string name = lowerName(path);
+  if (endsWith(name, ".cg") || endsWith(name, ".ply")) return {};
+  return "unknown skeleton extension " + excerpt(path.extension().string()) + " for writing (supported: .cg, .ply)";
 }
 
 std::vector<int> readSurfaceMap(const std::filesystem::path& path, std::size_t pointCount, int nodeCount) {
@@ -458,13 +463,13 @@ std::vector<int> parseSurfaceMap(std::string_view text, const std::string& file,
 }
 
 void writeSurfaceMap(const std::filesystem::path& path, const std::vector<int>& pointToNode,
-                     const std::vector<std::filesystem::path>& protectedInputs) {
+                     const std::vector<std::filesystem::path>& protectedInputs, OutputGroup* group) {
   writeFileAtomically(
       path,
       [&](std::ostream& out) {
         for (const int node : pointToNode) out << node << '\n';
       },
-      protectedInputs);
+      protectedInputs, group);
 }
 
 }  // namespace symskel::io

@@ -4,20 +4,31 @@
 // that used to hang have a timeout, so that a regression fails instead of stopping the suite.
 #include "cli_runner.h"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
+
+extern char** environ;  // for posix_spawn
 
 namespace symskel::cli::test {
 namespace {
@@ -25,6 +36,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
+using ::testing::StartsWith;
 
 const fs::path kCloud = samplesDir() / "test_animation.off";
 const fs::path kSkeleton = samplesDir() / "test_animation.skeleton";
@@ -152,11 +164,12 @@ TEST_F(CliHardening, ASymlinkedOutWritesItsTargetAndKeepsTheLinkAndTheMode) {
 
 // ---- 2. deeply nested JSON ---------------------------------------------------------------------------------
 
-TEST_F(CliHardening, DeeplyNestedJsonIsRefusedWithExit3NotACrash) {
+// A parameter file is a parameter error (exit 2) whatever is wrong in it; the other JSON inputs exit 3.
+TEST_F(CliHardening, DeeplyNestedJsonIsRefusedWithAMessageNotACrash) {
   const std::size_t depth = 100000;
   const fs::path arrays = m_scratch / "arrays.json";
   writeText(arrays, "{\"sampling.count\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
-  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--params", arrays.string(), "--out", out()}), 3,
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--params", arrays.string(), "--out", out()}), 2,
                      "arrays.json: byte ");
   std::string objects;
   for (int i = 0; i < 15000; ++i) objects += "{\"a\":";
@@ -164,7 +177,7 @@ TEST_F(CliHardening, DeeplyNestedJsonIsRefusedWithExit3NotACrash) {
   const fs::path nested = m_scratch / "objects.json";
   writeText(nested, objects);
   const RunResult run = detect({"--skeleton", kSkeleton.string(), "--params", nested.string(), "--out", out()});
-  expectOneLineError(run, 3, "nesting deeper than 64 levels");
+  expectOneLineError(run, 2, "nesting deeper than 64 levels");
 
   const fs::path joints = m_scratch / "deep.joints.json";
   writeText(joints, "{\"joints\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
@@ -307,6 +320,259 @@ TEST_F(CliHardening, ControlCharactersInMessagesAreEscaped) {
   expectOneLineError(excerpt, 3, "bad.xyz:2: ");
   EXPECT_THAT(excerpt.err, HasSubstr("\\x7f\\x9b\\xc2\\x9b\\xff\xc3\xa9"));
   EXPECT_FALSE(hasRawControls(excerpt.err));
+}
+
+// ---- 7. one run's outputs as one commit -------------------------------------------------------------------
+
+/// The elephant's vertices repeated with jitter to `count` points, as a binary PLY: large enough that writing its
+/// labels takes a while (the window a signal or a concurrent run has to hit).
+fs::path largeCloud(const fs::path& folder, std::size_t count) {
+  std::vector<float> vertices;
+  std::istringstream obj(readText(kElephant));
+  for (std::string line; std::getline(obj, line);) {
+    if (line.rfind("v ", 0) != 0) continue;
+    std::istringstream values(line.substr(2));
+    float x = 0, y = 0, z = 0;
+    values >> x >> y >> z;
+    vertices.insert(vertices.end(), {x, y, z});
+  }
+  std::mt19937 random(7);
+  std::normal_distribution<float> jitter(0.0f, 0.002f);
+  std::string bytes = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(count) +
+                      "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+  const std::size_t n = vertices.size() / 3;
+  for (std::size_t i = 0; i < count; ++i) {
+    for (int c = 0; c < 3; ++c) {
+      const float value = vertices[3 * (i % n) + static_cast<std::size_t>(c)] + jitter(random);
+      bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
+    }
+  }
+  const fs::path path = folder / "large.ply";
+  writeText(path, bytes);
+  return path;
+}
+
+/// Starts `symskel ARGUMENTS...` (output discarded) and returns its pid.
+pid_t startSymskel(const std::vector<std::string>& arguments) {
+  std::vector<std::string> words = {SYMSKEL_CLI_PATH};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int failed = posix_spawn(&pid, SYMSKEL_CLI_PATH, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return failed == 0 ? pid : -1;
+}
+
+std::vector<std::string> temporariesIn(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find(".tmp-") != std::string::npos) names.push_back(name);
+  }
+  return names;
+}
+
+/// The run id the result JSON names, and whether the labels PLY carries the same one.
+bool resultAndLabelsAgree(const fs::path& result, const fs::path& labels) {
+  const nlohmann::json root = nlohmann::json::parse(readText(result));
+  const std::string run = root.at("outputs").at("run").get<std::string>();
+  return readText(labels).substr(0, 400).find("comment symskel run " + run + "\n") != std::string::npos;
+}
+
+TEST_F(CliHardening, SigtermWhileWritingLeavesTheOldOutputsAndNoTemporaries) {
+  const fs::path cloud = largeCloud(m_scratch.path(), 300000);
+  const fs::path result = m_scratch / "r.json";
+  const fs::path labels = m_scratch / "l.ply";
+  const std::vector<std::string> arguments = {
+      "detect", "--cloud",       cloud.string(), "--skeleton",    (samplesDir() / "elephant.tgf").string(),
+      "--out",  result.string(), "--labels",     labels.string(), "--quiet"};
+  ASSERT_EQ(runSymskel(arguments, m_scratch).exitCode, 0);
+  ASSERT_TRUE(resultAndLabelsAgree(result, labels));
+  int caught = 0;
+  for (int attempt = 0; attempt < 5 && caught < 3; ++attempt) {
+    const std::string before = readText(result);
+    const pid_t pid = startSymskel(arguments);
+    ASSERT_GT(pid, 0);
+    int status = 0;
+    bool signalled = false;
+    while (::waitpid(pid, &status, WNOHANG) == 0) {
+      if (!temporariesIn(m_scratch.path()).empty()) {  // the labels are being written
+        ::kill(pid, SIGTERM);
+        signalled = true;
+        ::waitpid(pid, &status, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    EXPECT_TRUE(temporariesIn(m_scratch.path()).empty()) << "attempt " << attempt;
+    EXPECT_TRUE(resultAndLabelsAgree(result, labels)) << "attempt " << attempt;
+    if (signalled && WIFSIGNALED(status)) {
+      ++caught;
+      EXPECT_EQ(WTERMSIG(status), SIGTERM);
+      EXPECT_EQ(readText(result), before) << "a run ended by SIGTERM changed the result";
+    }
+  }
+  EXPECT_GE(caught, 1) << "no run was caught while writing its outputs";
+}
+
+TEST_F(CliHardening, ConcurrentRunsOnTheSameOutputsEndWithOneRunsFiles) {
+  const fs::path cloud = largeCloud(m_scratch.path(), 200000);
+  const fs::path result = m_scratch / "r.json";
+  const fs::path labels = m_scratch / "l.ply";
+  const std::vector<std::string> arguments = {
+      "detect", "--cloud",       cloud.string(), "--skeleton",    (samplesDir() / "elephant.tgf").string(),
+      "--out",  result.string(), "--labels",     labels.string(), "--quiet"};
+  for (int round = 0; round < 3; ++round) {
+    const pid_t a = startSymskel(arguments);
+    const pid_t b = startSymskel(arguments);
+    ASSERT_GT(a, 0);
+    ASSERT_GT(b, 0);
+    int status = 0;
+    ::waitpid(a, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    ::waitpid(b, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    EXPECT_TRUE(resultAndLabelsAgree(result, labels)) << "round " << round;
+  }
+  EXPECT_TRUE(temporariesIn(m_scratch.path()).empty());
+}
+
+TEST_F(CliHardening, TemporariesOfAKilledRunAreRemovedByTheNextWrite) {
+  // A pid that no longer runs: a child that has exited and been waited for.
+  const pid_t gone = startSymskel({"version"});
+  ASSERT_GT(gone, 0);
+  int status = 0;
+  ::waitpid(gone, &status, 0);
+  const fs::path stale = m_scratch / (".r.json.tmp-" + std::to_string(gone) + "-12345");
+  const fs::path fresh = m_scratch / (".r.json.tmp-" + std::to_string(gone) + "-67890");
+  const fs::path alive = m_scratch / (".r.json.tmp-" + std::to_string(::getpid()) + "-1");
+  const fs::path other = m_scratch / ".r.json.tmp-notmine";
+  for (const fs::path& file : {stale, fresh, alive, other}) writeText(file, "partial");
+  const auto hourAgo = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  for (const fs::path& file : {stale, alive, other}) fs::last_write_time(file, hourAgo);
+  ASSERT_EQ(detect({"--skeleton", kSkeleton.string(), "--out", out()}).exitCode, 0);
+  EXPECT_FALSE(fs::exists(stale)) << "a dead run's old temporary is removed";
+  EXPECT_TRUE(fs::exists(fresh)) << "one written in the last minute is kept";
+  EXPECT_TRUE(fs::exists(alive)) << "a running process's is kept";
+  EXPECT_TRUE(fs::exists(other)) << "a file SymSkel did not name is kept";
+}
+
+TEST_F(CliHardening, TheResultNamesItsLabelsAndLabelsMustBePly) {
+  const fs::path labels = m_scratch / "l.ply";
+  ASSERT_EQ(detect({"--skeleton", kSkeleton.string(), "--out", out(), "--labels", labels.string()}).exitCode, 0);
+  const nlohmann::json root = nlohmann::json::parse(readText(m_scratch / "r.json"));
+  EXPECT_EQ(root.at("outputs").at("labels"), labels.string());
+  EXPECT_TRUE(resultAndLabelsAgree(m_scratch / "r.json", labels));
+  fs::remove(m_scratch / "r.json");
+  const RunResult xyz =
+      detect({"--skeleton", kSkeleton.string(), "--out", out(), "--labels", (m_scratch / "l.xyz").string()});
+  expectOneLineError(xyz, 2, "l.xyz: the labelled cloud is a PLY");
+  EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+}
+
+// ---- 8. silently wrong results ------------------------------------------------------------------------------
+
+TEST_F(CliHardening, ASkeletonAtOnePointIsRefusedEvenWithAnySkeleton) {
+  std::string nodes;
+  std::string bones;
+  for (int i = 1; i <= 18; ++i) nodes += std::to_string(i) + " 0.1 0.2 0.3\n";
+  for (int i = 1; i < 18; ++i) bones += std::to_string(i) + " " + std::to_string(i + 1) + "\n";
+  bones += "5 12\n";
+  const fs::path skeleton = m_scratch / "point.tgf";
+  writeText(skeleton, nodes + "#\n" + bones);
+  expectOneLineError(detect({"--skeleton", skeleton.string(), "--any-skeleton", "--out", out()}), 3,
+                     "point.tgf: all 18 nodes lie at one point");
+  EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+}
+
+TEST_F(CliHardening, ACloudBeyondTheRangeOfSquaredDistancesIsNamedSo) {
+  std::string text;
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 200; ++i) {
+    std::ostringstream line;
+    line << unit(random) * 1e200 << ' ' << unit(random) * 1e200 << ' ' << unit(random) * 1e200 << '\n';
+    text += line.str();
+  }
+  const fs::path cloud = m_scratch / "huge.xyz";
+  writeText(cloud, text);
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{"--out", out()},
+        std::vector<std::string>{"--skeleton", kSkeleton.string(), "--any-skeleton", "--out", out()}}) {
+    const RunResult run = detect(extra, {}, cloud);
+    expectOneLineError(run, 3, "huge.xyz: ");
+    EXPECT_THAT(run.err, HasSubstr("rescale the cloud"));
+    EXPECT_THAT(run.err, Not(HasSubstr("coincide")));
+  }
+}
+
+// ---- 9. diagnoses and late checks -----------------------------------------------------------------------------
+
+TEST_F(CliHardening, AnythingWrongInAParameterFileIsExit2) {
+  const fs::path params = m_scratch / "p.json";
+  for (const std::string& text : {std::string("{"), std::string("[1, 2]"), std::string("{\"vote.threshold\": 1e400}"),
+                                  std::string("{\"vote.threshold\": 2}"), std::string("{\"vote.threshold\": \"x\"}"),
+                                  std::string("{\"nope\": 1}")}) {
+    writeText(params, text);
+    const RunResult run = detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", out()});
+    expectOneLineError(run, 2, "p.json: ");
+  }
+  // Reading it is another matter: a missing file is unusable input.
+  expectOneLineError(
+      detect({"--skeleton", kSkeleton.string(), "--params", (m_scratch / "none.json").string(), "--out", out()}), 3,
+      "none.json: no such file");
+}
+
+TEST_F(CliHardening, AValueJustOutsideItsBoundsIsShownExactly) {
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--set", "vote.threshold=1.0000001", "--out", out()}), 2,
+                     "value 1.0000001 is outside [0, 1]");
+}
+
+TEST_F(CliHardening, OutputFormatsAndBoundsAreCheckedBeforeAnyWork) {
+  const RunResult skeletonize = runSymskelIn(
+      {}, {"skeletonize", "--cloud", kElephant.string(), "--out", (m_scratch / "s.tgf").string()}, m_scratch, kHang);
+  expectOneLineError(skeletonize, 2, "s.tgf: unknown skeleton extension '.tgf' for writing");
+  EXPECT_THAT(skeletonize.err, Not(HasSubstr("contraction"))) << "the extraction ran before the check";
+  const RunResult sweep =
+      runSymskelIn({}, {"sweep", "--shapes", "synthetic", "--views", "1000000", "--out", (m_scratch / "sw").string()},
+                   m_scratch, kHang);
+  expectOneLineError(sweep, 2, "--views expects a whole number from 1 to 64");
+  EXPECT_FALSE(fs::exists(m_scratch / "sw"));
+}
+
+TEST_F(CliHardening, AReadOnlyOutputIsRefusedBeforeAnyWork) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root may write anything; run as another user to check this";
+  const fs::path folder = m_scratch / "ro";
+  fs::create_directory(folder);
+  fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec);
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", (folder / "r.json").string()}), 1,
+                     "is not writable");
+  fs::permissions(folder, fs::perms::owner_all);
+  const fs::path file = m_scratch / "kept.json";
+  writeText(file, "mine");
+  fs::permissions(file, fs::perms::owner_read);
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", file.string()}), 1, "read-only");
+  EXPECT_EQ(readText(file), "mine");
+}
+
+// ---- 5. the memory limit ------------------------------------------------------------------------------------
+
+TEST_F(CliHardening, TheMemoryLimitCountsTheCloudAndTheSamples) {
+  const fs::path cloud = largeCloud(m_scratch.path(), 200000);
+  const RunResult run =
+      runSymskelIn("export SYMSKEL_MEMORY_LIMIT=128M",
+                   {"detect", "--cloud", cloud.string(), "--skeleton", (samplesDir() / "elephant.tgf").string(),
+                    "--set", "sampling.count=10000000", "--out", out(), "--quiet"},
+                   m_scratch, kHang);
+  expectOneLineError(run, 2, "sampling.count: 200000 samples: the detection needs about");
+  EXPECT_THAT(run.err, HasSubstr("128 MB available"));
+  EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "symskel/core/pipeline.h"
+#include "symskel/core/memory.h"
 
 #include "fixtures.h"
 #include "symskel/core/error.h"
@@ -419,7 +420,8 @@ TEST(Pipeline, ACancelInAnyStageLeavesAPipelineThatFinishesTheSameResult) {
 }
 
 // An input too large for the memory is refused with a message naming it, before the arrays are allocated (the
-// stick figure's ~230 refined nodes need about 1.3 MB of N² arrays, 600 samples 14 MB of dense-reference arrays).
+// stick figure's 8,624 points and 600 samples about 19 MB of linear arrays, its ~230 refined nodes 1.3 MB of N²
+// arrays, the 600 samples 14 MB more with the dense reference).
 TEST(Pipeline, AMemoryLimitRefusesWhatWouldNotFit) {
   Pipeline pipeline;
   pipeline.setInputs(stickFigureInputs());
@@ -430,20 +432,36 @@ TEST(Pipeline, AMemoryLimitRefusesWhatWouldNotFit) {
     FAIL() << "no error";
   } catch (const InputError& error) {
     const std::string message = error.what();
-    EXPECT_EQ(message.rfind("stick.cg: the skeleton has ", 0), 0u) << message;
+    EXPECT_EQ(message.rfind("stick.ply: 8624 points: ", 0), 0u) << message;
     EXPECT_NE(message.find("256 kB available"), std::string::npos) << message;
   }
   Params dense = smallParams();
   dense.scm.dense = true;
   dense.spectral.dense = true;
   pipeline.setParams(dense);
-  pipeline.setMemoryLimit(8 * 1024 * 1024);
+  pipeline.setMemoryLimit(24 * 1024 * 1024);
   try {
     (void)pipeline.run();
     FAIL() << "no error";
   } catch (const ParameterError& error) {
     EXPECT_EQ(std::string(error.what()).rfind("sampling.count: 600 samples with the dense reference", 0), 0u)
         << error.what();
+  }
+  // The N² arrays named when they are the largest part.
+  const MemoryEstimate skeletonHeavy = estimateDetectionMemory(5000, 2000, Params{}, 10000);
+  try {
+    checkDetectionMemory(skeletonHeavy, 64 * 1024 * 1024, 5000, true, 2000, "big.cg", 10000, "c.ply");
+    FAIL() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("big.cg: the skeleton has 5000 nodes", 0), 0u) << error.what();
+  }
+  // The samples named when they are (every point of a large cloud a sample).
+  try {
+    checkDetectionMemory(estimateDetectionMemory(200, 1000000, Params{}, 1000000), 512 * 1024 * 1024, 200, true,
+                         1000000, "s.cg", 1000000, "c.ply");
+    FAIL() << "no error";
+  } catch (const ParameterError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("sampling.count: 1000000 samples: ", 0), 0u) << error.what();
   }
   // The limit raised, the same pipeline runs.
   pipeline.setMemoryLimit(64 * 1024 * 1024);

@@ -169,10 +169,21 @@ TEST(ParamsJsonRejects, UnknownNameWrongTypeAndMalformed) {
   EXPECT_THROW((void)readParamsJson(dir.write("i.json", R"({"sampling.count": 1500.5})"), {}), ParameterError);
   EXPECT_THROW((void)readParamsJson(dir.write("b.json", R"({"vote.axis": "yes"})"), {}), ParameterError);
   EXPECT_THROW((void)readParamsJson(dir.write("r.json", R"({"vote.threshold": 7})"), {}), ParameterError);
-  EXPECT_THAT(inputErrorOf([&] { (void)readParamsJson(dir.write("m.json", "{\"scm.k\": }"), {}); }),
+  // What the file says is a parameter error whatever is wrong with it, syntax included (one exit code).
+  const auto parameterErrorOf = [](auto&& read) -> std::string {
+    try {
+      read();
+    } catch (const ParameterError& error) {
+      return error.what();
+    }
+    return "no ParameterError";
+  };
+  EXPECT_THAT(parameterErrorOf([&] { (void)readParamsJson(dir.write("m.json", "{\"scm.k\": }"), {}); }),
               HasSubstr("m.json: byte 11: "));
-  EXPECT_THAT(inputErrorOf([&] { (void)readParamsJson(dir.write("a.json", "[1, 2]"), {}); }),
+  EXPECT_THAT(parameterErrorOf([&] { (void)readParamsJson(dir.write("a.json", "[1, 2]"), {}); }),
               HasSubstr("a.json: expected a JSON object of parameters, found array"));
+  // Reading it is not: a missing file is unusable input.
+  EXPECT_THROW((void)readParamsJson(dir.path() / "none.json", {}), InputError);
 }
 
 TEST(ParameterTableJson, ListsEveryParameter) {

@@ -14,17 +14,22 @@ namespace symskel::core {
 struct MemoryEstimate {
   std::uint64_t skeletonBytes = 0;  ///< the arrays over node pairs (grow with N²)
   std::uint64_t sampleBytes = 0;    ///< the arrays over sample pairs of the dense reference (grow with M²)
-  [[nodiscard]] std::uint64_t total() const { return skeletonBytes + sampleBytes; }
+  std::uint64_t pointBytes = 0;     ///< what grows with the cloud's point count: the cloud, kd-trees, per-point maps
+  std::uint64_t sampledBytes = 0;   ///< what grows with the sample count: sampling, point map, SFE rows, result
+  [[nodiscard]] std::uint64_t total() const { return skeletonBytes + sampleBytes + pointBytes + sampledBytes; }
 };
 
 /// The detection's N×N and M×M arrays for a refined skeleton of `nodes` nodes and `samples` samples, in bytes:
 /// the geodesic distances between nodes (§3.1, 8 N²), the candidate node pairs and the Similarity filter's
 /// survivors (§3.3, up to 4 N² each: C(N, 2) pairs of two ints), the vote matrix (§3.4, 8 N²), and with the dense
 /// reference (`scm.dense`, `spectral.dense`) the M×M dissimilarities and SCM (16 M²) and the dense eigensolver's
-/// copy and eigenvectors (24 M²). Arrays that grow linearly (the cloud, the sparse SCM, kd-trees) are not
-/// counted: they are what the input's own size already says. Measured: the bundled elephant (191 nodes, 2,000
-/// samples) estimates 0.7 MB of N² arrays; a 20,000-node skeleton 8 GB.
-[[nodiscard]] MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, const Params& params);
+/// copy and eigenvectors (24 M²). Besides, what grows linearly, for a cloud of `points` points, from the peak
+/// resident size of `symskel detect` over clouds of 0.25–1 M points and 2,000 samples up to every point a
+/// sample (docs/results.md): a fixed part, bytes per point (the cloud, its kd-tree, the point -> node map and the
+/// per-point labels) and bytes per sample, more for the first 100,000 (the SCM's neighbourhoods, the spectral
+/// rows and the result JSON) than for the rest. An upper bound on those runs, by at most a third.
+[[nodiscard]] MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, const Params& params,
+                                                     std::size_t points = 0);
 
 /// Sets `bytes` bytes at `data` to zero, the threads sharing the work. For an array just allocated that is its
 /// first touch: on this project's build machine (a paravirtualised VM) the first write to a page costs ~9 µs in
@@ -37,9 +42,11 @@ void zeroInParallel(void* data, std::size_t bytes);
 
 /// Throws when `estimate` exceeds `limit` bytes (0: no limit). The message names what is too large and what
 /// to change: the skeleton's node count (InputError, prefixed with `skeletonName`) when the N² arrays are the
-/// larger part, otherwise the sample count or the dense reference (ParameterError). `refined`: `nodes` is the
-/// refined skeleton's count (false: the input's, a lower bound).
+/// largest part, the cloud's point count (InputError, prefixed with `cloudName`) when the per-point part is,
+/// otherwise the sample count or the dense reference (ParameterError). `refined`: `nodes` is the refined
+/// skeleton's count (false: the input's, a lower bound).
 void checkDetectionMemory(const MemoryEstimate& estimate, std::uint64_t limit, std::size_t nodes, bool refined,
-                          std::size_t samples, const std::string& skeletonName);
+                          std::size_t samples, const std::string& skeletonName, std::size_t points = 0,
+                          const std::string& cloudName = "cloud");
 
 }  // namespace symskel::core

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -40,6 +41,16 @@ struct BoundingBox {
 };
 
 [[nodiscard]] BoundingBox boundingBox(const std::vector<Vec3>& points);
+
+/// The spread a cloud may have, as the largest side of its bounding box: between these bounds every squared
+/// distance SymSkel forms stays finite and normal, so no test flips on overflow or underflow. A cloud outside them
+/// is refused with cloudSpanProblem's message (rescale it) rather than given a meaningless result.
+inline constexpr double kMinCloudSpan = 1e-100;
+inline constexpr double kMaxCloudSpan = 1e100;
+
+/// Empty when the points' spread is usable; otherwise what is wrong with it, as a message tail ("all points
+/// coincide", "the points spread over 1e+200 units; …"). Points must be finite.
+[[nodiscard]] std::string cloudSpanProblem(const std::vector<Vec3>& points);
 
 /// The box around points in their principal axes (the eigenvectors of their covariance): unlike the axis-aligned
 /// box, its extents are the same under any rigid motion of the points.

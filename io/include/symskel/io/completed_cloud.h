@@ -12,6 +12,8 @@
 
 namespace symskel::io {
 
+class OutputGroup;  // output.h
+
 /// How a completed scan is written as .xyz: with a header line naming a `synthesized` column (SymSkel reads the
 /// flags back), or plain `x y z [nx ny nz]` rows that any tool reads (the flags are not kept).
 enum class XyzLayout { Flagged, Plain };
@@ -26,7 +28,7 @@ enum class XyzLayout { Flagged, Plain };
 void writeFlaggedCloud(const std::filesystem::path& path, const core::PointCloud& cloud,
                        const std::vector<std::uint8_t>& synthesized,
                        const std::vector<std::filesystem::path>& protectedInputs = {},
-                       XyzLayout xyz = XyzLayout::Flagged);
+                       XyzLayout xyz = XyzLayout::Flagged, OutputGroup* group = nullptr);
 
 /// The `synthesized` flags of a file in one of the layouts above (PLY of any encoding with a vertex property
 /// `synthesized`; .xyz whose header line names a `synthesized` column; ascii .pcd with a `synthesized` field), one

@@ -25,13 +25,56 @@ struct OutputTarget {
 };
 [[nodiscard]] OutputTarget outputTarget(const std::filesystem::path& path);
 
+/// Empty when this process may replace `target` (a regular file or a new one): its folder writable and an existing
+/// file not read-only (a file the user made read-only is not replaced); otherwise why not, for a message. Checked
+/// before any work is done, so that a run does not fail only at its end.
+[[nodiscard]] std::string writeAccessProblem(const OutputTarget& target);
+
+class OutputGroup;
+
 /// Writes `path` atomically: `write` fills a temporary file in the folder of the target (outputTarget), which is
 /// renamed over the target only when everything was written and flushed; an existing target keeps its
 /// permission bits (and owner, where allowed). Throws OutputError (and leaves any existing `path` untouched,
 /// no temporary file behind) on failure, if `path` is not a regular file (outputTarget's problem) or if it is
 /// one of `protectedInputs` (same file). Running out of memory while writing is an OutputError saying so.
+/// With a `group`, the file is only staged in it and replaced when the group commits (OutputGroup).
 void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write,
-                         const std::vector<std::filesystem::path>& protectedInputs = {});
+                         const std::vector<std::filesystem::path>& protectedInputs = {}, OutputGroup* group = nullptr);
+
+/// The outputs of one run, replaced together. stage() writes each to a temporary file next to its target (checked,
+/// flushed and synced as writeFileAtomically does) and replaces nothing; commit() then takes a lock on the
+/// targets' folders, so that two runs writing the same outputs commit one after the other, and renames the
+/// temporaries in the order staged — stage the main result (the result JSON, which names the other files) last.
+/// If a rename fails part way, the files already replaced get their previous contents back. Temporaries not
+/// committed are removed by the destructor and, for SIGTERM, SIGHUP and SIGINT arriving while they exist (and
+/// the signal's action is the default), by a handler that then lets the signal end the process as it would have;
+/// those left by a process that was killed outright are removed by a later write next to them.
+class OutputGroup {
+ public:
+  OutputGroup() = default;
+  ~OutputGroup();
+  OutputGroup(const OutputGroup&) = delete;
+  OutputGroup& operator=(const OutputGroup&) = delete;
+
+  /// Writes the future contents of `path` (see writeFileAtomically for the checks and errors).
+  void stage(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write,
+             const std::vector<std::filesystem::path>& protectedInputs = {});
+  /// Replaces every staged target. Throws OutputError (the targets as they were) on failure.
+  void commit();
+
+ private:
+  struct Staged {
+    std::filesystem::path path;       ///< as the user named it, for messages
+    std::filesystem::path file;       ///< the regular file replaced (a symlink's target); empty: the null device
+    std::filesystem::path temporary;  ///< the new contents
+    int slot = -1;                    ///< in the signal handler's list (-1: not listed)
+  };
+  void discard(Staged& staged) noexcept;
+  std::vector<Staged> m_staged;
+};
+
+/// A fresh random id for the files of one run (16 hex digits), e.g. to tie a labelled PLY to its result JSON.
+[[nodiscard]] std::string newRunId();
 
 /// Keeps what `path` holds while a group of outputs is written, so that a failure of a later one can put it back
 /// (all outputs of a run or none, and a file the user had is never lost): a hard link next to the file (a copy
@@ -59,12 +102,13 @@ struct PointAttributes {
   std::vector<int> partner;                         ///< input index of the symmetric counterpart (-1 none)
   std::vector<std::uint8_t> synthesized;            ///< 1 for points made by completion (later issue)
   std::vector<std::array<std::uint8_t, 3>> colors;  ///< overrides the cloud's colours when given
+  std::string comment;  ///< an extra PLY comment line (e.g. "symskel run ID", which ties it to its result JSON)
 };
 
 /// Binary little-endian PLY with x y z [nx ny nz] [red green blue] and the given int properties.
 void writePointCloudPly(const std::filesystem::path& path, const core::PointCloud& cloud,
                         const PointAttributes& attributes = {},
-                        const std::vector<std::filesystem::path>& protectedInputs = {});
+                        const std::vector<std::filesystem::path>& protectedInputs = {}, OutputGroup* group = nullptr);
 
 /// A distinct, stable colour for label `label` (≥ 0); grey for -1.
 [[nodiscard]] std::array<std::uint8_t, 3> labelColor(int label);

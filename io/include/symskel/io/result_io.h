@@ -12,12 +12,18 @@
 
 namespace symskel::io {
 
+class OutputGroup;  // output.h
+
 /// Provenance written next to the result.
 struct ResultSource {
   std::string cloudPath;
   std::string skeletonPath;
   std::string surfaceMapPath;  ///< empty if none
   std::size_t pointCount = 0;
+  /// The labelled PLY written with this result (empty: none) and the run's id, which that file's
+  /// "comment symskel run ID" repeats: a result and labels of different runs can be told apart.
+  std::string labelsPath;
+  std::string run;
 };
 
 /// Writes the result JSON (README: "Result file"): format, version, source, params (every value used, by
@@ -26,10 +32,11 @@ struct ResultSource {
 /// point_pairs [[i,j]] (input indices), stats {...}, timings_ms {preprocess, electors, vote, scm, point_map,
 /// spectral, regions, total}.
 /// With `choice` (the skeleton was extracted), also skeleton_choice {rule, kept, candidates [{method, seed, nodes,
-/// terminals, junctions, confidence, agreement, error}]}; null otherwise.
+/// terminals, junctions, confidence, agreement, error}]}; null otherwise. With a labels path in `source`, also
+/// outputs {labels, run}. With a `group`, staged in it (output.h).
 void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result, const ResultSource& source,
                      const std::vector<std::filesystem::path>& protectedInputs = {},
-                     const core::SkeletonChoice* choice = nullptr);
+                     const core::SkeletonChoice* choice = nullptr, OutputGroup* group = nullptr);
 
 /// What later tools (eval, completion) need back from a result file.
 struct StoredResult {
@@ -50,7 +57,9 @@ struct StoredResult {
 
 /// Parameter file: a JSON object of "name": value (numbers, booleans, choice strings), names as in
 /// core::parameterTable(), or nested {"similarity": {"threshold": 0.05}}; an optional "preset" key
-/// ("default" or "paper") applies first. Throws InputError (file, what) / ParameterError (name, value).
+/// ("default" or "paper") applies first. Throws InputError when the file cannot be read (missing, not a regular
+/// file, too large) and ParameterError, naming the file, for anything wrong with what it says (syntax, nesting,
+/// unknown names, values of the wrong type or out of range).
 [[nodiscard]] core::Params readParamsJson(const std::filesystem::path& path, const core::Params& base);
 [[nodiscard]] core::Params parseParamsJson(std::string_view text, const std::string& name, const core::Params& base);
 void writeParamsJson(const std::filesystem::path& path, const core::Params& params,

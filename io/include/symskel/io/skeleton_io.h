@@ -11,6 +11,8 @@
 
 namespace symskel::io {
 
+class OutputGroup;  // output.h
+
 /// Reads a skeleton by extension / name: .cg (`# D:3 NV:n NE:m`, `v x y z`, `e i j`, 1-based), .obj (`v` +
 /// `l` polylines), .ply (vertex + edge elements), .polylines.txt (CGAL: `n x1 y1 z1 … xn yn zn` per line,
 /// shared end points merged), .swc (`id type x y z radius parent`), .tgf (`id x y z`, `#`, `a b`), .skeleton
@@ -22,9 +24,12 @@ namespace symskel::io {
 /// readSkeleton on the bytes of a file already in memory: `name` gives the format and names the file in messages.
 [[nodiscard]] core::Skeleton parseSkeleton(std::string_view bytes, const std::string& name);
 
-/// Writes `.cg` (1-based) or `.ply` (vertex + edge elements) by extension, atomically.
+/// Writes `.cg` (1-based) or `.ply` (vertex + edge elements) by extension, atomically (with a `group`: staged in
+/// it, output.h).
 void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skeleton,
-                   const std::vector<std::filesystem::path>& protectedInputs = {});
+                   const std::vector<std::filesystem::path>& protectedInputs = {}, OutputGroup* group = nullptr);
+/// Empty when writeSkeleton can write `path`'s format; otherwise why not (checked before any work is done).
+[[nodiscard]] std::string skeletonWriteProblem(const std::filesystem::path& path);
 
 /// A skeleton-to-surface map: one integer per line, the 0-based input skeleton node of each point in order,
 /// -1 for an unmapped point. Throws InputError if the count differs from `pointCount` or a value is malformed.
@@ -32,6 +37,6 @@ void writeSkeleton(const std::filesystem::path& path, const core::Skeleton& skel
 [[nodiscard]] std::vector<int> parseSurfaceMap(std::string_view text, const std::string& name, std::size_t pointCount,
                                                int nodeCount);
 void writeSurfaceMap(const std::filesystem::path& path, const std::vector<int>& pointToNode,
-                     const std::vector<std::filesystem::path>& protectedInputs = {});
+                     const std::vector<std::filesystem::path>& protectedInputs = {}, OutputGroup* group = nullptr);
 
 }  // namespace symskel::io
