@@ -298,7 +298,8 @@ int runComplete(const ParsedOptions& options) {
     pipeline.setInputs(pipelineInputs);
     pipeline.setParams(params);
     pipeline.setMemoryLimit(io::availableMemory());
-    detection = pipeline.run(&progress, core::Stage::Vote);
+    // Through the point map: its pairs pair the hole's nodes and carry the surface (CompletionOptions).
+    detection = pipeline.run(&progress, core::Stage::PointMap);
     if (detection.status == core::Status::Cancelled) {
       progress.finish();
       std::cerr << "symskel: cancelled; nothing written\n";

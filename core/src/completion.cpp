@@ -12,6 +12,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <string>
@@ -245,7 +246,7 @@ struct SkeletonData {
   std::vector<NodePair> fitPairs;  ///< the symmetric node pairs and {k, k} per axis node: the mirror-plane fit's data
 };
 
-SkeletonData prepare(const CompletionInputs& in) {
+SkeletonData prepare(const CompletionInputs& in, const CompletionOptions& options) {
   SkeletonData data;
   const Skeleton& skeleton = *in.skeleton;
   const int n = skeleton.nodeCount();
@@ -306,6 +307,30 @@ SkeletonData prepare(const CompletionInputs& in) {
   }
   for (auto& list : data.partners) {
     std::stable_sort(list.begin(), list.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+  }
+  // The mapped pairs (CompletionInputs::sampleNodes): after the voted ones, so a voted partner is preferred.
+  if (in.sampleNodes != nullptr && in.samplePartnerNodes != nullptr &&
+      in.sampleNodes->size() == in.samplePartnerNodes->size()) {
+    std::vector<std::map<int, int>> counts(static_cast<std::size_t>(n));
+    std::vector<int> mapped(static_cast<std::size_t>(n), 0);
+    for (std::size_t i = 0; i < in.sampleNodes->size(); ++i) {
+      const int a = (*in.sampleNodes)[i];
+      const int b = (*in.samplePartnerNodes)[i];
+      if (a < 0 || b < 0 || a >= n || b >= n) continue;
+      ++mapped[static_cast<std::size_t>(a)];
+      ++counts[static_cast<std::size_t>(a)][b];
+    }
+    for (int t = 0; t < n; ++t) {
+      auto& list = data.partners[static_cast<std::size_t>(t)];
+      if (!list.empty() || counts[static_cast<std::size_t>(t)].empty()) continue;
+      const auto best =
+          std::max_element(counts[static_cast<std::size_t>(t)].begin(), counts[static_cast<std::size_t>(t)].end(),
+                           [](const auto& x, const auto& y) { return x.second < y.second; });
+      const double share = static_cast<double>(best->second) / mapped[static_cast<std::size_t>(t)];
+      if (best->first == t || best->second < 2 || share < options.minMappedShare) continue;
+      list.emplace_back(best->first, 0.0);
+      data.fitPairs.push_back({t, best->first});
+    }
   }
   return data;
 }
@@ -444,6 +469,28 @@ IcpOutcome runIcp(const std::vector<Vec3>& overlap, const std::vector<Vec3>& clo
 
 }  // namespace
 
+/// The reflection (orthogonal, det −1) x ↦ R x + t that takes `from` closest to `to` in the least-squares sense
+/// (Kabsch's SVD with the sign of the last singular direction forced). False for fewer than 3 points or a
+/// degenerate (collinear) spread.
+bool fitReflection(const std::vector<Vec3>& from, const std::vector<Vec3>& to, Eigen::Matrix3d& rotation,
+                   Vec3& translation) {
+  if (from.size() < 3 || from.size() != to.size()) return false;
+  Vec3 a = Vec3::Zero();
+  Vec3 b = Vec3::Zero();
+  for (std::size_t i = 0; i < from.size(); ++i) a += from[i], b += to[i];
+  a /= static_cast<double>(from.size());
+  b /= static_cast<double>(to.size());
+  Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < from.size(); ++i) cross += (to[i] - b) * (from[i] - a).transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cross, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  if (!(svd.singularValues()(1) > kTiny * std::max(svd.singularValues()(0), kTiny))) return false;
+  Eigen::Matrix3d sign = Eigen::Matrix3d::Identity();
+  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() > 0) sign(2, 2) = -1;
+  rotation = svd.matrixU() * sign * svd.matrixV().transpose();
+  translation = b - rotation * a;
+  return true;
+}
+
 CompletionInputs completionInputs(const PointCloud& cloud, const DetectionResult& detection) {
   if (!detection.skeleton || !detection.surface || !detection.votes) {
     throw InputError("completion: the detection result lacks the skeleton, surface map or voting stage");
@@ -455,6 +502,13 @@ CompletionInputs completionInputs(const PointCloud& cloud, const DetectionResult
   in.symmetricPairs = &detection.votes->symmetricPairs;
   in.axisNodes = &detection.votes->axisNodes;
   in.geodesics = &detection.skeleton->geodesics;
+  if (detection.pointMap && detection.sampling &&
+      detection.pointMap->partnerNode.size() == detection.sampling->sampleNode.size()) {
+    in.sampleNodes = &detection.sampling->sampleNode;
+    in.samplePartnerNodes = &detection.pointMap->partnerNode;
+    in.samples = &detection.sampling->samples;
+    in.pointMap = detection.pointMap.get();
+  }
   in.spacing = detection.skeleton->refined.spacing;
   in.maxPathLength = detection.skeleton->refined.maxPathLength;
   return in;
@@ -471,7 +525,7 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
 
   CompletionResult result;
   if (points.empty() || holes.empty()) return result;
-  const SkeletonData data = prepare(in);
+  const SkeletonData data = prepare(in, options);
   const std::vector<Vec3>& nodes = *data.nodes;
   const Eigen::MatrixXd& g = *data.geodesics;
   const PointIndex index(points);
@@ -498,12 +552,21 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
     hole.radius = r;
     const double band = std::max(options.bandFraction * r, options.minBandSpacings * hole.spacing);
 
-    // Target nodes: their surface (of the partner's thickness) reaches into the hole or its band; each takes
+    // Target nodes, found two ways. By the surface they map to (beyond the paper, issue 24): the nodes of the
+    // points on the hole's rim (its band) serve the hole, wherever they lie; a hole in a limb's flank has the limb's
+    // nodes about a limb radius from its centre, and a skeleton extracted from the holed cloud pulls them farther
+    // away. By distance: their surface (of the partner's thickness) reaches into the hole or its band. Each takes
     // its strongest intact partner (centre outside the hole, enough points).
+    std::vector<char> onRim(nodes.size(), 0);
+    for (const int p : index.withinRadius(c, r + band)) {
+      const int node = (*in.pointToNode)[static_cast<std::size_t>(p)];
+      if (node >= 0 && (points[static_cast<std::size_t>(p)] - c).norm() > r) onRim[static_cast<std::size_t>(node)] = 1;
+    }
     bool anyNear = false;
     for (int t = 0; t < static_cast<int>(nodes.size()); ++t) {
       const double reach = (nodes[static_cast<std::size_t>(t)] - c).norm();
-      bool near = false;
+      const bool rim = onRim[static_cast<std::size_t>(t)] != 0;
+      bool near = rim;
       for (const auto& [s, votes] : data.partners[static_cast<std::size_t>(t)]) {
         near = near || reach - data.nodeRadius[static_cast<std::size_t>(s)] <= r + band;
       }
@@ -513,7 +576,7 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
         const bool intact =
             static_cast<int>(data.nodePoints[static_cast<std::size_t>(s)].size()) >= options.minSourcePoints &&
             (nodes[static_cast<std::size_t>(s)] - c).norm() > r;
-        if (!intact || reach - data.nodeRadius[static_cast<std::size_t>(s)] > r + band) continue;
+        if (!intact || (!rim && reach - data.nodeRadius[static_cast<std::size_t>(s)] > r + band)) continue;
         hole.pairs.push_back({s, t, votes, 0.0});
         break;
       }
@@ -579,6 +642,72 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
         moved.push_back(position / total);
         if (normals) movedNormals.push_back(normal.norm() > kTiny ? Vec3(normal.normalized()) : Vec3::UnitZ());
         origin.push_back(p);
+      }
+    }
+    // Beyond the paper: the surface across from the rim, carried by the point map's reflections.
+    if (options.mappedTransport && in.pointMap != nullptr && in.samples != nullptr &&
+        in.pointMap->partnerPoint.size() == in.samples->size() && in.pointMap->nodeHasFit.size() == nodes.size()) {
+      std::vector<char> taken(points.size(), 0);
+      std::vector<Vec3> mapped;
+      std::vector<Vec3> mappedNormals;
+      std::vector<int> mappedOrigin;
+      // The rim's samples and their partners: one reflection fitted to all of them (Kabsch with det −1) takes
+      // the partner side's surface onto the hole's.
+      std::vector<Vec3> rimPoints;
+      std::vector<Vec3> partnerPoints;
+      for (std::size_t i = 0; i < in.samples->size(); ++i) {
+        const int sample = (*in.samples)[i];
+        const int partner = in.pointMap->partnerPoint[i];
+        if (sample < 0 || partner < 0) continue;
+        const double distance = (points[static_cast<std::size_t>(sample)] - c).norm();
+        if (distance <= r || distance > r + band) continue;
+        rimPoints.push_back(points[static_cast<std::size_t>(sample)]);
+        partnerPoints.push_back(points[static_cast<std::size_t>(partner)]);
+      }
+      // Trimmed: a few of the rim's partners may be wrong (another limb); the pairs farther than twice the
+      // median residual (and two spacings) from the fit are dropped and the reflection fitted again.
+      Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+      Vec3 translation = Vec3::Zero();
+      bool fitted = rimPoints.size() >= 4 && fitReflection(partnerPoints, rimPoints, rotation, translation);
+      for (int round = 0; fitted && round < 3; ++round) {
+        std::vector<double> residuals(rimPoints.size());
+        for (std::size_t i = 0; i < rimPoints.size(); ++i) {
+          residuals[i] = (rotation * partnerPoints[i] + translation - rimPoints[i]).norm();
+        }
+        std::vector<double> sorted = residuals;
+        std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+        const double cut = std::max(2 * sorted[sorted.size() / 2], 2 * hole.spacing);
+        std::vector<Vec3> keptRim;
+        std::vector<Vec3> keptPartner;
+        for (std::size_t i = 0; i < rimPoints.size(); ++i) {
+          if (residuals[i] > cut) continue;
+          keptRim.push_back(rimPoints[i]);
+          keptPartner.push_back(partnerPoints[i]);
+        }
+        if (keptRim.size() == rimPoints.size() || keptRim.size() < 4) break;
+        rimPoints = std::move(keptRim);
+        partnerPoints = std::move(keptPartner);
+        fitted = fitReflection(partnerPoints, rimPoints, rotation, translation);
+      }
+      std::vector<int> sources;
+      for (const Vec3& partner : partnerPoints) {
+        for (const int y : index.withinRadius(partner, 2 * r + band)) {
+          if (taken[static_cast<std::size_t>(y)]) continue;
+          taken[static_cast<std::size_t>(y)] = 1;
+          sources.push_back(y);
+        }
+      }
+      if (fitted) {
+        for (const int y : sources) {
+          mapped.push_back(rotation * points[static_cast<std::size_t>(y)] + translation);
+          if (normals) mappedNormals.push_back(rotation * in.cloud->normals[static_cast<std::size_t>(y)]);
+          mappedOrigin.push_back(y);
+        }
+      }
+      if (!mapped.empty()) {
+        moved = std::move(mapped);
+        movedNormals = std::move(mappedNormals);
+        origin = std::move(mappedOrigin);
       }
     }
     hole.transported = moved.size();

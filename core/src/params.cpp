@@ -33,6 +33,8 @@ Params paperParams() {
   p.vote.rowRatio = 0;
   p.vote.consistencyShare = 0;
   p.vote.detectAxis = false;
+  p.completion.minMappedShare = 2;       // §4.6 pairs by the voted node pairs only
+  p.completion.mappedTransport = false;  // and carries along the skeleton
   p.scm.neighbourhood = Neighbourhood::Knn;
   p.scm.pairSource = ScmPairSource::Electors;
   p.scm.blending = Blending::Paper;
@@ -439,6 +441,15 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(doubleParam("completion.min_gap", "× cloud spacing", "§4.6",
                           "a kept point's own distance to the input must exceed this", "silent", 0, 100,
                           [](Params& p) -> double& { return p.completion.minGap; }));
+  t.push_back(boolParam("completion.mapped_transport", "beyond §4.6",
+                        "carry the surface across from the hole's rim by a reflection fitted to the point map's pairs "
+                        "of the rim's samples (off: along the skeleton, as printed)",
+                        "off", [](Params& p) -> bool& { return p.completion.mappedTransport; }));
+  t.push_back(doubleParam("completion.mapped_share", "share of samples", "beyond §4.6",
+                          "a node without a voted partner takes its samples' mapped partner node when this share "
+                          "agree (above 1: voted pairs only)",
+                          "2 (voted pairs only)", 0, 2,
+                          [](Params& p) -> double& { return p.completion.minMappedShare; }));
   t.push_back(doubleParam("completion.thinning", "× cloud spacing", "§4.6",
                           "Poisson-disk radius of the new points (about the cloud's density)", "silent", 0, 100,
                           [](Params& p) -> double& { return p.completion.thinning; }));

@@ -4,6 +4,7 @@
 #include "symskel/core/error.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/point_index.h"
+#include "symskel/core/skeleton_choice.h"
 #include "symskel/core/skeleton_refine.h"
 #include "symskel/core/surface_map.h"
 #include "symskel/testing/synthetic_shapes.h"
@@ -98,7 +99,7 @@ Figures measure(const CutShape& cut, const CompletionResult& completion) {
   return f;
 }
 
-DetectionResult detectOn(const CutShape& cut) {
+DetectionResult detectOn(const CutShape& cut, Stage last = Stage::Vote) {
   Pipeline pipeline;
   auto inputs = std::make_shared<PipelineInputs>();
   inputs->cloud = cut.holed;
@@ -108,7 +109,7 @@ DetectionResult detectOn(const CutShape& cut) {
   Params params;
   params.sampling.sampleCount = 800;
   pipeline.setParams(params);
-  return pipeline.run(nullptr, Stage::Vote);  // completion needs the node pairs only
+  return pipeline.run(nullptr, last);  // completion needs the node pairs; the point map adds mapped pairs
 }
 
 void expectPaperFigures(const Figures& f, const char* what) {
@@ -220,6 +221,105 @@ TEST(Completion, FillsACutHindLegOfTheQuadrupedGivenAsPaintedIndices) {
   ASSERT_EQ(completion.status, Status::Ok);
   EXPECT_FALSE(completion.holes[0].pairs.empty());
   expectPaperFigures(measure(cut, completion), "quadruped hind leg (indices)");
+}
+
+/// Cuts a ball centred on the outer surface of the middle of the thigh (the bone above the lowest foot's shin;
+/// the hind thigh for the quadruped when `hind`), of `radiusInLimbs` × the thigh's radius: a hole in the limb's
+/// flank that leaves the limb whole.
+CutShape cutThighFlank(SyntheticShape shape, double radiusInLimbs, bool hind) {
+  const Skeleton& skeleton = shape.skeleton;
+  std::vector<int> degree(skeleton.nodes.size(), 0);
+  for (const auto& [a, b] : skeleton.edges) ++degree[a], ++degree[b];
+  int foot = -1;
+  for (int v = 0; v < skeleton.nodeCount(); ++v) {
+    const Vec3& p = skeleton.nodes[v];
+    if (degree[v] != 1 || (hind && p.z() > 0)) continue;
+    if (foot < 0 || p.y() < skeleton.nodes[foot].y()) foot = v;
+  }
+  int knee = -1;
+  for (const auto& [a, b] : skeleton.edges) {
+    if (b == foot) knee = a;
+  }
+  int thigh = -1;
+  for (std::size_t e = 0; e < skeleton.edges.size(); ++e) {
+    if (skeleton.edges[e].second == knee) thigh = static_cast<int>(e);
+  }
+  EXPECT_GE(thigh, 0);
+  const Vec3 a = skeleton.nodes[skeleton.edges[thigh].first];
+  const Vec3 b = skeleton.nodes[knee];
+  const Vec3 axis = (b - a).normalized();
+  const Vec3 middle = 0.5 * (a + b);
+  // The thigh's radius: the median distance of its points to the axis; the centre: its point farthest out
+  // sideways (−x on the left) near the middle.
+  std::vector<double> distances;
+  int outer = -1;
+  for (std::size_t i = 0; i < shape.cloud.size(); ++i) {
+    if (shape.pointBone[i] != thigh) continue;
+    const Vec3 d = shape.cloud.points[i] - middle;
+    const double along = d.dot(axis);
+    distances.push_back((d - along * axis).norm());
+    if (std::abs(along) > 0.1 * (b - a).norm()) continue;
+    const double side = middle.x() < 0 ? -d.x() : d.x();
+    if (outer < 0 || side > (middle.x() < 0 ? -1 : 1) * (shape.cloud.points[outer] - middle).x())
+      outer = static_cast<int>(i);
+  }
+  std::nth_element(distances.begin(), distances.begin() + distances.size() / 2, distances.end());
+  CutShape cut;
+  cut.foot = foot;
+  cut.centre = shape.cloud.points[outer];
+  cut.radius = radiusInLimbs * distances[distances.size() / 2];
+  for (std::size_t i = 0; i < shape.cloud.size(); ++i) {
+    const Vec3& p = shape.cloud.points[i];
+    if ((p - cut.centre).norm() <= cut.radius) {
+      cut.removed.push_back(p);
+      continue;
+    }
+    cut.holed.points.push_back(p);
+    cut.holed.normals.push_back(shape.cloud.normals[i]);
+    cut.surfaceMap.push_back(shape.surfaceMap[i]);
+  }
+  cut.full = std::move(shape);
+  return cut;
+}
+
+/// The detection a user without a skeleton gets: the skeleton extracted from the holed cloud.
+DetectionResult detectOnExtracted(const CutShape& cut, Stage last = Stage::Vote) {
+  Params params;
+  params.sampling.sampleCount = 800;
+  SkeletonChoice choice = chooseSkeleton(cut.holed, params);
+  Pipeline pipeline;
+  auto inputs = std::make_shared<PipelineInputs>();
+  inputs->cloud = cut.holed;
+  inputs->skeleton = std::move(choice.extraction.skeleton);
+  inputs->surfaceMap = std::move(choice.extraction.pointToNode);
+  pipeline.setInputs(inputs);
+  pipeline.setParams(params);
+  return pipeline.run(nullptr, last);
+}
+
+// Issue 24, item 1: a hole in the flank of a thigh, the limb whole. The point map's partners of the rim's
+// samples pick the patch of the other thigh that fills it (the voted node pairs alone leave the rim's nodes
+// unpaired on most shapes); with the exact skeleton the fill reaches the paper's figures.
+TEST(Completion, FillsAFlankHoleOfTheThighFromTheOtherThigh) {
+  for (const bool quadruped : {false, true}) {
+    SyntheticOptions options;
+    options.points = 6000;
+    options.seed = quadruped ? 8 : 3;
+    options.noise = 0.3;
+    const CutShape cut = cutThighFlank(quadruped ? makeQuadruped(options) : makeHumanoid(options), 1.0, quadruped);
+    ASSERT_GT(cut.removed.size(), 30u);
+    const DetectionResult detection = detectOn(cut, Stage::PointMap);
+    const CompletionResult completion =
+        completeHoles(completionInputs(cut.holed, detection), {Hole::sphere(cut.centre, cut.radius)});
+    ASSERT_EQ(completion.status, Status::Ok);
+    expectPaperFigures(measure(cut, completion), quadruped ? "quadruped thigh flank" : "humanoid thigh flank");
+    // The paper's transport (along the skeleton, voted pairs only) is still there.
+    CompletionOptions printed = presetParams("paper").completion;
+    const CompletionResult skeletonOnly =
+        completeHoles(completionInputs(cut.holed, detection), {Hole::sphere(cut.centre, cut.radius)}, printed);
+    EXPECT_EQ(skeletonOnly.status, Status::Ok);
+    EXPECT_FALSE(skeletonOnly.points.empty());
+  }
 }
 
 TEST(Completion, NeverMovesOrDropsInputPointsAndFlagsTheNewOnes) {

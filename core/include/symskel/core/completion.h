@@ -22,6 +22,7 @@
 
 #include "symskel/core/completion_options.h"
 #include "symskel/core/pipeline.h"
+#include "symskel/core/point_map.h"
 #include "symskel/core/progress.h"
 #include "symskel/core/types.h"
 #include "symskel/core/voting.h"
@@ -58,13 +59,24 @@ struct CompletionInputs {
   /// Nodes on the symmetry axis (VoteResult::axisNodes), or null: each is its own partner in the mirror-plane fit,
   /// which fixes the plane where the limb itself is straight.
   const std::vector<int>* axisNodes = nullptr;
+  /// The point map's node of each sample and of its counterpart (SamplingStage::sampleNode,
+  /// PointMapResult::partnerNode; -1: none), or null. Beyond the paper: the voted pairs are sparse (a third of
+  /// the nodes or fewer on skeletons extracted from a scan), so each node without one takes the node its
+  /// samples' counterparts mostly lie at, where at least `CompletionOptions::minMappedShare` of them agree.
+  const std::vector<int>* sampleNodes = nullptr;
+  const std::vector<int>* samplePartnerNodes = nullptr;
+  /// The samples' input indices and the point map (its partner points and per-node reflections), or null.
+  /// Beyond the paper: with them the surface across from the hole's rim is carried over by the reflections the
+  /// point map fitted at its nodes (CompletionOptions::mappedTransport), not along the skeleton.
+  const std::vector<int>* samples = nullptr;
+  const PointMapResult* pointMap = nullptr;
   const Eigen::MatrixXd* geodesics = nullptr;  ///< #N by #N skeleton geodesics, or null (computed)
   double spacing = 0;                          ///< node spacing h (RefinedSkeleton::spacing); 0: the mean edge length
   double maxPathLength = 0;                    ///< maximal geodesic distance between nodes; 0: computed
 };
 
 /// The inputs of a detection result on `cloud` (the cloud it ran on). The result must hold the skeleton,
-/// surface and vote stages.
+/// surface and vote stages; its point map, where it has one, adds the mapped node pairs.
 [[nodiscard]] CompletionInputs completionInputs(const PointCloud& cloud, const DetectionResult& detection);
 
 /// Why a hole got fewer points than one might expect (codes: the CLI and the studio word them).

@@ -53,6 +53,19 @@ struct CompletionOptions {
   /// about the cloud's density where several sources overlap (new / removed points 0.8–0.9 on the test cuts).
   /// Checked.
   double thinning = 0.6;
+  /// Beyond the paper (§4.6 pairs a hole's nodes by the voted node pairs only): a node without a voted partner
+  /// takes the node its samples' counterparts in the point map mostly lie at (CompletionInputs::sampleNodes)
+  /// when at least this share of them agree; above 1: voted pairs only, as printed. On skeletons extracted from
+  /// a holed scan the voted pairs cover a sixth to a third of the nodes, and a hole in a limb's flank often has
+  /// none among its rim's nodes.
+  double minMappedShare = 0.5;
+  /// Beyond the paper: carry the surface across from the hole's rim — the points around the point map's partners
+  /// of the rim's samples — by one reflection fitted to those pairs (trimmed of outliers), then ICP as §4.6,
+  /// instead of along the skeleton. Needs the point map (CompletionInputs::pointMap); without it, or with fewer
+  /// than four rim samples mapped, the skeleton transport is used. A hole in a limb's flank is filled from the
+  /// matching patch of the other limb, where the skeleton transport lands a limb radius off on a skeleton
+  /// extracted from the holed scan (docs/results.md).
+  bool mappedTransport = true;
   friend bool operator==(const CompletionOptions&, const CompletionOptions&) = default;
 };
 
