@@ -1,6 +1,6 @@
 # symskel-studio — the Qt6 Widgets + VTK 9 workstation (gui -> io -> core). VTK is hosted in a Qt6 QOpenGLWidget
 # through vtkGenericOpenGLRenderWindow, because Debian 12's VTK Qt module is built for Qt5
-# (../shared/notes/vtk-qt6.md).
+# (docs/studio-vtk.md).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Concurrent Svg LinguistTools)
 # An explicit component list: a bare find_package(VTK) fails on the Qt5 GUISupportQt module.
 find_package(VTK 9.1 REQUIRED COMPONENTS

@@ -1,4 +1,4 @@
-// Runs the detection pipeline off the GUI thread (STYLE.md 6). One worker thread owns one core::Pipeline, so the
+// Runs the detection pipeline off the GUI thread (docs/design.md §6). One worker thread owns one core::Pipeline, so the
 // stage cache persists between runs. Requests are "latest wins": submitting cancels the run in flight (through the
 // pipeline's progress sink) and only the newest pending request is started. Each run first stops after voting
 // and delivers that partial result (the filter counts and the vote matrix, within milliseconds), then completes.

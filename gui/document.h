@@ -1,4 +1,4 @@
-// The studio's one Document (STYLE.md 7): it owns the inputs (cloud, skeleton, surface map), the parameters, the
+// The studio's one Document (docs/design.md §7): it owns the inputs (cloud, skeleton, surface map), the parameters, the
 // latest detection result and the selection shared by every view. Panels are thin views: they read from here,
 // call the mutators, and repaint on the change signals. Loads and parameter changes are QUndoStack commands.
 // Detection runs on a worker thread (DetectionWorker); a newer request cancels an older one in flight.

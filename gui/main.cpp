@@ -161,7 +161,7 @@ bool onlyPrints(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   symskel::io::reuseFreedMemory();
-  symskel::gui::VtkView::setDefaultSurfaceFormat();  // before the QApplication exists (vtk-qt6.md)
+  symskel::gui::VtkView::setDefaultSurfaceFormat();  // before the QApplication exists (docs/studio-vtk.md)
   // Qt takes `-session NAME` / `--session NAME` for X11 session management and removes it before the parser sees
   // it; the studio's own --session is handed over under a second name.
   std::string sessionFlag = "--open-session";

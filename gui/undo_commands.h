@@ -1,4 +1,4 @@
-// The Document's undoable edits (STYLE.md 7). Each command holds the state before and after, so undo and redo
+// The Document's undoable edits (docs/design.md §7). Each command holds the state before and after, so undo and redo
 // never re-read a file or recompute anything themselves: the Document schedules the detection.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The one place where core types become vtkPolyData (STYLE.md rule 1). Every polydata carries its colours as an
+// The one place where core types become vtkPolyData (docs/design.md §1). Every polydata carries its colours as an
 // RGB unsigned-char point or cell array named kColourArray; the scene's mappers colour by it directly.
 #pragma once
 

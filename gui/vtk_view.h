@@ -1,5 +1,5 @@
 // The one bridge between Qt6 and VTK 9.1: a QOpenGLWidget that hosts a vtkGenericOpenGLRenderWindow (Debian 12's
-// VTK Qt module is built for Qt5, ../shared/notes/vtk-qt6.md). VTK renders into its own framebuffer, which
+// VTK Qt module is built for Qt5, docs/studio-vtk.md). VTK renders into its own framebuffer, which
 // paintGL blits into the widget's; Qt mouse events drive a trackball-camera interactor.
 #pragma once
 

@@ -91,7 +91,7 @@ double blend(Iterator begin, Iterator end, Blending blending) {
       if (maxDistance > 0) w = std::pow(1.0 - r->distance / maxDistance, 2);
     } else if (maxDistance > 0) {
       // The printed weight gives the farthest relevant pair weight 0, so a point pair with a single relevant
-      // pair would get D = 0 (66% of all entries, paper-calibration.md); halving the ratio keeps every
+      // pair would get D = 0 (66% of all entries, docs/calibration.md); halving the ratio keeps every
       // relevant pair in the blend, and the weighted mean keeps D on the scale of the node dissimilarities.
       w = std::pow(1.0 - 0.5 * r->distance / maxDistance, 2);
     }

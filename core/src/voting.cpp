@@ -52,7 +52,7 @@ VoteResult voteNodePairs(const ElectorResult& electors, const Eigen::MatrixXd& g
                    [](const VotedPair& x, const VotedPair& y) { return x.votes > y.votes; });
 
   if (options.detectAxis && !result.symmetricPairs.empty()) {
-    // Beyond the paper (paper-calibration.md): a node on the symmetry axis is equidistant from both nodes
+    // Beyond the paper (docs/calibration.md): a node on the symmetry axis is equidistant from both nodes
     // of (almost) every symmetric pair; such nodes become self-symmetric {n, n} pairs in the SCM.
     const double tolerance = options.axisTolerance * spacing;
     const double needed = options.axisShare * static_cast<double>(result.symmetricPairs.size());

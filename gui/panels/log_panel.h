@@ -1,6 +1,6 @@
 // The Log panel (issue 3, panel 5): progress of the detection stage by stage with Cancel, the Document's
 // log with time stamps, and the time each pipeline stage took together with how many stages the last run
-// recomputed (the rest came from the stage cache, STYLE.md 4).
+// recomputed (the rest came from the stage cache, docs/design.md §4).
 #pragma once
 
 #include "document.h"

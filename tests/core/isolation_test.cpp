@@ -1,4 +1,4 @@
-// core must know nothing of Qt or VTK (STYLE.md rule 1): besides CMake never putting their include folders on
+// core must know nothing of Qt or VTK (docs/design.md §1): besides CMake never putting their include folders on
 // core's path, no source of core may even name them.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The whole detection on seeded synthetic shapes posed asymmetrically (so the symmetry is intrinsic only),
-// scored against their symmetry known by construction (paper-calibration.md's np, pr, oc, lc).
+// scored against their symmetry known by construction (docs/calibration.md's np, pr, oc, lc).
 #include "symskel/core/pipeline.h"
 #include "symskel/testing/metrics.h"
 #include "symskel/testing/synthetic_shapes.h"
@@ -99,7 +99,7 @@ void expectFinite(const DetectionScores& s) {
   EXPECT_TRUE(std::isfinite(s.largestClusterShare));
 }
 
-// The method as printed (no accuracy target: paper-calibration.md measured where it falls short); its
+// The method as printed (no accuracy target: docs/calibration.md measured where it falls short); its
 // figures are printed for comparison with the defaults.
 class PaperDetection : public ::testing::TestWithParam<DetectionCase> {};
 
@@ -114,7 +114,7 @@ INSTANTIATE_TEST_SUITE_P(Shapes, PaperDetection,
                                            DetectionCase{"QuadrupedClean", makeQuadruped}),
                          caseName);
 
-// Three-view partial scans: no target set in the brief, the figures are printed (paper-calibration.md
+// Three-view partial scans: no target set in the brief, the figures are printed (docs/calibration.md
 // measured pr 0.998 on them).
 class PartialDetection : public ::testing::TestWithParam<DetectionCase> {};
 

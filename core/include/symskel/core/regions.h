@@ -23,7 +23,7 @@ struct Region {
 struct RegionOptions {
   /// A cluster is a pair of regions if at least this share of its samples have a counterpart whose node is
   /// farther than `farDistance` along the skeleton (paper: silent; spatial connectivity fails where legs
-  /// touch, paper-calibration.md).
+  /// touch, docs/calibration.md).
   double pairShare = 0.5;
   double farDistance = 5.0;  ///< in node spacings h
   /// Beyond the paper: clusters of the same kind (both self-symmetric, or both pairs) that touch along the surface

@@ -19,7 +19,7 @@ namespace symskel::core {
 /// How the neighbourhood η_p of a skeleton node is formed (§3.5: "k sample points using kNN search").
 enum class Neighbourhood {
   Mapped,  ///< samples whose associated node is p or a skeleton neighbour of p (default: covers every
-           ///< sample; measured pr 0.60 vs 0.35 for kNN, paper-calibration.md)
+           ///< sample; measured pr 0.60 vs 0.35 for kNN, docs/calibration.md)
   Knn,     ///< the k samples nearest to node p (the paper's literal reading)
 };
 
@@ -41,7 +41,7 @@ struct ScmOptions {
   ScmPairSource pairSource = ScmPairSource::Symmetric;
   Blending blending = Blending::NormalisedMean;
   /// Gaussian kernel width as a fraction of D_max (paper: σ = 0.01). With the normalised blending 0.01 zeroes
-  /// every entry; 0.3 measured to work (paper-calibration.md).
+  /// every entry; 0.3 measured to work (docs/calibration.md).
   double sigma = 0.3;
   /// Beyond the paper: add {n, n} for the axis nodes found by voting, so self-symmetric regions can form.
   bool axisPairs = true;

@@ -24,7 +24,7 @@ struct SpectralOptions {
   double diffusionTime = 20;  ///< t of SFE^t (paper §3.6: 20)
   int eigenpairs = 20;        ///< n, the leading eigenpairs of the SCM kept in the SFE (paper: silent)
   /// Embed D^-1/2 C D^-1/2 instead of the raw SCM C (beyond the paper: with the raw SCM the eigengap always
-  /// gave K = 2 with 62–85% of the samples in one cluster; normalised K = 4–10, paper-calibration.md).
+  /// gave K = 2 with 62–85% of the samples in one cluster; normalised K = 4–10, docs/calibration.md).
   bool normalise = true;
   /// Beyond the paper: k-means on the SFE rows scaled to unit length (Ng, Jordan & Weiss 2001), so that
   /// clusters are directions in SFE space; without it small separate orbits, whose normalised eigenvectors

@@ -12,7 +12,7 @@ namespace symskel::core {
 
 struct VoteOptions {
   /// A node pair is symmetric if its votes exceed threshold · max votes. Paper §3.4: 0.1. Default 0.5:
-  /// measured to give near one-to-one node pairs (np 0.95 → 0.97, paper-calibration.md); at 0.1 each limb
+  /// measured to give near one-to-one node pairs (np 0.95 → 0.97, docs/calibration.md); at 0.1 each limb
   /// node gets ~5 partners.
   double threshold = 0.5;
   /// Beyond the paper: a pair must also have at least rowRatio × the largest vote in the rows of both its

@@ -1,4 +1,4 @@
-// Scores of a detection against the ground truth of a synthetic shape (paper-calibration.md's np, pr, oc, lc),
+// Scores of a detection against the ground truth of a synthetic shape (docs/calibration.md's np, pr, oc, lc),
 // used by the end-to-end tests and `symskel eval`. The result must come from running the pipeline on exactly
 // `shape.cloud` and `shape.skeleton`; every function throws std::invalid_argument if a stage it reads is
 // missing or does not match the shape.
