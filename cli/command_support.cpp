@@ -39,11 +39,13 @@ void checkOutputPath(const std::string& output, const std::vector<fs::path>& inp
 }
 
 bool sameFile(const std::string& a, const std::string& b) {
+  // Normalised after resolving the links of the part that exists: "s.ply", "./s.ply", "/abs/s.ply" and a link to
+  // it are one file (weakly_canonical alone keeps the "." of a path whose file does not exist yet).
   std::error_code error;
-  const fs::path canonicalA = fs::weakly_canonical(a, error);
-  if (error) return a == b;
-  const fs::path canonicalB = fs::weakly_canonical(b, error);
-  if (error) return a == b;
+  const fs::path canonicalA = fs::weakly_canonical(fs::absolute(a), error).lexically_normal();
+  if (error) return fs::absolute(a).lexically_normal() == fs::absolute(b).lexically_normal();
+  const fs::path canonicalB = fs::weakly_canonical(fs::absolute(b), error).lexically_normal();
+  if (error) return fs::absolute(a).lexically_normal() == fs::absolute(b).lexically_normal();
   return canonicalA == canonicalB;
 }
 

@@ -334,7 +334,9 @@ int runComplete(const ParsedOptions& options) {
     const OrderedJson report = reportJson(holes, completion, params, cloudPath, skeletonSource, resultPath.value_or(""),
                                           cloud.size(), outPath, onlyNew);
     io::writeFileAtomically(
-        *reportPath, [&](std::ostream& out) { out << report.dump(2) << '\n'; }, inputs, &outputs);
+        *reportPath,
+        [&](std::ostream& out) { out << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n'; },
+        inputs, &outputs);
   }
   outputs.commit();
 

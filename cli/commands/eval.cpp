@@ -302,7 +302,11 @@ int runEval(const ParsedOptions& options) {
     const OrderedJson report = reportJson(files, truth, n, mesh.triangles.size(), distanceName, evaluation, parts);
     written.write(*files.outPath, [&] {
       io::writeFileAtomically(
-          *files.outPath, [&](std::ostream& out) { out << report.dump(1) << '\n'; }, protectedInputs);
+          *files.outPath,
+          [&](std::ostream& out) {
+            out << report.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+          },
+          protectedInputs);
     });
   }
   const io::CurvePlot plot =

@@ -58,6 +58,12 @@ bool skeletonFitsCloud(const Skeleton& skeleton, const std::vector<Vec3>& points
 
 bool skeletonForeignToCloud(const Skeleton& skeleton, const std::vector<Vec3>& points) {
   if (skeleton.nodes.empty() || points.empty()) return false;
+  // A cloud that is unusable itself (all points at one spot, or beyond the spread squared distances allow) is no
+  // yardstick: the pipeline refuses it, naming the cloud, not the skeleton.
+  for (const Vec3& p : points) {
+    if (!p.allFinite()) return false;
+  }
+  if (!cloudSpanProblem(points).empty()) return false;
   const BoundingBox cloud = boundingBox(points);
   const BoundingBox bones = boundingBox(skeleton.nodes);
   const double diagonal = std::max(cloud.diagonal(), 1e-12);

@@ -420,7 +420,9 @@ std::string pathText(const JsonPath& path) {
 /// the line of a bad joint. Walks only along the path asked for; values beside it are skipped by bracket depth.
 class JsonLocator {
  public:
-  explicit JsonLocator(std::string_view text) : m_text(text) {}
+  explicit JsonLocator(std::string_view text) : m_text(text) {
+    if (m_text.starts_with("\xEF\xBB\xBF")) m_text.remove_prefix(3);  // a UTF-8 byte-order mark (no newline in it)
+  }
 
   struct Member {
     std::string key;  ///< raw, as written (empty for array elements)
@@ -430,9 +432,11 @@ class JsonLocator {
   /// The members (object) or elements (array) of the value at `offset`, in file order, duplicates included.
   [[nodiscard]] std::vector<Member> children(std::size_t offset) const {
     std::vector<Member> out;
+    if (offset >= m_text.size() || (m_text[offset] != '{' && m_text[offset] != '[')) return out;
     const char open = m_text[offset];
     std::size_t pos = skipSpace(offset + 1);
     while (pos < m_text.size() && m_text[pos] != (open == '{' ? '}' : ']')) {
+      const std::size_t before = pos;
       Member member;
       if (open == '{') {
         const std::size_t end = skipString(pos);
@@ -443,6 +447,7 @@ class JsonLocator {
       out.push_back(std::move(member));
       pos = skipSpace(skipValue(pos));
       if (pos < m_text.size() && m_text[pos] == ',') pos = skipSpace(pos + 1);
+      if (pos == before) break;  // not JSON the parser accepted: no progress, no endless loop
     }
     return out;
   }

@@ -44,9 +44,10 @@ bool sameFile(const fs::path& a, const fs::path& b) {
     const bool same = fs::equivalent(a, b, ec);
     if (!ec) return same;
   }
-  const fs::path ca = fs::weakly_canonical(a, ec);
+  // weakly_canonical keeps the "." of a path whose file does not exist yet: normalised after it.
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec), ec).lexically_normal();
   if (ec) return a.lexically_normal() == b.lexically_normal();
-  const fs::path cb = fs::weakly_canonical(b, ec);
+  const fs::path cb = fs::weakly_canonical(fs::absolute(b, ec), ec).lexically_normal();
   if (ec) return a.lexically_normal() == b.lexically_normal();
   return ca == cb;
 }
@@ -60,7 +61,16 @@ char g_temporaryPath[kSignalSlots][PATH_MAX];
 volatile std::sig_atomic_t g_temporaryListed[kSignalSlots];
 std::mutex g_slotMutex;  // slots are taken and given back by whichever thread writes
 
+// Set while a commit renames: a signal then waits for the commit to end (another thread may take it, so blocking
+// it in the committing thread is not enough), which re-raises it.
+volatile std::sig_atomic_t g_committing = 0;
+volatile std::sig_atomic_t g_deferredSignal = 0;
+
 extern "C" void removeTemporariesAndResignal(int signal) {
+  if (g_committing) {
+    g_deferredSignal = signal;
+    return;
+  }
   for (int i = 0; i < kSignalSlots; ++i) {
     if (g_temporaryListed[i]) ::unlink(g_temporaryPath[i]);
   }
@@ -109,6 +119,14 @@ void unlistTemporary(int slot) {
 /// "." + std::string).
 std::string temporaryPrefix(const fs::path& path) {
   std::string name = path.filename().string();
+  // A name near NAME_MAX (255 bytes) leaves no room for ".tmp-PID-N": the temporary takes its first 200 bytes
+  // (not cutting a UTF-8 sequence).
+  constexpr std::size_t kKeep = 200;
+  if (name.size() > kKeep) {
+    std::size_t cut = kKeep;
+    while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;
+    name.resize(cut);
+  }
   name.insert(0, 1, '.');
   name += ".tmp-";
   return name;
@@ -168,6 +186,22 @@ fs::path createTemporaryNextTo(const fs::path& path, int* slot = nullptr) {
   }
   failOutput(path, "cannot create a temporary file here: every name tried exists");
 }
+
+/// Marks a commit for the signal handler; on destruction, a signal that arrived meanwhile takes effect (its action
+/// is the default again: SA_RESETHAND), now that the outputs are all replaced or all put back.
+class CommitInProgress {
+ public:
+  CommitInProgress() { g_committing = 1; }
+  ~CommitInProgress() {
+    g_committing = 0;
+    if (const int signal = g_deferredSignal; signal != 0) {
+      g_deferredSignal = 0;
+      ::raise(signal);
+    }
+  }
+  CommitInProgress(const CommitInProgress&) = delete;
+  CommitInProgress& operator=(const CommitInProgress&) = delete;
+};
 
 /// Blocks the cleanup signals for its lifetime: a commit is not cut between two renames (a signal that arrives
 /// meanwhile takes effect after it).
@@ -346,7 +380,9 @@ void OutputGroup::stage(const fs::path& path, const std::function<void(std::ostr
   if (!fs::is_directory(folder, ec)) failOutput(path, "the folder " + folder.string() + " does not exist");
   if (const std::string problem = writeAccessProblem(target); !problem.empty()) failOutput(path, problem);
   for (const Staged& other : m_staged) {
-    if (other.file == file) failOutput(path, "is also another output of this run (" + other.path.string() + ")");
+    if (sameFile(other.file, file)) {
+      failOutput(path, "is also another output of this run (" + other.path.string() + ")");
+    }
   }
   struct stat existing {};
   const bool keepMode = target.exists && ::stat(file.c_str(), &existing) == 0;
@@ -396,6 +432,7 @@ void OutputGroup::stage(const fs::path& path, const std::function<void(std::ostr
 
 void OutputGroup::commit() {
   if (m_staged.empty()) return;
+  const CommitInProgress committing;
   const SignalsHeld held;
   std::set<fs::path> folders;
   for (const Staged& staged : m_staged) {

@@ -171,6 +171,23 @@ class ResultReader {
     }
   }
 
+  /// A whole number in [lo, hi]; nlohmann's get<int> would wrap 2^32 to 0 silently.
+  [[nodiscard]] long long whole(const Json& object, const std::string& key, long long lo, long long hi) const {
+    const Json& value = member(object, key);
+    if (!value.is_number_integer()) {
+      parsing::fail(m_file, "key '" + key + "': expected a whole number, found " + parsing::excerpt(value.dump()));
+    }
+    const bool negative = value.is_number_integer() && !value.is_number_unsigned() && value.get<long long>() < 0;
+    const long long number = negative ? value.get<long long>()
+                                      : static_cast<long long>(std::min<unsigned long long>(
+                                            value.get<unsigned long long>(), static_cast<unsigned long long>(hi) + 1));
+    if (number < lo || number > hi) {
+      parsing::fail(m_file, "key '" + key + "': expected a whole number from " + std::to_string(lo) + " to " +
+                                std::to_string(hi) + ", found " + parsing::excerpt(value.dump()));
+    }
+    return number;
+  }
+
   [[nodiscard]] const std::string& file() const { return m_file; }
 
  private:
@@ -312,7 +329,8 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
       {"point_map", t.pointMap},    {"spectral", t.spectral}, {"regions", t.regions}, {"total", t.total}};
 
   writeFileAtomically(
-      path, [&](std::ostream& out) { out << root.dump(1) << '\n'; }, protectedInputs, group);
+      path, [&](std::ostream& out) { out << root.dump(1, ' ', false, Json::error_handler_t::replace) << '\n'; },
+      protectedInputs, group);
 }
 
 StoredResult readResultJson(const std::filesystem::path& path) {
@@ -360,17 +378,20 @@ StoredResult parseResultJson(std::string_view text, const std::string& name) {
   result.clusters = in.get<std::vector<int>>(root, "clusters");
   const Json& regions = in.member(root, "regions");
   if (!regions.is_array()) parsing::fail(in.file(), "key 'regions': expected an array");
+  // Ids index the regions (the writer numbers them in order), partners too: an id of 10^9 must not make a
+  // reader allocate for it.
+  const auto regionCount = static_cast<long long>(regions.size());
   for (const Json& r : regions) {
     core::Region region;
-    region.id = in.get<int>(r, "id");
+    region.id = static_cast<int>(in.whole(r, "id", 0, std::max(regionCount - 1, 0LL)));
     const std::string kind = in.get<std::string>(r, "kind");
     if (kind != "self" && kind != "pair") {
       parsing::fail(in.file(), "key 'regions.kind': expected \"self\" or \"pair\", found \"" + kind + "\"");
     }
     region.kind = kind == "self" ? core::RegionKind::Self : core::RegionKind::Pair;
     const Json& partner = in.member(r, "partner");
-    region.partner = partner.is_null() ? -1 : in.get<int>(r, "partner");
-    region.cluster = in.get<int>(r, "cluster");
+    region.partner = partner.is_null() ? -1 : static_cast<int>(in.whole(r, "partner", 0, regionCount - 1));
+    region.cluster = static_cast<int>(in.whole(r, "cluster", -1, std::max<long long>(result.samples.size(), 1)));
     region.samples = in.get<std::vector<int>>(r, "samples");
     result.regions.push_back(std::move(region));
   }
@@ -383,7 +404,17 @@ core::Params readParamsJson(const std::filesystem::path& path, const core::Param
   limits.maxBytes = parsing::kMaxParamsFileBytes;
   limits.kind = "parameter";
   limits.text = true;
-  return parseParamsJson(parsing::readWholeFile(path, limits), path.string(), base);
+  std::string text;
+  try {
+    text = parsing::readWholeFile(path, limits);
+  } catch (const InputError& e) {
+    // A regular file that is empty, binary or too large is a bad parameter file (exit 2, as for its syntax); one
+    // that is missing or not a regular file is unusable input.
+    std::error_code ec;
+    if (std::filesystem::is_regular_file(path, ec)) throw ParameterError(e.what());
+    throw;
+  }
+  return parseParamsJson(text, path.string(), base);
 }
 
 core::Params parseParamsJson(std::string_view text, const std::string& name, const core::Params& base) {
@@ -401,7 +432,8 @@ void writeParamsJson(const std::filesystem::path& path, const core::Params& para
                      const std::vector<std::filesystem::path>& protectedInputs) {
   const OrderedJson object = paramsJson(params);
   writeFileAtomically(
-      path, [&](std::ostream& out) { out << object.dump(2) << '\n'; }, protectedInputs);
+      path, [&](std::ostream& out) { out << object.dump(2, ' ', false, Json::error_handler_t::replace) << '\n'; },
+      protectedInputs);
 }
 
 std::string parameterTableJson(const core::Params& defaults) {

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -248,7 +249,7 @@ TEST_F(CliHardening, HugeFilesAreRefusedBySizeOrByTheirFirstBytes) {
   fs::resize_file(params, std::uintmax_t{8} << 30);
   expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", out()},
                             addressSpaceLimit(300000)),
-                     3, "sparse.json: the file is 8.0 GB, more than the 1.0 MB a parameter file may have");
+                     2, "sparse.json: the file is 8.0 GB, more than the 1.0 MB a parameter file may have");
   const fs::path skeleton = m_scratch / "zeros.cg";
   writeText(skeleton, "");
   fs::resize_file(skeleton, std::uintmax_t{1} << 30);
@@ -394,15 +395,21 @@ TEST_F(CliHardening, SigtermWhileWritingLeavesTheOldOutputsAndNoTemporaries) {
       "--out",  result.string(), "--labels",     labels.string(), "--quiet"};
   ASSERT_EQ(runSymskel(arguments, m_scratch).exitCode, 0);
   ASSERT_TRUE(resultAndLabelsAgree(result, labels));
+  // The signal while the labels are written (any temporary), or once the result JSON is staged too (its
+  // temporary: the commit follows at once, and the signal may land in it). Either the old outputs stay or the
+  // new ones are all there; never a mix, never a temporary.
   int caught = 0;
-  for (int attempt = 0; attempt < 5 && caught < 3; ++attempt) {
-    const std::string before = readText(result);
+  for (int attempt = 0; attempt < 8 && caught < 5; ++attempt) {
+    const bool atCommit = attempt % 2 == 1;
     const pid_t pid = startSymskel(arguments);
     ASSERT_GT(pid, 0);
     int status = 0;
     bool signalled = false;
     while (::waitpid(pid, &status, WNOHANG) == 0) {
-      if (!temporariesIn(m_scratch.path()).empty()) {  // the labels are being written
+      const std::vector<std::string> names = temporariesIn(m_scratch.path());
+      const bool resultStaged = std::any_of(names.begin(), names.end(),
+                                            [](const std::string& name) { return name.starts_with(".r.json.tmp-"); });
+      if (atCommit ? resultStaged : !names.empty()) {
         ::kill(pid, SIGTERM);
         signalled = true;
         ::waitpid(pid, &status, 0);
@@ -415,7 +422,6 @@ TEST_F(CliHardening, SigtermWhileWritingLeavesTheOldOutputsAndNoTemporaries) {
     if (signalled && WIFSIGNALED(status)) {
       ++caught;
       EXPECT_EQ(WTERMSIG(status), SIGTERM);
-      EXPECT_EQ(readText(result), before) << "a run ended by SIGTERM changed the result";
     }
   }
   EXPECT_GE(caught, 1) << "no run was caught while writing its outputs";
@@ -573,6 +579,80 @@ TEST_F(CliHardening, TheMemoryLimitCountsTheCloudAndTheSamples) {
   expectOneLineError(run, 2, "sampling.count: 200000 samples: the detection needs about");
   EXPECT_THAT(run.err, HasSubstr("128 MB available"));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+}
+
+// ---- found by a hostile review of the above -------------------------------------------------------------------
+
+TEST_F(CliHardening, AJointsJsonWithAByteOrderMarkIsRead) {
+  std::string joints = "\xEF\xBB\xBF{\"joints\": [";
+  for (int i = 0; i < 20; ++i) {
+    joints += (i ? ", [" : "[") + std::to_string(i) + ", " + std::to_string(i % 3) + ", " + std::to_string(i % 5) + "]";
+  }
+  joints += "]}";
+  const fs::path skeleton = m_scratch / "bom.joints.json";
+  writeText(skeleton, joints);
+  const RunResult run = detect({"--skeleton", skeleton.string(), "--any-skeleton", "--out", out()}, {}, kElephant);
+  EXPECT_NE(run.exitCode, 124) << "hung";
+  EXPECT_TRUE(run.exitCode == 0 || run.exitCode == 3) << run.err;
+}
+
+TEST_F(CliHardening, ResultRegionIdsOutOfRangeAreRefused) {
+  ASSERT_EQ(detect({"--skeleton", kSkeleton.string(), "--out", out()}).exitCode, 0);
+  nlohmann::json root = nlohmann::json::parse(readText(m_scratch / "r.json"));
+  ASSERT_FALSE(root["regions"].empty());
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, long long>>{{"id", 1000000000}, {"partner", 4294967296LL}, {"id", -1}}) {
+    nlohmann::json bad = root;
+    bad["regions"][0][key] = value;
+    writeText(m_scratch / "bad.json", bad.dump());
+    const RunResult eval = runSymskelIn(
+        {}, {"eval", "--cloud", kCloud.string(), "--result", (m_scratch / "bad.json").string(), "--truth", "none.txt"},
+        m_scratch, kHang);
+    expectOneLineError(eval, 3, "bad.json: key '" + key + "': expected a whole number from 0 to ");
+  }
+}
+
+TEST_F(CliHardening, OneOutputNamedTwoWaysIsRefusedBeforeAnyWork) {
+  fs::create_directories(m_scratch / "x");
+  const std::string folder = m_scratch.path().string();
+  for (const std::string& labels : {folder + "/./s.ply", folder + "/x/../s.ply", folder + "//s.ply"}) {
+    const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", folder + "/s.ply", "--labels", labels});
+    expectOneLineError(run, 2, "--out and --labels name the same file");
+  }
+  EXPECT_FALSE(fs::exists(m_scratch / "s.ply"));
+}
+
+TEST_F(CliHardening, NamesThatAreNotUtf8AreWrittenIntoTheResult) {
+  const fs::path cloud = m_scratch / "caf\xe9.off";
+  fs::copy_file(kCloud, cloud);
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", out()}, {}, cloud);
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NO_THROW((void)nlohmann::json::parse(readText(m_scratch / "r.json")));
+}
+
+TEST_F(CliHardening, ACloudAtOnePointIsNamedNotItsSkeleton) {
+  std::string text;
+  for (int i = 0; i < 30; ++i) text += "0 0 0\n";
+  const fs::path cloud = m_scratch / "z.xyz";
+  writeText(cloud, text);
+  expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", out()}, {}, cloud), 3,
+                     "z.xyz: all points coincide");
+}
+
+TEST_F(CliHardening, AnEmptyOrBinaryParameterFileIsExit2) {
+  const fs::path params = m_scratch / "p.json";
+  for (const std::string& text : {std::string(), std::string("{\"a\"\0: 1}", 9)}) {
+    writeText(params, text);
+    expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--params", params.string(), "--out", out()}), 2,
+                       "p.json: ");
+  }
+}
+
+TEST_F(CliHardening, AnOutputNameNearTheLengthLimitIsWritten) {
+  const fs::path result = m_scratch / (std::string(250, 'a') + ".json");
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", result.string()});
+  EXPECT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_TRUE(fs::exists(result));
 }
 
 }  // namespace
