@@ -89,9 +89,8 @@ struct ElectorResult {
 };
 
 /// The most Eq. 1 tests the Symmetry-Support filter may make (candidates × the pairs support is counted among):
-/// about 3 s on two cores (2026-12-24: 1.4·10⁹ tests in 3.8 s). The shapes of shared/data need at most 2·10⁶
-/// (lion.off, 1,438 candidates); a 61-node star of 60 equal arms (3,001 refined nodes, 356,357 candidates of
-/// which every one supports every other) 1.3·10¹¹, hours and tens of GB.
+/// a few seconds (README: Limits). Real shapes need at most 2·10⁶; a 61-node star of 60 equal arms (3,001 refined
+/// nodes, 356,357 candidates of which every one supports every other) 1.3·10¹¹, hours and tens of GB.
 inline constexpr double kMaxSupportTests = 1e9;
 
 /// The most pair distances (Eq. 2) the intrinsic deviations of all electors may take together: each elector

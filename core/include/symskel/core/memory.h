@@ -32,9 +32,8 @@ struct MemoryEstimate {
                                                      std::size_t points = 0);
 
 /// Sets `bytes` bytes at `data` to zero, the threads sharing the work. For an array just allocated that is its
-/// first touch: on this project's build machine (a paravirtualised VM) the first write to a page costs ~9 µs in
-/// one thread, ~5 µs a page with two writing at once, and an array that one thread then fills at random (the
-/// SCM's transposed half) paid it serially: 4.7 ms for the 2 MB of the elephant's 2,000-sample SCM.
+/// first touch, whose page faults are expensive on virtual machines; an array that one thread then fills at random
+/// (the SCM's transposed half) would pay them serially.
 void zeroInParallel(void* data, std::size_t bytes);
 
 /// "1.5 GB", "820 MB", "12 kB" (powers of 1024, one decimal below 10), for messages.

@@ -54,8 +54,8 @@ struct ScmOptions {
   /// many); every later sample takes the cluster and SFE row of its nearest core sample on its own or an adjacent
   /// node (nearestCoreSamples, regions.h; applied by the pipeline's spectral stage).
   /// 0: all samples, as the paper. 10,000: the SCM has O(M²/N) non-zeros and its eigenproblem grows faster
-  /// still; at 50,000 samples of a 1M-point elephant they were 78M non-zeros and a factorisation that ran for
-  /// more than 4 minutes at 7 GB, at 10,000 samples the stage takes about 3 s, and below it nothing changes.
+  /// still, so that a few tens of thousands of samples of a large cloud already cost minutes and gigabytes
+  /// (README: Large inputs), while below the bound nothing changes.
   int maxSamples = 10000;
   friend bool operator==(const ScmOptions&, const ScmOptions&) = default;
 };
@@ -66,8 +66,7 @@ struct ScmOptions {
 }
 
 /// An Eigen::SparseMatrix<double> that moves. Eigen 3.4's has neither a move constructor nor a move assignment,
-/// so moving one copies it: the pipeline's `make_shared<ScmResult>(buildScm(...))` copied the 2,000-sample SCM
-/// of the elephant (2 MB; the SCM stage 16 → 11.5 ms in a fresh process).
+/// so moving one copies it, and the pipeline's `make_shared<ScmResult>(buildScm(...))` copied every SCM once more.
 class MovableSparseMatrix : public Eigen::SparseMatrix<double> {
  public:
   using Base = Eigen::SparseMatrix<double>;

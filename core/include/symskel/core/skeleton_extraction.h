@@ -84,10 +84,9 @@ struct SkeletonExtractionOptions {
   JunctionOptions junctions;
   std::uint64_t seed = 1;  ///< picks the first ball of the sampling (as SamplingOptions::seed picks the first sample)
   /// A larger cloud is skeletonised from this many of its points (a seeded uniform random subset), and every other
-  /// point takes the node of its nearest chosen point; 0: all points, as Cao 2010. Not in Cao 2010. Measured: the
-  /// contraction's time and memory grow faster than the point count (the seeded synthetic quadruped: 10K points
-  /// 1 s, 100K 15–41 s and 344 MiB; 1M points > 3 GB and several minutes, 10M would not fit in 24 GB); 100,000
-  /// points give the quadruped the same 48 nodes as its full 100K cloud, at 100K the limit changes nothing.
+  /// point takes the node of its nearest chosen point; 0: all points, as Cao 2010. Not in Cao 2010. The
+  /// contraction's time and memory grow faster than the point count (README: Large inputs); a subset of 100,000
+  /// gives the synthetic quadruped the same nodes as its full cloud.
   int maxPoints = 100000;
   /// Used by chooseSkeleton (skeleton_choice.h), not by extractSkeleton; not in Cao 2010, whose single extraction
   /// is candidates = 1. Skeletons extracted with the seeds seed … seed + candidates − 1, each detected, and the one

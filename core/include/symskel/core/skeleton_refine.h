@@ -35,8 +35,8 @@ struct RefinedSkeleton {
 };
 
 /// The most nodes a refined skeleton may have. The detection's N×N stages (geodesics, the candidate pairs, the
-/// votes) then stay below about 1.5 GB and a few seconds; the skeletons of real shapes have 150–350 after
-/// refinement (tosca, FAUST, the meshes of shared/data: 169–323), the bundled elephant's 191. Only a skeleton
+/// votes) then stay within a few seconds and under 2 GB (docs/results.md, README: Limits); the skeletons of real
+/// shapes have 150–350 nodes after refinement, the bundled elephant's 191. Only a skeleton
 /// whose bones are long for its maximal path (a complete graph on 30 nodes: 31,000 nodes) or a refine.spacing far
 /// below the default reaches it.
 inline constexpr std::size_t kMaxRefinedNodes = 5000;

@@ -26,8 +26,8 @@ void checkLoadMemory(std::string_view file, std::uint64_t fileBytes, double byte
 
 /// Process set-up for the executables (symskel, symskel-studio; call once at start): the C library keeps freed
 /// blocks of up to 64 MB for reuse instead of handing each one back to the kernel. glibc returns blocks above
-/// 128 KB at once, and the next stage's allocations then fault the same pages in again: at 2,000 samples that
-/// was 1,800 page faults and some 10% of the spectral stage per run (measured with perf stat, 2026-12-17).
+/// 128 KB at once, and the next stage's allocations then fault the same pages in again (a tenth of the spectral
+/// stage at 2,000 samples).
 /// Blocks above 64 MB (the large inputs' arrays) are still returned when freed.
 void reuseFreedMemory();
 
