@@ -8,6 +8,7 @@
 
 #include "symskel/core/error.h"
 #include "symskel/core/evaluation.h"
+#include "symskel/core/memory.h"
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/skeleton_extraction.h"
@@ -429,7 +430,14 @@ DenseComparison compareDense(const BenchInput& input, const core::Params& params
   out.sparseRegions = out.sparse.last.stats.regions;
 
   const core::StageTimings& t = out.sparse.timings;
-  if (smaller != nullptr && !smaller->estimated) {
+  // Beyond core::kMaxDenseSamples the pipeline refuses the dense reference: its time is only predicted.
+  const bool refused = static_cast<std::size_t>(out.samples) > core::kMaxDenseSamples;
+  if (refused && smaller == nullptr) {
+    throw UsageError("the dense reference covers at most " + std::to_string(core::kMaxDenseSamples) +
+                     " samples; its time at " + std::to_string(out.samples) +
+                     " is predicted from a smaller count given first (e.g. 2000," + std::to_string(out.samples) + ")");
+  }
+  if (smaller != nullptr && (!smaller->estimated || refused)) {
     // Predict the dense run from a measured smaller one: the dense SCM visits M² point pairs, the dense
     // eigensolver costs O(M³); the other stages are those of the sparse run at this size.
     const double ratio = static_cast<double>(out.samples) / static_cast<double>(smaller->samples);
@@ -437,7 +445,7 @@ DenseComparison compareDense(const BenchInput& input, const core::Params& params
     predicted.scm = smaller->dense.scm * ratio * ratio;
     predicted.spectral = smaller->dense.spectral * ratio * ratio * ratio;
     predicted.total = t.total - t.scm - t.spectral + predicted.scm + predicted.spectral;
-    if (predicted.total > 1000 * limitSeconds) {
+    if (refused || predicted.total > 1000 * limitSeconds) {
       out.dense = predicted;
       out.estimated = true;
       return out;

@@ -82,7 +82,7 @@ HoleArgument parseHole(const std::string& text) {
 
 /// One 0-based point index per line (or separated by spaces / commas); '#' starts a comment.
 std::vector<int> readIndexFile(const std::string& path) {
-  const std::string text = io::parsing::readWholeFile(path);
+  const std::string text = io::parsing::readWholeFile(path, io::parsing::textLimits());
   io::parsing::LineReader reader(text, path, {.commas = true, .comment = '#'});
   std::vector<int> indices;
   while (reader.next()) {

@@ -353,6 +353,12 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     checkDetectionMemory(estimateDetectionMemory(nodes, sampleCount, params, in.cloud.size()), s.memoryLimit, nodes,
                          refined, sampleCount, in.skeletonName, in.cloud.size(), in.cloudName);
   };
+  if ((p.scm.dense || p.spectral.dense) && scmSpan(sampleCount, p.scm) > kMaxDenseSamples) {
+    throw ParameterError("sampling.count: " + std::to_string(scmSpan(sampleCount, p.scm)) +
+                         " samples with the dense reference (scm.dense, spectral.dense): at most " +
+                         std::to_string(kMaxDenseSamples) +
+                         " (its eigensolver grows with the cube of the count); use fewer samples or the sparse path");
+  }
   Params withoutDense = p;
   withoutDense.scm.dense = false;
   withoutDense.spectral.dense = false;

@@ -625,9 +625,11 @@ Mesh parseMesh(std::string_view bytes, const std::string& file) {
   return mesh;
 }
 
-/// Memory for loading, per byte of the file: the file itself, its points decoded (24 bytes per 12-byte binary
-/// point, 48 with normals) and the cloud made from them.
+/// Memory for loading, per byte of the file: the file itself and the cloud decoded from it (24 bytes per 12-byte
+/// binary point, 48 with normals). A PLY passes through its parsed properties first (a double per value, as many
+/// bytes again as the cloud): 5 × its size, as measured (1M float points, 12 MB: 65 MB peak).
 constexpr double kLoadBytesPerFileByte = 3.0;
+constexpr double kLoadBytesPerPlyByte = 5.0;
 
 /// `memoryLimit`: the loading memory is checked against it (0: not), after the file's first bytes were seen to be
 /// of its format.
@@ -642,6 +644,7 @@ Mesh readMesh(const std::filesystem::path& path, std::uint64_t memoryLimit = 0) 
   limits.memoryPerByte = kLoadBytesPerFileByte;
   limits.memoryLimit = memoryLimit;
   if (ext == ".ply") {
+    limits.memoryPerByte = kLoadBytesPerPlyByte;
     limits.magic = "ply";
     limits.magicWhat = "expected 'ply' on the first line";
   } else {

@@ -91,7 +91,9 @@ void writeFlaggedCloud(const fs::path& path, const core::PointCloud& cloud,
 }
 
 std::vector<std::uint8_t> readSynthesizedFlags(const fs::path& path) {
-  return parseSynthesizedFlags(parsing::readWholeFile(path), path.string());
+  const bool xyz = lowerExtension(path) == ".xyz";  // text; a PLY or PCD may be binary
+  return parseSynthesizedFlags(parsing::readWholeFile(path, xyz ? parsing::textLimits() : parsing::ReadLimits{}),
+                               path.string());
 }
 
 std::vector<std::uint8_t> parseSynthesizedFlags(std::string_view bytes, const std::string& file) {

@@ -51,9 +51,9 @@ SymmetryTruth readVertexPair(const fs::path& path, const fs::path& partnerPath, 
     parsing::fail(path.string(), "its partner list " + partnerPath.string() +
                                      " does not exist (line i of one names the partner of line i of the other)");
   }
-  const std::string vertices = parsing::readWholeFile(path);
-  return parseVertexListPair(vertices, path.string(), parsing::readWholeFile(partnerPath), partnerPath.string(),
-                             pointCount);
+  const std::string vertices = parsing::readWholeFile(path, parsing::textLimits());
+  return parseVertexListPair(vertices, path.string(), parsing::readWholeFile(partnerPath, parsing::textLimits()),
+                             partnerPath.string(), pointCount);
 }
 
 }  // namespace
@@ -71,7 +71,7 @@ SymmetryTruth readSymmetryTruth(const fs::path& path, std::size_t pointCount,
                                 const std::optional<fs::path>& partnerList) {
   if (partnerList) return readVertexPair(path, *partnerList, pointCount);
   if (const auto partner = partnerVertexList(path)) return readVertexPair(path, *partner, pointCount);
-  return parsePartnerList(parsing::readWholeFile(path), path.string(), pointCount);
+  return parsePartnerList(parsing::readWholeFile(path, parsing::textLimits()), path.string(), pointCount);
 }
 
 SymmetryTruth parseVertexListPair(std::string_view vertices, const std::string& name, std::string_view partners,
@@ -124,7 +124,7 @@ SymmetryTruth parsePartnerList(std::string_view text, const std::string& name, s
 }
 
 std::vector<int> readPartLabels(const fs::path& path, std::size_t pointCount) {
-  return parsePartLabels(parsing::readWholeFile(path), path.string(), pointCount);
+  return parsePartLabels(parsing::readWholeFile(path, parsing::textLimits()), path.string(), pointCount);
 }
 
 std::vector<int> parsePartLabels(std::string_view text, const std::string& name, std::size_t pointCount) {

@@ -655,5 +655,21 @@ TEST_F(CliHardening, AnOutputNameNearTheLengthLimitIsWritten) {
   EXPECT_TRUE(fs::exists(result));
 }
 
+TEST_F(CliHardening, TheDenseReferenceIsBoundedBeforeAnyWork) {
+  expectOneLineError(detect({"--skeleton", (samplesDir() / "elephant.tgf").string(), "--set", "spectral.dense=true",
+                             "--set", "sampling.count=100000", "--out", out()},
+                            {}, kElephant),
+                     2, "samples with the dense reference (scm.dense, spectral.dense): at most 4000");
+}
+
+TEST_F(CliHardening, ABinaryFileAsATruthIsNamedSo) {
+  ASSERT_EQ(detect({"--skeleton", kSkeleton.string(), "--out", out()}).exitCode, 0);
+  const fs::path truth = m_scratch / "nul.txt";
+  writeText(truth, std::string(100, '\0'));
+  const RunResult eval = runSymskelIn(
+      {}, {"eval", "--cloud", kCloud.string(), "--result", out(), "--truth", truth.string()}, m_scratch, kHang);
+  expectOneLineError(eval, 3, "nul.txt: byte 0: a NUL byte: expected a text file");
+}
+
 }  // namespace
 }  // namespace symskel::cli::test

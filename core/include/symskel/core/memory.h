@@ -11,6 +11,11 @@
 
 namespace symskel::core {
 
+/// The most samples the dense reference (`scm.dense`, `spectral.dense`) may cover: its eigensolver grows with the
+/// cube of the count and runs for minutes beyond this whatever memory there is (README: Limits). The pipeline
+/// refuses more with a ParameterError.
+inline constexpr std::size_t kMaxDenseSamples = 4000;
+
 struct MemoryEstimate {
   std::uint64_t skeletonBytes = 0;  ///< the arrays over node pairs (grow with N²)
   std::uint64_t sampleBytes = 0;    ///< the arrays over sample pairs of the dense reference (grow with M²)

@@ -40,6 +40,13 @@ inline constexpr std::uint64_t kMaxResultFileBytes = std::uint64_t{1} << 30;
 /// regular file (a FIFO, a device, a socket: refused without waiting on it), larger than `limits.maxBytes`,
 /// (for text) binary in its first 4 kB, not starting with `limits.magic`, or empty.
 [[nodiscard]] std::string readWholeFile(const std::filesystem::path& path, const ReadLimits& limits = {});
+/// The limits of a text format of no size bound: a NUL byte in the first 4 kB is refused (a binary file named
+/// as a truth, index or flag list is said to be one, not read as numbers).
+[[nodiscard]] inline ReadLimits textLimits() {
+  ReadLimits limits;
+  limits.text = true;
+  return limits;
+}
 
 [[noreturn]] void fail(const std::string& file, const std::string& what);
 [[noreturn]] void failAtLine(const std::string& file, std::size_t line, const std::string& what);
