@@ -6,6 +6,7 @@
 
 #include "symskel/core/error.h"
 #include "symskel/io/memory_limit.h"
+#include "symskel/io/output.h"
 
 #include <algorithm>
 #include <exception>
@@ -98,6 +99,7 @@ int run(const std::vector<std::string>& arguments) {
 int main(int argc, char** argv) {
   using namespace symskel;
   io::reuseFreedMemory();
+  io::removeTemporariesOnSignals();
   try {
     const std::vector<std::string> arguments(argv + 1, argv + argc);
     return cli::run(arguments);

@@ -78,10 +78,12 @@ extern "C" void removeTemporariesAndResignal(int signal) {
 }
 
 constexpr std::array<int, 3> kCleanupSignals = {SIGTERM, SIGHUP, SIGINT};
+bool g_handleSignals = false;  // removeTemporariesOnSignals(): set once at start, before any thread
 
 /// Installs the handler for each cleanup signal whose action is the default (a program's own handler, such as
 /// the CLI's SIGINT cancellation while it computes, is left alone).
 void installCleanupHandler() {
+  if (!g_handleSignals) return;
   for (const int signal : kCleanupSignals) {
     struct sigaction current {};
     if (::sigaction(signal, nullptr, &current) != 0 || current.sa_handler != SIG_DFL) continue;
@@ -495,6 +497,8 @@ void OutputGroup::commit() {
   dropKept();
   m_staged.clear();
 }
+
+void removeTemporariesOnSignals() { g_handleSignals = true; }
 
 std::string newRunId() {
   std::random_device entropy;

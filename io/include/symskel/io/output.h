@@ -46,9 +46,10 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
 /// targets' folders, so that two runs writing the same outputs commit one after the other, and renames the
 /// temporaries in the order staged — stage the main result (the result JSON, which names the other files) last.
 /// If a rename fails part way, the files already replaced get their previous contents back. Temporaries not
-/// committed are removed by the destructor and, for SIGTERM, SIGHUP and SIGINT arriving while they exist (and
-/// the signal's action is the default), by a handler that then lets the signal end the process as it would have;
-/// those left by a process that was killed outright are removed by a later write next to them.
+/// committed are removed by the destructor and, after removeTemporariesOnSignals(), for SIGTERM, SIGHUP and SIGINT
+/// arriving while they exist (and the signal's action is the default), by a handler that then lets the signal
+/// end the process as it would have; those left by a process killed outright are removed by a later write next
+/// to them.
 class OutputGroup {
  public:
   OutputGroup() = default;
@@ -72,6 +73,12 @@ class OutputGroup {
   void discard(Staged& staged) noexcept;
   std::vector<Staged> m_staged;
 };
+
+/// Process set-up for a command-line program (call once at start): from then on, while an OutputGroup holds
+/// temporaries, SIGTERM, SIGHUP and SIGINT whose action is the default remove them before the signal ends the
+/// process, and a signal during a commit's renames waits for them. Without it (the studio, library users) signals
+/// keep their actions; temporaries a killed process leaves are removed by a later write beside them.
+void removeTemporariesOnSignals();
 
 /// A fresh random id for the files of one run (16 hex digits), e.g. to tie a labelled PLY to its result JSON.
 [[nodiscard]] std::string newRunId();
