@@ -608,42 +608,9 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
     hole.pairs = used;
     if (undetermined) hole.notes.push_back(CompletionNote::PlaneUndetermined);
 
-    // Transport every point of the nodes within 3σ of a source along the skeleton (the voted pairs are sparse
-    // on some shapes; this bridges the unpaired nodes between them): a Gaussian-weighted average (§4.6) of its
-    // images under the transforms of the pairs whose source lies within 3σ of the point's node.
     std::vector<Vec3> moved;
     std::vector<Vec3> movedNormals;
     std::vector<int> origin;
-    for (int k = 0; k < static_cast<int>(nodes.size()); ++k) {
-      if ((nodes[static_cast<std::size_t>(k)] - c).norm() <= r) continue;  // not intact
-      std::vector<std::size_t> nearby;
-      for (std::size_t j = 0; j < used.size(); ++j) {
-        if (g(k, used[j].source) <= 3 * sigma) nearby.push_back(j);
-      }
-      if (nearby.empty()) continue;
-      for (const int p : data.nodePoints[static_cast<std::size_t>(k)]) {
-        const Vec3& x = points[static_cast<std::size_t>(p)];
-        std::vector<double> d2(nearby.size());
-        double least = std::numeric_limits<double>::infinity();
-        for (std::size_t q = 0; q < nearby.size(); ++q) {
-          d2[q] = (x - nodes[static_cast<std::size_t>(used[nearby[q]].source)]).squaredNorm();
-          least = std::min(least, d2[q]);
-        }
-        Vec3 position = Vec3::Zero();
-        Vec3 normal = Vec3::Zero();
-        double total = 0;
-        for (std::size_t q = 0; q < nearby.size(); ++q) {
-          const double w = std::exp(-(d2[q] - least) / (2 * sigma * sigma));
-          const NodeTransform& transform = transforms[nearby[q]];
-          position += w * (transform.linear * x + transform.offset);
-          if (normals) normal += w * (transform.linear * in.cloud->normals[static_cast<std::size_t>(p)]);
-          total += w;
-        }
-        moved.push_back(position / total);
-        if (normals) movedNormals.push_back(normal.norm() > kTiny ? Vec3(normal.normalized()) : Vec3::UnitZ());
-        origin.push_back(p);
-      }
-    }
     // Beyond the paper: the surface across from the rim, carried by the point map's reflections.
     if (options.mappedTransport && in.pointMap != nullptr && in.samples != nullptr &&
         in.pointMap->partnerPoint.size() == in.samples->size() && in.pointMap->nodeHasFit.size() == nodes.size()) {
@@ -704,10 +671,44 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
           mappedOrigin.push_back(y);
         }
       }
-      if (!mapped.empty()) {
-        moved = std::move(mapped);
-        movedNormals = std::move(mappedNormals);
-        origin = std::move(mappedOrigin);
+      moved = std::move(mapped);
+      movedNormals = std::move(mappedNormals);
+      origin = std::move(mappedOrigin);
+    }
+    // §4.6, where the point map gave nothing to carry: transport every point of the nodes within 3σ of a source
+    // along the skeleton (the voted pairs are sparse on some shapes; this bridges the unpaired nodes between
+    // them), a Gaussian-weighted average of its images under the transforms of the pairs whose source lies
+    // within 3σ of the point's node.
+    if (moved.empty()) {
+      for (int k = 0; k < static_cast<int>(nodes.size()); ++k) {
+        if ((nodes[static_cast<std::size_t>(k)] - c).norm() <= r) continue;  // not intact
+        std::vector<std::size_t> nearby;
+        for (std::size_t j = 0; j < used.size(); ++j) {
+          if (g(k, used[j].source) <= 3 * sigma) nearby.push_back(j);
+        }
+        if (nearby.empty()) continue;
+        for (const int p : data.nodePoints[static_cast<std::size_t>(k)]) {
+          const Vec3& x = points[static_cast<std::size_t>(p)];
+          std::vector<double> d2(nearby.size());
+          double least = std::numeric_limits<double>::infinity();
+          for (std::size_t q = 0; q < nearby.size(); ++q) {
+            d2[q] = (x - nodes[static_cast<std::size_t>(used[nearby[q]].source)]).squaredNorm();
+            least = std::min(least, d2[q]);
+          }
+          Vec3 position = Vec3::Zero();
+          Vec3 normal = Vec3::Zero();
+          double total = 0;
+          for (std::size_t q = 0; q < nearby.size(); ++q) {
+            const double w = std::exp(-(d2[q] - least) / (2 * sigma * sigma));
+            const NodeTransform& transform = transforms[nearby[q]];
+            position += w * (transform.linear * x + transform.offset);
+            if (normals) normal += w * (transform.linear * in.cloud->normals[static_cast<std::size_t>(p)]);
+            total += w;
+          }
+          moved.push_back(position / total);
+          if (normals) movedNormals.push_back(normal.norm() > kTiny ? Vec3(normal.normalized()) : Vec3::UnitZ());
+          origin.push_back(p);
+        }
       }
     }
     hole.transported = moved.size();

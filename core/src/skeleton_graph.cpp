@@ -43,8 +43,16 @@ void validateSkeleton(const Skeleton& skeleton, const std::string& source) {
   }
 }
 
-bool skeletonFitsCloud(const Skeleton& skeleton, const std::vector<Vec3>& points) {
-  if (skeleton.nodes.empty() || points.empty()) return true;
+namespace {
+
+/// Where the skeleton's box sits against the cloud's: its centre inside the cloud's box (with a margin of a tenth
+/// of the diagonal), and the ratio of the two diagonals.
+struct Placement {
+  bool inside = false;
+  double scale = 0;
+};
+
+Placement placement(const Skeleton& skeleton, const std::vector<Vec3>& points) {
   const BoundingBox cloud = boundingBox(points);
   const BoundingBox bones = boundingBox(skeleton.nodes);
   const double diagonal = std::max(cloud.diagonal(), 1e-12);
@@ -52,8 +60,15 @@ bool skeletonFitsCloud(const Skeleton& skeleton, const std::vector<Vec3>& points
   const Vec3 centre = 0.5 * (bones.min + bones.max);
   const bool inside =
       (centre.array() >= (cloud.min - margin).array()).all() && (centre.array() <= (cloud.max + margin).array()).all();
-  const double scale = bones.diagonal() / diagonal;
-  return inside && scale >= 0.15 && scale <= 2.0;
+  return {inside, bones.diagonal() / diagonal};
+}
+
+}  // namespace
+
+bool skeletonFitsCloud(const Skeleton& skeleton, const std::vector<Vec3>& points) {
+  if (skeleton.nodes.empty() || points.empty()) return true;
+  const Placement at = placement(skeleton, points);
+  return at.inside && at.scale >= 0.15 && at.scale <= 2.0;
 }
 
 bool skeletonForeignToCloud(const Skeleton& skeleton, const std::vector<Vec3>& points) {
@@ -64,15 +79,8 @@ bool skeletonForeignToCloud(const Skeleton& skeleton, const std::vector<Vec3>& p
     if (!p.allFinite()) return false;
   }
   if (!cloudSpanProblem(points).empty()) return false;
-  const BoundingBox cloud = boundingBox(points);
-  const BoundingBox bones = boundingBox(skeleton.nodes);
-  const double diagonal = std::max(cloud.diagonal(), 1e-12);
-  const Vec3 margin = Vec3::Constant(0.1 * diagonal);
-  const Vec3 centre = 0.5 * (bones.min + bones.max);
-  const bool inside =
-      (centre.array() >= (cloud.min - margin).array()).all() && (centre.array() <= (cloud.max + margin).array()).all();
-  const double scale = bones.diagonal() / diagonal;
-  return !inside || scale > 2.0 || scale < 0.01;
+  const Placement at = placement(skeleton, points);
+  return !at.inside || at.scale > 2.0 || at.scale < 0.01;
 }
 
 Skeleton withUniqueEdges(const Skeleton& skeleton) {

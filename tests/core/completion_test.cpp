@@ -34,10 +34,8 @@ struct CutShape {
   int foot = -1;  ///< the terminal node of the cut limb
 };
 
-/// Cuts the ball of `radius` about the middle of the bone ending in the lowest terminal node (a foot; a hind foot
-/// for the quadruped when `hind`): a limb segment.
-CutShape cutLowerLimb(SyntheticShape shape, double radius, bool hind) {
-  const Skeleton& skeleton = shape.skeleton;
+/// The lowest terminal node (a foot; a hind foot, z ≤ 0, when `hind`).
+int lowestFoot(const Skeleton& skeleton, bool hind) {
   std::vector<int> degree(skeleton.nodes.size(), 0);
   for (const auto& [a, b] : skeleton.edges) ++degree[a], ++degree[b];
   int foot = -1;
@@ -46,6 +44,14 @@ CutShape cutLowerLimb(SyntheticShape shape, double radius, bool hind) {
     if (degree[v] != 1 || (hind && p.z() > 0)) continue;
     if (foot < 0 || p.y() < skeleton.nodes[foot].y()) foot = v;
   }
+  return foot;
+}
+
+/// Cuts the ball of `radius` about the middle of the bone ending in the lowest terminal node (a foot; a hind foot
+/// for the quadruped when `hind`): a limb segment.
+CutShape cutLowerLimb(SyntheticShape shape, double radius, bool hind) {
+  const Skeleton& skeleton = shape.skeleton;
+  const int foot = lowestFoot(skeleton, hind);
   int bone = -1;
   for (std::size_t e = 0; e < skeleton.edges.size(); ++e) {
     if (skeleton.edges[e].second == foot) bone = static_cast<int>(e);
@@ -228,14 +234,7 @@ TEST(Completion, FillsACutHindLegOfTheQuadrupedGivenAsPaintedIndices) {
 /// flank that leaves the limb whole.
 CutShape cutThighFlank(SyntheticShape shape, double radiusInLimbs, bool hind) {
   const Skeleton& skeleton = shape.skeleton;
-  std::vector<int> degree(skeleton.nodes.size(), 0);
-  for (const auto& [a, b] : skeleton.edges) ++degree[a], ++degree[b];
-  int foot = -1;
-  for (int v = 0; v < skeleton.nodeCount(); ++v) {
-    const Vec3& p = skeleton.nodes[v];
-    if (degree[v] != 1 || (hind && p.z() > 0)) continue;
-    if (foot < 0 || p.y() < skeleton.nodes[foot].y()) foot = v;
-  }
+  const int foot = lowestFoot(skeleton, hind);
   int knee = -1;
   for (const auto& [a, b] : skeleton.edges) {
     if (b == foot) knee = a;
