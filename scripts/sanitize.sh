@@ -11,6 +11,11 @@
 # accept a sanitizer's exit code); the run fails when there is one and prints them. Suppressions, if any, are in
 # scripts/sanitizers/lsan.supp and tsan.supp: narrow, commented entries for the system libraries, never SymSkel's
 # own code.
+# One failure is not a finding: LeakSanitizer's stop-the-world tracer itself sometimes dies ("Tracer caught signal
+# 11 ... LeakSanitizer has encountered a fatal error", google/sanitizers#1353), rarely and in a different process
+# each time. Such a log holds no report on SymSkel's code, only that its leak check could not run; the tests of that
+# executable are run again (at most twice) so that the check does run, and the run fails if the crash recurs in
+# every retry or any real report appears. Each retry is printed with the log that caused it.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -50,13 +55,13 @@ else
   tests=(-R '^(Pipeline|Document)\.|^StudioWindow\.(AThresholdChange|CtrlZ|CancelStops)|^StudioSkeleton\.|^CompletionPanelTest\.(CancelDrops|WithoutACurrentResult)|^EvaluationPanel\.ShowsTheCoresFigures|^StudioWindowClose\.|^StudioRecovery\.')
 fi
 
-rm -rf "${logs}"
+rm -rf "${logs}" "${logs}"-retry-*
 mkdir -p "${logs}"
 # A suppressions file is used where there is one (scripts/sanitizers/lsan.supp, tsan.supp).
 suppressions() {
   if [[ -f "${sanitizers}/$1.supp" ]]; then echo "suppressions=${sanitizers}/$1.supp:print_suppressions=0"; fi
 }
-export ASAN_OPTIONS="log_path=${logs}/asan:detect_leaks=1:check_initialization_order=1:strict_init_order=1"
+export ASAN_OPTIONS="log_path=${logs}/asan:log_exe_name=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1"
 if [[ "${mode}" == address ]]; then
   # dlclose() as a no-op (scripts/sanitizers/no_dlclose.c): the GL driver's allocations stay attributable.
   # verify_asan_link_order=0: the preloaded library comes before the ASan runtime in the load order.
@@ -75,13 +80,78 @@ TSAN_OPTIONS="log_path=${logs}/tsan:second_deadlock_stack=1:ignore_noninstrument
 export TSAN_OPTIONS
 
 # 2700 s per test (scripts/test.sh allows 900 s): the instrumented code runs several times slower than Release.
-ctest_command=(ctest --test-dir "${build_dir}" --output-on-failure -j2 --no-tests=error --timeout 2700 "${tests[@]}")
+run_tests() {
+  local command=(ctest --test-dir "${build_dir}" --output-on-failure -j2 --no-tests=error --timeout 2700 "$@")
+  if [[ -z "${DISPLAY:-}" ]] && command -v xvfb-run >/dev/null; then
+    xvfb-run -a -s "-screen 0 1280x800x24 -noreset" "${command[@]}"
+  else
+    "${command[@]}"
+  fi
+}
+
+# True when the log holds nothing but LeakSanitizer's tracer crash: the signature, and no report of any kind.
+tracer_crash_only() {
+  grep -q 'Tracer caught signal' "$1" && grep -q 'LeakSanitizer has encountered a fatal error' "$1" &&
+    ! grep -qE 'ERROR: (Address|Leak|UndefinedBehavior|Thread)Sanitizer|runtime error:|SUMMARY:' "$1"
+}
+
+# The ctest label whose tests start the executable that wrote the log (log_exe_name: asan.EXE.PID). symskel and
+# symskel-studio are started by the cli, e2e and gui tests; anything else reruns every test of this mode.
+label_of_log() {
+  local name
+  name="$(basename "$1")"
+  name="${name#asan.}"
+  name="${name%.*}"
+  case "${name}" in
+    core_tests | test_support_tests) echo core ;;
+    io_tests | fuzz_regression_tests) echo io ;;
+    e2e_tests) echo e2e ;;
+    cli_tests) echo cli ;;
+    gui_tests | symskel-studio) echo gui ;;
+    symskel) echo 'cli|e2e|gui' ;;
+    *) echo 'core|io|cli|e2e|gui' ;;
+  esac
+}
+
 status=0
-if [[ -z "${DISPLAY:-}" ]] && command -v xvfb-run >/dev/null; then
-  xvfb-run -a -s "-screen 0 1280x800x24 -noreset" "${ctest_command[@]}" || status=$?
-else
-  "${ctest_command[@]}" || status=$?
-fi
+run_tests "${tests[@]}" || status=$?
+
+for retry in 1 2; do
+  reports=("${logs}"/*)
+  [[ -e "${reports[0]}" ]] || break
+  labels=()
+  for report in "${reports[@]}"; do
+    if [[ "${mode}" != address ]] || ! tracer_crash_only "${report}"; then
+      labels=()
+      break
+    fi
+    labels+=("$(label_of_log "${report}")")
+  done
+  ((${#labels[@]} > 0)) || break
+  rerun="$(printf '%s\n' "${labels[@]}" | tr '|' '\n' | sort -u | paste -sd '|')"
+  for report in "${reports[@]}"; do
+    echo "sanitize.sh: LeakSanitizer's tracer crashed, no report ($(basename "${report}")):" >&2
+    sed 's/^/    /' "${report}" >&2
+  done
+  echo "sanitize.sh: retry ${retry} of 2: running the tests labelled '${rerun}' again" >&2
+  # The crashed logs are kept aside (BUILD/sanitizer-logs-retry-N/), out of the way of the next pass's check.
+  mkdir -p "${logs}-retry-${retry}"
+  mv "${reports[@]}" "${logs}-retry-${retry}/"
+  # A test that failed outside the labels run again keeps the run failed.
+  failed_log="${build_dir}/Testing/Temporary/LastTestsFailed.log"
+  if ((status != 0)) && [[ -f "${failed_log}" ]]; then
+    rerun_tests="$(ctest --test-dir "${build_dir}" -N -L "${rerun}" | sed -n 's/^ *Test *#[0-9]*: //p')"
+    while IFS=: read -r _ name; do
+      if ! grep -qxF "${name}" <<<"${rerun_tests}"; then
+        echo "sanitize.sh: ${name} failed and is not among the tests run again" >&2
+        sticky_failure=1
+      fi
+    done <"${failed_log}"
+  fi
+  status=0
+  run_tests -L "${rerun}" || status=$?
+done
+if ((${sticky_failure:-0} != 0 && status == 0)); then status=1; fi
 
 reports=("${logs}"/*)
 if [[ -e "${reports[0]}" ]]; then
