@@ -10,6 +10,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The static libraries go into the Python module (a shared object) and into users' programs: position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(SYMSKEL_BUILD_TESTS "Build the test suite" ON)
 option(SYMSKEL_FUZZ "Build the libFuzzer targets of the readers, tests/fuzz (needs clang; scripts/fuzz.sh)" OFF)
@@ -42,18 +44,37 @@ endif()
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)  # core/src/skeleton_mcf.cpp; header-only
 include(CGAL_Eigen3_support)
+include(GNUInstallDirs)
+
+# The libraries alone (for a program of one's own, examples/): -DSYMSKEL_BUILD_CLI=OFF -DSYMSKEL_BUILD_STUDIO=OFF
+# -DSYMSKEL_BUILD_TESTS=OFF needs neither Qt, VTK nor GoogleTest.
+option(SYMSKEL_BUILD_CLI "Build symskel, the command-line tool" ON)
+option(SYMSKEL_BUILD_STUDIO "Build symskel-studio (Qt6 + VTK 9)" ON)
+option(SYMSKEL_BUILD_PYTHON "Build the Python module symskel (python/; pybind11, NumPy)" ON)
+
+if(SYMSKEL_BUILD_TESTS)
+  enable_testing()  # before the folders that add tests (python/, examples/, tests/)
+endif()
 
 add_subdirectory(version)
 add_subdirectory(core)
 add_subdirectory(io)
-add_subdirectory(cli)
-option(SYMSKEL_BUILD_STUDIO "Build symskel-studio (Qt6 + VTK 9)" ON)
+if(SYMSKEL_BUILD_CLI OR SYMSKEL_BUILD_TESTS)  # the tests run the tool
+  add_subdirectory(cli)
+endif()
 if(SYMSKEL_BUILD_STUDIO)
   add_subdirectory(gui)
 endif()
+if(SYMSKEL_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+option(SYMSKEL_BUILD_EXAMPLES "Build examples/ (programs using the libraries) in this build" ON)
+if(SYMSKEL_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+include(installer/library.cmake)  # the CMake package: find_package(SymSkel) -> symskel::core, symskel::io
 
 if(SYMSKEL_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)  # tests/fuzz among them
 elseif(SYMSKEL_FUZZ)
   add_subdirectory(tests/fuzz)

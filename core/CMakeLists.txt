@@ -31,7 +31,9 @@ add_library(symskel_core
   src/synthetic_shapes.cpp
 )
 add_library(symskel::core ALIAS symskel_core)
-target_include_directories(symskel_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(symskel_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(symskel_core PROPERTIES EXPORT_NAME core)  # symskel::core when installed, as here
 target_link_libraries(symskel_core PUBLIC Eigen3::Eigen nanoflann::nanoflann PRIVATE Spectra::Spectra)
 # CGAL (header-only; its exact number types bring GMP and MPFR) for the mean curvature skeleton, in one file.
 target_link_libraries(symskel_core PRIVATE CGAL::CGAL CGAL::Eigen3_support)

@@ -17,6 +17,8 @@ add_library(symskel_io
   src/json_support.cpp
 )
 add_library(symskel::io ALIAS symskel_io)
-target_include_directories(symskel_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(symskel_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(symskel_io PROPERTIES EXPORT_NAME io)
 target_link_libraries(symskel_io PUBLIC symskel::core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 target_compile_options(symskel_io PRIVATE -Wall -Wextra -Wpedantic)

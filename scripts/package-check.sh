@@ -20,7 +20,8 @@ if [[ -z "${XDG_RUNTIME_DIR:-}" ]]; then
   mkdir -p -m 700 "${XDG_RUNTIME_DIR}"
 fi
 
-"${root}/scripts/build.sh" symskel symskel-studio
+# Everything: the package installs the libraries and the Python module as well as the two executables.
+"${root}/scripts/build.sh"
 version="$(sed -n 's/^CMAKE_PROJECT_VERSION:STATIC=//p' "${build_dir}/CMakeCache.txt")"
 [[ -n "${version}" ]] || die "no CMAKE_PROJECT_VERSION in ${build_dir}/CMakeCache.txt"
 rm -f "${build_dir}"/symskel_*.deb
@@ -48,7 +49,10 @@ for file in /usr/bin/symskel /usr/bin/symskel-studio /usr/share/symskel/translat
   /usr/share/symskel/samples/elephant.obj /usr/share/symskel/samples/elephant.tgf \
   /usr/share/symskel/samples/test_animation.off /usr/share/symskel/samples/test_animation.skeleton \
   /usr/share/symskel/samples/README.md /usr/share/applications/symskel-studio.desktop \
-  /usr/share/icons/hicolor/scalable/apps/symskel-studio.svg /usr/share/mime/packages/symskel.xml; do
+  /usr/share/icons/hicolor/scalable/apps/symskel-studio.svg /usr/share/mime/packages/symskel.xml \
+  /usr/include/symskel/core/pipeline.h /usr/include/symskel/io/cloud_io.h /usr/lib/libsymskel_core.a \
+  /usr/lib/libsymskel_io.a /usr/lib/cmake/SymSkel/SymSkelConfig.cmake /usr/lib/cmake/SymSkel/SymSkelTargets.cmake \
+  /usr/lib/python3/dist-packages/symskel/__init__.py; do
   grep -qx "${file}" "${work}/files" || die "the package does not contain ${file}"
 done
 
@@ -70,7 +74,14 @@ for program in symskel symskel-studio; do
     die "${program} needs a library that is not installed"
   fi
 done
+# The static libraries keep their symbols (CPACK_STRIP_FILES must not strip them) and the Python module imports.
+nm "${prefix}/lib/libsymskel_core.a" | grep -q detectSymmetry || die "libsymskel_core.a has no detectSymmetry symbol"
 cd "${work}"
+PYTHONPATH="${prefix}/lib/python3/dist-packages" /usr/bin/python3 -c "
+import symskel
+points, _, _ = symskel.read_cloud('${prefix}/share/symskel/samples/elephant.obj')
+result = symskel.detect(points, symskel.read_skeleton('${prefix}/share/symskel/samples/elephant.tgf'))
+print('python: the installed module found', len(result['regions']), 'regions')" || die "the installed Python module failed"
 
 "${prefix}/bin/symskel" --version | tee "${work}/version.txt"
 grep -Eq "^symskel ${version//./\\.} \\(git ([0-9a-f]{7,}(-dirty)?|unknown)\\)$" <(head -1 "${work}/version.txt") ||

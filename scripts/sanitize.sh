@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds SymSkel with sanitizers in a folder of its own and runs the tests there (RelWithDebInfo, gcc).
 #   scripts/sanitize.sh address   ASan + UBSan (any undefined behaviour aborts) and LeakSanitizer: the whole
-#                                 suite (labels core, io, cli, e2e, gui)
+#                                 suite but the Python module (labels core, io, cli, e2e, gui, examples)
 #   scripts/sanitize.sh thread    TSan, core built without OpenMP (libgomp is not instrumented: TSan would take
 #                                 every parallel loop for a race): the core pipeline's tests and the studio's
 #                                 background-worker, supersede and cancel tests
@@ -44,7 +44,7 @@ fi
 if [[ "${mode}" == address ]]; then
   export SYMSKEL_CMAKE_ARGS="${SYMSKEL_CMAKE_ARGS} -DSYMSKEL_OPENMP=ON"
   "${root}/scripts/build.sh"
-  tests=(-L 'core|io|cli|e2e|gui')
+  tests=(-L 'core|io|cli|e2e|gui|examples')
 else
   export SYMSKEL_CMAKE_ARGS="${SYMSKEL_CMAKE_ARGS} -DSYMSKEL_OPENMP=OFF"
   "${root}/scripts/build.sh" core_tests gui_tests
@@ -75,7 +75,7 @@ export UBSAN_OPTIONS="log_path=${logs}/ubsan:print_stacktrace=1:halt_on_error=1"
 # ignore_noninstrumented_modules: Debian's Qt is not built with TSan, and without it every allocation Qt makes in
 # one thread and frees in another (queued signals, QtConcurrent results) is reported (2,000+ reports in the studio
 # tests, measured 2026-12-17). What remains are the hand-offs through Qt's queued connections themselves, whose
-# mutex lives in libQt6Core where TSan cannot see it (README: Sanitizers).
+# mutex lives in libQt6Core where TSan cannot see it (CONTRIBUTING.md: Sanitizers).
 TSAN_OPTIONS="log_path=${logs}/tsan:second_deadlock_stack=1:ignore_noninstrumented_modules=1:$(suppressions tsan)"
 export TSAN_OPTIONS
 
@@ -108,8 +108,9 @@ label_of_log() {
     e2e_tests) echo e2e ;;
     cli_tests) echo cli ;;
     gui_tests | symskel-studio) echo gui ;;
+    detect_regions | extract_skeleton | complete_hole) echo examples ;;
     symskel) echo 'cli|e2e|gui' ;;
-    *) echo 'core|io|cli|e2e|gui' ;;
+    *) echo 'core|io|cli|e2e|gui|examples' ;;
   esac
 }
 

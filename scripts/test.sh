@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Configures and builds SymSkel with its tests, then runs every test (labels core, io, e2e, cli, gui).
+# Configures and builds SymSkel with its tests, then runs every test (labels core, io, e2e, cli, gui, examples,
+# python).
 # Without a $DISPLAY the run goes under Xvfb (GUI tests need an X server with OpenGL: docs/studio-vtk.md).
 #   scripts/test.sh [CTEST_ARGS...]     e.g. scripts/test.sh -L cli
 # Environment: SYMSKEL_BUILD_DIR, SYMSKEL_BUILD_TYPE, SYMSKEL_CMAKE_ARGS as for scripts/build.sh.

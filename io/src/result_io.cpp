@@ -196,9 +196,8 @@ class ResultReader {
 
 }  // namespace
 
-void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result, const ResultSource& source,
-                     const std::vector<std::filesystem::path>& protectedInputs, const core::SkeletonChoice* choice,
-                     OutputGroup* group) {
+std::string formatResultJson(const core::DetectionResult& result, const ResultSource& source,
+                             const core::SkeletonChoice* choice) {
   const auto array = [] { return OrderedJson::array(); };
   OrderedJson root;
   root["format"] = "symskel-result";
@@ -328,9 +327,15 @@ void writeResultJson(const std::filesystem::path& path, const core::DetectionRes
       {"preprocess", t.preprocess}, {"electors", t.electors}, {"vote", t.vote},       {"scm", t.scm},
       {"point_map", t.pointMap},    {"spectral", t.spectral}, {"regions", t.regions}, {"total", t.total}};
 
+  return root.dump(1, ' ', false, Json::error_handler_t::replace) + '\n';
+}
+
+void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result, const ResultSource& source,
+                     const std::vector<std::filesystem::path>& protectedInputs, const core::SkeletonChoice* choice,
+                     OutputGroup* group) {
+  const std::string text = formatResultJson(result, source, choice);
   writeFileAtomically(
-      path, [&](std::ostream& out) { out << root.dump(1, ' ', false, Json::error_handler_t::replace) << '\n'; },
-      protectedInputs, group);
+      path, [&](std::ostream& out) { out << text; }, protectedInputs, group);
 }
 
 StoredResult readResultJson(const std::filesystem::path& path) {

@@ -26,7 +26,7 @@ struct ResultSource {
   std::string run;
 };
 
-/// Writes the result JSON (README: "Result file"): format, version, source, params (every value used, by
+/// Writes the result JSON (docs/cli.md: "Result JSON"): format, version, source, params (every value used, by
 /// the names of core::parameterTable()), skeleton {nodes, edges} (refined), symmetric_node_pairs [[i,j,votes]],
 /// axis_nodes, samples, sample_nodes, clusters, regions [{id, kind, partner, cluster, samples (input indices)}],
 /// point_pairs [[i,j]] (input indices), stats {...}, timings_ms {preprocess, electors, vote, scm, point_map,
@@ -34,6 +34,9 @@ struct ResultSource {
 /// With `choice` (the skeleton was extracted), also skeleton_choice {rule, kept, candidates [{method, seed, nodes,
 /// terminals, junctions, confidence, agreement, error}]}; null otherwise. With a labels path in `source`, also
 /// outputs {labels, run}. With a `group`, staged in it (output.h).
+/// The text writeResultJson writes (the Python module returns it parsed).
+[[nodiscard]] std::string formatResultJson(const core::DetectionResult& result, const ResultSource& source,
+                                           const core::SkeletonChoice* choice = nullptr);
 void writeResultJson(const std::filesystem::path& path, const core::DetectionResult& result, const ResultSource& source,
                      const std::vector<std::filesystem::path>& protectedInputs = {},
                      const core::SkeletonChoice* choice = nullptr, OutputGroup* group = nullptr);
