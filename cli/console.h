@@ -6,7 +6,7 @@
 
 namespace symskel::cli {
 
-// The process exit codes of `symskel` (README: "Exit codes").
+// The process exit codes of `symskel` (docs/cli.md: "Exit codes").
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;      ///< output error or anything unexpected
 inline constexpr int kExitUsage = 2;        ///< bad command line or parameter (UsageError, ParameterError)

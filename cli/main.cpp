@@ -1,5 +1,5 @@
 // `symskel`: the command-line front end. Finds the command, parses its options, runs it, and turns every
-// exception into one line on stderr and an exit code (README: "Exit codes"); nothing escapes main().
+// exception into one line on stderr and an exit code (docs/cli.md: "Exit codes"); nothing escapes main().
 #include "arguments.h"
 #include "command.h"
 #include "console.h"
@@ -40,7 +40,7 @@ std::string mainHelp(const std::vector<Command>& commands) {
       "\nExit codes: 0 success, 1 output or other failure, 2 usage or parameter error, 3 unusable input,\n"
       "130 interrupted.\n"
       "\nEnvironment: SYMSKEL_MEMORY_LIMIT (e.g. 4G, 512M) lowers the memory SymSkel may use below what the\n"
-      "system has available; an input that would need more is refused with a message (README: Large inputs).\n";
+      "system has available; an input that would need more is refused with a message (docs/cli.md: Large inputs).\n";
   return text;
 }
 

@@ -1,4 +1,4 @@
-// Work off the GUI thread whose hand-offs ThreadSanitizer can see (README: Sanitizers).
+// Work off the GUI thread whose hand-offs ThreadSanitizer can see (CONTRIBUTING.md: Sanitizers).
 //
 // Debian's Qt is not built with TSan, so the mutexes of its thread pool, futures and event queue are invisible to
 // it: a task's captures written by the GUI thread and read on the pool, or a result written on the pool and read

@@ -60,7 +60,7 @@ class MainWindow : public QMainWindow {
   bool openSessionFrom(const QString& path);
   /// Why the last openSessionFrom failed (the file and what was wrong).
   [[nodiscard]] QString lastSessionError() const { return m_lastSessionError; }
-  /// The whole window as an image (scripted screenshots, README figures).
+  /// The whole window as an image (scripted screenshots, the documentation's figures).
   [[nodiscard]] QImage grabWindow();
   /// Offers to recover an autosaved session left by a crash; returns true if one was restored.
   bool offerRecovery(bool ask = true);

@@ -1,4 +1,4 @@
-// Reading `.symskel` session files (JSON, README "SymSkel Studio") into plain values, with Qt Core only: the
+// Reading `.symskel` session files (JSON, docs/studio.md) into plain values, with Qt Core only: the
 // Document applies what this returns, so a malformed session is refused before anything changes, and the reader
 // runs without a display (tests/gui, tests/fuzz).
 #pragma once

@@ -1,5 +1,5 @@
 // `symskel params`: the parameter table as JSON (names, defaults, paper values, units, sections, bounds), or as
-// Markdown for the README's parameter reference.
+// Markdown for the parameter reference (docs/parameters.md).
 #include "command.h"
 #include "console.h"
 
@@ -18,7 +18,7 @@ Command paramsCommand() {
   command.description =
       "Prints the parameter table on stdout. The names are those of `detect --set NAME=VALUE` and of\n"
       "parameter files (`detect --params FILE.json`); \"default\" is the value of the chosen preset. Markdown\n"
-      "gives one table per stage with the values of both presets side by side (the README's reference).";
+      "gives one table per stage with the values of both presets side by side (docs/parameters.md).";
   command.options = {
       {"preset", "default|paper", "the preset whose values are listed as defaults (default: default)"},
       {"format", "json|markdown", "the output format (default: json)"},

@@ -182,7 +182,7 @@ std::vector<std::string> splitList(const std::string& text) {
 /// More virtual scanners than this cover a shape as a complete scan would (the paper's Fig. 9 uses up to 6).
 constexpr int kMaxViews = 64;
 
-/// A whole number in [minimum, maximum] (the maxima keep a sweep's work bounded: README: Limits).
+/// A whole number in [minimum, maximum] (the maxima keep a sweep's work bounded: docs/cli.md: Limits).
 int parseCount(const std::string& text, const std::string& option, int minimum, int maximum = 1000000) {
   std::size_t used = 0;
   long value = 0;

@@ -123,7 +123,7 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     throw InputError("Symmetry-Support filter (§3.3.4): " + std::to_string(count) + " candidate pairs, each tested " +
                      "against " + formatCount(domainSize) + " node pairs, are " +
                      formatCount(static_cast<double>(count) * domainSize) + " tests, more than the " +
-                     formatCount(kMaxSupportTests) + " the detection is bounded to (README: Limits): the skeleton (" +
+                     formatCount(kMaxSupportTests) + " the detection is bounded to (docs/cli.md: Limits): the skeleton (" +
                      std::to_string(n) +
                      " nodes after refinement) has many interchangeable branches or is much finer "
                      "than the shape; use a skeleton of the shape's limbs, a larger refine.spacing or stricter "
@@ -193,7 +193,7 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
   if (terms > kMaxDeviationTerms) {
     throw InputError("Symmetry-Support filter (§3.3.4): the intrinsic deviations (Eq. 2) of the electors would take " +
                      formatCount(terms) + " pair distances, more than the " + formatCount(kMaxDeviationTerms) +
-                     " the detection is bounded to (README: Limits): nearly every candidate pair supports every other "
+                     " the detection is bounded to (docs/cli.md: Limits): nearly every candidate pair supports every other "
                      "(a skeleton of many interchangeable branches); use a skeleton of the shape's limbs or a larger "
                      "support.fraction");
   }

@@ -229,7 +229,7 @@ RefinedSkeleton refineSkeleton(const Skeleton& input, const RefineOptions& optio
     throw InputError(std::string("refined at the spacing h = ") + spacing +
                      " (refine.spacing x the maximal path length, §3.1) the skeleton would have " + count +
                      " nodes, more than the " + std::to_string(kMaxRefinedNodes) +
-                     " the detection is bounded to (README: Limits): its bones add up to " + ratio +
+                     " the detection is bounded to (docs/cli.md: Limits): its bones add up to " + ratio +
                      " times its maximal path length (a tree-like skeleton of a shape: 2-10); use a skeleton of the "
                      "shape's limbs or a larger refine.spacing");
   }

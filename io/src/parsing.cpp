@@ -89,7 +89,7 @@ std::string readWholeFile(const std::filesystem::path& path, const ReadLimits& l
   const auto size = static_cast<std::uint64_t>(info.st_size);
   if (limits.maxBytes != 0 && size > limits.maxBytes) {
     fail(file, "the file is " + core::formatBytes(size) + ", more than the " + core::formatBytes(limits.maxBytes) +
-                   " a " + limits.kind + " file may have (README: Limits)");
+                   " a " + limits.kind + " file may have (docs/cli.md: Limits)");
   }
   std::string bytes;
   constexpr std::size_t kChunk = std::size_t{1} << 20;
@@ -126,7 +126,7 @@ std::string readWholeFile(const std::filesystem::path& path, const ReadLimits& l
     if (got == 0) break;
     if (limits.maxBytes != 0 && bytes.size() > limits.maxBytes) {  // grown while read, or a size that lied
       fail(file, "the file has more than the " + core::formatBytes(limits.maxBytes) + " a " + limits.kind +
-                     " file may have (README: Limits)");
+                     " file may have (docs/cli.md: Limits)");
     }
   }
   if (bytes.empty()) fail(file, "the file is empty");

@@ -15,4 +15,4 @@ symskel_add_test(cli_tests cli
 add_dependencies(cli_tests symskel)
 target_compile_definitions(cli_tests PRIVATE SYMSKEL_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/samples"
                            SYMSKEL_PROJECT_VERSION="${PROJECT_VERSION}"
-                           SYMSKEL_README="${PROJECT_SOURCE_DIR}/README.md")
+                           SYMSKEL_PARAMETERS_DOC="${PROJECT_SOURCE_DIR}/docs/parameters.md")

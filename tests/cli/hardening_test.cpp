@@ -274,7 +274,7 @@ TEST_F(CliHardening, HugeFilesAreRefusedBySizeOrByTheirFirstBytes) {
 TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
   const RunResult star = detect({"--skeleton", starSkeleton(60).string(), "--out", out()}, {}, kElephant);
   expectOneLineError(star, 3, "star60.tgf: Symmetry-Support filter (§3.3.4): ");
-  EXPECT_THAT(star.err, HasSubstr("README: Limits"));
+  EXPECT_THAT(star.err, HasSubstr("docs/cli.md: Limits"));
   const RunResult complete = detect({"--skeleton", starSkeleton(30, true).string(), "--out", out()}, {}, kElephant);
   expectOneLineError(complete, 3, "complete30.tgf: refined at the spacing h = ");
   EXPECT_THAT(complete.err, HasSubstr("more than the 5000 the detection is bounded to"));

@@ -129,7 +129,7 @@ TEST(ScriptedMode, RunWithoutASkeletonExtractsOne) {
       {"--cloud", testing::sampleCloud(), "--run", "--panel-screenshots", dir.path(), "--size", "1280x800", "--quit"});
   ASSERT_EQ(outcome.exitCode, 0) << outcome.errors.toStdString();
   // No error; a warning may say that the map is unreliable (the bundled elephant's contraction stalls on its ear
-  // sheets, README: Real shapes; the confidence of the kept candidate's map is below 0.8).
+  // sheets, docs/results.md: Real shapes; the confidence of the kept candidate's map is below 0.8).
   for (const QString& line : outcome.errors.split(QLatin1Char('\n'), Qt::SkipEmptyParts))
     EXPECT_TRUE(line.startsWith(QLatin1String("symskel-studio: warning: the symmetric map looks unreliable")))
         << line.toStdString();

@@ -52,7 +52,7 @@ struct SupportOptions {
   /// §3.3.4: a pair passes with more than fraction · C(N, 2) supporting pairs (paper: p_d = 0.01% = 1e-4).
   double fraction = 1e-4;
   /// ε for the equalities of Eq. 1, in units of the node spacing h (paper: silent). 0.25 h keeps ε "well
-  /// under the node spacing", which matters when counting over all pairs (README: where SymSkel departs).
+  /// under the node spacing", which matters when counting over all pairs (docs/results.md: where SymSkel departs).
   double tolerance = 0.25;
   SupportDomain domain = SupportDomain::Survivors;
   DeviationForm deviation = DeviationForm::Absolute;
@@ -89,7 +89,7 @@ struct ElectorResult {
 };
 
 /// The most Eq. 1 tests the Symmetry-Support filter may make (candidates × the pairs support is counted among):
-/// a few seconds (README: Limits). Real shapes need at most 2·10⁶; a 61-node star of 60 equal arms (3,001 refined
+/// a few seconds (docs/cli.md: Limits). Real shapes need at most 2·10⁶; a 61-node star of 60 equal arms (3,001 refined
 /// nodes, 356,357 candidates of which every one supports every other) 1.3·10¹¹, hours and tens of GB.
 inline constexpr double kMaxSupportTests = 1e9;
 

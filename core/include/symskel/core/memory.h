@@ -12,7 +12,7 @@
 namespace symskel::core {
 
 /// The most samples the dense reference (`scm.dense`, `spectral.dense`) may cover: its eigensolver grows with the
-/// cube of the count and runs for minutes beyond this whatever memory there is (README: Limits). The pipeline
+/// cube of the count and runs for minutes beyond this whatever memory there is (docs/cli.md: Limits). The pipeline
 /// refuses more with a ParameterError.
 inline constexpr std::size_t kMaxDenseSamples = 4000;
 

@@ -16,7 +16,7 @@ enum class PointMapMethod {
   /// Beyond the paper (default): per node, an improper rigid transform (a reflection) fitted to the symmetric
   /// node pairs within a geodesic window; each sample is mirrored by a blend of its nodes' transforms and
   /// snapped to the nearest input point associated with the partner node (measured against the paper's reading:
-  /// README, where SymSkel departs from the paper).
+  /// docs/results.md, where SymSkel departs from the paper).
   ReflectiveAlignment,
   /// The paper's reading: the sample j ≠ i with the largest C_ij in the SCM.
   ScmArgmax,
@@ -33,7 +33,7 @@ struct PointMapOptions {
   /// An axis node's reflection: the plane through it that contains the axis and whose normal the symmetric
   /// pairs' directions agree on (each pair votes by direction); false: the least-squares reflection of the pairs
   /// like any other node's, which a limb articulated near the axis turns (synthetic quadruped, second pose: rate
-  /// at 5% 0.89 → 0.93; see README, Robustness).
+  /// at 5% 0.89 → 0.93; see docs/results.md, Robustness).
   bool axisPlane = true;
   double axisRootScale = 0.05;  ///< with axisPlane, pairs weighted by a Gaussian of their distance from the axis
                                 ///< of this width (× max path length; 0: unweighted): articulation grows along a

@@ -55,7 +55,7 @@ struct ScmOptions {
   /// node (nearestCoreSamples, regions.h; applied by the pipeline's spectral stage).
   /// 0: all samples, as the paper. 10,000: the SCM has O(M²/N) non-zeros and its eigenproblem grows faster
   /// still, so that a few tens of thousands of samples of a large cloud already cost minutes and gigabytes
-  /// (README: Large inputs), while below the bound nothing changes.
+  /// (docs/cli.md: Large inputs), while below the bound nothing changes.
   int maxSamples = 10000;
   friend bool operator==(const ScmOptions&, const ScmOptions&) = default;
 };

@@ -85,7 +85,7 @@ struct SkeletonExtractionOptions {
   std::uint64_t seed = 1;  ///< picks the first ball of the sampling (as SamplingOptions::seed picks the first sample)
   /// A larger cloud is skeletonised from this many of its points (a seeded uniform random subset), and every other
   /// point takes the node of its nearest chosen point; 0: all points, as Cao 2010. Not in Cao 2010. The
-  /// contraction's time and memory grow faster than the point count (README: Large inputs); a subset of 100,000
+  /// contraction's time and memory grow faster than the point count (docs/cli.md: Large inputs); a subset of 100,000
   /// gives the synthetic quadruped the same nodes as its full cloud.
   int maxPoints = 100000;
   /// Used by chooseSkeleton (skeleton_choice.h), not by extractSkeleton; not in Cao 2010, whose single extraction

@@ -42,7 +42,7 @@ struct JunctionOptions {
                                 ///< rate at 5% 1.00 -> 0.52)
   double innerTwig = 2.0;       ///< a terminal branch whose end lies inside the shape within this × r of another
                                 ///< part's node is removed (a torso sheet thinned into two curves: TOSCA michael0,
-                                ///< rate at 5% 0.50 -> see README); 0 keeps all
+                                ///< rate at 5% 0.50 -> see docs/results.md); 0 keeps all
   friend bool operator==(const JunctionOptions&, const JunctionOptions&) = default;
 };
 

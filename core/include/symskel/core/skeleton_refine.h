@@ -35,7 +35,7 @@ struct RefinedSkeleton {
 };
 
 /// The most nodes a refined skeleton may have. The detection's N×N stages (geodesics, the candidate pairs, the
-/// votes) then stay within a few seconds and under 2 GB (docs/results.md, README: Limits); the skeletons of real
+/// votes) then stay within a few seconds and under 2 GB (docs/results.md, docs/cli.md: Limits); the skeletons of real
 /// shapes have 150–350 nodes after refinement, the bundled elephant's 191. Only a skeleton
 /// whose bones are long for its maximal path (a complete graph on 30 nodes: 31,000 nodes) or a refine.spacing far
 /// below the default reaches it.

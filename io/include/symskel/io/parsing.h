@@ -29,7 +29,7 @@ struct ReadLimits {
   std::uint64_t memoryLimit = 0;
 };
 
-/// Size bounds of the formats whose size does not follow from the data they describe (README: Limits). Every
+/// Size bounds of the formats whose size does not follow from the data they describe (docs/cli.md: Limits). Every
 /// real file is far below: the 99,985-node skeleton of tests/cli is 4 MB, a parameter file 3 kB.
 inline constexpr std::uint64_t kMaxSkeletonFileBytes = std::uint64_t{256} << 20;
 inline constexpr std::uint64_t kMaxParamsFileBytes = std::uint64_t{1} << 20;

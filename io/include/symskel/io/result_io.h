@@ -70,7 +70,7 @@ void writeParamsJson(const std::filesystem::path& path, const core::Params& para
 /// `symskel params`: every parameter with default, paper value, unit, section, description, type, choices,
 /// bounds, as a JSON document.
 [[nodiscard]] std::string parameterTableJson(const core::Params& defaults);
-/// `symskel params --format markdown`: the same table as Markdown for the README's parameter reference, one
+/// `symskel params --format markdown`: the same table as Markdown for the parameter reference (docs/parameters.md), one
 /// table per stage (the name's prefix), with the values of both presets side by side.
 [[nodiscard]] std::string parameterTableMarkdown(const core::Params& defaults, const core::Params& paper);
 
