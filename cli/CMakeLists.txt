@@ -14,6 +14,7 @@ add_executable(symskel
   commands/sweep.cpp
   commands/bench.cpp
   commands/version.cpp
+  report_text.cpp
 )
 target_include_directories(symskel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(symskel PRIVATE symskel::io symskel::core symskel::version nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 #include "undo_commands.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/evaluated_detection.h"
 #include "symskel/core/skeleton_choice.h"
 #include "symskel/core/skeleton_edit.h"
 #include "symskel/core/skeleton_extraction.h"
@@ -79,30 +80,12 @@ std::shared_ptr<const GroundTruth> readGroundTruth(const QString& truthPath, std
   return truth;
 }
 
-/// The detection as core::evaluateCorrespondence scores it, built as `symskel eval` builds it from a result
-/// file: the samples, their detected partners, and the regions' ids, counterparts and orbits (clusters).
+/// The detection as core::evaluateCorrespondence scores it (core::evaluatedDetection, as `symskel eval` from a result
+/// file): the samples, their detected partners, and the regions' ids, counterparts and orbits (clusters).
 core::EvaluatedDetection evaluatedDetection(const Evaluation& request) {
-  core::EvaluatedDetection detection;
-  detection.samples = request.sampling->samples;
-  detection.detectedPartner = request.pointMap->partnerPoint;
-  const std::size_t m = detection.samples.size();
-  if (!request.regions || request.regions->regions.empty()) return detection;
-  detection.sampleRegion.assign(m, -1);
-  detection.sampleOrbit.assign(m, -1);
-  int maxId = -1;
-  for (const core::Region& region : request.regions->regions) maxId = std::max({maxId, region.id, region.partner});
-  detection.regionCounterpart.assign(static_cast<std::size_t>(maxId) + 1, -1);
-  for (const core::Region& region : request.regions->regions) {
-    if (region.id < 0) continue;
-    detection.regionCounterpart[static_cast<std::size_t>(region.id)] =
-        region.kind == core::RegionKind::Self ? region.id : region.partner;
-    for (const int s : region.samples) {
-      if (s < 0 || static_cast<std::size_t>(s) >= m) continue;
-      detection.sampleRegion[static_cast<std::size_t>(s)] = region.id;
-      detection.sampleOrbit[static_cast<std::size_t>(s)] = region.cluster;
-    }
-  }
-  return detection;
+  static const std::vector<core::Region> kNoRegions;
+  return core::evaluatedDetection(request.sampling->samples, request.pointMap->partnerPoint,
+                                  request.regions ? request.regions->regions : kNoRegions);
 }
 
 struct EvaluationOutcome {

@@ -3,8 +3,10 @@
 #include "command.h"
 #include "command_support.h"
 #include "console.h"
+#include "report_text.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/evaluated_detection.h"
 #include "symskel/core/evaluation.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/curve_plot.h"
@@ -51,10 +53,9 @@ struct EvalFiles {
   }
 };
 
-/// The detection as core::evaluateCorrespondence takes it: samples, their detected partners, regions and orbits.
+/// The detection as core::evaluateCorrespondence takes it (core::evaluatedDetection): the result file's regions
+/// and point pairs name input points; each must be one of the samples.
 core::EvaluatedDetection detectionOf(const io::StoredResult& stored, const std::string& file) {
-  core::EvaluatedDetection detection;
-  detection.samples = stored.samples;
   const std::size_t m = stored.samples.size();
   std::unordered_map<int, int> sampleOfPoint;
   for (std::size_t s = 0; s < m; ++s) sampleOfPoint.emplace(stored.samples[s], static_cast<int>(s));
@@ -65,42 +66,23 @@ core::EvaluatedDetection detectionOf(const io::StoredResult& stored, const std::
     }
     return it->second;
   };
-  detection.detectedPartner.assign(m, -1);
-  for (const auto& [point, partner] : stored.pointPairs) {
-    detection.detectedPartner[static_cast<std::size_t>(sampleOf(point, "point_pairs"))] = partner;
+  std::vector<int> partner(m, -1);
+  for (const auto& [point, other] : stored.pointPairs) {
+    partner[static_cast<std::size_t>(sampleOf(point, "point_pairs"))] = other;
   }
-  if (stored.regions.empty()) return detection;
-  detection.sampleRegion.assign(m, -1);
-  detection.sampleOrbit.assign(m, -1);
-  int maxId = -1;
-  for (const core::Region& region : stored.regions) {
+  std::vector<core::Region> regions = stored.regions;
+  for (core::Region& region : regions) {
     if (region.id < 0)
       throw InputError(file + ": key 'regions.id': expected an id >= 0, found " + std::to_string(region.id));
-    maxId = std::max({maxId, region.id, region.partner});
+    for (int& point : region.samples) point = sampleOf(point, "regions.samples");
   }
-  detection.regionCounterpart.assign(static_cast<std::size_t>(maxId) + 1, -1);
-  for (const core::Region& region : stored.regions) {
-    detection.regionCounterpart[static_cast<std::size_t>(region.id)] =
-        region.kind == core::RegionKind::Self ? region.id : region.partner;
-    for (const int point : region.samples) {
-      const auto s = static_cast<std::size_t>(sampleOf(point, "regions.samples"));
-      detection.sampleRegion[s] = region.id;
-      detection.sampleOrbit[s] = region.cluster;
-    }
-  }
-  return detection;
+  return core::evaluatedDetection(stored.samples, partner, regions);
 }
 
 core::EvaluationDistance parseDistance(const std::string& text) {
   if (text == "euclidean") return core::EvaluationDistance::Euclidean;
   if (text == "geodesic") return core::EvaluationDistance::MeshGeodesic;
   throw UsageError("--distance expects 'euclidean' or 'geodesic', got '" + text + "'");
-}
-
-std::string fixed(double value, int decimals = 3) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
 }
 
 std::string joined(const std::vector<std::string>& items) {

@@ -123,8 +123,8 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     throw InputError("Symmetry-Support filter (§3.3.4): " + std::to_string(count) + " candidate pairs, each tested " +
                      "against " + formatCount(domainSize) + " node pairs, are " +
                      formatCount(static_cast<double>(count) * domainSize) + " tests, more than the " +
-                     formatCount(kMaxSupportTests) + " the detection is bounded to (docs/cli.md: Limits): the skeleton (" +
-                     std::to_string(n) +
+                     formatCount(kMaxSupportTests) +
+                     " the detection is bounded to (docs/cli.md: Limits): the skeleton (" + std::to_string(n) +
                      " nodes after refinement) has many interchangeable branches or is much finer "
                      "than the shape; use a skeleton of the shape's limbs, a larger refine.spacing or stricter "
                      "similarity.threshold / profile.threshold");
@@ -191,11 +191,12 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     terms += std::min(0.5 * size * (size - 1), static_cast<double>(kExactTerms));
   }
   if (terms > kMaxDeviationTerms) {
-    throw InputError("Symmetry-Support filter (§3.3.4): the intrinsic deviations (Eq. 2) of the electors would take " +
-                     formatCount(terms) + " pair distances, more than the " + formatCount(kMaxDeviationTerms) +
-                     " the detection is bounded to (docs/cli.md: Limits): nearly every candidate pair supports every other "
-                     "(a skeleton of many interchangeable branches); use a skeleton of the shape's limbs or a larger "
-                     "support.fraction");
+    throw InputError(
+        "Symmetry-Support filter (§3.3.4): the intrinsic deviations (Eq. 2) of the electors would take " +
+        formatCount(terms) + " pair distances, more than the " + formatCount(kMaxDeviationTerms) +
+        " the detection is bounded to (docs/cli.md: Limits): nearly every candidate pair supports every other "
+        "(a skeleton of many interchangeable branches); use a skeleton of the shape's limbs or a larger "
+        "support.fraction");
   }
   for (std::size_t c = 0; c < count; ++c) {
     if (!passes[c]) continue;
