@@ -115,4 +115,14 @@ std::string describeChoice(const core::SkeletonChoice& choice) {
   return line.str();
 }
 
+std::filesystem::path bundledSamples() {
+  namespace fs = std::filesystem;
+  const fs::path checkout = "resources/samples";
+  std::error_code error;
+  if (fs::is_regular_file(checkout / "elephant.obj", error)) return checkout;
+  const fs::path executable = fs::read_symlink("/proc/self/exe", error);
+  if (error) return checkout;
+  return executable.parent_path().parent_path() / "share" / "symskel" / "samples";
+}
+
 }  // namespace symskel::cli

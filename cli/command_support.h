@@ -24,6 +24,10 @@ void checkOutputPath(const std::string& output, const std::vector<std::filesyste
 
 [[nodiscard]] bool sameFile(const std::string& a, const std::string& b);
 
+/// The bundled samples (elephant.obj, elephant.tgf, ...): resources/samples when run from a checkout's root, else
+/// share/symskel/samples beside the executable's folder (the build tree and the installed package alike).
+[[nodiscard]] std::filesystem::path bundledSamples();
+
 /// The preset, then the parameter file, then each --set in command-line order.
 [[nodiscard]] core::Params resolveParams(const ParsedOptions& options);
 

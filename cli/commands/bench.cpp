@@ -5,6 +5,7 @@
 #include "command.h"
 #include "command_support.h"
 #include "console.h"
+#include "report_text.h"
 
 #include "symskel/core/error.h"
 #include "symskel/core/evaluation.h"
@@ -117,22 +118,13 @@ struct BenchConfig {
   int repeat = 1;
   int cacheRuns = 3;  ///< runs per parameter change of --run cache (the median is reported)
   std::uint64_t seed = 1;
-  fs::path data = "../shared/data";
-  fs::path cacheCloud = "resources/samples/elephant.obj";
-  fs::path cacheSkeleton = "resources/samples/elephant.tgf";
+  fs::path data = "../shared/data";        ///< the TOSCA shapes: DATA/tosca_sym/NAME.off
+  fs::path samplesDir = bundledSamples();  ///< the bundled elephant (elephant.obj + elephant.tgf)
+  fs::path cacheCloud = samplesDir / "elephant.obj";
+  fs::path cacheSkeleton = samplesDir / "elephant.tgf";
   core::Params params;
   bool quiet = false;
 };
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::string item;
-  std::istringstream in(text);
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
-}
 
 std::vector<int> parseCounts(const std::string& text, const std::string& option, int minimum) {
   std::vector<int> counts;
@@ -167,11 +159,6 @@ double parsePositive(const std::string& text, const std::string& option) {
   if (used != text.size() || !(value > 0) || !std::isfinite(value))
     throw UsageError("--" + option + ": '" + text + "' is not a positive number");
   return value;
-}
-
-const std::vector<std::string>& toscaShapes() {
-  static const std::vector<std::string> names = {"cat0", "horse0", "david0", "michael0"};
-  return names;
 }
 
 std::vector<std::string> parseShapes(const std::string& text) {
@@ -251,8 +238,8 @@ class ShapeSource {
       input.skeletonSource = "generator";
       return input;
     }
-    const fs::path mesh = shape == "elephant" ? m_config.data / "meshes" / "elephant.obj"
-                                              : m_config.data / "tosca_sym" / (shape + ".off");
+    const fs::path mesh =
+        shape == "elephant" ? m_config.samplesDir / "elephant.obj" : m_config.data / "tosca_sym" / (shape + ".off");
     input.inputs.cloudName = mesh.string();
     const io::TriangleMesh& native = nativeMesh(mesh);
     const bool resample = wanted > static_cast<int>(native.vertices.size()) && !native.triangles.empty();
@@ -266,7 +253,7 @@ class ShapeSource {
       input.inputs.cloud = native.vertices;
     }
     if (shape == "elephant") {
-      const fs::path tgf = m_config.data / "meshes" / "elephant.tgf";
+      const fs::path tgf = m_config.samplesDir / "elephant.tgf";
       input.inputs.skeleton = io::readSkeleton(tgf);
       input.inputs.skeletonName = tgf.string();
       input.skeletonSource = "TGF";
@@ -574,12 +561,8 @@ struct Table {
   std::vector<std::string> notes;  ///< printed under the table
 };
 
-std::string fixed(double value, int digits) {
-  if (value < 0) return "-";
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << value;
-  return out.str();
-}
+/// A figure of a table, "-" for one not measured (negative).
+std::string figure(double value, int digits) { return value < 0 ? "-" : fixed(value, digits); }
 
 std::string scientific(double value) {
   if (value < 0) return "-";
@@ -588,7 +571,7 @@ std::string scientific(double value) {
   return out.str();
 }
 
-std::string ms(double value) { return fixed(value, value < 10 ? 2 : value < 1000 ? 1 : 0); }
+std::string ms(double value) { return figure(value, value < 10 ? 2 : value < 1000 ? 1 : 0); }
 
 void printTable(std::ostream& out, const Table& table) {
   std::vector<std::size_t> width(table.header.size(), 0);
@@ -613,13 +596,6 @@ void printTable(std::ostream& out, const Table& table) {
   for (const auto& row : table.rows) line(row);
   for (const std::string& note : table.notes) out << "  " << note << '\n';
   out << '\n';
-}
-
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
 }
 
 void writeCsv(std::ostream& out, const Table& table) {
@@ -657,8 +633,8 @@ Table detectTable(const std::vector<DetectRun>& runs) {
     if (run.predictedMiB >= 0) {
       std::vector<std::string> row = {run.shape, run.skeletonSource, "-", std::to_string(run.requestedSamples)};
       row.resize(table.header.size(), "-");
-      row[13] = "~" + fixed(run.predictedSeconds * 1000, 0) + " (skipped)";
-      row[15] = "~" + fixed(run.predictedMiB, 0) + " (skipped)";
+      row[13] = "~" + figure(run.predictedSeconds * 1000, 0) + " (skipped)";
+      row[15] = "~" + figure(run.predictedMiB, 0) + " (skipped)";
       table.rows.push_back(std::move(row));
       continue;
     }
@@ -667,7 +643,7 @@ Table detectTable(const std::vector<DetectRun>& runs) {
     table.rows.push_back({run.shape, run.skeletonSource, std::to_string(run.points), std::to_string(s.samples),
                           std::to_string(s.nodes), std::to_string(s.afterSupport), ms(t.preprocess), ms(t.electors),
                           ms(t.vote), ms(t.scm), ms(t.pointMap), ms(t.spectral), ms(t.regions), ms(t.total),
-                          fixed(run.peakMiB, 0), fixed(run.growthMiB, 0), std::to_string(s.scmNonZeros),
+                          figure(run.peakMiB, 0), figure(run.growthMiB, 0), std::to_string(s.scmNonZeros),
                           std::to_string(s.clusterCount)});
   }
   table.notes = {
@@ -691,12 +667,12 @@ Table denseTable(const std::vector<DenseComparison>& comparisons) {
     table.rows.push_back(
         {c.shape, measured ? "measured" : "estimated", std::to_string(c.samples), ms(c.sparse.timings.scm),
          ms(c.dense.scm), ms(c.sparse.timings.spectral), ms(c.dense.spectral), ms(c.sparse.timings.total),
-         ms(c.dense.total), fixed(c.dense.total / std::max(1e-9, c.sparse.timings.total), 1),
-         measured ? (c.samePairs ? "yes" : "NO") : "-", measured ? fixed(100 * c.pointMapAgreement, 2) : "-",
-         measured ? scientific(c.embeddingError) : "-", measured ? fixed(c.clusterAgreement, 3) : "-",
+         ms(c.dense.total), figure(c.dense.total / std::max(1e-9, c.sparse.timings.total), 1),
+         measured ? (c.samePairs ? "yes" : "NO") : "-", measured ? figure(100 * c.pointMapAgreement, 2) : "-",
+         measured ? scientific(c.embeddingError) : "-", measured ? figure(c.clusterAgreement, 3) : "-",
          measured ? std::to_string(c.sparseClusters) + "/" + std::to_string(c.denseClusters) : "-",
          measured ? std::to_string(c.sparseRegions) + "/" + std::to_string(c.denseRegions) : "-",
-         fixed(c.densePeakMiB, 0)});
+         figure(c.densePeakMiB, 0)});
   }
   table.notes = {
       "times in ms; speedup = dense_total / sparse_total; point_map_agree_pct: % of samples whose "
@@ -714,8 +690,8 @@ Table extractTable(const std::vector<ExtractRun>& runs) {
   table.header = {"shape", "skeleton", "points", "nodes", "iterations", "time_s", "peak_rss_mib", "growth_mib"};
   for (const ExtractRun& run : runs) {
     table.rows.push_back({"quadruped", "extracted", std::to_string(run.points), std::to_string(run.nodes),
-                          std::to_string(run.iterations), fixed(run.seconds, 2), fixed(run.peakMiB, 0),
-                          fixed(run.growthMiB, 0)});
+                          std::to_string(run.iterations), figure(run.seconds, 2), figure(run.peakMiB, 0),
+                          figure(run.growthMiB, 0)});
   }
   return table;
 }
@@ -770,8 +746,9 @@ BenchConfig parseConfig(const ParsedOptions& options) {
   if (const auto value = options.optionalValue("memory-limit"))
     config.memoryLimitMiB = parsePositive(*value, "memory-limit");
   config.data = options.valueOr("data", config.data.string());
-  config.cacheCloud = options.valueOr("cache-cloud", config.cacheCloud.string());
-  config.cacheSkeleton = options.valueOr("cache-skeleton", config.cacheSkeleton.string());
+  config.samplesDir = options.valueOr("samples-dir", config.samplesDir.string());
+  config.cacheCloud = options.valueOr("cache-cloud", (config.samplesDir / "elephant.obj").string());
+  config.cacheSkeleton = options.valueOr("cache-skeleton", (config.samplesDir / "elephant.tgf").string());
   config.params = resolveParams(options);
   config.quiet = options.has("quiet");
   return config;
@@ -825,7 +802,7 @@ int runBench(const ParsedOptions& options) {
             skipped.predictedSeconds = seconds;
             runs.push_back(std::move(skipped));
             log("detect " + shape + " " + std::to_string(samples) + " samples: skipped, predicted " +
-                fixed(seconds, 0) + " s and " + fixed(predicted, 0) + " MiB (--time-limit, --memory-limit)");
+                figure(seconds, 0) + " s and " + figure(predicted, 0) + " MiB (--time-limit, --memory-limit)");
             break;
           }
         }
@@ -838,7 +815,7 @@ int runBench(const ParsedOptions& options) {
         const core::StageTimings& t = run.timings;
         log("detect " + shape + " " + std::to_string(run.last.stats.samples) + " samples: " + ms(t.total) +
             " ms (preprocess " + ms(t.preprocess) + ", SCM " + ms(t.scm) + ", point map " + ms(t.pointMap) +
-            ", spectral " + ms(t.spectral) + "), peak " + fixed(run.peakMiB, 0) + " MiB, SCM " +
+            ", spectral " + ms(t.spectral) + "), peak " + figure(run.peakMiB, 0) + " MiB, SCM " +
             std::to_string(run.last.stats.scmNonZeros) + " non-zeros");
       }
     }
@@ -873,7 +850,7 @@ int runBench(const ParsedOptions& options) {
     std::vector<ExtractRun> runs;
     for (int points : config.extractPoints) {
       runs.push_back(measureExtraction(points, config));
-      log("extract " + std::to_string(runs.back().points) + " points: " + fixed(runs.back().seconds, 2) + " s");
+      log("extract " + std::to_string(runs.back().points) + " points: " + figure(runs.back().seconds, 2) + " s");
     }
     tables.push_back(extractTable(runs));
   }
@@ -942,7 +919,10 @@ Command benchCommand() {
       {"points-per-sample", "F", "a cloud has at least F × samples points (default: 2)"},
       {"repeat", "N", "measure each run N times and report the median (default: 1)"},
       {"seed", "N", "seed of the synthetic shapes and of mesh resampling (default: 1)"},
-      {"data", "DIR", "the shared data folder: meshes/elephant.obj + .tgf, tosca_sym/ (default: ../shared/data)"},
+      {"data", "DIR", "the test data folder of the TOSCA shapes: tosca_sym/NAME.off (default: ../shared/data)"},
+      {"samples-dir", "DIR",
+       "the bundled samples: elephant.obj + elephant.tgf (default: resources/samples in a checkout, else "
+       "share/symskel/samples beside the executable's folder)"},
       {"cache-cloud", "FILE", "cloud of --run cache (default: resources/samples/elephant.obj)"},
       {"cache-skeleton", "FILE", "skeleton of --run cache (default: resources/samples/elephant.tgf)"},
       {"csv", "FILE", "write the detection table as CSV; the other tables beside it as FILE-dense.csv, ..."},

@@ -6,6 +6,7 @@
 #include "command_support.h"
 #include "console.h"
 #include "progress_line.h"
+#include "report_text.h"
 
 #include "symskel/core/error.h"
 #include "symskel/core/evaluated_detection.h"
@@ -67,7 +68,6 @@ std::string experimentName(Experiment experiment) {
 }
 
 constexpr std::array<std::string_view, 2> kSyntheticShapes = {"humanoid", "quadruped"};
-constexpr std::array<std::string_view, 4> kToscaShapes = {"cat0", "horse0", "david0", "michael0"};
 
 struct ShapeSpec {
   std::string name;
@@ -156,27 +156,11 @@ struct RunInput {
   std::vector<int> parts;  ///< per point, as BaseShape::parts
 };
 
-std::string fixed(double value, int decimals = 3) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
-}
-
 /// Shortest decimal text for option values such as 0.2 (not 0.200000).
 std::string shortNumber(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> items;
-  std::string item;
-  std::istringstream in(text);
-  while (std::getline(in, item, ',')) {
-    if (!item.empty()) items.push_back(item);
-  }
-  return items;
 }
 
 /// More virtual scanners than this cover a shape as a complete scan would (the paper's Fig. 9 uses up to 6).
@@ -244,19 +228,23 @@ std::vector<std::string> shapesIn(const fs::path& folder) {
   return names;
 }
 
-/// "all", "synthetic", "tosca", "faust", "real" (every TOSCA and FAUST shape with its truth), the synthetic names,
+/// "all" (the synthetic shapes and those of "tosca" that are in `toscaFolder`), "synthetic", "tosca", "faust", "real"
+/// (every TOSCA and FAUST shape with its truth), the synthetic names,
 /// or NAME with NAME.off and corres/NAME.vts in the TOSCA or the FAUST folder.
 std::vector<ShapeSpec> parseShapes(const std::string& text, const fs::path& toscaFolder, const fs::path& faustFolder) {
   std::vector<std::string> names;
   for (const std::string& item : splitList(text)) {
     std::vector<std::string> expanded = {item};
     if (item == "all") {
+      // The synthetic shapes, and the TOSCA four where the test data is (a checkout alone has only the former).
       expanded.assign(kSyntheticShapes.begin(), kSyntheticShapes.end());
-      expanded.insert(expanded.end(), kToscaShapes.begin(), kToscaShapes.end());
+      for (const std::string& name : toscaShapes()) {
+        if (fs::exists(toscaFolder / (name + ".off"))) expanded.push_back(name);
+      }
     } else if (item == "synthetic") {
       expanded.assign(kSyntheticShapes.begin(), kSyntheticShapes.end());
     } else if (item == "tosca") {
-      expanded.assign(kToscaShapes.begin(), kToscaShapes.end());
+      expanded.assign(toscaShapes().begin(), toscaShapes().end());
     } else if (item == "faust" || item == "real") {
       expanded = item == "real" ? shapesIn(toscaFolder) : std::vector<std::string>{};
       const std::vector<std::string> faust = shapesIn(faustFolder);
@@ -283,7 +271,7 @@ std::vector<ShapeSpec> parseShapes(const std::string& text, const fs::path& tosc
     if (!fs::exists(shape.mesh, error) && fs::exists(faustFolder / (name + ".off"), error)) {
       shape = realShape(name, faustFolder, "faust");
     }
-    const bool known = std::find(kToscaShapes.begin(), kToscaShapes.end(), name) != kToscaShapes.end();
+    const bool known = std::find(toscaShapes().begin(), toscaShapes().end(), name) != toscaShapes().end();
     if (!known && !fs::exists(shape.mesh, error)) {
       throw UsageError(
           "--shapes: unknown shape '" + name +
@@ -684,13 +672,6 @@ std::vector<Group> groupRuns(const std::vector<RunRecord>& records) {
 }
 
 std::string skeletonLabel(const RunRecord& record) { return record.extracted ? "extracted" : "given"; }
-
-std::string csvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
 
 void writeRunsCsv(std::ostream& out, const SweepConfig& config, const std::vector<RunRecord>& records) {
   out << "shape,source,skeleton,experiment,level,seed,points,samples,evaluated,rate_at_5pct,rate_at_10pct,coverage,"
@@ -1141,7 +1122,8 @@ Command sweepCommand() {
       {"force", "", "write into an existing non-empty --out folder, replacing the sweep's files there"},
       {"shapes", "LIST",
        "humanoid, quadruped, cat0, horse0, david0, michael0, another NAME in --tosca or --faust, synthetic, tosca, "
-       "faust (every FAUST shape), real (every TOSCA and FAUST shape with its truth), all (default: all)"},
+       "faust (every FAUST shape), real (every TOSCA and FAUST shape with its truth), all (the synthetic shapes and "
+       "those of tosca that --tosca holds; default: all)"},
       {"tosca", "DIR",
        "the TOSCA folder: NAME.off and corres/NAME.vts + NAME.sym.vts (default: ../shared/data/tosca_sym)"},
       {"faust", "DIR", "the FAUST folder, laid out as the TOSCA one (default: ../shared/data/faust_sym)"},

@@ -145,6 +145,19 @@ TEST_F(BenchQuick, ExtractionAndCacheTables) {
   EXPECT_THAT(markdown, HasSubstr("### Stage cache"));
 }
 
+// The elephant is a bundled sample: the benchmark needs no test data for it, from any folder.
+TEST(Bench, TheElephantComesFromTheBundledSamples) {
+  const ScratchDir scratch;
+  const fs::path csv = scratch / "detect.csv";
+  const RunResult run = runSymskel({"bench", "--run", "detect", "--shapes", "elephant", "--samples", "300", "--data",
+                                    (scratch / "nowhere").string(), "--csv", csv.string(), "--quiet"},
+                                   scratch);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const auto rows = readCsv(csv);
+  ASSERT_EQ(rows.size(), 1U);
+  EXPECT_EQ(rows[0].at("shape"), "elephant");
+}
+
 // A size predicted above --time-limit is skipped with its prediction: from the previous size, the SCM stage ∝ K²
 // (K = min(M, scm.max_samples), the samples the SCM spans), the spectral stage ∝ max(K², M), the others ∝ M²;
 // the memory growth ∝ max(K², M). 300 → 600 samples with the cap at 0 (all: K ratio 2) and 450 (K ratio 1.5).

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -108,6 +109,19 @@ TEST(CliSweep, QuickSweepOfTheSyntheticShapes) {
   ASSERT_EQ(run.exitCode, 0) << run.err;
   expectEveryRunAndLevel(out);
   expectTablesAndPlots(out, run);
+}
+
+// Without the test data (a checkout alone) the default shapes are the synthetic ones, not an error.
+TEST(CliSweepOptions, AllIsTheSyntheticShapesWhereTheToscaFolderIsMissing) {
+  const ScratchDir scratch;
+  const fs::path out = scratch / "sweep";
+  const RunResult run = runSymskel({"sweep", "--out", out.string(), "--quick", "--experiments", "poses", "--tosca",
+                                    (scratch / "nowhere").string(), "--quiet"},
+                                   scratch);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  std::set<std::string> shapes;
+  for (const auto& row : readCsv(out / "runs.csv")) shapes.insert(row.at("shape"));
+  EXPECT_EQ(shapes, (std::set<std::string>{"humanoid", "quadruped"}));
 }
 
 TEST(CliSweepOptions, RefusesANonEmptyFolderUnlessForced) {
