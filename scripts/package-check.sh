@@ -75,7 +75,7 @@ for program in symskel symskel-studio; do
   fi
 done
 # The static libraries keep their symbols (CPACK_STRIP_FILES must not strip them) and the Python module imports.
-nm "${prefix}/lib/libsymskel_core.a" | grep -q detectSymmetry || die "libsymskel_core.a has no detectSymmetry symbol"
+grep -q detectSymmetry <(nm "${prefix}/lib/libsymskel_core.a") || die "libsymskel_core.a has no detectSymmetry symbol"
 cd "${work}"
 PYTHONPATH="${prefix}/lib/python3/dist-packages" /usr/bin/python3 -c "
 import symskel
