@@ -24,7 +24,8 @@ runtime="$(clang++ -print-file-name=libclang_rt.fuzzer-x86_64.a)"
 
 started=${SECONDS}
 cmake -S "${root}" -B "${build_dir}" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_COMPILER=clang \
-  -DCMAKE_CXX_COMPILER=clang++ -DSYMSKEL_FUZZ=ON -DSYMSKEL_BUILD_TESTS=OFF -DSYMSKEL_BUILD_STUDIO=OFF >/dev/null
+  -DCMAKE_CXX_COMPILER=clang++ -DSYMSKEL_FUZZ=ON -DSYMSKEL_BUILD_TESTS=OFF -DSYMSKEL_BUILD_STUDIO=OFF \
+  -DSYMSKEL_BUILD_CLI=OFF -DSYMSKEL_BUILD_PYTHON=OFF -DSYMSKEL_BUILD_EXAMPLES=OFF >/dev/null
 cmake --build "${build_dir}" -j "$(nproc)" --target symskel_fuzzers
 say "built the fuzz targets in $((SECONDS - started)) s"
 

@@ -34,7 +34,8 @@ logs="${build_dir}/sanitizer-logs"
 
 export SYMSKEL_BUILD_DIR="${build_dir}"
 export SYMSKEL_BUILD_TYPE=RelWithDebInfo
-export SYMSKEL_CMAKE_ARGS="-DSYMSKEL_SANITIZE=${mode} ${SYMSKEL_CMAKE_ARGS:-}"
+# The Python module is not built: its tests would need the sanitizer runtime preloaded into python3.
+export SYMSKEL_CMAKE_ARGS="-DSYMSKEL_SANITIZE=${mode} -DSYMSKEL_BUILD_PYTHON=OFF ${SYMSKEL_CMAKE_ARGS:-}"
 # Qt wants a private runtime folder; a root shell in a container often has none (as scripts/test.sh).
 if [[ -z "${XDG_RUNTIME_DIR:-}" ]]; then
   export XDG_RUNTIME_DIR="/tmp/runtime-$(id -u)"
