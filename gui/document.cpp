@@ -728,7 +728,7 @@ void Document::onWorkerResult(int request) {
           .arg(s.clusterCount)
           .arg(s.regions)
           .arg(result.recomputedStages)
-          .arg(core::kStageCount + 1)
+          .arg(core::cacheEntriesUpTo(core::Stage::Regions))
           .arg(QLocale().toString(result.timings.total, 'f', 0));
   log(LogLevel::Info, message);
   if (result.confidence && result.confidence->poor) {

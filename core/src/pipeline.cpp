@@ -179,36 +179,86 @@ struct Pipeline::Impl {
     if (map) mapVersion = nextSerial++;
   }
 
-  // The dependency serials of each stage (input versions and upstream stage serials).
-  [[nodiscard]] std::vector<std::uint64_t> deps(Stage stage) const {
+  // The stage graph, once: what each stage reads (inputs, the farthest point sampling, upstream stages). deps()
+  // turns it into the serials a cached entry is keyed by, staleStages() into the stages a run would recompute.
+  struct Links {
+    bool cloud = false, skeletonInput = false, map = false, fps = false;
+    std::vector<Stage> upstream;
+  };
+  [[nodiscard]] Links links(Stage stage) const {
     switch (stage) {
       case Stage::Skeleton:
-        return {skeletonVersion};
+        return {.skeletonInput = true, .upstream = {}};
       case Stage::Surface:
-        return {cloudVersion, mapVersion, skeleton.serial};
+        return {.cloud = true, .map = true, .upstream = {Stage::Skeleton}};
       case Stage::Sampling:
-        return {fps.serial, surface.serial};
+        return {.fps = true, .upstream = {Stage::Surface}};
       case Stage::Similarity:
-        return {surface.serial};
+        return {.upstream = {Stage::Surface}};
       case Stage::Branch:
-        return {similarity.serial, skeleton.serial};
+        return {.upstream = {Stage::Similarity, Stage::Skeleton}};
       case Stage::Profile:
-        return {branch.serial};
+        return {.upstream = {Stage::Branch}};
       case Stage::Electors:
-        return {profile.serial};
+        return {.upstream = {Stage::Profile}};
       case Stage::Vote:
-        return {electors.serial};
+        return {.upstream = {Stage::Electors}};
       case Stage::Scm:
-        return {vote.serial, sampling.serial};
+        return {.upstream = {Stage::Vote, Stage::Sampling}};
       case Stage::PointMap:
-        return {vote.serial, sampling.serial,
-                params.pointMap.method == PointMapMethod::ScmArgmax ? scm.serial : std::uint64_t{0}};
+        // The SCM's argmax reads the SCM; the default method does not.
+        if (params.pointMap.method == PointMapMethod::ScmArgmax) {
+          return {.upstream = {Stage::Vote, Stage::Sampling, Stage::Scm}};
+        }
+        return {.upstream = {Stage::Vote, Stage::Sampling}};
       case Stage::Spectral:
-        return {scm.serial};
+        return {.upstream = {Stage::Scm}};
       case Stage::Regions:
-        return {spectral.serial, pointMap.serial};
+        return {.upstream = {Stage::Spectral, Stage::PointMap}};
     }
     return {};
+  }
+
+  [[nodiscard]] std::uint64_t serial(Stage stage) const {
+    switch (stage) {
+      case Stage::Skeleton:
+        return skeleton.serial;
+      case Stage::Surface:
+        return surface.serial;
+      case Stage::Sampling:
+        return sampling.serial;
+      case Stage::Similarity:
+        return similarity.serial;
+      case Stage::Branch:
+        return branch.serial;
+      case Stage::Profile:
+        return profile.serial;
+      case Stage::Electors:
+        return electors.serial;
+      case Stage::Vote:
+        return vote.serial;
+      case Stage::Scm:
+        return scm.serial;
+      case Stage::PointMap:
+        return pointMap.serial;
+      case Stage::Spectral:
+        return spectral.serial;
+      case Stage::Regions:
+        return regions.serial;
+    }
+    return 0;
+  }
+
+  // The dependency serials of each stage (input versions and upstream stage serials).
+  [[nodiscard]] std::vector<std::uint64_t> deps(Stage stage) const {
+    const Links l = links(stage);
+    std::vector<std::uint64_t> out;
+    if (l.skeletonInput) out.push_back(skeletonVersion);
+    if (l.cloud) out.push_back(cloudVersion);
+    if (l.map) out.push_back(mapVersion);
+    if (l.fps) out.push_back(fps.serial);
+    for (const Stage u : l.upstream) out.push_back(serial(u));
+    return out;
   }
 
   // Farthest point sampling depends on the cloud alone (cached apart from the Sampling stage, which also
@@ -262,23 +312,46 @@ std::shared_ptr<const PipelineInputs> Pipeline::inputs() const { return m_impl->
 std::vector<bool> Pipeline::staleStages() const {
   const Impl& s = *m_impl;
   const Params& p = s.params;
-  std::vector<bool> stale(kStageCount, false);
-  auto at = [&](Stage stage) -> std::vector<bool>::reference { return stale[static_cast<int>(stage)]; };
-  at(Stage::Skeleton) = !s.isFresh(s.skeleton, Stage::Skeleton, p.refine);
-  at(Stage::Surface) = at(Stage::Skeleton) || !s.isFresh(s.surface, Stage::Surface, NoOptions{});
+  // Whether each stage's own entry is out of date (its inputs, upstream serials or options changed).
+  const auto own = [&](Stage stage) {
+    switch (stage) {
+      case Stage::Skeleton:
+        return !s.isFresh(s.skeleton, stage, p.refine);
+      case Stage::Surface:
+        return !s.isFresh(s.surface, stage, NoOptions{});
+      case Stage::Sampling:
+        return !s.isFresh(s.sampling, stage, NoOptions{});
+      case Stage::Similarity:
+        return !s.isFresh(s.similarity, stage, p.similarity);
+      case Stage::Branch:
+        return !s.isFresh(s.branch, stage, p.branch);
+      case Stage::Profile:
+        return !s.isFresh(s.profile, stage, p.profile);
+      case Stage::Electors:
+        return !s.isFresh(s.electors, stage, p.support);
+      case Stage::Vote:
+        return !s.isFresh(s.vote, stage, p.vote);
+      case Stage::Scm:
+        return !s.isFresh(s.scm, stage, p.scm);
+      case Stage::PointMap:
+        return !s.isFresh(s.pointMap, stage, p.pointMap);
+      case Stage::Spectral:
+        return !s.isFresh(s.spectral, stage, p.spectral);
+      case Stage::Regions:
+        return !s.isFresh(s.regions, stage, p.regions);
+    }
+    return true;
+  };
   const bool fpsStale = !s.fps.fresh(s.fpsDeps(), p.sampling);
-  at(Stage::Sampling) = fpsStale || at(Stage::Surface) || !s.isFresh(s.sampling, Stage::Sampling, NoOptions{});
-  at(Stage::Similarity) = at(Stage::Surface) || !s.isFresh(s.similarity, Stage::Similarity, p.similarity);
-  at(Stage::Branch) = at(Stage::Similarity) || !s.isFresh(s.branch, Stage::Branch, p.branch);
-  at(Stage::Profile) = at(Stage::Branch) || !s.isFresh(s.profile, Stage::Profile, p.profile);
-  at(Stage::Electors) = at(Stage::Profile) || !s.isFresh(s.electors, Stage::Electors, p.support);
-  at(Stage::Vote) = at(Stage::Electors) || !s.isFresh(s.vote, Stage::Vote, p.vote);
-  at(Stage::Scm) = at(Stage::Vote) || at(Stage::Sampling) || !s.isFresh(s.scm, Stage::Scm, p.scm);
-  at(Stage::PointMap) = at(Stage::Vote) || at(Stage::Sampling) ||
-                        (p.pointMap.method == PointMapMethod::ScmArgmax && at(Stage::Scm)) ||
-                        !s.isFresh(s.pointMap, Stage::PointMap, p.pointMap);
-  at(Stage::Spectral) = at(Stage::Scm) || !s.isFresh(s.spectral, Stage::Spectral, p.spectral);
-  at(Stage::Regions) = at(Stage::Spectral) || at(Stage::PointMap) || !s.isFresh(s.regions, Stage::Regions, p.regions);
+  // Stages are in graph order: every upstream stage is decided before the stages that read it.
+  std::vector<bool> stale(kStageCount, false);
+  for (int k = 0; k < kStageCount; ++k) {
+    const auto stage = static_cast<Stage>(k);
+    const Impl::Links l = s.links(stage);
+    bool value = (l.fps && fpsStale) || own(stage);
+    for (const Stage u : l.upstream) value = value || stale[static_cast<std::size_t>(u)];
+    stale[static_cast<std::size_t>(k)] = value;
+  }
   return stale;
 }
 

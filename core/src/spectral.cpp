@@ -165,7 +165,10 @@ Eigenpairs denseLeading(const Eigen::MatrixXd& a, Index count) {
 }
 
 // Eigen's sparse LDLᵀ (AMD ordering), with what its symbolic analysis tells about the numeric factorisation to
-// come.
+// come. It reads SimplicialLDLT's protected members (the elimination tree, the non-zeros per column), which are not
+// an API: checked against the Eigen it was written for.
+static_assert(EIGEN_WORLD_VERSION == 3 && EIGEN_MAJOR_VERSION == 4,
+              "CostedLdlt uses SimplicialLDLT's protected members as Eigen 3.4 has them: check them for this Eigen");
 class CostedLdlt : public Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower, Eigen::AMDOrdering<int>> {
  public:
   using Permutation = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>;

@@ -309,9 +309,8 @@ void LogPanel::refreshTimings() {
     m_cache->setText(tr("No run yet."));
     return;
   }
-  // The pipeline caches the farthest point sampling apart from the sampling stage: kStageCount + 1 entries, of
-  // which a partial run (stopped after voting) covers those up to and including Vote.
-  const int entries = result.complete ? core::kStageCount + 1 : static_cast<int>(core::Stage::Vote) + 2;
+  // A partial run (stopped after voting) covers the entries up to and including Vote.
+  const int entries = core::cacheEntriesUpTo(result.complete ? core::Stage::Regions : core::Stage::Vote);
   const int stages = std::max(entries, result.recomputedStages);
   m_cache->setText(tr("Total %1 ms · recomputed %2 of %3 stages (%4 from the stage cache)")
                        .arg(QLocale().toString(t.total, 'f', 1))

@@ -67,7 +67,8 @@ TEST(Pipeline, RunsEndToEndOnAStickFigure) {
   EXPECT_EQ(r.spectral->labels.size(), 600u);
   EXPECT_GE(r.stats.clusterCount, 2);
   EXPECT_GT(r.timings.total, 0.0);
-  EXPECT_EQ(r.recomputedStages, kStageCount + 1);  // + the farthest point sampling
+  EXPECT_EQ(r.recomputedStages, cacheEntriesUpTo(Stage::Regions));  // the stages and the farthest point sampling
+  EXPECT_EQ(cacheEntriesUpTo(Stage::Regions), kStageCount + 1);
 }
 
 // Every stage gives the same result with one thread and with many, run after run: parallel loops must not

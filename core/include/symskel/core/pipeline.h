@@ -140,6 +140,11 @@ enum class Stage {
 };
 inline constexpr int kStageCount = 12;
 
+/// The cache entries a run() up to `last` brings up to date, and so the most DetectionResult::recomputedStages can
+/// count: the stages up to `last` and the farthest point sampling, which is cached apart from the Sampling stage
+/// (it depends on the cloud alone).
+[[nodiscard]] constexpr int cacheEntriesUpTo(Stage last) { return static_cast<int>(last) + 2; }
+
 class Pipeline {
  public:
   Pipeline();
