@@ -24,6 +24,7 @@ add_library(symskel_core
   src/memory.cpp
   src/pipeline.cpp
   src/completion.cpp
+  src/hole_finding.cpp
   src/evaluation.cpp
   src/confidence.cpp
   src/evaluated_detection.cpp

@@ -224,6 +224,10 @@ int main(int argc, char** argv) {
       "complete", QApplication::translate("main",
                                           "Fill the --hole regions from their symmetric counterparts "
                                           "(Completion panel: preview, then accept), after the detection."));
+  const QCommandLineOption findHoles(
+      "find-holes", QApplication::translate("main",
+                                            "With --complete (and --run): also find the holes from the symmetry, as "
+                                            "the Completion panel's Find Holes does, and fill them."));
   const QCommandLineOption frameTimes(
       "frame-times",
       QApplication::translate("main", "Print the 3D view's frame times: N frames turning once around, N still."), "N");
@@ -244,9 +248,9 @@ int main(int argc, char** argv) {
       "transparent", QApplication::translate("main", "--view-screenshot without its background (PNG with alpha)."));
   const QCommandLineOption noRecovery("no-recovery",
                                       QApplication::translate("main", "Do not offer to recover an autosaved session."));
-  parser.addOptions({cloud,      skeleton,   truth,   params,     session,  run,       hole,
-                     complete,   inspect,    measure, screenshot, viewShot, shotScale, transparent,
-                     panelShots, frameTimes, size,    quit,       lang,     noRecovery});
+  parser.addOptions({cloud,      skeleton,   truth,   params,     session,  run,        hole,
+                     complete,   inspect,    measure, screenshot, viewShot, shotScale,  transparent,
+                     panelShots, frameTimes, size,    quit,       lang,     noRecovery, findHoles});
   parser.addPositionalArgument("files", QApplication::translate("main", "Files to open (clouds, skeletons, sessions)."),
                                "[files...]");
   parser.process(app);
@@ -263,8 +267,11 @@ int main(int argc, char** argv) {
     }
     spheres.push_back(*sphere);
   }
-  if (parser.isSet(complete) && spheres.empty())
-    return fail(kExitUsage, QApplication::translate("main", "--complete needs at least one --hole sphere:X,Y,Z,R"));
+  if (parser.isSet(complete) && spheres.empty() && !parser.isSet(findHoles))
+    return fail(kExitUsage,
+                QApplication::translate("main", "--complete needs at least one --hole sphere:X,Y,Z,R or --find-holes"));
+  if (parser.isSet(findHoles) && !(parser.isSet(complete) && parser.isSet(run)))
+    return fail(kExitUsage, QApplication::translate("main", "--find-holes is used with --run and --complete"));
   if (!spheres.empty() && !parser.isSet(complete))
     return fail(kExitUsage, QApplication::translate("main", "--hole is used by --complete"));
   for (const QCommandLineOption* option : {&cloud, &skeleton, &truth, &params, &session}) {
@@ -419,12 +426,19 @@ int main(int argc, char** argv) {
     symskel::gui::CompletionPanel* panel = window.completionPanel();
     window.showCompletionPanel();
     for (const auto& [centre, radius] : spheres) panel->addSphereHole(centre, radius);
-    panel->preview();  // runs the detection first when there is no current result
+    bool fill = true;
+    if (parser.isSet(findHoles)) {
+      const int found = panel->findHoles();
+      std::fprintf(stdout, "find holes: %s\n", panel->statusText().toLocal8Bit().constData());
+      fill = found > 0 || !spheres.empty();  // no hole found is an outcome, not a failure
+    }
+    if (fill) panel->preview();  // runs the detection first when there is no current result
     QDeadlineTimer deadline(kRunTimeoutMs);
     while ((panel->isRunning() || panel->isWaitingForDetection()) && !deadline.hasExpired())
       QApplication::processEvents(QEventLoop::WaitForMoreEvents, 20);
     if (panel->isRunning() || panel->isWaitingForDetection()) {
       failure = QApplication::translate("main", "timed out");
+    } else if (!fill) {
     } else if (!panel->previewResult()) {
       failure = panel->statusText();
     } else {

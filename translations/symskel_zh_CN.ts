@@ -143,10 +143,6 @@
         <translation>--hole %1：应为 sphere:X,Y,Z,R（R &gt; 0）</translation>
     </message>
     <message>
-        <source>--complete needs at least one --hole sphere:X,Y,Z,R</source>
-        <translation>--complete 至少需要一个 --hole sphere:X,Y,Z,R</translation>
-    </message>
-    <message>
         <source>--hole is used by --complete</source>
         <translation>--hole 需与 --complete 一起使用</translation>
     </message>
@@ -197,6 +193,18 @@
     <message>
         <source>--scale and --transparent are used by --view-screenshot</source>
         <translation>--scale 和 --transparent 需与 --view-screenshot 一起使用</translation>
+    </message>
+    <message>
+        <source>With --complete (and --run): also find the holes from the symmetry, as the Completion panel&apos;s Find Holes does, and fill them.</source>
+        <translation>与 --complete（及 --run）一起使用：还根据对称性查找孔洞（同补全面板的“查找孔洞”），并填补它们。</translation>
+    </message>
+    <message>
+        <source>--complete needs at least one --hole sphere:X,Y,Z,R or --find-holes</source>
+        <translation>--complete 需要至少一个 --hole sphere:X,Y,Z,R 或 --find-holes</translation>
+    </message>
+    <message>
+        <source>--find-holes is used with --run and --complete</source>
+        <translation>--find-holes 需与 --run 和 --complete 一起使用</translation>
     </message>
 </context>
 <context>
@@ -720,6 +728,28 @@
         <source>Preview: %n new point(s) in orange. Accept adds them to the cloud.</source>
         <translation>
             <numerusform>预览：%n 个新点（橙色）。点击“接受”将其加入点云。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Find Holes</source>
+        <translation>查找孔洞</translation>
+    </message>
+    <message>
+        <source>Find the holes from the symmetry: the parts whose mirror image is missing (remove those you do not want)</source>
+        <translation>根据对称性查找孔洞：镜像缺失的部分（移除不需要的孔洞）</translation>
+    </message>
+    <message>
+        <source>Finding holes needs the detection&apos;s point map: run it first.</source>
+        <translation>查找孔洞需要检测的点映射：请先运行检测。</translation>
+    </message>
+    <message>
+        <source>No hole found: every part&apos;s mirror image is present.</source>
+        <translation>未找到孔洞：每个部分的镜像都存在。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Found %n hole(s), largest first (%1 points without their mirror image); remove those you do not want, then Preview.</source>
+        <translation>
+            <numerusform>找到 %n 个孔洞，按大小排列（各有 %1 个点缺少镜像）；移除不需要的孔洞，然后点击“预览”。</numerusform>
         </translation>
     </message>
 </context>

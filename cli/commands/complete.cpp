@@ -7,6 +7,7 @@
 
 #include "symskel/core/completion.h"
 #include "symskel/core/error.h"
+#include "symskel/core/hole_finding.h"
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/skeleton_extraction.h"
@@ -32,6 +33,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -78,6 +80,14 @@ HoleArgument parseHole(const std::string& text) {
   if (!(numbers[3] > 0)) fail("the radius must be > 0");
   argument.hole = core::Hole::sphere(core::Vec3(numbers[0], numbers[1], numbers[2]), numbers[3]);
   return argument;
+}
+
+/// A found hole as the --hole argument that names it ("sphere:X,Y,Z,R", 6 significant digits).
+std::string sphereText(const core::FoundHole& hole) {
+  std::ostringstream out;
+  out << std::setprecision(6) << "sphere:" << hole.centre.x() << ',' << hole.centre.y() << ',' << hole.centre.z() << ','
+      << hole.radius;
+  return out.str();
 }
 
 /// One 0-based point index per line (or separated by spaces / commas); '#' starts a comment.
@@ -188,7 +198,23 @@ int runComplete(const ParsedOptions& options) {
   const std::string cloudPath = options.value("cloud");
   const std::optional<std::string> skeletonPath = options.optionalValue("skeleton");
   const std::optional<std::string> resultPath = options.optionalValue("result");
-  const std::string outPath = options.value("out");
+  const std::string holesMode = options.valueOr("holes", "");
+  if (!holesMode.empty() && holesMode != "auto" && holesMode != "list") {
+    throw UsageError("--holes expects 'auto' or 'list', got '" + holesMode + "'");
+  }
+  const bool listOnly = holesMode == "list";
+  if (holesMode.empty() && !options.has("hole")) {
+    throw UsageError("missing --hole sphere:X,Y,Z,R|indices:FILE or --holes auto|list (see 'symskel complete --help')");
+  }
+  if (!listOnly && !options.has("out")) {
+    throw UsageError("missing required option --out COMPLETED.ply (see 'symskel complete --help')");
+  }
+  if (!holesMode.empty() && options.has("result")) {
+    throw UsageError("--holes " + holesMode +
+                     " needs the point map of a detection run here: give --skeleton or "
+                     "nothing, not --result");
+  }
+  const std::string outPath = options.valueOr("out", "");
   const std::optional<std::string> reportPath = options.optionalValue("report");
   const bool onlyNew = options.has("only-new");
   const bool force = options.has("force");
@@ -197,7 +223,7 @@ int runComplete(const ParsedOptions& options) {
   std::vector<HoleArgument> holes;
   for (const std::string& text : options.values("hole")) holes.push_back(parseHole(text));
   const std::string outExtension = lowerExtension(outPath);
-  if (outExtension != ".ply" && outExtension != ".xyz" && outExtension != ".pcd") {
+  if (!listOnly && outExtension != ".ply" && outExtension != ".xyz" && outExtension != ".pcd") {
     throw UsageError("--out " + outPath + ": expected a .ply, .xyz or .pcd file name");
   }
   if (reportPath && lowerExtension(*reportPath) != ".json") {
@@ -212,8 +238,8 @@ int runComplete(const ParsedOptions& options) {
   for (const HoleArgument& hole : holes) {
     if (!hole.indexFile.empty()) inputs.emplace_back(hole.indexFile);
   }
-  checkNewOutput(outPath, inputs, "out", force);
-  if (reportPath) {
+  if (!listOnly) checkNewOutput(outPath, inputs, "out", force);
+  if (reportPath && !listOnly) {
     checkNewOutput(*reportPath, inputs, "report", force);
     if (sameFile(outPath, *reportPath)) throw UsageError("--out and --report name the same file");
   }
@@ -308,6 +334,33 @@ int runComplete(const ParsedOptions& options) {
     completionInputs = core::completionInputs(cloud, detection);
   }
 
+  // --holes: the holes the symmetry reveals (core/hole_finding.h), after those given.
+  if (!holesMode.empty()) {
+    const std::vector<core::FoundHole> found = core::findHoles(cloud, detection);
+    if (listOnly) {
+      progress.finish();
+      std::cout << found.size() << (found.size() == 1 ? " hole" : " holes") << " found in " << cloudPath
+                << " (largest first; after each --hole argument, how many points lack their mirror image):\n";
+      for (const core::FoundHole& hole : found) {
+        std::cout << "--hole " << sphereText(hole) << "    # " << hole.witnesses.size() << " points\n";
+      }
+      return kExitOk;
+    }
+    for (const core::FoundHole& hole : found) {
+      HoleArgument argument;
+      argument.text = "auto " + sphereText(hole) + " (" + std::to_string(hole.witnesses.size()) + " points)";
+      argument.hole = hole.hole();
+      holes.push_back(argument);
+      coreHoles.push_back(argument.hole);
+    }
+    if (found.empty() && coreHoles.empty()) {
+      progress.finish();
+      std::cerr << "symskel: " << cloudPath
+                << ": no hole found (every part's mirror image is present); nothing written\n";
+      return kExitOk;
+    }
+  }
+
   const core::CompletionResult completion =
       core::completeHoles(completionInputs, coreHoles, params.completion, &progress);
   progress.finish();
@@ -375,18 +428,25 @@ Command completeCommand() {
       "last XYZ / PCD column). With --result, the result's refined skeleton is used. Detection parameters as in\n"
       "`symskel detect`; completion settings as --set completion.NAME=VALUE (band, minBand, minSourcePoints,\n"
       "window, windowGrowth, determinacy, tangent, blend, icp, icpIterations, icpReject, icpTolerance, keep,\n"
-      "smooth, minGap, thinning; see core/completion.h).";
+      "smooth, minGap, thinning; see core/completion.h). --holes auto finds the holes itself: points whose mirror\n"
+      "image (the reflection the point map fitted at their node) lands where the cloud has no points\n"
+      "(core/hole_finding.h); --holes list prints them as --hole arguments to choose from.";
   command.options = {
       {"cloud", "FILE", "the incomplete point cloud or mesh: .ply .xyz .pts .txt .csv .pcd .off .obj .stl", true},
       {"skeleton", "FILE", "its curve skeleton (formats as for detect); without it and --result one is extracted"},
       {"result", "RESULT.json", "a `symskel detect` result for this cloud: skips the detection"},
       {"hole", "sphere:X,Y,Z,R|indices:FILE",
-       "a missing region: a ball, or a file of 0-based indices of points bordering or in the hole", true, true},
+       "a missing region: a ball, or a file of 0-based indices of points bordering or in the hole", false, true},
+      {"holes", "auto|list",
+       "find the holes from the symmetry (parts whose mirror image is missing): auto fills them all (with any "
+       "--hole), list prints each as a --hole argument and writes nothing"},
       {"params", "FILE.json", "detection parameter file"},
       {"preset", "default|paper", "base detection parameters (default: default)"},
       {"set", "NAME=VALUE", "set a detection parameter, or a completion setting completion.NAME", false, true},
       {"mesh-mode", "vertices|sample", "meshes: use the vertices (default) or area-weighted samples"},
-      {"out", "COMPLETED.ply", "the completed scan: .ply, .xyz or .pcd (never an input; existing needs --force)", true},
+      {"out", "COMPLETED.ply",
+       "the completed scan: .ply, .xyz or .pcd (never an input; existing needs --force); required but with "
+       "--holes list"},
       {"report", "REPORT.json", "per hole: node pairs used, ICP residual, points added"},
       {"only-new", "", "write only the synthesized points"},
       {"force", "", "replace existing --out / --report files"},

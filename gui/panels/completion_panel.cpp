@@ -4,6 +4,7 @@
 #include "panels/scrolling_panel.h"
 #include "parameter_editor.h"
 
+#include "symskel/core/hole_finding.h"
 #include "symskel/core/progress.h"
 
 #include <QAction>
@@ -110,9 +111,15 @@ CompletionPanel::CompletionPanel(Document* doc, QWidget* parent) : QWidget(paren
   m_remove = new QPushButton(tr("Remove"));
   m_remove->setObjectName("completion.remove");
   m_remove->setToolTip(tr("Remove the selected hole from the list"));
+  m_find = new QPushButton(tr("Find Holes"));
+  m_find->setObjectName("completion.find");
+  m_find->setToolTip(
+      tr("Find the holes from the symmetry: the parts whose mirror image is missing (remove those you do not want)"));
   connect(m_new, &QPushButton::clicked, this, &CompletionPanel::newHole);
+  connect(m_find, &QPushButton::clicked, this, &CompletionPanel::findHoles);
   connect(m_clear, &QPushButton::clicked, this, &CompletionPanel::clearCurrentHole);
   connect(m_remove, &QPushButton::clicked, this, [this] { removeHole(m_current); });
+  holeButtons->addWidget(m_find);
   holeButtons->addWidget(m_new);
   holeButtons->addWidget(m_clear);
   holeButtons->addWidget(m_remove);
@@ -221,6 +228,36 @@ void CompletionPanel::newHole() {
   m_holes.push_back(core::Hole::fromIndices({}));
   m_current = static_cast<int>(m_holes.size()) - 1;
   refresh();
+}
+
+int CompletionPanel::findHoles() {
+  QString problem = resultProblem();
+  const core::DetectionResult& r = m_doc->result();
+  if (problem.isEmpty() && !r.pointMap) problem = tr("Finding holes needs the detection's point map: run it first.");
+  std::vector<core::FoundHole> found;
+  if (problem.isEmpty()) {
+    try {
+      found = core::findHoles(m_doc->inputs().data->cloud, r);
+    } catch (const std::exception& error) {
+      problem = QString::fromStdString(error.what());
+    }
+  }
+  for (const core::FoundHole& hole : found) addSphereHole(hole.centre, hole.radius);
+  if (!problem.isEmpty()) {
+    m_status = problem;
+  } else if (found.empty()) {
+    m_status = tr("No hole found: every part's mirror image is present.");
+  } else {
+    QStringList sizes;
+    for (const core::FoundHole& hole : found)
+      sizes << QLocale().toString(static_cast<qlonglong>(hole.witnesses.size()));
+    m_status = tr("Found %n hole(s), largest first (%1 points without their mirror image); remove those you do not "
+                  "want, then Preview.",
+                  "", static_cast<int>(found.size()))
+                   .arg(sizes.join(", "));
+  }
+  refresh();
+  return static_cast<int>(found.size());
 }
 
 void CompletionPanel::addSphereHole(const core::Vec3& centre, double radius) {

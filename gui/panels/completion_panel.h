@@ -50,6 +50,10 @@ class CompletionPanel : public QWidget {
   void paintPoints(const std::vector<int>& points, bool erase);
   /// Starts a new, empty hole: the next stroke paints into it.
   void newHole();
+  /// Find Holes (beyond the paper, issue 24): adds a ball for each hole the current detection's symmetry reveals
+  /// (core::findHoles: parts whose mirror image is missing), largest first; the user removes those not wanted.
+  /// Returns how many were added (the status says why none).
+  int findHoles();
   /// A hole given as a ball (centre and radius in the cloud's units), e.g. `--hole sphere:X,Y,Z,R`.
   void addSphereHole(const core::Vec3& centre, double radius);
   /// Empties the current hole's points.
@@ -136,6 +140,7 @@ class CompletionPanel : public QWidget {
   QDoubleSpinBox* m_brush = nullptr;
   QListWidget* m_list = nullptr;
   QPushButton* m_new = nullptr;
+  QPushButton* m_find = nullptr;
   QPushButton* m_clear = nullptr;
   QPushButton* m_remove = nullptr;
   QAction* m_previewAction = nullptr;

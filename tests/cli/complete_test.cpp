@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <sstream>
 
@@ -255,6 +256,81 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(RealCut{"paper_models/horse_v11912.off", core::Vec3(-0.0205, -0.45, -0.3), 0.1},  // hind leg
                       RealCut{"tosca_sym/horse0.off", core::Vec3(15.5, -16.9, 48.7), 12},               // hind leg
                       RealCut{"tosca_sym/david0.off", core::Vec3(-51.5, 3.5, 129.6), 10}));             // forearm
+
+// --holes list / auto (core/hole_finding.h): the cut humanoid's shin is found from its symmetry, the largest hole
+// listed, as a --hole argument that holds the cut's centre (and at most one spurious one: measured one of 16 points
+// at the shoulder), and filled; the uncut shape has none.
+TEST(CliComplete, HolesAutoFindsTheCutShinAndFillsIt) {
+  const ScratchDir scratch;
+  const CutOnDisk cut = writeCutHumanoid(scratch);
+  const RunResult listed = runSymskel(
+      {"complete", "--cloud", cut.cloud.string(), "--skeleton", cut.skeleton.string(), "--holes", "list", "--quiet"},
+      scratch);
+  ASSERT_EQ(listed.exitCode, 0) << listed.err;
+  std::vector<std::string> holes;
+  for (const std::string& line : lines(listed.out)) {
+    if (line.rfind("--hole sphere:", 0) == 0) holes.push_back(line.substr(7, line.find(' ', 7) - 7));
+  }
+  ASSERT_GE(holes.size(), 1u) << listed.out;
+  EXPECT_LE(holes.size(), 2u) << listed.out;
+  double x = 0, y = 0, z = 0, r = 0;
+  ASSERT_EQ(std::sscanf(holes[0].c_str(), "sphere:%lf,%lf,%lf,%lf", &x, &y, &z, &r), 4) << holes[0];
+  EXPECT_LE((core::Vec3(x, y, z) - cut.centre).norm(), r);
+  EXPECT_FALSE(fs::exists(scratch / "completed.ply"));
+
+  const RunResult filled = runSymskel({"complete", "--cloud", cut.cloud.string(), "--skeleton", cut.skeleton.string(),
+                                       "--holes", "auto", "--out", (scratch / "completed.ply").string()},
+                                      scratch);
+  ASSERT_EQ(filled.exitCode, 0) << filled.err;
+  EXPECT_THAT(filled.out, HasSubstr("auto sphere:"));
+  const core::PointCloud completed = io::readPointCloud(scratch / "completed.ply");
+  EXPECT_GT(completed.size(), cut.holed.size() + cut.removed.size() / 2);
+
+  // The same shape uncut: at most the spurious one.
+  core::SyntheticOptions options;
+  options.points = 4000;
+  options.seed = 3;
+  io::writePointCloudPly(scratch / "whole.ply", core::makeHumanoid(options).cloud);
+  const RunResult whole = runSymskel(
+      {"complete", "--cloud", (scratch / "whole.ply").string(), "--skeleton", cut.skeleton.string(), "--holes", "list"},
+      scratch);
+  ASSERT_EQ(whole.exitCode, 0) << whole.err;
+  const auto listedLines = lines(whole.out);
+  EXPECT_LE(std::count_if(listedLines.begin(), listedLines.end(),
+                          [](const std::string& line) { return line.rfind("--hole ", 0) == 0; }),
+            1)
+      << whole.out;
+
+  // The bundled elephant, whole: nothing found, nothing written, exit 0.
+  const RunResult elephant = runSymskel({"complete", "--cloud", (samplesDir() / "elephant.obj").string(), "--skeleton",
+                                         (samplesDir() / "elephant.tgf").string(), "--holes", "auto", "--out",
+                                         (scratch / "elephant_completed.ply").string()},
+                                        scratch);
+  ASSERT_EQ(elephant.exitCode, 0) << elephant.err;
+  EXPECT_THAT(elephant.err, HasSubstr("no hole found"));
+  EXPECT_FALSE(fs::exists(scratch / "elephant_completed.ply"));
+}
+
+TEST(CliComplete, HolesOptionMistakesAreUsageErrors) {
+  const ScratchDir scratch;
+  writeText(scratch / "c.xyz", "0 0 0\n1 0 0\n0 1 0\n");
+  writeText(scratch / "r.json", "{}\n");
+  const std::string cloud = (scratch / "c.xyz").string();
+  const std::string out = (scratch / "o.ply").string();
+  for (const auto& [arguments, expected] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--holes", "maybe", "--out", out}, "--holes expects 'auto' or 'list'"},
+           {{"--holes", "auto"}, "missing required option --out"},
+           {{"--holes", "auto", "--result", (scratch / "r.json").string(), "--out", out}, "not --result"},
+           {{"--out", out}, "missing --hole"}}) {
+    std::vector<std::string> command = {"complete", "--cloud", cloud};
+    command.insert(command.end(), arguments.begin(), arguments.end());
+    const RunResult run = runSymskel(command, scratch);
+    EXPECT_EQ(run.exitCode, 2) << run.err;
+    EXPECT_EQ(lines(run.err).size(), 1u) << run.err;
+    EXPECT_THAT(run.err, HasSubstr(expected));
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
 
 TEST(CliComplete, BadHolesAreUsageErrorsOnOneLine) {
   const ScratchDir scratch;

@@ -2,6 +2,7 @@
 
 #include "fixtures.h"
 #include "symskel/core/error.h"
+#include "symskel/core/hole_finding.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/point_index.h"
 #include "symskel/core/skeleton_choice.h"
@@ -446,6 +447,95 @@ TEST(Completion, StopsWhenCancelled) {
       completeHoles(completionInputs(whole.holed, detection), {Hole::sphere(Vec3::Zero(), 0.1)}, {}, &sink);
   EXPECT_EQ(completion.status, Status::Cancelled);
   EXPECT_TRUE(completion.points.empty());
+}
+
+// Issue 24, item 4: the holes a scan's symmetry reveals. Cuts: a severed shin and a hole in a thigh's flank, on
+// humanoids and quadrupeds; the uncut shapes as well. Seeds 3 and 8 were looked at while choosing the defaults, 11
+// and 12 were not.
+struct FindingCase {
+  std::string what;
+  CutShape cut;
+};
+
+std::vector<FindingCase> findingCases(std::uint64_t seed) {
+  std::vector<FindingCase> cases;
+  for (const bool quadruped : {false, true}) {
+    SyntheticOptions options;
+    options.points = 6000;
+    options.seed = seed;
+    options.noise = 0.3;
+    const auto shape = [&] { return quadruped ? makeQuadruped(options) : makeHumanoid(options); };
+    const std::string name = std::string(quadruped ? "quadruped" : "humanoid") + " seed " + std::to_string(seed);
+    cases.push_back({name + " shin", cutLowerLimb(shape(), quadruped ? 0.09 : 0.1, quadruped)});
+    cases.push_back({name + " thigh flank", cutThighFlank(shape(), 1.0, quadruped)});
+    CutShape whole;
+    whole.full = shape();
+    whole.holed = whole.full.cloud;
+    whole.surfaceMap = whole.full.surfaceMap;
+    cases.push_back({name + " uncut", std::move(whole)});
+  }
+  return cases;
+}
+
+struct FindingTally {
+  int cuts = 0;
+  int found = 0;          ///< cuts with a found ball that holds the cut's centre
+  int spurious = 0;       ///< found balls that hold no cut's centre
+  int worstSpurious = 0;  ///< the most on one case
+};
+
+void tally(FindingTally& t, const FindingCase& c, const DetectionResult& detection) {
+  const std::vector<FoundHole> holes = findHoles(c.cut.holed, detection);
+  int matching = 0;
+  for (const FoundHole& hole : holes) {
+    const bool match = c.cut.radius > 0 && (hole.centre - c.cut.centre).norm() <= hole.radius;
+    matching += match;
+    // The ball names every input point whose mirror image is missing; none of them is inside the cut.
+    for (const int w : hole.witnesses) ASSERT_LT(w, static_cast<int>(c.cut.holed.size()));
+  }
+  const int spurious = static_cast<int>(holes.size()) - matching;
+  std::cout << c.what << ": " << holes.size() << " found, " << spurious << " spurious\n";
+  if (c.cut.radius > 0) {
+    ++t.cuts;
+    t.found += matching > 0;
+  }
+  t.spurious += spurious;
+  t.worstSpurious = std::max(t.worstSpurious, spurious);
+}
+
+// With a good map (the exact skeleton): measured 14 of 16 cuts found (the two missed are the held-out quadrupeds'
+// small flank holes, 21 and 48 points), nothing spurious on any of the 24 cases.
+TEST(HoleFinding, FindsTheCutsWithTheExactSkeletonAndNothingElse) {
+  FindingTally t;
+  for (const std::uint64_t seed : {3u, 8u, 11u, 12u}) {
+    for (const FindingCase& c : findingCases(seed)) tally(t, c, detectOn(c.cut, Stage::Regions));
+  }
+  EXPECT_GE(t.found, t.cuts - 2) << t.found << " of " << t.cuts;
+  EXPECT_EQ(t.spurious, 0);
+}
+
+// With a skeleton extracted from the holed cloud the reflections are too rough to place the missing surface
+// (measured: none of the 8 cuts found); what must hold is that the map's errors do not flood the list (3 spurious
+// balls over 12 cases, at most one on any).
+TEST(HoleFinding, AnExtractedSkeletonsRoughMapAddsAtMostOneHolePerShape) {
+  FindingTally t;
+  for (const std::uint64_t seed : {3u, 8u}) {
+    for (const FindingCase& c : findingCases(seed)) tally(t, c, detectOnExtracted(c.cut, Stage::Regions));
+  }
+  EXPECT_LE(t.worstSpurious, 1);
+}
+
+TEST(HoleFinding, NeedsThePointMap) {
+  SyntheticOptions options;
+  options.points = 1500;
+  CutShape whole;
+  whole.full = makeHumanoid(options);
+  whole.holed = whole.full.cloud;
+  whole.surfaceMap = whole.full.surfaceMap;
+  EXPECT_THROW((void)findHoles(whole.holed, detectOn(whole, Stage::Vote)), InputError);
+  PointCloud other = whole.holed;
+  other.points.pop_back();
+  EXPECT_THROW((void)findHoles(other, detectOn(whole, Stage::Regions)), InputError);
 }
 
 }  // namespace

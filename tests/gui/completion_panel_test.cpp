@@ -21,6 +21,7 @@
 #include <QImage>
 #include <QJsonObject>
 #include <QProcess>
+#include <QPushButton>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
@@ -421,6 +422,26 @@ TEST_F(CompletionPanelTest, MouseStrokesPaintEraseAndSelectARectangleWithoutTurn
   scene()->paintHoleAction()->trigger();
   EXPECT_FALSE(scene()->isPaintingHoles());
   EXPECT_EQ(panel()->holes().size(), 1U);
+}
+
+// Find Holes (issue 24): a click on the panel's button finds the cut shin from the symmetry, lists it as a ball that
+// holds the cut, and its preview fills it; removing a found hole drops it.
+TEST_F(CompletionPanelTest, FindHolesListsTheCutShinAndPreviewFillsIt) {
+  auto* find = window->findChild<QPushButton*>("completion.find");
+  ASSERT_NE(find, nullptr);
+  QTest::mouseClick(find, Qt::LeftButton);
+  ASSERT_GE(panel()->holes().size(), 1U) << panel()->statusText().toStdString();
+  const core::Hole& found = panel()->holes().front();
+  EXPECT_EQ(found.kind, core::Hole::Kind::Sphere);
+  EXPECT_LE((found.centre - kCentre).norm(), found.radius);
+  EXPECT_TRUE(panel()->statusText().contains("Found")) << panel()->statusText().toStdString();
+  panel()->previewAction()->trigger();
+  ASSERT_TRUE(waitForPreview());
+  ASSERT_TRUE(panel()->previewResult().has_value());
+  EXPECT_GT(panel()->previewResult()->points.size(), 40U);
+  const std::size_t listed = panel()->holes().size();
+  panel()->removeHole(0);
+  EXPECT_EQ(panel()->holes().size(), listed - 1);
 }
 
 TEST_F(CompletionPanelTest, CancelDropsThePreviewAndAddsNothing) {
