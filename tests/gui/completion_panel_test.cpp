@@ -507,5 +507,26 @@ TEST(CompletionScripted, HoleAndCompleteAddThePointsAndSaveAScreenshot) {
   EXPECT_TRUE(QString::fromLocal8Bit(bad.readAllStandardError()).contains("sphere:X,Y,Z,R"));
 }
 
+// --find-holes: the scripted Find Holes finds the cut shin and fills it; without --run it is a usage error.
+TEST(CompletionScripted, FindHolesFindsAndFillsTheCut) {
+  QTemporaryDir dir;
+  const CutElephant cut = cutElephant(dir);
+  QProcess studio;
+  studio.start(QStringLiteral(SYMSKEL_STUDIO_PATH),
+               {"--cloud", cut.path, "--skeleton", sampleSkeleton(), "--run", "--complete", "--find-holes", "--quit"});
+  ASSERT_TRUE(studio.waitForFinished(180'000));
+  const QString out = QString::fromLocal8Bit(studio.readAllStandardOutput());
+  ASSERT_EQ(studio.exitCode(), 0) << studio.readAllStandardError().toStdString();
+  EXPECT_TRUE(out.contains("find holes: Found")) << out.toStdString();
+  EXPECT_TRUE(out.contains("hole 1: ")) << out.toStdString();
+  EXPECT_FALSE(out.contains("hole 1: 0 points")) << out.toStdString();
+  QProcess bad;
+  bad.start(QStringLiteral(SYMSKEL_STUDIO_PATH),
+            {"--cloud", cut.path, "--skeleton", sampleSkeleton(), "--complete", "--find-holes", "--quit"});
+  ASSERT_TRUE(bad.waitForFinished(60'000));
+  EXPECT_EQ(bad.exitCode(), 2);
+  EXPECT_TRUE(QString::fromLocal8Bit(bad.readAllStandardError()).contains("--find-holes"));
+}
+
 }  // namespace
 }  // namespace symskel::gui
