@@ -11,11 +11,11 @@
 # accept a sanitizer's exit code); the run fails when there is one and prints them. Suppressions, if any, are in
 # scripts/sanitizers/lsan.supp and tsan.supp: narrow, commented entries for the system libraries, never SymSkel's
 # own code.
-# One failure is not a finding: LeakSanitizer's stop-the-world tracer itself sometimes dies ("Tracer caught signal
-# 11 ... LeakSanitizer has encountered a fatal error", google/sanitizers#1353), rarely and in a different process
-# each time. Such a log holds no report on SymSkel's code, only that its leak check could not run; the tests of that
-# executable are run again (at most twice) so that the check does run, and the run fails if the crash recurs in
-# every retry or any real report appears. Each retry is printed with the log that caused it.
+# One failure is not a finding: LeakSanitizer's stop-the-world tracer itself can die ("Tracer caught signal 11 ...
+# LeakSanitizer has encountered a fatal error", google/sanitizers#1353; the known cause is avoided by
+# intercept_tls_get_addr=0 below). Such a log holds no report on SymSkel's code, only that its leak check could not
+# run; the tests of that executable are run again (at most twice) so that the check does run, and the run fails if
+# the crash recurs in every retry or any real report appears. Each retry is printed with the log that caused it.
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -62,7 +62,12 @@ mkdir -p "${logs}"
 suppressions() {
   if [[ -f "${sanitizers}/$1.supp" ]]; then echo "suppressions=${sanitizers}/$1.supp:print_suppressions=0"; fi
 }
-export ASAN_OPTIONS="log_path=${logs}/asan:log_exe_name=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1"
+# intercept_tls_get_addr=0: up to GCC 13 the runtime's __tls_get_addr interceptor takes a dynamic TLS block whose
+# start lies 16 bytes into a page for one with a glibc 2.19 header and reads the two words before it; where a malloc'd
+# block happens to land there, LeakSanitizer's stop-the-world tracer dies ("Tracer caught signal 11", no report) at
+# the exit of that process, and of the same process on a rerun (Mudlet/Mudlet#9809, #9930). Seen in the studio tests:
+# CI at 08fd8a4, and gui_tests here on 2026-12-24.
+export ASAN_OPTIONS="log_path=${logs}/asan:log_exe_name=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:intercept_tls_get_addr=0"
 if [[ "${mode}" == address ]]; then
   # dlclose() as a no-op (scripts/sanitizers/no_dlclose.c): the GL driver's allocations stay attributable.
   # verify_asan_link_order=0: the preloaded library comes before the ASan runtime in the load order.
