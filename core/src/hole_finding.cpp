@@ -1,5 +1,6 @@
 #include "symskel/core/hole_finding.h"
 
+#include "disjoint_sets.h"
 #include "symskel/core/error.h"
 #include "symskel/core/point_index.h"
 
@@ -13,26 +14,15 @@ namespace symskel::core {
 
 namespace {
 
-/// Mean distance of a point to its nearest other point (at most 2,000 points looked at, evenly spread).
-double meanSpacing(const std::vector<Vec3>& points, const PointIndex& index) {
-  const std::size_t step = std::max<std::size_t>(1, points.size() / 2000);
-  double sum = 0;
-  int count = 0;
-  for (std::size_t i = 0; i < points.size(); i += step) {
-    const std::vector<int> two = index.nearestK(points[i], 2);
-    if (two.size() < 2) continue;
-    sum += (points[static_cast<std::size_t>(two[1])] - points[i]).norm();
-    ++count;
-  }
-  return count > 0 ? sum / count : 0.0;
-}
-
-/// Each point's unit normal (up to sign): the least principal axis of its `k` nearest points.
-std::vector<Vec3> pcaNormals(const std::vector<Vec3>& points, const PointIndex& index, int k) {
+/// The unit normal (up to sign) of each of `which` points: the least principal axis of its `k` nearest points; the
+/// others keep +z.
+std::vector<Vec3> pcaNormals(const std::vector<Vec3>& points, const PointIndex& index, int k,
+                             const std::vector<int>& which) {
   std::vector<Vec3> normals(points.size(), Vec3::UnitZ());
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(points.size()); ++i) {
-    const std::vector<int> near = index.nearestK(points[static_cast<std::size_t>(i)], k);
+  for (std::ptrdiff_t n = 0; n < static_cast<std::ptrdiff_t>(which.size()); ++n) {
+    const auto i = static_cast<std::size_t>(which[static_cast<std::size_t>(n)]);
+    const std::vector<int> near = index.nearestK(points[i], k);
     if (near.size() < 3) continue;
     Vec3 mean = Vec3::Zero();
     for (const int j : near) mean += points[static_cast<std::size_t>(j)];
@@ -43,17 +33,9 @@ std::vector<Vec3> pcaNormals(const std::vector<Vec3>& points, const PointIndex& 
       covariance += d * d.transpose();
     }
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-    normals[static_cast<std::size_t>(i)] = solver.eigenvectors().col(0);
+    normals[i] = solver.eigenvectors().col(0);
   }
   return normals;
-}
-
-int findRoot(std::vector<int>& parent, int v) {
-  while (parent[static_cast<std::size_t>(v)] != v) {
-    parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
-    v = parent[static_cast<std::size_t>(v)];
-  }
-  return v;
 }
 
 }  // namespace
@@ -72,7 +54,7 @@ std::vector<FoundHole> findHoles(const PointCloud& cloud, const DetectionResult&
   const std::vector<Vec3>& points = cloud.points;
   if (points.size() < 2) return {};
   const PointIndex index(points);
-  const double spacing = meanSpacing(points, index);
+  const double spacing = sampledMeanSpacing(points, index);
   if (!(spacing > 0)) return {};
   const double empty = options.emptySpacings * spacing;
 
@@ -93,49 +75,65 @@ std::vector<FoundHole> findHoles(const PointCloud& cloud, const DetectionResult&
   }
   if (witnesses.empty()) return {};
 
-  // Which mirrored positions lie in a gap of the surface rather than off it. The input points nearest to a position
-  // in a hole surround it along the surface: their directions from it cancel out and run along their tangent
-  // planes. Off the surface (a reflection that misses: above a patch, or inside a limb) they lie to one side of it,
-  // or around it but facing it (inside a tube).
-  const std::vector<Vec3> normals = pcaNormals(points, index, options.normalNeighbours);
-  std::vector<char> inGap(mirrored.size(), 0);
-#pragma omp parallel for schedule(dynamic, 64)
-  for (std::ptrdiff_t w = 0; w < static_cast<std::ptrdiff_t>(mirrored.size()); ++w) {
-    const Vec3& q = mirrored[static_cast<std::size_t>(w)];
-    std::vector<double> d2;
-    const std::vector<int> near = index.nearestK(q, options.ringPoints, &d2);
-    if (near.empty()) continue;
-    const double nearest = std::sqrt(d2.front());
-    const double reach = std::max(nearest + options.ringSpacings * spacing, options.ringReach * nearest);
-    std::size_t count = 0;
-    while (count < near.size() && std::sqrt(d2[count]) <= reach) ++count;
-    if (count < 3) continue;
-    Vec3 sum = Vec3::Zero();
-    double facing = 0;
-    for (std::size_t k = 0; k < count; ++k) {
-      const Vec3 u = (points[static_cast<std::size_t>(near[k])] - q).normalized();
-      sum += u;
-      facing += std::abs(u.dot(normals[static_cast<std::size_t>(near[k])]));
-    }
-    const auto n = static_cast<double>(count);
-    inGap[static_cast<std::size_t>(w)] =
-        sum.norm() / n <= options.maxOneSidedness && facing / n <= options.maxFacing ? 1 : 0;
-  }
-
-  // One hole per group of touching mirrored positions (union-find over the pairs within the link distance).
+  // One group per set of touching mirrored positions (union-find over the pairs within the link distance).
   const PointIndex mirroredIndex(mirrored);
   std::vector<int> parent(mirrored.size());
   std::iota(parent.begin(), parent.end(), 0);
   for (std::size_t w = 0; w < mirrored.size(); ++w) {
     for (const int other : mirroredIndex.withinRadius(mirrored[w], options.linkSpacings * spacing)) {
-      const int a = findRoot(parent, static_cast<int>(w));
-      const int b = findRoot(parent, other);
-      if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+      unite(parent, static_cast<int>(w), other);
     }
   }
   std::vector<std::vector<int>> groups(mirrored.size());
   for (std::size_t w = 0; w < mirrored.size(); ++w)
     groups[static_cast<std::size_t>(findRoot(parent, static_cast<int>(w)))].push_back(static_cast<int>(w));
+  std::vector<int> candidates;  // the witnesses of groups large enough to be a hole
+  for (const std::vector<int>& group : groups) {
+    if (static_cast<int>(group.size()) >= options.minWitnesses)
+      candidates.insert(candidates.end(), group.begin(), group.end());
+  }
+  if (candidates.empty()) return {};
+
+  // Which of their mirrored positions lie in a gap of the surface rather than off it. The input points nearest to a
+  // position in a hole surround it along the surface: their directions from it cancel out and run along their
+  // tangent planes. Off the surface (a reflection that misses: above a patch, or inside a limb) they lie to one
+  // side of it, or around it but facing it (inside a tube). The ring of each position first, then the normals of
+  // the ring points only.
+  std::vector<std::vector<int>> rings(candidates.size());
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(candidates.size()); ++c) {
+    const Vec3& q = mirrored[static_cast<std::size_t>(candidates[static_cast<std::size_t>(c)])];
+    std::vector<double> d2;
+    std::vector<int> near = index.nearestK(q, options.ringPoints, &d2);
+    if (near.empty()) continue;
+    const double nearest = std::sqrt(d2.front());
+    const double reach = std::max(nearest + options.ringSpacings * spacing, options.ringReach * nearest);
+    std::size_t count = 0;
+    while (count < near.size() && std::sqrt(d2[count]) <= reach) ++count;
+    near.resize(count);
+    rings[static_cast<std::size_t>(c)] = std::move(near);
+  }
+  std::vector<int> ringPoints;
+  for (const std::vector<int>& ring : rings) ringPoints.insert(ringPoints.end(), ring.begin(), ring.end());
+  std::sort(ringPoints.begin(), ringPoints.end());
+  ringPoints.erase(std::unique(ringPoints.begin(), ringPoints.end()), ringPoints.end());
+  const std::vector<Vec3> normals = pcaNormals(points, index, options.normalNeighbours, ringPoints);
+  std::vector<char> inGap(mirrored.size(), 0);
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    const std::vector<int>& ring = rings[c];
+    if (ring.size() < 3) continue;
+    const Vec3& q = mirrored[static_cast<std::size_t>(candidates[c])];
+    Vec3 sum = Vec3::Zero();
+    double facing = 0;
+    for (const int x : ring) {
+      const Vec3 u = (points[static_cast<std::size_t>(x)] - q).normalized();
+      sum += u;
+      facing += std::abs(u.dot(normals[static_cast<std::size_t>(x)]));
+    }
+    const auto n = static_cast<double>(ring.size());
+    inGap[static_cast<std::size_t>(candidates[c])] =
+        sum.norm() / n <= options.maxOneSidedness && facing / n <= options.maxFacing ? 1 : 0;
+  }
 
   std::vector<FoundHole> holes;
   for (const std::vector<int>& group : groups) {

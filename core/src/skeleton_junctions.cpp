@@ -107,22 +107,6 @@ class DepthField {
   PrincipalFrame m_frame;
 };
 
-double meanSpacing(const std::vector<Vec3>& points, const PointIndex& index) {
-  const std::size_t stride = std::max<std::size_t>(1, points.size() / 2000);
-  double sum = 0;
-  int count = 0;
-  for (std::size_t i = 0; i < points.size(); i += stride) {
-    std::vector<double> squared;
-    (void)index.nearestK(points[i], 8, &squared);
-    // The nearest other point at a distance: repeated points (merged scans) would make the spacing 0.
-    const auto other = std::find_if(squared.begin(), squared.end(), [](double d) { return d > 0; });
-    if (other == squared.end()) continue;
-    sum += std::sqrt(*other);
-    ++count;
-  }
-  return count > 0 ? sum / count : 0;
-}
-
 // Whether the segment a–b runs through a gap of the shape: it touches the cloud (passes within `touch` of it) at
 // two places with a stretch between them that is clear of the cloud by more than 2·touch (the gap), and is deeper
 // than `deep` before the first touch and after the last (the bone starts and ends inside the shape). A bone that
@@ -197,7 +181,7 @@ class Repairer {
     for (const Vec3& node : skeleton.nodes) m_graph.add(node);
     for (const auto& [a, b] : skeleton.edges) m_graph.connect(a, b);
     const PointIndex index(points);
-    m_spacing = meanSpacing(points, index);
+    m_spacing = sampledMeanSpacing(points, index);
   }
 
   JunctionRepair run() {

@@ -6,6 +6,8 @@
 
 #include <nanoflann.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace symskel::core {
@@ -70,5 +72,22 @@ class PointIndex {
   Adaptor m_adaptor;
   Tree m_tree;
 };
+
+/// Mean distance of a point to its nearest other point at a distance (repeated points, as in merged scans, would
+/// make it 0), over about 2,000 points spread evenly through `points`, which `index` indexes; 0 when none has one.
+[[nodiscard]] inline double sampledMeanSpacing(const std::vector<Vec3>& points, const PointIndex& index) {
+  const std::size_t stride = std::max<std::size_t>(1, points.size() / 2000);
+  double sum = 0;
+  int count = 0;
+  for (std::size_t i = 0; i < points.size(); i += stride) {
+    std::vector<double> squared;
+    (void)index.nearestK(points[i], 8, &squared);
+    const auto other = std::find_if(squared.begin(), squared.end(), [](double d) { return d > 0; });
+    if (other == squared.end()) continue;
+    sum += std::sqrt(*other);
+    ++count;
+  }
+  return count > 0 ? sum / count : 0;
+}
 
 }  // namespace symskel::core
