@@ -19,6 +19,7 @@ namespace symskel::cli {
 namespace fs = std::filesystem;
 
 void checkOutputPath(const std::string& output, const std::vector<fs::path>& inputs, const std::string& option) {
+  if (output == "-") return;  // standard output (io::OutputGroup)
   for (const fs::path& input : inputs) {
     std::error_code error;
     if (fs::equivalent(output, input, error)) {
@@ -36,6 +37,12 @@ void checkOutputPath(const std::string& output, const std::vector<fs::path>& inp
   }
   if (const std::string problem = io::writeAccessProblem(target); !problem.empty())
     throw OutputError("cannot write " + output + ": " + problem);
+}
+
+std::ostream& summaryStream(const std::vector<std::optional<std::string>>& outputs) {
+  const bool toStandardOutput =
+      std::any_of(outputs.begin(), outputs.end(), [](const std::optional<std::string>& o) { return o == "-"; });
+  return toStandardOutput ? std::cerr : std::cout;
 }
 
 bool sameFile(const std::string& a, const std::string& b) {
@@ -74,7 +81,7 @@ core::SkeletonChoice extractWithProgress(const core::PointCloud& cloud, const st
   ProgressLine progress(std::cerr, !quiet, stderrIsTerminal());
   try {
     core::SkeletonChoice choice = core::chooseSkeleton(cloud, params, &progress, io::availableMemory(), triangles);
-    progress.finish();
+    if (progress.release()) choice.status = core::Status::Cancelled;  // Ctrl-C after the last check: still honoured
     return choice;
   } catch (const InputError& error) {
     progress.finish();

@@ -9,6 +9,7 @@
 #include "symskel/io/output.h"
 
 #include <algorithm>
+#include <csignal>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -100,9 +101,19 @@ int main(int argc, char** argv) {
   using namespace symskel;
   io::reuseFreedMemory();
   io::removeTemporariesOnSignals();
+  // A reader that closes the pipe (`symskel params | head -1`) makes writes fail with EPIPE, reported below, instead
+  // of ending the process silently with SIGPIPE (exit 141) part way through whatever it was doing.
+  std::signal(SIGPIPE, SIG_IGN);
   try {
     const std::vector<std::string> arguments(argv + 1, argv + argc);
-    return cli::run(arguments);
+    const int status = cli::run(arguments);
+    std::cout.flush();
+    if (!std::cout) {
+      // The files the run wrote are complete (they are committed before any summary is printed).
+      cli::printError("writing to standard output failed (the reader closed the pipe, or the disk is full)");
+      return status == cli::kExitOk ? cli::kExitFailure : status;
+    }
+    return status;
   } catch (const cli::UsageError& error) {
     cli::printError(error.what());
     return cli::kExitUsage;

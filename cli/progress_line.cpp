@@ -17,12 +17,22 @@ extern "C" void onInterrupt(int /*signal*/) { g_interrupted = 1; }
 ProgressLine::ProgressLine(std::ostream& out, bool enabled, bool interactive)
     : m_out(out), m_enabled(enabled), m_interactive(interactive) {
   g_interrupted = 0;
-  std::signal(SIGINT, onInterrupt);
+  struct sigaction action {};
+  action.sa_handler = onInterrupt;
+  sigemptyset(&action.sa_mask);
+  ::sigaction(SIGINT, &action, &m_previous);
 }
 
-ProgressLine::~ProgressLine() {
+ProgressLine::~ProgressLine() { (void)release(); }
+
+bool ProgressLine::release() {
   finish();
-  std::signal(SIGINT, SIG_DFL);
+  if (m_holding) {
+    ::sigaction(SIGINT, &m_previous, nullptr);
+    m_holding = false;
+  }
+  // Read after the previous action is back: an interrupt from here on is that action's, one before it is here.
+  return g_interrupted != 0;
 }
 
 void ProgressLine::report(double fraction, std::string_view stage) {

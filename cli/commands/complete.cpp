@@ -189,7 +189,7 @@ void checkNewOutput(const std::string& path, const std::vector<fs::path>& inputs
                     bool force) {
   checkOutputPath(path, inputs, option);
   std::error_code error;
-  if (!force && fs::exists(path, error)) {
+  if (!force && path != "-" && fs::exists(path, error)) {
     throw OutputError(path + " exists; pass --force to replace it (--" + option + ")");
   }
 }
@@ -363,8 +363,8 @@ int runComplete(const ParsedOptions& options) {
 
   const core::CompletionResult completion =
       core::completeHoles(completionInputs, coreHoles, params.completion, &progress);
-  progress.finish();
-  if (completion.status == core::Status::Cancelled) {
+  // Ctrl-C from here on removes what is being written and ends the run (io::OutputGroup), not a flag.
+  if (progress.release() || completion.status == core::Status::Cancelled) {
     std::cerr << "symskel: cancelled; nothing written\n";
     return kExitCancelled;
   }
@@ -394,21 +394,22 @@ int runComplete(const ParsedOptions& options) {
   outputs.commit();
 
   if (!quiet) {
-    std::cout << "cloud        " << cloudPath << ": " << cloud.size() << " points"
-              << (cloud.hasNormals() ? " with normals" : "") << '\n';
-    std::cout << "skeleton     " << skeletonSource << '\n';
+    std::ostream& summary = summaryStream({outPath, reportPath});
+    summary << "cloud        " << cloudPath << ": " << cloud.size() << " points"
+            << (cloud.hasNormals() ? " with normals" : "") << '\n';
+    summary << "skeleton     " << skeletonSource << '\n';
     for (std::size_t h = 0; h < completion.holes.size(); ++h) {
       const core::HoleCompletion& hole = completion.holes[h];
-      std::cout << "hole " << std::setw(2) << h + 1 << "      " << holes[h].text << ": " << hole.pairs.size()
-                << " node pairs, " << hole.transported << " points transported, ICP residual " << std::setprecision(4)
-                << hole.icpResidual << " (from " << hole.initialResidual << ", " << hole.icpIterations
-                << " iterations), " << hole.pointsAdded << " points added\n";
-      for (const core::CompletionNote note : hole.notes) std::cout << "note         " << noteText(note) << '\n';
+      summary << "hole " << std::setw(2) << h + 1 << "      " << holes[h].text << ": " << hole.pairs.size()
+              << " node pairs, " << hole.transported << " points transported, ICP residual " << std::setprecision(4)
+              << hole.icpResidual << " (from " << hole.initialResidual << ", " << hole.icpIterations << " iterations), "
+              << hole.pointsAdded << " points added\n";
+      for (const core::CompletionNote note : hole.notes) summary << "note         " << noteText(note) << '\n';
     }
-    std::cout << "wrote        " << outPath << " (" << output.size() << " points, " << completion.points.size()
-              << " synthesized)";
-    if (reportPath) std::cout << ", " << *reportPath;
-    std::cout << '\n';
+    summary << "wrote        " << outPath << " (" << output.size() << " points, " << completion.points.size()
+            << " synthesized)";
+    if (reportPath) summary << ", " << *reportPath;
+    summary << '\n';
   }
   return kExitOk;
 }
@@ -447,7 +448,7 @@ Command completeCommand() {
       {"out", "COMPLETED.ply",
        "the completed scan: .ply, .xyz or .pcd (never an input; existing needs --force); required but with "
        "--holes list"},
-      {"report", "REPORT.json", "per hole: node pairs used, ICP residual, points added"},
+      {"report", "REPORT.json", "per hole: node pairs used, ICP residual, points added ('-': standard output)"},
       {"only-new", "", "write only the synthesized points"},
       {"force", "", "replace existing --out / --report files"},
       {"quiet", "", "print neither progress nor summary (errors still go to stderr)"},

@@ -264,8 +264,8 @@ int runDetect(const ParsedOptions& options) {
               " connected components; --largest-component keeps the largest one");
     return kExitInput;
   }
-  progress.finish();
-  if (result.status == core::Status::Cancelled) {
+  // Ctrl-C from here on removes what is being written and ends the run (io::OutputGroup), not a flag.
+  if (progress.release() || result.status == core::Status::Cancelled) {
     std::cerr << "symskel: cancelled; nothing written\n";
     return kExitCancelled;
   }
@@ -285,7 +285,7 @@ int runDetect(const ParsedOptions& options) {
   io::writeResultJson(files.outPath, result, source, protectedInputs, keptChoice ? &*keptChoice : nullptr, &outputs);
   outputs.commit();
 
-  if (!quiet) printSummary(std::cout, files, summary, result);
+  if (!quiet) printSummary(summaryStream({files.outPath, files.labelsPath}), files, summary, result);
   if (!quiet && result.confidence && result.confidence->poor) {
     printWarning(core::confidenceWarning(*result.confidence, files.skeletonPath.empty(), triangles.empty()));
   }
@@ -316,7 +316,7 @@ Command detectCommand() {
       {"largest-component", "", "keep only the largest connected component of the skeleton"},
       {"any-skeleton", "", "run with a --skeleton that does not fit the cloud (its size or place; refused otherwise)"},
       {"mesh-mode", "vertices|sample", "meshes: use the vertices (default) or area-weighted samples"},
-      {"out", "RESULT.json", "the result file to write", true},
+      {"out", "RESULT.json", "the result file to write ('-': standard output, the summary then on stderr)", true},
       {"labels", "OUT.ply", "also write the cloud labelled and coloured by region"},
       {"quiet", "", "print neither progress nor summary (errors still go to stderr)"},
   };

@@ -301,7 +301,9 @@ int runEval(const ParsedOptions& options) {
     written.write(*files.plotPath, [&] { io::writeCurvePng(*files.plotPath, plot, protectedInputs); });
     written.write(*files.svgPath, [&] { io::writeCurveSvg(*files.svgPath, plot, protectedInputs); });
   }
-  if (!quiet) printSummary(std::cout, files, mesh, truth, distanceName, evaluation, parts, written.written());
+  if (!quiet)
+    printSummary(summaryStream({files.outPath, files.plotPath, files.csvPath}), files, mesh, truth, distanceName,
+                 evaluation, parts, written.written());
   return kExitOk;
 }
 
@@ -337,9 +339,9 @@ Command evalCommand() {
        "adjusted Rand index"},
       {"distance", "euclidean|geodesic",
        "error distance; geodesic: shortest path on the mesh edges (default: euclidean)"},
-      {"out", "REPORT.json", "write every figure and the curve as JSON"},
+      {"out", "REPORT.json", "write every figure and the curve as JSON ('-': standard output)"},
       {"plot", "CURVE.png", "plot the curve as CURVE.png and CURVE.svg"},
-      {"csv", "CURVE.csv", "write the curve as CSV (epsilon, rate_diagonal[, rate_sqrt_area])"},
+      {"csv", "CURVE.csv", "write the curve as CSV (epsilon, rate_diagonal[, rate_sqrt_area]; '-': standard output)"},
       {"quiet", "", "print no summary (errors still go to stderr)"},
   };
   command.run = runEval;

@@ -57,18 +57,19 @@ int runSkeletonize(const ParsedOptions& options) {
   outputs.commit();
 
   if (!quiet) {
+    std::ostream& summary = summaryStream({outPath, mapPath});
     const core::SkeletonTopology topology = core::analyseTopology(extraction.skeleton);
-    std::cout << "cloud        " << cloudPath << ": " << cloud.size() << " points\n";
-    std::cout << "contraction  " << extraction.iterations << " iterations, area ratio " << extraction.areaRatio << '\n';
-    std::cout << "skeleton     " << extraction.skeleton.nodeCount() << " nodes, " << extraction.skeleton.edges.size()
-              << " edges, " << topology.terminals.size() << " terminal nodes, " << topology.junctions.size()
-              << " junctions\n";
-    if (const std::string line = describeChoice(choice); !line.empty()) std::cout << "candidates   " << line << '\n';
-    for (const std::string& note : extraction.notes) std::cout << "note         " << note << '\n';
-    std::cout << "time         " << seconds << " s\n";
-    std::cout << "wrote        " << outPath;
-    if (mapPath) std::cout << ", " << *mapPath;
-    std::cout << '\n';
+    summary << "cloud        " << cloudPath << ": " << cloud.size() << " points\n";
+    summary << "contraction  " << extraction.iterations << " iterations, area ratio " << extraction.areaRatio << '\n';
+    summary << "skeleton     " << extraction.skeleton.nodeCount() << " nodes, " << extraction.skeleton.edges.size()
+            << " edges, " << topology.terminals.size() << " terminal nodes, " << topology.junctions.size()
+            << " junctions\n";
+    if (const std::string line = describeChoice(choice); !line.empty()) summary << "candidates   " << line << '\n';
+    for (const std::string& note : extraction.notes) summary << "note         " << note << '\n';
+    summary << "time         " << seconds << " s\n";
+    summary << "wrote        " << outPath;
+    if (mapPath) summary << ", " << *mapPath;
+    summary << '\n';
   }
   return kExitOk;
 }
@@ -88,7 +89,8 @@ Command skeletonizeCommand() {
   command.options = {
       {"cloud", "FILE", "point cloud or mesh: .ply .xyz .pts .txt .csv .pcd .off .obj .stl", true},
       {"out", "SKEL.cg", "the skeleton to write (.cg or .ply)", true},
-      {"map", "MAP.txt", "also write each point's skeleton node (one 0-based node per line, -1 none)"},
+      {"map", "MAP.txt",
+       "also write each point's skeleton node (one 0-based node per line, -1 none; '-': standard output)"},
       {"params", "FILE.json", "parameter file (\"name\": value, optional \"preset\")"},
       {"preset", "default|paper", "base parameters (default: default)"},
       {"set", "NAME=VALUE", "set one parameter, e.g. skeleton.sample_radius=0.03", false, true},

@@ -1059,6 +1059,10 @@ int runSweep(const ParsedOptions& options) {
     records.push_back(std::move(record));
   }
   const double wallSeconds = millisecondsSince(sweepStart) / 1000;
+  if (progress.release()) {  // Ctrl-C after the last run: honoured; one while writing ends the run (io's handler)
+    std::cerr << "symskel: cancelled; nothing written\n";
+    return kExitCancelled;
+  }
 
   const std::vector<Group> groups = groupRuns(records);
   std::error_code error;

@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <iomanip>
 #include <new>
+#include <sstream>
 #include <string>
 
 namespace symskel::core {
@@ -455,6 +457,18 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
                      std::to_string(skel.topology.terminals.size()) +
                      " terminal nodes): the Branch filter would leave no node pair, and the Distance-Profile "
                      "filter needs several terminal nodes to tell symmetric nodes apart (paper §4.7)");
+  }
+  if (const double terms =
+          profileTerms(skel.refined.skeleton.nodeCount(), static_cast<int>(skel.topology.terminals.size()));
+      terms > kMaxProfileTerms) {
+    std::ostringstream what;
+    what << std::setprecision(2) << in.skeletonName
+         << ": Distance-Profile filter (§3.3.3): " << skel.refined.skeleton.nodeCount()
+         << " nodes after refinement with " << skel.topology.terminals.size() << " terminal nodes are " << terms
+         << " profile comparisons, more than the " << kMaxProfileTerms
+         << " the detection is bounded to (docs/cli.md: Limits): the skeleton has far more branches than a shape's "
+            "limbs; use a skeleton of the limbs or a larger refine.spacing";
+    throw InputError(what.str());
   }
   if (!stage("the surface map and node features (§3.1–3.2)", s.surface, s.deps(Stage::Surface), NoOptions{}, 0.05, 0.08,
              [&](ProgressSink&) {

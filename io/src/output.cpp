@@ -17,10 +17,12 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <mutex>
 #include <new>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 #include <system_error>
 
@@ -300,6 +302,10 @@ OutputTarget outputTarget(const fs::path& path) {
     target.problem = "expected a file name, found an empty one";
     return target;
   }
+  if (path == "-") {
+    target.standardOutput = true;
+    return target;
+  }
   struct stat info {};
   if (::stat(path.c_str(), &info) == 0) {
     if (S_ISREG(info.st_mode)) {
@@ -324,7 +330,7 @@ OutputTarget outputTarget(const fs::path& path) {
 }
 
 std::string writeAccessProblem(const OutputTarget& target) {
-  if (!target.problem.empty() || target.nullDevice) return {};
+  if (!target.problem.empty() || target.nullDevice || target.standardOutput) return {};
   const fs::path folder = target.file.parent_path().empty() ? fs::path(".") : target.file.parent_path();
   if (target.exists && ::access(target.file.c_str(), W_OK) != 0 && errno == EACCES)
     return "the file is read-only (its permissions forbid writing; SymSkel does not replace it)";
@@ -332,6 +338,21 @@ std::string writeAccessProblem(const OutputTarget& target) {
     return "the folder " + folder.string() + " is not writable (" + std::strerror(errno) + ")";
   if (target.exists && ::access(target.file.c_str(), W_OK) != 0 && errno == EROFS)
     return "the file is on a read-only file system";
+  // A folder can pass access() and still refuse new files (/proc, /sys, some network shares): the temporary the
+  // write needs is tried here, so that such a target fails before the work, not after it.
+  const fs::path named = target.file.parent_path().empty() ? folder / target.file.filename() : target.file;
+  const fs::path probe = folder / (temporaryPrefix(named) + std::to_string(::getpid()) + "-probe");
+  const int slot = listTemporary(probe);
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+  const int error = errno;
+  if (fd >= 0) {
+    ::close(fd);
+    ::unlink(probe.c_str());
+  }
+  unlistTemporary(slot);
+  if (fd < 0 && error != EEXIST) {
+    return "no file can be created in the folder " + folder.string() + " (" + std::strerror(error) + ")";
+  }
   return {};
 }
 
@@ -366,6 +387,17 @@ void OutputGroup::stage(const fs::path& path, const std::function<void(std::ostr
   const OutputTarget target = outputTarget(path);
   if (!target.problem.empty()) failOutput(path, target.problem);
   std::error_code ec;
+  if (target.standardOutput) {  // kept until the files are replaced: a failing run prints nothing
+    if (m_standardOutput) failOutput(path, "standard output is already another output of this run");
+    try {
+      std::ostringstream out;
+      write(out);
+      m_standardOutput = std::move(out).str();
+    } catch (const std::bad_alloc&) {
+      failOutput(path, "out of memory while writing (nothing was written)");
+    }
+    return;
+  }
   if (target.nullDevice) {  // nothing to replace: written through, so that a failing writer still reports
     try {
       std::ofstream out(path, std::ios::binary);
@@ -433,6 +465,19 @@ void OutputGroup::stage(const fs::path& path, const std::function<void(std::ostr
 }
 
 void OutputGroup::commit() {
+  commitFiles();
+  if (!m_standardOutput) return;
+  const std::string text = std::move(*m_standardOutput);
+  m_standardOutput.reset();
+  std::cout.write(text.data(), static_cast<std::streamsize>(text.size()));
+  std::cout.flush();
+  if (!std::cout) {
+    failOutput("-", std::string("writing to standard output failed (the reader closed the pipe, or the disk is full)") +
+                        (m_staged.empty() ? "" : "; the files of this run were written"));
+  }
+}
+
+void OutputGroup::commitFiles() {
   if (m_staged.empty()) return;
   const CommitInProgress committing;
   const SignalsHeld held;

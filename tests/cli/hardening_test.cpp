@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -71,11 +72,8 @@ class CliHardening : public ::testing::Test {
   /// The result file of a run: in the scratch folder, never in the working directory.
   [[nodiscard]] std::string out() const { return (m_scratch / "r.json").string(); }
 
-  /// A star skeleton: a centre at the elephant's middle and `arms` bones of 40 units to points spread evenly
-  /// over a sphere (the golden spiral), written as .tgf; `complete` joins every pair of the sphere's points
-  /// instead (a complete graph, no centre).
-  [[nodiscard]] fs::path starSkeleton(int arms, bool complete = false) const {
-    // The mean of the elephant's vertices: the star lies inside the cloud it is detected on.
+  /// The mean of the elephant's vertices: skeletons built about it lie inside the cloud they are detected on.
+  [[nodiscard]] static std::array<double, 3> elephantCentre() {
     double cx = 0, cy = 0, cz = 0;
     int count = 0;
     std::istringstream obj(readText(kElephant));
@@ -86,7 +84,47 @@ class CliHardening : public ::testing::Test {
       values >> x >> y >> z;
       cx += x, cy += y, cz += z, ++count;
     }
-    cx /= count, cy /= count, cz /= count;
+    return {cx / count, cy / count, cz / count};
+  }
+
+  /// A binary tree of `depth` levels about the elephant's centre (2^(depth+1) − 1 nodes), each bone 0.8 times its
+  /// parent's, directions along the golden spiral by node number, written as .tgf.
+  [[nodiscard]] fs::path treeSkeleton(int depth) const {
+    const auto [cx, cy, cz] = elephantCentre();
+    std::vector<std::array<double, 3>> nodes = {{cx, cy, cz}};
+    std::string bones;
+    std::vector<std::pair<int, double>> level = {{0, 20.0}};  // node, length of its children's bones
+    for (int d = 0; d < depth; ++d) {
+      std::vector<std::pair<int, double>> next;
+      for (const auto& [parent, length] : level) {
+        for (int child = 0; child < 2; ++child) {
+          const int k = static_cast<int>(nodes.size());
+          const double z = std::cos(k * 2.4);
+          const double r = std::sqrt(1 - z * z);
+          const double phi = k * std::numbers::pi * (3 - std::sqrt(5.0));
+          const std::array<double, 3>& p = nodes[parent];
+          nodes.push_back({p[0] + length * r * std::cos(phi), p[1] + length * r * std::sin(phi), p[2] + length * z});
+          bones += std::to_string(parent + 1) + " " + std::to_string(k + 1) + "\n";
+          next.emplace_back(k, 0.8 * length);
+        }
+      }
+      level = std::move(next);
+    }
+    std::string text;
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      text += std::to_string(k + 1) + " " + std::to_string(nodes[k][0]) + " " + std::to_string(nodes[k][1]) + " " +
+              std::to_string(nodes[k][2]) + "\n";
+    }
+    const fs::path path = m_scratch / ("tree" + std::to_string(depth) + ".tgf");
+    writeText(path, text + "#\n" + bones);
+    return path;
+  }
+
+  /// A star skeleton: a centre at the elephant's middle and `arms` bones of 40 units to points spread evenly
+  /// over a sphere (the golden spiral), written as .tgf; `complete` joins every pair of the sphere's points
+  /// instead (a complete graph, no centre).
+  [[nodiscard]] fs::path starSkeleton(int arms, bool complete = false) const {
+    const auto [cx, cy, cz] = elephantCentre();
     std::string nodes;
     std::string bones;
     int id = 1;
@@ -279,6 +317,11 @@ TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
   expectOneLineError(complete, 3, "complete30.tgf: refined at the spacing h = ");
   EXPECT_THAT(complete.err, HasSubstr("more than the 5000 the detection is bounded to"));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+  // A binary tree of depth 10 (2,047 nodes, 1,024 ends; 80 kB): about 40 s in the Distance-Profile step before the
+  // support bound refused it.
+  const RunResult tree = detect({"--skeleton", treeSkeleton(10).string(), "--out", out()}, {}, kElephant);
+  expectOneLineError(tree, 3, "tree10.tgf: Distance-Profile filter (§3.3.3): ");
+  EXPECT_THAT(tree.err, HasSubstr("1024 terminal nodes"));
   // A star of six arms is an ordinary input.
   const RunResult six = detect({"--skeleton", starSkeleton(6).string(), "--out", out()}, {}, kElephant);
   EXPECT_EQ(six.exitCode, 0) << six.err;
@@ -386,18 +429,19 @@ bool resultAndLabelsAgree(const fs::path& result, const fs::path& labels) {
   return readText(labels).substr(0, 400).find("comment symskel run " + run + "\n") != std::string::npos;
 }
 
-TEST_F(CliHardening, SigtermWhileWritingLeavesTheOldOutputsAndNoTemporaries) {
-  const fs::path cloud = largeCloud(m_scratch.path(), 300000);
-  const fs::path result = m_scratch / "r.json";
-  const fs::path labels = m_scratch / "l.ply";
+/// Sends `signal` to detect runs while they write their outputs, and checks what is left: either the old outputs or
+/// all new ones, never a mix, never a temporary, and the run ended by the signal (not a success that ignored it).
+void interruptWhileWriting(const ScratchDir& scratch, int signal) {
+  const fs::path cloud = largeCloud(scratch.path(), 300000);
+  const fs::path result = scratch / "r.json";
+  const fs::path labels = scratch / "l.ply";
   const std::vector<std::string> arguments = {
       "detect", "--cloud",       cloud.string(), "--skeleton",    (samplesDir() / "elephant.tgf").string(),
       "--out",  result.string(), "--labels",     labels.string(), "--quiet"};
-  ASSERT_EQ(runSymskel(arguments, m_scratch).exitCode, 0);
+  ASSERT_EQ(runSymskel(arguments, scratch).exitCode, 0);
   ASSERT_TRUE(resultAndLabelsAgree(result, labels));
   // The signal while the labels are written (any temporary), or once the result JSON is staged too (its
-  // temporary: the commit follows at once, and the signal may land in it). Either the old outputs stay or the
-  // new ones are all there; never a mix, never a temporary.
+  // temporary: the commit follows at once, and the signal may land in it, which then waits for its end).
   int caught = 0;
   for (int attempt = 0; attempt < 8 && caught < 5; ++attempt) {
     const bool atCommit = attempt % 2 == 1;
@@ -405,26 +449,42 @@ TEST_F(CliHardening, SigtermWhileWritingLeavesTheOldOutputsAndNoTemporaries) {
     ASSERT_GT(pid, 0);
     int status = 0;
     bool signalled = false;
+    bool mustEndBySignal = false;
     while (::waitpid(pid, &status, WNOHANG) == 0) {
-      const std::vector<std::string> names = temporariesIn(m_scratch.path());
+      const std::vector<std::string> names = temporariesIn(scratch.path());
       const bool resultStaged = std::any_of(names.begin(), names.end(),
                                             [](const std::string& name) { return name.starts_with(".r.json.tmp-"); });
       if (atCommit ? resultStaged : !names.empty()) {
-        ::kill(pid, SIGTERM);
+        ::kill(pid, signal);
         signalled = true;
+        // With only the labels staged, the result JSON is still to be written: the run cannot have ended first.
+        mustEndBySignal = !resultStaged;
         ::waitpid(pid, &status, 0);
         break;
       }
       std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
-    EXPECT_TRUE(temporariesIn(m_scratch.path()).empty()) << "attempt " << attempt;
+    EXPECT_TRUE(temporariesIn(scratch.path()).empty()) << "attempt " << attempt;
     EXPECT_TRUE(resultAndLabelsAgree(result, labels)) << "attempt " << attempt;
-    if (signalled && WIFSIGNALED(status)) {
-      ++caught;
-      EXPECT_EQ(WTERMSIG(status), SIGTERM);
+    if (!signalled) continue;
+    const bool bySignal = WIFSIGNALED(status) && WTERMSIG(status) == signal;
+    if (bySignal) ++caught;
+    if (mustEndBySignal) {
+      EXPECT_TRUE(bySignal) << "attempt " << attempt << ": the run ended with status " << status
+                            << " instead of by the signal";
     }
   }
   EXPECT_GE(caught, 1) << "no run was caught while writing its outputs";
+}
+
+TEST_F(CliHardening, SigtermWhileWritingLeavesTheOldOutputsAndNoTemporaries) {
+  interruptWhileWriting(m_scratch, SIGTERM);
+}
+
+TEST_F(CliHardening, CtrlCWhileWritingEndsTheRunLikeSigterm) {
+  // Ctrl-C while computing cancels (exit 130); once the outputs are being written it was a flag no one read, and
+  // the run went on to exit 0.
+  interruptWhileWriting(m_scratch, SIGINT);
 }
 
 TEST_F(CliHardening, ConcurrentRunsOnTheSameOutputsEndWithOneRunsFiles) {
@@ -567,6 +627,19 @@ TEST_F(CliHardening, AReadOnlyOutputIsRefusedBeforeAnyWork) {
   EXPECT_EQ(readText(file), "mine");
 }
 
+TEST_F(CliHardening, AFolderThatRefusesNewFilesIsNamedBeforeAnyWork) {
+  // /proc passes access(W_OK) for root and refuses every new file: before, the run did all its work first.
+  if (!fs::is_directory("/proc/self")) GTEST_SKIP() << "no /proc here";
+  for (const std::string target : {"/proc/symskel-test.json", "/proc/self/status"}) {
+    const RunResult run =
+        runSymskelIn({}, {"detect", "--cloud", kCloud.string(), "--skeleton", kSkeleton.string(), "--out", target},
+                     m_scratch, kHang);
+    // As root: "no file can be created in the folder /proc"; as another user access() already refuses.
+    expectOneLineError(run, 1, "cannot write /proc/");
+    EXPECT_THAT(run.err, Not(HasSubstr("symskel: sampling"))) << target;  // no stage started
+  }
+}
+
 // ---- 5. the memory limit ------------------------------------------------------------------------------------
 
 TEST_F(CliHardening, TheMemoryLimitCountsTheCloudAndTheSamples) {
@@ -627,7 +700,10 @@ TEST_F(CliHardening, NamesThatAreNotUtf8AreWrittenIntoTheResult) {
   fs::copy_file(kCloud, cloud);
   const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", out()}, {}, cloud);
   EXPECT_EQ(run.exitCode, 0) << run.err;
-  EXPECT_NO_THROW((void)nlohmann::json::parse(readText(m_scratch / "r.json")));
+  EXPECT_NO_THROW({
+    const nlohmann::json parsed = nlohmann::json::parse(readText(m_scratch / "r.json"));
+    EXPECT_TRUE(parsed.is_object());
+  });
 }
 
 TEST_F(CliHardening, ACloudAtOnePointIsNamedNotItsSkeleton) {
@@ -669,6 +745,58 @@ TEST_F(CliHardening, ABinaryFileAsATruthIsNamedSo) {
   const RunResult eval = runSymskelIn(
       {}, {"eval", "--cloud", kCloud.string(), "--result", out(), "--truth", truth.string()}, m_scratch, kHang);
   expectOneLineError(eval, 3, "nul.txt: byte 0: a NUL byte: expected a text file");
+}
+
+TEST_F(CliHardening, ADashIsStandardOutputAndTheSummaryMovesToStderr) {
+  // Before, `--out -` wrote a file named "-" into the working folder.
+  const std::string setup = "cd " + m_scratch.path().string();
+  const RunResult run = runSymskelIn(
+      setup, {"detect", "--cloud", kCloud.string(), "--skeleton", kSkeleton.string(), "--out", "-"}, m_scratch, kHang);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  const nlohmann::json result = nlohmann::json::parse(run.out);
+  EXPECT_TRUE(result.contains("regions"));
+  EXPECT_THAT(run.err, HasSubstr("wrote        -"));
+  EXPECT_FALSE(fs::exists(m_scratch / "-"));
+  // One standard output a run.
+  const RunResult both = runSymskelIn(
+      setup, {"detect", "--cloud", kCloud.string(), "--skeleton", kSkeleton.string(), "--out", "-", "--labels", "-"},
+      m_scratch, kHang);
+  expectOneLineError(both, 2, "--out and --labels name the same file");
+  // A file named "-" is ./-.
+  const RunResult file = runSymskelIn(
+      setup, {"detect", "--cloud", kCloud.string(), "--skeleton", kSkeleton.string(), "--out", "./-", "--quiet"},
+      m_scratch, kHang);
+  EXPECT_EQ(file.exitCode, 0) << file.err;
+  EXPECT_TRUE(file.out.empty());
+  EXPECT_TRUE(fs::is_regular_file(m_scratch / "-"));
+}
+
+TEST_F(CliHardening, AClosedPipeOnStandardOutputIsAnErrorNotASilentSignal) {
+  // `symskel params | head -1`: the reader is gone before the table is written. Every write then fails (EPIPE).
+  int pipeEnds[2];
+  ASSERT_EQ(::pipe(pipeEnds), 0);
+  ::close(pipeEnds[0]);
+  const fs::path errPath = m_scratch / "err.txt";
+  std::vector<std::string> words = {SYMSKEL_CLI_PATH, "params"};
+  std::vector<char*> argv;
+  for (std::string& word : words) argv.push_back(word.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, pipeEnds[1], 1);
+  posix_spawn_file_actions_addopen(&actions, 2, errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  const int failed = posix_spawn(&pid, SYMSKEL_CLI_PATH, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(pipeEnds[1]);
+  ASSERT_EQ(failed, 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  RunResult run;
+  run.exitCode = WEXITSTATUS(status);
+  run.err = readText(errPath);
+  expectOneLineError(run, 1, "writing to standard output failed");
 }
 
 }  // namespace

@@ -22,6 +22,15 @@ struct NodeFeatures {
   double maxProfileDifference = 0;
 };
 
+/// The most profile entries the Distance-Profile step may compare: C(#N, 2) node pairs × #T terminals (the
+/// profiles' scale and §3.3.3's filter each go over all node pairs). Real skeletons need at most a few million
+/// (150–350 refined nodes, 5–20 terminals); a binary tree of depth 10 (a 65 kB skeleton file: 4,510 refined nodes,
+/// 1,024 terminals) would need 10¹⁰, about 40 s, before another bound refused it (docs/cli.md: Limits).
+inline constexpr double kMaxProfileTerms = 1e9;
+
+/// C(#N, 2) × #T, what kMaxProfileTerms bounds.
+[[nodiscard]] inline double profileTerms(int nodes, int terminals) { return 0.5 * nodes * (nodes - 1.0) * terminals; }
+
 /// `pointToNode` maps every point of `points` to a node of the skeleton that `geodesics` and `topology`
 /// describe.
 [[nodiscard]] NodeFeatures computeNodeFeatures(const std::vector<Vec3>& points, const std::vector<int>& pointToNode,

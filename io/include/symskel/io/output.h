@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -16,12 +17,14 @@ namespace symskel::io {
 
 /// Where an output named `path` goes. SymSkel writes regular files only: a symlink is followed to the file it
 /// names (which is then replaced, the link kept), and the null device is written through (its data discarded);
-/// anything else that exists (a character or block device, a FIFO, a socket) is refused.
+/// anything else that exists (a character or block device, a FIFO, a socket) is refused. "-" names standard output
+/// (a file named "-" is "./-").
 struct OutputTarget {
-  std::filesystem::path file;  ///< the file written: `path`, or the end of its chain of symlinks
-  bool exists = false;         ///< `file` is an existing regular file (its mode and owner are kept)
-  bool nullDevice = false;     ///< `path` is /dev/null or a link to it: written directly, nothing replaced
-  std::string problem;         ///< non-empty: why `path` cannot be written ("is a FIFO, expected a regular file")
+  std::filesystem::path file;   ///< the file written: `path`, or the end of its chain of symlinks
+  bool exists = false;          ///< `file` is an existing regular file (its mode and owner are kept)
+  bool nullDevice = false;      ///< `path` is /dev/null or a link to it: written directly, nothing replaced
+  bool standardOutput = false;  ///< `path` is "-": the process's standard output (OutputGroup writes it last)
+  std::string problem;          ///< non-empty: why `path` cannot be written ("is a FIFO, expected a regular file")
 };
 [[nodiscard]] OutputTarget outputTarget(const std::filesystem::path& path);
 
@@ -49,7 +52,8 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
 /// committed are removed by the destructor and, after removeTemporariesOnSignals(), for SIGTERM, SIGHUP and SIGINT
 /// arriving while they exist (and the signal's action is the default), by a handler that then lets the signal
 /// end the process as it would have; those left by a process killed outright are removed by a later write next
-/// to them.
+/// to them. An output named "-" (at most one) is held in memory and written to standard output once every file is
+/// replaced.
 class OutputGroup {
  public:
   OutputGroup() = default;
@@ -70,8 +74,10 @@ class OutputGroup {
     std::filesystem::path temporary;  ///< the new contents
     int slot = -1;                    ///< in the signal handler's list (-1: not listed)
   };
+  void commitFiles();
   void discard(Staged& staged) noexcept;
   std::vector<Staged> m_staged;
+  std::optional<std::string> m_standardOutput;  ///< the contents of the output "-", if one was staged
 };
 
 /// Process set-up for a command-line program (call once at start): from then on, while an OutputGroup holds
