@@ -10,6 +10,7 @@
 #include "main_window.h"
 #include "panels/completion_panel.h"
 #include "scene_view.h"
+#include "tuning_bench.h"
 #include "ui_map.h"
 #include "vtk_view.h"
 
@@ -231,6 +232,12 @@ int main(int argc, char** argv) {
   const QCommandLineOption frameTimes(
       "frame-times",
       QApplication::translate("main", "Print the 3D view's frame times: N frames turning once around, N still."), "N");
+  const QCommandLineOption benchTuning(
+      "bench-tuning",
+      QApplication::translate("main",
+                              "After the run, change a numeric parameter step by step as its slider would and print "
+                              "each step's time from the change to the first frame showing its result."),
+      "PARAM:FROM:TO:STEPS");
   const QCommandLineOption inspect(
       "inspect",
       QApplication::translate("main",
@@ -248,9 +255,9 @@ int main(int argc, char** argv) {
       "transparent", QApplication::translate("main", "--view-screenshot without its background (PNG with alpha)."));
   const QCommandLineOption noRecovery("no-recovery",
                                       QApplication::translate("main", "Do not offer to recover an autosaved session."));
-  parser.addOptions({cloud,      skeleton,   truth,   params,     session,  run,        hole,
-                     complete,   inspect,    measure, screenshot, viewShot, shotScale,  transparent,
-                     panelShots, frameTimes, size,    quit,       lang,     noRecovery, findHoles});
+  parser.addOptions({cloud,   skeleton, truth,      params,     session,   run,         hole,       complete,
+                     inspect, measure,  screenshot, viewShot,   shotScale, transparent, panelShots, frameTimes,
+                     size,    quit,     lang,       noRecovery, findHoles, benchTuning});
   parser.addPositionalArgument("files", QApplication::translate("main", "Files to open (clouds, skeletons, sessions)."),
                                "[files...]");
   parser.process(app);
@@ -258,7 +265,8 @@ int main(int argc, char** argv) {
 
   const bool scripted = parser.isSet(quit) || parser.isSet(screenshot) || parser.isSet(run) ||
                         parser.isSet(panelShots) || parser.isSet(complete) || parser.isSet(frameTimes) ||
-                        parser.isSet(inspect) || parser.isSet(measure) || parser.isSet(viewShot);
+                        parser.isSet(inspect) || parser.isSet(measure) || parser.isSet(viewShot) ||
+                        parser.isSet(benchTuning);
   std::vector<std::pair<symskel::core::Vec3, double>> spheres;
   for (const QString& text : parser.values(hole)) {
     const auto sphere = parseSphere(text);
@@ -293,6 +301,15 @@ int main(int argc, char** argv) {
                                   "main", "--size %1: expected WIDTHxHEIGHT, e.g. 1600x1000 (320x240 to 8192x8192)")
                                   .arg(parser.value(size)));
     }
+  }
+
+  std::optional<symskel::gui::TuningSweep> tuning;
+  if (parser.isSet(benchTuning)) {
+    QString error;
+    tuning = symskel::gui::parseTuningSweep(parser.value(benchTuning), &error);
+    if (!tuning) return fail(kExitUsage, error);
+    if (!parser.isSet(run))
+      return fail(kExitUsage, QApplication::translate("main", "--bench-tuning is used with --run"));
   }
 
   int frames = 0;
@@ -349,6 +366,8 @@ int main(int argc, char** argv) {
   }
 
   Document doc;
+  // Before the window's views connect to the Document: the tuning benchmark's record of when results arrive.
+  const auto arrivals = tuning ? symskel::gui::watchResults(doc) : nullptr;
   const QString autosave = scripted ? QString()
                                     : QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
                                           QStringLiteral("/autosave.symskel");
@@ -421,6 +440,17 @@ int main(int argc, char** argv) {
       if (failure.isEmpty() && !doc.resultIsCurrent())
         failure = QApplication::translate("main", "the detection did not finish");
     }
+  }
+  if (failure.isEmpty() && tuning) {
+    for (int i = 0; i < 5; ++i) QApplication::processEvents();  // the run's own picture first
+    const std::vector<symskel::gui::TuningStep> steps =
+        symskel::gui::runTuningSweep(doc, *window.scene(), *tuning, kRunTimeoutMs, arrivals.get());
+    const std::size_t points = doc.inputs().hasCloud() ? doc.inputs().data->cloud.size() : 0;
+    const std::string shape = QFileInfo(doc.inputs().cloudPath).fileName().toStdString() + ", " +
+                              std::to_string(points) + " points, " + std::to_string(doc.params().sampling.sampleCount) +
+                              " samples";
+    std::fputs(symskel::gui::tuningReport(*tuning, steps, shape).c_str(), stdout);
+    std::fflush(stdout);
   }
   if (failure.isEmpty() && parser.isSet(complete)) {
     symskel::gui::CompletionPanel* panel = window.completionPanel();

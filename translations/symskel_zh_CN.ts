@@ -206,6 +206,14 @@
         <source>--find-holes is used with --run and --complete</source>
         <translation>--find-holes 需与 --run 和 --complete 一起使用</translation>
     </message>
+    <message>
+        <source>After the run, change a numeric parameter step by step as its slider would and print each step&apos;s time from the change to the first frame showing its result.</source>
+        <translation>运行后，像拖动滑块一样逐步改变一个数值参数，并输出每一步从改变到显示其结果的第一帧所用的时间。</translation>
+    </message>
+    <message>
+        <source>--bench-tuning is used with --run</source>
+        <translation>--bench-tuning 需与 --run 一起使用</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::ClustersPanel</name>

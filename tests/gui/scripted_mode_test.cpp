@@ -159,5 +159,42 @@ TEST(ScriptedMode, FrameTimesArePrintedForTheTurningAndTheStillView) {
   EXPECT_TRUE(bad.errors.contains("--frame-times zero")) << bad.errors.toStdString();
 }
 
+TEST(ScriptedMode, TheTuningBenchmarkTimesEachSliderStepToItsPicture) {
+  // similarity.threshold's default is 0.05: the first step changes nothing, the other two rerun from the filters.
+  const Outcome outcome =
+      runStudio({"--cloud", testing::sampleCloud(), "--skeleton", testing::sampleSkeleton(), "--run", "--bench-tuning",
+                 "similarity.threshold:0.05:0.15:3", "--size", "800x600", "--quit"});
+  ASSERT_EQ(outcome.exitCode, 0) << outcome.errors.toStdString();
+  EXPECT_TRUE(outcome.output.contains("   1  0.05          (unchanged)")) << outcome.output.toStdString();
+  const QRegularExpression row(
+      R"((?m)^ +([23])  (0\.1|0\.15) +([0-9.]+) +([0-9.]+) +([0-9.]+) +([0-9.]+) +([0-9]+) +([0-9]+)$)");
+  int rows = 0;
+  for (auto it = row.globalMatch(outcome.output); it.hasNext(); ++rows) {
+    const QRegularExpressionMatch match = it.next();
+    const double first = match.captured(3).toDouble();
+    const double picture = match.captured(4).toDouble();
+    const double result = match.captured(5).toDouble();
+    EXPECT_GT(first, 0.0);
+    EXPECT_LE(first, picture);   // the voting result's picture comes first
+    EXPECT_LT(result, picture);  // the complete result is drawn after it arrives
+    const double computed = match.captured(6).toDouble();
+    EXPECT_GT(computed, 0.0);
+    EXPECT_LE(computed, result);  // the views rebuild after the result arrives
+    EXPECT_GT(match.captured(7).toInt(), 0) << "stages rerun";
+    EXPECT_GT(match.captured(8).toInt(), 0) << "regions";
+  }
+  EXPECT_EQ(rows, 2) << outcome.output.toStdString();
+  EXPECT_TRUE(outcome.output.contains(
+      QRegularExpression(R"(slider to picture: median [0-9.]+ ms, worst [0-9.]+ ms over 2 changes)")))
+      << outcome.output.toStdString();
+
+  const Outcome bad = runStudio({"--bench-tuning", "skeleton.level_set:0:1:3", "--run", "--quit"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_TRUE(bad.errors.contains("is not a numeric parameter")) << bad.errors.toStdString();
+  const Outcome outside = runStudio({"--bench-tuning", "vote.threshold:0:2:3", "--run", "--quit"});
+  EXPECT_EQ(outside.exitCode, 2);
+  EXPECT_TRUE(outside.errors.contains("outside vote.threshold's bounds")) << outside.errors.toStdString();
+}
+
 }  // namespace
 }  // namespace symskel::gui
