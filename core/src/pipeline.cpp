@@ -2,6 +2,7 @@
 
 #include "symskel/core/error.h"
 #include "symskel/core/memory.h"
+#include "symskel/core/point_index.h"
 #include "symskel/core/sampling.h"
 #include "symskel/core/surface_map.h"
 
@@ -478,6 +479,9 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
                                          : transferSurfaceMap(in.cloud.points, skel.refined, in.surfaceMap);
                result->features = computeNodeFeatures(in.cloud.points, result->pointToNode, skel.refined.skeleton,
                                                       skel.geodesics, skel.topology);
+               const std::shared_ptr<const PipelineInputs> indexed = s.inputs;
+               result->cloudIndex = std::shared_ptr<const PointIndex>(
+                   new PointIndex(indexed->cloud.points), [indexed](const PointIndex* index) { delete index; });
                return std::shared_ptr<const SurfaceStage>(std::move(result));
              })) {
     return cancelled();
@@ -553,6 +557,7 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
                [&](ProgressSink& stageSink) {
                  PointMapInputs mapInputs;
                  mapInputs.points = &in.cloud.points;
+                 mapInputs.pointIndex = s.surface.value->cloudIndex.get();
                  mapInputs.pointToNode = &s.surface.value->pointToNode;
                  mapInputs.samples = &s.sampling.value->samples;
                  mapInputs.skeleton = &skel.refined.skeleton;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace symskel::core {
@@ -262,7 +263,8 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
       if (geodesics(v, u) <= blendRadius && source[u] >= 0) blendNodes[v].push_back(u);
     }
   }
-  const PointIndex index(points);
+  std::optional<PointIndex> ownIndex;
+  const PointIndex& index = in.pointIndex != nullptr ? *in.pointIndex : ownIndex.emplace(points);
   const PointIndex nodeIndex(nodes);
   constexpr int kSnapCandidates = 32;
   constexpr int kFirstCandidates = 8;

@@ -46,6 +46,9 @@ struct SkeletonStage {
 struct SurfaceStage {
   std::vector<int> pointToNode;  ///< #points
   NodeFeatures features;
+  /// A kd-tree over the cloud's points (it keeps the inputs it indexes alive), built once with the surface map so
+  /// that a parameter change does not rebuild it: at 1M points it was most of the point map's time.
+  std::shared_ptr<const PointIndex> cloudIndex;
 };
 
 /// §3.1 farthest point samples (the sampling itself is cached apart from the surface map: it only depends on

@@ -11,6 +11,10 @@
 #include <vector>
 
 namespace symskel::core {
+class PointIndex;  // point_index.h
+}  // namespace symskel::core
+
+namespace symskel::core {
 
 enum class PointMapMethod {
   /// Beyond the paper (default): per node, an improper rigid transform (a reflection) fitted to the symmetric
@@ -53,6 +57,7 @@ struct PointMapResult {
 
 struct PointMapInputs {
   const std::vector<Vec3>* points = nullptr;      ///< all input points
+  const PointIndex* pointIndex = nullptr;         ///< a kd-tree over *points, or null (built here)
   const std::vector<int>* pointToNode = nullptr;  ///< all input points' nodes
   const std::vector<int>* samples = nullptr;      ///< #M input indices of the samples
   const Skeleton* skeleton = nullptr;             ///< refined skeleton
