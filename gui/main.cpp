@@ -500,6 +500,9 @@ int main(int argc, char** argv) {
       for (const int point : measured) window.scene()->addMeasuredPoint(point);
     }
   }
+  // A large cloud stays thinned for a moment after a run (SceneView::drawsFullDetail): the pictures and timings
+  // below are of the whole cloud.
+  window.scene()->showFullDetail();
   if (failure.isEmpty() && frames > 0) {
     for (int i = 0; i < 5; ++i) QApplication::processEvents();  // the last result drawn
     const auto t = window.scene()->measureFrameTimes(frames);

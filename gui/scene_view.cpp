@@ -210,6 +210,24 @@ SceneView::SceneView(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
 
   connect(m_doc, &Document::inputsChanged, this, &SceneView::onInputsChanged);
   connect(m_doc, &Document::resultChanged, this, &SceneView::onResultChanged);
+  // Level of detail while tuning: from a change until a pause after its run, a large cloud is drawn thinned, so
+  // that its frames do not take the cores the run needs (a 1M-point frame on software OpenGL: ~300 ms).
+  m_fullDetailTimer = new QTimer(this);
+  m_fullDetailTimer->setSingleShot(true);
+  m_fullDetailTimer->setInterval(kFullDetailDelayMs);
+  connect(m_fullDetailTimer, &QTimer::timeout, this, [this] {
+    if (m_doc->isBusy() || m_interacting || !m_thinned) return;
+    setThinned(false);
+    m_view->scheduleRender();
+  });
+  connect(m_doc, &Document::busyChanged, this, [this](bool busy) {
+    if (busy && m_cloudSubset) {
+      m_fullDetailTimer->stop();
+      setThinned(true);
+    } else if (!busy && m_thinned) {
+      m_fullDetailTimer->start();
+    }
+  });
   connect(m_doc, &Document::busyChanged, this, [this](bool busy) {
     if (busy || !m_showingStale) return;
     recolourCloud();  // the run ended without the colouring: the dimmed previous one goes
@@ -610,6 +628,7 @@ bool SceneView::resultFitsSkeleton() const {
 void SceneView::rebuildCloudGeometry() {
   m_interactionSubset.clear();
   m_cloudSubset = nullptr;
+  m_thinned = false;  // the mapper takes the new whole cloud below
   if (m_inputs == nullptr || m_inputs->cloud.empty()) {
     m_cloudFull = vtkSmartPointer<vtkPolyData>::New();
     m_cloudMapper->SetInputData(m_cloudFull);
@@ -1256,8 +1275,8 @@ void SceneView::setPointSize(double pixels) {
 void SceneView::applyPointSize() {
   // Shaded spheres only where they show: below 3 px they look like squares and cost a third more per frame.
   const double size = pointSize();
-  m_cloudActor->GetProperty()->SetPointSize(static_cast<float>(size));
-  m_cloudActor->GetProperty()->SetRenderPointsAsSpheres(size >= 3);
+  m_cloudActor->GetProperty()->SetPointSize(static_cast<float>(m_thinned ? size * 1.6 : size));
+  m_cloudActor->GetProperty()->SetRenderPointsAsSpheres(!m_thinned && size >= 3);
   m_paintedActor->GetProperty()->SetPointSize(static_cast<float>(size + 2));
   m_previewActor->GetProperty()->SetPointSize(static_cast<float>(size + 1.5));
 }
@@ -1658,12 +1677,29 @@ void SceneView::describeError(std::size_t point) {
 }
 
 void SceneView::onStartInteraction() {
-  if (!m_cloudSubset) return;
-  // Measured on llvmpipe, 1M points: 230–330 ms per still frame, 60 ms with the 200K subset as flat squares,
-  // slightly larger so that the thinned cloud still looks closed.
-  m_cloudMapper->SetInputData(m_cloudSubset);
-  m_cloudActor->GetProperty()->SetRenderPointsAsSpheres(false);
-  m_cloudActor->GetProperty()->SetPointSize(static_cast<float>(pointSize() * 1.6));
+  m_interacting = true;
+  setThinned(true);
+}
+
+void SceneView::setThinned(bool thinned) {
+  if (!m_cloudSubset) thinned = false;
+  if (thinned == m_thinned) return;
+  m_thinned = thinned;
+  if (thinned) {
+    // On llvmpipe, 1M points: 230–330 ms per still frame, 60 ms with the 200K subset as flat squares, slightly
+    // larger so that the thinned cloud still looks closed.
+    m_cloudMapper->SetInputData(m_cloudSubset);
+  } else {
+    m_cloudMapper->SetInputData(m_cloudFull);
+  }
+  applyPointSize();
+}
+
+void SceneView::showFullDetail() {
+  m_fullDetailTimer->stop();
+  if (!m_thinned) return;
+  setThinned(false);
+  m_view->scheduleRender();
 }
 
 SceneView::FrameTimes SceneView::measureFrameTimes(int frames) {
@@ -1695,9 +1731,10 @@ SceneView::FrameTimes SceneView::measureFrameTimes(int frames) {
 }
 
 void SceneView::onEndInteraction() {
-  if (!m_cloudSubset) return;
-  m_cloudMapper->SetInputData(m_cloudFull);
-  applyPointSize();
+  m_interacting = false;
+  if (!m_thinned) return;
+  if (m_doc->isBusy()) return;  // a run is under way: the full cloud comes after it (m_fullDetailTimer)
+  setThinned(false);
   m_view->scheduleRender();
 }
 

@@ -218,6 +218,12 @@ class SceneView : public QWidget {
   /// Selects what is under the widget position, as a click there would.
   void pickAt(const QPointF& widgetPosition);
   [[nodiscard]] VtkView* vtkView() const { return m_view; }
+  /// False while a cloud of more than kInteractionPoints is drawn from its subset: during a mouse rotation, and from a
+  /// parameter change until kFullDetailDelayMs after its run ends (a slider drag stays thinned and fast).
+  [[nodiscard]] bool drawsFullDetail() const { return !m_thinned; }
+  /// Draws the whole cloud now (screenshots, the end of a benchmark).
+  void showFullDetail();
+  static constexpr int kFullDetailDelayMs = 250;
 
  signals:
   /// A frame of the 3D view reached the screen.
@@ -302,6 +308,8 @@ class SceneView : public QWidget {
   [[nodiscard]] bool completionBackdrop() const;
   void onStartInteraction();
   void onEndInteraction();
+  /// Switches the cloud's actor between its subset (flat squares, slightly larger) and the whole cloud.
+  void setThinned(bool thinned);
   void onStartRender();
 
   [[nodiscard]] double nodeRadius() const;
@@ -400,6 +408,9 @@ class SceneView : public QWidget {
   vtkSmartPointer<vtkActor> m_inspectMarkersActor;  ///< overlay: the point, its partners, the measured ends
   vtkSmartPointer<vtkActor> m_inspectLinesActor;    ///< overlay: lines to the partners, the measured distance
   QTimer* m_hoverTimer = nullptr;
+  bool m_thinned = false;      ///< the cloud is drawn from m_cloudSubset
+  bool m_interacting = false;  ///< a mouse rotation is under way
+  QTimer* m_fullDetailTimer = nullptr;
   QPointF m_hoverPosition;                           ///< widget position where the mouse rests
   vtkSmartPointer<vtkActor> m_paintedActor;          ///< base layer: depth-tested against the cloud
   vtkSmartPointer<vtkActor> m_previewActor;          ///< base layer

@@ -98,6 +98,8 @@ std::vector<TuningStep> runTuningSweep(Document& document, SceneView& scene, con
   std::chrono::steady_clock::time_point start;
   double firstPictureMs = 0;
   double pictureMs = 0;
+  double fullPictureMs = 0;
+  bool haveFull = false;
   // SceneView connected to resultChanged in its constructor, so it has rebuilt the scene when this runs.
   const QMetaObject::Connection onResult = QObject::connect(&document, &Document::resultChanged, [&] {
     if (!document.resultIsCurrent() || document.resultSerial() < requiredSerial) return;
@@ -124,6 +126,10 @@ std::vector<TuningStep> runTuningSweep(Document& document, SceneView& scene, con
     const double now = static_cast<double>(clock.nsecsElapsed()) / 1e6;
     if (haveFirst && framesSinceFirst++ == 0) firstPictureMs = now;
     if (haveComplete && framesSinceComplete++ == 0) pictureMs = now;
+    if (haveComplete && !haveFull && scene.drawsFullDetail()) {
+      haveFull = true;
+      fullPictureMs = now;
+    }
   });
 
   std::vector<TuningStep> steps;
@@ -143,7 +149,7 @@ std::vector<TuningStep> runTuningSweep(Document& document, SceneView& scene, con
       steps.push_back(step);
       continue;
     }
-    haveFirst = haveComplete = false;
+    haveFirst = haveComplete = haveFull = false;
     failed = false;
     failure.clear();
     requiredSerial = document.resultSerial() + 1;
@@ -151,9 +157,11 @@ std::vector<TuningStep> runTuningSweep(Document& document, SceneView& scene, con
     start = std::chrono::steady_clock::now();
     clock.start();
     document.setParameter(name, value);
-    while (!failed && !(haveComplete && framesSinceComplete > 0) && clock.elapsed() < timeoutMs)
+    // The step ends with the whole cloud drawn (a large cloud's thinned frames come first: SceneView).
+    while (!failed && !(haveComplete && framesSinceComplete > 0 && haveFull) && clock.elapsed() < timeoutMs)
       QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
-    step.ok = haveComplete && framesSinceComplete > 0;
+    step.ok = haveComplete && framesSinceComplete > 0 && haveFull;
+    step.fullPictureMs = fullPictureMs;
     step.resultMs = resultMs;
     step.arrivalMs = arrivalMs;
     step.firstPictureMs = firstPictureMs;
@@ -179,9 +187,11 @@ std::string tuningReport(const TuningSweep& sweep, const std::vector<TuningStep>
   std::ostringstream out;
   out << "tuning " << sweep.parameter << " from " << sweep.from << " to " << sweep.to << " in " << sweep.steps
       << " steps on " << shape << " (each step waits for its picture)\n";
-  out << "step  value         first picture ms  picture ms  result ms  computed ms  stages rerun  regions\n";
+  out << "step  value         first picture ms  picture ms  full detail ms  result ms  computed ms  stages rerun  "
+         "regions\n";
   std::vector<double> firsts;
   std::vector<double> pictures;
+  std::vector<double> fulls;
   std::vector<double> results;
   std::vector<double> computed;
   for (std::size_t k = 0; k < steps.size(); ++k) {
@@ -192,10 +202,12 @@ std::string tuningReport(const TuningSweep& sweep, const std::vector<TuningStep>
     } else if (!s.ok) {
       std::snprintf(line, sizeof line, "%4zu  %-12.6g  failed: %s\n", k + 1, s.value, s.message.toStdString().c_str());
     } else {
-      std::snprintf(line, sizeof line, "%4zu  %-12.6g  %16.1f  %10.1f  %9.1f  %11.1f  %12d  %7d\n", k + 1, s.value,
-                    s.firstPictureMs, s.pictureMs, s.resultMs, s.arrivalMs, s.recomputedStages, s.regions);
+      std::snprintf(line, sizeof line, "%4zu  %-12.6g  %16.1f  %10.1f  %14.1f  %9.1f  %11.1f  %12d  %7d\n", k + 1,
+                    s.value, s.firstPictureMs, s.pictureMs, s.fullPictureMs, s.resultMs, s.arrivalMs,
+                    s.recomputedStages, s.regions);
       firsts.push_back(s.firstPictureMs);
       pictures.push_back(s.pictureMs);
+      fulls.push_back(s.fullPictureMs);
       results.push_back(s.resultMs);
       if (s.arrivalMs >= 0) computed.push_back(s.arrivalMs);
     }
@@ -209,6 +221,11 @@ std::string tuningReport(const TuningSweep& sweep, const std::vector<TuningStep>
         << " ms over " << pictures.size() << " changes; first picture (the voting result): median "
         << fixed(median(firsts), 1) << " ms, worst " << fixed(worst(firsts), 1) << " ms; complete result: median "
         << fixed(median(results), 1) << " ms, worst " << fixed(worst(results), 1) << " ms\n";
+    if (median(fulls) > median(pictures)) {
+      out << "the whole cloud drawn (after the thinned frames of a large cloud, " << SceneView::kFullDetailDelayMs
+          << " ms after the run): median " << fixed(median(fulls), 1) << " ms, worst " << fixed(worst(fulls), 1)
+          << " ms\n";
+    }
     if (!computed.empty()) {
       out << "of which computing (the change to the complete result reaching the views): median "
           << fixed(median(computed), 1) << " ms; rebuilding the views: median "

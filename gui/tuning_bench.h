@@ -43,6 +43,7 @@ struct TuningStep {
   double resultMs = 0;        ///< from the change to the complete result in the Document
   double firstPictureMs = 0;  ///< from the change to the first frame showing a result of it (the voting result)
   double pictureMs = 0;       ///< from the change to the first frame drawn after the complete result arrived
+  double fullPictureMs = 0;   ///< the same, of the whole cloud (a large cloud is drawn thinned first: SceneView)
   double arrivalMs = -1;      ///< from the change to the complete result reaching the GUI thread (-1: not watched)
   int recomputedStages = 0;   ///< stages the change recomputed (core::DetectionResult::recomputedStages)
   int regions = 0;

@@ -11,6 +11,7 @@
 #include "scene_view.h"
 #include "studio_fixture.h"
 
+#include "symskel/io/output.h"
 #include "symskel/version.h"
 
 #include <QAbstractItemModel>
@@ -133,6 +134,54 @@ TEST_F(StudioWindow, AThresholdChangeUpdatesTheCountsAndThePicture) {
   EXPECT_EQ(shownCounts(), countsOf(doc.result()));
   EXPECT_GT(shownCounts().similarity, before.similarity);
   EXPECT_NE(window->scene()->screenshot(), pictureBefore);
+}
+
+// Issue 27: a large cloud's frames took the cores its run needed (1M points: ~300 ms a frame on software OpenGL,
+// slider to picture 813 ms). From a change until a pause after its run, the cloud is drawn from its subset.
+TEST(StudioLargeCloud, IsDrawnThinnedWhileTuningAndWholeAfterAPause) {
+  QTemporaryDir folder;
+  ASSERT_TRUE(folder.isValid());
+  // 42 copies of the elephant's 6,034 vertices, each moved by less than a thousandth of its size: 253,428 points.
+  core::PointCloud elephant;
+  {
+    QFile obj(testing::sampleCloud());
+    ASSERT_TRUE(obj.open(QIODevice::ReadOnly | QIODevice::Text));
+    while (!obj.atEnd()) {
+      const QList<QByteArray> words = obj.readLine().simplified().split(' ');
+      if (words.size() == 4 && words[0] == "v")
+        elephant.points.emplace_back(words[1].toDouble(), words[2].toDouble(), words[3].toDouble());
+    }
+  }
+  ASSERT_EQ(elephant.points.size(), 6034u);
+  core::PointCloud large;
+  for (int copy = 0; copy < 42; ++copy) {
+    for (const core::Vec3& p : elephant.points)
+      large.points.push_back(p + 0.01 * core::Vec3(std::sin(copy * 1.3), std::cos(copy * 0.7), std::sin(copy * 2.1)));
+  }
+  const QString path = folder.filePath("large.ply");
+  io::writePointCloudPly(path.toStdString(), large);
+
+  Document doc;
+  MainWindow window(&doc);
+  window.setInteractive(false);
+  window.resize(1200, 800);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  doc.openPair(path, testing::sampleSkeleton());
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  if (!doc.resultIsCurrent()) doc.run();
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  ASSERT_TRUE(waitFor([&] { return window.scene()->drawsFullDetail(); }, 5'000)) << "whole after the first run";
+
+  bool thinnedWhileBusy = false;
+  QObject::connect(&doc, &Document::busyChanged, &window, [&](bool busy) {
+    if (busy) QTimer::singleShot(0, &window, [&] { thinnedWhileBusy = !window.scene()->drawsFullDetail(); });
+  });
+  doc.setParameter("similarity.threshold", 0.08);
+  ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
+  EXPECT_TRUE(thinnedWhileBusy);
+  EXPECT_FALSE(window.scene()->drawsFullDetail()) << "the full cloud must wait for a pause";
+  EXPECT_TRUE(waitFor([&] { return window.scene()->drawsFullDetail(); }, 5'000));
 }
 
 // Issue 23: while a slider is dragged, every partial result used to turn the view plain grey ("Region not computed

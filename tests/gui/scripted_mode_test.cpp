@@ -167,21 +167,23 @@ TEST(ScriptedMode, TheTuningBenchmarkTimesEachSliderStepToItsPicture) {
   ASSERT_EQ(outcome.exitCode, 0) << outcome.errors.toStdString();
   EXPECT_TRUE(outcome.output.contains("   1  0.05          (unchanged)")) << outcome.output.toStdString();
   const QRegularExpression row(
-      R"((?m)^ +([23])  (0\.1|0\.15) +([0-9.]+) +([0-9.]+) +([0-9.]+) +([0-9.]+) +([0-9]+) +([0-9]+)$)");
+      R"((?m)^ +([23])  (0\.1|0\.15) +([0-9.]+) +([0-9.]+) +([0-9.]+) +([0-9.]+) +([0-9.]+) +([0-9]+) +([0-9]+)$)");
   int rows = 0;
   for (auto it = row.globalMatch(outcome.output); it.hasNext(); ++rows) {
     const QRegularExpressionMatch match = it.next();
     const double first = match.captured(3).toDouble();
     const double picture = match.captured(4).toDouble();
-    const double result = match.captured(5).toDouble();
+    const double full = match.captured(5).toDouble();
+    EXPECT_EQ(full, picture);  // 6,034 points are always drawn whole
+    const double result = match.captured(6).toDouble();
     EXPECT_GT(first, 0.0);
     EXPECT_LE(first, picture);   // the voting result's picture comes first
     EXPECT_LT(result, picture);  // the complete result is drawn after it arrives
-    const double computed = match.captured(6).toDouble();
+    const double computed = match.captured(7).toDouble();
     EXPECT_GT(computed, 0.0);
     EXPECT_LE(computed, result);  // the views rebuild after the result arrives
-    EXPECT_GT(match.captured(7).toInt(), 0) << "stages rerun";
-    EXPECT_GT(match.captured(8).toInt(), 0) << "regions";
+    EXPECT_GT(match.captured(8).toInt(), 0) << "stages rerun";
+    EXPECT_GT(match.captured(9).toInt(), 0) << "regions";
   }
   EXPECT_EQ(rows, 2) << outcome.output.toStdString();
   EXPECT_TRUE(outcome.output.contains(
