@@ -262,6 +262,8 @@ const char* noteName(core::CompletionNote note) {
       return "icp_not_improved";
     case core::CompletionNote::NothingMissing:
       return "nothing_missing";
+    case core::CompletionNote::PoorFit:
+      return "poor_fit";
   }
   return "unknown";
 }

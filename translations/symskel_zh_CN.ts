@@ -760,6 +760,10 @@
             <numerusform>找到 %n 个孔洞，按大小排列（各有 %1 个点缺少镜像）；移除不需要的孔洞，然后点击“预览”。</numerusform>
         </translation>
     </message>
+    <message>
+        <source>The copied surface does not fit the rim of the hole (its residual is above completion.max_residual): nothing was added. A better skeleton may place it.</source>
+        <translation>复制的表面与孔洞边缘不吻合（残差超过 completion.max_residual）：未添加任何点。更好的骨架或许能放准它。</translation>
+    </message>
 </context>
 <context>
     <name>symskel::gui::DataPanel</name>

@@ -122,6 +122,9 @@ std::string noteText(core::CompletionNote note) {
       return "ICP did not lower the residual; the skeleton transport was kept";
     case core::CompletionNote::NothingMissing:
       return "every transported point in the hole lies on existing surface";
+    case core::CompletionNote::PoorFit:
+      return "the carried surface does not fit the rim (ICP residual above completion.max_residual spacings): "
+             "nothing added; a skeleton file, or the shape's own skeleton, may place it";
   }
   return "";
 }

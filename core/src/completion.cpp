@@ -743,6 +743,15 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
       hole.icpResidual = hole.initialResidual;
     }
 
+    // A patch that does not meet the rim (beyond the paper): it landed beside the missing surface, and its points
+    // would be new surface where there is none. Reported, not written.
+    if (options.maxResidual > 0 && hole.icpCorrespondences > 0 &&
+        hole.icpResidual > options.maxResidual * hole.spacing) {
+      hole.notes.push_back(CompletionNote::PoorFit);
+      result.holes.push_back(std::move(hole));
+      continue;
+    }
+
     // Keep what falls into the hole, away from existing surface, at the cloud's density (also against the new
     // points of earlier holes). A single point's gap to the input says little (a random sample has wide gaps
     // between its points), so the test is on the gap averaged over the transported neighbours within

@@ -35,6 +35,7 @@ Params paperParams() {
   p.vote.detectAxis = false;
   p.completion.minMappedShare = 2;       // §4.6 pairs by the voted node pairs only
   p.completion.mappedTransport = false;  // and carries along the skeleton
+  p.completion.maxResidual = 0;          // and keeps whatever ICP gives
   p.scm.neighbourhood = Neighbourhood::Knn;
   p.scm.pairSource = ScmPairSource::Electors;
   p.scm.blending = Blending::Paper;
@@ -450,6 +451,10 @@ std::vector<ParamInfo> parameterTable() {
                           "agree (above 1: voted pairs only)",
                           "2 (voted pairs only)", 0, 2,
                           [](Params& p) -> double& { return p.completion.minMappedShare; }));
+  t.push_back(doubleParam("completion.max_residual", "× cloud spacing", "beyond §4.6",
+                          "a hole whose carried surface fits the rim with a larger ICP residual gets no points (0: "
+                          "no check)",
+                          "0 (no check)", 0, 100, [](Params& p) -> double& { return p.completion.maxResidual; }));
   t.push_back(doubleParam("completion.thinning", "× cloud spacing", "§4.6",
                           "Poisson-disk radius of the new points (about the cloud's density)", "silent", 0, 100,
                           [](Params& p) -> double& { return p.completion.thinning; }));

@@ -572,6 +572,10 @@ QString CompletionPanel::noteText(core::CompletionNote note) {
       return tr("The alignment (ICP) did not improve the fit; the skeleton's transport was kept.");
     case core::CompletionNote::NothingMissing:
       return tr("Every copied point lies on existing surface: nothing seems to be missing here.");
+    case core::CompletionNote::PoorFit:
+      return tr(
+          "The copied surface does not fit the rim of the hole (its residual is above completion.max_residual): "
+          "nothing was added. A better skeleton may place it.");
   }
   return {};
 }

@@ -322,6 +322,37 @@ TEST(Completion, FillsAFlankHoleOfTheThighFromTheOtherThigh) {
   }
 }
 
+// Issue 24, item 3: a fill that cannot be placed well is reported, not written. On the humanoid of seed 8 with the
+// skeleton extracted from the holed cloud, the flank's patch lands beside the hole (coverage 0.12, mean error 1.3%
+// of the diagonal, ICP residual 1.8 spacings); with the exact skeleton it fits (residual about 1 spacing).
+TEST(Completion, APatchThatDoesNotFitTheRimIsReportedNotWritten) {
+  SyntheticOptions options;
+  options.points = 6000;
+  options.seed = 8;
+  options.noise = 0.3;
+  const CutShape cut = cutThighFlank(makeHumanoid(options), 1.0, false);
+  const std::vector<Hole> holes = {Hole::sphere(cut.centre, cut.radius)};
+  const DetectionResult extracted = detectOnExtracted(cut, Stage::PointMap);
+  const CompletionResult refused = completeHoles(completionInputs(cut.holed, extracted), holes);
+  ASSERT_EQ(refused.holes.size(), 1u);
+  const HoleCompletion& hole = refused.holes[0];
+  EXPECT_TRUE(std::count(hole.notes.begin(), hole.notes.end(), CompletionNote::PoorFit) == 1);
+  EXPECT_GT(hole.icpResidual, CompletionOptions{}.maxResidual * hole.spacing);
+  EXPECT_EQ(hole.pointsAdded, 0u);
+  EXPECT_TRUE(refused.points.empty());
+  // Without the check (as printed) the misplaced points are written.
+  CompletionOptions unchecked;
+  unchecked.maxResidual = 0;
+  const CompletionResult written = completeHoles(completionInputs(cut.holed, extracted), holes, unchecked);
+  EXPECT_FALSE(written.points.empty());
+  EXPECT_LT(measure(cut, written).covered, 0.5);
+  // The exact skeleton's patch passes.
+  const CompletionResult fitted = completeHoles(completionInputs(cut.holed, detectOn(cut, Stage::PointMap)), holes);
+  EXPECT_GE(measure(cut, fitted).covered, 0.9);
+  EXPECT_TRUE(fitted.holes[0].notes.empty() ||
+              std::count(fitted.holes[0].notes.begin(), fitted.holes[0].notes.end(), CompletionNote::PoorFit) == 0);
+}
+
 TEST(Completion, NeverMovesOrDropsInputPointsAndFlagsTheNewOnes) {
   SyntheticOptions options;
   options.points = 4000;

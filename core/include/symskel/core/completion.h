@@ -87,6 +87,7 @@ enum class CompletionNote {
   IcpNoOverlap,       ///< too few transported points overlap existing surface; ICP skipped
   IcpNotImproved,     ///< ICP raised the residual; the skeleton transport was kept
   NothingMissing,     ///< every transported point in the hole lies on existing surface
+  PoorFit,            ///< the carried surface fits the rim worse than CompletionOptions::maxResidual: nothing added
 };
 
 struct SourceTarget {
