@@ -19,6 +19,7 @@ ProgressLine::ProgressLine(std::ostream& out, bool enabled, bool interactive)
   g_interrupted = 0;
   struct sigaction action {};
   action.sa_handler = onInterrupt;
+  action.sa_flags = SA_RESTART;  // as std::signal gives: a write to a slow stderr is not cut by Ctrl-C
   sigemptyset(&action.sa_mask);
   ::sigaction(SIGINT, &action, &m_previous);
 }

@@ -1405,6 +1405,7 @@ void SceneView::setStandardView(StandardView view) {
 // ---- output and state -----------------------------------------------------------------------------------------
 
 QImage SceneView::screenshot() {
+  if (m_thinned && !m_interacting) showFullDetail();  // an exported picture shows the whole cloud
   m_view->scheduleRender();
   return grab().toImage();
 }
@@ -1412,6 +1413,7 @@ QImage SceneView::screenshot() {
 bool SceneView::saveScreenshot(const QString& pngPath) { return screenshot().save(pngPath, "PNG"); }
 
 QImage SceneView::renderImage(int scale, bool transparent) {
+  if (m_thinned && !m_interacting) showFullDetail();  // an exported picture shows the whole cloud
   scale = std::clamp(scale, 1, 4);
   vtkRenderer* base = m_view->renderer();
   const bool axes = m_axesWidget->GetEnabled() != 0;
@@ -1631,7 +1633,8 @@ int SceneView::cloudPointAt(const QPointF& widgetPosition) const {
   picker->AddPickList(m_cloudActor);
   if (picker->Pick(display.x(), display.y(), 0, m_view->renderer()) == 0 || picker->GetPointId() < 0) return -1;
   const auto id = static_cast<std::size_t>(picker->GetPointId());
-  // While the camera moves the mapper draws the subset: its ids are subset positions.
+  // While the camera moves or a run is under way (setThinned) the mapper draws the subset: its ids are subset
+  // positions.
   if (m_cloudMapper->GetInput() == m_cloudSubset.GetPointer() && !m_interactionSubset.empty())
     return id < m_interactionSubset.size() ? m_interactionSubset[id] : -1;
   return id < m_inputs->cloud.size() ? static_cast<int>(id) : -1;
@@ -1952,18 +1955,12 @@ void SceneView::setBrushRadius(double fractionOfDiagonal) {
 }
 
 std::vector<int> SceneView::pointsUnderBrush(const QPointF& widgetPosition) const {
-  if (m_inputs == nullptr || m_inputs->cloud.empty() || !m_layerVisible[0]) return {};
-  // The front-most point under the cursor (as a click picks), then every point within the radius of it: a ball
-  // on the surface, not a cylinder through the shape.
-  auto picker = vtkSmartPointer<vtkCellPicker>::New();
-  picker->SetTolerance(0.004);
-  picker->PickFromListOn();
-  picker->AddPickList(m_cloudActor);
-  const QPointF display = m_view->toDisplay(widgetPosition);
-  if (picker->Pick(display.x(), display.y(), 0, m_view->renderer()) == 0 || picker->GetPointId() < 0) return {};
-  const auto centre = static_cast<std::size_t>(picker->GetPointId());
+  // The front-most point under the cursor (as a click picks; a cloud point even while the subset is drawn), then
+  // every point within the radius of it: a ball on the surface, not a cylinder through the shape.
+  const int picked = cloudPointAt(widgetPosition);
+  if (picked < 0) return {};
+  const auto centre = static_cast<std::size_t>(picked);
   const auto& points = m_inputs->cloud.points;
-  if (centre >= points.size()) return {};
   if (!m_pointIndex) m_pointIndex = std::make_unique<core::PointIndex>(points);
   std::vector<int> inside = m_pointIndex->withinRadius(points[centre], m_brushRadius * m_cloudDiagonal);
   std::sort(inside.begin(), inside.end());

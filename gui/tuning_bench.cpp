@@ -136,11 +136,10 @@ std::vector<TuningStep> runTuningSweep(Document& document, SceneView& scene, con
   for (int k = 0; k < sweep.steps; ++k) {
     TuningStep step;
     step.value = sweep.from + (sweep.to - sweep.from) * k / (sweep.steps - 1);
-    core::ParamValue value = step.value;
-    if (info.type == core::ParamType::Int) {
-      step.value = std::round(step.value);
-      value = static_cast<long long>(step.value);
-    }
+    const bool integer = info.type == core::ParamType::Int;
+    if (integer) step.value = std::round(step.value);
+    const core::ParamValue value =
+        integer ? core::ParamValue(static_cast<long long>(step.value)) : core::ParamValue(step.value);
     core::Params next = document.params();
     core::setParameter(next, info, value);
     if (next == document.params() && document.resultIsCurrent()) {

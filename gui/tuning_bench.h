@@ -51,8 +51,8 @@ struct TuningStep {
 };
 
 /// Changes `sweep.parameter` step by step as the Parameters panel's slider does (Document::setParameter, one undo
-/// step each), waiting for each step's picture before the next; the Document must hold a current result. The
-/// rows, then the median and the worst, go to stdout.
+/// step each), waiting for each step's picture (of the whole cloud) before the next; the Document must hold a
+/// current result. tuningReport() words the steps.
 std::vector<TuningStep> runTuningSweep(Document& document, SceneView& scene, const TuningSweep& sweep, int timeoutMs,
                                        const ResultArrivals* arrivals = nullptr);
 

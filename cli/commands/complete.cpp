@@ -229,7 +229,7 @@ int runComplete(const ParsedOptions& options) {
   if (!listOnly && outExtension != ".ply" && outExtension != ".xyz" && outExtension != ".pcd") {
     throw UsageError("--out " + outPath + ": expected a .ply, .xyz or .pcd file name");
   }
-  if (reportPath && lowerExtension(*reportPath) != ".json") {
+  if (reportPath && *reportPath != "-" && lowerExtension(*reportPath) != ".json") {
     throw UsageError("--report " + *reportPath + ": expected a .json file name");
   }
   const core::Params params = resolveParams(options);  // the detection's parameters and completion.*

@@ -19,11 +19,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <system_error>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace symskel::cli {
@@ -279,10 +281,13 @@ int runEval(const ParsedOptions& options) {
     }
   }
 
-  OutputSet written;
+  // Each output, written in turn (a failure puts the earlier ones back); the one on standard output ("-") last,
+  // since what is printed cannot be taken back.
+  std::vector<std::pair<std::string, std::function<void()>>> writes;
+  OrderedJson report;
   if (files.outPath) {
-    const OrderedJson report = reportJson(files, truth, n, mesh.triangles.size(), distanceName, evaluation, parts);
-    written.write(*files.outPath, [&] {
+    report = reportJson(files, truth, n, mesh.triangles.size(), distanceName, evaluation, parts);
+    writes.emplace_back(*files.outPath, [&] {
       io::writeFileAtomically(
           *files.outPath,
           [&](std::ostream& out) {
@@ -296,11 +301,15 @@ int runEval(const ParsedOptions& options) {
                 fs::path(files.cloudPath).filename().string() + ": " + std::to_string(evaluation.evaluatedCount) +
                     " samples evaluated, rate at 5% " + fixed(evaluation.diagonal.atReport),
                 distanceName);
-  if (files.csvPath) written.write(*files.csvPath, [&] { io::writeCurveCsv(*files.csvPath, plot, protectedInputs); });
+  if (files.csvPath)
+    writes.emplace_back(*files.csvPath, [&] { io::writeCurveCsv(*files.csvPath, plot, protectedInputs); });
   if (files.plotPath) {
-    written.write(*files.plotPath, [&] { io::writeCurvePng(*files.plotPath, plot, protectedInputs); });
-    written.write(*files.svgPath, [&] { io::writeCurveSvg(*files.svgPath, plot, protectedInputs); });
+    writes.emplace_back(*files.plotPath, [&] { io::writeCurvePng(*files.plotPath, plot, protectedInputs); });
+    writes.emplace_back(*files.svgPath, [&] { io::writeCurveSvg(*files.svgPath, plot, protectedInputs); });
   }
+  std::stable_partition(writes.begin(), writes.end(), [](const auto& output) { return output.first != "-"; });
+  OutputSet written;
+  for (const auto& [path, write] : writes) written.write(path, write);
   if (!quiet)
     printSummary(summaryStream({files.outPath, files.plotPath, files.csvPath}), files, mesh, truth, distanceName,
                  evaluation, parts, written.written());

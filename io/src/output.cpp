@@ -465,6 +465,7 @@ void OutputGroup::stage(const fs::path& path, const std::function<void(std::ostr
 }
 
 void OutputGroup::commit() {
+  const bool withFiles = !m_staged.empty();
   commitFiles();
   if (!m_standardOutput) return;
   const std::string text = std::move(*m_standardOutput);
@@ -473,7 +474,7 @@ void OutputGroup::commit() {
   std::cout.flush();
   if (!std::cout) {
     failOutput("-", std::string("writing to standard output failed (the reader closed the pipe, or the disk is full)") +
-                        (m_staged.empty() ? "" : "; the files of this run were written"));
+                        (withFiles ? "; the files of this run were written" : ""));
   }
 }
 
@@ -555,7 +556,7 @@ std::string newRunId() {
 
 PreviousFile::PreviousFile(fs::path path) : m_path(std::move(path)) {
   const OutputTarget target = outputTarget(m_path);
-  if (!target.problem.empty() || target.nullDevice) {
+  if (!target.problem.empty() || target.nullDevice || target.standardOutput) {
     m_active = false;  // nothing of the user's to keep; writing it fails (or discards) on its own
     return;
   }

@@ -317,8 +317,8 @@ TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
   expectOneLineError(complete, 3, "complete30.tgf: refined at the spacing h = ");
   EXPECT_THAT(complete.err, HasSubstr("more than the 5000 the detection is bounded to"));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
-  // A binary tree of depth 10 (2,047 nodes, 1,024 ends; 80 kB): about 40 s in the Distance-Profile step before the
-  // support bound refused it.
+  // A binary tree of depth 10 (2,047 nodes, 1,024 ends; about 100 kB): about 40 s in the Distance-Profile step before
+  // the support bound refused it.
   const RunResult tree = detect({"--skeleton", treeSkeleton(10).string(), "--out", out()}, {}, kElephant);
   expectOneLineError(tree, 3, "tree10.tgf: Distance-Profile filter (§3.3.3): ");
   EXPECT_THAT(tree.err, HasSubstr("1024 terminal nodes"));
@@ -407,8 +407,18 @@ pid_t startSymskel(const std::vector<std::string>& arguments) {
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  // The signals the tests send with their default action, as from a terminal: a test runner started in the
+  // background (`ctest &`) passes SIGINT on ignored, and SymSkel rightly keeps an ignored signal ignored.
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&defaults, signal);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
   pid_t pid = -1;
-  const int failed = posix_spawn(&pid, SYMSKEL_CLI_PATH, &actions, nullptr, argv.data(), environ);
+  const int failed = posix_spawn(&pid, SYMSKEL_CLI_PATH, &actions, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   return failed == 0 ? pid : -1;
 }
@@ -417,7 +427,8 @@ std::vector<std::string> temporariesIn(const fs::path& folder) {
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(folder)) {
     const std::string name = entry.path().filename().string();
-    if (name.find(".tmp-") != std::string::npos) names.push_back(name);
+    // Not the probe of the output folder at the start (writeAccessProblem): a temporary of the writing itself.
+    if (name.find(".tmp-") != std::string::npos && !name.ends_with("-probe")) names.push_back(name);
   }
   return names;
 }
@@ -762,6 +773,14 @@ TEST_F(CliHardening, ADashIsStandardOutputAndTheSummaryMovesToStderr) {
       setup, {"detect", "--cloud", kCloud.string(), "--skeleton", kSkeleton.string(), "--out", "-", "--labels", "-"},
       m_scratch, kHang);
   expectOneLineError(both, 2, "--out and --labels name the same file");
+  // complete's report is JSON too.
+  const RunResult report = runSymskelIn(setup,
+                                        {"complete", "--cloud", kCloud.string(), "--skeleton", kSkeleton.string(),
+                                         "--hole", "sphere:-0.26,1.47,0.3,0.05", "--out", "c.ply", "--report", "-"},
+                                        m_scratch, kHang);
+  ASSERT_EQ(report.exitCode, 0) << report.err;
+  EXPECT_TRUE(nlohmann::json::parse(report.out).contains("holes"));
+  EXPECT_THAT(report.err, HasSubstr("wrote        c.ply"));
   // A file named "-" is ./-.
   const RunResult file = runSymskelIn(
       setup, {"detect", "--cloud", kCloud.string(), "--skeleton", kSkeleton.string(), "--out", "./-", "--quiet"},

@@ -173,14 +173,16 @@ TEST(StudioLargeCloud, IsDrawnThinnedWhileTuningAndWholeAfterAPause) {
   ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
   ASSERT_TRUE(waitFor([&] { return window.scene()->drawsFullDetail(); }, 5'000)) << "whole after the first run";
 
-  bool thinnedWhileBusy = false;
+  // Read in the slots (after the scene's own, connected first): how it draws as the run starts and as it ends.
+  int thinnedAtStart = -1;
+  int thinnedAtEnd = -1;
   QObject::connect(&doc, &Document::busyChanged, &window, [&](bool busy) {
-    if (busy) QTimer::singleShot(0, &window, [&] { thinnedWhileBusy = !window.scene()->drawsFullDetail(); });
+    (busy ? thinnedAtStart : thinnedAtEnd) = window.scene()->drawsFullDetail() ? 0 : 1;
   });
   doc.setParameter("similarity.threshold", 0.08);
   ASSERT_TRUE(doc.waitUntilIdle(kIdleTimeoutMs));
-  EXPECT_TRUE(thinnedWhileBusy);
-  EXPECT_FALSE(window.scene()->drawsFullDetail()) << "the full cloud must wait for a pause";
+  EXPECT_EQ(thinnedAtStart, 1);
+  EXPECT_EQ(thinnedAtEnd, 1) << "the full cloud must wait for a pause after the run";
   EXPECT_TRUE(waitFor([&] { return window.scene()->drawsFullDetail(); }, 5'000));
 }
 

@@ -68,7 +68,8 @@ struct CompletionOptions {
   bool mappedTransport = true;
   /// Beyond the paper (§4.6 keeps whatever ICP gives): a hole whose carried surface fits the band around it with an
   /// ICP residual above this × the cloud spacing gets no points (CompletionNote::PoorFit): the patch landed beside
-  /// the missing surface. 0: no check, as printed. Measured on the synthetic flank and shin cuts with exact and
+  /// the missing surface. 0: no check, as printed; without ICP (`icp` false) there is no fit to judge by and no
+  /// check. Measured on the synthetic flank and shin cuts with exact and
   /// extracted skeletons (48 cases; seeds 3, 5, 8 tuned, 11, 13, 21 checked; docs/results.md): the fills kept
   /// (all with the exact skeleton, coverage 0.80–1.00; extracted, 0.77–1.00) had residuals ≤ 1.21, the fills
   /// refused (extracted skeletons, flank holes: coverage 0–0.73, mean error 0.79–1.58% of the diagonal) ≥ 1.37.
