@@ -6,6 +6,7 @@ add_library(symskel_core
   src/skeleton_refine.cpp
   src/skeleton_graph.cpp
   src/sampling.cpp
+  src/point_index.cpp
   src/skeleton_extraction.cpp
   src/skeleton_choice.cpp
   src/skeleton_levelset.cpp

@@ -264,6 +264,22 @@ struct Pipeline::Impl {
     return out;
   }
 
+  // One kd-tree over the cloud's points for every stage that needs one (the sampling's ball phase, the point
+  // map), built when first asked for after the cloud changed: a skeleton change does not rebuild it. It keeps
+  // the inputs whose points it indexes alive.
+  std::shared_ptr<const PointIndex> cloudIndex;
+  std::uint64_t cloudIndexVersion = 0;
+  [[nodiscard]] std::shared_ptr<const PointIndex> indexOfCloud() {
+    if (cloudIndex == nullptr || cloudIndexVersion != cloudVersion) {
+      cloudIndex.reset();  // the old tree goes before the new one is built
+      const std::shared_ptr<const PipelineInputs> indexed = inputs;
+      cloudIndex = std::shared_ptr<const PointIndex>(new PointIndex(indexed->cloud.points),
+                                                     [indexed](const PointIndex* index) { delete index; });
+      cloudIndexVersion = cloudVersion;
+    }
+    return cloudIndex;
+  }
+
   // Farthest point sampling depends on the cloud alone (cached apart from the Sampling stage, which also
   // needs the surface map).
   [[nodiscard]] std::vector<std::uint64_t> fpsDeps() const { return {cloudVersion}; }
@@ -479,15 +495,14 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
                                          : transferSurfaceMap(in.cloud.points, skel.refined, in.surfaceMap);
                result->features = computeNodeFeatures(in.cloud.points, result->pointToNode, skel.refined.skeleton,
                                                       skel.geodesics, skel.topology);
-               const std::shared_ptr<const PipelineInputs> indexed = s.inputs;
-               result->cloudIndex = std::shared_ptr<const PointIndex>(
-                   new PointIndex(indexed->cloud.points), [indexed](const PointIndex* index) { delete index; });
+               result->cloudIndex = s.indexOfCloud();
                return std::shared_ptr<const SurfaceStage>(std::move(result));
              })) {
     return cancelled();
   }
   if (!stage("the sampling (§3.1)", s.fps, s.fpsDeps(), p.sampling, 0.08, 0.25, [&](ProgressSink& stageSink) {
-        auto result = std::make_shared<SamplingResult>(farthestPointSampling(in.cloud.points, p.sampling, &stageSink));
+        auto result = std::make_shared<SamplingResult>(
+            farthestPointSampling(in.cloud.points, p.sampling, &stageSink, s.indexOfCloud().get()));
         return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const SamplingResult>(std::move(result));
       })) {
     return cancelled();

@@ -23,10 +23,12 @@ namespace {
 /// closer (the first picks, whose balls cover much of the cloud; it is a cheap parallel scan). Then: a pick c
 /// chosen at distance r from the earlier picks can only bring closer the points within r of c (every point is
 /// within r of a pick already), so only that ball is visited (kd-tree radius query), and the farthest point
-/// comes from a max-heap with lazy deletion (an entry is stale when its distance is no longer the point's).
+/// comes from the maxima of blocks of consecutive points, kept in a tournament tree: a block is rescanned only
+/// when its farthest point came closer. (A max-heap of all points did the same with a push per point that came
+/// closer, each a cache miss in a heap of the cloud's size: most of the sampling of 10M points.)
 std::vector<int> farthestPoints(const std::vector<Vec3>& points, int count, double stopRadius, std::uint64_t seed,
                                 std::vector<int>* nearestPick, const std::function<bool(int)>& keepGoing,
-                                Status& status) {
+                                Status& status, const PointIndex* givenIndex = nullptr) {
   std::vector<int> picks;
   const int n = static_cast<int>(points.size());
   if (count <= 0 || n == 0) return picks;
@@ -37,14 +39,31 @@ std::vector<int> farthestPoints(const std::vector<Vec3>& points, int count, doub
   std::mt19937_64 rng(seed);
   int current = static_cast<int>(std::uniform_int_distribution<long long>(0, n - 1)(rng));
   std::vector<double> nearest(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
-  // Max-heap of (squared distance, point): the larger distance first, then the lower index.
-  using Entry = std::pair<double, int>;
-  const auto lower = [](const Entry& a, const Entry& b) {
-    return a.first < b.first || (a.first == b.first && a.second > b.second);
+  // The farther point, the lower index on ties.
+  const auto farther = [&](int a, int b) {
+    return b < 0 || (a >= 0 && (nearest[a] > nearest[b] || (nearest[a] == nearest[b] && a < b)));
   };
-  const auto stale = [&](const Entry& e) { return e.first != nearest[e.second]; };
-  std::vector<Entry> heap;
-  std::unique_ptr<PointIndex> index;  // built when the scan phase ends
+  // Ball phase: each block's farthest point, and a tournament tree over the blocks (leaves from `leaves` on).
+  constexpr int kBlock = 1024;
+  const int blocks = (n + kBlock - 1) / kBlock;
+  int leaves = 1;
+  while (leaves < blocks) leaves *= 2;
+  std::vector<int> winner;  // 2 · leaves nodes; node k's children are 2k and 2k + 1
+  std::vector<char> dirty;
+  std::vector<int> dirtyBlocks;
+  const auto rescanBlock = [&](int b) {
+    int farthest = -1;
+    for (int i = b * kBlock, end = std::min(n, (b + 1) * kBlock); i < end; ++i)
+      if (farther(i, farthest)) farthest = i;
+    int node = leaves + b;
+    winner[node] = farthest;
+    for (node /= 2; node >= 1; node /= 2) {
+      const int l = winner[2 * node], r = winner[2 * node + 1];
+      winner[node] = farther(l, r) ? l : r;
+    }
+  };
+  std::unique_ptr<PointIndex> builtIndex;  // built when the scan phase ends, unless one is given
+  const PointIndex* index = nullptr;
   std::vector<int> ball;
   while (static_cast<int>(picks.size()) < count) {
     const int pick = static_cast<int>(picks.size());
@@ -86,10 +105,11 @@ std::vector<int> farthestPoints(const std::vector<Vec3>& points, int count, doub
       // points than change). Measured, 1M points, 2K picks: 16 → 12–17 s, 256 → 12 s, 1024 → 17 s (load 5).
       constexpr long long kScanShare = 256;
       if (changed * kScanShare < n) {
-        index = std::make_unique<PointIndex>(points);
-        heap.reserve(static_cast<std::size_t>(n));
-        for (int i = 0; i < n; ++i) heap.emplace_back(nearest[i], i);
-        std::make_heap(heap.begin(), heap.end(), lower);
+        if (givenIndex == nullptr) builtIndex = std::make_unique<PointIndex>(points);
+        index = givenIndex != nullptr ? givenIndex : builtIndex.get();
+        winner.assign(2 * static_cast<std::size_t>(leaves), -1);
+        dirty.assign(static_cast<std::size_t>(blocks), 0);
+        for (int b = 0; b < blocks; ++b) rescanBlock(b);
       }
     } else {
       // Ball phase. r² is the largest distance of any point to the earlier picks; the ball is slightly widened
@@ -101,20 +121,18 @@ std::vector<int> farthestPoints(const std::vector<Vec3>& points, int count, doub
         if (d < nearest[i]) {
           nearest[i] = d;
           if (nearestPick != nullptr) (*nearestPick)[i] = pick;
-          heap.emplace_back(d, i);
-          std::push_heap(heap.begin(), heap.end(), lower);
+          // Only the block's farthest point coming closer can change the block's maximum (distances only fall).
+          const int b = i / kBlock;
+          if (winner[leaves + b] == i && dirty[b] == 0) dirty[b] = 1, dirtyBlocks.push_back(b);
         }
       }
-      while (!heap.empty() && stale(heap.front())) {
-        std::pop_heap(heap.begin(), heap.end(), lower);
-        heap.pop_back();
+      for (const int b : dirtyBlocks) {
+        rescanBlock(b);
+        dirty[b] = 0;
       }
-      // Stale entries are dropped lazily; past 4n of them the heap is rebuilt from the live ones.
-      if (heap.size() > 4 * static_cast<std::size_t>(n)) {
-        std::erase_if(heap, stale);
-        std::make_heap(heap.begin(), heap.end(), lower);
-      }
-      if (!heap.empty()) bestDistance = heap.front().first, best = heap.front().second;
+      dirtyBlocks.clear();
+      best = winner[1];
+      bestDistance = nearest[best];
     }
     if (!keepGoing(pick + 1)) {
       status = Status::Cancelled;
@@ -129,7 +147,7 @@ std::vector<int> farthestPoints(const std::vector<Vec3>& points, int count, doub
 }  // namespace
 
 SamplingResult farthestPointSampling(const std::vector<Vec3>& points, const SamplingOptions& options,
-                                     ProgressSink* sink) {
+                                     ProgressSink* sink, const PointIndex* index) {
   SamplingResult result;
   const int count = std::clamp(options.sampleCount, 0, static_cast<int>(points.size()));
   const int reportEvery = std::max(1, count / 50);
@@ -138,7 +156,7 @@ SamplingResult farthestPointSampling(const std::vector<Vec3>& points, const Samp
     report(sink, static_cast<double>(picks - 1) / count, "sampling");
     return !isCancelled(sink);
   };
-  result.indices = farthestPoints(points, count, -1, options.seed, nullptr, keepGoing, result.status);
+  result.indices = farthestPoints(points, count, -1, options.seed, nullptr, keepGoing, result.status, index);
   return result;
 }
 

@@ -3,6 +3,7 @@ symskel_add_test(core_tests core
   skeleton_graph_test.cpp
   skeleton_refine_test.cpp
   sampling_test.cpp
+  point_index_test.cpp
   skeleton_extraction_test.cpp
   skeleton_choice_test.cpp
   skeleton_junctions_test.cpp

@@ -1,5 +1,7 @@
 #include "symskel/core/sampling.h"
 
+#include "symskel/core/point_index.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -107,6 +109,17 @@ TEST(FarthestPointSampling, ReproducesTheTextbookLoopPickForPick) {
       }
     }
   }
+}
+
+// A cloud large enough for the index's Morton layout and for the ball phase, given the index or not: the same
+// picks as the textbook loop (which needs no index).
+TEST(FarthestPointSampling, AGivenIndexInMortonLayoutGivesTheTextbookPicks) {
+  std::vector<Vec3> points = randomCube(static_cast<int>(kSpatialOrderFrom) + 1000, 7);
+  for (std::size_t i = 0; i < 5000; ++i) points.push_back(points[i * 37]);  // repeated points: ties
+  const PointIndex index(points);
+  const std::vector<int> textbook = textbookFarthestPoints(points, 600, -1, 4, nullptr);
+  EXPECT_EQ(farthestPointSampling(points, {600, 4}, nullptr, &index).indices, textbook);
+  EXPECT_EQ(farthestPointSampling(points, {600, 4}).indices, textbook);
 }
 
 class CancelAfter : public ProgressSink {

@@ -46,8 +46,8 @@ struct SkeletonStage {
 struct SurfaceStage {
   std::vector<int> pointToNode;  ///< #points
   NodeFeatures features;
-  /// A kd-tree over the cloud's points (it keeps the inputs it indexes alive), built once with the surface map so
-  /// that a parameter change does not rebuild it: at 1M points it was most of the point map's time.
+  /// The pipeline's kd-tree over the cloud's points (it keeps the inputs it indexes alive), built once per cloud and
+  /// shared with the sampling: neither a parameter nor a skeleton change rebuilds it.
   std::shared_ptr<const PointIndex> cloudIndex;
 };
 

@@ -1,5 +1,11 @@
 // A 3D kd-tree over a vector of points (nanoflann) for nearest-neighbour queries: the stages, the CLI and the
 // test support all use it. The indexed vector must outlive the index.
+//
+// A cloud of kSpatialOrderFrom points or more is indexed through a copy of its points in Morton (Z-curve)
+// order: the tree's build visits the points of each node, which in a scan's order are scattered through memory,
+// and in the curve's order lie close together (10M points: 9.4 s as given, 4.1 s with the ordering included).
+// Queries answer with the cloud's own indices either way; which of several equidistant points a query returns
+// depends on the layout, which is why smaller clouds keep theirs.
 #pragma once
 
 #include "symskel/core/types.h"
@@ -12,11 +18,21 @@
 
 namespace symskel::core {
 
+/// The cloud size from which PointIndex lays the points out along a Morton curve.
+inline constexpr std::size_t kSpatialOrderFrom = 1'000'000;
+
+/// The indices of `points` ordered along a Morton curve through their bounding box (21 bits per axis; ties by
+/// index), or empty below kSpatialOrderFrom points.
+[[nodiscard]] std::vector<unsigned int> spatialOrder(const std::vector<Vec3>& points);
+
 class PointIndex {
  public:
   using Index = unsigned int;
   explicit PointIndex(const std::vector<Vec3>& points)
-      : m_adaptor{points}, m_tree(3, m_adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+      : m_order(spatialOrder(points)),
+        m_layout(laidOut(points, m_order)),
+        m_adaptor{m_order.empty() ? points : m_layout},
+        m_tree(3, m_adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
     m_tree.buildIndex();
   }
   PointIndex(const PointIndex&) = delete;
@@ -27,7 +43,7 @@ class PointIndex {
     Index index = 0;
     double distanceSquared = 0;
     m_tree.knnSearch(query.data(), 1, &index, &distanceSquared);
-    return static_cast<int>(index);
+    return original(index);
   }
 
   /// Up to k nearest points, closest first; squared distances in `distancesSquared` when given.
@@ -37,7 +53,8 @@ class PointIndex {
     std::vector<Index> indices(count);
     std::vector<double> d2(count);
     const std::size_t found = m_tree.knnSearch(query.data(), count, indices.data(), d2.data());
-    std::vector<int> result(indices.begin(), indices.begin() + static_cast<std::ptrdiff_t>(found));
+    std::vector<int> result(found);
+    for (std::size_t k = 0; k < found; ++k) result[k] = original(indices[k]);
     if (distancesSquared != nullptr)
       *distancesSquared = std::vector<double>(d2.begin(), d2.begin() + static_cast<std::ptrdiff_t>(found));
     return result;
@@ -51,11 +68,18 @@ class PointIndex {
     m_tree.radiusSearch(query.data(), radius * radius, matches, params);
     std::vector<int> result;
     result.reserve(matches.size());
-    for (const auto& match : matches) result.push_back(static_cast<int>(match.first));
+    for (const auto& match : matches) result.push_back(original(match.first));
     return result;
   }
 
  private:
+  [[nodiscard]] int original(Index index) const { return static_cast<int>(m_order.empty() ? index : m_order[index]); }
+  [[nodiscard]] static std::vector<Vec3> laidOut(const std::vector<Vec3>& points, const std::vector<Index>& order) {
+    std::vector<Vec3> layout(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) layout[k] = points[order[k]];
+    return layout;
+  }
+
   struct Adaptor {
     const std::vector<Vec3>& points;
     [[nodiscard]] std::size_t kdtree_get_point_count() const { return points.size(); }
@@ -69,6 +93,8 @@ class PointIndex {
   };
   using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Adaptor>, Adaptor, 3, Index>;
 
+  std::vector<Index> m_order;  ///< the layout's point k is the cloud's point m_order[k]; empty: the cloud's own
+  std::vector<Vec3> m_layout;  ///< the points in that order (empty with the cloud's own layout)
   Adaptor m_adaptor;
   Tree m_tree;
 };

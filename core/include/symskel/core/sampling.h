@@ -10,6 +10,8 @@
 
 namespace symskel::core {
 
+class PointIndex;
+
 struct SamplingOptions {
   int sampleCount = 2000;  ///< M, §4.4: "about 2 K" samples per shape; clamped to the cloud size
   std::uint64_t seed = 1;  ///< chooses the first sample
@@ -21,8 +23,10 @@ struct SamplingResult {
   Status status = Status::Ok;
 };
 
+/// `index`, when given, is a kd-tree over `points` (it saves building one for the ball phase of a large cloud; the
+/// samples are the same with or without it).
 [[nodiscard]] SamplingResult farthestPointSampling(const std::vector<Vec3>& points, const SamplingOptions& options,
-                                                   ProgressSink* sink = nullptr);
+                                                   ProgressSink* sink = nullptr, const PointIndex* index = nullptr);
 
 struct BallCover {
   std::vector<int> centres;  ///< input point indices of the ball centres, in the order they were picked
