@@ -65,6 +65,34 @@ TEST(ReadPointCloud, BinaryPlyBothEndiansWithListsAndFloatColours) {
   }
 }
 
+// Fixed-size records (no list property) of every scalar type, in both byte orders: read as the ASCII file says.
+TEST(ReadPointCloud, BinaryPlyOfFixedRecordsEveryTypeBothEndians) {
+  TempDir dir;
+  for (const bool bigEndian : {false, true}) {
+    std::string bytes = std::string("ply\nformat ") + (bigEndian ? "binary_big_endian" : "binary_little_endian") +
+                        " 1.0\nelement vertex 3\nproperty char a\nproperty double x\nproperty float y\n"
+                        "property short z\nproperty ushort b\nproperty int c\nproperty uint d\n"
+                        "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+    for (int i = 0; i < 3; ++i) {
+      appendBytes<std::int8_t>(bytes, static_cast<std::int8_t>(-i));
+      appendBytes<double>(bytes, 0.25 * i - 1, bigEndian);
+      appendBytes<float>(bytes, 1.5f + static_cast<float>(i), bigEndian);
+      appendBytes<std::int16_t>(bytes, static_cast<std::int16_t>(-300 * i), bigEndian);
+      appendBytes<std::uint16_t>(bytes, 65535, bigEndian);
+      appendBytes<std::int32_t>(bytes, -70000, bigEndian);
+      appendBytes<std::uint32_t>(bytes, 4000000000u, bigEndian);
+      for (const std::uint8_t c : {std::uint8_t(10 * i), std::uint8_t(200), std::uint8_t(255 - i)})
+        appendBytes<std::uint8_t>(bytes, c);
+    }
+    const core::PointCloud cloud = readPointCloud(dir.write("f.ply", bytes));
+    ASSERT_EQ(cloud.size(), 3u) << bigEndian;
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(cloud.points[i], core::Vec3(0.25 * i - 1, 1.5 + i, -300.0 * i)) << bigEndian << " point " << i;
+      EXPECT_EQ(cloud.colors[i], (std::array<std::uint8_t, 3>{std::uint8_t(10 * i), 200, std::uint8_t(255 - i)}));
+    }
+  }
+}
+
 TEST(ReadPointCloud, MeshSampledAreaWeightedAndSeeded) {
   TempDir dir;
   const auto file = dir.write("square.ply", kSquarePly);
