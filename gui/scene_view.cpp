@@ -57,7 +57,6 @@
 #include <numbers>
 #include <numeric>
 #include <random>
-#include <thread>
 
 namespace symskel::gui {
 namespace {
@@ -661,23 +660,8 @@ void SceneView::updatePointToSample() {
   }
   if (result.sampling == m_sampling && m_pointToSample.size() == m_inputs->cloud.size()) return;
   m_sampling = result.sampling;
-  const auto& points = m_inputs->cloud.points;
-  const core::PointIndex index(m_sampling->positions);
-  m_pointToSample.assign(points.size(), 0);
-  // Each point takes its nearest FPS sample's labels; the kNN queries are split over one thread per core (plain
-  // threads: their start and join order the work for ThreadSanitizer too, background.h).
-  // Below 65,536 points a thread is not worth starting.
-  const std::size_t threads =
-      points.size() < 65536 ? 1 : std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
-  const std::size_t share = (points.size() + threads - 1) / threads;
-  const auto work = [&](std::size_t part) {
-    const std::size_t end = std::min(points.size(), (part + 1) * share);
-    for (std::size_t i = part * share; i < end; ++i) m_pointToSample[i] = index.nearest(points[i]);
-  };
-  std::vector<std::thread> helpers;
-  for (std::size_t part = 1; part < threads; ++part) helpers.emplace_back(work, part);
-  work(0);
-  for (std::thread& helper : helpers) helper.join();
+  // Each point takes its nearest FPS sample's labels (as the labelled PLY: core::nearestSites).
+  m_pointToSample = core::nearestSites(m_inputs->cloud.points, m_sampling->positions);
 }
 
 bool SceneView::isColourModeAvailable(ColourMode mode) const {

@@ -51,4 +51,14 @@ std::vector<unsigned int> spatialOrder(const std::vector<Vec3>& points) {
   return order;
 }
 
+std::vector<int> nearestSites(const std::vector<Vec3>& points, const std::vector<Vec3>& sites) {
+  std::vector<int> nearest(points.size(), -1);
+  if (sites.empty()) return nearest;
+  const PointIndex index(sites);
+  const auto n = static_cast<std::ptrdiff_t>(points.size());
+#pragma omp parallel for schedule(static) if (n > 10000)
+  for (std::ptrdiff_t i = 0; i < n; ++i) nearest[i] = index.nearest(points[i]);
+  return nearest;
+}
+
 }  // namespace symskel::core

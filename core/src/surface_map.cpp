@@ -9,12 +9,7 @@
 namespace symskel::core {
 
 std::vector<int> nearestNodeMap(const std::vector<Vec3>& points, const std::vector<Vec3>& nodes) {
-  std::vector<int> map(points.size(), -1);
-  if (nodes.empty()) return map;
-  const PointIndex index(nodes);
-#pragma omp parallel for schedule(static)
-  for (long long i = 0; i < static_cast<long long>(points.size()); ++i) map[i] = index.nearest(points[i]);
-  return map;
+  return nearestSites(points, nodes);
 }
 
 std::vector<int> transferSurfaceMap(const std::vector<Vec3>& points, const RefinedSkeleton& refined,

@@ -33,11 +33,10 @@ PointAttributes labelledAttributes(const core::PointCloud& cloud, const core::De
     positions.reserve(samples.size());
     for (const int point : samples) positions.push_back(cloud.points.at(static_cast<std::size_t>(point)));
 
-    const core::PointIndex index(positions);
+    const std::vector<int> nearest = core::nearestSites(cloud.points, positions);
     for (std::size_t point = 0; point < pointCount; ++point) {
-      const auto nearest = static_cast<std::size_t>(index.nearest(cloud.points[point]));
-      attributes.label[point] = entry(labels, nearest);
-      attributes.region[point] = entry(regions, nearest);
+      attributes.label[point] = entry(labels, static_cast<std::size_t>(nearest[point]));
+      attributes.region[point] = entry(regions, static_cast<std::size_t>(nearest[point]));
     }
     for (std::size_t sample = 0; sample < samples.size(); ++sample) {
       const auto point = static_cast<std::size_t>(samples[sample]);

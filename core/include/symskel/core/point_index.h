@@ -60,6 +60,11 @@ class PointIndex {
     return result;
   }
 
+  /// The layout the tree is built on: point k of layout() is the cloud's point order()[k]. Both empty when the
+  /// tree is built on the cloud's own vector (below kSpatialOrderFrom points).
+  [[nodiscard]] const std::vector<Index>& order() const { return m_order; }
+  [[nodiscard]] const std::vector<Vec3>& layout() const { return m_layout; }
+
   /// All points within `radius` of `query` (unordered).
   [[nodiscard]] std::vector<int> withinRadius(const Vec3& query, double radius) const {
     std::vector<std::pair<Index, double>> matches;
@@ -98,6 +103,10 @@ class PointIndex {
   Adaptor m_adaptor;
   Tree m_tree;
 };
+
+/// For each of `points` the index of its nearest among `sites` (the lowest-layout answer on ties, as
+/// PointIndex::nearest), in parallel over the points; all -1 when there are no sites. #points.
+[[nodiscard]] std::vector<int> nearestSites(const std::vector<Vec3>& points, const std::vector<Vec3>& sites);
 
 /// Mean distance of a point to its nearest other point at a distance (repeated points, as in merged scans, would
 /// make it 0), over about 2,000 points spread evenly through `points`, which `index` indexes; 0 when none has one.
