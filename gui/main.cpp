@@ -507,10 +507,10 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 5; ++i) QApplication::processEvents();  // the last result drawn
     const auto t = window.scene()->measureFrameTimes(frames);
     std::fprintf(stdout,
-                 "frames: %d turning (%zu of %zu points drawn): mean %.1f ms, slowest %.1f ms; %d still: mean %.1f ms, "
-                 "slowest %.1f ms\n",
-                 t.frames, t.pointsWhileRotating, t.points, t.rotatingMeanMs, t.rotatingMaxMs, t.frames, t.stillMeanMs,
-                 t.stillMaxMs);
+                 "frames: %d turning (%zu of %zu points drawn at the end): mean %.1f ms, slowest %.1f ms, second half "
+                 "%.1f ms; %d still: mean %.1f ms, slowest %.1f ms\n",
+                 t.frames, t.pointsWhileRotating, t.points, t.rotatingMeanMs, t.rotatingMaxMs, t.rotatingSettledMeanMs,
+                 t.frames, t.stillMeanMs, t.stillMaxMs);
   }
   if (parser.isSet(screenshot)) {
     // Let the views take the last result and render before grabbing.

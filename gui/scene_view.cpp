@@ -255,6 +255,7 @@ SceneView::~SceneView() {
   m_view->interactor()->GetInteractorStyle()->RemoveObserver(m_observers[0]);
   m_view->interactor()->GetInteractorStyle()->RemoveObserver(m_observers[1]);
   m_view->renderer()->RemoveObserver(m_observers[2]);
+  m_view->renderer()->RemoveObserver(m_observers[3]);
   m_axesWidget->SetEnabled(0);
 }
 
@@ -370,6 +371,7 @@ void SceneView::setUpScene() {
   m_observers[0] = style->AddObserver(vtkCommand::StartInteractionEvent, this, &SceneView::onStartInteraction);
   m_observers[1] = style->AddObserver(vtkCommand::EndInteractionEvent, this, &SceneView::onEndInteraction);
   m_observers[2] = base->AddObserver(vtkCommand::StartEvent, this, &SceneView::onStartRender);
+  m_observers[3] = base->AddObserver(vtkCommand::EndEvent, this, &SceneView::onEndRender);
 }
 
 void SceneView::createActions() {
@@ -644,9 +646,10 @@ void SceneView::rebuildCloudGeometry() {
       std::uniform_int_distribution<std::size_t> pickOne(i, all.size() - 1);
       std::swap(all[i], all[pickOne(random)]);
     }
+    // Kept in the random order: any first part of it is itself a random subset (the point budget).
     m_interactionSubset.assign(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(kInteractionPoints));
-    std::sort(m_interactionSubset.begin(), m_interactionSubset.end());
     m_cloudSubset = cloudPolyData(points, &m_interactionSubset);
+    drawFirstPoints(m_cloudSubset, m_interactionBudget);
   }
   m_cloudMapper->SetInputData(m_cloudFull);
 }
@@ -1693,7 +1696,7 @@ SceneView::FrameTimes SceneView::measureFrameTimes(int frames) {
   FrameTimes out;
   out.frames = std::max(frames, 1);
   out.points = m_inputs != nullptr ? m_inputs->cloud.size() : 0;
-  out.pointsWhileRotating = m_cloudSubset ? kInteractionPoints : out.points;
+
   const auto frame = [this] {
     QElapsedTimer timer;
     timer.start();
@@ -1707,7 +1710,9 @@ SceneView::FrameTimes SceneView::measureFrameTimes(int frames) {
     const double ms = frame();
     out.rotatingMeanMs += ms / out.frames;
     out.rotatingMaxMs = std::max(out.rotatingMaxMs, ms);
+    if (2 * i >= out.frames) out.rotatingSettledMeanMs += ms / (out.frames - out.frames / 2);
   }
+  out.pointsWhileRotating = m_cloudSubset ? std::min(m_interactionBudget, m_interactionSubset.size()) : out.points;
   onEndInteraction();
   for (int i = 0; i < out.frames; ++i) {
     const double ms = frame();
@@ -1725,7 +1730,31 @@ void SceneView::onEndInteraction() {
   m_view->scheduleRender();
 }
 
+void SceneView::onEndRender() {
+  if (!m_thinned || !m_interacting || !m_renderClock.isValid()) return;
+  // The drawing itself: a renderer (llvmpipe, or a GPU) may still be working on the frame's commands.
+  m_view->renderWindow()->WaitForCompletion();
+  m_thinnedFrameMs += static_cast<double>(m_renderClock.nsecsElapsed()) * 1e-6;
+  constexpr int kFramesPerDecision = 4;
+  if (++m_thinnedFrames < kFramesPerDecision) return;
+  const double mean = m_thinnedFrameMs / m_thinnedFrames;
+  m_thinnedFrameMs = 0;
+  m_thinnedFrames = 0;
+  // Fewer points when the frames are slow, more (up to the subset) when they are fast; the next frame draws them.
+  std::size_t budget = m_interactionBudget;
+  if (mean > kInteractiveFrameMs) {
+    budget = static_cast<std::size_t>(static_cast<double>(budget) * 0.9 * kInteractiveFrameMs / mean);
+  } else if (mean < kInteractiveFrameMs / 3) {
+    budget *= 2;
+  }
+  budget = std::clamp(budget, kMinInteractionPoints, kInteractionPoints);
+  if (budget == m_interactionBudget) return;
+  m_interactionBudget = budget;
+  if (m_cloudSubset) drawFirstPoints(m_cloudSubset, m_interactionBudget);
+}
+
 void SceneView::onStartRender() {
+  m_renderClock.start();
   // One clipping range for both layers, from everything in the scene (the overlay shares the camera).
   std::array<double, 6> bounds = m_bounds;
   if (bounds[0] <= bounds[1]) m_view->renderer()->ResetCameraClippingRange(bounds.data());

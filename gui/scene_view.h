@@ -14,6 +14,7 @@
 #include <vtkSmartPointer.h>
 
 #include <QColor>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QJsonObject>
 #include <QList>
@@ -73,8 +74,13 @@ class SceneView : public QWidget {
   /// At most this many node-pair lines are drawn (evenly subsampled), and point-map lines.
   static constexpr std::size_t kMaxPairLines = 5000;
   static constexpr std::size_t kMaxMapLines = 300;
-  /// Clouds larger than this are drawn from a random subset of this size while the camera moves.
+  /// Clouds larger than this are drawn from a random subset while the camera moves (and while a run is under way):
+  /// at most this many points, fewer where the frames take longer than kInteractiveFrameMs (the point budget
+  /// adapts to the machine: on a software renderer about 100K, on a GPU all of them), never fewer than
+  /// kMinInteractionPoints.
   static constexpr std::size_t kInteractionPoints = 200000;
+  static constexpr std::size_t kMinInteractionPoints = 25000;
+  static constexpr double kInteractiveFrameMs = 40;
 
   explicit SceneView(Document* doc, QWidget* parent = nullptr);
   ~SceneView() override;
@@ -200,6 +206,7 @@ class SceneView : public QWidget {
   struct FrameTimes {
     int frames = 0;
     double rotatingMeanMs = 0, rotatingMaxMs = 0;
+    double rotatingSettledMeanMs = 0;  ///< over the second half of the turning frames (the budget adapted)
     double stillMeanMs = 0, stillMaxMs = 0;
     std::size_t points = 0, pointsWhileRotating = 0;
   };
@@ -310,6 +317,7 @@ class SceneView : public QWidget {
   void onEndInteraction();
   /// Switches the cloud's actor between its subset (flat squares, slightly larger) and the whole cloud.
   void setThinned(bool thinned);
+  void onEndRender();  ///< times a thinned frame and adapts m_interactionBudget
   void onStartRender();
 
   [[nodiscard]] double nodeRadius() const;
@@ -339,7 +347,10 @@ class SceneView : public QWidget {
 
   // The cloud as drawn: full geometry and the subset shown while the camera moves.
   std::shared_ptr<const core::PipelineInputs> m_inputs;
-  std::vector<int> m_interactionSubset;
+  std::vector<int> m_interactionSubset;  ///< a seeded random order: its first m_interactionBudget points are drawn
+  std::size_t m_interactionBudget = kInteractionPoints;  ///< kept across clouds: it measures the machine
+  double m_thinnedFrameMs = 0;                           ///< frames drawn thinned since the budget last changed
+  int m_thinnedFrames = 0;
   vtkSmartPointer<vtkPolyData> m_cloudFull;
   vtkSmartPointer<vtkPolyData> m_cloudSubset;
   std::vector<int> m_pointToSample;  ///< #points nearest FPS sample, empty without a usable sampling
@@ -375,7 +386,8 @@ class SceneView : public QWidget {
   vtkSmartPointer<vtkActor> m_selectedSamplesActor;
   vtkSmartPointer<vtkAxesActor> m_axes;
   vtkSmartPointer<vtkOrientationMarkerWidget> m_axesWidget;
-  std::array<unsigned long, 3> m_observers{};
+  std::array<unsigned long, 4> m_observers{};
+  QElapsedTimer m_renderClock;  ///< started by onStartRender
 
   std::size_t m_pairLinesDrawn = 0;
   std::size_t m_pairLinesTotal = 0;

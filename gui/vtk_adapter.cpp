@@ -112,6 +112,10 @@ vtkSmartPointer<vtkPolyData> cloudPolyData(const std::vector<core::Vec3>& points
   return polyData;
 }
 
+void drawFirstPoints(vtkPolyData* cloud, std::size_t count) {
+  cloud->SetVerts(vertexCells(std::min(count, static_cast<std::size_t>(cloud->GetNumberOfPoints()))));
+}
+
 void setCloudColours(vtkPolyData* cloud, const std::vector<Rgb>& colours, const std::vector<int>* subset) {
   auto* array = vtkUnsignedCharArray::SafeDownCast(cloud->GetPointData()->GetArray(kColourArray));
   const auto count = static_cast<std::size_t>(array->GetNumberOfTuples());

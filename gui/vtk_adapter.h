@@ -26,6 +26,10 @@ inline constexpr const char* kScaleArray = "scale";
 [[nodiscard]] vtkSmartPointer<vtkPolyData> cloudPolyData(const std::vector<core::Vec3>& points,
                                                          const std::vector<int>* subset = nullptr);
 
+/// Makes a polydata made by cloudPolyData draw only its first `count` points (their vertex cells; the points and
+/// colours stay).
+void drawFirstPoints(vtkPolyData* cloud, std::size_t count);
+
 /// Overwrites the colour array of a polydata made by cloudPolyData: colours[i] (or colours[subset[i]]).
 void setCloudColours(vtkPolyData* cloud, const std::vector<Rgb>& colours, const std::vector<int>* subset = nullptr);
 

@@ -184,6 +184,13 @@ TEST(StudioLargeCloud, IsDrawnThinnedWhileTuningAndWholeAfterAPause) {
   EXPECT_EQ(thinnedAtStart, 1);
   EXPECT_EQ(thinnedAtEnd, 1) << "the full cloud must wait for a pause after the run";
   EXPECT_TRUE(waitFor([&] { return window.scene()->drawsFullDetail(); }, 5'000));
+
+  // Turning: the subset's point budget adapts to the frame times within its bounds; whole again afterwards.
+  const SceneView::FrameTimes times = window.scene()->measureFrameTimes(12);
+  EXPECT_EQ(times.points, large.points.size());
+  EXPECT_GE(times.pointsWhileRotating, SceneView::kMinInteractionPoints);
+  EXPECT_LE(times.pointsWhileRotating, SceneView::kInteractionPoints);
+  EXPECT_TRUE(window.scene()->drawsFullDetail());
 }
 
 // Issue 23: while a slider is dragged, every partial result used to turn the view plain grey ("Region not computed

@@ -147,12 +147,13 @@ TEST(ScriptedMode, FrameTimesArePrintedForTheTurningAndTheStillView) {
                                      "--run", "--frame-times", "4", "--size", "800x600", "--quit"});
   ASSERT_EQ(outcome.exitCode, 0) << outcome.errors.toStdString();
   const QRegularExpression line(
-      R"(frames: 4 turning \(6034 of 6034 points drawn\): mean ([0-9.]+) ms, slowest ([0-9.]+) ms; 4 still: mean ([0-9.]+) ms, slowest ([0-9.]+) ms)");
+      R"(frames: 4 turning \(6034 of 6034 points drawn at the end\): mean ([0-9.]+) ms, slowest ([0-9.]+) ms, second half ([0-9.]+) ms; 4 still: mean ([0-9.]+) ms, slowest ([0-9.]+) ms)");
   const QRegularExpressionMatch match = line.match(outcome.output);
   ASSERT_TRUE(match.hasMatch()) << outcome.output.toStdString();
-  for (int k = 1; k <= 4; ++k) EXPECT_GT(match.captured(k).toDouble(), 0.0);
+  for (int k = 1; k <= 5; ++k) EXPECT_GT(match.captured(k).toDouble(), 0.0);
   EXPECT_LE(match.captured(1).toDouble(), match.captured(2).toDouble());  // the mean is at most the slowest
-  EXPECT_LE(match.captured(3).toDouble(), match.captured(4).toDouble());
+  EXPECT_LE(match.captured(3).toDouble(), match.captured(2).toDouble());
+  EXPECT_LE(match.captured(4).toDouble(), match.captured(5).toDouble());
 
   const Outcome bad = runStudio({"--frame-times", "zero", "--quit"});
   EXPECT_EQ(bad.exitCode, 2);
