@@ -76,7 +76,7 @@ class SceneView : public QWidget {
   static constexpr std::size_t kMaxMapLines = 300;
   /// Clouds larger than this are drawn from a random subset while the camera moves (and while a run is under way):
   /// at most this many points, fewer where the frames take longer than kInteractiveFrameMs (the point budget
-  /// adapts to the machine: on a software renderer about 100K, on a GPU all of them), never fewer than
+  /// adapts to the machine: a software renderer draws about half of them, a GPU all), never fewer than
   /// kMinInteractionPoints.
   static constexpr std::size_t kInteractionPoints = 200000;
   static constexpr std::size_t kMinInteractionPoints = 25000;

@@ -149,7 +149,8 @@ std::vector<int> farthestPoints(const std::vector<Vec3>& points, int count, doub
 /// can only bring closer the points of a block whose box is nearer to it than the block's farthest point is to
 /// the earlier picks, so only those blocks are scanned (all of them at first, a few around the pick later), in
 /// parallel; the farthest point comes from the block maxima in a tournament tree. No kd-tree is needed, and the
-/// scan reads consecutive memory (10M points, 2,000 picks: 4.0 s for the scan-then-ball-phase loop).
+/// scan reads consecutive memory (a several times faster sampling of 10M points than farthestPoints':
+/// docs/results.md).
 std::vector<int> farthestPointsInBlocks(const std::vector<Vec3>& points, const std::vector<unsigned int>& order,
                                         const std::vector<Vec3>& layout, int count, std::uint64_t seed,
                                         const std::function<bool(int)>& keepGoing, Status& status) {

@@ -3,7 +3,8 @@
 //
 // A cloud of kSpatialOrderFrom points or more is indexed through a copy of its points in Morton (Z-curve)
 // order: the tree's build visits the points of each node, which in a scan's order are scattered through memory,
-// and in the curve's order lie close together (10M points: 9.4 s as given, 4.1 s with the ordering included).
+// and in the curve's order lie close together (the build takes less than half the time, ordering included:
+// docs/results.md).
 // Queries answer with the cloud's own indices either way; which of several equidistant points a query returns
 // depends on the layout, which is why smaller clouds keep theirs.
 #pragma once

@@ -85,10 +85,10 @@ struct SkeletonExtractionOptions {
   std::uint64_t seed = 1;  ///< picks the first ball of the sampling (as SamplingOptions::seed picks the first sample)
   /// A larger cloud is skeletonised from this many of its points (a seeded uniform random subset), and every other
   /// point takes the node of its nearest chosen point; 0: all points, as Cao 2010. Not in Cao 2010. The
-  /// contraction's time and memory grow faster than the point count (docs/cli.md: Large inputs): 30,000 bounds the
-  /// extraction with every candidate to about 3 s on 2 cores, and on dense synthetic shapes (80,000 points) a subset
-  /// of 20,000–40,000 detects as well as the whole cloud (docs/results.md). Far sparser subsets do not: half of a
-  /// 5,000-point TOSCA or FAUST shape lowers its rate.
+  /// contraction's time and memory grow faster than the point count (docs/cli.md: Large inputs), so the bound keeps
+  /// the extraction of any cloud to a few seconds; on dense synthetic shapes a subset of 20,000–40,000 points detects
+  /// as well as the whole cloud, while far sparser subsets (half of a 5,000-point TOSCA or FAUST shape) lower the
+  /// rate (docs/results.md, 2026-12-25).
   int maxPoints = 30000;
   /// Used by chooseSkeleton (skeleton_choice.h), not by extractSkeleton; not in Cao 2010, whose single extraction
   /// is candidates = 1. Skeletons extracted with the seeds seed … seed + candidates − 1, each detected, and the one
