@@ -1669,6 +1669,13 @@ void SceneView::describeError(std::size_t point) {
 void SceneView::onStartInteraction() {
   m_interacting = true;
   setThinned(true);
+  restartFrameTiming();
+}
+
+void SceneView::restartFrameTiming() {
+  m_thinnedFrameMs = 0;
+  m_thinnedFrames = 0;
+  m_skipNextFrameTime = true;  // the first frame uploads the subset's buffers anew
 }
 
 void SceneView::setThinned(bool thinned) {
@@ -1710,7 +1717,7 @@ SceneView::FrameTimes SceneView::measureFrameTimes(int frames) {
     const double ms = frame();
     out.rotatingMeanMs += ms / out.frames;
     out.rotatingMaxMs = std::max(out.rotatingMaxMs, ms);
-    if (2 * i >= out.frames) out.rotatingSettledMeanMs += ms / (out.frames - out.frames / 2);
+    if (i >= out.frames / 2) out.rotatingSettledMeanMs += ms / (out.frames - out.frames / 2);
   }
   out.pointsWhileRotating = m_cloudSubset ? std::min(m_interactionBudget, m_interactionSubset.size()) : out.points;
   onEndInteraction();
@@ -1734,23 +1741,28 @@ void SceneView::onEndRender() {
   if (!m_thinned || !m_interacting || !m_renderClock.isValid()) return;
   // The drawing itself: a renderer (llvmpipe, or a GPU) may still be working on the frame's commands.
   m_view->renderWindow()->WaitForCompletion();
+  if (m_skipNextFrameTime) {
+    m_skipNextFrameTime = false;
+    return;
+  }
   m_thinnedFrameMs += static_cast<double>(m_renderClock.nsecsElapsed()) * 1e-6;
   constexpr int kFramesPerDecision = 4;
   if (++m_thinnedFrames < kFramesPerDecision) return;
   const double mean = m_thinnedFrameMs / m_thinnedFrames;
   m_thinnedFrameMs = 0;
   m_thinnedFrames = 0;
-  // Fewer points when the frames are slow, more (up to the subset) when they are fast; the next frame draws them.
+  // Fewer points when the frames are slow, more (up to the subset) when they are well within the target: scaled by
+  // target / mean (the frames' fixed cost makes that a cautious step), at most halved or doubled at a time.
   std::size_t budget = m_interactionBudget;
-  if (mean > kInteractiveFrameMs) {
-    budget = static_cast<std::size_t>(static_cast<double>(budget) * 0.9 * kInteractiveFrameMs / mean);
-  } else if (mean < kInteractiveFrameMs / 3) {
-    budget *= 2;
+  if (mean > kInteractiveFrameMs || mean < 0.7 * kInteractiveFrameMs) {
+    const double factor = std::clamp(0.9 * kInteractiveFrameMs / std::max(mean, 1e-3), 0.5, 2.0);
+    budget = static_cast<std::size_t>(static_cast<double>(budget) * factor);
   }
   budget = std::clamp(budget, kMinInteractionPoints, kInteractionPoints);
   if (budget == m_interactionBudget) return;
   m_interactionBudget = budget;
   if (m_cloudSubset) drawFirstPoints(m_cloudSubset, m_interactionBudget);
+  restartFrameTiming();
 }
 
 void SceneView::onStartRender() {

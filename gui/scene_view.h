@@ -77,7 +77,8 @@ class SceneView : public QWidget {
   /// Clouds larger than this are drawn from a random subset while the camera moves (and while a run is under way):
   /// at most this many points, fewer where the frames take longer than kInteractiveFrameMs (the point budget
   /// adapts to the machine: a software renderer draws about half of them, a GPU all), never fewer than
-  /// kMinInteractionPoints.
+  /// kMinInteractionPoints. A frame is timed from the main renderer's start to the end of its drawing (the overlay
+  /// and the buffer swap are not counted).
   static constexpr std::size_t kInteractionPoints = 200000;
   static constexpr std::size_t kMinInteractionPoints = 25000;
   static constexpr double kInteractiveFrameMs = 40;
@@ -317,7 +318,8 @@ class SceneView : public QWidget {
   void onEndInteraction();
   /// Switches the cloud's actor between its subset (flat squares, slightly larger) and the whole cloud.
   void setThinned(bool thinned);
-  void onEndRender();  ///< times a thinned frame and adapts m_interactionBudget
+  void onEndRender();         ///< times a thinned frame and adapts m_interactionBudget
+  void restartFrameTiming();  ///< a new run of frame times (interaction started, budget changed)
   void onStartRender();
 
   [[nodiscard]] double nodeRadius() const;
@@ -351,6 +353,7 @@ class SceneView : public QWidget {
   std::size_t m_interactionBudget = kInteractionPoints;  ///< kept across clouds: it measures the machine
   double m_thinnedFrameMs = 0;                           ///< frames drawn thinned since the budget last changed
   int m_thinnedFrames = 0;
+  bool m_skipNextFrameTime = true;
   vtkSmartPointer<vtkPolyData> m_cloudFull;
   vtkSmartPointer<vtkPolyData> m_cloudSubset;
   std::vector<int> m_pointToSample;  ///< #points nearest FPS sample, empty without a usable sampling

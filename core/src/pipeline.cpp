@@ -271,7 +271,7 @@ struct Pipeline::Impl {
   std::uint64_t cloudIndexVersion = 0;
   [[nodiscard]] std::shared_ptr<const PointIndex> indexOfCloud() {
     if (cloudIndex == nullptr || cloudIndexVersion != cloudVersion) {
-      cloudIndex.reset();  // the old tree goes before the new one is built
+      cloudIndex.reset();  // this reference to the old tree goes first (cached stages may still hold it)
       const std::shared_ptr<const PipelineInputs> indexed = inputs;
       cloudIndex = std::shared_ptr<const PointIndex>(new PointIndex(indexed->cloud.points),
                                                      [indexed](const PointIndex* index) { delete index; });

@@ -114,8 +114,15 @@ TEST(FarthestPointSampling, ReproducesTheTextbookLoopPickForPick) {
 // A cloud large enough for the index's Morton layout and for the ball phase, given the index or not: the same
 // picks as the textbook loop (which needs no index).
 TEST(FarthestPointSampling, AGivenIndexInMortonLayoutGivesTheTextbookPicks) {
-  std::vector<Vec3> points = randomCube(static_cast<int>(kSpatialOrderFrom) + 1000, 7);
-  for (std::size_t i = 0; i < 5000; ++i) points.push_back(points[i * 37]);  // repeated points: ties
+  // An integer lattice in shuffled order: many points lie exactly equally far from the picks, and which of them has
+  // the lower cloud index (the textbook's tie-break) has nothing to do with their places along the Morton curve.
+  std::vector<Vec3> points;
+  for (int x = 0; x < 101; ++x)
+    for (int y = 0; y < 100; ++y)
+      for (int z = 0; z < 100; ++z) points.emplace_back(x, y, z);
+  ASSERT_GE(points.size(), kSpatialOrderFrom);
+  std::mt19937 shuffle(7);
+  std::shuffle(points.begin(), points.end(), shuffle);
   const PointIndex index(points);
   const std::vector<int> textbook = textbookFarthestPoints(points, 600, -1, 4, nullptr);
   EXPECT_EQ(farthestPointSampling(points, {600, 4}, nullptr, &index).indices, textbook);

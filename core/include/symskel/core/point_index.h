@@ -105,8 +105,9 @@ class PointIndex {
   Tree m_tree;
 };
 
-/// For each of `points` the index of its nearest among `sites` (the lowest-layout answer on ties, as
-/// PointIndex::nearest), in parallel over the points; all -1 when there are no sites. #points.
+/// For each of `points` the index of its nearest among `sites` (as PointIndex::nearest: among equidistant sites
+/// the one the tree's traversal meets first, deterministically), in parallel over the points; all -1 when there
+/// are no sites. #points.
 [[nodiscard]] std::vector<int> nearestSites(const std::vector<Vec3>& points, const std::vector<Vec3>& sites);
 
 /// Mean distance of a point to its nearest other point at a distance (repeated points, as in merged scans, would
