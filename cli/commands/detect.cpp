@@ -237,12 +237,17 @@ int runDetect(const ParsedOptions& options) {
     const core::BoundingBox cloudBox = core::boundingBox(inputs->cloud.points);
     const core::BoundingBox nodeBox = core::boundingBox(inputs->skeleton.nodes);
     const double diagonal = std::max(cloudBox.diagonal(), 1e-300);
+    const bool extracted = files.skeletonPath.empty();
     std::ostringstream what;
-    what << std::setprecision(3) << files.skeletonPath << ": does not fit the cloud " << files.cloudPath
+    what << std::setprecision(3)
+         << (extracted ? files.cloudPath + ": the skeleton extracted from it does not fit it"
+                       : files.skeletonPath + ": does not fit the cloud " + files.cloudPath)
          << " (its size is " << nodeBox.diagonal() / diagonal << " x the cloud's, its centre "
          << ((nodeBox.min + nodeBox.max) / 2 - (cloudBox.min + cloudBox.max) / 2).norm() / diagonal
-         << " cloud diagonals from the cloud's; expected 0.01-2 x and inside the cloud's box): another shape's "
-            "skeleton, or other units? --any-skeleton runs anyway";
+         << " cloud diagonals from the cloud's; expected 0.01-2 x and inside the cloud's box): "
+         << (extracted ? "is the cloud several separate pieces, or not a surface? --skeleton gives one"
+                       : "another shape's skeleton, or other units?")
+         << "; --any-skeleton runs anyway";
     throw InputError(what.str());
   }
 

@@ -13,12 +13,20 @@ namespace symskel::core {
 namespace {
 
 /// User text (a name, a value) for a message: quoted, at most a few dozen characters, control characters shown
-/// as '?', so that the message stays one line.
+/// as \xNN, so that the message stays one line and says which byte it was.
 std::string quoted(std::string_view text) {
   constexpr std::size_t kMax = 40;
-  std::string shown(text.substr(0, kMax));
-  for (char& c : shown) {
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  constexpr std::string_view kHex = "0123456789abcdef";
+  std::string shown;
+  for (const char c : text.substr(0, kMax)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      shown += "\\x";
+      shown += kHex[byte >> 4];
+      shown += kHex[byte & 0xf];
+    } else {
+      shown += c;
+    }
   }
   return "'" + shown + (text.size() > kMax ? "...'" : "'");
 }

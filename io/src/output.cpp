@@ -325,7 +325,14 @@ OutputTarget outputTarget(const fs::path& path) {
     target.problem = error == ELOOP ? std::string("too many levels of symbolic links") : std::strerror(error);
     return target;
   }
-  target.file = danglingTarget(path, target.problem);  // a link to a missing file: it is created where it points
+  // A link to a missing file is refused, not followed: creating its target would put a file wherever a link
+  // planted beside the output points (as root: anywhere).
+  const fs::path end = danglingTarget(path, target.problem);
+  if (target.problem.empty() && end != path) {
+    target.problem = "is a symbolic link to " + end.string() +
+                     ", which does not exist (SymSkel creates no file through a link: remove the link, or name "
+                     "its target)";
+  }
   return target;
 }
 

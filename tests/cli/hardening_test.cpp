@@ -201,6 +201,16 @@ TEST_F(CliHardening, ASymlinkedOutWritesItsTargetAndKeepsTheLinkAndTheMode) {
   }
 }
 
+// A link to a missing file would have the run create a file wherever the link points (a planted link to /dev/sda
+// or into /etc, as root): refused before any work.
+TEST_F(CliHardening, ADanglingSymlinkAsOutIsRefusedAndNothingIsCreated) {
+  fs::create_symlink("planted.json", m_scratch / "dangling.json");
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", (m_scratch / "dangling.json").string()});
+  expectOneLineError(run, 2, "which does not exist");
+  EXPECT_TRUE(fs::is_symlink(m_scratch / "dangling.json"));
+  EXPECT_FALSE(fs::exists(m_scratch / "planted.json"));
+}
+
 // ---- 2. deeply nested JSON ---------------------------------------------------------------------------------
 
 // A parameter file is a parameter error (exit 2) whatever is wrong in it; the other JSON inputs exit 3.
@@ -355,7 +365,8 @@ TEST_F(CliHardening, ControlCharactersInMessagesAreEscaped) {
   // An argument with ESC, DEL and a lone 8-bit CSI.
   const RunResult argument = detect({"--skeleton", kSkeleton.string(), "--set", "x\x1b[2J\x7f\x9b=1", "--out", out()});
   EXPECT_EQ(argument.exitCode, 2) << argument.err;
-  EXPECT_THAT(argument.err, HasSubstr("[2J?\\x9b"));  // core shows C0 and DEL as ?
+  EXPECT_THAT(argument.err, HasSubstr("'x\\x1b[2J\\x7f\\x9b'"));  // every byte named, none shown as '?'
+  EXPECT_THAT(argument.err, Not(HasSubstr("?")));
   EXPECT_FALSE(hasRawControls(argument.err));
   // File excerpts: DEL, the 8-bit CSI (a lone byte, and as UTF-8 U+009B), a byte that is not UTF-8; é stays.
   const fs::path cloud = m_scratch / "bad.xyz";

@@ -178,11 +178,16 @@ TEST(WriteFileAtomically, FollowsASymlinkAndReplacesItsTarget) {
   EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.json"));
   EXPECT_EQ(readText(file), "new");
   EXPECT_EQ(dir.entries(), 2u);  // real/, link.json: no temporary beside the link
-  // A dangling link: the file is created where it points.
+  // A dangling link is refused: no file is created where it points (a planted link could point anywhere).
   std::filesystem::create_symlink("real/fresh.json", dir / "dangling.json");
-  writeFileAtomically(dir / "dangling.json", [](std::ostream& out) { out << "fresh"; });
+  try {
+    writeFileAtomically(dir / "dangling.json", [](std::ostream& out) { out << "fresh"; });
+    ADD_FAILURE() << "no OutputError for a dangling symlink";
+  } catch (const OutputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("which does not exist"));
+  }
   EXPECT_TRUE(std::filesystem::is_symlink(dir / "dangling.json"));
-  EXPECT_EQ(readText(dir / "real" / "fresh.json"), "fresh");
+  EXPECT_FALSE(std::filesystem::exists(dir / "real" / "fresh.json"));
   // PreviousFile keeps and puts back the target, not the link.
   {
     PreviousFile previous(dir / "link.json");
