@@ -17,12 +17,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
 #include <random>
 #include <set>
+#include <sstream>
 #include <string>
 #include <tuple>
 
@@ -277,6 +279,22 @@ std::vector<double> ringSizes(const std::vector<Vec3>& p, const Rings& rings) {
   return size;
 }
 
+/// Eigen's sparse LDLᵀ with the work its symbolic analysis foresees for the numeric factorisation.
+class CostedSolver : public Eigen::SimplicialLDLT<SparseMatrix> {
+ public:
+  /// After analyzePattern: Σ_k c_k² over the column counts c_k of L, the factorisation's operations up to a small
+  /// constant (the same measure as the spectral stage's).
+  [[nodiscard]] double work() const {
+    const auto* start = m_matrix.outerIndexPtr();
+    double sum = 0;
+    for (Eigen::Index k = 0; k < m_matrix.outerSize(); ++k) {
+      const auto count = static_cast<double>(start[k + 1] - start[k]);
+      sum += count * count;
+    }
+    return sum;
+  }
+};
+
 struct ContractionOutcome {
   std::vector<Vec3> positions;
   int iterations = 0;
@@ -310,7 +328,7 @@ ContractionOutcome contract(const std::vector<Vec3>& start, const Rings& rings, 
 
   double wl = std::min(options.initialContraction / meanEdge, options.maxContraction);
   Eigen::VectorXd wh = Eigen::VectorXd::Constant(n, options.attraction);
-  Eigen::SimplicialLDLT<SparseMatrix> solver;
+  CostedSolver solver;
   Eigen::Index analysedNonZeros = -1;
   Eigen::MatrixXd rhs(n, 3);
   Eigen::MatrixXd solution(n, 3);
@@ -330,6 +348,15 @@ ContractionOutcome contract(const std::vector<Vec3>& start, const Rings& rings, 
     if (system.nonZeros() != analysedNonZeros) {
       solver.analyzePattern(system);
       analysedNonZeros = system.nonZeros();
+      if (const double work = solver.work(); work > kMaxContractionWork) {
+        std::ostringstream what;
+        what << std::setprecision(2) << "skeleton extraction: the contraction of " << n
+             << " points would factorise a system of " << work << " operations per step, more than the "
+             << kMaxContractionWork
+             << " it is bounded to (docs/cli.md: Limits): the cloud looks like a filled volume, not a surface "
+                "(Cao et al. contract surface samples); give a skeleton, or a lower skeleton.max_points";
+        throw InputError(what.str());
+      }
     }
     solver.factorize(system);
     if (solver.info() != Eigen::Success) break;  // keeps the last good positions

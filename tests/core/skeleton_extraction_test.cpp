@@ -312,6 +312,23 @@ TEST(SkeletonExtraction, RejectsOutOfRangeOptions) {
   EXPECT_THROW((void)extractSkeleton(points, options), ParameterError);
 }
 
+// A filled volume is not a surface: its contraction's factor fills in (about as the square of its points) and
+// the factorisation would take many seconds; the symbolic analysis foresees it and the cloud is refused at once.
+TEST(SkeletonExtraction, RefusesAFilledVolumeBeforeFactorisingIt) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Vec3> cube;
+  for (int i = 0; i < 10000; ++i) cube.emplace_back(unit(rng), unit(rng), unit(rng));
+  try {
+    (void)extractSkeleton(cube);
+    ADD_FAILURE() << "no InputError for a filled cube";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("filled volume"), std::string::npos) << error.what();
+  }
+  // Surface samples of the same count contract as before.
+  EXPECT_EQ(extractSkeleton(testing::makeHumanoid(shapeOptions(1)).cloud.points).status, Status::Ok);
+}
+
 TEST(SkeletonExtraction, KeepsTheLargestPieceOfASplitCloud) {
   // The humanoid and, far away, a small sphere: the sphere's points are left unmapped and a note says so.
   const SyntheticShape shape = testing::makeHumanoid(shapeOptions(1));

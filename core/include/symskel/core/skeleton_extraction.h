@@ -70,6 +70,12 @@ enum class SkeletonChoiceRule {
   Agreement,   ///< the candidate whose map agrees most with the others' (pointMapAgreement, skeleton_choice.h)
 };
 
+/// The contraction refuses a cloud whose least-squares system would cost more than this many operations per step
+/// to factorise (Σ c_k² over the column counts of its Cholesky factor, from the symbolic analysis). Surface samples
+/// of skeleton.max_points points need a few 10⁸; a filled volume of 10,000 points needs 3·10⁹, and the
+/// cost grows about as the square of its points.
+inline constexpr double kMaxContractionWork = 1e9;
+
 struct SkeletonExtractionOptions {
   ContractionOptions contraction;
   ThinningOptions thinning;
