@@ -140,8 +140,8 @@ std::vector<int> parseCounts(const std::string& text, const std::string& option,
     if (used + 1 == item.size() && (item.back() == 'K' || item.back() == 'k')) value *= 1000, ++used;
     if (used + 1 == item.size() && item.back() == 'M') value *= 1000000, ++used;
     if (used != item.size() || value < minimum || value > 100000000)
-      throw UsageError("--" + option + ": '" + item + "' is not a count ≥ " + std::to_string(minimum) +
-                       " (e.g. 2000 or 10K)");
+      throw UsageError("--" + option + ": '" + item + "' is not a count from " + std::to_string(minimum) +
+                       " to 100M (e.g. 2000 or 10K)");
     counts.push_back(static_cast<int>(value));
   }
   if (counts.empty()) throw UsageError("--" + option + " needs at least one count");

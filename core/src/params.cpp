@@ -507,6 +507,15 @@ ParamValue parseParameterValue(const ParamInfo& info, std::string_view text) {
     case ParamType::Int: {
       long long parsed = 0;
       const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), parsed);
+      if (error == std::errc::result_out_of_range && end == value.data() + value.size()) {
+        // An integer, but beyond any count: say so, with the range the parameter takes.
+        const auto bound = [](double x) {
+          std::array<char, 32> text{};
+          return std::string(text.data(), std::to_chars(text.data(), text.data() + text.size(), x).ptr);
+        };
+        throw ParameterError("parameter " + info.name + ": value " + quoted(value) + " is outside [" + bound(info.min) +
+                             ", " + bound(info.max) + "]");
+      }
       if (error != std::errc{} || end != value.data() + value.size() || value.empty()) throw fail("an integer");
       return parsed;
     }

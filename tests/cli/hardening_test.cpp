@@ -620,6 +620,10 @@ TEST_F(CliHardening, AnythingWrongInAParameterFileIsExit2) {
 TEST_F(CliHardening, AValueJustOutsideItsBoundsIsShownExactly) {
   expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--set", "vote.threshold=1.0000001", "--out", out()}), 2,
                      "value 1.0000001 is outside [0, 1]");
+  // An integer too large for any count is out of the range too, not "not an integer".
+  expectOneLineError(
+      detect({"--skeleton", kSkeleton.string(), "--set", "sampling.count=99999999999999999999", "--out", out()}), 2,
+      "value '99999999999999999999' is outside [2, 1e+07]");
 }
 
 TEST_F(CliHardening, OutputFormatsAndBoundsAreCheckedBeforeAnyWork) {
