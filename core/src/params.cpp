@@ -10,29 +10,6 @@
 
 namespace symskel::core {
 
-namespace {
-
-/// User text (a name, a value) for a message: quoted, at most a few dozen characters, control characters shown
-/// as \xNN, so that the message stays one line and says which byte it was.
-std::string quoted(std::string_view text) {
-  constexpr std::size_t kMax = 40;
-  constexpr std::string_view kHex = "0123456789abcdef";
-  std::string shown;
-  for (const char c : text.substr(0, kMax)) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte == 0x7f) {
-      shown += "\\x";
-      shown += kHex[byte >> 4];
-      shown += kHex[byte & 0xf];
-    } else {
-      shown += c;
-    }
-  }
-  return "'" + shown + (text.size() > kMax ? "...'" : "'");
-}
-
-}  // namespace
-
 Params paperParams() {
   Params p;
   p.support.domain = SupportDomain::AllPairs;
@@ -65,7 +42,7 @@ Params paperParams() {
 Params presetParams(std::string_view name) {
   if (name == "default") return Params{};
   if (name == "paper") return paperParams();
-  throw ParameterError("unknown preset " + quoted(name) + "; expected 'default' or 'paper'");
+  throw ParameterError("unknown preset " + quotedExcerpt(name) + "; expected 'default' or 'paper'");
 }
 
 namespace {
@@ -487,14 +464,14 @@ ParamInfo findParameter(std::string_view name) {
     }
   }
   throw ParameterError(
-      "unknown parameter " + quoted(name) +
+      "unknown parameter " + quotedExcerpt(name) +
       (suggestions.empty() ? std::string("; `symskel params` lists them all") : "; did you mean: " + suggestions));
 }
 
 ParamValue parseParameterValue(const ParamInfo& info, std::string_view text) {
   const std::string value(text);
   auto fail = [&](const std::string& expected) -> ParameterError {
-    return ParameterError("parameter " + info.name + ": " + quoted(value) + " is not " + expected);
+    return ParameterError("parameter " + info.name + ": " + quotedExcerpt(value) + " is not " + expected);
   };
   switch (info.type) {
     case ParamType::Bool: {
@@ -513,8 +490,8 @@ ParamValue parseParameterValue(const ParamInfo& info, std::string_view text) {
           std::array<char, 32> text{};
           return std::string(text.data(), std::to_chars(text.data(), text.data() + text.size(), x).ptr);
         };
-        throw ParameterError("parameter " + info.name + ": value " + quoted(value) + " is outside [" + bound(info.min) +
-                             ", " + bound(info.max) + "]");
+        throw ParameterError("parameter " + info.name + ": value " + quotedExcerpt(value) + " is outside [" +
+                             bound(info.min) + ", " + bound(info.max) + "]");
       }
       if (error != std::errc{} || end != value.data() + value.size() || value.empty()) throw fail("an integer");
       return parsed;

@@ -13,6 +13,50 @@ namespace symskel::core {
 
 namespace {
 
+/// The farthest of n positions, kept as the farthest of each block of kBlock consecutive positions and a
+/// tournament tree over the blocks (both farthest point loops use it). `Farther(a, b)` orders positions (-1 for
+/// none loses); a block's leaf is set by rescan or by the caller (setLeaf, then raise or rebuild).
+template <class Farther>
+class BlockMaxima {
+ public:
+  static constexpr int kBlock = 1024;
+  BlockMaxima(int n, Farther farther) : m_n(n), m_blocks((n + kBlock - 1) / kBlock), m_farther(farther) {
+    while (m_leaves < m_blocks) m_leaves *= 2;
+    m_winner.assign(2 * static_cast<std::size_t>(m_leaves), -1);  // node k's children are 2k and 2k + 1
+  }
+  [[nodiscard]] int blocks() const { return m_blocks; }
+  [[nodiscard]] int begin(int b) const { return b * kBlock; }
+  [[nodiscard]] int end(int b) const { return std::min(m_n, (b + 1) * kBlock); }
+  [[nodiscard]] int leaf(int b) const { return m_winner[m_leaves + b]; }
+  [[nodiscard]] int farthest() const { return m_winner[1]; }
+  void setLeaf(int b, int position) { m_winner[m_leaves + b] = position; }
+  /// The tree above block b's leaf, after it changed.
+  void raise(int b) {
+    for (int node = (m_leaves + b) / 2; node >= 1; node /= 2) combine(node);
+  }
+  /// The whole tree from its leaves.
+  void rebuild() {
+    for (int node = m_leaves - 1; node >= 1; --node) combine(node);
+  }
+  /// Block b's farthest position found anew, and the tree above it.
+  void rescan(int b) {
+    int farthest = -1;
+    for (int i = begin(b); i < end(b); ++i)
+      if (m_farther(i, farthest)) farthest = i;
+    setLeaf(b, farthest);
+    raise(b);
+  }
+
+ private:
+  void combine(int node) {
+    const int l = m_winner[2 * node], r = m_winner[2 * node + 1];
+    m_winner[node] = m_farther(l, r) ? l : r;
+  }
+  int m_n, m_blocks, m_leaves = 1;
+  Farther m_farther;
+  std::vector<int> m_winner;
+};
+
 /// The farthest point loop both samplings share: picks a seeded first point, then repeatedly the point farthest
 /// from all picks so far (the lowest index on ties), until `count` picks or until no point is farther than
 /// `stopRadius` (negative: never). `nearestPick`, when given, receives each point's nearest pick (#points).
@@ -43,25 +87,10 @@ std::vector<int> farthestPoints(const std::vector<Vec3>& points, int count, doub
   const auto farther = [&](int a, int b) {
     return b < 0 || (a >= 0 && (nearest[a] > nearest[b] || (nearest[a] == nearest[b] && a < b)));
   };
-  // Ball phase: each block's farthest point, and a tournament tree over the blocks (leaves from `leaves` on).
-  constexpr int kBlock = 1024;
-  const int blocks = (n + kBlock - 1) / kBlock;
-  int leaves = 1;
-  while (leaves < blocks) leaves *= 2;
-  std::vector<int> winner;  // 2 · leaves nodes; node k's children are 2k and 2k + 1
+  // Ball phase: each block's farthest point and the farthest of all (filled when the scan phase ends).
+  BlockMaxima maxima(n, farther);
   std::vector<char> dirty;
   std::vector<int> dirtyBlocks;
-  const auto rescanBlock = [&](int b) {
-    int farthest = -1;
-    for (int i = b * kBlock, end = std::min(n, (b + 1) * kBlock); i < end; ++i)
-      if (farther(i, farthest)) farthest = i;
-    int node = leaves + b;
-    winner[node] = farthest;
-    for (node /= 2; node >= 1; node /= 2) {
-      const int l = winner[2 * node], r = winner[2 * node + 1];
-      winner[node] = farther(l, r) ? l : r;
-    }
-  };
   std::unique_ptr<PointIndex> builtIndex;  // built when the scan phase ends, unless one is given
   const PointIndex* index = nullptr;
   std::vector<int> ball;
@@ -107,9 +136,8 @@ std::vector<int> farthestPoints(const std::vector<Vec3>& points, int count, doub
       if (changed * kScanShare < n) {
         if (givenIndex == nullptr) builtIndex = std::make_unique<PointIndex>(points);
         index = givenIndex != nullptr ? givenIndex : builtIndex.get();
-        winner.assign(2 * static_cast<std::size_t>(leaves), -1);
-        dirty.assign(static_cast<std::size_t>(blocks), 0);
-        for (int b = 0; b < blocks; ++b) rescanBlock(b);
+        dirty.assign(static_cast<std::size_t>(maxima.blocks()), 0);
+        for (int b = 0; b < maxima.blocks(); ++b) maxima.rescan(b);
       }
     } else {
       // Ball phase. r² is the largest distance of any point to the earlier picks; the ball is slightly widened
@@ -122,16 +150,16 @@ std::vector<int> farthestPoints(const std::vector<Vec3>& points, int count, doub
           nearest[i] = d;
           if (nearestPick != nullptr) (*nearestPick)[i] = pick;
           // Only the block's farthest point coming closer can change the block's maximum (distances only fall).
-          const int b = i / kBlock;
-          if (winner[leaves + b] == i && dirty[b] == 0) dirty[b] = 1, dirtyBlocks.push_back(b);
+          const int b = i / maxima.kBlock;
+          if (maxima.leaf(b) == i && dirty[b] == 0) dirty[b] = 1, dirtyBlocks.push_back(b);
         }
       }
       for (const int b : dirtyBlocks) {
-        rescanBlock(b);
+        maxima.rescan(b);
         dirty[b] = 0;
       }
       dirtyBlocks.clear();
-      best = winner[1];
+      best = maxima.farthest();
       bestDistance = nearest[best];
     }
     if (!keepGoing(pick + 1)) {
@@ -165,22 +193,16 @@ std::vector<int> farthestPointsInBlocks(const std::vector<Vec3>& points, const s
   const auto farther = [&](int a, int b) {
     return b < 0 || (a >= 0 && (nearest[a] > nearest[b] || (nearest[a] == nearest[b] && order[a] < order[b])));
   };
-  constexpr int kBlock = 1024;
-  const int blocks = (n + kBlock - 1) / kBlock;
+  BlockMaxima maxima(n, farther);
+  const int blocks = maxima.blocks();
   std::vector<Vec3> low(static_cast<std::size_t>(blocks)), high(static_cast<std::size_t>(blocks));
   for (int b = 0; b < blocks; ++b) {
-    low[b] = high[b] = layout[static_cast<std::size_t>(b) * kBlock];
-    for (int k = b * kBlock, end = std::min(n, (b + 1) * kBlock); k < end; ++k)
+    low[b] = high[b] = layout[static_cast<std::size_t>(maxima.begin(b))];
+    for (int k = maxima.begin(b); k < maxima.end(b); ++k)
       low[b] = low[b].cwiseMin(layout[k]), high[b] = high[b].cwiseMax(layout[k]);
+    maxima.setLeaf(b, maxima.begin(b));  // every distance is still infinite
   }
-  int leaves = 1;
-  while (leaves < blocks) leaves *= 2;
-  std::vector<int> winner(2 * static_cast<std::size_t>(leaves), -1);  // node k's children: 2k and 2k + 1
-  for (int b = 0; b < blocks; ++b) winner[leaves + b] = b * kBlock;   // every distance is still infinite
-  for (int node = leaves - 1; node >= 1; --node) {
-    const int l = winner[2 * node], r = winner[2 * node + 1];
-    winner[node] = farther(l, r) ? l : r;
-  }
+  maxima.rebuild();
   std::vector<char> changed(static_cast<std::size_t>(blocks), 0);
   while (static_cast<int>(picks.size()) < count) {
     const int pick = static_cast<int>(picks.size());
@@ -191,27 +213,22 @@ std::vector<int> farthestPointsInBlocks(const std::vector<Vec3>& points, const s
       changed[b] = 0;
       // The box's squared distance to c is at most any of its points' (with a margin for the order of the sums).
       const double gap = (c - c.cwiseMax(low[b]).cwiseMin(high[b])).squaredNorm();
-      if (gap > nearest[winner[leaves + b]] * (1 + 1e-9)) continue;
+      if (gap > nearest[maxima.leaf(b)] * (1 + 1e-9)) continue;
       int farthest = -1;
-      for (int k = b * kBlock, end = std::min(n, (b + 1) * kBlock); k < end; ++k) {
+      for (int k = maxima.begin(b); k < maxima.end(b); ++k) {
         const double d = (layout[k] - c).squaredNorm();
         if (d < nearest[k]) nearest[k] = d, changed[b] = 1;
         if (farther(k, farthest)) farthest = k;
       }
-      winner[leaves + b] = farthest;
+      maxima.setLeaf(b, farthest);  // each thread its own blocks' leaves; the tree is raised below, serially
     }
-    for (int b = 0; b < blocks; ++b) {
-      if (changed[b] == 0) continue;
-      for (int node = (leaves + b) / 2; node >= 1; node /= 2) {
-        const int l = winner[2 * node], r = winner[2 * node + 1];
-        winner[node] = farther(l, r) ? l : r;
-      }
-    }
+    for (int b = 0; b < blocks; ++b)
+      if (changed[b] != 0) maxima.raise(b);
     if (!keepGoing(pick + 1)) {
       status = Status::Cancelled;
       return picks;
     }
-    current = static_cast<int>(order[winner[1]]);
+    current = static_cast<int>(order[maxima.farthest()]);
   }
   return picks;
 }

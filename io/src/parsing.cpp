@@ -159,23 +159,7 @@ std::optional<long long> toInteger(std::string_view token) {
   return value;
 }
 
-std::string excerpt(std::string_view text) {
-  // Control characters as \xNN (as the CLI's messages show every other byte that is not printable text).
-  constexpr std::size_t kMax = 40;
-  constexpr std::string_view kHex = "0123456789abcdef";
-  std::string shown;
-  for (const char c : text.substr(0, kMax)) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte == 0x7f) {
-      shown += "\\x";
-      shown += kHex[byte >> 4];
-      shown += kHex[byte & 0xf];
-    } else {
-      shown += c;
-    }
-  }
-  return "'" + shown + (text.size() > kMax ? "...'" : "'");
-}
+std::string excerpt(std::string_view text) { return quotedExcerpt(text); }
 
 std::string jsonErrorText(std::string_view what) {
   std::string text(what);

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace symskel {
 
@@ -31,5 +32,24 @@ class OutputError : public Error {
  public:
   using Error::Error;
 };
+
+/// User text (a name, a value, a file's token) for a message: quoted, at most 40 bytes (then "..."), C0 controls
+/// and DEL shown as \xNN, so that the message stays one line and says which byte it was.
+[[nodiscard]] inline std::string quotedExcerpt(std::string_view text) {
+  constexpr std::size_t kMax = 40;
+  constexpr std::string_view kHex = "0123456789abcdef";
+  std::string shown;
+  for (const char c : text.substr(0, kMax)) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7f) {
+      shown += "\\x";
+      shown += kHex[byte >> 4];
+      shown += kHex[byte & 0xf];
+    } else {
+      shown += c;
+    }
+  }
+  return "'" + shown + (text.size() > kMax ? "...'" : "'");
+}
 
 }  // namespace symskel
