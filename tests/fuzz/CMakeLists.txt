@@ -44,6 +44,7 @@ add_library(symskel_fuzz_readers STATIC
   ${CMAKE_SOURCE_DIR}/core/src/geometry.cpp
   ${CMAKE_SOURCE_DIR}/core/src/memory.cpp
   ${CMAKE_SOURCE_DIR}/core/src/confidence.cpp
+  ${CMAKE_SOURCE_DIR}/core/src/point_index.cpp
   ${CMAKE_SOURCE_DIR}/io/src/parsing.cpp
   ${CMAKE_SOURCE_DIR}/io/src/memory_limit.cpp
   ${CMAKE_SOURCE_DIR}/io/src/cloud_io.cpp
