@@ -27,6 +27,17 @@ MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, c
   // The SCM and the spectral analysis cover at most scm.max_samples of them.
   const std::size_t covered = scmSpan(samples, params.scm);
   estimate.sampleBytes = squared(covered) * perSamplePair;
+  // The sparse eigensolver (§3.6): restarted Lanczos on `covered` rows for n + 4 eigenpairs (the tie look-ahead)
+  // in a subspace of max(2 (n + 4) + 1, 40) vectors, as core/src/spectral.cpp calls Spectra. Its basis and the
+  // basis rotated at a restart (2 × rows × subspace), the projected matrix and its QR factor (2 × subspace²),
+  // the eigenvectors returned and their copy in the SFE (2 × rows × (n + 4)), doubles.
+  if (!params.spectral.dense && covered > 0) {
+    const std::uint64_t rows = covered;
+    const std::uint64_t wanted =
+        std::min<std::uint64_t>(static_cast<std::uint64_t>(std::max(params.spectral.eigenpairs, 1)) + 4, rows);
+    const std::uint64_t subspace = std::min<std::uint64_t>(rows, std::max<std::uint64_t>(2 * wanted + 1, 40));
+    estimate.spectralBytes = 8 * (2 * rows * subspace + 2 * subspace * subspace + 2 * rows * wanted);
+  }
   // The linear parts (see the header for where the constants come from).
   constexpr std::uint64_t kFixed = 16ull << 20;
   constexpr std::uint64_t kPerPoint = 110;
@@ -69,22 +80,35 @@ std::string formatBytes(std::uint64_t bytes) {
   return text.data();
 }
 
+std::string availableText(std::uint64_t limit) {
+  if (limit == kNoMemoryLeft) {
+    return "none left under the process's limits (ulimit -v less its size and some 72 MB a thread, the cgroup's "
+           "memory.max, $SYMSKEL_MEMORY_LIMIT or the free memory)";
+  }
+  return formatBytes(limit) + " available";
+}
+
 void checkDetectionMemory(const MemoryEstimate& estimate, std::uint64_t limit, std::size_t nodes, bool refined,
                           std::size_t samples, const std::string& skeletonName, std::size_t points,
                           const std::string& cloudName) {
   if (limit == 0 || estimate.total() <= limit) return;
   const std::string need =
-      "the detection needs about " + formatBytes(estimate.total()) + " of memory, " + formatBytes(limit) + " available";
+      "the detection needs about " + formatBytes(estimate.total()) + " of memory, " + availableText(limit);
   // Named: the skeleton when its N² arrays are the largest part; else the dense reference when it outweighs the
   // linear per-sample part (it is the one to turn off); else the samples or the cloud, whichever costs more.
-  const bool skeletonLargest =
-      estimate.skeletonBytes >= std::max({estimate.sampleBytes, estimate.pointBytes, estimate.sampledBytes});
+  const bool skeletonLargest = estimate.skeletonBytes >= std::max({estimate.sampleBytes, estimate.pointBytes,
+                                                                   estimate.sampledBytes, estimate.spectralBytes});
   if (skeletonLargest) {
     throw InputError(skeletonName + ": the skeleton has " + std::to_string(nodes) + " nodes" +
                      (refined ? "" : " (refinement only adds more)") + ": " + need +
                      " (N×N geodesic distances, candidate pairs and votes, §3.1–3.4); use a skeleton with fewer "
                      "nodes, refine.decimate=true or a larger refine.spacing (the bundled elephant's has 191 after "
                      "refinement)");
+  }
+  if (estimate.spectralBytes > std::max({estimate.sampleBytes, estimate.pointBytes, estimate.sampledBytes})) {
+    throw ParameterError("spectral.eigenpairs: " + need + " (the sparse eigensolver's subspace, which grows with " +
+                         "the eigenpairs times the " + std::to_string(samples) +
+                         " samples, §3.6); use fewer eigenpairs or samples");
   }
   if (estimate.sampleBytes == 0 || estimate.sampleBytes < estimate.sampledBytes) {
     if (estimate.sampledBytes >= estimate.pointBytes) {

@@ -332,7 +332,7 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(intParam("spectral.clusters", "clusters", "§3.6", "cluster count when count_method = manual", "—", 0,
                        1000, [](Params& p) -> int& { return p.spectral.clusterCount; }));
   t.push_back(intParam("spectral.max_clusters", "clusters", "§3.6", "largest count the automatic methods consider",
-                       "silent", 2, 100, [](Params& p) -> int& { return p.spectral.maxClusters; }));
+                       "silent", 2, 50, [](Params& p) -> int& { return p.spectral.maxClusters; }));
   t.push_back(intParam("spectral.local_scale", "neighbours", "§3.6 [25]", "self-tuning local scale neighbour",
                        "7 (Zelnik-Manor & Perona)", 1, 1000,
                        [](Params& p) -> int& { return p.spectral.localScaleNeighbour; }));

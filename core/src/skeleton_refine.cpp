@@ -209,15 +209,32 @@ RefinedSkeleton refineSkeleton(const Skeleton& input, const RefineOptions& optio
 
   // The node count first (in double: a bone far longer than h would overflow an int), so that a skeleton whose
   // refinement is beyond every N×N stage is refused before anything is allocated for it.
-  const auto segmentsOf = [&](double length) {
-    return result.spacing > 0 ? std::max(1.0, std::round(length / result.spacing)) : 1.0;
+  const auto segmentsAt = [](double length, double spacing) {
+    return spacing > 0 ? std::max(1.0, std::round(length / spacing)) : 1.0;
   };
-  double total = static_cast<double>(skeleton->nodes.size());
+  const auto segmentsOf = [&](double length) { return segmentsAt(length, result.spacing); };
+  const auto nodesAt = [&](double spacing) {
+    double count = static_cast<double>(skeleton->nodes.size());
+    for (const auto& [a, b] : skeleton->edges)
+      count += segmentsAt((skeleton->nodes[b] - skeleton->nodes[a]).norm(), spacing) - 1;
+    return count;
+  };
+  const double total = nodesAt(result.spacing);
   double bones = 0;
-  for (const auto& [a, b] : skeleton->edges) {
-    const double length = (skeleton->nodes[b] - skeleton->nodes[a]).norm();
-    total += segmentsOf(length) - 1;
-    bones += length;
+  for (const auto& [a, b] : skeleton->edges) bones += (skeleton->nodes[b] - skeleton->nodes[a]).norm();
+  const double defaultFraction = RefineOptions{}.spacingFraction;
+  if (!(total <= static_cast<double>(kMaxRefinedNodes)) && options.spacingFraction < defaultFraction &&
+      nodesAt(defaultFraction * result.maxPathLength) <= static_cast<double>(kMaxRefinedNodes)) {
+    // The skeleton is fine; the spacing asked is what makes it too dense: a parameter error, not the input's.
+    char text[96];
+    std::snprintf(text, sizeof text, "refine.spacing: %g of the maximal path length (§3.1) would refine",
+                  options.spacingFraction);
+    std::string message = text;
+    std::snprintf(text, sizeof text, " the skeleton to %.0f nodes, more than the ", total);
+    message += text;
+    std::snprintf(text, sizeof text, "; use a larger refine.spacing (the default %g)", defaultFraction);
+    throw ParameterError(message + std::to_string(kMaxRefinedNodes) +
+                         " the detection is bounded to (docs/cli.md: Limits)" + text);
   }
   if (!(total <= static_cast<double>(kMaxRefinedNodes))) {
     char count[32];

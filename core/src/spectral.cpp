@@ -30,7 +30,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <limits>
 #include <numbers>
@@ -684,16 +686,35 @@ Alignment alignRotation(RowMatrix z) {
   };
   for (const Index i : rows) rescan(i);
 
+  // A row counts for the pair (a, b) only if z_ia² + z_ib² exceeds its largest square outside a and b, so only
+  // if z_ia² or z_ib² is at least half its largest square (if neither column holds the maximum, that maximum is
+  // the one to exceed). Per column a bitmap of the rows where it is: a pair visits the rows of two bitmaps, in
+  // increasing order as before, instead of every row (the scan was most of the cost at 40 and more columns).
+  const Index words = (n + 63) / 64;
+  std::vector<std::uint64_t> half(static_cast<std::size_t>(c * words), 0);
+  const auto setHalf = [&](Index i, Index j) {
+    const std::uint64_t bit = std::uint64_t{1} << (i % 64);
+    std::uint64_t& word = half[static_cast<std::size_t>(j * words + i / 64)];
+    word = z(i, j) * z(i, j) >= 0.5 * top[i].value[0] ? word | bit : word & ~bit;
+  };
+  for (const Index i : rows)
+    for (Index j = 0; j < c; ++j) setHalf(i, j);
+
   double total = cost();
   for (int sweep = 0; sweep < 100; ++sweep) {
     const double before = total;
     for (Index a = 0; a + 1 < c; ++a) {
       for (Index b = a + 1; b < c; ++b) {
         active.clear();
-        for (const Index i : rows) {
-          const double others = top[i].without(a, b);
-          const double za = z(i, a), zb = z(i, b);
-          if (za * za + zb * zb > others) active.push_back({za, zb, others, norm[i]});
+        const std::uint64_t* wordsA = &half[static_cast<std::size_t>(a * words)];
+        const std::uint64_t* wordsB = &half[static_cast<std::size_t>(b * words)];
+        for (Index w = 0; w < words; ++w) {
+          for (std::uint64_t m = wordsA[w] | wordsB[w]; m != 0; m &= m - 1) {
+            const Index i = w * 64 + std::countr_zero(m);
+            const double others = top[i].without(a, b);
+            const double za = z(i, a), zb = z(i, b);
+            if (za * za + zb * zb > others) active.push_back({za, zb, others, norm[i]});
+          }
         }
         if (active.empty()) continue;
         const double start = pairCost(0);
@@ -726,11 +747,18 @@ Alignment alignRotation(RowMatrix z) {
           z(i, b) = sn * za + cs * zb;
         }
         for (const Index i : rows) {
+          const double largest = top[i].value[0];
           if (top[i].holds(a) || top[i].holds(b)) {
             rescan(i);
           } else {
             top[i].offer(z(i, a) * z(i, a), a);
             top[i].offer(z(i, b) * z(i, b), b);
+          }
+          if (top[i].value[0] != largest) {
+            for (Index j = 0; j < c; ++j) setHalf(i, j);
+          } else {
+            setHalf(i, a);
+            setHalf(i, b);
           }
         }
       }

@@ -50,7 +50,7 @@ std::optional<std::uint64_t> cgroupRoom(const char* limitPath, const char* usage
   const std::optional<std::uint64_t> usage = readNumber(usagePath);
   // cgroup v1 reports "no limit" as a huge number (about 2^63): no room worth reporting then.
   if (!limit || !usage || *limit >= (std::uint64_t{1} << 60)) return std::nullopt;
-  return *limit > *usage ? *limit - *usage : 1;  // none left: 1 byte, not 0 (which means "no limit")
+  return *limit > *usage ? *limit - *usage : core::kNoMemoryLeft;
 }
 
 /// The room left under the address-space limit (RLIMIT_AS, `ulimit -v`): the limit less the process's virtual size
@@ -66,7 +66,7 @@ std::optional<std::uint64_t> addressSpaceRoom() {
   const std::uint64_t perThread = std::uint64_t{72} << 20;
   const std::uint64_t reserved = used + perThread * std::max(1U, std::thread::hardware_concurrency());
   const auto cap = static_cast<std::uint64_t>(limit.rlim_cur);
-  return cap > reserved ? cap - reserved : 1;  // none left: 1 byte, not 0 (which means "no limit")
+  return cap > reserved ? cap - reserved : core::kNoMemoryLeft;
 }
 
 }  // namespace
@@ -121,8 +121,7 @@ void checkLoadMemory(std::string_view file, std::uint64_t fileBytes, double byte
   const double need = static_cast<double>(fileBytes) * bytesPerFileByte;
   if (limit == 0 || need <= static_cast<double>(limit)) return;
   throw InputError(std::string(file) + ": loading this " + core::formatBytes(fileBytes) + " file needs about " +
-                   core::formatBytes(static_cast<std::uint64_t>(need)) + " of memory, " + core::formatBytes(limit) +
-                   " available");
+                   core::formatBytes(static_cast<std::uint64_t>(need)) + " of memory, " + core::availableText(limit));
 }
 
 void reuseFreedMemory() {

@@ -274,6 +274,16 @@ TEST_F(CliHardening, TheAddressSpaceLimitIsHonouredWithAMessageNotAnAbort) {
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
 }
 
+// An address-space limit below what the process and its threads reserve leaves no memory at all: said so, not
+// "1 bytes available" (the sentinel that stands for none, 0 meaning no limit).
+TEST_F(CliHardening, AnAddressSpaceLimitThatLeavesNothingSaysSo) {
+  if (kSanitized) GTEST_SKIP() << "a sanitizer build cannot run under ulimit -v";
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", out()}, addressSpaceLimit(100000));
+  expectOneLineError(run, 3, "none left under the process's limits (ulimit -v");
+  EXPECT_THAT(run.err, Not(HasSubstr("1 bytes")));
+  EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+}
+
 // ---- 4. bounded reads -----------------------------------------------------------------------------------------
 
 TEST_F(CliHardening, FifosAndDevicesAsInputsAreRefusedWithoutWaiting) {
@@ -326,6 +336,11 @@ TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
   const RunResult complete = detect({"--skeleton", starSkeleton(30, true).string(), "--out", out()}, {}, kElephant);
   expectOneLineError(complete, 3, "complete30.tgf: refined at the spacing h = ");
   EXPECT_THAT(complete.err, HasSubstr("more than the 5000 the detection is bounded to"));
+  EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+  // A good skeleton made too dense by the spacing asked: the parameter is named (exit 2), not the skeleton.
+  const RunResult dense = detect({"--skeleton", kSkeleton.string(), "--set", "refine.spacing=0.0001", "--out", out()});
+  expectOneLineError(dense, 2, "refine.spacing: 0.0001 of the maximal path length (§3.1) would refine the skeleton");
+  EXPECT_THAT(dense.err, HasSubstr("use a larger refine.spacing (the default 0.01)"));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
   // A binary tree of depth 10 (2,047 nodes, 1,024 ends; about 100 kB): about 40 s in the Distance-Profile step before
   // the support bound refused it.

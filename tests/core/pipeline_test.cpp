@@ -464,6 +464,22 @@ TEST(Pipeline, AMemoryLimitRefusesWhatWouldNotFit) {
   } catch (const ParameterError& error) {
     EXPECT_EQ(std::string(error.what()).rfind("sampling.count: 1000000 samples: ", 0), 0u) << error.what();
   }
+  // The eigenpairs named when the sparse eigensolver's subspace is the largest part (500 of 2,000 samples: 76 MB
+  // peak in `symskel detect` on the elephant), and not counted for the dense reference, whose M² term covers it.
+  Params manyEigenpairs;
+  manyEigenpairs.spectral.eigenpairs = 500;
+  const MemoryEstimate eigen = estimateDetectionMemory(200, 2000, manyEigenpairs, 10000);
+  EXPECT_GT(eigen.spectralBytes, 40u * 1024 * 1024);
+  EXPECT_GT(eigen.spectralBytes, estimateDetectionMemory(200, 2000, Params{}, 10000).spectralBytes * 20);
+  try {
+    checkDetectionMemory(eigen, 40 * 1024 * 1024, 200, true, 2000, "s.cg", 10000, "c.ply");
+    FAIL() << "no error";
+  } catch (const ParameterError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("spectral.eigenpairs: the detection needs about ", 0), 0u)
+        << error.what();
+  }
+  manyEigenpairs.spectral.dense = true;
+  EXPECT_EQ(estimateDetectionMemory(200, 2000, manyEigenpairs, 10000).spectralBytes, 0u);
   // The limit raised, the same pipeline runs.
   pipeline.setMemoryLimit(64 * 1024 * 1024);
   EXPECT_EQ(pipeline.run().status, Status::Ok);

@@ -21,7 +21,10 @@ struct MemoryEstimate {
   std::uint64_t sampleBytes = 0;    ///< the arrays over sample pairs of the dense reference (grow with M²)
   std::uint64_t pointBytes = 0;     ///< what grows with the cloud's point count: the cloud, kd-trees, per-point maps
   std::uint64_t sampledBytes = 0;   ///< what grows with the sample count: sampling, point map, SFE rows, result
-  [[nodiscard]] std::uint64_t total() const { return skeletonBytes + sampleBytes + pointBytes + sampledBytes; }
+  std::uint64_t spectralBytes = 0;  ///< the sparse eigensolver's subspace (grows with samples × eigenpairs)
+  [[nodiscard]] std::uint64_t total() const {
+    return skeletonBytes + sampleBytes + pointBytes + sampledBytes + spectralBytes;
+  }
 };
 
 /// The detection's N×N and M×M arrays for a refined skeleton of `nodes` nodes and `samples` samples, in bytes:
@@ -32,7 +35,9 @@ struct MemoryEstimate {
 /// resident size of `symskel detect` over clouds of 0.25–1 M points and 2,000 samples up to every point a
 /// sample (docs/results.md): a fixed part, bytes per point (the cloud, its kd-tree, the point -> node map and the
 /// per-point labels) and bytes per sample, more for the first 100,000 (the SCM's neighbourhoods, the spectral
-/// rows and the result JSON) than for the rest. An upper bound on those runs, by at most a third.
+/// rows and the result JSON) than for the rest. An upper bound on those runs, by at most a third. And the sparse
+/// eigensolver's Lanczos subspace, which with the default 20 eigenpairs is small but grows with the eigenpairs
+/// asked (`spectral.eigenpairs`, up to 500) times the samples the SCM covers.
 [[nodiscard]] MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, const Params& params,
                                                      std::size_t points = 0);
 
@@ -44,10 +49,18 @@ void zeroInParallel(void* data, std::size_t bytes);
 /// "1.5 GB", "820 MB", "12 kB" (powers of 1024, one decimal below 10), for messages.
 [[nodiscard]] std::string formatBytes(std::uint64_t bytes);
 
+/// The memory limit that stands for "none left" (a limit of 0 means no limit): what a process gets whose limits
+/// leave it nothing, e.g. `ulimit -v` below its own size and its threads' reserves, or a full cgroup.
+inline constexpr std::uint64_t kNoMemoryLeft = 1;
+
+/// "820 MB available", or for kNoMemoryLeft "none left under the process's limits (...)", for messages.
+[[nodiscard]] std::string availableText(std::uint64_t limit);
+
 /// Throws when `estimate` exceeds `limit` bytes (0: no limit). The message names what is too large and what
 /// to change: the skeleton's node count (InputError, prefixed with `skeletonName`) when the N² arrays are the
-/// largest part, the cloud's point count (InputError, prefixed with `cloudName`) when the per-point part is,
-/// otherwise the sample count or the dense reference (ParameterError). `refined`: `nodes` is the refined
+/// largest part, the cloud's point count (InputError, prefixed with `cloudName`) when the per-point part is, the
+/// eigenpairs when the eigensolver's subspace is, otherwise the sample count or the dense reference
+/// (ParameterError). `refined`: `nodes` is the refined
 /// skeleton's count (false: the input's, a lower bound).
 void checkDetectionMemory(const MemoryEstimate& estimate, std::uint64_t limit, std::size_t nodes, bool refined,
                           std::size_t samples, const std::string& skeletonName, std::size_t points = 0,
