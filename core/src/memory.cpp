@@ -7,6 +7,11 @@
 #include <cstdio>
 #include <cstring>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
+
 namespace symskel::core {
 
 namespace {
@@ -61,6 +66,20 @@ void zeroInParallel(void* data, std::size_t bytes) {
     const std::size_t offset = static_cast<std::size_t>(c) * kChunk;
     std::memset(begin + offset, 0, std::min(kChunk, bytes - offset));
   }
+}
+
+void adviseHugePages(const void* data, std::size_t bytes) {
+#if defined(__linux__)
+  constexpr std::size_t kWorthIt = std::size_t{4} << 20;  // two huge pages: below that there are few faults to save
+  if (data == nullptr || bytes < kWorthIt) return;
+  const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) / page * page;
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) / page * page;
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
 }
 
 std::string formatBytes(std::uint64_t bytes) {

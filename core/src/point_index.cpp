@@ -1,5 +1,7 @@
 #include "symskel/core/point_index.h"
 
+#include "symskel/core/memory.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -33,7 +35,10 @@ std::vector<unsigned int> spatialOrder(const std::vector<Vec3>& points) {
     scale[d] = extent > 0 && std::isfinite(extent) ? kCells / extent : 0.0;
   }
   const auto n = static_cast<std::ptrdiff_t>(points.size());
-  std::vector<std::pair<std::uint64_t, unsigned int>> keys(points.size());
+  std::vector<std::pair<std::uint64_t, unsigned int>> keys;
+  keys.reserve(points.size());
+  adviseHugePages(keys.data(), points.size() * sizeof(keys[0]));
+  keys.resize(points.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     std::uint64_t code = 0;
@@ -46,8 +51,10 @@ std::vector<unsigned int> spatialOrder(const std::vector<Vec3>& points) {
     keys[i] = {code, static_cast<unsigned int>(i)};
   }
   std::sort(keys.begin(), keys.end());
-  std::vector<unsigned int> order(points.size());
-  for (std::size_t k = 0; k < keys.size(); ++k) order[k] = keys[k].second;
+  std::vector<unsigned int> order;
+  order.reserve(points.size());
+  adviseHugePages(order.data(), points.size() * sizeof(unsigned int));
+  for (const auto& key : keys) order.push_back(key.second);
   return order;
 }
 

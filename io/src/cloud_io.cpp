@@ -123,7 +123,8 @@ core::PointCloud toCloud(Mesh mesh, const CloudReadOptions& options, const std::
 // ---- PLY ------------------------------------------------------------------------------------------------
 
 Mesh readPly(std::string_view bytes, const std::string& file) {
-  const PlyData ply = parsing::parsePly(bytes, file);
+  // The coordinates and normals are decoded straight from `bytes` into the points (PlyDeferral).
+  const PlyData ply = parsing::parsePly(bytes, file, {"vertex", {"x", "y", "z", "nx", "ny", "nz"}});
   const PlyElement* vertex = ply.element("vertex");
   if (vertex == nullptr) fail(file, "expected a 'vertex' element in the PLY header, found none");
   Mesh mesh;

@@ -34,7 +34,9 @@ namespace {
 constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 
 std::string formatPoint(const core::Vec3& p) {
-  return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ", " + formatNumber(p.z()) + ")";
+  std::string text = "(";
+  text += formatNumber(p.x()) + ", " + formatNumber(p.y()) + ", " + formatNumber(p.z()) + ")";
+  return text;
 }
 
 bool isSeparator(char c, bool commas) {
@@ -122,6 +124,7 @@ std::string readWholeFile(const std::filesystem::path& path, const ReadLimits& l
       }
       if (limits.memoryLimit != 0) checkLoadMemory(file, size, limits.memoryPerByte, limits.memoryLimit);
       bytes.reserve(static_cast<std::size_t>(size) + kHead);  // the size, and room to see the end of the file
+      core::adviseHugePages(bytes.data(), bytes.capacity());
     }
     if (got == 0) break;
     if (limits.maxBytes != 0 && bytes.size() > limits.maxBytes) {  // grown while read, or a size that lied
@@ -329,7 +332,7 @@ void prepareStorage(PlyElement& element, std::size_t count) {
     if (element.properties[p].isList) {
       element.listStarts[p].reserve(count + 1);
       element.listStarts[p].push_back(0);
-    } else {
+    } else if (!element.properties[p].deferred) {
       element.scalars[p].reserve(count);
     }
   }
@@ -398,8 +401,15 @@ void readBinaryElement(PlyElement& element, std::string_view bytes, std::size_t&
     // Records of a fixed size, all present (checked above): each property is one strided column, read with its
     // type fixed outside the loop (10M points of three floats: a tenth of the generic loop's time).
     std::size_t offset = 0;
+    element.records = bytes.substr(pos, element.count * minSize);
+    element.swapBytes = swap;
     for (std::size_t p = 0; p < element.properties.size(); ++p) {
       const PlyType type = element.properties[p].type;
+      element.properties[p].offset = offset;
+      if (element.properties[p].deferred) {
+        offset += plySize(type);
+        continue;
+      }
       std::vector<double>& column = element.scalars[p];
       const char* at = bytes.data() + pos + offset;
       const auto fill = [&]<class T>(T) {
@@ -500,6 +510,12 @@ void PlyData::failInHeader(const PlyElement& element, const std::string& what) c
   failAtLine(file, element.headerLine, what);
 }
 
+double PlyElement::scalar(std::size_t p, std::size_t index) const {
+  const PlyProperty& property = properties[p];
+  if (!property.deferred) return scalars[p][index];
+  return loadPly(records.data() + index * recordSize + property.offset, property.type, swapBytes);
+}
+
 std::vector<core::Vec3> PlyData::points(const PlyElement& element, std::string_view x, std::string_view y,
                                         std::string_view z) const {
   std::array<int, 3> columns{};
@@ -513,15 +529,34 @@ std::vector<core::Vec3> PlyData::points(const PlyElement& element, std::string_v
   }
   std::vector<core::Vec3> result;
   result.reserve(element.count);
-  for (std::size_t i = 0; i < element.count; ++i) {
-    const core::Vec3 p(element.scalars[columns[0]][i], element.scalars[columns[1]][i], element.scalars[columns[2]][i]);
+  core::adviseHugePages(result.data(), element.count * sizeof(core::Vec3));
+  const auto checked = [&](std::size_t i, const core::Vec3& p) {
     if (!p.allFinite()) fail(element, i, "expected finite coordinates, found " + formatPoint(p));
     result.push_back(p);
+  };
+  const auto deferred = [&](int c) {
+    const PlyProperty& property = element.properties[columns[c]];
+    return property.deferred && property.type == PlyType::Float32;
+  };
+  if (deferred(0) && deferred(1) && deferred(2) && !element.swapBytes) {
+    // Floats in the machine's byte order, straight from the records (10M points: a tenth of the general path).
+    std::array<std::size_t, 3> offsets{};
+    for (int c = 0; c < 3; ++c) offsets[c] = element.properties[columns[c]].offset;
+    const char* record = element.records.data();
+    for (std::size_t i = 0; i < element.count; ++i, record += element.recordSize) {
+      std::array<float, 3> v{};
+      for (int c = 0; c < 3; ++c) std::memcpy(&v[c], record + offsets[c], sizeof(float));
+      checked(i, core::Vec3(v[0], v[1], v[2]));
+    }
+    return result;
+  }
+  for (std::size_t i = 0; i < element.count; ++i) {
+    checked(i, core::Vec3(element.scalar(columns[0], i), element.scalar(columns[1], i), element.scalar(columns[2], i)));
   }
   return result;
 }
 
-PlyData parsePly(std::string_view bytes, const std::string& file) {
+PlyData parsePly(std::string_view bytes, const std::string& file, const PlyDeferral& deferral) {
   PlyData ply;
   ply.file = file;
   LineReader reader(bytes, file);
@@ -592,6 +627,15 @@ PlyData parsePly(std::string_view bytes, const std::string& file) {
   const bool fileIsLittle = format == Format::Little;
   const bool swap = fileIsLittle != (std::endian::native == std::endian::little);
   std::size_t pos = reader.endOffset();
+  for (PlyElement& element : ply.elements) {
+    const bool fixedRecords = ply.binary && std::none_of(element.properties.begin(), element.properties.end(),
+                                                         [](const PlyProperty& property) { return property.isList; });
+    if (!fixedRecords || element.count == 0 || element.name != deferral.element) continue;
+    for (PlyProperty& property : element.properties) {
+      property.deferred =
+          std::find(deferral.properties.begin(), deferral.properties.end(), property.name) != deferral.properties.end();
+    }
+  }
   for (PlyElement& element : ply.elements) {
     if (element.count == 0) {
       prepareStorage(element, 0);  // an empty column per property, as for any other count

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
+#include <limits>
 
 namespace symskel::io {
 namespace {
@@ -91,6 +93,36 @@ TEST(ReadPointCloud, BinaryPlyOfFixedRecordsEveryTypeBothEndians) {
       EXPECT_EQ(cloud.colors[i], (std::array<std::uint8_t, 3>{std::uint8_t(10 * i), 200, std::uint8_t(255 - i)}));
     }
   }
+}
+
+// Float coordinates and normals in the machine's byte order are read straight from the records (PlyDeferral),
+// with other properties between them; a point that is not finite is refused at its record's byte.
+TEST(ReadPointCloud, BinaryPlyOfFloatRecordsReadStraightFromTheBytes) {
+  TempDir dir;
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty uchar tag\n"
+      "property float y\nproperty float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+      "element face 0\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string bytes = header;
+  for (int i = 0; i < 3; ++i) {
+    appendBytes<float>(bytes, 0.5f * static_cast<float>(i), false);
+    appendBytes<std::uint8_t>(bytes, 7);
+    for (const float c : {-1.0f, 2.0f + static_cast<float>(i), 0.0f, 0.0f, 1.0f}) appendBytes<float>(bytes, c, false);
+  }
+  const core::PointCloud cloud = readPointCloud(dir.write("floats.ply", bytes));
+  ASSERT_EQ(cloud.size(), 3u);
+  ASSERT_TRUE(cloud.hasNormals());
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(cloud.points[i], core::Vec3(0.5 * i, -1, 2 + i)) << i;
+    EXPECT_EQ(cloud.normals[i], core::Vec3(0, 0, 1)) << i;
+  }
+  std::string bad = bytes;
+  const std::size_t record = 25;  // bytes of a record: six floats and a uchar
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(bad.data() + header.size() + 2 * record + 5, &nan, sizeof nan);  // vertex 2's y
+  EXPECT_THAT(inputErrorOf([&] { (void)readPointCloud(dir.write("nan.ply", bad)); }),
+              HasSubstr("nan.ply: byte " + std::to_string(header.size() + 2 * record) +
+                        ": vertex 2: expected finite coordinates"));
 }
 
 TEST(ReadPointCloud, MeshSampledAreaWeightedAndSeeded) {

@@ -46,6 +46,12 @@ struct MemoryEstimate {
 /// (the SCM's transposed half) would pay them serially.
 void zeroInParallel(void* data, std::size_t bytes);
 
+/// Asks the kernel to back the `bytes` bytes at `data` with huge pages (Linux: madvise MADV_HUGEPAGE on the whole
+/// pages inside; elsewhere, or below 4 MB, nothing). Call it on an array of many MB after reserving it and before
+/// its first touch: on virtual machines a page fault costs microseconds, and 4 kB pages made the faults most of
+/// the time of reading a large cloud. A hint only: the memory is the same and failures are ignored.
+void adviseHugePages(const void* data, std::size_t bytes);
+
 /// "1.5 GB", "820 MB", "12 kB" (powers of 1024, one decimal below 10), for messages.
 [[nodiscard]] std::string formatBytes(std::uint64_t bytes);
 

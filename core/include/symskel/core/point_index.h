@@ -9,6 +9,7 @@
 // depends on the layout, which is why smaller clouds keep theirs.
 #pragma once
 
+#include "symskel/core/memory.h"
 #include "symskel/core/types.h"
 
 #include <nanoflann.hpp>
@@ -81,8 +82,10 @@ class PointIndex {
  private:
   [[nodiscard]] int original(Index index) const { return static_cast<int>(m_order.empty() ? index : m_order[index]); }
   [[nodiscard]] static std::vector<Vec3> laidOut(const std::vector<Vec3>& points, const std::vector<Index>& order) {
-    std::vector<Vec3> layout(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) layout[k] = points[order[k]];
+    std::vector<Vec3> layout;
+    layout.reserve(order.size());
+    adviseHugePages(layout.data(), order.size() * sizeof(Vec3));
+    for (const Index k : order) layout.push_back(points[k]);
     return layout;
   }
 

@@ -121,6 +121,8 @@ struct PlyProperty {
   PlyType type = PlyType::Float32;  ///< the item type of a list
   bool isList = false;
   PlyType countType = PlyType::UInt8;
+  bool deferred = false;   ///< left in the file's bytes (PlyDeferral): read with PlyElement::scalar, no column
+  std::size_t offset = 0;  ///< binary records of a fixed size: bytes from the start of a record
 };
 
 struct PlyElement {
@@ -134,9 +136,22 @@ struct PlyElement {
   std::size_t firstLine = 0;                         ///< ascii: line of the first instance (one instance per line)
   std::size_t firstByte = 0;                         ///< binary: offset of the first instance
   std::size_t recordSize = 0;                        ///< binary: bytes per instance if the element has no list, else 0
+  std::string_view records;                          ///< binary, fixed size: the instances' bytes (in the file's)
+  bool swapBytes = false;                            ///< binary: the file's byte order is not the machine's
 
   /// Index of the property called `name`, or -1.
   [[nodiscard]] int property(std::string_view name) const;
+  /// Value `index` of the scalar property `p`, from its column or, deferred, from the file's bytes.
+  [[nodiscard]] double scalar(std::size_t p, std::size_t index) const;
+};
+
+/// Scalar properties of one element that parsePly leaves in the file's bytes, where that element's records have a
+/// fixed size (binary, no list properties), instead of decoding them into columns of doubles: PlyData::points
+/// reads them from there straight into the points. For a cloud of 10M float points the columns were 240 MB and a
+/// third of the reading time. The bytes given to parsePly must then outlive the PlyData.
+struct PlyDeferral {
+  std::string_view element;
+  std::vector<std::string_view> properties;
 };
 
 struct PlyData {
@@ -156,7 +171,7 @@ struct PlyData {
 
 /// Parses an ascii, binary_little_endian or binary_big_endian PLY: every element and property is read (list
 /// properties included) so that unknown ones are skipped correctly; counts are checked against the file size.
-[[nodiscard]] PlyData parsePly(std::string_view bytes, const std::string& file);
+[[nodiscard]] PlyData parsePly(std::string_view bytes, const std::string& file, const PlyDeferral& deferral = {});
 
 [[nodiscard]] bool isFloatType(PlyType type);
 
