@@ -665,8 +665,8 @@ void Document::run() {
   m_progressClock.start();
   // A filter threshold change needs a few milliseconds of the worker to give the new counts. Giving it up to
   // 25 ms before this thread goes back to the event loop queues that result ahead of the repaint the change
-  // caused (Qt posts repaints at low priority): on software OpenGL a repaint of the window takes 40–60 ms and
-  // starves the worker, which otherwise put the counts 150–200 ms behind the change instead of one frame.
+  // caused (Qt posts repaints at low priority): on software OpenGL a repaint of the window takes several frames
+  // of time and starves the worker, which otherwise put the counts several repaints behind the change.
   m_worker->waitForPartial(serial, 25);
   if (!m_busy) {
     m_busy = true;

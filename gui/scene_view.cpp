@@ -210,7 +210,8 @@ SceneView::SceneView(Document* doc, QWidget* parent) : QWidget(parent), m_doc(do
   connect(m_doc, &Document::inputsChanged, this, &SceneView::onInputsChanged);
   connect(m_doc, &Document::resultChanged, this, &SceneView::onResultChanged);
   // Level of detail while tuning: from a change until a pause after its run, a large cloud is drawn thinned, so
-  // that its frames do not take the cores the run needs (a 1M-point frame on software OpenGL: ~300 ms).
+  // that its frames do not take the cores the run needs (on software OpenGL a frame of 1M points takes longer
+  // than most runs).
   m_fullDetailTimer = new QTimer(this);
   m_fullDetailTimer->setSingleShot(true);
   m_fullDetailTimer->setInterval(kFullDetailDelayMs);

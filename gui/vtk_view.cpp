@@ -37,7 +37,7 @@ VtkView::VtkView(QWidget* parent) : QOpenGLWidget(parent) {
   m_window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   m_renderer = vtkSmartPointer<vtkRenderer>::New();
   m_window->AddRenderer(m_renderer);
-  // VTK's default 8x multisampling halves the frame rate on software GL (measured 49 vs 107 ms per frame).
+  // VTK's default 8x multisampling halves the frame rate on software GL.
   m_window->SetMultiSamples(0);
   m_window->SetReadyForRendering(false);
   m_window->SetFrameBlitModeToNoBlit();

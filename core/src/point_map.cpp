@@ -290,7 +290,7 @@ PointMapResult computePointMap(const PointMapInputs& in, const PointMapOptions& 
     // Snap to the nearest input point associated with (a node near) the partner node.
     const int expected = partner[v] >= 0 ? partner[v] : nodeIndex.nearest(mirrored);
     // The nearest kFirstCandidates first: most samples find their point among them (the same point as among the
-    // kSnapCandidates nearest, which are searched only when none does): the stage 4.0 → 2.6 ms on the elephant.
+    // kSnapCandidates nearest, which are searched only when none does), which saves a third of the stage's time.
     int chosen = -1;
     for (const int k : {kFirstCandidates, kSnapCandidates}) {
       const std::vector<int> candidates = index.nearestK(mirrored, k);

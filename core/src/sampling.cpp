@@ -131,7 +131,7 @@ std::vector<int> farthestPoints(const std::vector<Vec3>& points, int count, doub
         }
       }
       // Once a pick changes fewer than 1/kScanShare of the points, visiting balls pays (the balls hold many more
-      // points than change). Measured, 1M points, 2K picks: 16 → 12–17 s, 256 → 12 s, 1024 → 17 s (load 5).
+      // points than change); 1/256 was the fastest share on 1M points (docs/results.md).
       constexpr long long kScanShare = 256;
       if (changed * kScanShare < n) {
         if (givenIndex == nullptr) builtIndex = std::make_unique<PointIndex>(points);

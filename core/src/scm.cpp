@@ -31,8 +31,8 @@ constexpr auto blendOrder = [](const Relevant& x, const Relevant& y) {
 
 // Sorts `items` by blendOrder, given that it is the concatenation of runs already in that order, starting at
 // `runs` (ascending offsets): merged pairwise, O(n log runs). A row's relevant pairs come as one run per node pair
-// {n_p, n_q} (η_q ascending); with std::sort of the whole row the elephant's 2,000-sample SCM took 10.6 ms, merged
-// 7.5 ms. Equal elements are equal in every field, so the order is the same as any sort's. `scratch`, `scratchRuns`:
+// {n_p, n_q} (η_q ascending), so merging is cheaper than sorting the whole row. Equal elements are equal in every
+// field, so the order is the same as any sort's. `scratch`, `scratchRuns`:
 // reused storage.
 void mergeRuns(std::vector<Relevant>& items, std::vector<std::size_t>& runs, std::vector<Relevant>& scratch,
                std::vector<std::size_t>& scratchRuns) {
@@ -270,9 +270,8 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
   // Relevant node pairs Γ_ij of every point pair i < j (§3.5), with d̃ (the larger of the two point-to-node
   // distances), gathered row by row in parallel: row i visits the nodes p whose η holds x_i, the pairs {n_p, n_q}
   // touching them and the samples j > i of η_q, so each (node pair, i, j) of η_a × η_b is visited once, in row
-  // min(i, j). Then Eq. 3 per point pair on the row's relevant pairs sorted by blendOrder. (Until 2026-12-20 all
-  // relevant pairs were bucketed into one array first, by a counting and a filling pass in one thread: at 2,000
-  // samples of the bundled elephant 272K pairs, 3.3 MB, and the stage took 8 ms, 20–23 in a fresh process.)
+  // min(i, j). Then Eq. 3 per point pair on the row's relevant pairs sorted by blendOrder (no array of all
+  // relevant pairs, which a counting and a filling pass in one thread had to build first).
   // η sorted (the kNN neighbourhoods come by distance), so that row i starts η_q past i; the order of a row's
   // relevant pairs is blendOrder's anyway.
   for (auto& members : eta) std::sort(members.begin(), members.end());

@@ -73,9 +73,8 @@ struct Eigenpairs {
 // order), each entry scaled by scale[i]·scale[j] when a scale is given (D^-1/2 C D^-1/2). Which zeros it holds is what
 // the copies it replaces held, as the zeros are part of the pattern the factorisation's ordering reads: `zeros` says.
 // The spectral stage reads the SCM's covered samples, normalised, and each connected component of them this
-// way. As copies they were 2 MB each at 2,000 samples of the elephant, new memory in a fresh process, whose
-// first touch costs ~8 µs a page on this project's build machine: without them the run touches 555 pages
-// fewer and takes 57 instead of 61 ms.
+// way. As copies they were new memory of some MB in a fresh process, whose pages cost a fault each at their
+// first touch (microseconds on a virtual machine).
 struct SubMatrix {
   enum class Zeros {
     Kept,           // every stored entry, zero or not (a whole matrix, as it is stored)
@@ -429,8 +428,7 @@ Eigenpairs leadingEigenpairs(const SubMatrix& a, Index count, bool dense, double
     Index column;
   };
   // The components are independent: solved in parallel, largest first (the solvers themselves are serial), each
-  // into its own slot, so that the result does not depend on the threads. Measured at 2,000 samples on 2 cores:
-  // the elephant's SCM (components of 932, 1,014 and 35 samples) 41 → 27 ms (medians of 15 runs).
+  // into its own slot, so that the result does not depend on the threads.
   std::vector<int> order(static_cast<std::size_t>(components));
   for (int c = 0; c < components; ++c) order[c] = c;
   std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return members[x].size() > members[y].size(); });

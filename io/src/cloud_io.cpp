@@ -628,7 +628,7 @@ Mesh parseMesh(std::string_view bytes, const std::string& file) {
 
 /// Memory for loading, per byte of the file: the file itself and the cloud decoded from it (24 bytes per 12-byte
 /// binary point, 48 with normals). A PLY passes through its parsed properties first (a double per value, as many
-/// bytes again as the cloud): 5 × its size, as measured (1M float points, 12 MB: 65 MB peak).
+/// bytes again as the cloud): 5 × its size, an upper bound on the peaks measured (docs/cli.md: Large inputs).
 constexpr double kLoadBytesPerFileByte = 3.0;
 constexpr double kLoadBytesPerPlyByte = 5.0;
 

@@ -399,7 +399,7 @@ void readBinaryElement(PlyElement& element, std::string_view bytes, std::size_t&
   prepareStorage(element, element.count);
   if (!hasList) {
     // Records of a fixed size, all present (checked above): each property is one strided column, read with its
-    // type fixed outside the loop (10M points of three floats: a tenth of the generic loop's time).
+    // type fixed outside the loop, not dispatched per value as in the loop below.
     std::size_t offset = 0;
     element.records = bytes.substr(pos, element.count * minSize);
     element.swapBytes = swap;
@@ -539,7 +539,7 @@ std::vector<core::Vec3> PlyData::points(const PlyElement& element, std::string_v
     return property.deferred && property.type == PlyType::Float32;
   };
   if (deferred(0) && deferred(1) && deferred(2) && !element.swapBytes) {
-    // Floats in the machine's byte order, straight from the records (10M points: a tenth of the general path).
+    // Floats in the machine's byte order, straight from the records, without a conversion per value.
     std::array<std::size_t, 3> offsets{};
     for (int c = 0; c < 3; ++c) offsets[c] = element.properties[columns[c]].offset;
     const char* record = element.records.data();

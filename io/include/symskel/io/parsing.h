@@ -147,8 +147,8 @@ struct PlyElement {
 
 /// Scalar properties of one element that parsePly leaves in the file's bytes, where that element's records have a
 /// fixed size (binary, no list properties), instead of decoding them into columns of doubles: PlyData::points
-/// reads them from there straight into the points. For a cloud of 10M float points the columns were 240 MB and a
-/// third of the reading time. The bytes given to parsePly must then outlive the PlyData.
+/// reads them from there straight into the points: for a large cloud the columns would cost as much memory again
+/// as the points and a third of the reading time. The bytes given to parsePly must then outlive the PlyData.
 struct PlyDeferral {
   std::string_view element;
   std::vector<std::string_view> properties;
