@@ -20,6 +20,9 @@ add_library(symskel_core
   src/scm.cpp
   src/point_map.cpp
   src/spectral.cpp
+  src/spectral_eigen.cpp
+  src/self_tuning.cpp
+  src/kmeans.cpp
   src/regions.cpp
   src/params.cpp
   src/memory.cpp
