@@ -28,6 +28,7 @@ add_library(symskel_core
   src/memory.cpp
   src/pipeline.cpp
   src/completion.cpp
+  src/icp.cpp
   src/hole_finding.cpp
   src/evaluation.cpp
   src/confidence.cpp

@@ -1,8 +1,11 @@
 // §4.6 hole filling; see completion.h for the method and the choice of the mirror plane.
 #include "symskel/core/completion.h"
 
+#include "icp.h"
+
 #include "symskel/core/error.h"
 #include "symskel/core/point_index.h"
+#include "symskel/core/point_map.h"
 #include "symskel/core/skeleton_graph.h"
 
 #include <Eigen/Dense>
@@ -391,105 +394,17 @@ bool pairTransform(const SkeletonData& data, const std::vector<NodePair>& fitPai
   return true;
 }
 
-/// Point-to-point ICP (Besl & McKay 1992) of `moving` onto the input points, the rigid step by Umeyama's SVD
-/// (Eigen::umeyama, no scaling). Only `overlap` (indices into `moving`) take part; the motion is returned.
-struct IcpOutcome {
-  Mat3 rotation = Mat3::Identity();
-  Vec3 translation = Vec3::Zero();
-  double initialResidual = 0;
-  double residual = 0;
-  std::size_t correspondences = 0;
-  int iterations = 0;
-  bool improved = false;
-};
-
-/// RMS of the inlier distances of `moved` to the cloud; fills the inlier pairs.
-double correspond(const std::vector<Vec3>& moved, const std::vector<Vec3>& cloud, const PointIndex& index,
-                  double rejectFactor, double floor, Eigen::Matrix3Xd* from, Eigen::Matrix3Xd* to) {
-  std::vector<double> distance(moved.size());
-  std::vector<int> nearest(moved.size());
-  for (std::size_t i = 0; i < moved.size(); ++i) {
-    nearest[i] = index.nearest(moved[i]);
-    distance[i] = (cloud[static_cast<std::size_t>(nearest[i])] - moved[i]).norm();
-  }
-  std::vector<double> sorted = distance;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-  const double limit = std::max(rejectFactor * sorted[sorted.size() / 2], floor);
-  std::vector<std::size_t> inliers;
-  double sum = 0;
-  for (std::size_t i = 0; i < moved.size(); ++i) {
-    if (distance[i] <= limit) {
-      inliers.push_back(i);
-      sum += distance[i] * distance[i];
-    }
-  }
-  if (from != nullptr) {
-    from->resize(3, static_cast<Eigen::Index>(inliers.size()));
-    to->resize(3, static_cast<Eigen::Index>(inliers.size()));
-    for (std::size_t k = 0; k < inliers.size(); ++k) {
-      from->col(static_cast<Eigen::Index>(k)) = moved[inliers[k]];
-      to->col(static_cast<Eigen::Index>(k)) = cloud[static_cast<std::size_t>(nearest[inliers[k]])];
-    }
-  }
-  return inliers.empty() ? 0 : std::sqrt(sum / static_cast<double>(inliers.size()));
-}
-
-IcpOutcome runIcp(const std::vector<Vec3>& overlap, const std::vector<Vec3>& cloud, const PointIndex& index,
-                  double spacing, const CompletionOptions& options, ProgressSink* sink) {
-  IcpOutcome outcome;
-  std::vector<Vec3> moved = overlap;
-  Eigen::Matrix3Xd from;
-  Eigen::Matrix3Xd to;
-  // The floor keeps exact fits from rejecting every correspondence but the closest.
-  const double floor = spacing;
-  outcome.initialResidual = correspond(moved, cloud, index, options.icpRejectFactor, floor, &from, &to);
-  double residual = outcome.initialResidual;
-  for (int iteration = 0; iteration < options.icpIterations && from.cols() >= 3; ++iteration) {
-    if (isCancelled(sink)) break;
-    const Eigen::Matrix4d step = Eigen::umeyama(from, to, false);
-    const Mat3 r = step.topLeftCorner<3, 3>();
-    const Vec3 tr = step.topRightCorner<3, 1>();
-    double largestMove = 0;
-    for (Vec3& p : moved) {
-      const Vec3 next = r * p + tr;
-      largestMove = std::max(largestMove, (next - p).norm());
-      p = next;
-    }
-    outcome.rotation = r * outcome.rotation;
-    outcome.translation = r * outcome.translation + tr;
-    outcome.iterations = iteration + 1;
-    residual = correspond(moved, cloud, index, options.icpRejectFactor, floor, &from, &to);
-    if (largestMove < options.icpTolerance * spacing) break;
-  }
-  outcome.residual = residual;
-  outcome.correspondences = static_cast<std::size_t>(from.cols());
-  outcome.improved = residual <= outcome.initialResidual;
-  return outcome;
+/// The reflection (orthogonal, det −1) x ↦ R x + t that takes `from` closest to `to` in the least-squares sense
+/// (fitReflection with equal weights); false for fewer than 3 points or a degenerate (collinear) spread.
+bool fitMirror(const std::vector<Vec3>& from, const std::vector<Vec3>& to, Eigen::Matrix3d& rotation,
+               Vec3& translation) {
+  if (from.size() < 3 || from.size() != to.size()) return false;
+  double singularRatio = 0;
+  const std::vector<double> equal(from.size(), 1.0);
+  return fitReflection(from, to, equal, rotation, translation, &singularRatio) && singularRatio > kTiny;
 }
 
 }  // namespace
-
-/// The reflection (orthogonal, det −1) x ↦ R x + t that takes `from` closest to `to` in the least-squares sense
-/// (Kabsch's SVD with the sign of the last singular direction forced). False for fewer than 3 points or a
-/// degenerate (collinear) spread.
-bool fitReflection(const std::vector<Vec3>& from, const std::vector<Vec3>& to, Eigen::Matrix3d& rotation,
-                   Vec3& translation) {
-  if (from.size() < 3 || from.size() != to.size()) return false;
-  Vec3 a = Vec3::Zero();
-  Vec3 b = Vec3::Zero();
-  for (std::size_t i = 0; i < from.size(); ++i) a += from[i], b += to[i];
-  a /= static_cast<double>(from.size());
-  b /= static_cast<double>(to.size());
-  Eigen::Matrix3d cross = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < from.size(); ++i) cross += (to[i] - b) * (from[i] - a).transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cross, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  if (!(svd.singularValues()(1) > kTiny * std::max(svd.singularValues()(0), kTiny))) return false;
-  Eigen::Matrix3d sign = Eigen::Matrix3d::Identity();
-  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() > 0) sign(2, 2) = -1;
-  rotation = svd.matrixU() * sign * svd.matrixV().transpose();
-  translation = b - rotation * a;
-  return true;
-}
 
 CompletionInputs completionInputs(const PointCloud& cloud, const DetectionResult& detection) {
   if (!detection.skeleton || !detection.surface || !detection.votes) {
@@ -635,7 +550,7 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
       // median residual (and two spacings) from the fit are dropped and the reflection fitted again.
       Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
       Vec3 translation = Vec3::Zero();
-      bool fitted = rimPoints.size() >= 4 && fitReflection(partnerPoints, rimPoints, rotation, translation);
+      bool fitted = rimPoints.size() >= 4 && fitMirror(partnerPoints, rimPoints, rotation, translation);
       for (int round = 0; fitted && round < 3; ++round) {
         std::vector<double> residuals(rimPoints.size());
         for (std::size_t i = 0; i < rimPoints.size(); ++i) {
@@ -654,7 +569,7 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
         if (keptRim.size() == rimPoints.size() || keptRim.size() < 4) break;
         rimPoints = std::move(keptRim);
         partnerPoints = std::move(keptPartner);
-        fitted = fitReflection(partnerPoints, rimPoints, rotation, translation);
+        fitted = fitMirror(partnerPoints, rimPoints, rotation, translation);
       }
       std::vector<int> sources;
       for (const Vec3& partner : partnerPoints) {
