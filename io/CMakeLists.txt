@@ -7,6 +7,7 @@ add_library(symskel_io
   src/cloud_io.cpp
   src/skeleton_io.cpp
   src/joint_skeleton.cpp
+  src/joint_skeleton_csv.cpp
   src/output.cpp
   src/result_io.cpp
   src/labelled_cloud.cpp

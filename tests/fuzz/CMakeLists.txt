@@ -50,6 +50,7 @@ add_library(symskel_fuzz_readers STATIC
   ${CMAKE_SOURCE_DIR}/io/src/cloud_io.cpp
   ${CMAKE_SOURCE_DIR}/io/src/skeleton_io.cpp
   ${CMAKE_SOURCE_DIR}/io/src/joint_skeleton.cpp
+  ${CMAKE_SOURCE_DIR}/io/src/joint_skeleton_csv.cpp
   ${CMAKE_SOURCE_DIR}/io/src/json_support.cpp
   ${CMAKE_SOURCE_DIR}/io/src/result_io.cpp
   ${CMAKE_SOURCE_DIR}/io/src/completed_cloud.cpp
