@@ -8,6 +8,7 @@ add_library(symskel_core
   src/sampling.cpp
   src/point_index.cpp
   src/skeleton_extraction.cpp
+  src/skeleton_contraction.cpp
   src/skeleton_choice.cpp
   src/skeleton_levelset.cpp
   src/skeleton_mcf.cpp
