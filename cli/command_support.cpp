@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
+#include <new>
 #include <sstream>
 #include <system_error>
 
@@ -27,7 +28,9 @@ void checkOutputPath(const std::string& output, const std::vector<fs::path>& inp
     }
   }
   std::error_code error;
-  if (fs::is_directory(output, error)) throw OutputError("cannot write " + output + ": it is a folder");
+  if (fs::is_directory(output, error)) {
+    throw UsageError("--" + option + " " + output + ": expected a file, found a folder");
+  }
   const io::OutputTarget target = io::outputTarget(output);
   if (!target.problem.empty()) throw UsageError("--" + option + " " + output + ": " + target.problem);
   if (target.nullDevice) return;
@@ -39,10 +42,51 @@ void checkOutputPath(const std::string& output, const std::vector<fs::path>& inp
     throw OutputError("cannot write " + output + ": " + problem);
 }
 
+namespace {
+
+/// Passes what is written on to `target` a line at a time, through terminalSafe: a summary names files, and a
+/// file name's control bytes must not reach the terminal.
+class TerminalSafeBuffer final : public std::streambuf {
+ public:
+  explicit TerminalSafeBuffer(std::ostream& target) : m_target(target) {}
+  TerminalSafeBuffer(const TerminalSafeBuffer&) = delete;
+  TerminalSafeBuffer& operator=(const TerminalSafeBuffer&) = delete;
+  ~TerminalSafeBuffer() override { flushLine(); }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    m_line += traits_type::to_char_type(c);
+    if (m_line.back() == '\n') flushLine();
+    return c;
+  }
+  int sync() override {
+    flushLine();
+    m_target.flush();
+    return 0;
+  }
+
+ private:
+  void flushLine() {
+    if (m_line.empty()) return;
+    m_target << terminalSafe(m_line);
+    m_line.clear();
+  }
+
+  std::ostream& m_target;
+  std::string m_line;
+};
+
+}  // namespace
+
 std::ostream& summaryStream(const std::vector<std::optional<std::string>>& outputs) {
   const bool toStandardOutput =
       std::any_of(outputs.begin(), outputs.end(), [](const std::optional<std::string>& o) { return o == "-"; });
-  return toStandardOutput ? std::cerr : std::cout;
+  static TerminalSafeBuffer toOutput(std::cout);
+  static TerminalSafeBuffer toError(std::cerr);
+  static std::ostream safeOutput(&toOutput);
+  static std::ostream safeError(&toError);
+  return toStandardOutput ? safeError : safeOutput;
 }
 
 bool sameFile(const std::string& a, const std::string& b) {
@@ -86,6 +130,11 @@ core::SkeletonChoice extractWithProgress(const core::PointCloud& cloud, const st
   } catch (const InputError& error) {
     progress.finish();
     throw InputError(cloudPath + ": " + error.what());
+  } catch (const std::bad_alloc&) {
+    progress.finish();
+    throw Error(cloudPath + ": out of memory in the skeleton extraction of its " + std::to_string(cloud.size()) +
+                " points (the limit of this process: ulimit -v, the cgroup's memory.max or SYMSKEL_MEMORY_LIMIT, "
+                "or the machine's memory; skeleton.max_points lowers the points the extraction takes)");
   }
 }
 

@@ -18,14 +18,15 @@
 
 namespace symskel::cli {
 
-/// Fails before any work if `output` would replace an input, is not a regular file (a device, FIFO or socket:
-/// UsageError, exit 2; the null device is allowed) or its folder does not exist, so that a long run does not end
-/// in an error that was known from the start. io checks the inputs again when writing.
+/// Fails before any work if `output` would replace an input, is not a regular file (a folder, a device, FIFO or
+/// socket: UsageError, exit 2; the null device is allowed) or its folder does not exist, so that a long run does not
+/// end in an error that was known from the start. io checks the inputs again when writing.
 /// "-" is standard output: nothing to check.
 void checkOutputPath(const std::string& output, const std::vector<std::filesystem::path>& inputs,
                      const std::string& option);
 
-/// Where a command's summary goes: stderr when one of its outputs is standard output ("-"), else stdout.
+/// Where a command's summary goes: stderr when one of its outputs is standard output ("-"), else stdout; each line
+/// passed through terminalSafe (the file names it quotes may hold control bytes).
 [[nodiscard]] std::ostream& summaryStream(const std::vector<std::optional<std::string>>& outputs);
 
 [[nodiscard]] bool sameFile(const std::string& a, const std::string& b);

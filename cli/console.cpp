@@ -81,8 +81,15 @@ std::string terminalSafe(std::string_view text) {
     }
     const std::size_t length = utf8Length(text, i);
     const bool c1 = length == 2 && c == 0xC2 && static_cast<unsigned char>(text[i + 1]) < 0xA0;  // U+0080–U+009F
-    if (length == 0 || c1) {
-      const std::size_t bytes = c1 ? 2 : 1;
+    // The bidirectional controls (U+200E, U+200F, U+202A–U+202E, U+2066–U+2069) reorder what follows on screen:
+    // a file name with U+202E shows its extension reversed.
+    const auto second = length == 3 ? static_cast<unsigned char>(text[i + 1]) : 0;
+    const auto third = length == 3 ? static_cast<unsigned char>(text[i + 2]) : 0;
+    const bool bidi = length == 3 && c == 0xE2 &&
+                      ((second == 0x80 && (third == 0x8E || third == 0x8F || (third >= 0xAA && third <= 0xAE))) ||
+                       (second == 0x81 && third >= 0xA6 && third <= 0xA9));
+    if (length == 0 || c1 || bidi) {
+      const std::size_t bytes = length == 0 ? 1 : length;
       for (std::size_t k = 0; k < bytes; ++k) appendEscaped(out, static_cast<unsigned char>(text[i + k]));
       i += bytes;
       continue;

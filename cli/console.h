@@ -18,7 +18,8 @@ inline constexpr int kExitCancelled = 130;  ///< interrupted (Ctrl-C), nothing w
 
 /// `text` safe to print on a terminal: every byte that is not printable text, that is C0 controls (but for line
 /// breaks and tabs, which oneLine() turns into spaces), DEL, the C1 controls U+0080–U+009F (the 8-bit CSI 0x9b
-/// among them) and bytes that are not well-formed UTF-8, becomes \xNN (a backslash itself stays as it is).
+/// among them), the bidirectional controls (U+200E/F, U+202A–U+202E, U+2066–U+2069) and bytes that are not
+/// well-formed UTF-8, becomes \xNN (a backslash itself stays as it is).
 /// Valid UTF-8 text (é, ≥, →) is kept. Applied to every message printError, printHint and printWarning print, so
 /// file names, excerpts, JSON strings and arguments in them cannot move the cursor or retitle the terminal.
 [[nodiscard]] std::string terminalSafe(std::string_view text);

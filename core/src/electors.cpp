@@ -107,6 +107,18 @@ std::string formatCount(double value) {
   return text;
 }
 
+[[noreturn]] void throwDeviationBound(double terms, bool atLeast) {
+  // `atLeast`: counted so far, the lists not all built; the count is then just past the bound.
+  const std::string count =
+      atLeast ? "more than " + formatCount(kMaxDeviationTerms) + " pair distances, the most"
+              : formatCount(terms) + " pair distances, more than the " + formatCount(kMaxDeviationTerms);
+  throw InputError("Symmetry-Support filter (§3.3.4): the intrinsic deviations (Eq. 2) of the electors would take " +
+                   count +
+                   " the detection is bounded to (docs/cli.md: Limits): nearly every candidate pair supports every "
+                   "other (a skeleton of many interchangeable branches); use a skeleton of the shape's limbs or a "
+                   "larger support.fraction");
+}
+
 }  // namespace
 
 ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& geodesics, double spacing,
@@ -138,6 +150,14 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
                                                     : memoryLimit / (2 * sizeof(NodePair));  // list + growth slack
   std::atomic<std::uint64_t> entries{0};
   std::atomic<bool> overLimit{false};
+  // The electors' deviation terms (Eq. 2, counted below) as the lists come: a skeleton beyond that bound is
+  // refused as soon as it is, not after every list was built (a 14 kB star of 300 arms: 10 s and 3 GB first).
+  std::atomic<std::uint64_t> termsSoFar{0};
+  std::atomic<bool> overTerms{false};
+  const auto termsOf = [](std::size_t supporterCount) {
+    const double size = static_cast<double>(supporterCount) + 1;
+    return std::min(0.5 * size * (size - 1), static_cast<double>(kExactTerms));
+  };
 
   // Candidates are processed in chunks so that progress and cancellation are checked from this thread.
   const std::size_t chunk = std::max<std::size_t>(64, count / 40);
@@ -146,7 +166,7 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     ParallelFailure failure;  // std::bad_alloc of a growing list: rethrown after the loop, not an abort
 #pragma omp parallel for schedule(dynamic, 4)
     for (long long c = static_cast<long long>(begin); c < static_cast<long long>(end); ++c) {
-      if (overLimit.load(std::memory_order_relaxed)) continue;
+      if (overLimit.load(std::memory_order_relaxed) || overTerms.load(std::memory_order_relaxed)) continue;
       failure.run([&] {
         const NodePair pq = candidates[c];
         auto& list = supporters[c];
@@ -165,8 +185,15 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
         passes[c] = !options.enabled || static_cast<double>(list.size()) > result.supportThreshold;
         if (!passes[c]) {
           std::vector<NodePair>().swap(list);  // a failed candidate's list is not needed again
-        } else if (entries.fetch_add(list.size(), std::memory_order_relaxed) + list.size() > maxEntries) {
-          overLimit.store(true, std::memory_order_relaxed);
+        } else {
+          if (entries.fetch_add(list.size(), std::memory_order_relaxed) + list.size() > maxEntries) {
+            overLimit.store(true, std::memory_order_relaxed);
+          }
+          const auto terms = static_cast<std::uint64_t>(termsOf(list.size()));
+          if (static_cast<double>(termsSoFar.fetch_add(terms, std::memory_order_relaxed) + terms) >
+              kMaxDeviationTerms) {
+            overTerms.store(true, std::memory_order_relaxed);
+          }
         }
       });
     }
@@ -174,9 +201,11 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     if (overLimit.load()) {
       throw InputError("Symmetry-Support filter (§3.3.4): the supporting pairs of " + std::to_string(count) +
                        " candidate pairs need more than " + formatBytes(memoryLimit) +
-                       " of memory (the memory available); the skeleton's nodes are denser than its spacing h "
+                       " of memory (the memory limit of this process); the skeleton's nodes are denser than its "
+                       "spacing h "
                        "(refine.spacing, refine.decimate) or the filters before it pass too many pairs");
     }
+    if (overTerms.load()) throwDeviationBound(static_cast<double>(termsSoFar.load()), true);
     report(sink, static_cast<double>(end) / std::max<std::size_t>(count, 1) * 0.7, "electors");
     if (isCancelled(sink)) {
       result.status = Status::Cancelled;
@@ -186,18 +215,9 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
 
   double terms = 0;
   for (std::size_t c = 0; c < count; ++c) {
-    if (!passes[c]) continue;
-    const double size = static_cast<double>(supporters[c].size()) + 1;
-    terms += std::min(0.5 * size * (size - 1), static_cast<double>(kExactTerms));
+    if (passes[c]) terms += termsOf(supporters[c].size());
   }
-  if (terms > kMaxDeviationTerms) {
-    throw InputError(
-        "Symmetry-Support filter (§3.3.4): the intrinsic deviations (Eq. 2) of the electors would take " +
-        formatCount(terms) + " pair distances, more than the " + formatCount(kMaxDeviationTerms) +
-        " the detection is bounded to (docs/cli.md: Limits): nearly every candidate pair supports every other "
-        "(a skeleton of many interchangeable branches); use a skeleton of the shape's limbs or a larger "
-        "support.fraction");
-  }
+  if (terms > kMaxDeviationTerms) throwDeviationBound(terms, false);
   for (std::size_t c = 0; c < count; ++c) {
     if (!passes[c]) continue;
     result.survivors.push_back(candidates[c]);

@@ -337,6 +337,24 @@ TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
   expectOneLineError(complete, 3, "complete30.tgf: refined at the spacing h = ");
   EXPECT_THAT(complete.err, HasSubstr("more than the 5000 the detection is bounded to"));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
+  // A star of 300 equal arms at a coarse spacing passes the support-test bound, and its support lists would have
+  // taken 10 s and 3 GB before the deviation bound refused it: now refused as the lists reach that bound.
+  std::string starNodes = "1 0 60 0\n";
+  std::string starBones;
+  for (int k = 0; k < 300; ++k) {
+    const double angle = 2 * std::numbers::pi * k / 300;
+    starNodes += std::to_string(k + 2) + " " + std::to_string(30 * std::cos(angle)) + " " +
+                 std::to_string(60 + 30 * std::sin(angle)) + " 0\n";
+    starBones += "1 " + std::to_string(k + 2) + "\n";
+  }
+  const fs::path planarStar = m_scratch / "star300.tgf";
+  writeText(planarStar, starNodes + "#\n" + starBones);
+  const auto started = std::chrono::steady_clock::now();
+  const RunResult wide =
+      detect({"--skeleton", planarStar.string(), "--any-skeleton", "--set", "refine.spacing=0.15", "--out", out()}, {},
+             kElephant);
+  expectOneLineError(wide, 3, "star300.tgf: Symmetry-Support filter (§3.3.4): the intrinsic deviations (Eq. 2)");
+  EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(60)) << "a sanity bound, not a timing";
   // A good skeleton made too dense by the spacing asked: the parameter is named (exit 2), not the skeleton.
   const RunResult dense = detect({"--skeleton", kSkeleton.string(), "--set", "refine.spacing=0.0001", "--out", out()});
   expectOneLineError(dense, 2, "refine.spacing: 0.0001 of the maximal path length (§3.1) would refine the skeleton");
