@@ -393,7 +393,7 @@ TEST_F(CliDetect, OutputThatIsAFolderFailsBeforeAnyWork) {
   const RunResult run = runSymskel(
       {"detect", "--cloud", kCloud.string(), "--skeleton", kSkeleton.string(), "--out", m_scratch.path().string()},
       m_scratch);
-  expectOneLineError(run, 1, "folder");
+  expectOneLineError(run, 2, "expected a file, found a folder");
   EXPECT_THAT(run.err, Not(HasSubstr("electors"))) << "no stage ran";
 }
 
