@@ -179,7 +179,7 @@ std::vector<ParamInfo> parameterTable() {
   t.push_back(intParam("skeleton.candidates", "skeletons", "—",
                        "contraction skeletons extracted with consecutive seeds; each is detected and one is kept "
                        "(skeleton.choice)",
-                       "— (one)", 1, 50, [](Params& p) -> int& { return p.extraction.candidates; }));
+                       "— (one)", 1, 20, [](Params& p) -> int& { return p.extraction.candidates; }));
   t.push_back(doubleParam("skeleton.agreement_radius", "× principal diagonal", "—",
                           "two detections agree on a sample whose partners lie within this", "—", 1e-4, 1,
                           [](Params& p) -> double& { return p.extraction.agreementRadius; }));

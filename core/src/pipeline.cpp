@@ -451,6 +451,19 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
                          std::to_string(kMaxDenseSamples) +
                          " (its eigensolver grows with the cube of the count); use fewer samples or the sparse path");
   }
+  if (!p.spectral.dense) {
+    const auto rows = static_cast<double>(scmSpan(sampleCount, p.scm));
+    const double wanted = std::min(static_cast<double>(std::max(p.spectral.eigenpairs, 1)) + 4, rows);
+    const double subspace = std::min(rows, std::max(2 * wanted + 1, 40.0));
+    if (rows * subspace * subspace > kMaxEigenWork) {
+      char work[32];
+      std::snprintf(work, sizeof work, "%.2g", rows * subspace * subspace);
+      throw ParameterError("spectral.eigenpairs: " + std::to_string(p.spectral.eigenpairs) + " eigenpairs of " +
+                           std::to_string(static_cast<long long>(rows)) + " samples give the eigensolver " + work +
+                           " operations a restart, more than the 3e+09 the detection is bounded to (docs/cli.md: "
+                           "Limits); use fewer eigenpairs or samples");
+    }
+  }
   Params withoutDense = p;
   withoutDense.scm.dense = false;
   withoutDense.spectral.dense = false;

@@ -355,6 +355,11 @@ TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
              kElephant);
   expectOneLineError(wide, 3, "star300.tgf: Symmetry-Support filter (§3.3.4): the intrinsic deviations (Eq. 2)");
   EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(60)) << "a sanity bound, not a timing";
+  // Parameters in range whose product is not: 500 eigenpairs of every point of the elephant as a sample ran for
+  // more than 20 s in the eigensolver; refused by its work bound (2,000 samples with 500 eigenpairs still run).
+  const RunResult eigen = detect({"--skeleton", kSkeleton.string(), "--set", "spectral.eigenpairs=500", "--set",
+                                  "sampling.count=10000000", "--out", out()});
+  expectOneLineError(eigen, 2, "spectral.eigenpairs: 500 eigenpairs of 6034 samples give the eigensolver");
   // A good skeleton made too dense by the spacing asked: the parameter is named (exit 2), not the skeleton.
   const RunResult dense = detect({"--skeleton", kSkeleton.string(), "--set", "refine.spacing=0.0001", "--out", out()});
   expectOneLineError(dense, 2, "refine.spacing: 0.0001 of the maximal path length (§3.1) would refine the skeleton");

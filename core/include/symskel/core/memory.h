@@ -16,6 +16,13 @@ namespace symskel::core {
 /// refuses more with a ParameterError.
 inline constexpr std::size_t kMaxDenseSamples = 4000;
 
+/// The most work the sparse eigensolver of the SFE (§3.6) may be given: the samples the SCM covers times the
+/// square of its Lanczos subspace, max(2 (spectral.eigenpairs + 4) + 1, 40). A restart costs about that many
+/// operations: at the default 20 eigenpairs any sample count up to 10⁶ stays below it, 500 eigenpairs of 2,000
+/// samples are 2·10⁹ (under a second), of 6,000 samples 6·10⁹ (minutes). The pipeline refuses more with a
+/// ParameterError naming spectral.eigenpairs.
+inline constexpr double kMaxEigenWork = 3e9;
+
 struct MemoryEstimate {
   std::uint64_t skeletonBytes = 0;  ///< the arrays over node pairs (grow with N²)
   std::uint64_t sampleBytes = 0;    ///< the arrays over sample pairs of the dense reference (grow with M²)
