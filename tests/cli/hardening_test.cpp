@@ -358,7 +358,8 @@ TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
   // Parameters in range whose product is not: 500 eigenpairs of every point of the elephant as a sample ran for
   // more than 20 s in the eigensolver; refused by its work bound (2,000 samples with 500 eigenpairs still run).
   const RunResult eigen = detect({"--skeleton", kSkeleton.string(), "--set", "spectral.eigenpairs=500", "--set",
-                                  "sampling.count=10000000", "--out", out()});
+                                  "sampling.count=10000000", "--out", out()},
+                                 {}, kElephant);
   expectOneLineError(eigen, 2, "spectral.eigenpairs: 500 eigenpairs of 6034 samples give the eigensolver");
   // A good skeleton made too dense by the spacing asked: the parameter is named (exit 2), not the skeleton.
   const RunResult dense = detect({"--skeleton", kSkeleton.string(), "--set", "refine.spacing=0.0001", "--out", out()});
