@@ -8,6 +8,7 @@
 #include "symskel/core/completion.h"
 #include "symskel/core/error.h"
 #include "symskel/core/hole_finding.h"
+#include "symskel/core/memory.h"
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/skeleton_extraction.h"
@@ -326,9 +327,32 @@ int runComplete(const ParsedOptions& options) {
     core::Pipeline pipeline;
     pipeline.setInputs(pipelineInputs);
     pipeline.setParams(params);
-    pipeline.setMemoryLimit(io::availableMemory());
+    // The completion's own arrays come after the detection's and grow with the cloud (core::kCompletionBytesPerPoint):
+    // they are set aside from the limit first, the detection checked against what remains.
+    const std::uint64_t limit = io::availableMemory();
+    const std::uint64_t completionBytes = core::kCompletionBytesPerPoint * cloud.size();
+    if (limit != 0 && completionBytes >= limit) {
+      throw InputError(cloudPath + ": " + std::to_string(cloud.size()) + " points: the completion needs about " +
+                       core::formatBytes(completionBytes) +
+                       " of memory besides the detection (the carried surface, its ICP and the completed cloud), " +
+                       core::availableText(limit) + "; use a subsampled cloud");
+    }
+    pipeline.setMemoryLimit(limit == 0 ? 0 : limit - completionBytes);
     // Through the point map: its pairs pair the hole's nodes and carry the surface (CompletionOptions).
-    detection = pipeline.run(&progress, core::Stage::PointMap);
+    // A refusal by the detection's memory check says what was set aside for the completion.
+    const auto withReserve = [&](const std::exception& error) {
+      const std::string message = error.what();
+      return message.find(" of memory, ") == std::string::npos
+                 ? message
+                 : message + " (after the " + core::formatBytes(completionBytes) + " the completion needs)";
+    };
+    try {
+      detection = pipeline.run(&progress, core::Stage::PointMap);
+    } catch (const ParameterError& error) {
+      throw ParameterError(withReserve(error));
+    } catch (const InputError& error) {
+      throw InputError(withReserve(error));
+    }
     if (detection.status == core::Status::Cancelled) {
       progress.finish();
       std::cerr << "symskel: cancelled; nothing written\n";

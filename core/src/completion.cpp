@@ -17,6 +17,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <queue>
 #include <string>
 #include <unordered_map>
@@ -417,6 +418,7 @@ CompletionInputs completionInputs(const PointCloud& cloud, const DetectionResult
   in.symmetricPairs = &detection.votes->symmetricPairs;
   in.axisNodes = &detection.votes->axisNodes;
   in.geodesics = &detection.skeleton->geodesics;
+  in.cloudIndex = detection.surface->cloudIndex.get();
   if (detection.pointMap && detection.sampling &&
       detection.pointMap->partnerNode.size() == detection.sampling->sampleNode.size()) {
     in.sampleNodes = &detection.sampling->sampleNode;
@@ -443,7 +445,9 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
   const SkeletonData data = prepare(in, options);
   const std::vector<Vec3>& nodes = *data.nodes;
   const Eigen::MatrixXd& g = *data.geodesics;
-  const PointIndex index(points);
+  std::optional<PointIndex> ownIndex;
+  if (in.cloudIndex == nullptr) ownIndex.emplace(points);
+  const PointIndex& index = in.cloudIndex != nullptr ? *in.cloudIndex : *ownIndex;
   const bool normals = in.cloud->hasNormals();
   std::vector<int> everyPoint(points.size());
   std::iota(everyPoint.begin(), everyPoint.end(), 0);

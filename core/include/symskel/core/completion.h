@@ -70,6 +70,9 @@ struct CompletionInputs {
   /// point map fitted at its nodes (CompletionOptions::mappedTransport), not along the skeleton.
   const std::vector<int>* samples = nullptr;
   const PointMapResult* pointMap = nullptr;
+  /// A kd-tree over cloud->points, or null (built): the pipeline's (SurfaceStage::cloudIndex), which a large cloud
+  /// would otherwise have built twice (its memory and its time).
+  const PointIndex* cloudIndex = nullptr;
   const Eigen::MatrixXd* geodesics = nullptr;  ///< #N by #N skeleton geodesics, or null (computed)
   double spacing = 0;                          ///< node spacing h (RefinedSkeleton::spacing); 0: the mean edge length
   double maxPathLength = 0;                    ///< maximal geodesic distance between nodes; 0: computed

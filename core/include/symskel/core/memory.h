@@ -16,6 +16,11 @@ namespace symskel::core {
 /// refuses more with a ParameterError.
 inline constexpr std::size_t kMaxDenseSamples = 4000;
 
+/// What the completion (§4.6) needs besides the detection, per point of the cloud, at most: every point carried
+/// over (a hole that covers the shape), the ICP's moved copy and correspondences, and the completed cloud written.
+/// Measured 122 bytes a point on 1M points with every point carried (docs/cli.md: Large inputs and memory).
+inline constexpr std::uint64_t kCompletionBytesPerPoint = 130;
+
 /// The most work the sparse eigensolver of the SFE (§3.6) may be given: the samples the SCM covers times the
 /// square of its Lanczos subspace, max(2 (spectral.eigenpairs + 4) + 1, 40). A restart costs about that many
 /// operations: at the default 20 eigenpairs any sample count up to 10⁶ stays below it, 500 eigenpairs of 2,000
