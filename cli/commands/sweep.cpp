@@ -301,6 +301,22 @@ void checkOutputFolder(const fs::path& folder, bool force) {
                         ": the folder is not empty; choose a new folder or pass --force to overwrite the sweep's "
                         "files in it");
     }
+    // The files the sweep replaces, checked as every command checks its outputs (a FIFO, a device, a folder or
+    // a dangling link of that name: exit 2), before hours of runs and not after them.
+    const auto checkExisting = [&](const fs::path& path) {
+      if (fs::symlink_status(path, error).type() != fs::file_type::not_found) checkOutputPath(path.string(), {}, "out");
+    };
+    for (const char* name : {"runs.csv", "summary.csv", "sweep.md"}) checkExisting(folder / name);
+    const fs::path plots = folder / "plots";
+    if (fs::symlink_status(plots, error).type() != fs::file_type::not_found) {
+      if (!fs::is_directory(plots, error)) {
+        throw UsageError("--out " + folder.string() + ": " + plots.string() + " exists and is not a folder");
+      }
+      for (const fs::directory_entry& entry : fs::directory_iterator(plots, error)) {
+        const std::string extension = entry.path().extension().string();
+        if (extension == ".png" || extension == ".svg" || extension == ".csv") checkExisting(entry.path());
+      }
+    }
     return;
   }
   const fs::path parent = folder.parent_path();
@@ -1071,14 +1087,18 @@ int runSweep(const ParsedOptions& options) {
     throw OutputError("cannot create --out " + config.outDir.string() + ": " + error.message());
   }
   const fs::path plotDir = config.outDir / "plots";
-  io::writeFileAtomically(
-      config.outDir / "runs.csv", [&](std::ostream& out) { writeRunsCsv(out, config, records); }, protectedInputs);
-  io::writeFileAtomically(
-      config.outDir / "summary.csv", [&](std::ostream& out) { writeSummaryCsv(out, config, groups); }, protectedInputs);
   std::ostringstream markdown;
   writeMarkdown(markdown, config, groups, wallSeconds);
+  io::OutputGroup outputs;  // the three tables all new or none
   io::writeFileAtomically(
-      config.outDir / "sweep.md", [&](std::ostream& out) { out << markdown.str(); }, protectedInputs);
+      config.outDir / "runs.csv", [&](std::ostream& out) { writeRunsCsv(out, config, records); }, protectedInputs,
+      &outputs);
+  io::writeFileAtomically(
+      config.outDir / "summary.csv", [&](std::ostream& out) { writeSummaryCsv(out, config, groups); }, protectedInputs,
+      &outputs);
+  io::writeFileAtomically(
+      config.outDir / "sweep.md", [&](std::ostream& out) { out << markdown.str(); }, protectedInputs, &outputs);
+  outputs.commit();
   std::size_t plotCount = 0;
   if (thresholds.size() >= 2) {  // at least one run was scored
     fs::create_directory(plotDir, error);

@@ -13,6 +13,8 @@
 #include <tuple>
 #include <vector>
 
+#include <sys/stat.h>
+
 namespace symskel::cli::test {
 namespace {
 
@@ -140,6 +142,25 @@ TEST(CliSweepOptions, RefusesANonEmptyFolderUnlessForced) {
   EXPECT_EQ(readCsv(folder / "runs.csv").size(), 2U) << "the rest pose and pose 1";
   EXPECT_EQ(readText(folder / "notes.txt"), "keep me\n");
   EXPECT_TRUE(forced.out.empty()) << "--quiet";
+}
+
+// The sweep's own files in a forced folder are checked as every output is, before the runs: a FIFO or a dangling
+// link of that name used to fail with exit 1 after the work, one table already replaced.
+TEST(CliSweepOptions, OutputsThatAreNotRegularFilesAreRefusedBeforeTheRuns) {
+  const ScratchDir scratch;
+  const fs::path folder = scratch / "taken";
+  fs::create_directories(folder / "plots");
+  writeText(folder / "summary.csv", "old\n");
+  ASSERT_EQ(::mkfifo((folder / "runs.csv").c_str(), 0600), 0);
+  const std::vector<std::string> arguments = {"sweep",    "--out",         folder.string(), "--quick", "--shapes",
+                                              "humanoid", "--experiments", "poses",         "--force", "--quiet"};
+  const RunResult fifo = runSymskel(arguments, scratch);
+  expectOneLineError(fifo, 2, "runs.csv: is a FIFO (named pipe), expected a regular file");
+  EXPECT_EQ(readText(folder / "summary.csv"), "old\n");
+  fs::remove(folder / "runs.csv");
+  fs::create_symlink(scratch / "nowhere" / "x.png", folder / "plots" / "rate.png");
+  expectOneLineError(runSymskel(arguments, scratch), 2, "rate.png: is a symbolic link to");
+  EXPECT_EQ(readText(folder / "summary.csv"), "old\n");
 }
 
 TEST(CliSweepOptions, BadOptionsGiveExitTwoAndOneLine) {
