@@ -58,6 +58,12 @@ ParsedOptions parseOptions(std::span<const std::string> arguments, const std::ve
     if (equals != std::string::npos) {
       options.add(name, argument.substr(equals + 1));
     } else if (i + 1 < arguments.size()) {
+      // "--out --quiet": the value forgotten, the next option taken for it (and a file of that name written).
+      const std::string& next = arguments[i + 1];
+      if (next.compare(0, 2, "--") == 0) {
+        throw UsageError("option --" + name + " needs a value (" + spec->valueName + "), found the option '" + next +
+                         "' (a value that starts with '--' is given as --" + name + "=" + next + ")");
+      }
       options.add(name, arguments[++i]);
     } else {
       throw UsageError("option --" + name + " needs a value (" + spec->valueName + ")");

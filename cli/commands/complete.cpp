@@ -245,7 +245,7 @@ int runComplete(const ParsedOptions& options) {
   if (!listOnly) checkNewOutput(outPath, inputs, "out", force);
   if (reportPath && !listOnly) {
     checkNewOutput(*reportPath, inputs, "report", force);
-    if (sameFile(outPath, *reportPath)) throw UsageError("--out and --report name the same file");
+    if (sameFile(outPath, *reportPath)) throw UsageError("--out and --report name the same file " + outPath);
   }
 
   io::CloudReadOptions readOptions;

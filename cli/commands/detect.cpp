@@ -169,7 +169,7 @@ int runDetect(const ParsedOptions& options) {
   checkOutputPath(files.outPath, protectedInputs, "out");
   if (files.labelsPath) {
     checkOutputPath(*files.labelsPath, protectedInputs, "labels");
-    if (sameFile(files.outPath, *files.labelsPath)) throw UsageError("--out and --labels name the same file");
+    if (sameFile(files.outPath, *files.labelsPath)) throw UsageError("--out and --labels name the same file " + files.outPath);
     std::string extension = fs::path(*files.labelsPath).extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -230,8 +230,13 @@ int runDetect(const ParsedOptions& options) {
     summary.keptNodes = inputs->skeleton.nodeCount();
   }
 
-  // Several components are reported by the pipeline, with the flag that repairs them.
-  if (!options.has("any-skeleton") && (keepLargest || componentCount(inputs->skeleton) <= 1) &&
+  // Several components are reported by the pipeline, with the flag that repairs them; so are nodes that all lie at
+  // one point, which no flag runs (its message, not this one's "--any-skeleton runs anyway").
+  const auto span = [](const core::BoundingBox& box) { return (box.max - box.min).maxCoeff(); };
+  const bool hasLength =
+      !inputs->cloud.points.empty() && !inputs->skeleton.nodes.empty() &&
+      span(core::boundingBox(inputs->skeleton.nodes)) > 1e-9 * span(core::boundingBox(inputs->cloud.points));
+  if (!options.has("any-skeleton") && hasLength && (keepLargest || componentCount(inputs->skeleton) <= 1) &&
       core::skeletonForeignToCloud(inputs->skeleton, inputs->cloud.points)) {
     // Another shape's skeleton, or one in other units, runs to a plausible-looking result that means nothing.
     const core::BoundingBox cloudBox = core::boundingBox(inputs->cloud.points);

@@ -33,7 +33,7 @@ int runSkeletonize(const ParsedOptions& options) {
     throw UsageError("--out " + outPath + ": " + problem);
   if (mapPath) {
     checkOutputPath(*mapPath, inputs, "map");
-    if (sameFile(outPath, *mapPath)) throw UsageError("--out and --map name the same file");
+    if (sameFile(outPath, *mapPath)) throw UsageError("--out and --map name the same file " + outPath);
   }
   const core::Params params = resolveParams(options);
   io::CloudReadOptions readOptions;

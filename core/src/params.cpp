@@ -519,9 +519,12 @@ void setParameter(Params& params, const ParamInfo& info, const ParamValue& value
   auto checkRange = [&](double v) {
     if (!(v >= info.min && v <= info.max)) {
       // The shortest form that reads back exactly: 1.0000001 must not show as the bound 1 it exceeds.
+      // Whole numbers in full ([2, 10000000], not [2, 1e+07]).
       auto exact = [](double x) {
         std::array<char, 32> text{};
-        const auto end = std::to_chars(text.data(), text.data() + text.size(), x).ptr;
+        const auto end = x == std::floor(x) && std::abs(x) < 1e15
+                             ? std::to_chars(text.data(), text.data() + text.size(), static_cast<long long>(x)).ptr
+                             : std::to_chars(text.data(), text.data() + text.size(), x).ptr;
         return std::string(text.data(), end);
       };
       throw fail("value " + exact(v) + " is outside [" + exact(info.min) + ", " + exact(info.max) + "]");
@@ -546,7 +549,9 @@ void setParameter(Params& params, const ParamInfo& info, const ParamValue& value
     case ParamType::Choice:
       if (!std::holds_alternative<std::string>(value) ||
           std::find(info.choices.begin(), info.choices.end(), std::get<std::string>(value)) == info.choices.end()) {
-        throw fail("expected one of its choices");
+        std::string list;
+        for (const auto& c : info.choices) list += (list.empty() ? "" : ", ") + c;
+        throw fail("expected one of: " + list);
       }
       break;
   }
