@@ -28,6 +28,9 @@ namespace {
 using SparseMatrix = Eigen::SparseMatrix<double>;
 using Triplet = Eigen::Triplet<double>;
 
+/// The contraction's factor work per n^1.5 from which a cloud is called a filled volume: surface samples measured
+/// 90-300 (the elephant, spheres, tori), a filled cube of 10,000 points 3,000.
+constexpr double kVolumeLikeWork = 1000;
 /// Bound on |cot| of a 1-ring angle: contracted triangles degenerate to slivers, whose cotangents blow up.
 constexpr double kMaxCotangent = 1e3;
 /// cos of the largest angle a ring triangle may have and still give cotangent weights (150°).
@@ -326,9 +329,19 @@ ContractionOutcome contract(const std::vector<Vec3>& start, const Rings& rings, 
         std::ostringstream what;
         what << std::setprecision(2) << "skeleton extraction: the contraction of " << n
              << " points would factorise a system of " << work << " operations per step, more than the "
-             << kMaxContractionWork
-             << " it is bounded to (docs/cli.md: Limits): the cloud looks like a filled volume, not a surface "
-                "(Cao et al. contract surface samples); give a skeleton, or a lower skeleton.max_points";
+             << kMaxContractionWork << " it is bounded to (docs/cli.md: Limits): ";
+        // The factor's work grows with about n^1.5 for surface samples (a few hundred times that for limbs and
+        // for closed round surfaces) and with n² for a filled volume (thousands of times n^1.5).
+        const double points = static_cast<double>(n);
+        if (work >= kVolumeLikeWork * points * std::sqrt(points)) {
+          what << "the cloud looks like a filled volume, not a surface (Cao et al. contract surface samples); give "
+                  "a skeleton, or a lower skeleton.max_points";
+        } else {
+          const double fitting = points * std::pow(kMaxContractionWork / work, 2.0 / 3.0);
+          what << "a closed, rounded surface (a ball, a torus) fills the factorisation more than limbs do; give a "
+                  "skeleton, or skeleton.max_points="
+               << std::setprecision(0) << std::fixed << std::floor(fitting / 1000) * 1000 << " or fewer";
+        }
         throw InputError(what.str());
       }
     }

@@ -327,6 +327,20 @@ TEST(SkeletonExtraction, RefusesAFilledVolumeBeforeFactorisingIt) {
   }
   // Surface samples of the same count contract as before.
   EXPECT_EQ(extractSkeleton(testing::makeHumanoid(shapeOptions(1)).cloud.points).status, Status::Ok);
+  // A sphere's surface of 30,000 points is beyond the bound too, but it is a surface: said so, with a point count
+  // that fits (it used to be called a filled volume).
+  std::normal_distribution<double> gauss;
+  std::vector<Vec3> sphere;
+  for (int i = 0; i < 30000; ++i) sphere.push_back(Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized());
+  try {
+    (void)extractSkeleton(sphere);
+    ADD_FAILURE() << "no InputError for the sphere";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.find("filled volume"), std::string::npos) << message;
+    EXPECT_NE(message.find("a closed, rounded surface"), std::string::npos) << message;
+    EXPECT_NE(message.find("skeleton.max_points="), std::string::npos) << message;
+  }
 }
 
 TEST(SkeletonExtraction, KeepsTheLargestPieceOfASplitCloud) {
