@@ -7,6 +7,7 @@
 #include "symskel/io/labelled_cloud.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/memory.h"
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/skeleton_extraction.h"
@@ -169,7 +170,8 @@ int runDetect(const ParsedOptions& options) {
   checkOutputPath(files.outPath, protectedInputs, "out");
   if (files.labelsPath) {
     checkOutputPath(*files.labelsPath, protectedInputs, "labels");
-    if (sameFile(files.outPath, *files.labelsPath)) throw UsageError("--out and --labels name the same file " + files.outPath);
+    if (sameFile(files.outPath, *files.labelsPath))
+      throw UsageError("--out and --labels name the same file " + files.outPath);
     std::string extension = fs::path(*files.labelsPath).extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -192,6 +194,13 @@ int runDetect(const ParsedOptions& options) {
   std::vector<std::array<int, 3>> triangles;  // a mesh's faces: the level-set skeleton's geodesics run on them
   inputs->cloud = io::readPointCloud(files.cloudPath, readOptions, files.skeletonPath.empty() ? &triangles : nullptr);
   if (files.skeletonPath.empty()) {
+    // The detection on the whole cloud comes after the extraction; what of it grows with the cloud is checked
+    // first, so that a cloud too large for the memory is refused before seconds of extraction, not after.
+    const std::size_t samples =
+        std::min<std::size_t>(static_cast<std::size_t>(std::max(params.sampling.sampleCount, 0)), inputs->cloud.size());
+    core::checkDetectionMemory(core::estimateDetectionMemory(0, samples, params, inputs->cloud.size()),
+                               io::availableMemory(), 0, false, samples, files.cloudPath, inputs->cloud.size(),
+                               files.cloudPath);
     // No skeleton given: extract candidates (Cao et al. 2010's contraction with several seeds, and the level-set
     // skeleton, on a mesh's edges where the file has faces) and keep the one whose map is most trusted
     // (skeleton_choice.h); its point -> node map serves the SDF and the SCM.

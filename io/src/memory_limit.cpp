@@ -54,8 +54,9 @@ std::optional<std::uint64_t> cgroupRoom(const char* limitPath, const char* usage
 }
 
 /// The room left under the address-space limit (RLIMIT_AS, `ulimit -v`): the limit less the process's virtual size
-/// now, less what each thread reserves without using it yet (its stack and the C library's arena for it, some
-/// 72 MB a thread): an allocation beyond that fails however much memory the machine has.
+/// now, less what each thread still to be started reserves (its stack and the C library's arena for it, some
+/// 72 MB a thread; as many threads as cores, this one among them): an allocation beyond that fails however
+/// much memory the machine has.
 std::optional<std::uint64_t> addressSpaceRoom() {
   rlimit limit{};
   if (getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return std::nullopt;
@@ -63,8 +64,20 @@ std::optional<std::uint64_t> addressSpaceRoom() {
   std::uint64_t pages = 0;
   if (!(statm >> pages)) pages = 0;
   const std::uint64_t used = pages * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
+  // Threads that exist already are in the virtual size; only those still to come (the parallel regions' workers,
+  // one per core) are reserved for.
+  unsigned threads = 1;
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("Threads:", 0) == 0) {
+      threads = static_cast<unsigned>(std::max(1L, std::strtol(line.c_str() + 8, nullptr, 10)));
+      break;
+    }
+  }
+  const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+  const unsigned toCome = cores > threads ? cores - threads : 0;  // a parallel region's team: this thread + workers
   const std::uint64_t perThread = std::uint64_t{72} << 20;
-  const std::uint64_t reserved = used + perThread * std::max(1U, std::thread::hardware_concurrency());
+  const std::uint64_t reserved = used + perThread * toCome;
   const auto cap = static_cast<std::uint64_t>(limit.rlim_cur);
   return cap > reserved ? cap - reserved : core::kNoMemoryLeft;
 }

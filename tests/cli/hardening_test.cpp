@@ -278,7 +278,7 @@ TEST_F(CliHardening, TheAddressSpaceLimitIsHonouredWithAMessageNotAnAbort) {
 // "1 bytes available" (the sentinel that stands for none, 0 meaning no limit).
 TEST_F(CliHardening, AnAddressSpaceLimitThatLeavesNothingSaysSo) {
   if (kSanitized) GTEST_SKIP() << "a sanitizer build cannot run under ulimit -v";
-  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", out()}, addressSpaceLimit(100000));
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", out()}, addressSpaceLimit(50000));
   expectOneLineError(run, 3, "none left under the process's limits (ulimit -v");
   EXPECT_THAT(run.err, Not(HasSubstr("1 bytes")));
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
