@@ -124,8 +124,9 @@ int main(int argc, char** argv) {
     cli::printError(error.what());
     return cli::kExitInput;
   } catch (const std::bad_alloc&) {
-    cli::printError("out of memory (the limit of this process: ulimit -v, the cgroup's memory.max or "
-                    "SYMSKEL_MEMORY_LIMIT, or the machine's memory)");
+    cli::printError(
+        "out of memory (the limit of this process: ulimit -v, the cgroup's memory.max or "
+        "SYMSKEL_MEMORY_LIMIT, or the machine's memory)");
     return cli::kExitFailure;
   } catch (const std::exception& error) {  // OutputError, other symskel::Error, anything from the libraries
     cli::printError(error.what());
