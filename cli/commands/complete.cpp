@@ -366,7 +366,7 @@ int runComplete(const ParsedOptions& options) {
     const std::vector<core::FoundHole> found = core::findHoles(cloud, detection);
     if (listOnly) {
       progress.finish();
-      std::cout << found.size() << (found.size() == 1 ? " hole" : " holes") << " found in " << cloudPath
+      std::cout << found.size() << (found.size() == 1 ? " hole" : " holes") << " found in " << terminalSafe(cloudPath)
                 << " (largest first; after each --hole argument, how many points lack their mirror image):\n";
       for (const core::FoundHole& hole : found) {
         std::cout << "--hole " << sphereText(hole) << "    # " << hole.witnesses.size() << " points\n";
@@ -382,7 +382,7 @@ int runComplete(const ParsedOptions& options) {
     }
     if (found.empty() && coreHoles.empty()) {
       progress.finish();
-      std::cerr << "symskel: " << cloudPath
+      std::cerr << "symskel: " << terminalSafe(cloudPath)
                 << ": no hole found (every part's mirror image is present); nothing written\n";
       return kExitOk;
     }

@@ -1113,10 +1113,11 @@ int runSweep(const ParsedOptions& options) {
     }
   }
   if (!config.quiet) {
-    std::cout << markdown.str() << "\nwrote " << (config.outDir / "runs.csv").string() << ", "
-              << (config.outDir / "summary.csv").string() << ", " << (config.outDir / "sweep.md").string() << " and "
-              << plotCount << " plots in " << plotDir.string() << " (PNG, SVG, CSV); " << records.size() << " runs in "
-              << fixed(wallSeconds, 0) << " s\n";
+    std::cout << terminalSafe(markdown.str() + "\nwrote " + (config.outDir / "runs.csv").string() + ", " +
+                              (config.outDir / "summary.csv").string() + ", " + (config.outDir / "sweep.md").string() +
+                              " and " + std::to_string(plotCount) + " plots in " + plotDir.string() +
+                              " (PNG, SVG, CSV); " + std::to_string(records.size()) + " runs in " +
+                              fixed(wallSeconds, 0) + " s\n");
   }
   return kExitOk;
 }

@@ -1,10 +1,13 @@
 #include "symskel/core/skeleton_choice.h"
 
 #include "symskel/core/error.h"
+#include "symskel/core/memory.h"
 #include "symskel/core/skeleton_graph.h"
 #include "symskel/core/skeleton_levelset.h"
 #include "symskel/core/skeleton_mcf.h"
 
+#include <algorithm>
+#include <string>
 #include <string_view>
 
 namespace symskel::core {
@@ -83,6 +86,17 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
                               std::uint64_t memoryLimit, const std::vector<std::array<int, 3>>* triangles) {
   const SkeletonExtractionOptions& options = params.extraction;
   if (options.agreementRadius <= 0) throw ParameterError("skeleton.agreement_radius: expected a positive value");
+  // The extraction's memory, before any of it: it is not the detection's, which the pipeline checks later.
+  const std::size_t contracted = options.maxPoints > 0
+                                     ? std::min<std::size_t>(cloud.size(), static_cast<std::size_t>(options.maxPoints))
+                                     : cloud.size();
+  const std::uint64_t need = (std::uint64_t{16} << 20) + std::uint64_t{110} * cloud.size() +
+                             kExtractionBytesPerPoint * static_cast<std::uint64_t>(contracted);
+  if (memoryLimit != 0 && need > memoryLimit) {
+    throw InputError("skeleton extraction: contracting " + std::to_string(contracted) + " of its " +
+                     std::to_string(cloud.size()) + " points needs about " + formatBytes(need) + " of memory, " +
+                     availableText(memoryLimit) + "; give a skeleton (--skeleton) or a lower skeleton.max_points");
+  }
   const bool choosing = options.candidates + (options.levelSet ? 1 : 0) > 1;
   PartSink extractionSink(sink, 0.0, choosing ? 0.4 : 1.0);
   if (!choosing) {

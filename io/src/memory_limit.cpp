@@ -112,7 +112,11 @@ std::uint64_t parseMemorySize(std::string_view text, std::string_view what) {
     return bad();
   }
   const double bytes = value * factor;
-  if (bytes < 1 || bytes > 1e18) return bad();
+  if (bytes > 1e18) {
+    throw ParameterError(std::string(what) + ": " + std::string(text.substr(0, 40)) +
+                         " is more memory than any machine has (at most 1e18 bytes, about 888P)");
+  }
+  if (bytes < 1) return bad();
   return static_cast<std::uint64_t>(bytes);
 }
 

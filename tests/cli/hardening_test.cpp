@@ -284,6 +284,18 @@ TEST_F(CliHardening, AnAddressSpaceLimitThatLeavesNothingSaysSo) {
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
 }
 
+// SYMSKEL_MEMORY_LIMIT bounds the skeleton extraction too (it ran to 100 MB under a 10M limit, its candidates'
+// detections then failing their own checks one by one): checked before it starts.
+TEST_F(CliHardening, TheMemoryLimitBoundsTheSkeletonExtraction) {
+  const RunResult run =
+      runSymskelIn("export SYMSKEL_MEMORY_LIMIT=20M",
+                   {"skeletonize", "--cloud", kElephant.string(), "--out", (m_scratch / "s.cg").string(), "--quiet"},
+                   m_scratch, kHang);
+  expectOneLineError(run, 3, "elephant.obj: skeleton extraction: contracting 6034 of its 6034 points needs about");
+  EXPECT_THAT(run.err, HasSubstr("20 MB available"));
+  EXPECT_FALSE(fs::exists(m_scratch / "s.cg"));
+}
+
 // ---- 4. bounded reads -----------------------------------------------------------------------------------------
 
 TEST_F(CliHardening, FifosAndDevicesAsInputsAreRefusedWithoutWaiting) {
@@ -414,6 +426,21 @@ TEST_F(CliHardening, ControlCharactersInMessagesAreEscaped) {
   expectOneLineError(excerpt, 3, "bad.xyz:2: ");
   EXPECT_THAT(excerpt.err, HasSubstr("\\x7f\\x9b\\xc2\\x9b\\xff\xc3\xa9"));
   EXPECT_FALSE(hasRawControls(excerpt.err));
+  // A successful run's summary names its files (on stderr with --out -; on stdout otherwise), and the holes list:
+  // ESC, BEL, a lone 8-bit CSI and the right-to-left override U+202E escaped there too.
+  const fs::path oddCloud = m_scratch / "n\x1b[31m\x07\x9bx\xe2\x80\xae.obj";
+  fs::copy_file(kElephant, oddCloud);
+  const RunResult summary =
+      runSymskel({"detect", "--cloud", oddCloud.string(), "--skeleton", kSkeleton.string(), "--out", "-"}, m_scratch);
+  ASSERT_EQ(summary.exitCode, 0) << summary.err;
+  EXPECT_THAT(summary.err, HasSubstr("n\\x1b[31m\\x07\\x9bx\\xe2\\x80\\xae.obj: 6034 points"));
+  EXPECT_FALSE(hasRawControls(summary.err));
+  EXPECT_THAT(summary.err, Not(HasSubstr("\xe2\x80\xae")));
+  const RunResult holes = runSymskel(
+      {"complete", "--cloud", oddCloud.string(), "--skeleton", kSkeleton.string(), "--holes", "list"}, m_scratch);
+  ASSERT_EQ(holes.exitCode, 0) << holes.err;
+  EXPECT_THAT(holes.out, HasSubstr("n\\x1b[31m\\x07\\x9bx"));
+  EXPECT_FALSE(hasRawControls(holes.out));
 }
 
 // ---- 7. one run's outputs as one commit -------------------------------------------------------------------

@@ -25,13 +25,21 @@ TEST(MemoryLimit, ParsesSizesWithUnits) {
   EXPECT_EQ(parseMemorySize(" 2GiB ", "x"), 2 * kKiB * kKiB * kKiB);
   EXPECT_EQ(parseMemorySize("3gb", "x"), 3 * kKiB * kKiB * kKiB);
   EXPECT_EQ(parseMemorySize("1T", "x"), kKiB * kKiB * kKiB * kKiB);
-  for (const char* bad : {"", "G", "x", "-1G", "1X", "0", "1e30", "nan", "1 G B"}) {
+  for (const char* bad : {"", "G", "x", "-1G", "1X", "0", "nan", "1 G B"}) {
     try {
       (void)parseMemorySize(bad, "SYMSKEL_MEMORY_LIMIT");
       ADD_FAILURE() << "accepted '" << bad << "'";
     } catch (const ParameterError& error) {
       EXPECT_EQ(std::string(error.what()).rfind("SYMSKEL_MEMORY_LIMIT: expected a memory size", 0), 0u) << error.what();
     }
+  }
+  // A size no machine has is said to be that, not a malformed size.
+  try {
+    (void)parseMemorySize("1e30", "SYMSKEL_MEMORY_LIMIT");
+    ADD_FAILURE() << "accepted 1e30";
+  } catch (const ParameterError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("SYMSKEL_MEMORY_LIMIT: 1e30 is more memory than any machine has", 0), 0u)
+        << error.what();
   }
 }
 

@@ -21,6 +21,13 @@ inline constexpr std::size_t kMaxDenseSamples = 4000;
 /// Measured 122 bytes a point on 1M points with every point carried (docs/cli.md: Large inputs and memory).
 inline constexpr std::uint64_t kCompletionBytesPerPoint = 130;
 
+/// What the skeleton extraction needs per point it contracts (at most skeleton.max_points of the cloud): the
+/// 1-rings, the Laplacian's normal matrix and its LDLᵀ factor, the thinning, and the candidates' detections on
+/// those points; besides 16 MB and 110 bytes a point of the cloud. The factor fills in faster than the points
+/// grow: measured 1.8 kB a point at 6,000 points, 2.0 at 10,000, 2.4 at 20,000 and 3.2 at 30,000 (the default
+/// skeleton.max_points; docs/cli.md: Large inputs and memory).
+inline constexpr std::uint64_t kExtractionBytesPerPoint = 3300;
+
 /// The most work the sparse eigensolver of the SFE (§3.6) may be given: the samples the SCM covers times the
 /// square of its Lanczos subspace, max(2 (spectral.eigenpairs + 4) + 1, 40). A restart costs about that many
 /// operations: at the default 20 eigenpairs any sample count up to 10⁶ stays below it, 500 eigenpairs of 2,000
