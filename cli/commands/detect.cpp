@@ -241,11 +241,8 @@ int runDetect(const ParsedOptions& options) {
 
   // Several components are reported by the pipeline, with the flag that repairs them; so are nodes that all lie at
   // one point, which no flag runs (its message, not this one's "--any-skeleton runs anyway").
-  const auto span = [](const core::BoundingBox& box) { return (box.max - box.min).maxCoeff(); };
-  const bool hasLength =
-      !inputs->cloud.points.empty() && !inputs->skeleton.nodes.empty() &&
-      span(core::boundingBox(inputs->skeleton.nodes)) > 1e-9 * span(core::boundingBox(inputs->cloud.points));
-  if (!options.has("any-skeleton") && hasLength && (keepLargest || componentCount(inputs->skeleton) <= 1) &&
+  if (!options.has("any-skeleton") && core::skeletonHasLength(inputs->skeleton, inputs->cloud.points) &&
+      (keepLargest || componentCount(inputs->skeleton) <= 1) &&
       core::skeletonForeignToCloud(inputs->skeleton, inputs->cloud.points)) {
     // Another shape's skeleton, or one in other units, runs to a plausible-looking result that means nothing.
     const core::BoundingBox cloudBox = core::boundingBox(inputs->cloud.points);

@@ -18,7 +18,22 @@ namespace {
 
 std::uint64_t squared(std::size_t n) { return static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(n); }
 
+// The linear parts of the detection (see the header for where the constants come from).
+constexpr std::uint64_t kFixed = 16ull << 20;
+constexpr std::uint64_t kPerPoint = 110;
+
 }  // namespace
+
+LanczosSize sfeLanczosSize(std::uint64_t rows, int eigenpairs) {
+  LanczosSize size;
+  size.wanted = std::min<std::uint64_t>(static_cast<std::uint64_t>(std::max(eigenpairs, 1)) + 4, rows);
+  size.subspace = std::min<std::uint64_t>(rows, std::max<std::uint64_t>(2 * size.wanted + 1, 40));
+  return size;
+}
+
+std::uint64_t estimateExtractionMemory(std::size_t points, std::size_t contracted) {
+  return kFixed + kPerPoint * points + kExtractionBytesPerPoint * static_cast<std::uint64_t>(contracted);
+}
 
 MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, const Params& params,
                                        std::size_t points) {
@@ -32,20 +47,15 @@ MemoryEstimate estimateDetectionMemory(std::size_t nodes, std::size_t samples, c
   // The SCM and the spectral analysis cover at most scm.max_samples of them.
   const std::size_t covered = scmSpan(samples, params.scm);
   estimate.sampleBytes = squared(covered) * perSamplePair;
-  // The sparse eigensolver (§3.6): restarted Lanczos on `covered` rows for n + 4 eigenpairs (the tie look-ahead)
-  // in a subspace of max(2 (n + 4) + 1, 40) vectors, as core/src/spectral.cpp calls Spectra. Its basis and the
+  // The sparse eigensolver (§3.6): restarted Lanczos on `covered` rows (sfeLanczosSize). Its basis and the
   // basis rotated at a restart (2 × rows × subspace), the projected matrix and its QR factor (2 × subspace²),
   // the eigenvectors returned and their copy in the SFE (2 × rows × (n + 4)), doubles.
   if (!params.spectral.dense && covered > 0) {
     const std::uint64_t rows = covered;
-    const std::uint64_t wanted =
-        std::min<std::uint64_t>(static_cast<std::uint64_t>(std::max(params.spectral.eigenpairs, 1)) + 4, rows);
-    const std::uint64_t subspace = std::min<std::uint64_t>(rows, std::max<std::uint64_t>(2 * wanted + 1, 40));
+    const auto [wanted, subspace] = sfeLanczosSize(rows, params.spectral.eigenpairs);
     estimate.spectralBytes = 8 * (2 * rows * subspace + 2 * subspace * subspace + 2 * rows * wanted);
   }
   // The linear parts (see the header for where the constants come from).
-  constexpr std::uint64_t kFixed = 16ull << 20;
-  constexpr std::uint64_t kPerPoint = 110;
   constexpr std::uint64_t kPerFirstSample = 1500;
   constexpr std::uint64_t kPerFurtherSample = 700;
   constexpr std::size_t kFirstSamples = 100000;

@@ -115,11 +115,11 @@ void validateCloud(const PointCloud& cloud, const std::string& name) {
 /// geodesic is 0, and the detection would report a result that means nothing (issue 25, item 8). Refused even
 /// where a foreign skeleton is allowed (--any-skeleton).
 void checkSkeletonHasLength(const PipelineInputs& in) {
+  if (skeletonHasLength(in.skeleton, in.cloud.points)) return;
   const BoundingBox cloud = boundingBox(in.cloud.points);
   const BoundingBox bones = boundingBox(in.skeleton.nodes);
   const double cloudSpan = (cloud.max - cloud.min).maxCoeff();
   const double skeletonSpan = (bones.max - bones.min).maxCoeff();
-  if (skeletonSpan > 1e-9 * cloudSpan) return;
   char text[64];
   std::snprintf(text, sizeof text, "%.3g against the cloud's %.3g", skeletonSpan, cloudSpan);
   throw InputError(in.skeletonName + ": all " + std::to_string(in.skeleton.nodeCount()) +
@@ -453,8 +453,8 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   }
   if (!p.spectral.dense) {
     const auto rows = static_cast<double>(scmSpan(sampleCount, p.scm));
-    const double wanted = std::min(static_cast<double>(std::max(p.spectral.eigenpairs, 1)) + 4, rows);
-    const double subspace = std::min(rows, std::max(2 * wanted + 1, 40.0));
+    const auto subspace =
+        static_cast<double>(sfeLanczosSize(scmSpan(sampleCount, p.scm), p.spectral.eigenpairs).subspace);
     if (rows * subspace * subspace > kMaxEigenWork) {
       char work[32];
       std::snprintf(work, sizeof work, "%.2g", rows * subspace * subspace);

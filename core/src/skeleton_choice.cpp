@@ -90,8 +90,7 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
   const std::size_t contracted = options.maxPoints > 0
                                      ? std::min<std::size_t>(cloud.size(), static_cast<std::size_t>(options.maxPoints))
                                      : cloud.size();
-  const std::uint64_t need = (std::uint64_t{16} << 20) + std::uint64_t{110} * cloud.size() +
-                             kExtractionBytesPerPoint * static_cast<std::uint64_t>(contracted);
+  const std::uint64_t need = estimateExtractionMemory(cloud.size(), contracted);
   if (memoryLimit != 0 && need > memoryLimit) {
     throw InputError("skeleton extraction: contracting " + std::to_string(contracted) + " of its " +
                      std::to_string(cloud.size()) + " points needs about " + formatBytes(need) + " of memory, " +

@@ -71,6 +71,12 @@ bool skeletonFitsCloud(const Skeleton& skeleton, const std::vector<Vec3>& points
   return at.inside && at.scale >= 0.15 && at.scale <= 2.0;
 }
 
+bool skeletonHasLength(const Skeleton& skeleton, const std::vector<Vec3>& points) {
+  if (skeleton.nodes.empty() || points.empty()) return false;
+  const auto span = [](const BoundingBox& box) { return (box.max - box.min).maxCoeff(); };
+  return span(boundingBox(skeleton.nodes)) > 1e-9 * span(boundingBox(points));
+}
+
 bool skeletonForeignToCloud(const Skeleton& skeleton, const std::vector<Vec3>& points) {
   if (skeleton.nodes.empty() || points.empty()) return false;
   // A cloud that is unusable itself (all points at one spot, or beyond the spread squared distances allow) is no

@@ -65,6 +65,19 @@ struct MemoryEstimate {
 /// (the SCM's transposed half) would pay them serially.
 void zeroInParallel(void* data, std::size_t bytes);
 
+/// The sparse SFE eigensolver's sizes (§3.6, as core/src/spectral.cpp calls Spectra): over `rows` covered
+/// samples, `wanted` = min(eigenpairs + 4, rows) eigenpairs (the tie look-ahead) in a Lanczos subspace of
+/// min(rows, max(2 wanted + 1, 40)) vectors.
+struct LanczosSize {
+  std::uint64_t wanted = 0;
+  std::uint64_t subspace = 0;
+};
+[[nodiscard]] LanczosSize sfeLanczosSize(std::uint64_t rows, int eigenpairs);
+
+/// The skeleton extraction's memory for a cloud of `points` points of which it contracts `contracted`: the
+/// detection's fixed and per-point parts (estimateDetectionMemory) and kExtractionBytesPerPoint a contracted point.
+[[nodiscard]] std::uint64_t estimateExtractionMemory(std::size_t points, std::size_t contracted);
+
 /// Asks the kernel to back the `bytes` bytes at `data` with huge pages (Linux: madvise MADV_HUGEPAGE on the whole
 /// pages inside; elsewhere, or below 4 MB, nothing). Call it on an array of many MB after reserving it and before
 /// its first touch: on virtual machines a page fault costs microseconds, and 4 kB pages made the faults most of

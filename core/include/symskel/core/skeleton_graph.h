@@ -31,6 +31,10 @@ void validateSkeleton(const Skeleton& skeleton, const std::string& source);
 /// is empty.
 [[nodiscard]] bool skeletonForeignToCloud(const Skeleton& skeleton, const std::vector<Vec3>& points);
 
+/// Whether `skeleton`'s nodes spread over more than 1e-9 of the largest side of `points`' box: bones of no length
+/// give every geodesic 0 and a result that means nothing. False when either is empty.
+[[nodiscard]] bool skeletonHasLength(const Skeleton& skeleton, const std::vector<Vec3>& points);
+
 /// Connected-component label of every node (0-based, component 0 holds node 0); returns the count.
 int connectedComponents(const Skeleton& skeleton, std::vector<int>& componentOfNode);
 
