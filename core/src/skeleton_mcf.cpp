@@ -1,5 +1,9 @@
 // The mean curvature skeleton through CGAL; see skeleton_mcf.h. The only translation unit of the core that includes
 // CGAL (its headers take most of this file's build time).
+// Before any CGAL header: CGAL's containers take their allocator from this macro (CGAL/memory.h).
+#include "ordered_arena.h"
+#define CGAL_ALLOCATOR(T) symskel::core::ordered_arena::OrderedAllocator<T>
+
 #include "symskel/core/skeleton_mcf.h"
 
 #include "symskel/core/error.h"
@@ -52,7 +56,12 @@ SkeletonExtraction extractMeanCurvatureSkeleton(const std::vector<Vec3>& points,
   }
 
   Skeletonization::Skeleton skeleton;
-  CGAL::extract_mean_curvature_flow_skeleton(mesh, skeleton);
+  {
+    // The flow's order follows the addresses of its mesh elements (ordered_arena.h): they come from one range, in
+    // the order they are made. It used 1.8 kB a vertex on the bundled elephant; the range is address space only.
+    const ordered_arena::OrderedArenaScope ordered(std::size_t{8192} * points.size() + (std::size_t{32} << 20));
+    CGAL::extract_mean_curvature_flow_skeleton(mesh, skeleton);
+  }
 
   SkeletonExtraction result;
   result.pointToNode.assign(points.size(), -1);

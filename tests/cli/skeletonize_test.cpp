@@ -47,6 +47,28 @@ TEST(CliSkeletonize, DetectWithoutASkeletonExtractsOneFirst) {
   EXPECT_TRUE(std::filesystem::exists(scratch / "r.json"));
 }
 
+// The mean curvature candidate (CGAL's flow, which orders its collapses by the addresses of its mesh elements) is
+// the same at every run: before, three runs on the elephant kept skeletons of 285-313 nodes, confidence 0.73-1.00.
+TEST(CliSkeletonize, TheMeanCurvatureCandidateIsTheSameAtEveryRun) {
+  const ScratchDir scratch;
+  std::vector<std::string> summaries;
+  for (int run = 0; run < 3; ++run) {
+    const std::string out = (scratch / ("r" + std::to_string(run) + ".json")).string();
+    const RunResult result =
+        runSymskel({"detect", "--cloud", (samplesDir() / "elephant.obj").string(), "--set", "skeleton.candidates=1",
+                    "--set", "skeleton.mean_curvature=true", "--out", out},
+                   scratch);
+    ASSERT_EQ(result.exitCode, 0) << result.err;
+    for (const std::string& line : lines(result.out)) {
+      if (line.rfind("candidates", 0) == 0) summaries.push_back(line);
+    }
+  }
+  ASSERT_EQ(summaries.size(), 3u);
+  EXPECT_THAT(summaries[0], HasSubstr("mean curvature"));
+  EXPECT_EQ(summaries[1], summaries[0]);
+  EXPECT_EQ(summaries[2], summaries[0]);
+}
+
 TEST(CliSkeletonize, AMapWithoutItsSkeletonIsAUsageError) {
   const ScratchDir scratch;
   const RunResult run = runSymskel({"detect", "--cloud", (samplesDir() / "elephant.obj").string(), "--map", "m.txt",

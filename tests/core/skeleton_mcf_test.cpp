@@ -75,8 +75,8 @@ TEST(MeanCurvatureSkeleton, AnEllipsoidContractsToItsLongAxis) {
   Mesh moved = mesh;
   for (Vec3& p : moved.vertices) p = rotation * p + Vec3(3, -1, 2);
   const SkeletonExtraction turned = extractMeanCurvatureSkeleton(moved.vertices, moved.triangles);
-  // CGAL's flow collapses edges by thresholds: the node count changes under the motion (measured 39 and 44 here;
-  // docs/results.md: one reason it is not a default candidate), but the curve is the same.
+  // CGAL's flow collapses edges by length thresholds, which rounding in the moved coordinates can flip: the node
+  // count may change under the motion (docs/results.md), but the curve is the same.
   ASSERT_GE(turned.skeleton.nodeCount(), 2);
   EXPECT_TRUE(analyseTopology(turned.skeleton).junctions.empty());
   for (const Vec3& node : turned.skeleton.nodes) {
