@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <random>
+#include <numeric>
 #include <set>
 #include <string>
 
@@ -72,32 +72,82 @@ namespace {
 
 // Eq. 2: the mean pair distance over all C(N_E, 2) pairs of node pairs of the elector. Electors of
 // thousands of pairs (support counted over all C(N,2) pairs) would cost N_E²/2 terms each; beyond
-// kExactTerms the mean is estimated from a seeded uniform sample of that many terms.
+// kExactTerms the mean is estimated from evenly spaced rows of the (symmetric) table of pair distances, each
+// row whole: about kExactTerms terms, the same for the same elector, read in order and without a random draw.
 constexpr std::size_t kExactTerms = 200000;
 
-double intrinsicDeviation(const Eigen::MatrixXd& geodesics, const std::vector<NodePair>& pairs, DeviationForm form,
-                          std::uint64_t seed) {
+// Σ_j pairDistance(pairs[i], pairs[j]) over j in [from, to), j ≠ i, read from the columns of p and q (the matrix is
+// symmetric) as the support test does.
+double rowSum(const Eigen::MatrixXd& geodesics, const std::vector<NodePair>& pairs, std::size_t i, std::size_t from,
+              std::size_t to, DeviationForm form) {
+  const double* fromP = geodesics.col(pairs[i].a).data();
+  const double* fromQ = geodesics.col(pairs[i].b).data();
+  double sum = 0;
+  for (std::size_t j = from; j < to; ++j) {
+    if (j == i) continue;
+    const NodePair st = pairs[j];
+    const double first = fromP[st.a] - fromQ[st.b];
+    const double second = fromP[st.b] - fromQ[st.a];
+    sum += form == DeviationForm::Signed ? std::max(first, second) : std::max(std::abs(first), std::abs(second));
+  }
+  return sum;
+}
+
+double intrinsicDeviation(const Eigen::MatrixXd& geodesics, const std::vector<NodePair>& pairs, DeviationForm form) {
   const std::size_t n = pairs.size();
   if (n < 2) return 0.0;
   const std::size_t terms = n * (n - 1) / 2;
   double sum = 0;
   if (terms <= kExactTerms) {
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = i + 1; j < n; ++j) sum += pairDistance(geodesics, pairs[i], pairs[j], form);
-    }
+    for (std::size_t i = 0; i + 1 < n; ++i) sum += rowSum(geodesics, pairs, i, i + 1, n, form);
     return sum / static_cast<double>(terms);
   }
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<std::size_t> pick(0, n - 1);
-  std::size_t drawn = 0;
-  while (drawn < kExactTerms) {
-    const std::size_t i = pick(rng);
-    const std::size_t j = pick(rng);
-    if (i == j) continue;
-    sum += pairDistance(geodesics, pairs[i], pairs[j], form);
-    ++drawn;
+  const std::size_t rows = (kExactTerms + n - 2) / (n - 1);  // < n, as terms > kExactTerms
+  for (std::size_t r = 0; r < rows; ++r) {
+    const std::size_t i = (2 * r + 1) * n / (2 * rows);  // the middle of the r-th of `rows` equal stretches
+    sum += rowSum(geodesics, pairs, i, 0, n, form);
   }
-  return sum / static_cast<double>(drawn);
+  return sum / static_cast<double>(rows * (n - 1));
+}
+
+// The node pairs st (s < t, in allNodePairs' order) other than pq that support pq (Eq. 1): |d(p,s) − d(q,t)| ≤ ε
+// and |d(p,t) − d(q,s)| ≤ ε, from the columns d(p,·) and d(q,·). For each s only the t whose d(q,t) lies within ε
+// of d(p,s) can pass, found by bisection in the nodes sorted by d(q,·): the same list as testing all C(N,2) pairs,
+// in N log N plus the window sizes instead of N²/2 (a skeleton of hundreds of nodes has narrow windows).
+void supportersAmongAllPairs(const double* fromP, const double* fromQ, int n, double epsilon, NodePair pq,
+                             std::vector<NodePair>& list) {
+  const auto test = [&](int s, int t) {
+    return std::abs(fromP[s] - fromQ[t]) <= epsilon && std::abs(fromP[t] - fromQ[s]) <= epsilon;
+  };
+  bool finite = true;
+  for (int i = 0; i < n && finite; ++i) finite = std::isfinite(fromP[i]) && std::isfinite(fromQ[i]);
+  if (!finite) {  // no order to bisect in: every pair tested
+    for (int s = 0; s < n; ++s) {
+      for (int t = s + 1; t < n; ++t) {
+        if (NodePair{s, t} != pq && test(s, t)) list.push_back({s, t});
+      }
+    }
+    return;
+  }
+  std::vector<int> byQ(static_cast<std::size_t>(n));
+  std::iota(byQ.begin(), byQ.end(), 0);
+  std::sort(byQ.begin(), byQ.end(), [&](int x, int y) { return fromQ[x] < fromQ[y]; });
+  std::vector<double> sortedQ(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) sortedQ[static_cast<std::size_t>(k)] = fromQ[byQ[static_cast<std::size_t>(k)]];
+  std::vector<int> partners;
+  for (int s = 0; s + 1 < n; ++s) {
+    // The window is widened by far more than a rounding of the subtraction; `test` decides exactly.
+    const double slack = 1e-9 * (std::abs(fromP[s]) + epsilon) + 1e-300;
+    const auto first = std::lower_bound(sortedQ.begin(), sortedQ.end(), fromP[s] - epsilon - slack);
+    const auto last = std::upper_bound(first, sortedQ.end(), fromP[s] + epsilon + slack);
+    partners.clear();
+    for (auto k = first; k != last; ++k) {
+      const int t = byQ[static_cast<std::size_t>(k - sortedQ.begin())];
+      if (t > s && NodePair{s, t} != pq && test(s, t)) partners.push_back(t);
+    }
+    std::sort(partners.begin(), partners.end());
+    for (const int t : partners) list.push_back({s, t});
+  }
 }
 
 /// A large count for a message: "356357", "1.3e+11".
@@ -141,7 +191,6 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
                      "than the shape; use a skeleton of the shape's limbs, a larger refine.spacing or stricter "
                      "similarity.threshold / profile.threshold");
   }
-  const PairList domain = options.domain == SupportDomain::AllPairs ? allNodePairs(n) : candidates;
   std::vector<std::vector<NodePair>> supporters(count);
   std::vector<char> passes(count, 0);
   // The supporter lists are the filter's only large arrays (up to C(N,2) entries per candidate); they are counted
@@ -158,6 +207,19 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     const double size = static_cast<double>(supporterCount) + 1;
     return std::min(0.5 * size * (size - 1), static_cast<double>(kExactTerms));
   };
+  // `newEntries` list entries kept, and a passing list of `supporterCount` supporters (0: none).
+  const auto countPassing = [&](std::uint64_t newEntries, std::size_t supporterCount) {
+    if (entries.fetch_add(newEntries, std::memory_order_relaxed) + newEntries > maxEntries) {
+      overLimit.store(true, std::memory_order_relaxed);
+    }
+    if (supporterCount == 0) return;
+    const auto terms = static_cast<std::uint64_t>(termsOf(supporterCount));
+    if (static_cast<double>(termsSoFar.fetch_add(terms, std::memory_order_relaxed) + terms) > kMaxDeviationTerms) {
+      overTerms.store(true, std::memory_order_relaxed);
+    }
+  };
+  const bool survivorsDomain = options.domain == SupportDomain::Survivors;
+  std::vector<std::vector<int>> later(survivorsDomain ? count : 0);  // the supporters after each candidate
 
   // Candidates are processed in chunks so that progress and cancellation are checked from this thread.
   const std::size_t chunk = std::max<std::size_t>(64, count / 40);
@@ -176,25 +238,27 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
         const double* fromP = geodesics.col(pq.a).data();
         const double* fromQ = geodesics.col(pq.b).data();
         const double epsilon = result.epsilon;
-        for (const NodePair& st : domain) {
+        if (!survivorsDomain) {
+          supportersAmongAllPairs(fromP, fromQ, n, epsilon, pq, list);
+          passes[c] = !options.enabled || static_cast<double>(list.size()) > result.supportThreshold;
+          if (!passes[c]) std::vector<NodePair>().swap(list);  // a failed candidate's list is not needed again
+          if (passes[c]) countPassing(list.size(), list.size());
+          return;
+        }
+        // Support is symmetric (Eq. 1 with pq and st exchanged is the same two tests, the matrix being exactly
+        // symmetric), so each candidate tests only the ones after it; the lists are assembled below.
+        auto& after = later[c];
+        for (std::size_t c2 = static_cast<std::size_t>(c) + 1; c2 < count; ++c2) {
+          const NodePair st = candidates[c2];
           if (st == pq) continue;
           if (std::abs(fromP[st.a] - fromQ[st.b]) <= epsilon && std::abs(fromP[st.b] - fromQ[st.a]) <= epsilon) {
-            list.push_back(st);
+            after.push_back(static_cast<int>(c2));
           }
         }
-        passes[c] = !options.enabled || static_cast<double>(list.size()) > result.supportThreshold;
-        if (!passes[c]) {
-          std::vector<NodePair>().swap(list);  // a failed candidate's list is not needed again
-        } else {
-          if (entries.fetch_add(list.size(), std::memory_order_relaxed) + list.size() > maxEntries) {
-            overLimit.store(true, std::memory_order_relaxed);
-          }
-          const auto terms = static_cast<std::uint64_t>(termsOf(list.size()));
-          if (static_cast<double>(termsSoFar.fetch_add(terms, std::memory_order_relaxed) + terms) >
-              kMaxDeviationTerms) {
-            overTerms.store(true, std::memory_order_relaxed);
-          }
-        }
+        // Each found pair is an entry of two lists; a list already above the threshold passes, and its deviation
+        // terms are at least those of its present length.
+        const bool surelyPasses = static_cast<double>(after.size()) > result.supportThreshold;
+        countPassing(2 * after.size(), surelyPasses ? after.size() : 0);
       });
     }
     failure.rethrow();
@@ -213,6 +277,29 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
     }
   }
 
+  if (survivorsDomain) {
+    // A candidate's supporters in the order of `candidates`: those before it (it is in their `later`), then its
+    // own `later`.
+    std::vector<std::size_t> before(count, 0);
+    for (const std::vector<int>& after : later) {
+      for (const int c2 : after) ++before[static_cast<std::size_t>(c2)];
+    }
+    for (std::size_t c = 0; c < count; ++c) {
+      passes[c] = !options.enabled || static_cast<double>(before[c] + later[c].size()) > result.supportThreshold;
+      if (passes[c]) supporters[c].reserve(before[c] + later[c].size());
+    }
+    for (std::size_t c = 0; c < count; ++c) {
+      for (const int c2 : later[c]) {
+        if (passes[static_cast<std::size_t>(c2)]) supporters[static_cast<std::size_t>(c2)].push_back(candidates[c]);
+      }
+    }
+    for (std::size_t c = 0; c < count; ++c) {
+      if (passes[c]) {
+        for (const int c2 : later[c]) supporters[c].push_back(candidates[static_cast<std::size_t>(c2)]);
+      }
+      std::vector<int>().swap(later[c]);
+    }
+  }
   double terms = 0;
   for (std::size_t c = 0; c < count; ++c) {
     if (passes[c]) terms += termsOf(supporters[c].size());
@@ -237,8 +324,7 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
   for (long long e = 0; e < static_cast<long long>(result.electors.size()); ++e) {
     failure.run([&] {
       Elector& elector = result.electors[e];
-      elector.deviation =
-          intrinsicDeviation(geodesics, elector.pairs, options.deviation, static_cast<std::uint64_t>(e) + 1);
+      elector.deviation = intrinsicDeviation(geodesics, elector.pairs, options.deviation);
     });
   }
   failure.rethrow();
