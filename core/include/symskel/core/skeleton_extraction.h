@@ -111,9 +111,8 @@ struct SkeletonExtractionOptions {
   LevelSetOptions levelSetOptions;
   /// Used by chooseSkeleton when it is given a closed mesh's faces: also the mean curvature skeleton of the mesh
   /// (skeleton_mcf.h) among the candidates. Not in Cao 2010. Off by default, measured on the real benchmark with
-  /// the faces (docs/results.md): the worst shape 0.01 → 0.21 and the mean 0.772 → 0.801, but 17 → 22 shapes
-  /// with a motion below 0.80, and 12 poor runs not warned (its skeletons flip with the motion, and their maps
-  /// fool the confidence).
+  /// the faces (docs/results.md): the worst shape 0.01 → 0.21 and the mean 0.782 → 0.788, but 16 → 19 shapes
+  /// with a motion below 0.80, and 6 poor runs not warned (its maps fool the confidence: 0.64 estimated 0.86).
   bool meanCurvature = false;
   /// How chooseSkeleton picks among the candidates: by the confidence of each one's map (confidence.h; default) or,
   /// as before it, by the agreement of the maps (the medoid).
