@@ -100,6 +100,18 @@ std::string terminalSafe(std::string_view text) {
   return out;
 }
 
+std::string shownName(std::string_view name) {
+  std::string out;
+  for (const char c : terminalSafe(name)) {
+    if (c == '\n' || c == '\r' || c == '\t') {
+      appendEscaped(out, static_cast<unsigned char>(c));
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 void printError(std::string_view message) { std::cerr << "symskel: error: " << oneLine(terminalSafe(message)) << '\n'; }
 
 void printHint(std::string_view message) { std::cerr << "symskel: hint: " << oneLine(terminalSafe(message)) << '\n'; }

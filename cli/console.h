@@ -24,6 +24,10 @@ inline constexpr int kExitCancelled = 130;  ///< interrupted (Ctrl-C), nothing w
 /// file names, excerpts, JSON strings and arguments in them cannot move the cursor or retitle the terminal.
 [[nodiscard]] std::string terminalSafe(std::string_view text);
 
+/// A file name (or any one-line value) for a summary line: terminalSafe, and its line breaks and tabs as \xNN too,
+/// so that a name holding "\nwrote other.json" cannot print a line of its own.
+[[nodiscard]] std::string shownName(std::string_view name);
+
 /// "symskel: error: MESSAGE" on stderr, one line, terminalSafe.
 void printError(std::string_view message);
 /// "symskel: hint: MESSAGE" on stderr, one line, terminalSafe.

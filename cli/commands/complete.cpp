@@ -366,7 +366,7 @@ int runComplete(const ParsedOptions& options) {
     const std::vector<core::FoundHole> found = core::findHoles(cloud, detection);
     if (listOnly) {
       progress.finish();
-      std::cout << found.size() << (found.size() == 1 ? " hole" : " holes") << " found in " << terminalSafe(cloudPath)
+      std::cout << found.size() << (found.size() == 1 ? " hole" : " holes") << " found in " << shownName(cloudPath)
                 << " (largest first; after each --hole argument, how many points lack their mirror image):\n";
       for (const core::FoundHole& hole : found) {
         std::cout << "--hole " << sphereText(hole) << "    # " << hole.witnesses.size() << " points\n";
@@ -422,7 +422,7 @@ int runComplete(const ParsedOptions& options) {
 
   if (!quiet) {
     std::ostream& summary = summaryStream({outPath, reportPath});
-    summary << "cloud        " << cloudPath << ": " << cloud.size() << " points"
+    summary << "cloud        " << shownName(cloudPath) << ": " << cloud.size() << " points"
             << (cloud.hasNormals() ? " with normals" : "") << '\n';
     summary << "skeleton     " << skeletonSource << '\n';
     for (std::size_t h = 0; h < completion.holes.size(); ++h) {
@@ -433,9 +433,9 @@ int runComplete(const ParsedOptions& options) {
               << hole.pointsAdded << " points added\n";
       for (const core::CompletionNote note : hole.notes) summary << "note         " << noteText(note) << '\n';
     }
-    summary << "wrote        " << outPath << " (" << output.size() << " points, " << completion.points.size()
+    summary << "wrote        " << shownName(outPath) << " (" << output.size() << " points, " << completion.points.size()
             << " synthesized)";
-    if (reportPath) summary << ", " << *reportPath;
+    if (reportPath) summary << ", " << shownName(*reportPath);
     summary << '\n';
   }
   return kExitOk;

@@ -100,19 +100,19 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
       (region.kind == core::RegionKind::Self ? selfRegions : pairRegions) += 1;
     }
   }
-  out << "cloud        " << files.cloudPath << ": " << input.points << " points"
+  out << "cloud        " << shownName(files.cloudPath) << ": " << input.points << " points"
       << (input.normals ? " with normals" : "") << '\n';
   out << "skeleton     "
       << (files.skeletonPath.empty()
               ? (input.faces > 0 ? "extracted (with the mesh's " + std::to_string(input.faces) + " triangles)"
                                  : std::string("extracted from the points"))
-              : files.skeletonPath)
+              : shownName(files.skeletonPath))
       << ": " << input.skeletonNodes << " nodes, " << input.skeletonEdges << " edges";
   if (input.keptNodes >= 0) out << " (largest component: " << input.keptNodes << " nodes)";
   out << '\n';
   if (!input.choice.empty()) out << "candidates   " << input.choice << '\n';
   out << "surface map  "
-      << (files.mapPath                ? *files.mapPath
+      << (files.mapPath                ? shownName(*files.mapPath)
           : files.skeletonPath.empty() ? std::string("the extraction's point -> node map")
                                        : std::string("nearest refined node"))
       << '\n';
@@ -149,8 +149,8 @@ void printSummary(std::ostream& out, const DetectInputs& files, const InputSumma
       << ", vote " << milliseconds(t.vote) << ", SCM " << milliseconds(t.scm) << ", point map "
       << milliseconds(t.pointMap) << ", spectral " << milliseconds(t.spectral) << ", regions "
       << milliseconds(t.regions) << "; total " << milliseconds(t.total) << '\n';
-  out << "wrote        " << files.outPath;
-  if (files.labelsPath) out << ", " << *files.labelsPath;
+  out << "wrote        " << shownName(files.outPath);
+  if (files.labelsPath) out << ", " << shownName(*files.labelsPath);
   out << '\n';
 }
 

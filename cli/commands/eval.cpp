@@ -89,7 +89,7 @@ core::EvaluationDistance parseDistance(const std::string& text) {
 
 std::string joined(const std::vector<std::string>& items) {
   std::string text;
-  for (const std::string& item : items) text += (text.empty() ? "" : " + ") + item;
+  for (const std::string& item : items) text += (text.empty() ? "" : " + ") + shownName(item);
   return text;
 }
 
@@ -161,7 +161,7 @@ void printSummary(std::ostream& out, const EvalFiles& files, const io::TriangleM
   const auto both = [&](double diagonal, double area) {
     return fixed(diagonal) + " (diagonal)" + (e.hasArea ? ", " + fixed(area) + " (√area)" : "");
   };
-  out << "cloud        " << files.cloudPath << ": " << mesh.vertices.size() << " points";
+  out << "cloud        " << shownName(files.cloudPath) << ": " << mesh.vertices.size() << " points";
   if (!mesh.triangles.empty()) out << ", " << mesh.triangles.size() << " triangles";
   out << '\n';
   std::size_t pointsWithTruth = 0;
@@ -181,11 +181,11 @@ void printSummary(std::ostream& out, const EvalFiles& files, const io::TriangleM
     out << "orbits       the result has no regions\n";
   }
   if (parts && parts->hasRegions) {
-    out << "parts        " << *files.partsPath << ": " << parts->partCount << " parts in " << parts->orbitCount
-        << " orbits; adjusted Rand index " << fixed(parts->clusterAri) << " (clusters vs orbits), "
+    out << "parts        " << shownName(*files.partsPath) << ": " << parts->partCount << " parts in "
+        << parts->orbitCount << " orbits; adjusted Rand index " << fixed(parts->clusterAri) << " (clusters vs orbits), "
         << fixed(parts->regionAri) << " (regions vs parts)\n";
   } else if (parts) {
-    out << "parts        the result has no regions to compare with " << *files.partsPath << '\n';
+    out << "parts        the result has no regions to compare with " << shownName(*files.partsPath) << '\n';
   }
   if (!written.empty()) out << "wrote        " << joined(written) << '\n';
 }

@@ -59,7 +59,7 @@ int runSkeletonize(const ParsedOptions& options) {
   if (!quiet) {
     std::ostream& summary = summaryStream({outPath, mapPath});
     const core::SkeletonTopology topology = core::analyseTopology(extraction.skeleton);
-    summary << "cloud        " << cloudPath << ": " << cloud.size() << " points\n";
+    summary << "cloud        " << shownName(cloudPath) << ": " << cloud.size() << " points\n";
     summary << "contraction  " << extraction.iterations << " iterations, area ratio " << extraction.areaRatio << '\n';
     summary << "skeleton     " << extraction.skeleton.nodeCount() << " nodes, " << extraction.skeleton.edges.size()
             << " edges, " << topology.terminals.size() << " terminal nodes, " << topology.junctions.size()
@@ -67,8 +67,8 @@ int runSkeletonize(const ParsedOptions& options) {
     if (const std::string line = describeChoice(choice); !line.empty()) summary << "candidates   " << line << '\n';
     for (const std::string& note : extraction.notes) summary << "note         " << note << '\n';
     summary << "time         " << seconds << " s\n";
-    summary << "wrote        " << outPath;
-    if (mapPath) summary << ", " << *mapPath;
+    summary << "wrote        " << shownName(outPath);
+    if (mapPath) summary << ", " << shownName(*mapPath);
     summary << '\n';
   }
   return kExitOk;

@@ -1113,11 +1113,11 @@ int runSweep(const ParsedOptions& options) {
     }
   }
   if (!config.quiet) {
-    std::cout << terminalSafe(markdown.str() + "\nwrote " + (config.outDir / "runs.csv").string() + ", " +
-                              (config.outDir / "summary.csv").string() + ", " + (config.outDir / "sweep.md").string() +
-                              " and " + std::to_string(plotCount) + " plots in " + plotDir.string() +
-                              " (PNG, SVG, CSV); " + std::to_string(records.size()) + " runs in " +
-                              fixed(wallSeconds, 0) + " s\n");
+    std::cout << terminalSafe(markdown.str() + "\nwrote " + shownName((config.outDir / "runs.csv").string()) + ", " +
+                              shownName((config.outDir / "summary.csv").string()) + ", " +
+                              shownName((config.outDir / "sweep.md").string()) + " and " + std::to_string(plotCount) +
+                              " plots in " + shownName(plotDir.string()) + " (PNG, SVG, CSV); " +
+                              std::to_string(records.size()) + " runs in " + fixed(wallSeconds, 0) + " s\n");
   }
   return kExitOk;
 }

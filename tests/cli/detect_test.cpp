@@ -435,5 +435,21 @@ TEST_F(CliDetect, LabelsPlyCarriesLabelRegionAndPartner) {
   }
 }
 
+// A file name holding a line break stays on its summary line: it cannot print a "wrote" line of its own.
+TEST(CliDetectNames, AFileNameWithALineBreakStaysOnItsSummaryLine) {
+  const ScratchDir scratch;
+  const fs::path cloud = scratch / "a\nwrote        forged.json\tb.off";
+  fs::copy_file(kCloud, cloud);
+  const fs::path result = scratch / "r\r\n.json";
+  const RunResult run = runSymskel(
+      {"detect", "--cloud", cloud.string(), "--skeleton", kSkeleton.string(), "--out", result.string()}, scratch);
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_TRUE(fs::exists(result));
+  EXPECT_THAT(run.out,
+              HasSubstr("cloud        " + scratch.path().string() + "/a\\x0awrote        forged.json\\x09b.off: 919"));
+  EXPECT_THAT(run.out, HasSubstr("/r\\x0d\\x0a.json"));
+  for (const std::string& line : lines(run.out)) EXPECT_EQ(line.rfind("wrote        forged", 0), std::string::npos);
+}
+
 }  // namespace
 }  // namespace symskel::cli::test
