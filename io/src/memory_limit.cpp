@@ -13,8 +13,10 @@
 #include <malloc.h>
 #endif
 #include <optional>
+#include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -45,12 +47,122 @@ std::optional<std::uint64_t> memAvailable() {
   return std::nullopt;
 }
 
-std::optional<std::uint64_t> cgroupRoom(const char* limitPath, const char* usagePath) {
-  const std::optional<std::uint64_t> limit = readNumber(limitPath);
-  const std::optional<std::uint64_t> usage = readNumber(usagePath);
+/// The value of `key` in a memory.stat file ("key value" lines), 0 when absent.
+std::uint64_t statValue(const std::string& path, std::string_view key) {
+  std::ifstream file(path);
+  std::string name;
+  std::uint64_t value = 0;
+  while (file >> name >> value) {
+    if (name == key) return value;
+  }
+  return 0;
+}
+
+/// The room under a cgroup's limit: the limit less its usage, but for the inactive file cache in it (`statKey` of
+/// memory.stat), which the kernel reclaims before it runs out (the usage counts the input file just read).
+std::optional<std::uint64_t> cgroupRoom(const std::string& limitPath, const std::string& usagePath,
+                                        const std::string& statPath = {}, std::string_view statKey = {}) {
+  const std::optional<std::uint64_t> limit = readNumber(limitPath.c_str());
+  std::optional<std::uint64_t> usage = readNumber(usagePath.c_str());
   // cgroup v1 reports "no limit" as a huge number (about 2^63): no room worth reporting then.
   if (!limit || !usage || *limit >= (std::uint64_t{1} << 60)) return std::nullopt;
+  if (!statPath.empty()) *usage -= std::min(*usage, statValue(statPath, statKey));
   return *limit > *usage ? *limit - *usage : core::kNoMemoryLeft;
+}
+
+std::vector<std::string> splitOn(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = text.find(separator, begin);
+    parts.push_back(text.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
+    if (end == std::string::npos) return parts;
+    begin = end + 1;
+  }
+}
+
+std::string readText(const char* path) {
+  std::ifstream file(path);
+  std::string text;
+  for (std::string line; std::getline(file, line);) text += line + '\n';
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> memoryCgroupFolders(std::string_view cgroupFile, std::string_view mountinfoFile, bool v2) {
+  std::string path;
+  std::istringstream groups{std::string(cgroupFile)};
+  for (std::string line; std::getline(groups, line);) {
+    // "hierarchy-ID:controller-list:path"; v2 has the ID 0 and no controllers.
+    const std::size_t first = line.find(':');
+    const std::size_t second = first == std::string::npos ? first : line.find(':', first + 1);
+    if (second == std::string::npos) continue;
+    const std::string controllers = line.substr(first + 1, second - first - 1);
+    bool match = v2 && line.compare(0, first, "0") == 0 && controllers.empty();
+    for (const std::string& c : splitOn(controllers, ',')) match = match || (!v2 && c == "memory");
+    if (match) {
+      path = line.substr(second + 1);
+      break;
+    }
+  }
+  if (path.empty() || path.front() != '/') return {};
+  std::istringstream mounts{std::string(mountinfoFile)};
+  for (std::string line; std::getline(mounts, line);) {
+    // "ID PARENT MAJOR:MINOR ROOT MOUNT-POINT OPTIONS [OPTIONAL...] - FSTYPE SOURCE SUPER-OPTIONS"
+    const std::vector<std::string> fields = splitOn(line, ' ');
+    const auto dash = std::find(fields.begin(), fields.end(), "-");
+    if (fields.size() < 5 || dash == fields.end() || fields.end() - dash < 4) continue;
+    const std::string& type = *(dash + 1);
+    bool memory = false;
+    for (const std::string& option : splitOn(*(dash + 3), ',')) memory = memory || option == "memory";
+    if (v2 ? type != "cgroup2" : (type != "cgroup" || !memory)) continue;
+    const std::string& root = fields[3];
+    std::string mountPoint = fields[4];
+    while (mountPoint.size() > 1 && mountPoint.back() == '/') mountPoint.pop_back();
+    // The process's path is relative to the hierarchy's root; the mount shows the part below `root`.
+    std::string relative = path;
+    if (root != "/") {
+      if (path.compare(0, root.size(), root) != 0 || (path.size() > root.size() && path[root.size()] != '/')) continue;
+      relative = path.substr(root.size());
+    }
+    std::vector<std::string> folders;
+    std::string folder = mountPoint + (relative == "/" ? "" : relative);
+    while (true) {
+      folders.push_back(folder);
+      if (folder.size() <= mountPoint.size()) break;
+      folder.resize(std::max(folder.rfind('/'), mountPoint.size()));
+    }
+    return folders;
+  }
+  return {};
+}
+
+namespace {
+
+/// The least room under the memory limits of this process's cgroups (v2 memory.max − memory.current, v1
+/// memory.limit_in_bytes − memory.usage_in_bytes, less the reclaimable file cache; the process's own group and its
+/// ancestors), and of the
+/// hierarchies' roots where a container mounts its own group there.
+std::optional<std::uint64_t> cgroupsRoom() {
+  std::optional<std::uint64_t> room;
+  auto lower = [&](std::optional<std::uint64_t> more) {
+    if (more) room = room ? std::min(*room, *more) : *more;
+  };
+  const std::string cgroupFile = readText("/proc/self/cgroup");
+  const std::string mountinfoFile = readText("/proc/self/mountinfo");
+  for (const std::string& folder : memoryCgroupFolders(cgroupFile, mountinfoFile, true)) {
+    lower(cgroupRoom(folder + "/memory.max", folder + "/memory.current", folder + "/memory.stat", "inactive_file"));
+  }
+  for (const std::string& folder : memoryCgroupFolders(cgroupFile, mountinfoFile, false)) {
+    lower(cgroupRoom(folder + "/memory.limit_in_bytes", folder + "/memory.usage_in_bytes", folder + "/memory.stat",
+                     "total_inactive_file"));
+  }
+  lower(cgroupRoom("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory.current", "/sys/fs/cgroup/memory.stat",
+                   "inactive_file"));
+  lower(cgroupRoom("/sys/fs/cgroup/memory/memory.limit_in_bytes", "/sys/fs/cgroup/memory/memory.usage_in_bytes",
+                   "/sys/fs/cgroup/memory/memory.stat", "total_inactive_file"));
+  return room;
 }
 
 /// The room left under the address-space limit (RLIMIT_AS, `ulimit -v`): the limit less the process's virtual size
@@ -125,8 +237,7 @@ std::uint64_t availableMemory() {
   auto lower = [&](std::optional<std::uint64_t> room) {
     if (room) available = available == 0 ? *room : std::min(available, *room);
   };
-  lower(cgroupRoom("/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory.current"));
-  lower(cgroupRoom("/sys/fs/cgroup/memory/memory.limit_in_bytes", "/sys/fs/cgroup/memory/memory.usage_in_bytes"));
+  lower(cgroupsRoom());
   lower(addressSpaceRoom());
   if (const char* limit = std::getenv("SYMSKEL_MEMORY_LIMIT"); limit != nullptr && *limit != '\0') {
     lower(parseMemorySize(limit, "SYMSKEL_MEMORY_LIMIT"));

@@ -10,6 +10,7 @@
 
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace symskel::io {
 namespace {
@@ -74,6 +75,36 @@ TEST(MemoryLimit, AFileTooLargeForTheLimitIsRefusedBeforeItIsRead) {
   }
   options.memoryLimit = 64 * kKiB;
   EXPECT_EQ(readPointCloud(path, options).size(), 1000u);
+}
+
+// The process's own memory cgroup and its ancestors, under the hierarchy's mount (this machine's layout: cgroup v1
+// at /sys/fs/cgroup/memory, a group two levels down), and a container's namespaced v2 group mounted at its root.
+TEST(MemoryLimit, FindsTheProcesssOwnCgroupAndItsAncestors) {
+  const std::string groups = "9:name=systemd:/\n4:memory:/process_api/2a2a/symtest\n1:cpu:/\n0::/\n";
+  const std::string mounts =
+      "25 24 0:22 / /sys/fs/cgroup rw,nosuid - tmpfs tmpfs ro,mode=755\n"
+      "30 25 0:27 / /sys/fs/cgroup/memory rw,relatime - cgroup cgroup rw,memory\n"
+      "31 25 0:28 / /sys/fs/cgroup/cpu rw,relatime - cgroup cgroup rw,cpu\n"
+      "33 25 0:30 / /sys/fs/cgroup/unified rw,relatime shared:9 - cgroup2 cgroup2 rw\n";
+  EXPECT_EQ(memoryCgroupFolders(groups, mounts, false),
+            (std::vector<std::string>{"/sys/fs/cgroup/memory/process_api/2a2a/symtest",
+                                      "/sys/fs/cgroup/memory/process_api/2a2a", "/sys/fs/cgroup/memory/process_api",
+                                      "/sys/fs/cgroup/memory"}));
+  EXPECT_EQ(memoryCgroupFolders(groups, mounts, true), (std::vector<std::string>{"/sys/fs/cgroup/unified"}));
+  // A v1 mount of a part of the hierarchy (its root field): the path below that part.
+  const std::string bound = "40 25 0:27 /process_api /sys/fs/cgroup/memory rw - cgroup cgroup rw,memory,nosuid\n";
+  EXPECT_EQ(memoryCgroupFolders(groups, bound, false),
+            (std::vector<std::string>{"/sys/fs/cgroup/memory/2a2a/symtest", "/sys/fs/cgroup/memory/2a2a",
+                                      "/sys/fs/cgroup/memory"}));
+  // cgroup v2 only, the group a container's own: /proc/self/cgroup says "0::/" and the mount is its root.
+  const std::string v2 = "29 23 0:26 / /sys/fs/cgroup rw,nosuid shared:4 - cgroup2 cgroup2 rw,nsdelegate\n";
+  EXPECT_EQ(memoryCgroupFolders("0::/\n", v2, true), (std::vector<std::string>{"/sys/fs/cgroup"}));
+  EXPECT_EQ(memoryCgroupFolders("0::/user.slice/app\n", v2, true),
+            (std::vector<std::string>{"/sys/fs/cgroup/user.slice/app", "/sys/fs/cgroup/user.slice", "/sys/fs/cgroup"}));
+  // Nothing to find: no memory controller, no mount of it, an unreadable file.
+  EXPECT_TRUE(memoryCgroupFolders("1:cpu:/\n", mounts, false).empty());
+  EXPECT_TRUE(memoryCgroupFolders(groups, "", false).empty());
+  EXPECT_TRUE(memoryCgroupFolders("", mounts, true).empty());
 }
 
 }  // namespace
