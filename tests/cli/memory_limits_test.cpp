@@ -67,6 +67,9 @@ class MemoryCgroup {
 // room left, not killed by the kernel (exit 137, no message, before the limit was read from the process's own
 // group: the hierarchy's root was read, which had none); in a group of 512 MB it runs.
 TEST(CliMemoryLimits, TheProcesssOwnCgroupLimitIsHonoured) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "a sanitizer build's binary needs more than 16 MB to start (its shadow memory and allocator)";
+#endif
   const ScratchDir scratch;
   const std::vector<std::string> detect = {"detect", "--cloud", (samplesDir() / "elephant.obj").string(), "--out",
                                            (scratch / "r.json").string()};
