@@ -12,6 +12,8 @@ add_executable(symskel
   commands/skeletonize.cpp
   commands/complete.cpp
   commands/sweep.cpp
+  commands/sweep_plan.cpp
+  commands/sweep_report.cpp
   commands/bench.cpp
   commands/version.cpp
   report_text.cpp
