@@ -1,5 +1,7 @@
 #include "main_window.h"
 
+#include "file_path.h"
+
 #include "document.h"
 #include "file_dialogs.h"
 #include "image_files.h"
@@ -63,8 +65,6 @@ namespace {
 
 constexpr int kMaxRecentFiles = 10;
 constexpr int kAutosaveIntervalMs = 30'000;
-
-std::filesystem::path toPath(const QString& path) { return std::filesystem::path(path.toStdString()); }
 
 enum class FileKind { Cloud, Skeleton, SurfaceMap, Truth, Session };
 
