@@ -11,8 +11,8 @@
 #include "symskel/io/completed_cloud.h"
 #include "symskel/io/output.h"
 
-#include <QFile>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
