@@ -576,7 +576,7 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
           checkMemory(skel.refined.skeleton.nodes.size(), true, p);
           auto result = std::make_shared<ScmResult>(buildScm(s.sampling.value->positions, s.sampling.value->sampleNode,
                                                              skel.refined.skeleton, *s.electors.value, *s.vote.value,
-                                                             p.scm, &stageSink));
+                                                             p.scm, &stageSink, s.memoryLimit));
           return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ScmResult>(std::move(result));
         })) {
       return cancelled();

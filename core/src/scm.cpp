@@ -1,13 +1,16 @@
 #include "symskel/core/scm.h"
 #include "symskel/core/parallel.h"
 
+#include "symskel/core/error.h"
 #include "symskel/core/memory.h"
 #include "symskel/core/point_index.h"
 #include "symskel/core/skeleton_graph.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 #include <tuple>
 #include <unordered_map>
 
@@ -208,17 +211,49 @@ void denseScm(const std::vector<Vec3>& samples, const Skeleton& skeleton, const 
   report(sink, 1.0, "scm");
 }
 
+/// Refuses an SCM whose visits (Σ |η_p|·|η_q| over the relevant node pairs) exceed kMaxScmVisits, or whose
+/// entries may not fit in `memoryLimit`: each entry is held as a row entry while the rows are built (16 bytes) and
+/// twice in the symmetric sparse matrix (12 bytes each), and the rows' relevant pairs as they are gathered.
+template <class Pairs>
+void checkScmWork(const std::vector<std::vector<int>>& eta, const Pairs& pairs, std::uint64_t samples,
+                  const ScmOptions& options, std::uint64_t memoryLimit) {
+  double visits = 0;
+  for (const auto& [pair, deviation] : pairs) {
+    (void)deviation;
+    visits += static_cast<double>(eta[static_cast<std::size_t>(pair.a)].size()) *
+              static_cast<double>(eta[static_cast<std::size_t>(pair.b)].size());
+  }
+  const std::string what = options.neighbourhood == Neighbourhood::Knn
+                               ? "scm.k: a kNN neighbourhood of " + std::to_string(options.k) + " samples"
+                               : "the SCM (§3.5): the samples' neighbourhoods";
+  if (visits > kMaxScmVisits) {
+    char count[32];
+    std::snprintf(count, sizeof count, "%.2g", visits);
+    throw ParameterError(what + " on " + std::to_string(pairs.size()) + " symmetric node pairs would take " +
+                         count + " sample-pair visits to build the SCM, more than the 2e+08 the detection is bounded "
+                         "to (docs/cli.md: Limits); use a smaller scm.k or the mapped neighbourhood");
+  }
+  if (memoryLimit == 0) return;
+  const double entries = std::min(visits, 0.5 * static_cast<double>(samples) * static_cast<double>(samples));
+  const double need = entries * (16 + 2 * 12) + visits / static_cast<double>(std::max<std::uint64_t>(samples, 1)) * 24;
+  if (need > static_cast<double>(memoryLimit)) {
+    throw ParameterError(what + " on " + std::to_string(pairs.size()) + " symmetric node pairs: the SCM needs about " +
+                         formatBytes(static_cast<std::uint64_t>(need)) + " of memory, " + availableText(memoryLimit) +
+                         "; use a smaller scm.k or the mapped neighbourhood");
+  }
+}
+
 }  // namespace
 
 ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sampleNode, const Skeleton& skeleton,
                    const ElectorResult& electors, const VoteResult& votes, const ScmOptions& options,
-                   ProgressSink* sink) {
+                   ProgressSink* sink, std::uint64_t memoryLimit) {
   if (const std::size_t span = scmSpan(samples.size(), options); span < samples.size()) {
     // Beyond the paper (scale, ScmOptions::maxSamples): the SCM of the first maxSamples samples only.
     const auto core = static_cast<std::ptrdiff_t>(span);
     return buildScm(std::vector<Vec3>(samples.begin(), samples.begin() + core),
                     std::vector<int>(sampleNode.begin(), sampleNode.begin() + core), skeleton, electors, votes, options,
-                    sink);
+                    sink, memoryLimit);
   }
   ScmResult result;
   const auto m = static_cast<std::uint64_t>(samples.size());
@@ -256,6 +291,7 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
   }
 
   auto eta = neighbourhoods(samples, sampleNode, skeleton, options);
+  checkScmWork(eta, pairs, m, options, memoryLimit);
   report(sink, 0.2, "scm");
   if (isCancelled(sink)) {
     result.status = Status::Cancelled;

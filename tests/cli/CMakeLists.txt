@@ -11,6 +11,7 @@ symskel_add_test(cli_tests cli
   sweep_test.cpp
   bench_test.cpp
   hardening_test.cpp
+  hardening_commits_test.cpp
   memory_limits_test.cpp
   LIBS symskel::io symskel::core symskel::test_support nlohmann_json::nlohmann_json)
 add_dependencies(cli_tests symskel)

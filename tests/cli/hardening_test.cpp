@@ -2,7 +2,7 @@
 // nested JSON, memory running out (ulimit -v), reads of FIFOs, devices and huge files, tiny skeletons of huge
 // cost, and control characters in messages. Every run here ends in well under a second once fixed; the runs
 // that used to hang have a timeout, so that a regression fails instead of stopping the suite.
-#include "cli_runner.h"
+#include "hardening.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -39,120 +39,6 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
-
-const fs::path kCloud = samplesDir() / "test_animation.off";
-const fs::path kSkeleton = samplesDir() / "test_animation.skeleton";
-const fs::path kElephant = samplesDir() / "elephant.obj";
-
-/// How long a run may take before it counts as hanging (it takes well under a second).
-constexpr int kHang = 60;
-
-/// A sanitizer build's binary cannot start under `ulimit -v` (ASan reserves terabytes of shadow address space,
-/// TSan too): the runs that need an address-space limit leave it out there.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-
-/// "ulimit -v KIB", or nothing in a sanitizer build.
-std::string addressSpaceLimit(int kibibytes) {
-  return kSanitized ? std::string() : "ulimit -v " + std::to_string(kibibytes);
-}
-
-class CliHardening : public ::testing::Test {
- protected:
-  [[nodiscard]] RunResult detect(const std::vector<std::string>& extra, const std::string& setup = {},
-                                 const fs::path& cloud = kCloud) const {
-    std::vector<std::string> arguments = {"detect", "--cloud", cloud.string(), "--quiet"};
-    arguments.insert(arguments.end(), extra.begin(), extra.end());
-    return runSymskelIn(setup, arguments, m_scratch, kHang);
-  }
-
-  /// The result file of a run: in the scratch folder, never in the working directory.
-  [[nodiscard]] std::string out() const { return (m_scratch / "r.json").string(); }
-
-  /// The mean of the elephant's vertices: skeletons built about it lie inside the cloud they are detected on.
-  [[nodiscard]] static std::array<double, 3> elephantCentre() {
-    double cx = 0, cy = 0, cz = 0;
-    int count = 0;
-    std::istringstream obj(readText(kElephant));
-    for (std::string line; std::getline(obj, line);) {
-      if (line.rfind("v ", 0) != 0) continue;
-      std::istringstream values(line.substr(2));
-      double x = 0, y = 0, z = 0;
-      values >> x >> y >> z;
-      cx += x, cy += y, cz += z, ++count;
-    }
-    return {cx / count, cy / count, cz / count};
-  }
-
-  /// A binary tree of `depth` levels about the elephant's centre (2^(depth+1) − 1 nodes), each bone 0.8 times its
-  /// parent's, directions along the golden spiral by node number, written as .tgf.
-  [[nodiscard]] fs::path treeSkeleton(int depth) const {
-    const auto [cx, cy, cz] = elephantCentre();
-    std::vector<std::array<double, 3>> nodes = {{cx, cy, cz}};
-    std::string bones;
-    std::vector<std::pair<int, double>> level = {{0, 20.0}};  // node, length of its children's bones
-    for (int d = 0; d < depth; ++d) {
-      std::vector<std::pair<int, double>> next;
-      for (const auto& [parent, length] : level) {
-        for (int child = 0; child < 2; ++child) {
-          const int k = static_cast<int>(nodes.size());
-          const double z = std::cos(k * 2.4);
-          const double r = std::sqrt(1 - z * z);
-          const double phi = k * std::numbers::pi * (3 - std::sqrt(5.0));
-          const std::array<double, 3>& p = nodes[parent];
-          nodes.push_back({p[0] + length * r * std::cos(phi), p[1] + length * r * std::sin(phi), p[2] + length * z});
-          bones += std::to_string(parent + 1) + " " + std::to_string(k + 1) + "\n";
-          next.emplace_back(k, 0.8 * length);
-        }
-      }
-      level = std::move(next);
-    }
-    std::string text;
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      text += std::to_string(k + 1) + " " + std::to_string(nodes[k][0]) + " " + std::to_string(nodes[k][1]) + " " +
-              std::to_string(nodes[k][2]) + "\n";
-    }
-    const fs::path path = m_scratch / ("tree" + std::to_string(depth) + ".tgf");
-    writeText(path, text + "#\n" + bones);
-    return path;
-  }
-
-  /// A star skeleton: a centre at the elephant's middle and `arms` bones of 40 units to points spread evenly
-  /// over a sphere (the golden spiral), written as .tgf; `complete` joins every pair of the sphere's points
-  /// instead (a complete graph, no centre).
-  [[nodiscard]] fs::path starSkeleton(int arms, bool complete = false) const {
-    const auto [cx, cy, cz] = elephantCentre();
-    std::string nodes;
-    std::string bones;
-    int id = 1;
-    if (!complete) {
-      nodes += "1\t" + std::to_string(cx) + "\t" + std::to_string(cy) + "\t" + std::to_string(cz) + "\n";
-      ++id;
-    }
-    for (int k = 0; k < arms; ++k) {
-      const double z = 1 - 2 * (k + 0.5) / arms;
-      const double r = std::sqrt(1 - z * z);
-      const double phi = k * std::numbers::pi * (3 - std::sqrt(5.0));
-      nodes += std::to_string(id++) + "\t" + std::to_string(cx + 40 * r * std::cos(phi)) + "\t" +
-               std::to_string(cy + 40 * r * std::sin(phi)) + "\t" + std::to_string(cz + 40 * z) + "\n";
-    }
-    if (complete) {
-      for (int a = 1; a <= arms; ++a) {
-        for (int b = a + 1; b <= arms; ++b) bones += std::to_string(a) + "\t" + std::to_string(b) + "\n";
-      }
-    } else {
-      for (int k = 2; k <= arms + 1; ++k) bones += "1\t" + std::to_string(k) + "\n";
-    }
-    const fs::path path = m_scratch / ((complete ? "complete" : "star") + std::to_string(arms) + ".tgf");
-    writeText(path, nodes + "#\n" + bones);
-    return path;
-  }
-
-  ScratchDir m_scratch;
-};
 
 // ---- 1. outputs that are not regular files -----------------------------------------------------------------
 
@@ -388,6 +274,26 @@ TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
   EXPECT_EQ(six.exitCode, 0) << six.err;
 }
 
+// A kNN neighbourhood as large as the samples (scm.k in range, 100000): 1.3·10⁹ sample-pair visits, over a minute
+// and gigabytes before; refused in well under a second, naming scm.k. Under a memory limit a smaller one is
+// refused by its estimate, and runs when the limit allows it.
+TEST_F(CliHardening, AnScmOfHugeNeighbourhoodsIsRefusedNamingScmK) {
+  const std::vector<std::string> knn = {
+      "--skeleton", (samplesDir() / "elephant.tgf").string(), "--set", "scm.neighbourhood=knn", "--out", out()};
+  std::vector<std::string> huge = knn;
+  huge.insert(huge.end(), {"--set", "scm.k=100000"});
+  const RunResult refused = detect(huge, {}, kElephant);
+  expectOneLineError(refused, 2, "scm.k: a kNN neighbourhood of 100000 samples");
+  EXPECT_THAT(refused.err, HasSubstr("sample-pair visits"));
+  std::vector<std::string> large = knn;
+  large.insert(large.end(), {"--set", "scm.k=500"});
+  const RunResult overLimit = detect(large, "export SYMSKEL_MEMORY_LIMIT=40M", kElephant);
+  expectOneLineError(overLimit, 2, "the SCM needs about");
+  EXPECT_FALSE(fs::exists(out()));
+  const RunResult fits = detect(large, "export SYMSKEL_MEMORY_LIMIT=200M", kElephant);
+  EXPECT_EQ(fits.exitCode, 0) << fits.err;
+}
+
 // ---- 6. terminal-safe messages --------------------------------------------------------------------------------
 
 /// True if `text` holds a byte a terminal acts on: C0 but the line break, DEL, or the 8-bit CSI.
@@ -441,193 +347,6 @@ TEST_F(CliHardening, ControlCharactersInMessagesAreEscaped) {
   ASSERT_EQ(holes.exitCode, 0) << holes.err;
   EXPECT_THAT(holes.out, HasSubstr("n\\x1b[31m\\x07\\x9bx"));
   EXPECT_FALSE(hasRawControls(holes.out));
-}
-
-// ---- 7. one run's outputs as one commit -------------------------------------------------------------------
-
-/// The elephant's vertices repeated with jitter to `count` points, as a binary PLY: large enough that writing its
-/// labels takes a while (the window a signal or a concurrent run has to hit).
-fs::path largeCloud(const fs::path& folder, std::size_t count) {
-  std::vector<float> vertices;
-  std::istringstream obj(readText(kElephant));
-  for (std::string line; std::getline(obj, line);) {
-    if (line.rfind("v ", 0) != 0) continue;
-    std::istringstream values(line.substr(2));
-    float x = 0, y = 0, z = 0;
-    values >> x >> y >> z;
-    vertices.insert(vertices.end(), {x, y, z});
-  }
-  std::mt19937 random(7);
-  std::normal_distribution<float> jitter(0.0f, 0.002f);
-  std::string bytes = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(count) +
-                      "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
-  const std::size_t n = vertices.size() / 3;
-  for (std::size_t i = 0; i < count; ++i) {
-    for (int c = 0; c < 3; ++c) {
-      const float value = vertices[3 * (i % n) + static_cast<std::size_t>(c)] + jitter(random);
-      bytes.append(reinterpret_cast<const char*>(&value), sizeof value);
-    }
-  }
-  const fs::path path = folder / "large.ply";
-  writeText(path, bytes);
-  return path;
-}
-
-/// Starts `symskel ARGUMENTS...` (output discarded) and returns its pid.
-pid_t startSymskel(const std::vector<std::string>& arguments) {
-  std::vector<std::string> words = {SYMSKEL_CLI_PATH};
-  words.insert(words.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& word : words) argv.push_back(word.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  // The signals the tests send with their default action, as from a terminal: a test runner started in the
-  // background (`ctest &`) passes SIGINT on ignored, and SymSkel rightly keeps an ignored signal ignored.
-  posix_spawnattr_t attributes;
-  posix_spawnattr_init(&attributes);
-  sigset_t defaults;
-  sigemptyset(&defaults);
-  for (const int signal : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&defaults, signal);
-  posix_spawnattr_setsigdefault(&attributes, &defaults);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
-  pid_t pid = -1;
-  const int failed = posix_spawn(&pid, SYMSKEL_CLI_PATH, &actions, &attributes, argv.data(), environ);
-  posix_spawnattr_destroy(&attributes);
-  posix_spawn_file_actions_destroy(&actions);
-  return failed == 0 ? pid : -1;
-}
-
-std::vector<std::string> temporariesIn(const fs::path& folder) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(folder)) {
-    const std::string name = entry.path().filename().string();
-    // Not the probe of the output folder at the start (writeAccessProblem): a temporary of the writing itself.
-    if (name.find(".tmp-") != std::string::npos && !name.ends_with("-probe")) names.push_back(name);
-  }
-  return names;
-}
-
-/// The run id the result JSON names, and whether the labels PLY carries the same one.
-bool resultAndLabelsAgree(const fs::path& result, const fs::path& labels) {
-  const nlohmann::json root = nlohmann::json::parse(readText(result));
-  const std::string run = root.at("outputs").at("run").get<std::string>();
-  return readText(labels).substr(0, 400).find("comment symskel run " + run + "\n") != std::string::npos;
-}
-
-/// Sends `signal` to detect runs while they write their outputs, and checks what is left: either the old outputs or
-/// all new ones, never a mix, never a temporary, and the run ended by the signal (not a success that ignored it).
-void interruptWhileWriting(const ScratchDir& scratch, int signal) {
-  const fs::path cloud = largeCloud(scratch.path(), 300000);
-  const fs::path result = scratch / "r.json";
-  const fs::path labels = scratch / "l.ply";
-  const std::vector<std::string> arguments = {
-      "detect", "--cloud",       cloud.string(), "--skeleton",    (samplesDir() / "elephant.tgf").string(),
-      "--out",  result.string(), "--labels",     labels.string(), "--quiet"};
-  ASSERT_EQ(runSymskel(arguments, scratch).exitCode, 0);
-  ASSERT_TRUE(resultAndLabelsAgree(result, labels));
-  // The signal while the labels are written (any temporary), or once the result JSON is staged too (its
-  // temporary: the commit follows at once, and the signal may land in it, which then waits for its end).
-  int caught = 0;
-  for (int attempt = 0; attempt < 8 && caught < 5; ++attempt) {
-    const bool atCommit = attempt % 2 == 1;
-    const pid_t pid = startSymskel(arguments);
-    ASSERT_GT(pid, 0);
-    int status = 0;
-    bool signalled = false;
-    bool mustEndBySignal = false;
-    while (::waitpid(pid, &status, WNOHANG) == 0) {
-      const std::vector<std::string> names = temporariesIn(scratch.path());
-      const bool resultStaged = std::any_of(names.begin(), names.end(),
-                                            [](const std::string& name) { return name.starts_with(".r.json.tmp-"); });
-      if (atCommit ? resultStaged : !names.empty()) {
-        ::kill(pid, signal);
-        signalled = true;
-        // With only the labels staged, the result JSON is still to be written: the run cannot have ended first.
-        mustEndBySignal = !resultStaged;
-        ::waitpid(pid, &status, 0);
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
-    }
-    EXPECT_TRUE(temporariesIn(scratch.path()).empty()) << "attempt " << attempt;
-    EXPECT_TRUE(resultAndLabelsAgree(result, labels)) << "attempt " << attempt;
-    if (!signalled) continue;
-    const bool bySignal = WIFSIGNALED(status) && WTERMSIG(status) == signal;
-    if (bySignal) ++caught;
-    if (mustEndBySignal) {
-      EXPECT_TRUE(bySignal) << "attempt " << attempt << ": the run ended with status " << status
-                            << " instead of by the signal";
-    }
-  }
-  EXPECT_GE(caught, 1) << "no run was caught while writing its outputs";
-}
-
-TEST_F(CliHardening, SigtermWhileWritingLeavesTheOldOutputsAndNoTemporaries) {
-  interruptWhileWriting(m_scratch, SIGTERM);
-}
-
-TEST_F(CliHardening, CtrlCWhileWritingEndsTheRunLikeSigterm) {
-  // Ctrl-C while computing cancels (exit 130); once the outputs are being written it was a flag no one read, and
-  // the run went on to exit 0.
-  interruptWhileWriting(m_scratch, SIGINT);
-}
-
-TEST_F(CliHardening, ConcurrentRunsOnTheSameOutputsEndWithOneRunsFiles) {
-  const fs::path cloud = largeCloud(m_scratch.path(), 200000);
-  const fs::path result = m_scratch / "r.json";
-  const fs::path labels = m_scratch / "l.ply";
-  const std::vector<std::string> arguments = {
-      "detect", "--cloud",       cloud.string(), "--skeleton",    (samplesDir() / "elephant.tgf").string(),
-      "--out",  result.string(), "--labels",     labels.string(), "--quiet"};
-  for (int round = 0; round < 3; ++round) {
-    const pid_t a = startSymskel(arguments);
-    const pid_t b = startSymskel(arguments);
-    ASSERT_GT(a, 0);
-    ASSERT_GT(b, 0);
-    int status = 0;
-    ::waitpid(a, &status, 0);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-    ::waitpid(b, &status, 0);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-    EXPECT_TRUE(resultAndLabelsAgree(result, labels)) << "round " << round;
-  }
-  EXPECT_TRUE(temporariesIn(m_scratch.path()).empty());
-}
-
-TEST_F(CliHardening, TemporariesOfAKilledRunAreRemovedByTheNextWrite) {
-  // A pid that no longer runs: a child that has exited and been waited for.
-  const pid_t gone = startSymskel({"version"});
-  ASSERT_GT(gone, 0);
-  int status = 0;
-  ::waitpid(gone, &status, 0);
-  const fs::path stale = m_scratch / (".r.json.tmp-" + std::to_string(gone) + "-12345");
-  const fs::path fresh = m_scratch / (".r.json.tmp-" + std::to_string(gone) + "-67890");
-  const fs::path alive = m_scratch / (".r.json.tmp-" + std::to_string(::getpid()) + "-1");
-  const fs::path other = m_scratch / ".r.json.tmp-notmine";
-  for (const fs::path& file : {stale, fresh, alive, other}) writeText(file, "partial");
-  const auto hourAgo = fs::file_time_type::clock::now() - std::chrono::hours(1);
-  for (const fs::path& file : {stale, alive, other}) fs::last_write_time(file, hourAgo);
-  ASSERT_EQ(detect({"--skeleton", kSkeleton.string(), "--out", out()}).exitCode, 0);
-  EXPECT_FALSE(fs::exists(stale)) << "a dead run's old temporary is removed";
-  EXPECT_TRUE(fs::exists(fresh)) << "one written in the last minute is kept";
-  EXPECT_TRUE(fs::exists(alive)) << "a running process's is kept";
-  EXPECT_TRUE(fs::exists(other)) << "a file SymSkel did not name is kept";
-}
-
-TEST_F(CliHardening, TheResultNamesItsLabelsAndLabelsMustBePly) {
-  const fs::path labels = m_scratch / "l.ply";
-  ASSERT_EQ(detect({"--skeleton", kSkeleton.string(), "--out", out(), "--labels", labels.string()}).exitCode, 0);
-  const nlohmann::json root = nlohmann::json::parse(readText(m_scratch / "r.json"));
-  EXPECT_EQ(root.at("outputs").at("labels"), labels.string());
-  EXPECT_TRUE(resultAndLabelsAgree(m_scratch / "r.json", labels));
-  fs::remove(m_scratch / "r.json");
-  const RunResult xyz =
-      detect({"--skeleton", kSkeleton.string(), "--out", out(), "--labels", (m_scratch / "l.xyz").string()});
-  expectOneLineError(xyz, 2, "l.xyz: the labelled cloud is a PLY");
-  EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
 }
 
 // ---- 8. silently wrong results ------------------------------------------------------------------------------

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace symskel::core {
@@ -101,10 +102,18 @@ struct ScmResult {
   Status status = Status::Ok;
 };
 
+/// The most (node pair, sample, sample) visits the SCM may make: Σ |η_p|·|η_q| over the symmetric node pairs and
+/// axis nodes (§3.5), counted before it is built. Default neighbourhoods visit a few 10⁴ to 10⁶; a kNN
+/// neighbourhood as large as all the samples (scm.k = 100000 on 6,034 samples) 1.3·10⁹, a minute and gigabytes.
+inline constexpr double kMaxScmVisits = 2e8;
+
 /// `samples`: #M sample positions; `sampleNode`: #M each sample's associated node; `skeleton`: the refined
-/// skeleton the node indices refer to.
+/// skeleton the node indices refer to. Throws ParameterError naming scm.k when the visits would exceed
+/// kMaxScmVisits, or when the entries they may make (at most the visits, and M(M−1)/2) would need more than
+/// `memoryLimit` bytes (0: no limit).
 [[nodiscard]] ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sampleNode,
                                  const Skeleton& skeleton, const ElectorResult& electors, const VoteResult& votes,
-                                 const ScmOptions& options, ProgressSink* sink = nullptr);
+                                 const ScmOptions& options, ProgressSink* sink = nullptr,
+                                 std::uint64_t memoryLimit = 0);
 
 }  // namespace symskel::core
