@@ -229,8 +229,8 @@ void checkScmWork(const std::vector<std::vector<int>>& eta, const Pairs& pairs, 
   if (visits > kMaxScmVisits) {
     char count[32];
     std::snprintf(count, sizeof count, "%.2g", visits);
-    throw ParameterError(what + " on " + std::to_string(pairs.size()) + " symmetric node pairs would take " +
-                         count + " sample-pair visits to build the SCM, more than the 2e+08 the detection is bounded "
+    throw ParameterError(what + " on " + std::to_string(pairs.size()) + " symmetric node pairs would take " + count +
+                         " sample-pair visits to build the SCM, more than the 2e+08 the detection is bounded "
                          "to (docs/cli.md: Limits); use a smaller scm.k or the mapped neighbourhood");
   }
   if (memoryLimit == 0) return;
