@@ -736,6 +736,11 @@ BenchConfig parseConfig(const ParsedOptions& options) {
     config.extractPoints = parseCounts(*value, "extract-points", 100);
   if (const auto value = options.optionalValue("run")) config.parts = parseParts(*value);
   if (const auto value = options.optionalValue("repeat")) config.repeat = parseCounts(*value, "repeat", 1).front();
+  constexpr int kMostRepeats = 1000;
+  if (config.repeat > kMostRepeats) {
+    throw UsageError("--repeat: " + std::to_string(config.repeat) + " runs of each measurement, at most " +
+                     std::to_string(kMostRepeats));
+  }
   if (const auto value = options.optionalValue("seed")) config.seed = parseCounts(*value, "seed", 0).front();
   if (const auto value = options.optionalValue("points-per-sample"))
     config.pointsPerSample = parsePositive(*value, "points-per-sample");
@@ -754,11 +759,28 @@ BenchConfig parseConfig(const ParsedOptions& options) {
   return config;
 }
 
+/// One CSV per table, in the order of the tables: the first at --csv, the others beside it with the table's name
+/// appended (FILE-dense.csv, FILE-extract.csv, FILE-cache.csv).
+std::vector<fs::path> csvPaths(const std::string& csv, const BenchConfig& config) {
+  const fs::path base(csv);
+  const std::vector<std::string> suffixes = {"", "-dense", "-extract", "-cache"};
+  std::vector<fs::path> paths;
+  for (const Part part : {Part::Detect, Part::Dense, Part::Extract, Part::Cache}) {
+    if (config.parts.count(part) == 0) continue;
+    const std::string suffix = suffixes[static_cast<std::size_t>(part)];
+    paths.push_back(paths.empty() ? base
+                                  : base.parent_path() / (base.stem().string() + suffix + base.extension().string()));
+  }
+  return paths;
+}
+
 int runBench(const ParsedOptions& options) {
   const BenchConfig config = parseConfig(options);
   const std::optional<std::string> csvPath = options.optionalValue("csv");
   const std::optional<std::string> markdownPath = options.optionalValue("markdown");
-  if (csvPath) checkOutputPath(*csvPath, {}, "csv");
+  if (csvPath) {
+    for (const fs::path& path : csvPaths(*csvPath, config)) checkOutputPath(path.string(), {}, "csv");
+  }
   if (markdownPath) checkOutputPath(*markdownPath, {}, "markdown");
   const auto log = [&](const std::string& line) {
     if (!config.quiet) std::cerr << "bench: " << terminalSafe(line) << std::endl;
@@ -864,17 +886,9 @@ int runBench(const ParsedOptions& options) {
   for (const Table& table : tables) printTable(std::cout, table);
   std::cout << machine << '\n';
   if (csvPath) {
-    // One CSV per table: the first at --csv, the others beside it with the table's name appended.
-    const fs::path base(*csvPath);
-    const std::vector<std::string> suffixes = {"", "-dense", "-extract", "-cache"};
-    std::size_t k = 0;
-    for (const Part part : {Part::Detect, Part::Dense, Part::Extract, Part::Cache}) {
-      if (config.parts.count(part) == 0) continue;
-      const std::string suffix = suffixes[static_cast<std::size_t>(part)];
-      const fs::path path =
-          k == 0 ? base : base.parent_path() / (base.stem().string() + suffix + base.extension().string());
-      const Table& table = tables[k++];
-      io::writeFileAtomically(path, [&](std::ostream& out) { writeCsv(out, table); });
+    const std::vector<fs::path> paths = csvPaths(*csvPath, config);
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+      io::writeFileAtomically(paths[k], [&](std::ostream& out) { writeCsv(out, tables[k]); });
     }
   }
   if (markdownPath) {

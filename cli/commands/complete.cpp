@@ -99,8 +99,10 @@ std::vector<int> readIndexFile(const std::string& path) {
   while (reader.next()) {
     for (std::size_t i = 0; i < reader.size(); ++i) {
       const long long value = reader.integer(i, "a point index");
-      if (value < 0 || value > std::numeric_limits<int>::max()) {
-        reader.fail("expected a point index >= 0, found " + std::to_string(value));
+      if (value < 0) reader.fail("expected a point index >= 0, found " + std::to_string(value));
+      if (value > std::numeric_limits<int>::max()) {
+        reader.fail("point index " + std::to_string(value) + " is out of range (at most " +
+                    std::to_string(std::numeric_limits<int>::max()) + ")");
       }
       indices.push_back(static_cast<int>(value));
     }

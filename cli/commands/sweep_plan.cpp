@@ -155,7 +155,7 @@ void checkOutputFolder(const fs::path& folder, bool force) {
   std::error_code error;
   if (fs::exists(folder, error)) {
     if (!fs::is_directory(folder, error)) {
-      throw OutputError("--out " + folder.string() + ": a file of that name exists, expected a folder");
+      throw UsageError("--out " + folder.string() + ": a file of that name exists, expected a folder");
     }
     if (!force && fs::directory_iterator(folder, error) != fs::directory_iterator()) {
       throw OutputError("--out " + folder.string() +

@@ -157,9 +157,14 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
 
   // Detect with each candidate on one pipeline: the cloud and so the farthest point samples stay the same. Only
   // what the agreement reads is kept of each detection (the samples, shared, and the point map).
+  // The choice reads each candidate's confidence only: it detects with at most kChoiceSamples samples, so that a
+  // large sampling.count costs one full detection (the caller's, with the kept skeleton), not one per candidate
+  // (20 candidates of all 6,034 elephant points as samples: 20.6 s).
+  Params choiceParams = params;
+  choiceParams.sampling.sampleCount = std::min(choiceParams.sampling.sampleCount, kChoiceSamples);
   Pipeline pipeline;
   pipeline.setCloud(working);
-  pipeline.setParams(params);
+  pipeline.setParams(choiceParams);
   pipeline.setMemoryLimit(memoryLimit);
   std::vector<DetectionResult> maps;
   std::vector<std::size_t> mapped;  // the candidate of each entry of `maps`

@@ -451,6 +451,21 @@ TEST_F(CliHardening, AFolderThatRefusesNewFilesIsNamedBeforeAnyWork) {
   }
 }
 
+// The tables bench writes beside --csv are checked with it, before any work; --repeat is bounded; sweep's --out that
+// is not a folder is a usage error, as every other output of the wrong kind.
+TEST_F(CliHardening, EveryOutputOfBenchAndSweepIsCheckedBeforeAnyWork) {
+  ASSERT_EQ(mkfifo((m_scratch / "q-dense.csv").c_str(), 0600), 0);
+  const RunResult dense = runSymskelIn(
+      {}, {"bench", "--quick", "--run", "detect,dense", "--csv", (m_scratch / "q.csv").string()}, m_scratch, kHang);
+  expectOneLineError(dense, 2, "q-dense.csv: is a FIFO");
+  EXPECT_FALSE(fs::exists(m_scratch / "q.csv"));
+  const RunResult repeat = runSymskelIn({}, {"bench", "--quick", "--repeat", "100000000"}, m_scratch, kHang);
+  expectOneLineError(repeat, 2, "--repeat: 100000000 runs of each measurement, at most 1000");
+  const RunResult sweep =
+      runSymskelIn({}, {"sweep", "--quick", "--out", (m_scratch / "q-dense.csv").string()}, m_scratch, kHang);
+  expectOneLineError(sweep, 2, "a file of that name exists, expected a folder");
+}
+
 // ---- 5. the memory limit ------------------------------------------------------------------------------------
 
 TEST_F(CliHardening, TheMemoryLimitCountsTheCloudAndTheSamples) {

@@ -53,14 +53,18 @@ struct SkeletonChoice {
   }
 };
 
+/// The most samples chooseSkeleton detects each candidate with (sampling.count's default).
+inline constexpr int kChoiceSamples = 2000;
+
 /// Extracts skeleton.candidates skeletons of `cloud` (extractSkeletons) and, with skeleton.level_set, a level-set
 /// skeleton (on the mesh's edges when `triangles` are given), and for a closed mesh with skeleton.mean_curvature its
-/// mean curvature skeleton (a mesh that is not closed gets a note instead), detects with each (`params`, on one
-/// pipeline: the sampling is shared) and keeps the one of highest confidence (skeleton.choice confidence) or agreement,
-/// the first on ties; with a single candidate only extracts. A candidate whose detection throws gets agreement -1 and
-/// its error; a lone detected candidate agreement 0; if none can be detected the first is kept, with a note. Throws as
-/// extractSkeleton. Above skeleton.max_points the candidates come from extractSkeleton's subset and are detected on it;
-/// the kept one is then extended to every point. `memoryLimit` as Pipeline::setMemoryLimit.
+/// mean curvature skeleton (a mesh that is not closed gets a note instead), detects with each (`params`, but at most
+/// kChoiceSamples samples, on one pipeline: the sampling is shared) and keeps the one of highest confidence
+/// (skeleton.choice confidence) or agreement, the first on ties; with a single candidate only extracts. A candidate
+/// whose detection throws gets agreement -1 and its error; a lone detected candidate agreement 0; if none can be
+/// detected the first is kept, with a note. Throws as extractSkeleton. Above skeleton.max_points the candidates come
+/// from extractSkeleton's subset and are detected on it; the kept one is then extended to every point. `memoryLimit` as
+/// Pipeline::setMemoryLimit.
 [[nodiscard]] SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, ProgressSink* sink = nullptr,
                                             std::uint64_t memoryLimit = 0,
                                             const std::vector<std::array<int, 3>>* triangles = nullptr);
