@@ -127,6 +127,15 @@ std::string readWholeFile(const std::filesystem::path& path, const ReadLimits& l
       core::adviseHugePages(bytes.data(), bytes.capacity());
     }
     if (got == 0) break;
+    // A text file is refused at its first NUL byte wherever it lies, not read on to its end (an OBJ followed by
+    // gigabytes of zeros, as a sparse or damaged file is).
+    if (limits.text) {
+      const char* chunk = bytes.data() + at;
+      if (const void* nul = std::memchr(chunk, '\0', static_cast<std::size_t>(got)); nul != nullptr) {
+        failAtByte(file, at + static_cast<std::size_t>(static_cast<const char*>(nul) - chunk),
+                   "a NUL byte: expected a text file (is it binary, or the wrong file?)");
+      }
+    }
     if (limits.maxBytes != 0 && bytes.size() > limits.maxBytes) {  // grown while read, or a size that lied
       fail(file, "the file has more than the " + core::formatBytes(limits.maxBytes) + " a " + limits.kind +
                      " file may have (docs/cli.md: Limits)");

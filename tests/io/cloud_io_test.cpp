@@ -442,5 +442,17 @@ TEST(ReadPointCloudRejects, ZeroAreaMeshWhenSampling) {
               HasSubstr("flat.off: the faces have zero total area"));
 }
 
+// A text cloud is refused at its first NUL byte wherever it lies (an OBJ followed by zeros, as a damaged or sparse
+// file is), not read on to its end; before, only the first 4 kB were checked and the rest was read and accepted.
+TEST(ReadPointCloud, ANulByteAfterTheFirstChunkIsRefusedWhereItIs) {
+  TempDir dir;
+  std::string obj;
+  for (int i = 0; i < 40000; ++i) obj += "v " + std::to_string(i) + " 1 2\n";  // far past the first 4 kB
+  const std::size_t at = obj.size();
+  obj += std::string(1000, '\0');
+  const std::string message = inputErrorOf([&] { (void)readPointCloud(dir.write("zeros.obj", obj)); });
+  EXPECT_THAT(message, HasSubstr("zeros.obj: byte " + std::to_string(at) + ": a NUL byte"));
+}
+
 }  // namespace
 }  // namespace symskel::io
