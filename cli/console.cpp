@@ -112,12 +112,12 @@ std::string shownName(std::string_view name) {
   return out;
 }
 
-void printError(std::string_view message) { std::cerr << "symskel: error: " << oneLine(terminalSafe(message)) << '\n'; }
+// A message's own line breaks are escaped, not joined with spaces: they come from the names and values it quotes
+// (the messages themselves are one line), and "nl\x0afake.obj" is the file's name where "nl fake.obj" is not.
+void printError(std::string_view message) { std::cerr << "symskel: error: " << shownName(message) << '\n'; }
 
-void printHint(std::string_view message) { std::cerr << "symskel: hint: " << oneLine(terminalSafe(message)) << '\n'; }
-void printWarning(std::string_view message) {
-  std::cerr << "symskel: warning: " << oneLine(terminalSafe(message)) << '\n';
-}
+void printHint(std::string_view message) { std::cerr << "symskel: hint: " << shownName(message) << '\n'; }
+void printWarning(std::string_view message) { std::cerr << "symskel: warning: " << shownName(message) << '\n'; }
 
 bool stderrIsTerminal() { return isatty(STDERR_FILENO) == 1; }
 

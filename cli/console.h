@@ -17,10 +17,11 @@ inline constexpr int kExitCancelled = 130;  ///< interrupted (Ctrl-C), nothing w
 [[nodiscard]] std::string oneLine(std::string_view message);
 
 /// `text` safe to print on a terminal: every byte that is not printable text, that is C0 controls (but for line
-/// breaks and tabs, which oneLine() turns into spaces), DEL, the C1 controls U+0080–U+009F (the 8-bit CSI 0x9b
+/// breaks and tabs, which shownName() escapes too), DEL, the C1 controls U+0080–U+009F (the 8-bit CSI 0x9b
 /// among them), the bidirectional controls (U+200E/F, U+202A–U+202E, U+2066–U+2069) and bytes that are not
 /// well-formed UTF-8, becomes \xNN (a backslash itself stays as it is).
-/// Valid UTF-8 text (é, ≥, →) is kept. Applied to every message printError, printHint and printWarning print, so
+/// Valid UTF-8 text (é, ≥, →) is kept. Applied (through shownName) to every message printError, printHint and
+/// printWarning print, so
 /// file names, excerpts, JSON strings and arguments in them cannot move the cursor or retitle the terminal.
 [[nodiscard]] std::string terminalSafe(std::string_view text);
 
@@ -28,11 +29,11 @@ inline constexpr int kExitCancelled = 130;  ///< interrupted (Ctrl-C), nothing w
 /// so that a name holding "\nwrote other.json" cannot print a line of its own.
 [[nodiscard]] std::string shownName(std::string_view name);
 
-/// "symskel: error: MESSAGE" on stderr, one line, terminalSafe.
+/// "symskel: error: MESSAGE" on stderr, one line: shownName (its line breaks and tabs as \xNN).
 void printError(std::string_view message);
-/// "symskel: hint: MESSAGE" on stderr, one line, terminalSafe.
+/// "symskel: hint: MESSAGE" on stderr, one line, as printError.
 void printHint(std::string_view message);
-/// "symskel: warning: MESSAGE" on stderr, one line, terminalSafe.
+/// "symskel: warning: MESSAGE" on stderr, one line, as printError.
 void printWarning(std::string_view message);
 
 [[nodiscard]] bool stderrIsTerminal();

@@ -449,6 +449,10 @@ TEST(CliDetectNames, AFileNameWithALineBreakStaysOnItsSummaryLine) {
               HasSubstr("cloud        " + scratch.path().string() + "/a\\x0awrote        forged.json\\x09b.off: 919"));
   EXPECT_THAT(run.out, HasSubstr("/r\\x0d\\x0a.json"));
   for (const std::string& line : lines(run.out)) EXPECT_EQ(line.rfind("wrote        forged", 0), std::string::npos);
+  // In an error line too: the name as it is, not with a space for its line break.
+  const RunResult missing = runSymskel(
+      {"detect", "--cloud", (scratch / "nl\nfake.obj").string(), "--out", (scratch / "m.json").string()}, scratch);
+  expectOneLineError(missing, 3, "nl\\x0afake.obj: no such file");
 }
 
 }  // namespace
