@@ -435,6 +435,10 @@ CompletionResult completeHoles(const CompletionInputs& in, const std::vector<Hol
                                const CompletionOptions& options, ProgressSink* sink) {
   checkInputs(in);
   const std::vector<Vec3>& points = in.cloud->points;
+  if (holes.size() > kMaxHoles) {
+    throw InputError(std::to_string(holes.size()) + " holes, more than the " + std::to_string(kMaxHoles) +
+                     " one completion fills (docs/cli.md: Limits); fill them in several runs, or as larger holes");
+  }
   // Validate every hole before any work.
   std::vector<Vec3> centres(holes.size());
   std::vector<double> radii(holes.size());

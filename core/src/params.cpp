@@ -411,7 +411,7 @@ std::vector<ParamInfo> parameterTable() {
                           [](Params& p) -> double& { return p.completion.blendSigma; }));
   t.push_back(boolParam("completion.icp", "§4.6", "refine the transported points with ICP on the overlap", "on",
                         [](Params& p) -> bool& { return p.completion.icp; }));
-  t.push_back(intParam("completion.icp_iterations", "", "§4.6", "ICP iterations at most", "silent", 0, 1000,
+  t.push_back(intParam("completion.icp_iterations", "", "§4.6", "ICP iterations at most", "silent", 0, 200,
                        [](Params& p) -> int& { return p.completion.icpIterations; }));
   t.push_back(doubleParam("completion.icp_reject", "× median distance", "§4.6",
                           "ICP drops correspondences farther than this", "silent", 1, 100,

@@ -294,6 +294,28 @@ TEST_F(CliHardening, AnScmOfHugeNeighbourhoodsIsRefusedNamingScmK) {
   EXPECT_EQ(fits.exitCode, 0) << fits.err;
 }
 
+// 300 holes took 5.35 s (40 s with completion.icp_iterations at 1000): a run fills at most 100, and ICP runs at most
+// 200 iterations.
+TEST_F(CliHardening, ACompletionOfHundredsOfHolesIsRefused) {
+  std::vector<std::string> arguments = {"complete",
+                                        "--cloud",
+                                        kElephant.string(),
+                                        "--skeleton",
+                                        (samplesDir() / "elephant.tgf").string(),
+                                        "--out",
+                                        (m_scratch / "c.ply").string()};
+  for (int h = 0; h < 101; ++h) arguments.insert(arguments.end(), {"--hole", "sphere:0," + std::to_string(h) + ",0,3"});
+  const RunResult many = runSymskelIn({}, arguments, m_scratch, kHang);
+  expectOneLineError(many, 3, "101 holes, more than the 100 one completion fills");
+  EXPECT_FALSE(fs::exists(m_scratch / "c.ply"));
+  const RunResult icp =
+      runSymskelIn({},
+                   {"complete", "--cloud", kElephant.string(), "--set", "completion.icp_iterations=1000", "--hole",
+                    "sphere:0,0,0,3", "--out", (m_scratch / "c.ply").string()},
+                   m_scratch, kHang);
+  expectOneLineError(icp, 2, "completion.icp_iterations: value 1000 is outside [0, 200]");
+}
+
 // ---- 6. terminal-safe messages --------------------------------------------------------------------------------
 
 /// True if `text` holds a byte a terminal acts on: C0 but the line break, DEL, or the 8-bit CSI.

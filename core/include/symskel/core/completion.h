@@ -123,8 +123,12 @@ struct CompletionResult {
   Status status = Status::Ok;         ///< Cancelled: the holes finished so far are filled
 };
 
-/// Fills each hole in turn (later holes do not duplicate the points of earlier ones). Throws InputError for a
-/// hole that is malformed (radius ≤ 0 or not finite, no or out-of-range indices) or inputs of mismatched sizes.
+/// The most holes completeHoles fills in one call: each costs its own transport and fit (about 18 ms on the
+/// elephant with the defaults, 0.13 s with completion.icp_iterations at 1000), so the bound keeps a call to seconds.
+inline constexpr std::size_t kMaxHoles = 100;
+
+/// Fills each hole in turn (later holes do not duplicate the points of earlier ones). Throws InputError for more
+/// than kMaxHoles holes, a hole that is malformed (radius ≤ 0 or not finite, no or out-of-range indices) or inputs of mismatched sizes.
 [[nodiscard]] CompletionResult completeHoles(const CompletionInputs& inputs, const std::vector<Hole>& holes,
                                              const CompletionOptions& options = {}, ProgressSink* sink = nullptr);
 
