@@ -128,7 +128,8 @@ struct CompletionResult {
 inline constexpr std::size_t kMaxHoles = 100;
 
 /// Fills each hole in turn (later holes do not duplicate the points of earlier ones). Throws InputError for more
-/// than kMaxHoles holes, a hole that is malformed (radius ≤ 0 or not finite, no or out-of-range indices) or inputs of mismatched sizes.
+/// than kMaxHoles holes, a hole that is malformed (radius ≤ 0 or not finite, no or out-of-range indices) or inputs of
+/// mismatched sizes.
 [[nodiscard]] CompletionResult completeHoles(const CompletionInputs& inputs, const std::vector<Hole>& holes,
                                              const CompletionOptions& options = {}, ProgressSink* sink = nullptr);
 
