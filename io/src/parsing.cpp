@@ -204,10 +204,21 @@ LineReader::LineReader(std::string_view text, std::string file, Options options)
 
 bool LineReader::next() {
   while (m_pos < m_all.size()) {
-    const std::size_t newline = m_all.find('\n', m_pos);
-    const std::size_t end = newline == std::string_view::npos ? m_all.size() : newline;
+    if (!m_newlineKnown || (m_newline != std::string_view::npos && m_newline < m_pos)) {
+      m_newline = m_all.find('\n', m_pos);
+      m_newlineKnown = true;
+    }
+    std::size_t end = m_newline == std::string_view::npos ? m_all.size() : m_newline;
+    std::size_t after = m_newline == std::string_view::npos ? m_all.size() : m_newline + 1;
+    // Line ends are LF, CR LF and, in files of the classic Mac OS, a lone CR (without this a whole file of them
+    // read as one line: an OBJ as a single point).
+    const std::size_t cr = m_all.substr(m_pos, end - m_pos).find('\r');
+    if (cr != std::string_view::npos && m_pos + cr + 1 < end) {
+      end = m_pos + cr;
+      after = end + 1;
+    }
     m_text = m_all.substr(m_pos, end - m_pos);
-    m_pos = newline == std::string_view::npos ? m_all.size() : newline + 1;
+    m_pos = after;
     ++m_line;
     if (!m_text.empty() && m_text.back() == '\r') m_text.remove_suffix(1);
     if (m_options.comment != '\0') m_text = m_text.substr(0, m_text.find(m_options.comment));

@@ -454,5 +454,20 @@ TEST(ReadPointCloud, ANulByteAfterTheFirstChunkIsRefusedWhereItIs) {
   EXPECT_THAT(message, HasSubstr("zeros.obj: byte " + std::to_string(at) + ": a NUL byte"));
 }
 
+// Line ends of every kind: LF, CR LF and the classic Mac OS's lone CR (an OBJ of lone CRs read as one point before).
+TEST(ReadPointCloud, LinesEndWithLfCrLfOrALoneCr) {
+  TempDir dir;
+  for (const std::string end : {"\n", "\r\n", "\r"}) {
+    const std::string text =
+        "# a comment" + end + "v 0 0 0" + end + "v 1 0 0" + end + "v 0 1 0" + end + "v 0 0 1" + end;
+    const core::PointCloud cloud = readPointCloud(dir.write("ends.obj", text));
+    ASSERT_EQ(cloud.size(), 4u) << "line end of " << end.size() << " bytes";
+    EXPECT_EQ(cloud.points[3], core::Vec3(0, 0, 1));
+    const core::PointCloud table = readPointCloud(dir.write("ends.xyz", "0 0 0" + end + "1 2 3" + end + "4 5 6"));
+    ASSERT_EQ(table.size(), 3u);
+    EXPECT_EQ(table.points[2], core::Vec3(4, 5, 6));
+  }
+}
+
 }  // namespace
 }  // namespace symskel::io

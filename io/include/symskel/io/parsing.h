@@ -104,6 +104,9 @@ class LineReader {
   Options m_options;
   std::size_t m_pos = 0;
   std::size_t m_line = 0;
+  std::size_t m_newline = 0;  // the first '\n' at or after m_pos once found (npos: none), so that a file of lone
+                              // CRs is not searched to its end for every line
+  bool m_newlineKnown = false;
   std::string_view m_text;
   std::vector<std::string_view> m_tokens;
 };
