@@ -55,7 +55,8 @@ struct Placement {
 Placement placement(const Skeleton& skeleton, const std::vector<Vec3>& points) {
   const BoundingBox cloud = boundingBox(points);
   const BoundingBox bones = boundingBox(skeleton.nodes);
-  const double diagonal = std::max(cloud.diagonal(), 1e-12);
+  // Relative only: an absolute floor (it was 1e-12) called a cloud of 1e-16 and its own skeleton a misfit.
+  const double diagonal = std::max(cloud.diagonal(), std::numeric_limits<double>::min());
   const Vec3 margin = Vec3::Constant(0.1 * diagonal);
   const Vec3 centre = 0.5 * (bones.min + bones.max);
   const bool inside =

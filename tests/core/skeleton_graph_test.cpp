@@ -35,6 +35,15 @@ TEST(SkeletonGraph, ASkeletonFitsItsCloudButNotAnotherScaleOrPlace) {
   for (Vec3& node : tiny.nodes) node = node / 1000.0 + Vec3(0, 4, 0);
   EXPECT_TRUE(skeletonForeignToCloud(tiny, cloud));
   EXPECT_FALSE(skeletonForeignToCloud(Skeleton{}, cloud));
+  // The same at any scale: a cloud and its skeleton shrunk by 1e-18 fit as well (an absolute floor refused them).
+  for (const double scale : {1e-18, 1e-99, 1e18}) {
+    Skeleton scaled = skeleton;
+    for (Vec3& node : scaled.nodes) node *= scale;
+    std::vector<Vec3> scaledCloud = cloud;
+    for (Vec3& p : scaledCloud) p *= scale;
+    EXPECT_TRUE(skeletonFitsCloud(scaled, scaledCloud)) << scale;
+    EXPECT_FALSE(skeletonForeignToCloud(scaled, scaledCloud)) << scale;
+  }
 }
 
 TEST(SkeletonGraph, GeodesicsFollowTheBones) {
