@@ -3,7 +3,11 @@
 #include "symskel/core/error.h"
 
 #include <fcntl.h>
+#if defined(__linux__)
+#include <linux/fs.h>
+#endif
 #include <sys/file.h>
+#include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
@@ -336,6 +340,25 @@ OutputTarget outputTarget(const fs::path& path) {
   return target;
 }
 
+namespace {
+
+/// The file's inode flags (FS_IOC_GETFLAGS) say it may not be replaced: immutable or append-only.
+bool fileAttributesForbidReplacing(const fs::path& file) {
+#if defined(__linux__)
+  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
+  if (fd < 0) return false;
+  int flags = 0;
+  const bool known = ::ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0;
+  ::close(fd);
+  return known && (flags & (FS_IMMUTABLE_FL | FS_APPEND_FL)) != 0;
+#else
+  (void)file;
+  return false;
+#endif
+}
+
+}  // namespace
+
 std::string writeAccessProblem(const OutputTarget& target) {
   if (!target.problem.empty() || target.nullDevice || target.standardOutput) return {};
   const fs::path folder = target.file.parent_path().empty() ? fs::path(".") : target.file.parent_path();
@@ -345,6 +368,10 @@ std::string writeAccessProblem(const OutputTarget& target) {
     return "the folder " + folder.string() + " is not writable (" + std::strerror(errno) + ")";
   if (target.exists && ::access(target.file.c_str(), W_OK) != 0 && errno == EROFS)
     return "the file is on a read-only file system";
+  // Immutable and append-only files (chattr +i, +a) pass access() even for root; replacing one fails.
+  if (target.exists && fileAttributesForbidReplacing(target.file)) {
+    return "the file is immutable or append-only (chattr +i or +a; SymSkel does not replace it)";
+  }
   // A folder can pass access() and still refuse new files (/proc, /sys, some network shares): the temporary the
   // write needs is tried here, so that such a target fails before the work, not after it.
   const fs::path named = target.file.parent_path().empty() ? folder / target.file.filename() : target.file;

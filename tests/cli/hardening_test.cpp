@@ -20,6 +20,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -457,6 +458,21 @@ TEST_F(CliHardening, AReadOnlyOutputIsRefusedBeforeAnyWork) {
   writeText(file, "mine");
   fs::permissions(file, fs::perms::owner_read);
   expectOneLineError(detect({"--skeleton", kSkeleton.string(), "--out", file.string()}), 1, "read-only");
+  EXPECT_EQ(readText(file), "mine");
+}
+
+// An immutable output (chattr +i) passes access() even for root, and replacing it fails: it is named before any
+// work, not after it (skipped where the file system or the user cannot set the flag).
+TEST_F(CliHardening, AnImmutableOutputIsRefusedBeforeAnyWork) {
+  const fs::path file = m_scratch / "frozen.json";
+  writeText(file, "mine");
+  if (std::system(("chattr +i '" + file.string() + "' 2>/dev/null").c_str()) != 0) {
+    GTEST_SKIP() << "chattr +i is not available here";
+  }
+  const RunResult run = detect({"--skeleton", kSkeleton.string(), "--out", file.string()});
+  (void)std::system(("chattr -i '" + file.string() + "'").c_str());
+  expectOneLineError(run, 1, "the file is immutable or append-only");
+  EXPECT_THAT(run.err, Not(HasSubstr("symskel: sampling")));
   EXPECT_EQ(readText(file), "mine");
 }
 
