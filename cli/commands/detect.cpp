@@ -228,6 +228,20 @@ int runDetect(const ParsedOptions& options) {
   summary.faces = triangles.size();
   if (files.mapPath) {
     inputs->surfaceMap = io::readSurfaceMap(*files.mapPath, inputs->cloud.size(), inputs->skeleton.nodeCount());
+    // A map that sends the cloud to a few of the nodes (another skeleton's, or a broken one) gives every sample one
+    // node's neighbourhood: the detection runs to a map that looks trustworthy and is not (every point to node 3:
+    // confidence 1.00, 4 regions of the elephant's 6).
+    std::vector<char> used(static_cast<std::size_t>(inputs->skeleton.nodeCount()), 0);
+    for (const int node : inputs->surfaceMap) {
+      if (node >= 0) used[static_cast<std::size_t>(node)] = 1;
+    }
+    const auto reached = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
+    if (!options.has("any-skeleton") && used.size() >= 4 && 4 * reached < used.size()) {
+      throw InputError(*files.mapPath + ": it maps the cloud's points to only " + std::to_string(reached) + " of the " +
+                       std::to_string(used.size()) +
+                       " skeleton nodes (expected most nodes to receive points: is it the map of another skeleton?); "
+                       "--any-skeleton runs anyway");
+    }
   }
   if (keepLargest) {
     std::vector<int> keptNodes;
@@ -330,7 +344,9 @@ Command detectCommand() {
       {"preset", "default|paper", "base parameters: SymSkel's defaults or the paper as printed (default: default)"},
       {"set", "NAME=VALUE", "set one parameter, e.g. similarity.threshold=0.05", false, true},
       {"largest-component", "", "keep only the largest connected component of the skeleton"},
-      {"any-skeleton", "", "run with a --skeleton that does not fit the cloud (its size or place; refused otherwise)"},
+      {"any-skeleton", "",
+       "run with a --skeleton that does not fit the cloud (its size or place), or a --map that reaches under a "
+       "quarter of its nodes (refused otherwise)"},
       {"mesh-mode", "vertices|sample", "meshes: use the vertices (default) or area-weighted samples"},
       {"out", "RESULT.json", "the result file to write ('-': standard output, the summary then on stderr)", true},
       {"labels", "OUT.ply", "also write the cloud labelled and coloured by region"},

@@ -387,6 +387,23 @@ TEST_F(CliHardening, ASkeletonAtOnePointIsRefusedEvenWithAnySkeleton) {
   EXPECT_FALSE(fs::exists(m_scratch / "r.json"));
 }
 
+// A surface map that sends every point to one node ran to confidence 1.00 and 4 of the elephant's 6 regions; it is
+// refused, naming the map (the extraction's own map reaches every node).
+TEST_F(CliHardening, AMapToAFewOfTheNodesIsRefused) {
+  const fs::path map = m_scratch / "three.map";
+  std::string text;
+  for (int i = 0; i < 6034; ++i) text += "3\n";
+  writeText(map, text);
+  const RunResult run = detect(
+      {"--skeleton", (samplesDir() / "elephant.tgf").string(), "--map", map.string(), "--out", out()}, {}, kElephant);
+  expectOneLineError(run, 3, "three.map: it maps the cloud's points to only 1 of the 25 skeleton nodes");
+  EXPECT_FALSE(fs::exists(out()));
+  const RunResult anyway = detect(
+      {"--skeleton", (samplesDir() / "elephant.tgf").string(), "--map", map.string(), "--any-skeleton", "--out", out()},
+      {}, kElephant);
+  EXPECT_EQ(anyway.exitCode, 0) << anyway.err;
+}
+
 TEST_F(CliHardening, ACloudBeyondTheRangeOfSquaredDistancesIsNamedSo) {
   std::string text;
   std::mt19937 random(3);
