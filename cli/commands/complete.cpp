@@ -375,7 +375,15 @@ int runComplete(const ParsedOptions& options) {
       }
       return kExitOk;
     }
+    // The largest first, as many as one completion fills with the holes given (core::kMaxHoles).
+    const std::size_t room = core::kMaxHoles > coreHoles.size() ? core::kMaxHoles - coreHoles.size() : 0;
+    if (found.size() > room) {
+      printWarning(cloudPath + ": " + std::to_string(found.size()) + " holes found; the " + std::to_string(room) +
+                   " largest are filled (at most " + std::to_string(core::kMaxHoles) +
+                   " a run; --holes list shows them all)");
+    }
     for (const core::FoundHole& hole : found) {
+      if (holes.size() >= core::kMaxHoles) break;
       HoleArgument argument;
       argument.text = "auto " + sphereText(hole) + " (" + std::to_string(hole.witnesses.size()) + " points)";
       argument.hole = hole.hole();
@@ -384,7 +392,7 @@ int runComplete(const ParsedOptions& options) {
     }
     if (found.empty() && coreHoles.empty()) {
       progress.finish();
-      std::cerr << "symskel: " << terminalSafe(cloudPath)
+      std::cerr << "symskel: " << shownName(cloudPath)
                 << ": no hole found (every part's mirror image is present); nothing written\n";
       return kExitOk;
     }

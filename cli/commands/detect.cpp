@@ -228,20 +228,6 @@ int runDetect(const ParsedOptions& options) {
   summary.faces = triangles.size();
   if (files.mapPath) {
     inputs->surfaceMap = io::readSurfaceMap(*files.mapPath, inputs->cloud.size(), inputs->skeleton.nodeCount());
-    // A map that sends the cloud to a few of the nodes (another skeleton's, or a broken one) gives every sample one
-    // node's neighbourhood: the detection runs to a map that looks trustworthy and is not (every point to node 3:
-    // confidence 1.00, 4 regions of the elephant's 6).
-    std::vector<char> used(static_cast<std::size_t>(inputs->skeleton.nodeCount()), 0);
-    for (const int node : inputs->surfaceMap) {
-      if (node >= 0) used[static_cast<std::size_t>(node)] = 1;
-    }
-    const auto reached = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
-    if (!options.has("any-skeleton") && used.size() >= 4 && 4 * reached < used.size()) {
-      throw InputError(*files.mapPath + ": it maps the cloud's points to only " + std::to_string(reached) + " of the " +
-                       std::to_string(used.size()) +
-                       " skeleton nodes (expected most nodes to receive points: is it the map of another skeleton?); "
-                       "--any-skeleton runs anyway");
-    }
   }
   if (keepLargest) {
     std::vector<int> keptNodes;
@@ -251,6 +237,24 @@ int runDetect(const ParsedOptions& options) {
     }
     inputs->skeleton = std::move(largest);
     summary.keptNodes = inputs->skeleton.nodeCount();
+  }
+  if (files.mapPath) {
+    // A map that sends the cloud to a few of the nodes (another skeleton's, or a broken one) gives every sample one
+    // node's neighbourhood: the detection runs to a map that looks trustworthy and is not (every point to node 3:
+    // confidence 1.00, 4 regions of the elephant's 6). Measured on the nodes kept; a point reaches one node, so a
+    // skeleton of more nodes than points is measured against the points.
+    std::vector<char> used(static_cast<std::size_t>(inputs->skeleton.nodeCount()), 0);
+    for (const int node : inputs->surfaceMap) {
+      if (node >= 0) used[static_cast<std::size_t>(node)] = 1;
+    }
+    const auto reached = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
+    const std::size_t reachable = std::min(used.size(), inputs->cloud.size());
+    if (!options.has("any-skeleton") && reachable >= 4 && 4 * reached < reachable) {
+      throw InputError(*files.mapPath + ": it maps the cloud's points to only " + std::to_string(reached) + " of the " +
+                       std::to_string(used.size()) +
+                       " skeleton nodes (expected most nodes to receive points: is it the map of another skeleton?); "
+                       "--any-skeleton runs anyway");
+    }
   }
 
   // Several components are reported by the pipeline, with the flag that repairs them; so are nodes that all lie at

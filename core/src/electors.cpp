@@ -93,6 +93,15 @@ double rowSum(const Eigen::MatrixXd& geodesics, const std::vector<NodePair>& pai
   return sum;
 }
 
+/// The pair distances intrinsicDeviation reads for an elector of `n` pairs: all C(n, 2), or whole rows of n − 1.
+double deviationTerms(std::size_t n) {
+  if (n < 2) return 0;
+  const std::size_t terms = n * (n - 1) / 2;
+  if (terms <= kExactTerms) return static_cast<double>(terms);
+  const std::size_t rows = (kExactTerms + n - 2) / (n - 1);
+  return static_cast<double>(rows) * static_cast<double>(n - 1);
+}
+
 double intrinsicDeviation(const Eigen::MatrixXd& geodesics, const std::vector<NodePair>& pairs, DeviationForm form) {
   const std::size_t n = pairs.size();
   if (n < 2) return 0.0;
@@ -203,10 +212,7 @@ ElectorResult selectElectors(const PairList& candidates, const Eigen::MatrixXd& 
   // refused as soon as it is, not after every list was built (a 14 kB star of 300 arms: 10 s and 3 GB first).
   std::atomic<std::uint64_t> termsSoFar{0};
   std::atomic<bool> overTerms{false};
-  const auto termsOf = [](std::size_t supporterCount) {
-    const double size = static_cast<double>(supporterCount) + 1;
-    return std::min(0.5 * size * (size - 1), static_cast<double>(kExactTerms));
-  };
+  const auto termsOf = [](std::size_t supporterCount) { return deviationTerms(supporterCount + 1); };
   // `newEntries` list entries kept, and a passing list of `supporterCount` supporters (0: none).
   const auto countPassing = [&](std::uint64_t newEntries, std::size_t supporterCount) {
     if (entries.fetch_add(newEntries, std::memory_order_relaxed) + newEntries > maxEntries) {

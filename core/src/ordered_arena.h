@@ -27,7 +27,8 @@ struct Range {
   char* base = nullptr;
   std::size_t capacity = 0;
   std::size_t used = 0;
-  std::size_t live = 0;  // allocations not yet freed
+  std::size_t live = 0;      // allocations not yet freed
+  std::size_t overflow = 0;  // allocations the range had no room for (given to std::allocator)
   [[nodiscard]] bool owns(const void* p) const {
     const char* c = static_cast<const char*>(p);
     return base != nullptr && c >= base && c < base + capacity;
@@ -73,6 +74,8 @@ class OrderedArenaScope {
   [[nodiscard]] bool reserved() const { return range_ != nullptr; }
   /// Bytes handed out so far, freed ones included.
   [[nodiscard]] std::size_t used() const { return range_ == nullptr ? 0 : range_->used; }
+  /// Every allocation so far came from the range, in order.
+  [[nodiscard]] bool ordered() const { return range_ != nullptr && range_->overflow == 0; }
 
  private:
   Range* range_ = nullptr;
@@ -90,19 +93,21 @@ struct OrderedAllocator {
   };
 
   T* allocate(std::size_t n) {
-    if (Range* range = threadState().current; range != nullptr && n <= range->capacity / sizeof(T)) {
+    if (Range* range = threadState().current; range != nullptr && n > 0 && n <= range->capacity / sizeof(T)) {
       constexpr std::size_t align = alignof(T) > alignof(std::max_align_t) ? alignof(T) : alignof(std::max_align_t);
       const std::size_t offset = (range->used + align - 1) & ~(align - 1);
       const std::size_t bytes = n * sizeof(T);
-      if (offset <= range->capacity && bytes <= range->capacity - offset) {
+      if (offset < range->capacity && bytes <= range->capacity - offset) {
         range->used = offset + bytes;
         ++range->live;
         return reinterpret_cast<T*>(range->base + offset);
       }
     }
+    if (Range* range = threadState().current; range != nullptr && n > 0) ++range->overflow;
     return std::allocator<T>().allocate(n);
   }
 
+  /// On the thread that allocated `p` (CGAL's flow runs on one): another thread's ranges are not searched.
   void deallocate(T* p, std::size_t n) {
     ThreadState& state = threadState();
     if (state.current != nullptr && state.current->owns(p)) {

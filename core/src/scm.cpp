@@ -214,15 +214,21 @@ void denseScm(const std::vector<Vec3>& samples, const Skeleton& skeleton, const 
 /// Refuses an SCM whose visits (Σ |η_p|·|η_q| over the relevant node pairs) exceed kMaxScmVisits, or whose
 /// entries may not fit in `memoryLimit`: each entry is held as a row entry while the rows are built (16 bytes) and
 /// twice in the symmetric sparse matrix (12 bytes each), and the rows' relevant pairs as they are gathered.
+/// `eta` empty: every neighbourhood has `uniformSize` samples (kNN, checked before they are searched).
 template <class Pairs>
 void checkScmWork(const std::vector<std::vector<int>>& eta, const Pairs& pairs, std::uint64_t samples,
-                  const ScmOptions& options, std::uint64_t memoryLimit) {
+                  const ScmOptions& options, std::uint64_t memoryLimit, std::size_t uniformSize = 0) {
+  const auto sizeOf = [&](int node) {
+    return static_cast<double>(eta.empty() ? uniformSize : eta[static_cast<std::size_t>(node)].size());
+  };
   double visits = 0;
   for (const auto& [pair, deviation] : pairs) {
     (void)deviation;
-    visits += static_cast<double>(eta[static_cast<std::size_t>(pair.a)].size()) *
-              static_cast<double>(eta[static_cast<std::size_t>(pair.b)].size());
+    visits += sizeOf(pair.a) * sizeOf(pair.b);
   }
+  const std::string advice = options.neighbourhood == Neighbourhood::Knn
+                                 ? "use a smaller scm.k or the mapped neighbourhood"
+                                 : "use fewer samples (sampling.count, scm.max_samples) or a coarser skeleton";
   const std::string what = options.neighbourhood == Neighbourhood::Knn
                                ? "scm.k: a kNN neighbourhood of " + std::to_string(options.k) + " samples"
                                : "the SCM (§3.5): the samples' neighbourhoods";
@@ -231,7 +237,8 @@ void checkScmWork(const std::vector<std::vector<int>>& eta, const Pairs& pairs, 
     std::snprintf(count, sizeof count, "%.2g", visits);
     throw ParameterError(what + " on " + std::to_string(pairs.size()) + " symmetric node pairs would take " + count +
                          " sample-pair visits to build the SCM, more than the 2e+08 the detection is bounded "
-                         "to (docs/cli.md: Limits); use a smaller scm.k or the mapped neighbourhood");
+                         "to (docs/cli.md: Limits); " +
+                         advice);
   }
   if (memoryLimit == 0) return;
   const double entries = std::min(visits, 0.5 * static_cast<double>(samples) * static_cast<double>(samples));
@@ -239,7 +246,7 @@ void checkScmWork(const std::vector<std::vector<int>>& eta, const Pairs& pairs, 
   if (need > static_cast<double>(memoryLimit)) {
     throw ParameterError(what + " on " + std::to_string(pairs.size()) + " symmetric node pairs: the SCM needs about " +
                          formatBytes(static_cast<std::uint64_t>(need)) + " of memory, " + availableText(memoryLimit) +
-                         "; use a smaller scm.k or the mapped neighbourhood");
+                         "; " + advice);
   }
 }
 
@@ -290,6 +297,11 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     for (int v : votes.axisNodes) pairs.push_back({{v, v}, axisDeviation});
   }
 
+  if (options.neighbourhood == Neighbourhood::Knn) {
+    // Its neighbourhoods have min(k, M) samples each, known before they are searched and stored (nodes × k ints).
+    const std::size_t size = std::min<std::size_t>(static_cast<std::size_t>(std::max(options.k, 0)), m);
+    checkScmWork(std::vector<std::vector<int>>(), pairs, m, options, memoryLimit, size);
+  }
   auto eta = neighbourhoods(samples, sampleNode, skeleton, options);
   checkScmWork(eta, pairs, m, options, memoryLimit);
   report(sink, 0.2, "scm");

@@ -12,6 +12,9 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -22,6 +25,17 @@ namespace {
 using Kernel = CGAL::Simple_cartesian<double>;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using Skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
+
+/// The address space reserved for the flow's elements: 8 kB a vertex and 32 MB (it used 1.8 kB a vertex on the
+/// bundled elephant), at most an eighth of an address-space limit (`ulimit -v`), which the reservation counts against.
+std::size_t arenaCapacity(std::size_t vertices) {
+  std::size_t capacity = std::size_t{8192} * vertices + (std::size_t{32} << 20);
+  rlimit limit{};
+  if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    capacity = std::min<std::size_t>(capacity, static_cast<std::size_t>(limit.rlim_cur / 8));
+  }
+  return capacity;
+}
 
 }  // namespace
 
@@ -56,11 +70,13 @@ SkeletonExtraction extractMeanCurvatureSkeleton(const std::vector<Vec3>& points,
   }
 
   Skeletonization::Skeleton skeleton;
+  bool reproducible = false;
   {
     // The flow's order follows the addresses of its mesh elements (ordered_arena.h): they come from one range, in
-    // the order they are made. It used 1.8 kB a vertex on the bundled elephant; the range is address space only.
-    const ordered_arena::OrderedArenaScope ordered(std::size_t{8192} * points.size() + (std::size_t{32} << 20));
+    // the order they are made (arenaCapacity).
+    const ordered_arena::OrderedArenaScope ordered(arenaCapacity(points.size()));
     CGAL::extract_mean_curvature_flow_skeleton(mesh, skeleton);
+    reproducible = ordered.ordered();
   }
 
   SkeletonExtraction result;
@@ -80,6 +96,11 @@ SkeletonExtraction extractMeanCurvatureSkeleton(const std::vector<Vec3>& points,
   for (const auto e : CGAL::make_range(edges(skeleton)))
     result.skeleton.edges.emplace_back(nodeOf[source(e, skeleton)], nodeOf[target(e, skeleton)]);
   if (result.skeleton.nodeCount() < 2) throw InputError("mean curvature skeleton: the flow left fewer than two nodes");
+  if (!reproducible) {
+    result.notes.emplace_back(
+        "mean curvature skeleton: no address range could be reserved for the flow's elements "
+        "(the address-space limit), so this skeleton may differ from run to run");
+  }
   return result;
 }
 

@@ -81,6 +81,22 @@ std::vector<std::string> splitOn(const std::string& text, char separator) {
   }
 }
 
+/// A field of /proc/self/mountinfo as the path it names: space, tab, newline and backslash are written there as
+/// \040, \011, \012 and \134 (/proc/self/cgroup prints its paths as they are).
+std::string unescapeMountField(const std::string& field) {
+  std::string out;
+  for (std::size_t i = 0; i < field.size(); ++i) {
+    const auto octal = [&](std::size_t k) { return k < field.size() && field[k] >= '0' && field[k] <= '7'; };
+    if (field[i] == '\\' && octal(i + 1) && octal(i + 2) && octal(i + 3)) {
+      out += static_cast<char>((field[i + 1] - '0') * 64 + (field[i + 2] - '0') * 8 + (field[i + 3] - '0'));
+      i += 3;
+    } else {
+      out += field[i];
+    }
+  }
+  return out;
+}
+
 std::string readText(const char* path) {
   std::ifstream file(path);
   std::string text;
@@ -117,8 +133,8 @@ std::vector<std::string> memoryCgroupFolders(std::string_view cgroupFile, std::s
     bool memory = false;
     for (const std::string& option : splitOn(*(dash + 3), ',')) memory = memory || option == "memory";
     if (v2 ? type != "cgroup2" : (type != "cgroup" || !memory)) continue;
-    const std::string& root = fields[3];
-    std::string mountPoint = fields[4];
+    const std::string root = unescapeMountField(fields[3]);
+    std::string mountPoint = unescapeMountField(fields[4]);
     while (mountPoint.size() > 1 && mountPoint.back() == '/') mountPoint.pop_back();
     // The process's path is relative to the hierarchy's root; the mount shows the part below `root`.
     std::string relative = path;

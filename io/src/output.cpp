@@ -3,11 +3,7 @@
 #include "symskel/core/error.h"
 
 #include <fcntl.h>
-#if defined(__linux__)
-#include <linux/fs.h>
-#endif
 #include <sys/file.h>
-#include <sys/ioctl.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <unistd.h>
@@ -18,6 +14,7 @@
 #include <climits>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -342,15 +339,14 @@ OutputTarget outputTarget(const fs::path& path) {
 
 namespace {
 
-/// The file's inode flags (FS_IOC_GETFLAGS) say it may not be replaced: immutable or append-only.
+/// The file's attributes say it may not be replaced: immutable or append-only (statx, which needs no permission
+/// on the file itself).
 bool fileAttributesForbidReplacing(const fs::path& file) {
-#if defined(__linux__)
-  const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK);
-  if (fd < 0) return false;
-  int flags = 0;
-  const bool known = ::ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0;
-  ::close(fd);
-  return known && (flags & (FS_IMMUTABLE_FL | FS_APPEND_FL)) != 0;
+#if defined(__linux__) && defined(STATX_ATTR_IMMUTABLE)
+  struct statx info {};
+  if (::statx(AT_FDCWD, file.c_str(), 0, STATX_BASIC_STATS, &info) != 0) return false;
+  const auto forbidding = static_cast<std::uint64_t>(STATX_ATTR_IMMUTABLE | STATX_ATTR_APPEND);
+  return (info.stx_attributes_mask & forbidding) != 0 && (info.stx_attributes & forbidding) != 0;
 #else
   (void)file;
   return false;

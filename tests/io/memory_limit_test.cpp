@@ -101,6 +101,10 @@ TEST(MemoryLimit, FindsTheProcesssOwnCgroupAndItsAncestors) {
   EXPECT_EQ(memoryCgroupFolders("0::/\n", v2, true), (std::vector<std::string>{"/sys/fs/cgroup"}));
   EXPECT_EQ(memoryCgroupFolders("0::/user.slice/app\n", v2, true),
             (std::vector<std::string>{"/sys/fs/cgroup/user.slice/app", "/sys/fs/cgroup/user.slice", "/sys/fs/cgroup"}));
+  // mountinfo writes a space in a path as \040 (/proc/self/cgroup as it is).
+  const std::string spaced = "41 25 0:27 /job\\04042 /mnt/cg\\040mem rw - cgroup cgroup rw,memory\n";
+  EXPECT_EQ(memoryCgroupFolders("4:memory:/job 42/step\n", spaced, false),
+            (std::vector<std::string>{"/mnt/cg mem/step", "/mnt/cg mem"}));
   // Nothing to find: no memory controller, no mount of it, an unreadable file.
   EXPECT_TRUE(memoryCgroupFolders("1:cpu:/\n", mounts, false).empty());
   EXPECT_TRUE(memoryCgroupFolders(groups, "", false).empty());
