@@ -297,13 +297,14 @@ ScmResult buildScm(const std::vector<Vec3>& samples, const std::vector<int>& sam
     for (int v : votes.axisNodes) pairs.push_back({{v, v}, axisDeviation});
   }
 
-  if (options.neighbourhood == Neighbourhood::Knn) {
+  const bool knn = options.neighbourhood == Neighbourhood::Knn;
+  if (knn) {
     // Its neighbourhoods have min(k, M) samples each, known before they are searched and stored (nodes × k ints).
     const std::size_t size = std::min<std::size_t>(static_cast<std::size_t>(std::max(options.k, 0)), m);
     checkScmWork(std::vector<std::vector<int>>(), pairs, m, options, memoryLimit, size);
   }
   auto eta = neighbourhoods(samples, sampleNode, skeleton, options);
-  checkScmWork(eta, pairs, m, options, memoryLimit);
+  if (!knn) checkScmWork(eta, pairs, m, options, memoryLimit);  // the mapped ones' sizes are known only now
   report(sink, 0.2, "scm");
   if (isCancelled(sink)) {
     result.status = Status::Cancelled;
