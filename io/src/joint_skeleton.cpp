@@ -263,7 +263,12 @@ std::string pathText(const JsonPath& path) {
   for (const JsonStep& step : path) {
     if (const auto* key = std::get_if<std::string>(&step)) {
       if (!out.empty()) out += '.';
-      out += *key;
+      // A key of the file is user text: a long or odd one is cut and quoted, so that the message stays short.
+      const bool plain = key->size() <= 40 && std::all_of(key->begin(), key->end(), [](char c) {
+                           const auto byte = static_cast<unsigned char>(c);
+                           return byte >= 0x20 && byte != 0x7f;
+                         });
+      out += plain ? *key : quotedExcerpt(*key);
     } else {
       out += '[';
       out += std::to_string(std::get<std::size_t>(step));

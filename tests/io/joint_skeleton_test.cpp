@@ -13,9 +13,11 @@
 namespace symskel::io {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using testing::inputErrorOf;
+using ::testing::Not;
 using testing::TempDir;
 
 std::filesystem::path jointData(const std::string& name) {
@@ -227,6 +229,15 @@ TEST(ReadJointSkeletonRejects, UnknownJointName) {
         (void)readJointSkeleton(dir.write("u.json", "{\"joints\": {\n\"PELVIS\": [0, 0, 0],\n\"TAIL\": [1, 0, 0]}}"));
       }),
       HasSubstr("u.json:3: joints.TAIL: unknown joint 'TAIL'"));
+  // A long or odd key is cut and quoted in the path as well as in the text: the message stays one short line.
+  const std::string longKey = "Elbow" + std::string(5000, 'L');
+  const std::string message = inputErrorOf(
+      [&] { (void)readJointSkeleton(dir.write("k.json", "{\"joints\": {\n\"" + longKey + "\": [1, 2]}}")); });
+  EXPECT_THAT(message, HasSubstr("k.json:2: joints.'ElbowLLLL"));
+  EXPECT_LT(message.size(), 400U) << message;
+  EXPECT_THAT(
+      inputErrorOf([&] { (void)readJointSkeleton(dir.write("c.json", "{\"joints\": {\n\"A\\u001bB\": [1, 2]}}")); }),
+      AllOf(HasSubstr("c.json:2: joints.A\\u001bB: "), Not(HasSubstr("\x1b"))));
 }
 
 TEST(ReadJointSkeletonRejects, DuplicateJoint) {
