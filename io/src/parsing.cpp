@@ -184,12 +184,17 @@ std::string jsonErrorText(std::string_view what) {
   const std::size_t start = text.find(kLastRead);
   if (start != std::string::npos) {
     const std::size_t tokenStart = start + kLastRead.size();
-    std::size_t tokenEnd = text.rfind("'; expected ");
-    if (tokenEnd == std::string::npos || tokenEnd < tokenStart) tokenEnd = text.rfind('\'');
-    if (tokenEnd != std::string::npos && tokenEnd >= tokenStart) {
-      const std::string token = excerpt(std::string_view(text).substr(tokenStart, tokenEnd - tokenStart));
-      text = text.substr(0, start) + "; last read: " + token + text.substr(tokenEnd + 1);
+    // The parser's own "expected ..." names a token kind in a few words; a longer tail is the input's text (which
+    // may hold "'; expected " itself), so the token then runs to the end.
+    constexpr std::string_view kExpected = "'; expected ";
+    constexpr std::size_t kLongestKind = 48;
+    std::size_t tokenEnd = text.rfind(kExpected);
+    if (tokenEnd == std::string::npos || tokenEnd < tokenStart ||
+        text.size() - tokenEnd - kExpected.size() > kLongestKind) {
+      tokenEnd = text.ends_with('\'') && text.size() > tokenStart ? text.size() - 1 : text.size();
     }
+    const std::string token = excerpt(std::string_view(text).substr(tokenStart, tokenEnd - tokenStart));
+    text = text.substr(0, start) + "; last read: " + token + (tokenEnd < text.size() ? text.substr(tokenEnd + 1) : "");
   }
   return text;
 }

@@ -54,5 +54,22 @@ TEST(ParsePly, EmptyElementsAndElementsWithoutProperties) {
               HasSubstr("p.ply:3: element 'e' has no properties"));
 }
 
+// A JSON parser's message quotes the text after the error; it is cut, even when that text imitates the message.
+TEST(JsonErrorText, TheLastReadTokenIsCutWhateverItHolds) {
+  const std::string tail(2000, ']');
+  const std::string plain = jsonErrorText(
+      "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error while parsing value - invalid "
+      "literal; last read: '\"j" +
+      tail + "'; expected '[', '{', or a literal");
+  EXPECT_LT(plain.size(), 200U) << plain;
+  EXPECT_THAT(plain, HasSubstr("...'; expected '[', '{', or a literal"));
+  const std::string forged = jsonErrorText(
+      "[json.exception.parse_error.101] parse error at line 1, column 2: syntax error while parsing value - invalid "
+      "literal; last read: 'ff'; expected " +
+      tail + "'");
+  EXPECT_LT(forged.size(), 200U) << forged;
+  EXPECT_THAT(forged, HasSubstr("last read: 'ff'; expected ]]]]"));
+}
+
 }  // namespace
 }  // namespace symskel::io::parsing
