@@ -201,6 +201,7 @@ int runDetect(const ParsedOptions& options) {
     core::checkDetectionMemory(core::estimateDetectionMemory(0, samples, params, inputs->cloud.size()),
                                io::availableMemory(), 0, false, samples, files.cloudPath, inputs->cloud.size(),
                                files.cloudPath);
+    core::checkSampleWork(inputs->cloud.size(), params);  // settings the detection refuses by the sample count
     // No skeleton given: extract candidates (Cao et al. 2010's contraction with several seeds, and the level-set
     // skeleton, on a mesh's edges where the file has faces) and keep the one whose map is most trusted
     // (skeleton_choice.h); its point -> node map serves the SDF and the SCM.

@@ -374,6 +374,29 @@ std::vector<bool> Pipeline::staleStages() const {
   return stale;
 }
 
+void checkSampleWork(std::size_t cloudPoints, const Params& p) {
+  const std::size_t sampleCount = std::min(static_cast<std::size_t>(std::max(p.sampling.sampleCount, 0)), cloudPoints);
+  if ((p.scm.dense || p.spectral.dense) && scmSpan(sampleCount, p.scm) > kMaxDenseSamples) {
+    throw ParameterError("sampling.count: " + std::to_string(scmSpan(sampleCount, p.scm)) +
+                         " samples with the dense reference (scm.dense, spectral.dense): at most " +
+                         std::to_string(kMaxDenseSamples) +
+                         " (its eigensolver grows with the cube of the count); use fewer samples or the sparse path");
+  }
+  if (!p.spectral.dense) {
+    const auto rows = static_cast<double>(scmSpan(sampleCount, p.scm));
+    const auto subspace =
+        static_cast<double>(sfeLanczosSize(scmSpan(sampleCount, p.scm), p.spectral.eigenpairs).subspace);
+    if (rows * subspace * subspace > kMaxEigenWork) {
+      char work[32];
+      std::snprintf(work, sizeof work, "%.2g", rows * subspace * subspace);
+      throw ParameterError("spectral.eigenpairs: " + std::to_string(p.spectral.eigenpairs) + " eigenpairs of " +
+                           std::to_string(static_cast<long long>(rows)) + " samples give the eigensolver " + work +
+                           " operations a restart, more than the 3e+09 the detection is bounded to (docs/cli.md: "
+                           "Limits); use fewer eigenpairs or samples");
+    }
+  }
+}
+
 DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   Impl& s = *m_impl;
   const Params& p = s.params;
@@ -445,25 +468,7 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     checkDetectionMemory(estimateDetectionMemory(nodes, sampleCount, params, in.cloud.size()), s.memoryLimit, nodes,
                          refined, sampleCount, in.skeletonName, in.cloud.size(), in.cloudName);
   };
-  if ((p.scm.dense || p.spectral.dense) && scmSpan(sampleCount, p.scm) > kMaxDenseSamples) {
-    throw ParameterError("sampling.count: " + std::to_string(scmSpan(sampleCount, p.scm)) +
-                         " samples with the dense reference (scm.dense, spectral.dense): at most " +
-                         std::to_string(kMaxDenseSamples) +
-                         " (its eigensolver grows with the cube of the count); use fewer samples or the sparse path");
-  }
-  if (!p.spectral.dense) {
-    const auto rows = static_cast<double>(scmSpan(sampleCount, p.scm));
-    const auto subspace =
-        static_cast<double>(sfeLanczosSize(scmSpan(sampleCount, p.scm), p.spectral.eigenpairs).subspace);
-    if (rows * subspace * subspace > kMaxEigenWork) {
-      char work[32];
-      std::snprintf(work, sizeof work, "%.2g", rows * subspace * subspace);
-      throw ParameterError("spectral.eigenpairs: " + std::to_string(p.spectral.eigenpairs) + " eigenpairs of " +
-                           std::to_string(static_cast<long long>(rows)) + " samples give the eigensolver " + work +
-                           " operations a restart, more than the 3e+09 the detection is bounded to (docs/cli.md: "
-                           "Limits); use fewer eigenpairs or samples");
-    }
-  }
+  checkSampleWork(in.cloud.size(), p);
   Params withoutDense = p;
   withoutDense.scm.dense = false;
   withoutDense.spectral.dense = false;
@@ -569,8 +574,10 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
     return std::make_shared<const VoteResult>(
         voteNodePairs(*s.electors.value, skel.geodesics, skel.refined.spacing, p.vote));
   });
-  const bool complete = last > Stage::Vote;
-  if (complete) {
+  // Up to the point map (and its confidence) past the voting; the spectral analysis and the regions past the map.
+  const bool mapped = last > Stage::Vote;
+  const bool complete = last > Stage::PointMap;
+  if (mapped) {
     // §3.5 the SCM.
     if (!stage("the SCM (§3.5)", s.scm, s.deps(Stage::Scm), p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
           checkMemory(skel.refined.skeleton.nodes.size(), true, p);
@@ -615,6 +622,8 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
       s.confidence.deps = confidenceDeps;
       s.confidence.options = p.confidence;
     }
+  }
+  if (complete) {
     // §3.6 spectral analysis.
     if (!stage("the spectral analysis (§3.6)", s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97,
                [&](ProgressSink& stageSink) {
@@ -666,10 +675,12 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   out.electors = s.electors.value;
   out.votes = s.vote.value;
   out.complete = complete;
-  if (complete) {
+  if (mapped) {
     out.scm = s.scm.value;
     out.pointMap = s.pointMap.value;
     out.confidence = s.confidence.value;
+  }
+  if (complete) {
     out.spectral = s.spectral.value;
     out.regions = s.regions.value;
   }
@@ -678,9 +689,11 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   t.preprocess = s.skeleton.ms + s.surface.ms + s.fps.ms + s.sampling.ms;
   t.electors = s.similarity.ms + s.branch.ms + s.profile.ms + s.electors.ms;
   t.vote = s.vote.ms;
-  if (complete) {
+  if (mapped) {
     t.scm = s.scm.ms;
     t.pointMap = s.pointMap.ms;
+  }
+  if (complete) {
     t.spectral = s.spectral.ms;
     t.regions = s.regions.ms;
   }
@@ -701,14 +714,15 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   st.electorPairs = out.electors->distinctPairs;
   st.symmetricPairs = out.votes->symmetricPairs.size();
   st.axisNodes = out.votes->axisNodes.size();
-  if (!complete) return out;
+  if (!mapped) return out;
   st.scmNonZeros = out.scm->nonZeros;
   st.scmCoveredSamples = out.scm->coveredSamples;
   st.scmSamples = static_cast<std::size_t>(out.scm->matrix.rows());
+  for (int partner : out.pointMap->partnerPoint) st.mappedSamples += partner >= 0 ? 1 : 0;
+  if (!complete) return out;
   st.spectralClusters = out.spectral->clusterCount;
   st.clusterCount = out.regions->clusterCount;
   st.regions = out.regions->regions.size();
-  for (int partner : out.pointMap->partnerPoint) st.mappedSamples += partner >= 0 ? 1 : 0;
   return out;
 }
 

@@ -260,6 +260,14 @@ TEST_F(CliHardening, PathologicalSkeletonsAreRefusedNamingTheBound) {
                                   "sampling.count=10000000", "--out", out()},
                                  {}, kElephant);
   expectOneLineError(eigen, 2, "spectral.eigenpairs: 500 eigenpairs of 6034 samples give the eigensolver");
+  // Without a skeleton the same refusal comes before the extraction, not after its seconds: no stage of the
+  // extraction is reported (the run is not --quiet) before the one error line.
+  const RunResult early = runSymskelIn({},
+                                       {"detect", "--cloud", kElephant.string(), "--set", "spectral.eigenpairs=500",
+                                        "--set", "sampling.count=10000000", "--out", out()},
+                                       m_scratch, kHang);
+  expectOneLineError(early, 2, "spectral.eigenpairs: 500 eigenpairs of 6034 samples give the eigensolver");
+  EXPECT_THAT(early.err, Not(HasSubstr("symskel: contraction"))) << early.err;
   // A good skeleton made too dense by the spacing asked: the parameter is named (exit 2), not the skeleton.
   const RunResult dense = detect({"--skeleton", kSkeleton.string(), "--set", "refine.spacing=0.0001", "--out", out()});
   expectOneLineError(dense, 2, "refine.spacing: 0.0001 of the maximal path length (§3.1) would refine the skeleton");

@@ -348,6 +348,31 @@ TEST(Pipeline, ARunUpToVotingGivesTheCountsAndTheFullRunReusesThem) {
   EXPECT_EQ(full.recomputedStages, 4);  // SCM, point map, spectral, regions
 }
 
+TEST(Pipeline, ARunUpToThePointMapGivesTheMapAndItsConfidenceOnly) {
+  Pipeline pipeline;
+  pipeline.setInputs(stickFigureInputs());
+  pipeline.setParams(smallParams());
+  const DetectionResult mapped = pipeline.run(nullptr, Stage::PointMap);
+  ASSERT_EQ(mapped.status, Status::Ok);
+  EXPECT_FALSE(mapped.complete);
+  ASSERT_NE(mapped.pointMap, nullptr);
+  ASSERT_NE(mapped.confidence, nullptr);
+  EXPECT_EQ(mapped.spectral, nullptr);
+  EXPECT_EQ(mapped.regions, nullptr);
+  EXPECT_GT(mapped.stats.mappedSamples, 0u);
+  EXPECT_EQ(mapped.stats.regions, 0u);
+
+  const DetectionResult full = pipeline.run();
+  ASSERT_TRUE(full.complete);
+  EXPECT_EQ(full.pointMap, mapped.pointMap);  // cached, not recomputed
+  EXPECT_EQ(full.confidence, mapped.confidence);
+  EXPECT_EQ(full.recomputedStages, 2);  // spectral, regions
+  Pipeline fresh;
+  fresh.setInputs(stickFigureInputs());
+  fresh.setParams(smallParams());
+  EXPECT_EQ(fresh.run().confidence->score, mapped.confidence->score);
+}
+
 TEST(Pipeline, ChangingTheCloudKeepsTheSkeletonStage) {
   Pipeline pipeline;
   auto in = stickFigureInputs();

@@ -119,12 +119,19 @@ struct DetectionResult {
   std::shared_ptr<const RegionResult> regions;
   StageTimings timings;
   DetectionStats stats;
-  /// False for a run that stopped after voting (run(sink, Stage::Vote)): scm, pointMap, spectral and regions
-  /// are null. The studio shows the filter counts and the vote matrix from such a run first.
+  /// False for a run that stopped before the spectral analysis: after voting (run(sink, Stage::Vote)) scm,
+  /// pointMap, confidence, spectral and regions are null (the studio shows the filter counts and the vote matrix
+  /// from such a run first); after the point map (Stage::PointMap) only spectral and regions are (the skeleton
+  /// choice reads the map's confidence alone).
   bool complete = true;
   int recomputedStages = 0;  ///< how many stages this run computed (the rest came from the cache)
   Status status = Status::Ok;
 };
+
+/// Refuses (ParameterError) settings whose cost follows from the sample count alone, before any work: the dense
+/// reference beyond kMaxDenseSamples, or a sparse eigensolver restart beyond kMaxEigenWork operations. run() calls
+/// it; so does the skeleton choice, before its extraction, so that such a refusal does not wait for the skeleton.
+void checkSampleWork(std::size_t cloudPoints, const Params& params);
 
 /// Names of the cached stages, in order (for the studio's progress and tests of the cache).
 enum class Stage {
