@@ -60,6 +60,7 @@ add_subdirectory(version)
 add_subdirectory(core)
 add_subdirectory(io)
 if(SYMSKEL_BUILD_CLI OR SYMSKEL_BUILD_TESTS)  # the tests run the tool
+  add_subdirectory(testing)  # the synthetic shapes of the tests, bench and sweep
   add_subdirectory(cli)
 endif()
 if(SYMSKEL_BUILD_STUDIO)

@@ -19,6 +19,6 @@ add_executable(symskel
   report_text.cpp
 )
 target_include_directories(symskel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(symskel PRIVATE symskel::io symskel::core symskel::version nlohmann_json::nlohmann_json)
+target_link_libraries(symskel PRIVATE symskel::io symskel::testing symskel::core symskel::version nlohmann_json::nlohmann_json)
 target_compile_options(symskel PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS symskel RUNTIME DESTINATION bin)

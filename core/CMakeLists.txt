@@ -35,7 +35,6 @@ add_library(symskel_core
   src/confidence.cpp
   src/evaluated_detection.cpp
   src/virtual_scan.cpp
-  src/synthetic_shapes.cpp
 )
 add_library(symskel::core ALIAS symskel_core)
 target_include_directories(symskel_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -13,10 +13,10 @@
 #include "symskel/core/params.h"
 #include "symskel/core/pipeline.h"
 #include "symskel/core/skeleton_extraction.h"
-#include "symskel/core/synthetic_shapes.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/output.h"
 #include "symskel/io/skeleton_io.h"
+#include "symskel/testing/synthetic_shapes.h"
 
 #include <Eigen/Core>
 
@@ -228,10 +228,11 @@ class ShapeSource {
     input.inputs.cloudName = shape;
     input.inputs.skeletonName = shape + " skeleton";
     if (shape == "humanoid" || shape == "quadruped") {
-      core::SyntheticOptions options;
+      testing::SyntheticOptions options;
       options.points = std::max(options.points, wanted);
       options.seed = m_config.seed;
-      core::SyntheticShape synthetic = shape == "humanoid" ? core::makeHumanoid(options) : core::makeQuadruped(options);
+      testing::SyntheticShape synthetic =
+          shape == "humanoid" ? testing::makeHumanoid(options) : testing::makeQuadruped(options);
       input.inputs.cloud = std::move(synthetic.cloud);
       input.inputs.skeleton = std::move(synthetic.skeleton);
       input.inputs.surfaceMap = std::move(synthetic.surfaceMap);
@@ -473,10 +474,10 @@ struct ExtractRun {
 };
 
 ExtractRun measureExtraction(int points, const BenchConfig& config) {
-  core::SyntheticOptions options;
+  testing::SyntheticOptions options;
   options.points = points;
   options.seed = config.seed;
-  const core::SyntheticShape shape = core::makeQuadruped(options);
+  const testing::SyntheticShape shape = testing::makeQuadruped(options);
   ExtractRun run;
   run.points = static_cast<int>(shape.cloud.size());
   std::vector<double> seconds;

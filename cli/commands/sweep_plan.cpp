@@ -4,10 +4,10 @@
 #include "sweep_runs.h"
 
 #include "symskel/core/error.h"
-#include "symskel/core/synthetic_shapes.h"
 #include "symskel/core/virtual_scan.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/symmetry_truth.h"
+#include "symskel/testing/synthetic_shapes.h"
 
 #include <Eigen/Geometry>
 
@@ -310,14 +310,14 @@ std::vector<RunSpec> planRuns(const SweepConfig& config) {
 }
 
 BaseShape syntheticBase(const std::string& name, const SweepConfig& config, const RunSpec& spec) {
-  core::SyntheticOptions options;
+  testing::SyntheticOptions options;
   options.points = config.points;
   options.seed = static_cast<std::uint64_t>(spec.seed);
   if (spec.pose >= 0) {
     options.asymmetricPose = spec.pose > 0;
     options.poseSeed = static_cast<std::uint64_t>(std::max(spec.pose, 1));
   }
-  core::SyntheticShape shape = name == "humanoid" ? core::makeHumanoid(options) : core::makeQuadruped(options);
+  testing::SyntheticShape shape = name == "humanoid" ? testing::makeHumanoid(options) : testing::makeQuadruped(options);
   BaseShape base;
   base.cloud = std::move(shape.cloud);
   base.skeleton = std::move(shape.skeleton);

@@ -3,11 +3,11 @@
 #include "cli_runner.h"
 
 #include "symskel/core/point_index.h"
-#include "symskel/core/synthetic_shapes.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/completed_cloud.h"
 #include "symskel/io/output.h"
 #include "symskel/io/skeleton_io.h"
+#include "symskel/testing/synthetic_shapes.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -43,10 +43,10 @@ struct CutOnDisk {
 };
 
 CutOnDisk writeCutHumanoid(const ScratchDir& scratch) {
-  core::SyntheticOptions options;
+  testing::SyntheticOptions options;
   options.points = 4000;
   options.seed = 3;
-  const core::SyntheticShape shape = core::makeHumanoid(options);
+  const testing::SyntheticShape shape = testing::makeHumanoid(options);
   std::vector<int> degree(shape.skeleton.nodes.size(), 0);
   for (const auto& [a, b] : shape.skeleton.edges) ++degree[a], ++degree[b];
   int foot = -1;
@@ -287,10 +287,10 @@ TEST(CliComplete, HolesAutoFindsTheCutShinAndFillsIt) {
   EXPECT_GT(completed.size(), cut.holed.size() + cut.removed.size() / 2);
 
   // The same shape uncut: at most the spurious one.
-  core::SyntheticOptions options;
+  testing::SyntheticOptions options;
   options.points = 4000;
   options.seed = 3;
-  io::writePointCloudPly(scratch / "whole.ply", core::makeHumanoid(options).cloud);
+  io::writePointCloudPly(scratch / "whole.ply", testing::makeHumanoid(options).cloud);
   const RunResult whole = runSymskel(
       {"complete", "--cloud", (scratch / "whole.ply").string(), "--skeleton", cut.skeleton.string(), "--holes", "list"},
       scratch);

@@ -3,11 +3,11 @@
 #include "cli_runner.h"
 
 #include "symskel/core/point_index.h"
-#include "symskel/core/synthetic_shapes.h"
 #include "symskel/io/cloud_io.h"
 #include "symskel/io/output.h"
 #include "symskel/io/skeleton_io.h"
 #include "symskel/io/symmetry_truth.h"
+#include "symskel/testing/synthetic_shapes.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -129,10 +129,10 @@ TEST_F(CliEval, ElephantMirrorSymmetryIsRecovered) {
 // part labels; the orbits should be its trunk, arms and legs.
 TEST(CliEvalParts, TheOrbitsAndRegionsAreScoredAgainstTheLimbs) {
   const ScratchDir scratch;
-  core::SyntheticOptions options;
+  testing::SyntheticOptions options;
   options.points = 4000;
   options.seed = 5;
-  const core::SyntheticShape shape = core::makeHumanoid(options);
+  const testing::SyntheticShape shape = testing::makeHumanoid(options);
   io::writePointCloudPly(scratch / "human.ply", shape.cloud);
   io::writeSkeleton(scratch / "human.cg", shape.skeleton);
   std::string partners;

@@ -24,6 +24,11 @@ using testing::makeQuadruped;
 using testing::SyntheticOptions;
 using testing::SyntheticShape;
 
+using testing::makeHumanoid;
+using testing::makeQuadruped;
+using testing::SyntheticOptions;
+using testing::SyntheticShape;
+
 /// A synthetic shape with the points inside a ball cut away; the removed true points are kept.
 struct CutShape {
   SyntheticShape full;

@@ -5,7 +5,7 @@
 #include "symskel/core/pipeline.h"
 #include "symskel/core/scm.h"
 #include "symskel/core/spectral.h"
-#include "symskel/core/synthetic_shapes.h"
+#include "symskel/testing/synthetic_shapes.h"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +15,10 @@
 
 namespace symskel::core {
 namespace {
+
+using testing::makeHumanoid;
+using testing::SyntheticOptions;
+using testing::SyntheticShape;
 
 PipelineInputs humanoidInputs() {
   SyntheticOptions options;

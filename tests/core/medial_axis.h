@@ -3,8 +3,8 @@
 #pragma once
 
 #include "symskel/core/point_index.h"
-#include "symskel/core/synthetic_shapes.h"
 #include "symskel/core/types.h"
+#include "symskel/testing/synthetic_shapes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,8 +16,8 @@ namespace symskel::testfix {
 using core::boundingBox;
 using core::PointIndex;
 using core::Skeleton;
-using core::SyntheticShape;
 using core::Vec3;
+using testing::SyntheticShape;
 
 /// Samples of the medial axis of a clean, densely sampled shape: the centres of the shrinking balls (Ma, Bai, Shen,
 /// "3D medial axis point approximation using nearest neighbors and the normal field", Vis. Comput. 2012), the

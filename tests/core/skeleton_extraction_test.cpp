@@ -21,6 +21,9 @@
 namespace symskel::core {
 namespace {
 
+using testing::SyntheticOptions;
+using testing::SyntheticShape;
+
 using testfix::medialAxisSamples;
 using testfix::worstMedialDistance;
 using testing::SyntheticOptions;

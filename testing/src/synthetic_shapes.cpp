@@ -4,7 +4,7 @@
 // the symmetric rest pose and kept if they lie at x < 0 and inside no other tube. The kept half is mirrored
 // (point i + K is the mirror of point i), then posed by linear blend skinning of forward-kinematics bone
 // transforms, blended across each joint over the joint's radius so that bent limbs stay closed.
-#include "symskel/core/synthetic_shapes.h"
+#include "symskel/testing/synthetic_shapes.h"
 
 #include "symskel/core/error.h"
 #include "symskel/core/virtual_scan.h"
@@ -19,7 +19,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace symskel::core {
+namespace symskel::testing {
+
+using namespace core;  // the shapes are built of core's types throughout
 
 namespace {
 
@@ -689,4 +691,4 @@ SyntheticShape makeQuadruped(const SyntheticOptions& options) {
   return makeShape(q, options);
 }
 
-}  // namespace symskel::core
+}  // namespace symskel::testing

@@ -3,6 +3,8 @@
 // mirror-symmetric about x = 0, mirrored with exact index pairing, then re-posed with different joint rotations
 // on the left and the right (so the symmetry is intrinsic, not extrinsic), noised and optionally scanned from a
 // few virtual views. Bad options (fewer than two points, negative noise or views) throw ParameterError.
+// A library of its own (symskel::testing), not the product's core: the tests, `symskel bench` and `symskel sweep`
+// link it.
 #pragma once
 
 #include "symskel/core/types.h"
@@ -13,11 +15,11 @@
 #include <string>
 #include <vector>
 
-namespace symskel::core {
+namespace symskel::testing {
 
 struct SyntheticShape {
-  PointCloud cloud;                      ///< #P positions and outward unit normals (normals stay noise-free)
-  Skeleton skeleton;                     ///< the joint graph (17 / 19 nodes), posed like the cloud; edges are
+  core::PointCloud cloud;                ///< #P positions and outward unit normals (normals stay noise-free)
+  core::Skeleton skeleton;               ///< the joint graph (17 / 19 nodes), posed like the cloud; edges are
                                          ///< bones oriented from the root outwards
   std::vector<int> truePartner;          ///< #P mirror point of each point (an involution), -1 if a partial
                                          ///< scan removed it; a point on the mirror plane is its own partner
@@ -52,4 +54,8 @@ struct SyntheticOptions {
 /// (nose, tail tip, four feet). y up, z forward, the left side at x < 0.
 [[nodiscard]] SyntheticShape makeQuadruped(const SyntheticOptions& options);
 
-}  // namespace symskel::core
+/// The mean distance of the points to their nearest neighbour (core/virtual_scan.h), which the options' noise and
+/// the tests' tolerances are measured in.
+using core::meanSpacing;
+
+}  // namespace symskel::testing
