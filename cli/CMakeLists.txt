@@ -15,6 +15,8 @@ add_executable(symskel
   commands/sweep_plan.cpp
   commands/sweep_report.cpp
   commands/bench.cpp
+  commands/bench_measure.cpp
+  commands/bench_report.cpp
   commands/version.cpp
   report_text.cpp
 )
