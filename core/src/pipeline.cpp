@@ -288,7 +288,232 @@ struct Pipeline::Impl {
   bool isFresh(const Cached<T, Options>& entry, Stage stage, const Options& options) const {
     return entry.fresh(deps(stage), options);
   }
+
+  // The N×N and M×M arrays are checked against the memory limit before they are allocated: without decimation with
+  // the input's node count first (refinement then only adds nodes), and always with the refined count.
+  void checkMemory(std::size_t nodes, bool refined, const Params& params) const {
+    const std::size_t samples =
+        std::min(static_cast<std::size_t>(std::max(params.sampling.sampleCount, 0)), inputs->cloud.size());
+    checkDetectionMemory(estimateDetectionMemory(nodes, samples, params, inputs->cloud.size()), memoryLimit, nodes,
+                         refined, samples, inputs->skeletonName, inputs->cloud.size(), inputs->cloudName);
+  }
+
+  // The stages, one function each (§3.1–3.6): the stage's value from the inputs and the upstream entries, or null
+  // when cancelled. run() decides which are stale and keeps what they return.
+  void checkRefinedSkeleton(const Params& p) const;
+  [[nodiscard]] std::shared_ptr<const SkeletonStage> makeSkeleton(const Params& p, ProgressSink&);
+  [[nodiscard]] std::shared_ptr<const SurfaceStage> makeSurface(const Params&, ProgressSink&);
+  [[nodiscard]] std::shared_ptr<const SamplingResult> makeFps(const Params& p, ProgressSink& stageSink);
+  [[nodiscard]] std::shared_ptr<const SamplingStage> makeSampling(const Params&, ProgressSink&);
+  [[nodiscard]] std::shared_ptr<const FilterStage> makeSimilarity(const Params& p, ProgressSink&);
+  [[nodiscard]] std::shared_ptr<const FilterStage> makeBranch(const Params& p, ProgressSink&);
+  [[nodiscard]] std::shared_ptr<const FilterStage> makeProfile(const Params& p, ProgressSink&);
+  [[nodiscard]] std::shared_ptr<const ElectorResult> makeElectors(const Params& p, ProgressSink& stageSink);
+  [[nodiscard]] std::shared_ptr<const VoteResult> makeVote(const Params& p, ProgressSink&);
+  [[nodiscard]] std::shared_ptr<const ScmResult> makeScm(const Params& p, ProgressSink& stageSink);
+  [[nodiscard]] std::shared_ptr<const PointMapResult> makePointMap(const Params& p, ProgressSink& stageSink);
+  [[nodiscard]] std::shared_ptr<const SpectralResult> makeSpectral(const Params& p, ProgressSink& stageSink);
+  [[nodiscard]] std::shared_ptr<const RegionResult> makeRegions(const Params& p, ProgressSink&);
 };
+
+// What the refined skeleton must allow before its pairs are filtered: a branching for the Branch filter, and a
+// number of Distance-Profile comparisons within the detection's bound (§3.3.2–3.3.3).
+void Pipeline::Impl::checkRefinedSkeleton(const Params& p) const {
+  const PipelineInputs& in = *inputs;
+  const SkeletonStage& skel = *skeleton.value;
+  if (p.branch.enabled && skel.topology.junctions.empty()) {
+    throw InputError(in.skeletonName + ": the skeleton has no branching (no node with three or more bones, " +
+                     std::to_string(skel.topology.terminals.size()) +
+                     " terminal nodes): the Branch filter would leave no node pair, and the Distance-Profile "
+                     "filter needs several terminal nodes to tell symmetric nodes apart (paper §4.7)");
+  }
+  if (const double terms =
+          profileTerms(skel.refined.skeleton.nodeCount(), static_cast<int>(skel.topology.terminals.size()));
+      terms > kMaxProfileTerms) {
+    std::ostringstream what;
+    what << std::setprecision(2) << in.skeletonName
+         << ": Distance-Profile filter (§3.3.3): " << skel.refined.skeleton.nodeCount()
+         << " nodes after refinement with " << skel.topology.terminals.size() << " terminal nodes are " << terms
+         << " profile comparisons, more than the " << kMaxProfileTerms
+         << " the detection is bounded to (docs/cli.md: Limits): the skeleton has far more branches than a shape's "
+            "limbs; use a skeleton of the limbs or a larger refine.spacing";
+    throw InputError(what.str());
+  }
+}
+
+// The skeleton refinement (§3.1).
+std::shared_ptr<const SkeletonStage> Pipeline::Impl::makeSkeleton(const Params& p, ProgressSink&) {
+  const PipelineInputs& in = *inputs;
+  Params withoutDense = p;
+  withoutDense.scm.dense = false;
+  withoutDense.spectral.dense = false;
+  auto result = std::make_shared<SkeletonStage>();
+  // Without decimation refinement keeps every input node (and computes their geodesics).
+  if (!p.refine.decimate) checkMemory(cleanSkeleton.nodes.size(), false, withoutDense);
+  try {
+    result->refined = refineSkeleton(cleanSkeleton, p.refine);
+  } catch (const InputError& error) {
+    throw InputError(in.skeletonName + ": " + error.what());
+  }
+  checkMemory(result->refined.skeleton.nodes.size(), true, withoutDense);
+  result->geodesics = geodesicDistances(result->refined.skeleton);
+  result->topology = analyseTopology(result->refined.skeleton);
+  return std::shared_ptr<const SkeletonStage>(std::move(result));
+}
+
+// The surface map and node features (§3.1–3.2).
+std::shared_ptr<const SurfaceStage> Pipeline::Impl::makeSurface(const Params&, ProgressSink&) {
+  const PipelineInputs& in = *inputs;
+  const SkeletonStage& skel = *skeleton.value;
+  auto result = std::make_shared<SurfaceStage>();
+  result->pointToNode = in.surfaceMap.empty() ? nearestNodeMap(in.cloud.points, skel.refined.skeleton.nodes)
+                                              : transferSurfaceMap(in.cloud.points, skel.refined, in.surfaceMap);
+  result->features =
+      computeNodeFeatures(in.cloud.points, result->pointToNode, skel.refined.skeleton, skel.geodesics, skel.topology);
+  result->cloudIndex = indexOfCloud();
+  return std::shared_ptr<const SurfaceStage>(std::move(result));
+}
+
+// The farthest point sampling (§3.1).
+std::shared_ptr<const SamplingResult> Pipeline::Impl::makeFps(const Params& p, ProgressSink& stageSink) {
+  const PipelineInputs& in = *inputs;
+  auto result = std::make_shared<SamplingResult>(
+      farthestPointSampling(in.cloud.points, p.sampling, &stageSink, indexOfCloud().get()));
+  return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const SamplingResult>(std::move(result));
+}
+
+// The samples' positions and nodes (§3.1).
+std::shared_ptr<const SamplingStage> Pipeline::Impl::makeSampling(const Params&, ProgressSink&) {
+  const PipelineInputs& in = *inputs;
+  auto result = std::make_shared<SamplingStage>();
+  result->samples = fps.value->indices;
+  for (int index : result->samples) {
+    result->positions.push_back(in.cloud.points[index]);
+    result->sampleNode.push_back(surface.value->pointToNode[index]);
+  }
+  return std::shared_ptr<const SamplingStage>(std::move(result));
+}
+
+// The Similarity filter (§3.3.1).
+std::shared_ptr<const FilterStage> Pipeline::Impl::makeSimilarity(const Params& p, ProgressSink&) {
+  const SkeletonStage& skel = *skeleton.value;
+  const NodeFeatures& features = surface.value->features;
+  auto result = std::make_shared<FilterStage>();
+  result->pairs = similarityFilter(allNodePairs(skel.refined.skeleton.nodeCount()), features, p.similarity);
+  return std::shared_ptr<const FilterStage>(std::move(result));
+}
+
+// The Branch filter (§3.3.2).
+std::shared_ptr<const FilterStage> Pipeline::Impl::makeBranch(const Params& p, ProgressSink&) {
+  const SkeletonStage& skel = *skeleton.value;
+  auto result = std::make_shared<FilterStage>();
+  result->pairs = branchFilter(similarity.value->pairs, skel.topology, p.branch);
+  return std::shared_ptr<const FilterStage>(std::move(result));
+}
+
+// The Distance-Profile filter (§3.3.3).
+std::shared_ptr<const FilterStage> Pipeline::Impl::makeProfile(const Params& p, ProgressSink&) {
+  const NodeFeatures& features = surface.value->features;
+  auto result = std::make_shared<FilterStage>();
+  result->pairs = profileFilter(branch.value->pairs, features, p.profile);
+  return std::shared_ptr<const FilterStage>(std::move(result));
+}
+
+// The Symmetry-Support filter and the electors (§3.3.4).
+std::shared_ptr<const ElectorResult> Pipeline::Impl::makeElectors(const Params& p, ProgressSink& stageSink) {
+  const PipelineInputs& in = *inputs;
+  const SkeletonStage& skel = *skeleton.value;
+  std::shared_ptr<ElectorResult> result;
+  try {
+    result = std::make_shared<ElectorResult>(
+        selectElectors(profile.value->pairs, skel.geodesics, skel.refined.spacing, p.support, &stageSink, memoryLimit));
+  } catch (const InputError& error) {
+    throw InputError(in.skeletonName + ": " + error.what());
+  }
+  return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ElectorResult>(std::move(result));
+}
+
+// The voting (§3.4).
+std::shared_ptr<const VoteResult> Pipeline::Impl::makeVote(const Params& p, ProgressSink&) {
+  const SkeletonStage& skel = *skeleton.value;
+  return std::make_shared<const VoteResult>(
+      voteNodePairs(*electors.value, skel.geodesics, skel.refined.spacing, p.vote));
+}
+
+// The SCM (§3.5).
+std::shared_ptr<const ScmResult> Pipeline::Impl::makeScm(const Params& p, ProgressSink& stageSink) {
+  const SkeletonStage& skel = *skeleton.value;
+  checkMemory(skel.refined.skeleton.nodes.size(), true, p);
+  auto result =
+      std::make_shared<ScmResult>(buildScm(sampling.value->positions, sampling.value->sampleNode, skel.refined.skeleton,
+                                           *electors.value, *vote.value, p.scm, &stageSink, memoryLimit));
+  return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ScmResult>(std::move(result));
+}
+
+// The point map.
+std::shared_ptr<const PointMapResult> Pipeline::Impl::makePointMap(const Params& p, ProgressSink& stageSink) {
+  const PipelineInputs& in = *inputs;
+  const SkeletonStage& skel = *skeleton.value;
+  PointMapInputs mapInputs;
+  mapInputs.points = &in.cloud.points;
+  mapInputs.pointIndex = surface.value->cloudIndex.get();
+  mapInputs.pointToNode = &surface.value->pointToNode;
+  mapInputs.samples = &sampling.value->samples;
+  mapInputs.skeleton = &skel.refined.skeleton;
+  mapInputs.geodesics = &skel.geodesics;
+  mapInputs.spacing = skel.refined.spacing;
+  mapInputs.maxPathLength = skel.refined.maxPathLength;
+  mapInputs.votes = vote.value.get();
+  mapInputs.scm = &scm.value->matrix;
+  if (p.pointMap.method == PointMapMethod::ScmArgmax &&
+      static_cast<std::size_t>(scm.value->matrix.rows()) < sampling.value->samples.size()) {
+    throw ParameterError("point_map.method: 'scm' reads each sample's SCM row, but the SCM covers the first " +
+                         std::to_string(scm.value->matrix.rows()) + " of " +
+                         std::to_string(sampling.value->samples.size()) +
+                         " samples (scm.max_samples); set scm.max_samples=0 or use 'reflective'");
+  }
+  auto result = std::make_shared<PointMapResult>(computePointMap(mapInputs, p.pointMap, &stageSink));
+  return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const PointMapResult>(std::move(result));
+}
+
+// The spectral analysis (§3.6).
+std::shared_ptr<const SpectralResult> Pipeline::Impl::makeSpectral(const Params& p, ProgressSink& stageSink) {
+  const SkeletonStage& skel = *skeleton.value;
+  checkMemory(skel.refined.skeleton.nodes.size(), true, p);
+  const std::vector<std::uint64_t> basisDeps{scm.serial};
+  const SfeBasisOptions basisKey = basisOptions(p.spectral);
+  if (!basis.fresh(basisDeps, basisKey)) {
+    auto computed = std::make_shared<SfeBasis>(sfeBasis(scm.value->matrix, p.spectral, &stageSink));
+    if (computed->status == Status::Cancelled) return std::shared_ptr<const SpectralResult>();
+    basis.value = std::move(computed);
+    basis.deps = basisDeps;
+    basis.options = basisKey;
+  }
+  auto result =
+      std::make_shared<SpectralResult>(spectralAnalysis(scm.value->matrix, *basis.value, p.spectral, &stageSink));
+  const SamplingStage& samples = *sampling.value;
+  if (p.spectral.fillUncovered && result->status == Status::Ok) {
+    result->labels = fillUnlabelled(result->labels, samples.sampleNode, samples.positions, skel.geodesics);
+  }
+  if (result->status == Status::Ok && result->labels.size() < samples.samples.size()) {
+    extendToAllSamples(*result, samples, skel.refined.skeleton);
+  }
+  return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const SpectralResult>(std::move(result));
+}
+
+// The region extraction.
+std::shared_ptr<const RegionResult> Pipeline::Impl::makeRegions(const Params& p, ProgressSink&) {
+  const SkeletonStage& skel = *skeleton.value;
+  RegionInputs regionInputs;
+  regionInputs.labels = &spectral.value->labels;
+  regionInputs.sampleNode = &sampling.value->sampleNode;
+  regionInputs.partnerNode = &pointMap.value->partnerNode;
+  regionInputs.skeleton = &skel.refined.skeleton;
+  regionInputs.geodesics = &skel.geodesics;
+  regionInputs.spacing = skel.refined.spacing;
+  regionInputs.positions = &sampling.value->positions;
+  return std::make_shared<const RegionResult>(extractRegions(regionInputs, p.regions));
+}
 
 Pipeline::Pipeline() : m_impl(std::make_unique<Impl>()) {}
 Pipeline::~Pipeline() = default;
@@ -460,159 +685,47 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   if (checkSizes) checkSkeletonHasLength(in);
 
   // §3.1 preprocessing.
-  // The N×N and M×M arrays are checked against the memory limit before they are allocated: without decimation with
-  // the input's node count first (refinement then only adds nodes), and always with the refined count.
-  const std::size_t sampleCount =
-      std::min(static_cast<std::size_t>(std::max(p.sampling.sampleCount, 0)), in.cloud.size());
-  auto checkMemory = [&](std::size_t nodes, bool refined, const Params& params) {
-    checkDetectionMemory(estimateDetectionMemory(nodes, sampleCount, params, in.cloud.size()), s.memoryLimit, nodes,
-                         refined, sampleCount, in.skeletonName, in.cloud.size(), in.cloudName);
-  };
   checkSampleWork(in.cloud.size(), p);
-  Params withoutDense = p;
-  withoutDense.scm.dense = false;
-  withoutDense.spectral.dense = false;
-  stage("the skeleton refinement (§3.1)", s.skeleton, s.deps(Stage::Skeleton), p.refine, 0.0, 0.05, [&](ProgressSink&) {
-    auto result = std::make_shared<SkeletonStage>();
-    // Without decimation refinement keeps every input node (and computes their geodesics).
-    if (!p.refine.decimate) checkMemory(s.cleanSkeleton.nodes.size(), false, withoutDense);
-    try {
-      result->refined = refineSkeleton(s.cleanSkeleton, p.refine);
-    } catch (const InputError& error) {
-      throw InputError(in.skeletonName + ": " + error.what());
-    }
-    checkMemory(result->refined.skeleton.nodes.size(), true, withoutDense);
-    result->geodesics = geodesicDistances(result->refined.skeleton);
-    result->topology = analyseTopology(result->refined.skeleton);
-    return std::shared_ptr<const SkeletonStage>(std::move(result));
-  });
+  stage("the skeleton refinement (§3.1)", s.skeleton, s.deps(Stage::Skeleton), p.refine, 0.0, 0.05,
+        [&](ProgressSink& k) { return s.makeSkeleton(p, k); });
+  s.checkRefinedSkeleton(p);
   const SkeletonStage& skel = *s.skeleton.value;
-  if (p.branch.enabled && skel.topology.junctions.empty()) {
-    throw InputError(in.skeletonName + ": the skeleton has no branching (no node with three or more bones, " +
-                     std::to_string(skel.topology.terminals.size()) +
-                     " terminal nodes): the Branch filter would leave no node pair, and the Distance-Profile "
-                     "filter needs several terminal nodes to tell symmetric nodes apart (paper §4.7)");
-  }
-  if (const double terms =
-          profileTerms(skel.refined.skeleton.nodeCount(), static_cast<int>(skel.topology.terminals.size()));
-      terms > kMaxProfileTerms) {
-    std::ostringstream what;
-    what << std::setprecision(2) << in.skeletonName
-         << ": Distance-Profile filter (§3.3.3): " << skel.refined.skeleton.nodeCount()
-         << " nodes after refinement with " << skel.topology.terminals.size() << " terminal nodes are " << terms
-         << " profile comparisons, more than the " << kMaxProfileTerms
-         << " the detection is bounded to (docs/cli.md: Limits): the skeleton has far more branches than a shape's "
-            "limbs; use a skeleton of the limbs or a larger refine.spacing";
-    throw InputError(what.str());
-  }
   if (!stage("the surface map and node features (§3.1–3.2)", s.surface, s.deps(Stage::Surface), NoOptions{}, 0.05, 0.08,
-             [&](ProgressSink&) {
-               auto result = std::make_shared<SurfaceStage>();
-               result->pointToNode = in.surfaceMap.empty()
-                                         ? nearestNodeMap(in.cloud.points, skel.refined.skeleton.nodes)
-                                         : transferSurfaceMap(in.cloud.points, skel.refined, in.surfaceMap);
-               result->features = computeNodeFeatures(in.cloud.points, result->pointToNode, skel.refined.skeleton,
-                                                      skel.geodesics, skel.topology);
-               result->cloudIndex = s.indexOfCloud();
-               return std::shared_ptr<const SurfaceStage>(std::move(result));
-             })) {
+             [&](ProgressSink& k) { return s.makeSurface(p, k); })) {
     return cancelled();
   }
-  if (!stage("the sampling (§3.1)", s.fps, s.fpsDeps(), p.sampling, 0.08, 0.25, [&](ProgressSink& stageSink) {
-        auto result = std::make_shared<SamplingResult>(
-            farthestPointSampling(in.cloud.points, p.sampling, &stageSink, s.indexOfCloud().get()));
-        return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const SamplingResult>(std::move(result));
-      })) {
+  if (!stage("the sampling (§3.1)", s.fps, s.fpsDeps(), p.sampling, 0.08, 0.25,
+             [&](ProgressSink& k) { return s.makeFps(p, k); })) {
     return cancelled();
   }
-  stage("the sampling (§3.1)", s.sampling, s.deps(Stage::Sampling), NoOptions{}, 0.25, 0.26, [&](ProgressSink&) {
-    auto result = std::make_shared<SamplingStage>();
-    result->samples = s.fps.value->indices;
-    for (int index : result->samples) {
-      result->positions.push_back(in.cloud.points[index]);
-      result->sampleNode.push_back(s.surface.value->pointToNode[index]);
-    }
-    return std::shared_ptr<const SamplingStage>(std::move(result));
-  });
+  stage("the sampling (§3.1)", s.sampling, s.deps(Stage::Sampling), NoOptions{}, 0.25, 0.26,
+        [&](ProgressSink& k) { return s.makeSampling(p, k); });
 
   // §3.3 the filter cascade and the electors.
-  const NodeFeatures& features = s.surface.value->features;
   stage("the Similarity filter (§3.3.1)", s.similarity, s.deps(Stage::Similarity), p.similarity, 0.26, 0.28,
-        [&](ProgressSink&) {
-          auto result = std::make_shared<FilterStage>();
-          result->pairs = similarityFilter(allNodePairs(skel.refined.skeleton.nodeCount()), features, p.similarity);
-          return std::shared_ptr<const FilterStage>(std::move(result));
-        });
-  stage("the Branch filter (§3.3.2)", s.branch, s.deps(Stage::Branch), p.branch, 0.28, 0.29, [&](ProgressSink&) {
-    auto result = std::make_shared<FilterStage>();
-    result->pairs = branchFilter(s.similarity.value->pairs, skel.topology, p.branch);
-    return std::shared_ptr<const FilterStage>(std::move(result));
-  });
+        [&](ProgressSink& k) { return s.makeSimilarity(p, k); });
+  stage("the Branch filter (§3.3.2)", s.branch, s.deps(Stage::Branch), p.branch, 0.28, 0.29,
+        [&](ProgressSink& k) { return s.makeBranch(p, k); });
   stage("the Distance-Profile filter (§3.3.3)", s.profile, s.deps(Stage::Profile), p.profile, 0.29, 0.30,
-        [&](ProgressSink&) {
-          auto result = std::make_shared<FilterStage>();
-          result->pairs = profileFilter(s.branch.value->pairs, features, p.profile);
-          return std::shared_ptr<const FilterStage>(std::move(result));
-        });
+        [&](ProgressSink& k) { return s.makeProfile(p, k); });
   if (!stage("the Symmetry-Support filter and the electors (§3.3.4)", s.electors, s.deps(Stage::Electors), p.support,
-             0.30, 0.45, [&](ProgressSink& stageSink) {
-               std::shared_ptr<ElectorResult> result;
-               try {
-                 result = std::make_shared<ElectorResult>(selectElectors(s.profile.value->pairs, skel.geodesics,
-                                                                         skel.refined.spacing, p.support, &stageSink,
-                                                                         s.memoryLimit));
-               } catch (const InputError& error) {
-                 throw InputError(in.skeletonName + ": " + error.what());
-               }
-               return result->status == Status::Cancelled ? nullptr
-                                                          : std::shared_ptr<const ElectorResult>(std::move(result));
-             })) {
+             0.30, 0.45, [&](ProgressSink& k) { return s.makeElectors(p, k); })) {
     return cancelled();
   }
   // §3.4 voting.
-  stage("the voting (§3.4)", s.vote, s.deps(Stage::Vote), p.vote, 0.45, 0.47, [&](ProgressSink&) {
-    return std::make_shared<const VoteResult>(
-        voteNodePairs(*s.electors.value, skel.geodesics, skel.refined.spacing, p.vote));
-  });
+  stage("the voting (§3.4)", s.vote, s.deps(Stage::Vote), p.vote, 0.45, 0.47,
+        [&](ProgressSink& k) { return s.makeVote(p, k); });
   // Up to the point map (and its confidence) past the voting; the spectral analysis and the regions past the map.
   const bool mapped = last > Stage::Vote;
   const bool complete = last > Stage::PointMap;
   if (mapped) {
     // §3.5 the SCM.
-    if (!stage("the SCM (§3.5)", s.scm, s.deps(Stage::Scm), p.scm, 0.47, 0.65, [&](ProgressSink& stageSink) {
-          checkMemory(skel.refined.skeleton.nodes.size(), true, p);
-          auto result = std::make_shared<ScmResult>(buildScm(s.sampling.value->positions, s.sampling.value->sampleNode,
-                                                             skel.refined.skeleton, *s.electors.value, *s.vote.value,
-                                                             p.scm, &stageSink, s.memoryLimit));
-          return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const ScmResult>(std::move(result));
-        })) {
+    if (!stage("the SCM (§3.5)", s.scm, s.deps(Stage::Scm), p.scm, 0.47, 0.65,
+               [&](ProgressSink& k) { return s.makeScm(p, k); })) {
       return cancelled();
     }
     if (!stage("the point map", s.pointMap, s.deps(Stage::PointMap), p.pointMap, 0.65, 0.72,
-               [&](ProgressSink& stageSink) {
-                 PointMapInputs mapInputs;
-                 mapInputs.points = &in.cloud.points;
-                 mapInputs.pointIndex = s.surface.value->cloudIndex.get();
-                 mapInputs.pointToNode = &s.surface.value->pointToNode;
-                 mapInputs.samples = &s.sampling.value->samples;
-                 mapInputs.skeleton = &skel.refined.skeleton;
-                 mapInputs.geodesics = &skel.geodesics;
-                 mapInputs.spacing = skel.refined.spacing;
-                 mapInputs.maxPathLength = skel.refined.maxPathLength;
-                 mapInputs.votes = s.vote.value.get();
-                 mapInputs.scm = &s.scm.value->matrix;
-                 if (p.pointMap.method == PointMapMethod::ScmArgmax &&
-                     static_cast<std::size_t>(s.scm.value->matrix.rows()) < s.sampling.value->samples.size()) {
-                   throw ParameterError(
-                       "point_map.method: 'scm' reads each sample's SCM row, but the SCM covers the first " +
-                       std::to_string(s.scm.value->matrix.rows()) + " of " +
-                       std::to_string(s.sampling.value->samples.size()) +
-                       " samples (scm.max_samples); set scm.max_samples=0 or use 'reflective'");
-                 }
-                 auto result = std::make_shared<PointMapResult>(computePointMap(mapInputs, p.pointMap, &stageSink));
-                 return result->status == Status::Cancelled ? nullptr
-                                                            : std::shared_ptr<const PointMapResult>(std::move(result));
-               })) {
+               [&](ProgressSink& k) { return s.makePointMap(p, k); })) {
       return cancelled();
     }
     const std::vector<std::uint64_t> confidenceDeps{s.pointMap.serial};
@@ -626,43 +739,11 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   if (complete) {
     // §3.6 spectral analysis.
     if (!stage("the spectral analysis (§3.6)", s.spectral, s.deps(Stage::Spectral), p.spectral, 0.72, 0.97,
-               [&](ProgressSink& stageSink) {
-                 checkMemory(skel.refined.skeleton.nodes.size(), true, p);
-                 const std::vector<std::uint64_t> basisDeps{s.scm.serial};
-                 const SfeBasisOptions basisKey = basisOptions(p.spectral);
-                 if (!s.basis.fresh(basisDeps, basisKey)) {
-                   auto basis = std::make_shared<SfeBasis>(sfeBasis(s.scm.value->matrix, p.spectral, &stageSink));
-                   if (basis->status == Status::Cancelled) return std::shared_ptr<const SpectralResult>();
-                   s.basis.value = std::move(basis);
-                   s.basis.deps = basisDeps;
-                   s.basis.options = basisKey;
-                 }
-                 auto result = std::make_shared<SpectralResult>(
-                     spectralAnalysis(s.scm.value->matrix, *s.basis.value, p.spectral, &stageSink));
-                 const SamplingStage& sampling = *s.sampling.value;
-                 if (p.spectral.fillUncovered && result->status == Status::Ok) {
-                   result->labels =
-                       fillUnlabelled(result->labels, sampling.sampleNode, sampling.positions, skel.geodesics);
-                 }
-                 if (result->status == Status::Ok && result->labels.size() < sampling.samples.size()) {
-                   extendToAllSamples(*result, sampling, skel.refined.skeleton);
-                 }
-                 return result->status == Status::Cancelled ? nullptr
-                                                            : std::shared_ptr<const SpectralResult>(std::move(result));
-               })) {
+               [&](ProgressSink& k) { return s.makeSpectral(p, k); })) {
       return cancelled();
     }
-    stage("the region extraction", s.regions, s.deps(Stage::Regions), p.regions, 0.97, 1.0, [&](ProgressSink&) {
-      RegionInputs regionInputs;
-      regionInputs.labels = &s.spectral.value->labels;
-      regionInputs.sampleNode = &s.sampling.value->sampleNode;
-      regionInputs.partnerNode = &s.pointMap.value->partnerNode;
-      regionInputs.skeleton = &skel.refined.skeleton;
-      regionInputs.geodesics = &skel.geodesics;
-      regionInputs.spacing = skel.refined.spacing;
-      regionInputs.positions = &s.sampling.value->positions;
-      return std::make_shared<const RegionResult>(extractRegions(regionInputs, p.regions));
-    });
+    stage("the region extraction", s.regions, s.deps(Stage::Regions), p.regions, 0.97, 1.0,
+          [&](ProgressSink& k) { return s.makeRegions(p, k); });
   }
   if (sink != nullptr) sink->report(1.0, "done");
 
