@@ -111,10 +111,19 @@ void validateCloud(const PointCloud& cloud, const std::string& name) {
     throw InputError(name + ": " + problem);
 }
 
+/// The pipeline's inputs as the stages read them (the parts the pipeline holds, pipeline.h).
+struct InputView {
+  const PointCloud& cloud;
+  const Skeleton& skeleton;
+  const std::vector<int>& surfaceMap;
+  const std::string& cloudName;
+  const std::string& skeletonName;
+};
+
 /// A skeleton whose nodes all lie at one point (within 1e-9 of the cloud's size) has bones of no length: every
 /// geodesic is 0, and the detection would report a result that means nothing (issue 25, item 8). Refused even
 /// where a foreign skeleton is allowed (--any-skeleton).
-void checkSkeletonHasLength(const PipelineInputs& in) {
+void checkSkeletonHasLength(const InputView& in) {
   if (skeletonHasLength(in.skeleton, in.cloud.points)) return;
   const BoundingBox cloud = boundingBox(in.cloud.points);
   const BoundingBox bones = boundingBox(in.skeleton.nodes);
@@ -146,7 +155,14 @@ void extendToAllSamples(SpectralResult& result, const SamplingStage& sampling, c
 }  // namespace
 
 struct Pipeline::Impl {
-  std::shared_ptr<const PipelineInputs> inputs = std::make_shared<PipelineInputs>();
+  // The inputs, held per part (shared, immutable): replacing one keeps the others, so that a skeleton edit does not
+  // copy the cloud. setInputs() points the parts into the one PipelineInputs it is given.
+  std::shared_ptr<const PointCloud> cloudPart = std::make_shared<const PointCloud>();
+  std::shared_ptr<const Skeleton> skeletonPart = std::make_shared<const Skeleton>();
+  std::shared_ptr<const std::vector<int>> mapPart = std::make_shared<const std::vector<int>>();
+  std::string cloudName = "cloud";
+  std::string skeletonName = "skeleton";
+  [[nodiscard]] InputView view() const { return {*cloudPart, *skeletonPart, *mapPart, cloudName, skeletonName}; }
   Params params;
   std::uint64_t memoryLimit = 0;  // bytes, 0: none
   std::uint64_t nextSerial = 1;
@@ -272,8 +288,8 @@ struct Pipeline::Impl {
   [[nodiscard]] std::shared_ptr<const PointIndex> indexOfCloud() {
     if (cloudIndex == nullptr || cloudIndexVersion != cloudVersion) {
       cloudIndex.reset();  // this reference to the old tree goes first (cached stages may still hold it)
-      const std::shared_ptr<const PipelineInputs> indexed = inputs;
-      cloudIndex = std::shared_ptr<const PointIndex>(new PointIndex(indexed->cloud.points),
+      const std::shared_ptr<const PointCloud> indexed = cloudPart;
+      cloudIndex = std::shared_ptr<const PointIndex>(new PointIndex(indexed->points),
                                                      [indexed](const PointIndex* index) { delete index; });
       cloudIndexVersion = cloudVersion;
     }
@@ -293,9 +309,9 @@ struct Pipeline::Impl {
   // the input's node count first (refinement then only adds nodes), and always with the refined count.
   void checkMemory(std::size_t nodes, bool refined, const Params& params) const {
     const std::size_t samples =
-        std::min(static_cast<std::size_t>(std::max(params.sampling.sampleCount, 0)), inputs->cloud.size());
-    checkDetectionMemory(estimateDetectionMemory(nodes, samples, params, inputs->cloud.size()), memoryLimit, nodes,
-                         refined, samples, inputs->skeletonName, inputs->cloud.size(), inputs->cloudName);
+        std::min(static_cast<std::size_t>(std::max(params.sampling.sampleCount, 0)), cloudPart->size());
+    checkDetectionMemory(estimateDetectionMemory(nodes, samples, params, cloudPart->size()), memoryLimit, nodes,
+                         refined, samples, skeletonName, cloudPart->size(), cloudName);
   }
 
   // The stages, one function each (§3.1–3.6): the stage's value from the inputs and the upstream entries, or null
@@ -319,7 +335,7 @@ struct Pipeline::Impl {
 // What the refined skeleton must allow before its pairs are filtered: a branching for the Branch filter, and a
 // number of Distance-Profile comparisons within the detection's bound (§3.3.2–3.3.3).
 void Pipeline::Impl::checkRefinedSkeleton(const Params& p) const {
-  const PipelineInputs& in = *inputs;
+  const InputView in = view();
   const SkeletonStage& skel = *skeleton.value;
   if (p.branch.enabled && skel.topology.junctions.empty()) {
     throw InputError(in.skeletonName + ": the skeleton has no branching (no node with three or more bones, " +
@@ -343,7 +359,7 @@ void Pipeline::Impl::checkRefinedSkeleton(const Params& p) const {
 
 // The skeleton refinement (§3.1).
 std::shared_ptr<const SkeletonStage> Pipeline::Impl::makeSkeleton(const Params& p, ProgressSink&) {
-  const PipelineInputs& in = *inputs;
+  const InputView in = view();
   Params withoutDense = p;
   withoutDense.scm.dense = false;
   withoutDense.spectral.dense = false;
@@ -363,7 +379,7 @@ std::shared_ptr<const SkeletonStage> Pipeline::Impl::makeSkeleton(const Params& 
 
 // The surface map and node features (§3.1–3.2).
 std::shared_ptr<const SurfaceStage> Pipeline::Impl::makeSurface(const Params&, ProgressSink&) {
-  const PipelineInputs& in = *inputs;
+  const InputView in = view();
   const SkeletonStage& skel = *skeleton.value;
   auto result = std::make_shared<SurfaceStage>();
   result->pointToNode = in.surfaceMap.empty() ? nearestNodeMap(in.cloud.points, skel.refined.skeleton.nodes)
@@ -376,7 +392,7 @@ std::shared_ptr<const SurfaceStage> Pipeline::Impl::makeSurface(const Params&, P
 
 // The farthest point sampling (§3.1).
 std::shared_ptr<const SamplingResult> Pipeline::Impl::makeFps(const Params& p, ProgressSink& stageSink) {
-  const PipelineInputs& in = *inputs;
+  const InputView in = view();
   auto result = std::make_shared<SamplingResult>(
       farthestPointSampling(in.cloud.points, p.sampling, &stageSink, indexOfCloud().get()));
   return result->status == Status::Cancelled ? nullptr : std::shared_ptr<const SamplingResult>(std::move(result));
@@ -384,7 +400,7 @@ std::shared_ptr<const SamplingResult> Pipeline::Impl::makeFps(const Params& p, P
 
 // The samples' positions and nodes (§3.1).
 std::shared_ptr<const SamplingStage> Pipeline::Impl::makeSampling(const Params&, ProgressSink&) {
-  const PipelineInputs& in = *inputs;
+  const InputView in = view();
   auto result = std::make_shared<SamplingStage>();
   result->samples = fps.value->indices;
   for (int index : result->samples) {
@@ -421,7 +437,7 @@ std::shared_ptr<const FilterStage> Pipeline::Impl::makeProfile(const Params& p, 
 
 // The Symmetry-Support filter and the electors (§3.3.4).
 std::shared_ptr<const ElectorResult> Pipeline::Impl::makeElectors(const Params& p, ProgressSink& stageSink) {
-  const PipelineInputs& in = *inputs;
+  const InputView in = view();
   const SkeletonStage& skel = *skeleton.value;
   std::shared_ptr<ElectorResult> result;
   try {
@@ -452,7 +468,7 @@ std::shared_ptr<const ScmResult> Pipeline::Impl::makeScm(const Params& p, Progre
 
 // The point map.
 std::shared_ptr<const PointMapResult> Pipeline::Impl::makePointMap(const Params& p, ProgressSink& stageSink) {
-  const PipelineInputs& in = *inputs;
+  const InputView in = view();
   const SkeletonStage& skel = *skeleton.value;
   PointMapInputs mapInputs;
   mapInputs.points = &in.cloud.points;
@@ -521,37 +537,47 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 
 void Pipeline::setInputs(std::shared_ptr<const PipelineInputs> inputs) {
-  m_impl->inputs = std::move(inputs);
-  m_impl->touchInputs(true, true, true);
+  Impl& s = *m_impl;
+  // The parts share the one object: nothing is copied.
+  s.cloudPart = std::shared_ptr<const PointCloud>(inputs, &inputs->cloud);
+  s.skeletonPart = std::shared_ptr<const Skeleton>(inputs, &inputs->skeleton);
+  s.mapPart = std::shared_ptr<const std::vector<int>>(inputs, &inputs->surfaceMap);
+  s.cloudName = inputs->cloudName;
+  s.skeletonName = inputs->skeletonName;
+  s.touchInputs(true, true, true);
 }
 
 void Pipeline::setCloud(PointCloud cloud, std::string name) {
-  auto next = std::make_shared<PipelineInputs>(*m_impl->inputs);
-  next->cloud = std::move(cloud);
-  next->cloudName = std::move(name);
-  m_impl->inputs = std::move(next);
+  m_impl->cloudPart = std::make_shared<const PointCloud>(std::move(cloud));
+  m_impl->cloudName = std::move(name);
   m_impl->touchInputs(true, false, false);
 }
 
 void Pipeline::setSkeleton(Skeleton skeleton, std::string name) {
-  auto next = std::make_shared<PipelineInputs>(*m_impl->inputs);
-  next->skeleton = std::move(skeleton);
-  next->skeletonName = std::move(name);
-  m_impl->inputs = std::move(next);
+  m_impl->skeletonPart = std::make_shared<const Skeleton>(std::move(skeleton));
+  m_impl->skeletonName = std::move(name);
   m_impl->touchInputs(false, true, false);
 }
 
 void Pipeline::setSurfaceMap(std::vector<int> pointToInputNode) {
-  auto next = std::make_shared<PipelineInputs>(*m_impl->inputs);
-  next->surfaceMap = std::move(pointToInputNode);
-  m_impl->inputs = std::move(next);
+  m_impl->mapPart = std::make_shared<const std::vector<int>>(std::move(pointToInputNode));
   m_impl->touchInputs(false, false, true);
 }
 
 void Pipeline::setParams(const Params& params) { m_impl->params = params; }
 void Pipeline::setMemoryLimit(std::uint64_t bytes) { m_impl->memoryLimit = bytes; }
 const Params& Pipeline::params() const { return m_impl->params; }
-std::shared_ptr<const PipelineInputs> Pipeline::inputs() const { return m_impl->inputs; }
+
+std::shared_ptr<const PipelineInputs> Pipeline::inputs() const {
+  const Impl& s = *m_impl;
+  auto copy = std::make_shared<PipelineInputs>();
+  copy->cloud = *s.cloudPart;
+  copy->skeleton = *s.skeletonPart;
+  copy->surfaceMap = *s.mapPart;
+  copy->cloudName = s.cloudName;
+  copy->skeletonName = s.skeletonName;
+  return copy;
+}
 
 std::vector<bool> Pipeline::staleStages() const {
   const Impl& s = *m_impl;
@@ -625,7 +651,7 @@ void checkSampleWork(std::size_t cloudPoints, const Params& p) {
 DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   Impl& s = *m_impl;
   const Params& p = s.params;
-  const PipelineInputs& in = *s.inputs;
+  const InputView in = s.view();
   DetectionResult out;
   out.params = p;
 

@@ -389,6 +389,29 @@ TEST(Pipeline, ChangingTheCloudKeepsTheSkeletonStage) {
   EXPECT_NE(second.surface, first.surface);
 }
 
+TEST(Pipeline, ASkeletonChangeKeepsTheCloudItWasGiven) {
+  Pipeline pipeline;
+  std::shared_ptr<const PipelineInputs> in = stickFigureInputs();
+  pipeline.setInputs(in);
+  pipeline.setParams(smallParams());
+  // The pipeline holds the parts apart: replacing the skeleton keeps the given object's cloud in use, not a copy
+  // (a copy would leave this test the only owner).
+  Skeleton moved = in->skeleton;
+  for (Vec3& node : moved.nodes) node += Vec3(1e-3, 0, 0);
+  pipeline.setSkeleton(moved);
+  EXPECT_GT(in.use_count(), 1);
+  const DetectionResult first = pipeline.run();
+  const std::shared_ptr<const PipelineInputs> held = pipeline.inputs();
+  EXPECT_EQ(held->cloud.points, in->cloud.points);
+  EXPECT_EQ(held->skeleton.nodes, moved.nodes);
+  auto fresh = std::make_shared<PipelineInputs>(*in);
+  fresh->skeleton = moved;
+  EXPECT_EQ(detectSymmetry(*fresh, smallParams()).stats.symmetricPairs, first.stats.symmetricPairs);
+  pipeline.setSkeleton(in->skeleton);
+  const DetectionResult second = pipeline.run();
+  EXPECT_EQ(second.surface->cloudIndex, first.surface->cloudIndex);  // one kd-tree for the one cloud
+}
+
 class CancelAt : public ProgressSink {
  public:
   explicit CancelAt(std::string stage) : m_stage(std::move(stage)) {}

@@ -165,6 +165,8 @@ class Pipeline {
   Pipeline& operator=(Pipeline&&) noexcept;
 
   /// Replaces the inputs; every stage depending on a changed part is invalidated. Validation happens in run().
+  /// The pipeline holds the parts apart (shared, never copied by setInputs): setSkeleton() after setInputs()
+  /// replaces the skeleton and keeps the cloud where it is.
   void setInputs(std::shared_ptr<const PipelineInputs> inputs);
   void setCloud(PointCloud cloud, std::string name = "cloud");
   void setSkeleton(Skeleton skeleton, std::string name = "skeleton");
@@ -177,6 +179,7 @@ class Pipeline {
   /// and throws InputError (a skeleton with too many nodes) or ParameterError (too many samples for the dense
   /// reference) instead of allocating more than there is.
   void setMemoryLimit(std::uint64_t bytes);
+  /// A copy of the inputs held (cloud, skeleton, surface map and names), for callers that want them as one object.
   [[nodiscard]] std::shared_ptr<const PipelineInputs> inputs() const;
 
   /// Brings every stage up to `last` up to date and returns the snapshot. Throws InputError for unusable inputs
