@@ -1,5 +1,6 @@
 #include "json_support.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace symskel::io::json_support {
@@ -26,6 +27,47 @@ std::optional<std::size_t> tooDeepAt(std::string_view text) {
     }
   }
   return std::nullopt;
+}
+
+std::optional<DuplicateKey> duplicateKeyAt(std::string_view text) {
+  struct Frame {
+    bool object = false;
+    bool expectingKey = false;
+    std::vector<std::pair<std::string_view, std::size_t>> keys;  // few per object: a linear search is enough
+  };
+  std::vector<Frame> frames;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '"') {
+      const std::size_t start = i;
+      for (++i; i < text.size() && text[i] != '"'; ++i) {
+        if (text[i] == '\\') ++i;
+      }
+      if (!frames.empty() && frames.back().object && frames.back().expectingKey) {
+        Frame& frame = frames.back();
+        const std::string_view key = text.substr(start + 1, std::min(i, text.size()) - start - 1);
+        for (const auto& [seen, at] : frame.keys) {
+          if (seen == key) return DuplicateKey{std::string(key), at, start};
+        }
+        frame.keys.emplace_back(key, start);
+        frame.expectingKey = false;
+      }
+    } else if (c == '{') {
+      frames.push_back({true, true, {}});
+    } else if (c == '[') {
+      frames.push_back({false, false, {}});
+    } else if ((c == '}' || c == ']') && !frames.empty()) {
+      frames.pop_back();
+    } else if (c == ',' && !frames.empty() && frames.back().object) {
+      frames.back().expectingKey = true;
+    }
+  }
+  return std::nullopt;
+}
+
+std::size_t lineAt(std::string_view text, std::size_t offset) {
+  const std::string_view before = text.substr(0, std::min(offset, text.size()));
+  return 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
 }
 
 std::string tooDeepMessage() {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace symskel::io::json_support {
 
@@ -19,6 +20,21 @@ inline constexpr std::size_t kMaxDepth = 64;
 /// The offset of the first '[' or '{' nested deeper than kMaxDepth (outside strings), or nothing. One pass over
 /// the text, no allocation: a file of 100,000 '[' is refused before nlohmann builds anything.
 [[nodiscard]] std::optional<std::size_t> tooDeepAt(std::string_view text);
+
+/// A key given twice in one object: the key as written (escapes not decoded) and the offsets of both.
+struct DuplicateKey {
+  std::string key;
+  std::size_t first = 0;
+  std::size_t second = 0;
+};
+
+/// The first key that one object of `text` (valid JSON, no deeper than kMaxDepth) gives twice, or nothing. JSON
+/// leaves duplicates to the reader and nlohmann keeps the last silently; SymSkel's readers refuse them. Keys are
+/// compared as written.
+[[nodiscard]] std::optional<DuplicateKey> duplicateKeyAt(std::string_view text);
+
+/// The 1-based line of `offset` in `text`.
+[[nodiscard]] std::size_t lineAt(std::string_view text, std::size_t offset);
 
 /// "nesting deeper than 64 levels of arrays and objects", for the readers' messages.
 [[nodiscard]] std::string tooDeepMessage();

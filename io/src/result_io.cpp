@@ -24,13 +24,20 @@ using OrderedJson = nlohmann::ordered_json;  // keeps the documented key order i
 Json parseJson(std::string_view text, const std::string& file) {
   if (text.empty()) parsing::fail(file, "the file is empty");
   if (const auto deep = json_support::tooDeepAt(text)) parsing::failAtByte(file, *deep, json_support::tooDeepMessage());
+  Json parsed;
   try {
-    return Json::parse(text);
+    parsed = Json::parse(text);
   } catch (const Json::parse_error& e) {
     parsing::failAtByte(file, e.byte, parsing::jsonErrorText(e.what()));
   } catch (const Json::exception& e) {  // e.g. a number beyond the range of a double
     parsing::fail(file, parsing::jsonErrorText(e.what()));
   }
+  if (const auto twice = json_support::duplicateKeyAt(text)) {
+    parsing::failAtLine(file, json_support::lineAt(text, twice->second),
+                        "key " + parsing::excerpt(twice->key) + " is given twice in one object (first on line " +
+                            std::to_string(json_support::lineAt(text, twice->first)) + "); give each key once");
+  }
+  return parsed;
 }
 
 OrderedJson valueJson(const core::ParamValue& value) {

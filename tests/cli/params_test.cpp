@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -57,6 +58,21 @@ TEST(CliParams, MarkdownHasOneRowPerParameterOfTheJsonTable) {
   }
   // A value that differs between the presets is shown for both (SymSkel 0.5, the paper's 0.1).
   EXPECT_THAT(markdown.out, HasSubstr("| `vote.threshold` | `0.5` | `0.1` |"));
+}
+
+// A parameter file that gives a key twice is refused, naming both lines, before any work (nlohmann keeps the last).
+TEST(CliParams, AKeyGivenTwiceInAParameterFileIsRefused) {
+  const ScratchDir scratch;
+  {
+    std::ofstream file(scratch / "p.json");
+    file << "{\"vote.threshold\": 0.4,\n \"vote.threshold\": 0.9}\n";
+  }
+  const RunResult run = runSymskel({"detect", "--cloud", (samplesDir() / "test_animation.off").string(), "--params",
+                                    (scratch / "p.json").string(), "--out", (scratch / "r.json").string()},
+                                   scratch);
+  EXPECT_EQ(run.exitCode, 2) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("p.json:2: key 'vote.threshold' is given twice in one object (first on line 1)"));
+  EXPECT_FALSE(std::filesystem::exists(scratch / "r.json"));
 }
 
 TEST(CliParams, UnknownFormatIsAUsageError) {

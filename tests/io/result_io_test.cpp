@@ -182,6 +182,20 @@ TEST(ParamsJsonRejects, UnknownNameWrongTypeAndMalformed) {
               HasSubstr("m.json: byte 11: "));
   EXPECT_THAT(parameterErrorOf([&] { (void)readParamsJson(dir.write("a.json", "[1, 2]"), {}); }),
               HasSubstr("a.json: expected a JSON object of parameters, found array"));
+  // A key given twice is refused (JSON leaves it to the reader; the last one silently won): in one object only.
+  EXPECT_THAT(parameterErrorOf([&] {
+                (void)readParamsJson(dir.write("d.json", "{\"vote.threshold\": 0.4,\n\"vote.threshold\": 0.6}"), {});
+              }),
+              HasSubstr("d.json:2: key 'vote.threshold' is given twice in one object (first on line 1)"));
+  EXPECT_THAT(parameterErrorOf([&] {
+                (void)readParamsJson(
+                    dir.write("n.json", R"({"vote": {"threshold": 0.4}, "x": {"vote": 1, "vote": 2}})"), {});
+              }),
+              HasSubstr("key 'vote' is given twice"));
+  const core::Params nested =
+      readParamsJson(dir.write("s.json", R"({"vote": {"threshold": 0.4}, "profile": {"threshold": 0.2}})"), {});
+  EXPECT_EQ(nested.vote.threshold, 0.4);
+  EXPECT_EQ(nested.profile.threshold, 0.2);
   // Reading it is not: a missing file is unusable input.
   EXPECT_THROW((void)readParamsJson(dir.path() / "none.json", {}), InputError);
 }
