@@ -315,7 +315,6 @@ int runComplete(const ParsedOptions& options) {
       pipelineInputs->skeletonName = *skeletonPath;
       skeletonSource = *skeletonPath;
     } else {
-      core::checkSampleWork(cloud.size(), params);  // the detection after the extraction would refuse them
       core::SkeletonChoice choice = extractWithProgress(cloud, cloudPath, params, quiet);
       core::SkeletonExtraction& extraction = choice.extraction;
       if (choice.status == core::Status::Cancelled) {

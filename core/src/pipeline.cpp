@@ -307,10 +307,10 @@ struct Pipeline::Impl {
 
   // The N×N and M×M arrays are checked against the memory limit before they are allocated: without decimation with
   // the input's node count first (refinement then only adds nodes), and always with the refined count.
-  void checkMemory(std::size_t nodes, bool refined, const Params& params) const {
+  void checkMemory(std::size_t nodes, bool refined, const Params& estimated) const {
     const std::size_t samples =
-        std::min(static_cast<std::size_t>(std::max(params.sampling.sampleCount, 0)), cloudPart->size());
-    checkDetectionMemory(estimateDetectionMemory(nodes, samples, params, cloudPart->size()), memoryLimit, nodes,
+        std::min(static_cast<std::size_t>(std::max(estimated.sampling.sampleCount, 0)), cloudPart->size());
+    checkDetectionMemory(estimateDetectionMemory(nodes, samples, estimated, cloudPart->size()), memoryLimit, nodes,
                          refined, samples, skeletonName, cloudPart->size(), cloudName);
   }
 
@@ -537,6 +537,7 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 
 void Pipeline::setInputs(std::shared_ptr<const PipelineInputs> inputs) {
+  if (inputs == nullptr) inputs = std::make_shared<const PipelineInputs>();
   Impl& s = *m_impl;
   // The parts share the one object: nothing is copied.
   s.cloudPart = std::shared_ptr<const PointCloud>(inputs, &inputs->cloud);
@@ -548,6 +549,13 @@ void Pipeline::setInputs(std::shared_ptr<const PipelineInputs> inputs) {
 }
 
 void Pipeline::setCloud(PointCloud cloud, std::string name) {
+  Impl& s = *m_impl;
+  // Parts that point into the object setInputs() was given would keep its old cloud alive: they get their own.
+  const auto sharesOwner = [&](const auto& part) {
+    return !part.owner_before(s.cloudPart) && !s.cloudPart.owner_before(part);
+  };
+  if (sharesOwner(s.skeletonPart)) s.skeletonPart = std::make_shared<const Skeleton>(*s.skeletonPart);
+  if (sharesOwner(s.mapPart)) s.mapPart = std::make_shared<const std::vector<int>>(*s.mapPart);
   m_impl->cloudPart = std::make_shared<const PointCloud>(std::move(cloud));
   m_impl->cloudName = std::move(name);
   m_impl->touchInputs(true, false, false);
@@ -625,15 +633,17 @@ std::vector<bool> Pipeline::staleStages() const {
   return stale;
 }
 
-void checkSampleWork(std::size_t cloudPoints, const Params& p) {
+void checkSampleWork(std::size_t cloudPoints, const Params& p, Stage last) {
+  if (last <= Stage::Vote) return;
+  const bool spectral = last > Stage::PointMap;
   const std::size_t sampleCount = std::min(static_cast<std::size_t>(std::max(p.sampling.sampleCount, 0)), cloudPoints);
-  if ((p.scm.dense || p.spectral.dense) && scmSpan(sampleCount, p.scm) > kMaxDenseSamples) {
+  if ((p.scm.dense || (spectral && p.spectral.dense)) && scmSpan(sampleCount, p.scm) > kMaxDenseSamples) {
     throw ParameterError("sampling.count: " + std::to_string(scmSpan(sampleCount, p.scm)) +
                          " samples with the dense reference (scm.dense, spectral.dense): at most " +
                          std::to_string(kMaxDenseSamples) +
                          " (its eigensolver grows with the cube of the count); use fewer samples or the sparse path");
   }
-  if (!p.spectral.dense) {
+  if (spectral && !p.spectral.dense) {
     const auto rows = static_cast<double>(scmSpan(sampleCount, p.scm));
     const auto subspace =
         static_cast<double>(sfeLanczosSize(scmSpan(sampleCount, p.scm), p.spectral.eigenpairs).subspace);
@@ -711,7 +721,7 @@ DetectionResult Pipeline::run(ProgressSink* sink, Stage last) {
   if (checkSizes) checkSkeletonHasLength(in);
 
   // §3.1 preprocessing.
-  checkSampleWork(in.cloud.size(), p);
+  checkSampleWork(in.cloud.size(), p, last);
   stage("the skeleton refinement (§3.1)", s.skeleton, s.deps(Stage::Skeleton), p.refine, 0.0, 0.05,
         [&](ProgressSink& k) { return s.makeSkeleton(p, k); });
   s.checkRefinedSkeleton(p);

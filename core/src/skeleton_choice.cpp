@@ -177,8 +177,8 @@ SkeletonChoice chooseSkeleton(const PointCloud& cloud, const Params& params, Pro
     pipeline.setSurfaceMap(extractions[k].pointToNode);
     DetectionResult detection;
     try {
-      // The choice reads the map's confidence only: the spectral analysis and the regions are left to the kept
-      // skeleton's detection (with 20 candidates and spectral.eigenpairs=200 they were most of the choice's time).
+      // The choice reads the map's confidence only: the spectral analysis and the regions, most of a detection's
+      // time, are left to the kept skeleton's detection.
       detection = pipeline.run(&detectionSink, Stage::PointMap);
     } catch (const Error& error) {
       // A skeleton the detection refuses (no junction for the Branch filter, too few nodes, a parameter it

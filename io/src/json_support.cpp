@@ -1,6 +1,7 @@
 #include "json_support.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <vector>
 
 namespace symskel::io::json_support {
@@ -33,7 +34,7 @@ std::optional<DuplicateKey> duplicateKeyAt(std::string_view text) {
   struct Frame {
     bool object = false;
     bool expectingKey = false;
-    std::vector<std::pair<std::string_view, std::size_t>> keys;  // few per object: a linear search is enough
+    std::unordered_map<std::string_view, std::size_t> keys;  // a hostile object may hold a million keys
   };
   std::vector<Frame> frames;
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -46,10 +47,8 @@ std::optional<DuplicateKey> duplicateKeyAt(std::string_view text) {
       if (!frames.empty() && frames.back().object && frames.back().expectingKey) {
         Frame& frame = frames.back();
         const std::string_view key = text.substr(start + 1, std::min(i, text.size()) - start - 1);
-        for (const auto& [seen, at] : frame.keys) {
-          if (seen == key) return DuplicateKey{std::string(key), at, start};
-        }
-        frame.keys.emplace_back(key, start);
+        const auto [seen, added] = frame.keys.emplace(key, start);
+        if (!added) return DuplicateKey{std::string(key), seen->second, start};
         frame.expectingKey = false;
       }
     } else if (c == '{') {

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -122,6 +123,7 @@ void applyParams(const Json& root, core::Params& params, const std::string& file
   };
   std::vector<Level> stack;
   stack.push_back({&root, root.begin(), ""});
+  std::set<std::string> applied;  // a name given both dotted and nested would otherwise be set twice, silently
   while (!stack.empty()) {
     Level& level = stack.back();
     if (level.next == level.object->end()) {
@@ -138,6 +140,10 @@ void applyParams(const Json& root, core::Params& params, const std::string& file
       continue;
     }
     const core::ParamInfo info = withFile(file, [&] { return core::findParameter(name); });
+    if (!applied.insert(info.name).second) {
+      throw ParameterError(file + ": parameter " + parsing::excerpt(info.name) +
+                           " is given twice (once dotted, once nested in its section); give it once");
+    }
     const core::ParamValue parsed = paramValue(info, value, file);
     withFile(file, [&] { core::setParameter(params, info, parsed); });
   }

@@ -192,6 +192,10 @@ TEST(ParamsJsonRejects, UnknownNameWrongTypeAndMalformed) {
                     dir.write("n.json", R"({"vote": {"threshold": 0.4}, "x": {"vote": 1, "vote": 2}})"), {});
               }),
               HasSubstr("key 'vote' is given twice"));
+  EXPECT_THAT(parameterErrorOf([&] {
+                (void)readParamsJson(dir.write("b.json", R"({"vote.threshold": 0.4, "vote": {"threshold": 0.9}})"), {});
+              }),
+              HasSubstr("b.json: parameter 'vote.threshold' is given twice (once dotted, once nested in its section)"));
   const core::Params nested =
       readParamsJson(dir.write("s.json", R"({"vote": {"threshold": 0.4}, "profile": {"threshold": 0.2}})"), {});
   EXPECT_EQ(nested.vote.threshold, 0.4);

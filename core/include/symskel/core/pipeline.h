@@ -128,11 +128,6 @@ struct DetectionResult {
   Status status = Status::Ok;
 };
 
-/// Refuses (ParameterError) settings whose cost follows from the sample count alone, before any work: the dense
-/// reference beyond kMaxDenseSamples, or a sparse eigensolver restart beyond kMaxEigenWork operations. run() calls
-/// it; so does the skeleton choice, before its extraction, so that such a refusal does not wait for the skeleton.
-void checkSampleWork(std::size_t cloudPoints, const Params& params);
-
 /// Names of the cached stages, in order (for the studio's progress and tests of the cache).
 enum class Stage {
   Skeleton,
@@ -149,6 +144,12 @@ enum class Stage {
   Regions
 };
 inline constexpr int kStageCount = 12;
+
+/// Refuses (ParameterError) settings whose cost follows from the sample count alone, before any work, for a run up
+/// to `last`: the dense reference beyond kMaxDenseSamples (the SCM's past the voting, the eigensolver's past the
+/// point map), or a sparse eigensolver restart beyond kMaxEigenWork operations (past the point map). run() calls
+/// it; so does `symskel detect` before its skeleton extraction, so that such a refusal does not wait for it.
+void checkSampleWork(std::size_t cloudPoints, const Params& params, Stage last = Stage::Regions);
 
 /// The cache entries a run() up to `last` brings up to date, and so the most DetectionResult::recomputedStages can
 /// count: the stages up to `last` and the farthest point sampling, which is cached apart from the Sampling stage
@@ -184,8 +185,9 @@ class Pipeline {
 
   /// Brings every stage up to `last` up to date and returns the snapshot. Throws InputError for unusable inputs
   /// (with the cloud's or skeleton's name). On cancellation returns status Cancelled with the stages finished
-  /// so far cached; results of stages not reached are null. `last` may be Stage::Vote (a partial result, see
-  /// DetectionResult::complete) or Stage::Regions (everything).
+  /// so far cached; results of stages not reached are null. `last` decides three cuts (DetectionResult::complete):
+  /// up to Stage::Vote the voting, up to Stage::PointMap (or Scm) also the SCM, the point map and its confidence,
+  /// beyond that everything.
   [[nodiscard]] DetectionResult run(ProgressSink* sink = nullptr, Stage last = Stage::Regions);
 
   /// Which stages the next run() would recompute (true = stale), at most: a recomputed stage whose result the
