@@ -263,12 +263,9 @@ std::string pathText(const JsonPath& path) {
   for (const JsonStep& step : path) {
     if (const auto* key = std::get_if<std::string>(&step)) {
       if (!out.empty()) out += '.';
-      // A key of the file is user text: a long or odd one is cut and quoted, so that the message stays short.
-      const bool plain = key->size() <= 40 && std::all_of(key->begin(), key->end(), [](char c) {
-                           const auto byte = static_cast<unsigned char>(c);
-                           return byte >= 0x20 && byte != 0x7f;
-                         });
-      out += plain ? *key : quotedExcerpt(*key);
+      // A key of the file is user text: one that the excerpt would cut or escape is shown as the excerpt.
+      const std::string quoted = quotedExcerpt(*key);
+      out += quoted.size() == key->size() + 2 && quoted.compare(1, key->size(), *key) == 0 ? *key : quoted;
     } else {
       out += '[';
       out += std::to_string(std::get<std::size_t>(step));
@@ -332,10 +329,7 @@ class JsonLocator {
     return pos;
   }
 
-  [[nodiscard]] std::size_t lineAt(std::size_t offset) const {
-    return 1 +
-           static_cast<std::size_t>(std::count(m_text.begin(), m_text.begin() + std::min(offset, m_text.size()), '\n'));
-  }
+  [[nodiscard]] std::size_t lineAt(std::size_t offset) const { return json_support::lineAt(m_text, offset); }
   [[nodiscard]] std::size_t line(const JsonPath& path) const { return lineAt(offset(path)); }
 
  private:
